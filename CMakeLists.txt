@@ -1,0 +1,71 @@
+# vtkfx: effects from the Wikibook "GLSL Programming/Unity" for VTK polydata.
+cmake_minimum_required(VERSION 3.16)
+# C is needed: Debian's VTK config probes MPI's C interface.
+project(vtkfx VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+include(GNUInstallDirs) # vtk_module_build wants relative destinations
+set(BUILD_SHARED_LIBS ON) # one libvtkfxEffects.so, whose glXGetProcAddressARB executables must see
+
+option(VTKFX_BUILD_TESTING "Build the tests" ON)
+option(VTKFX_BUILD_EXAMPLES "Build the examples and vtkfx-render" ON)
+option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
+include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
+
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"
+  REQUEST_MODULES  vtkfx::Effects
+  PROVIDES_MODULES vtkfx_modules
+  ENABLE_TESTS     OFF) # tests are GoogleTest/ctest, not VTK's harness (see Documentation/testing.md)
+
+set(vtkfx_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/vtkfx")
+vtk_module_build(
+  MODULES            ${vtkfx_modules}
+  PACKAGE            vtkfx
+  INSTALL_EXPORT     vtkfx
+  INSTALL_HEADERS    ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkfx"
+  CMAKE_DESTINATION  "${vtkfx_cmake_destination}"
+  VERSION            "${PROJECT_VERSION}"
+  SOVERSION          "0")
+
+# The package: usable from the build tree and from an install.
+include(CMakePackageConfigHelpers)
+foreach(tree IN ITEMS build install)
+  if(tree STREQUAL "build")
+    set(out "${CMAKE_BINARY_DIR}/${vtkfx_cmake_destination}")
+  else()
+    set(out "${CMAKE_BINARY_DIR}/CMakeFiles/vtkfx-install")
+  endif()
+  configure_file(CMake/vtkfx-config.cmake.in "${out}/vtkfx-config.cmake" @ONLY)
+  write_basic_package_version_file("${out}/vtkfx-config-version.cmake"
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  configure_file(CMake/vtkfxDependencies.cmake "${out}/vtkfxDependencies.cmake" COPYONLY)
+  configure_file(CMake/vtkfxImageTest.cmake "${out}/vtkfxImageTest.cmake" COPYONLY)
+  configure_file(CMake/vtkfxRunImageTest.cmake "${out}/vtkfxRunImageTest.cmake" COPYONLY)
+endforeach()
+install(FILES
+  "${CMAKE_BINARY_DIR}/CMakeFiles/vtkfx-install/vtkfx-config.cmake"
+  "${CMAKE_BINARY_DIR}/CMakeFiles/vtkfx-install/vtkfx-config-version.cmake"
+  CMake/vtkfxDependencies.cmake
+  CMake/vtkfxImageTest.cmake
+  CMake/vtkfxRunImageTest.cmake
+  DESTINATION "${vtkfx_cmake_destination}")
+
+if(VTKFX_BUILD_TESTING)
+  enable_testing()
+endif()
+add_subdirectory(Testing/Support) # image comparison library and vtkfx-compare
+if(VTKFX_BUILD_EXAMPLES)
+  add_subdirectory(Data)
+  add_subdirectory(Examples)
+endif()
+if(VTKFX_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
+if(VTKFX_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Bench)
+endif()

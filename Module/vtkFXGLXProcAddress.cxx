@@ -1,0 +1,25 @@
+// Debian's VTK 9.1 uses the system GLEW, a GLX build: glewInit looks every GL
+// entry point up through glXGetProcAddressARB. Without an X display those
+// lookups return GLVND stubs that never reach OSMesa, VTK logs "GLEW could not
+// be initialized" and the first render crashes. These definitions take the
+// lookups to OSMesaGetProcAddress instead. They win over libGLX's because
+// libvtkfxEffects is a direct dependency of the executable (vtkFXOffscreenRenderWindow
+// checks at run time that they did win, and says so if not).
+//
+// Not needed (and not used) where VTK has native OSMesa or EGL support.
+#include <GL/osmesa.h> // OSMesaGetProcAddress
+
+extern "C"
+{
+  using vtkfxProc = void (*)();
+
+  __attribute__((visibility("default"))) vtkfxProc glXGetProcAddressARB(const unsigned char* name)
+  {
+    return reinterpret_cast<vtkfxProc>(OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
+  }
+
+  __attribute__((visibility("default"))) vtkfxProc glXGetProcAddress(const unsigned char* name)
+  {
+    return glXGetProcAddressARB(name);
+  }
+}

@@ -1,0 +1,124 @@
+/**
+ * @class   vtkFXOffscreenRenderWindow
+ * @brief   A render window that draws headless through OSMesa, with no X server.
+ *
+ * Debian's VTK 9.1 is built with X only: vtkOSOpenGLRenderWindow does not exist
+ * and a plain vtkRenderWindow needs a display. This window is a
+ * vtkGenericOpenGLRenderWindow that owns an OSMesa context (core profile,
+ * llvmpipe on Mesa) and answers VTK's context questions itself (make current,
+ * is current, supports OpenGL, is direct). Use it wherever a vtkRenderWindow
+ * is expected:
+ *
+ * @code
+ * vtkSmartPointer<vtkRenderWindow> window = vtkFXOffscreenRenderWindow::NewHeadless();
+ * window->AddRenderer(renderer);
+ * window->SetSize(512, 512);
+ * window->Render();
+ * @endcode
+ *
+ * NewHeadless() returns VTK's own off-screen window where VTK was built with
+ * native OSMesa or EGL support, and this class otherwise.
+ *
+ * What it expects:
+ * - libOSMesa before libOpenGL/libGL in the process's symbol lookup order, and
+ *   vtkfx's glXGetProcAddressARB before libGLX's. Linking vtkfx::Effects sets
+ *   this up (see Module/CMakeLists.txt); the first render checks it and reports
+ *   a vtkErrorMacro naming the library that got in the way.
+ * - Multisampling is off by default (SetMultiSamples(0)): dual depth peeling on
+ *   llvmpipe needs it off.
+ *
+ * SetSize reallocates the OSMesa buffer; several windows may live in one
+ * process, each with its own context. Readback works through the usual
+ * vtkRenderWindow calls (GetRGBACharPixelData, GetRGBAPixelData,
+ * GetZbufferData); for linear float colour use vtkFXFloatCapturePass.
+ *
+ * @sa vtkGenericOpenGLRenderWindow vtkFXFloatCapturePass
+ */
+#ifndef vtkFXOffscreenRenderWindow_h
+#define vtkFXOffscreenRenderWindow_h
+
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <string> // for the symbol-order report
+#include <vector> // for the OSMesa colour buffer
+
+class VTKFXEFFECTS_EXPORT vtkFXOffscreenRenderWindow : public vtkGenericOpenGLRenderWindow
+{
+public:
+  static vtkFXOffscreenRenderWindow* New();
+  vtkTypeMacro(vtkFXOffscreenRenderWindow, vtkGenericOpenGLRenderWindow);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * A headless render window: VTK's own when it has native OSMesa or EGL,
+   * a vtkFXOffscreenRenderWindow otherwise. The caller owns the reference.
+   */
+  static vtkRenderWindow* NewHeadless();
+
+  /**
+   * Checks that GL calls from VTK reach OSMesa: glClear must resolve in
+   * libOSMesa and glXGetProcAddressARB in libvtkfxEffects. Returns true when
+   * they do; otherwise fills `why` with the library found instead.
+   */
+  static bool CheckSymbolOrder(std::string& why);
+
+  /**
+   * True once the OSMesa context exists (after the first Render or
+   * Initialize).
+   */
+  bool HasContext() const { return this->Context != nullptr; }
+
+  /**
+   * GL_VERSION and GL_RENDERER of the context, empty before it exists.
+   */
+  std::string GetGLVersionString();
+
+  ///@{
+  /**
+   * The context: created on the first Initialize/Render, made current by
+   * MakeCurrent, destroyed by Finalize (and the destructor).
+   */
+  void Initialize() override;
+  void Finalize() override;
+  void MakeCurrent() override;
+  bool IsCurrent() override;
+  int SupportsOpenGL() override;
+  vtkTypeBool IsDirect() override;
+  void Render() override;
+  void Frame() override;
+  ///@}
+
+  /**
+   * Resizes the window; the OSMesa buffer follows at the next MakeCurrent.
+   */
+  void SetSize(int width, int height) override;
+  using Superclass::SetSize;
+
+protected:
+  vtkFXOffscreenRenderWindow();
+  ~vtkFXOffscreenRenderWindow() override;
+
+  /**
+   * glewInit returns GLEW_ERROR_NO_GLX_DISPLAY (or GLX_VERSION_11_ONLY) from
+   * its GLX half after it has loaded every GL pointer, which VTK 9.1 takes
+   * as a failure. This accepts those two results. (VTK 9.2 and later build
+   * with glad or EGL-aware loaders and do not need this.)
+   */
+  void OpenGLInitContext() override;
+
+private:
+  vtkFXOffscreenRenderWindow(const vtkFXOffscreenRenderWindow&) = delete;
+  void operator=(const vtkFXOffscreenRenderWindow&) = delete;
+
+  bool CreateContext();
+  void DestroyContext();
+  bool BindBuffer();
+
+  void* Context = nullptr;            // an OSMesaContext
+  std::vector<unsigned char> Buffer; // RGBA8 colour buffer OSMesa draws into
+  int BufferSize[2] = { 0, 0 };
+  bool SymbolOrderChecked = false;
+};
+
+#endif
