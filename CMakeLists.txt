@@ -13,7 +13,14 @@ option(VTKFX_BUILD_EXAMPLES "Build the examples and vtkfx-render" ON)
 option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
+# VTK modules beyond the module's own, for the examples, tests and benchmarks.
+set(VTKFX_EXTRA_VTK_COMPONENTS
+  CommonComputationalGeometry FiltersCore FiltersGeometry FiltersSources FiltersModeling
+  FiltersHybrid FiltersGeneral
+  ImagingCore ImagingHybrid IOGeometry IOLegacy IOPLY IOXML IOImage
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
+unset(VTKFX_EXTRA_VTK_COMPONENTS)
 
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"

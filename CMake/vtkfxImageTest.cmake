@@ -1,0 +1,57 @@
+#[==[
+vtkfx_add_image_test: one baseline-image test in one line.
+
+  vtkfx_add_image_test(<name>
+    COMMAND <program> [<arg>...]     # renders; "--output <png>" is appended
+    BASELINE_DIR <dir>               # holds <name>.png
+    [PIXEL_TOLERANCE <levels>]       # default 2: a channel off by more is a bad pixel
+    [MAX_BAD_PIXELS <n>]             # default 0
+    [MAX_ERROR <levels>]             # default 255 (bounded by MAX_BAD_PIXELS)
+    [MAX_RMS <levels>]               # default 1
+    [REASON <text>])                 # required when a threshold is loosened
+
+The test is named image.<name>. It writes the rendered image and, on failure,
+a difference image (x10) to <build>/Testing/Images/ and prints their paths. A
+missing baseline fails. With VTKFX_REBASELINE=1 in the environment the
+rendered image replaces the baseline instead (./vtkfx test --rebaseline NAME);
+look at it before committing it.
+#]==]
+set(_vtkfx_image_test_script "${CMAKE_CURRENT_LIST_DIR}/vtkfxRunImageTest.cmake")
+
+function(vtkfx_add_image_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg ""
+    "BASELINE_DIR;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
+  if(NOT arg_COMMAND OR NOT arg_BASELINE_DIR)
+    message(FATAL_ERROR "vtkfx_add_image_test(${name}): COMMAND and BASELINE_DIR are required")
+  endif()
+  set(defaults PIXEL_TOLERANCE 2 MAX_BAD_PIXELS 0 MAX_ERROR 255 MAX_RMS 1)
+  set(loosened FALSE)
+  while(defaults)
+    list(POP_FRONT defaults key value)
+    if(NOT DEFINED arg_${key})
+      set(arg_${key} ${value})
+    elseif(arg_${key} GREATER value)
+      set(loosened TRUE)
+    endif()
+  endwhile()
+  if(loosened AND NOT arg_REASON)
+    message(FATAL_ERROR "vtkfx_add_image_test(${name}): a loosened threshold needs a REASON")
+  endif()
+  if(TARGET vtkfx-compare)
+    set(compare "$<TARGET_FILE:vtkfx-compare>")
+  else()
+    set(compare "$<TARGET_FILE:vtkfx::compare>")
+  endif()
+  set(out "${CMAKE_BINARY_DIR}/Testing/Images")
+  string(REPLACE ";" "^^" command "${arg_COMMAND}")
+  add_test(NAME image.${name}
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${command}"
+      "-DRENDERED=${out}/${name}.png"
+      "-DDIFF=${out}/${name}.diff.png"
+      "-DBASELINE=${arg_BASELINE_DIR}/${name}.png"
+      "-DCOMPARE=${compare}"
+      "-DTOLERANCES=--pixel-tolerance^^${arg_PIXEL_TOLERANCE}^^--max-bad-pixels^^${arg_MAX_BAD_PIXELS}^^--max-error^^${arg_MAX_ERROR}^^--max-rms^^${arg_MAX_RMS}"
+      -P "${_vtkfx_image_test_script}")
+  set_tests_properties(image.${name} PROPERTIES LABELS "image" TIMEOUT 300)
+endfunction()

@@ -1,0 +1,27 @@
+# Runs one image test (see vtkfxImageTest.cmake): render, then compare with the
+# baseline, or replace the baseline when VTKFX_REBASELINE is set.
+string(REPLACE "^^" ";" COMMAND "${COMMAND}")
+string(REPLACE "^^" ";" TOLERANCES "${TOLERANCES}")
+get_filename_component(dir "${RENDERED}" DIRECTORY)
+file(MAKE_DIRECTORY "${dir}")
+file(REMOVE "${RENDERED}" "${DIFF}")
+
+execute_process(COMMAND ${COMMAND} --output "${RENDERED}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the render command failed (${rc}): ${COMMAND}")
+endif()
+if(NOT EXISTS "${RENDERED}")
+  message(FATAL_ERROR "the render command wrote no image: ${COMMAND}")
+endif()
+
+if("$ENV{VTKFX_REBASELINE}")
+  file(COPY_FILE "${RENDERED}" "${BASELINE}")
+  message(STATUS "baseline written: ${BASELINE} -- look at it before you commit it")
+  return()
+endif()
+
+execute_process(COMMAND "${COMPARE}" "${RENDERED}" "${BASELINE}" ${TOLERANCES} --diff "${DIFF}"
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "image differs from its baseline (see above)")
+endif()

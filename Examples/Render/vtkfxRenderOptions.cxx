@@ -1,0 +1,517 @@
+#include "vtkfxRenderOptions.h"
+
+#include <cerrno>  // strtod range errors
+#include <cmath>   // std::isfinite
+#include <cstdlib> // std::strtod
+#include <sstream> // messages
+
+namespace vtkfx
+{
+namespace
+{
+std::string Join(const std::vector<std::string>& items, const char* separator = ", ")
+{
+  std::string out;
+  for (const std::string& item : items)
+  {
+    out += (out.empty() ? "" : separator) + item;
+  }
+  return out;
+}
+
+std::vector<std::string> Split(const std::string& text, char separator)
+{
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, separator))
+  {
+    parts.push_back(part);
+  }
+  if (!text.empty() && text.back() == separator)
+  {
+    parts.emplace_back();
+  }
+  return parts;
+}
+
+// Each source's parameters: key, minimum, maximum, count of numbers.
+struct SourceKey
+{
+  const char* Key;
+  double Min, Max;
+  int Count;
+};
+const std::map<std::string, std::vector<SourceKey>>& SourceKeys()
+{
+  static const std::map<std::string, std::vector<SourceKey>> keys = {
+    { "sphere", { { "radius", 1e-30, 1e30, 1 }, { "resolution", 3, 4096, 1 },
+                  { "center", -1e30, 1e30, 3 } } },
+    { "plane", { { "size", 1e-30, 1e30, 1 }, { "resolution", 1, 4096, 1 },
+                 { "center", -1e30, 1e30, 3 } } },
+    { "cube", { { "size", 1e-30, 1e30, 3 }, { "center", -1e30, 1e30, 3 } } },
+    { "torus", { { "ring-radius", 1e-30, 1e30, 1 }, { "cross-section-radius", 1e-30, 1e30, 1 },
+                 { "resolution", 3, 4096, 1 } } },
+    { "mobius", { { "radius", 1e-30, 1e30, 1 }, { "width", 1e-30, 1e30, 1 },
+                  { "resolution", 3, 4096, 1 } } },
+    { "klein", { { "resolution", 3, 4096, 1 } } },
+  };
+  return keys;
+}
+
+void CheckSource(const NamedParameters& source)
+{
+  const auto& table = SourceKeys();
+  auto it = table.find(source.Name);
+  if (it == table.end())
+  {
+    std::vector<std::string> names;
+    for (const auto& entry : table)
+    {
+      names.push_back(entry.first);
+    }
+    throw UsageError("--source: unknown source '" + source.Name + "' (valid: " + Join(names) + ")");
+  }
+  std::vector<std::string> valid;
+  for (const SourceKey& key : it->second)
+  {
+    valid.push_back(key.Key);
+  }
+  source.CheckKeys(valid, "--source " + source.Name);
+  for (const SourceKey& key : it->second)
+  {
+    if (const std::string* value = source.Find(key.Key))
+    {
+      const std::string what = "--source " + source.Name + ":" + key.Key;
+      if (key.Count == 3)
+      {
+        ParseVector3(*value, what, key.Min, key.Max);
+      }
+      else if (std::string(key.Key) == "resolution")
+      {
+        ParseInteger(*value, what, static_cast<int>(key.Min), static_cast<int>(key.Max));
+      }
+      else
+      {
+        ParseNumber(*value, what, key.Min, key.Max);
+      }
+    }
+  }
+}
+
+void CheckPass(const NamedParameters& pass)
+{
+  if (pass.Name == "depth-peeling")
+  {
+    pass.CheckKeys({ "peels", "occlusion" }, "--pass depth-peeling");
+    if (const std::string* v = pass.Find("peels"))
+    {
+      ParseInteger(*v, "--pass depth-peeling:peels", 1, 1000);
+    }
+    if (const std::string* v = pass.Find("occlusion"))
+    {
+      ParseNumber(*v, "--pass depth-peeling:occlusion", 0.0, 1.0);
+    }
+    return;
+  }
+  throw UsageError("--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling)");
+}
+
+void CheckEffect(const NamedParameters& effect)
+{
+  throw UsageError("--effect: unknown effect '" + effect.Name +
+    "' (no effects are available in this build yet; see --list-effects)");
+}
+
+LightOptions ParseLight(const std::string& text)
+{
+  const NamedParameters spec = NamedParameters::Parse(text, "--light");
+  LightOptions light;
+  light.Kind = spec.Name;
+  if (spec.Name == "headlight")
+  {
+    spec.CheckKeys({ "color", "intensity" }, "--light headlight");
+  }
+  else if (spec.Name == "directional")
+  {
+    spec.CheckKeys({ "dir", "color", "intensity" }, "--light directional");
+    if (!spec.Has("dir"))
+    {
+      throw UsageError("--light directional needs dir=X,Y,Z");
+    }
+    light.Direction = ParseVector3(*spec.Find("dir"), "--light directional:dir");
+    if (light.Direction[0] == 0 && light.Direction[1] == 0 && light.Direction[2] == 0)
+    {
+      throw UsageError("--light directional:dir must not be 0,0,0");
+    }
+  }
+  else if (spec.Name == "positional")
+  {
+    spec.CheckKeys({ "pos", "focal-point", "color", "intensity", "cone-angle", "exponent",
+                     "attenuation" },
+      "--light positional");
+    if (!spec.Has("pos"))
+    {
+      throw UsageError("--light positional needs pos=X,Y,Z");
+    }
+    light.Position = ParseVector3(*spec.Find("pos"), "--light positional:pos");
+    if (const std::string* v = spec.Find("focal-point"))
+    {
+      light.FocalPoint = ParseVector3(*v, "--light positional:focal-point");
+    }
+    if (const std::string* v = spec.Find("cone-angle"))
+    {
+      light.ConeAngle = ParseNumber(*v, "--light positional:cone-angle", 0.0, 180.0);
+    }
+    if (const std::string* v = spec.Find("exponent"))
+    {
+      light.Exponent = ParseNumber(*v, "--light positional:exponent", 0.0, 128.0);
+    }
+    if (const std::string* v = spec.Find("attenuation"))
+    {
+      light.Attenuation = ParseVector3(*v, "--light positional:attenuation", 0.0, 1e30);
+    }
+  }
+  else
+  {
+    throw UsageError(
+      "--light: unknown light '" + spec.Name + "' (valid: headlight, directional, positional)");
+  }
+  if (const std::string* v = spec.Find("color"))
+  {
+    light.Color = ParseVector3(*v, "--light " + spec.Name + ":color", 0.0, 1.0);
+  }
+  if (const std::string* v = spec.Find("intensity"))
+  {
+    light.Intensity = ParseNumber(*v, "--light " + spec.Name + ":intensity", 0.0, 1e6);
+  }
+  return light;
+}
+}
+
+//------------------------------------------------------------------------------
+NamedParameters NamedParameters::Parse(const std::string& text, const std::string& option)
+{
+  NamedParameters result;
+  const size_t colon = text.find(':');
+  result.Name = text.substr(0, colon);
+  if (result.Name.empty())
+  {
+    throw UsageError(option + ": missing a name before ':' in '" + text + "'");
+  }
+  if (colon == std::string::npos)
+  {
+    return result;
+  }
+  for (const std::string& token : Split(text.substr(colon + 1), ','))
+  {
+    const size_t equals = token.find('=');
+    if (equals == std::string::npos)
+    {
+      if (result.Parameters.empty() || token.empty())
+      {
+        throw UsageError(option + " " + result.Name + ": expected key=value, got '" + token + "'");
+      }
+      result.Parameters.back().second += "," + token; // continues a comma list
+      continue;
+    }
+    const std::string key = token.substr(0, equals);
+    if (key.empty())
+    {
+      throw UsageError(option + " " + result.Name + ": missing a key in '" + token + "'");
+    }
+    if (result.Has(key))
+    {
+      throw UsageError(option + " " + result.Name + ": " + key + " is given twice");
+    }
+    result.Parameters.emplace_back(key, token.substr(equals + 1));
+  }
+  return result;
+}
+
+bool NamedParameters::Has(const std::string& key) const
+{
+  return this->Find(key) != nullptr;
+}
+
+const std::string* NamedParameters::Find(const std::string& key) const
+{
+  for (const auto& parameter : this->Parameters)
+  {
+    if (parameter.first == key)
+    {
+      return &parameter.second;
+    }
+  }
+  return nullptr;
+}
+
+void NamedParameters::CheckKeys(
+  const std::vector<std::string>& valid, const std::string& option) const
+{
+  for (const auto& parameter : this->Parameters)
+  {
+    bool known = false;
+    for (const std::string& key : valid)
+    {
+      known = known || key == parameter.first;
+    }
+    if (!known)
+    {
+      throw UsageError(option + ": unknown parameter '" + parameter.first + "' (valid: " +
+        (valid.empty() ? std::string("none") : Join(valid)) + ")");
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+double ParseNumber(const std::string& text, const std::string& what, double min, double max)
+{
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+  {
+    throw UsageError(what + ": '" + text + "' is not a number");
+  }
+  if (value < min || value > max)
+  {
+    std::ostringstream why;
+    why << what << ": " << text << " is out of range [" << min << ", " << max << "]";
+    throw UsageError(why.str());
+  }
+  return value;
+}
+
+int ParseInteger(const std::string& text, const std::string& what, int min, int max)
+{
+  const double value = ParseNumber(text, what, min, max);
+  if (value != static_cast<double>(static_cast<int>(value)))
+  {
+    throw UsageError(what + ": '" + text + "' is not an integer");
+  }
+  return static_cast<int>(value);
+}
+
+std::array<double, 3> ParseVector3(
+  const std::string& text, const std::string& what, double min, double max)
+{
+  const std::vector<std::string> parts = Split(text, ',');
+  if (parts.size() != 3)
+  {
+    throw UsageError(what + ": expected three numbers X,Y,Z, got '" + text + "'");
+  }
+  return { ParseNumber(parts[0], what, min, max), ParseNumber(parts[1], what, min, max),
+    ParseNumber(parts[2], what, min, max) };
+}
+
+//------------------------------------------------------------------------------
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
+{
+  RenderOptions options;
+  auto lastActor = [&](const std::string& option) -> ActorOptions& {
+    if (options.Actors.empty())
+    {
+      throw UsageError(option + " applies to an actor: give --input or --source before it");
+    }
+    return options.Actors.back();
+  };
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& option = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size())
+      {
+        throw UsageError(option + " needs a value");
+      }
+      return args[++i];
+    };
+    if (option == "--help" || option == "-h")
+    {
+      options.Help = true;
+    }
+    else if (option == "--list-effects")
+    {
+      options.ListEffects = true;
+    }
+    else if (option == "--input")
+    {
+      ActorOptions actor;
+      actor.Input = value();
+      options.Actors.push_back(actor);
+    }
+    else if (option == "--source")
+    {
+      ActorOptions actor;
+      actor.Source = NamedParameters::Parse(value(), option);
+      CheckSource(actor.Source);
+      options.Actors.push_back(actor);
+    }
+    else if (option == "--color")
+    {
+      lastActor(option).Color = ParseVector3(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--opacity")
+    {
+      lastActor(option).Opacity = ParseNumber(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--lighting")
+    {
+      const std::string& v = value();
+      if (v != "on" && v != "off")
+      {
+        throw UsageError("--lighting: '" + v + "' (valid: on, off)");
+      }
+      lastActor(option).Lighting = v == "on";
+    }
+    else if (option == "--ambient")
+    {
+      lastActor(option).Ambient = ParseNumber(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--diffuse")
+    {
+      lastActor(option).Diffuse = ParseNumber(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--specular")
+    {
+      lastActor(option).Specular = ParseNumber(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--specular-power")
+    {
+      lastActor(option).SpecularPower = ParseNumber(value(), option, 0.0, 1e4);
+    }
+    else if (option == "--culling")
+    {
+      const std::string& v = value();
+      if (v != "none" && v != "back" && v != "front")
+      {
+        throw UsageError("--culling: '" + v + "' (valid: none, back, front)");
+      }
+      lastActor(option).Culling = v;
+    }
+    else if (option == "--effect")
+    {
+      NamedParameters effect = NamedParameters::Parse(value(), option);
+      ActorOptions& actor = lastActor(option);
+      CheckEffect(effect);
+      actor.Effects.push_back(effect);
+    }
+    else if (option == "--pass")
+    {
+      NamedParameters pass = NamedParameters::Parse(value(), option);
+      CheckPass(pass);
+      options.Passes.push_back(pass);
+    }
+    else if (option == "--size")
+    {
+      const std::vector<std::string> parts = Split(value(), ',');
+      if (parts.size() != 2)
+      {
+        throw UsageError("--size: expected W,H");
+      }
+      options.Width = ParseInteger(parts[0], "--size width", 1, 16384);
+      options.Height = ParseInteger(parts[1], "--size height", 1, 16384);
+    }
+    else if (option == "--background")
+    {
+      options.Background = ParseVector3(value(), option, 0.0, 1.0);
+    }
+    else if (option == "--camera-position")
+    {
+      options.CameraPosition = ParseVector3(value(), option);
+      options.HasPosition = true;
+    }
+    else if (option == "--focal-point")
+    {
+      options.FocalPoint = ParseVector3(value(), option);
+      options.HasFocalPoint = true;
+    }
+    else if (option == "--view-up")
+    {
+      options.ViewUp = ParseVector3(value(), option);
+      options.HasViewUp = true;
+      if (options.ViewUp[0] == 0 && options.ViewUp[1] == 0 && options.ViewUp[2] == 0)
+      {
+        throw UsageError("--view-up must not be 0,0,0");
+      }
+    }
+    else if (option == "--view-angle")
+    {
+      options.ViewAngle = ParseNumber(value(), option, 1e-3, 179.0);
+    }
+    else if (option == "--parallel-scale")
+    {
+      options.ParallelScale = ParseNumber(value(), option, 1e-30, 1e30);
+    }
+    else if (option == "--light")
+    {
+      options.Lights.push_back(ParseLight(value()));
+    }
+    else if (option == "--output")
+    {
+      options.Output = value();
+    }
+    else if (option == "--output-float")
+    {
+      options.OutputFloat = value();
+    }
+    else
+    {
+      throw UsageError("unknown option '" + option + "' (see --help)");
+    }
+  }
+  if (options.Help || options.ListEffects)
+  {
+    return options;
+  }
+  if (options.Actors.empty())
+  {
+    throw UsageError("nothing to render: give at least one --input FILE or --source NAME");
+  }
+  if (options.Output.empty() && options.OutputFloat.empty())
+  {
+    throw UsageError("no output: give --output FILE.png and/or --output-float FILE.exr");
+  }
+  if (options.HasPosition && options.HasFocalPoint && options.CameraPosition == options.FocalPoint)
+  {
+    throw UsageError("--camera-position and --focal-point must differ");
+  }
+  return options;
+}
+
+//------------------------------------------------------------------------------
+std::string RenderUsage()
+{
+  return R"(usage: vtkfx-render [options] --output FILE.png [--output-float FILE.exr]
+
+Renders polydata headless (OSMesa) to PNG, and to linear float RGBA (EXR).
+Actor options apply to the last --input/--source given.
+
+Actors (repeatable, one actor each):
+  --input FILE                .vtp .vtu .vtk .stl .ply .obj
+  --source NAME[:k=v,...]     sphere:radius=0.5,resolution=32,center=X,Y,Z
+                              plane:size=1,resolution=1,center=X,Y,Z
+                              cube:size=X,Y,Z,center=X,Y,Z
+                              torus:ring-radius=1,cross-section-radius=0.5,resolution=64
+                              mobius:radius=1,width=0.6,resolution=64
+                              klein:resolution=64
+  --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
+  --ambient X   --diffuse X   --specular X   --specular-power X
+  --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects)
+Scene:
+  --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
+  --size W,H (512,512)   --background R,G,B (0,0,0)
+  --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
+  --parallel-scale S          parallel projection
+  --light headlight[:color=R,G,B,intensity=I]
+  --light directional:dir=X,Y,Z[,color=R,G,B,intensity=I]
+  --light positional:pos=X,Y,Z[,focal-point=X,Y,Z,cone-angle=DEG,exponent=E,
+                     attenuation=C,L,Q,color=R,G,B,intensity=I]
+                              repeatable; default: VTK's headlight
+  --list-effects   --help
+In NAME:k=v,... a token without '=' continues the previous value:
+  --light directional:dir=0,0,-1,color=1,0.9,0.8
+Exit status: 0 rendered, 1 GL or shader failure (log printed), 2 bad input.
+)";
+}
+}

@@ -1,0 +1,92 @@
+// The command line of vtkfx-render, parsed into plain values.
+//
+// Parsing and validation live here, in the command layer: VTK classes never
+// parse strings. A bad value throws vtkfx::UsageError with one line that names
+// the option and, where there is a choice, the valid values.
+#ifndef vtkfxRenderOptions_h
+#define vtkfxRenderOptions_h
+
+#include <array>     // vectors
+#include <map>       // NAME:k=v parameters
+#include <stdexcept> // UsageError
+#include <string>
+#include <vector>
+
+namespace vtkfx
+{
+/// Bad input: vtkfx-render prints the message and exits 2.
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// "NAME:k=v,k=v,..." -- a token without '=' continues the previous value,
+/// so "cutaway:plane=0,1,0,0,back-color=1,0,0" gives plane="0,1,0,0" and
+/// back-color="1,0,0". Keys keep their order of appearance.
+struct NamedParameters
+{
+  std::string Name;
+  std::vector<std::pair<std::string, std::string>> Parameters;
+
+  static NamedParameters Parse(const std::string& text, const std::string& option);
+  bool Has(const std::string& key) const;
+  const std::string* Find(const std::string& key) const;
+  /// Throws naming the option and the valid keys if a key is not in `valid`.
+  void CheckKeys(const std::vector<std::string>& valid, const std::string& option) const;
+};
+
+/// Number parsing with range checks; `what` names the option in errors.
+double ParseNumber(const std::string& text, const std::string& what, double min, double max);
+int ParseInteger(const std::string& text, const std::string& what, int min, int max);
+std::array<double, 3> ParseVector3(const std::string& text, const std::string& what,
+  double min = -1e300, double max = 1e300);
+
+struct ActorOptions
+{
+  std::string Input;                       ///< a file, or empty for a source
+  NamedParameters Source;                  ///< when Input is empty
+  std::array<double, 3> Color{ 1, 1, 1 };  ///< vtkProperty default
+  double Opacity = 1.0;
+  bool Lighting = true;
+  double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 1.0;
+  std::string Culling = "none"; ///< none | back | front
+  std::vector<NamedParameters> Effects; ///< in composition order
+};
+
+struct LightOptions
+{
+  std::string Kind = "headlight"; ///< headlight | directional | positional
+  std::array<double, 3> Direction{ 0, 0, -1 };
+  std::array<double, 3> Position{ 0, 0, 1 };
+  std::array<double, 3> FocalPoint{ 0, 0, 0 };
+  std::array<double, 3> Color{ 1, 1, 1 };
+  double Intensity = 1.0;
+  double ConeAngle = 180.0; ///< degrees; 180 or more is a point light
+  double Exponent = 1.0;
+  std::array<double, 3> Attenuation{ 1, 0, 0 };
+};
+
+struct RenderOptions
+{
+  std::vector<ActorOptions> Actors;
+  std::vector<NamedParameters> Passes;
+  std::vector<LightOptions> Lights; ///< empty: VTK's headlight
+  int Width = 512, Height = 512;
+  std::array<double, 3> Background{ 0, 0, 0 };
+  bool HasPosition = false, HasFocalPoint = false, HasViewUp = false;
+  std::array<double, 3> CameraPosition{ 0, 0, 1 }, FocalPoint{ 0, 0, 0 }, ViewUp{ 0, 1, 0 };
+  double ViewAngle = 30.0; ///< vtkCamera default
+  double ParallelScale = 0.0; ///< > 0: parallel projection
+  std::string Output, OutputFloat;
+  bool ListEffects = false;
+  bool Help = false;
+};
+
+/// Parses argv (without the program name). Throws UsageError.
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
+
+/// The usage text of vtkfx-render.
+std::string RenderUsage();
+}
+
+#endif

@@ -1,0 +1,476 @@
+#include "vtkfxRenderScene.h"
+
+#include "vtkFXFloatCapturePass.h"      // --output-float
+#include "vtkFXOffscreenRenderWindow.h" // the headless window
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkDataSetSurfaceFilter.h>       // .vtu/.vtk datasets to polydata
+#include <vtkDualDepthPeelingPass.h>       // --pass depth-peeling
+#include <vtkGenericDataObjectReader.h>    // .vtk
+#include <vtkLight.h>
+#include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkOrderIndependentTranslucentPass.h> // VTK's default translucency
+#include <vtkOutputWindow.h>               // counting VTK's errors
+#include <vtkPLYReader.h>
+#include <vtkParametricFunctionSource.h>
+#include <vtkParametricKlein.h>
+#include <vtkParametricMobius.h>
+#include <vtkParametricTorus.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtksys/SystemTools.hxx> // file checks
+
+#include <OpenImageIO/imageio.h> // PNG and EXR output
+
+#include <fstream>
+#include <sstream>
+
+namespace vtkfx
+{
+namespace
+{
+// Forwards VTK's messages to a stream and counts the errors, so that a GL or
+// shader failure turns into exit status 1 with its log.
+class ErrorCountingOutputWindow : public vtkOutputWindow
+{
+public:
+  static ErrorCountingOutputWindow* New();
+  vtkTypeMacro(ErrorCountingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_ERROR)
+    {
+      ++this->Errors;
+    }
+    if (this->Log && text)
+    {
+      *this->Log << text << (text[0] && text[strlen(text) - 1] == '\n' ? "" : "\n");
+    }
+  }
+  std::ostream* Log = nullptr;
+  int Errors = 0;
+};
+vtkStandardNewMacro(ErrorCountingOutputWindow);
+
+// The first message VTK logged: "vtkXMLDataParser (0x...): Error parsing XML ..."
+// becomes "Error parsing XML ...".
+std::string FirstMessage(const std::string& text)
+{
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const size_t end = line.find("): ");
+    if (end != std::string::npos)
+    {
+      return line.substr(end + 3);
+    }
+  }
+  return "VTK reported an error";
+}
+
+double Number(const NamedParameters& p, const char* key, double fallback)
+{
+  const std::string* v = p.Find(key);
+  return v ? ParseNumber(*v, key, -1e300, 1e300) : fallback;
+}
+
+std::array<double, 3> Vector(const NamedParameters& p, const char* key, std::array<double, 3> fb)
+{
+  const std::string* v = p.Find(key);
+  return v ? ParseVector3(*v, key) : fb;
+}
+
+void CheckNotEmpty(vtkPolyData* mesh, const std::string& what)
+{
+  if (mesh->GetNumberOfPoints() == 0 || mesh->GetNumberOfCells() == 0)
+  {
+    throw UsageError(what + " is an empty mesh (no points or no cells)");
+  }
+}
+
+void WriteImage(const std::string& path, int width, int height, int channels,
+  OIIO::TypeDesc type, const void* bottomUpPixels)
+{
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out)
+  {
+    throw UsageError("cannot write " + path + ": unknown image type (use .png or .exr)");
+  }
+  OIIO::ImageSpec spec(width, height, channels, type);
+  if (!out->open(path, spec))
+  {
+    throw UsageError("cannot write " + path + ": " + out->geterror());
+  }
+  const size_t rowBytes = static_cast<size_t>(width) * channels * type.size();
+  // GL rows run bottom to top; images top to bottom: start at the last row
+  // and step backwards.
+  const char* lastRow = static_cast<const char*>(bottomUpPixels) + rowBytes * (height - 1);
+  out->write_image(type, lastRow, OIIO::AutoStride, -static_cast<OIIO::stride_t>(rowBytes));
+  out->close();
+}
+}
+
+//------------------------------------------------------------------------------
+void ReadMesh(const std::string& path, vtkPolyData* output)
+{
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    throw UsageError("--input " + path + ": no such file");
+  }
+  if (!std::ifstream(path).good())
+  {
+    throw UsageError("--input " + path + ": cannot be read");
+  }
+  const std::string ext = vtksys::SystemTools::LowerCase(
+    vtksys::SystemTools::GetFilenameLastExtension(path));
+  vtkSmartPointer<vtkAlgorithm> reader;
+  bool needsSurface = false;
+  if (ext == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".vtu")
+  {
+    auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+    needsSurface = true;
+  }
+  else if (ext == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+    needsSurface = true;
+  }
+  else if (ext == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    throw UsageError(
+      "--input " + path + ": unknown file type '" + ext + "' (valid: .vtp .vtu .vtk .stl .ply .obj)");
+  }
+  vtkSmartPointer<vtkAlgorithm> last = reader;
+  if (needsSurface)
+  {
+    auto surface = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
+    surface->SetInputConnection(reader->GetOutputPort());
+    last = surface;
+  }
+  last->Update();
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+  if (!mesh)
+  {
+    throw UsageError("--input " + path + ": not a polygonal or unstructured dataset");
+  }
+  output->ShallowCopy(mesh);
+  CheckNotEmpty(output, "--input " + path);
+}
+
+//------------------------------------------------------------------------------
+void MakeSource(const NamedParameters& p, vtkPolyData* output)
+{
+  vtkSmartPointer<vtkAlgorithm> source;
+  const int resolution = static_cast<int>(Number(p, "resolution", -1));
+  if (p.Name == "sphere")
+  {
+    auto s = vtkSmartPointer<vtkSphereSource>::New();
+    s->SetRadius(Number(p, "radius", 0.5));
+    s->SetThetaResolution(resolution > 0 ? resolution : 32);
+    s->SetPhiResolution(resolution > 0 ? resolution : 32);
+    const auto c = Vector(p, "center", { 0, 0, 0 });
+    s->SetCenter(c.data());
+    source = s;
+  }
+  else if (p.Name == "plane")
+  {
+    auto s = vtkSmartPointer<vtkPlaneSource>::New();
+    const double h = 0.5 * Number(p, "size", 1.0);
+    const auto c = Vector(p, "center", { 0, 0, 0 });
+    s->SetOrigin(c[0] - h, c[1] - h, c[2]);
+    s->SetPoint1(c[0] + h, c[1] - h, c[2]);
+    s->SetPoint2(c[0] - h, c[1] + h, c[2]);
+    s->SetResolution(resolution > 0 ? resolution : 1, resolution > 0 ? resolution : 1);
+    source = s;
+  }
+  else if (p.Name == "cube")
+  {
+    auto s = vtkSmartPointer<vtkCubeSource>::New();
+    const auto size = Vector(p, "size", { 1, 1, 1 });
+    s->SetXLength(size[0]);
+    s->SetYLength(size[1]);
+    s->SetZLength(size[2]);
+    const auto c = Vector(p, "center", { 0, 0, 0 });
+    s->SetCenter(c.data());
+    source = s;
+  }
+  else
+  {
+    vtkSmartPointer<vtkParametricFunction> function;
+    if (p.Name == "torus")
+    {
+      auto f = vtkSmartPointer<vtkParametricTorus>::New();
+      f->SetRingRadius(Number(p, "ring-radius", 1.0));
+      f->SetCrossSectionRadius(Number(p, "cross-section-radius", 0.5));
+      function = f;
+    }
+    else if (p.Name == "mobius")
+    {
+      auto f = vtkSmartPointer<vtkParametricMobius>::New();
+      f->SetRadius(Number(p, "radius", 1.0));
+      const double halfWidth = 0.5 * Number(p, "width", 0.6);
+      f->SetMinimumV(-halfWidth);
+      f->SetMaximumV(halfWidth);
+      function = f;
+    }
+    else if (p.Name == "klein")
+    {
+      function = vtkSmartPointer<vtkParametricKlein>::New();
+    }
+    else
+    {
+      throw UsageError("--source: unknown source '" + p.Name + "'");
+    }
+    auto s = vtkSmartPointer<vtkParametricFunctionSource>::New();
+    s->SetParametricFunction(function);
+    const int n = resolution > 0 ? resolution : 64;
+    s->SetUResolution(n);
+    s->SetVResolution(n);
+    s->GenerateNormalsOn();
+    source = s;
+  }
+  source->Update();
+  output->ShallowCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
+  CheckNotEmpty(output, "--source " + p.Name);
+}
+
+//------------------------------------------------------------------------------
+std::string ListEffects()
+{
+  return "Effects (--effect NAME[:k=v,...]): none are available in this build yet.\n"
+         "Passes (--pass NAME[:k=v,...]):\n"
+         "  depth-peeling    VTK's dual depth peeling for the translucent step\n"
+         "    peels=N        maximum number of peels, 1..1000 (default 4)\n"
+         "    occlusion=R    stop when fewer than R of the pixels change, 0..1 (default 0)\n"
+         "  (without --pass, translucent geometry goes through VTK's default\n"
+         "   vtkOrderIndependentTranslucentPass)\n";
+}
+
+//------------------------------------------------------------------------------
+int RenderScene(const RenderOptions& options, std::ostream& log)
+{
+  vtkNew<ErrorCountingOutputWindow> messages;
+  messages->Log = &log;
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkOutputWindow::SetInstance(messages);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // messages come once, through `messages`
+  struct Restore
+  {
+    vtkOutputWindow* Previous;
+    ~Restore() { vtkOutputWindow::SetInstance(this->Previous); }
+  } restore{ previous };
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(options.Background[0], options.Background[1], options.Background[2]);
+  for (const ActorOptions& a : options.Actors)
+  {
+    vtkNew<vtkPolyData> mesh;
+    // A reader's own complaints become the one-line usage error.
+    std::ostringstream readerLog;
+    messages->Log = &readerLog;
+    std::string failure;
+    try
+    {
+      if (a.Input.empty())
+      {
+        MakeSource(a.Source, mesh);
+      }
+      else
+      {
+        ReadMesh(a.Input, mesh);
+      }
+    }
+    catch (const UsageError& error)
+    {
+      failure = error.what();
+    }
+    messages->Log = &log;
+    if (messages->Errors > 0)
+    {
+      throw UsageError((a.Input.empty() ? "--source " + a.Source.Name : "--input " + a.Input) +
+        ": cannot be read (" + FirstMessage(readerLog.str()) + ")");
+    }
+    if (!failure.empty())
+    {
+      throw UsageError(failure);
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    mapper->ScalarVisibilityOff(); // --color decides; scalar colouring is for the examples
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetColor(a.Color[0], a.Color[1], a.Color[2]);
+    property->SetOpacity(a.Opacity);
+    property->SetLighting(a.Lighting);
+    property->SetAmbient(a.Ambient);
+    property->SetDiffuse(a.Diffuse);
+    property->SetSpecular(a.Specular);
+    property->SetSpecularPower(a.SpecularPower);
+    property->SetBackfaceCulling(a.Culling == "back");
+    property->SetFrontfaceCulling(a.Culling == "front");
+    renderer->AddActor(actor);
+  }
+
+  for (const LightOptions& l : options.Lights)
+  {
+    vtkNew<vtkLight> light;
+    light->SetColor(l.Color.data());
+    light->SetIntensity(l.Intensity);
+    if (l.Kind == "headlight")
+    {
+      light->SetLightTypeToHeadlight();
+    }
+    else if (l.Kind == "directional")
+    {
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(false);
+      light->SetFocalPoint(0, 0, 0);
+      light->SetPosition(-l.Direction[0], -l.Direction[1], -l.Direction[2]);
+    }
+    else
+    {
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(true);
+      light->SetPosition(l.Position.data());
+      light->SetFocalPoint(l.FocalPoint.data());
+      light->SetConeAngle(l.ConeAngle);
+      light->SetExponent(l.Exponent);
+      light->SetAttenuationValues(l.Attenuation[0], l.Attenuation[1], l.Attenuation[2]);
+    }
+    renderer->AddLight(light);
+  }
+
+  // The camera: VTK's ResetCamera looking down -Z, then what the options set.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  renderer->ResetCamera();
+  if (options.HasFocalPoint)
+  {
+    camera->SetFocalPoint(options.FocalPoint.data());
+  }
+  if (options.HasPosition)
+  {
+    camera->SetPosition(options.CameraPosition.data());
+  }
+  if (options.HasViewUp)
+  {
+    camera->SetViewUp(options.ViewUp.data());
+  }
+  camera->OrthogonalizeViewUp();
+  camera->SetViewAngle(options.ViewAngle);
+  if (options.ParallelScale > 0)
+  {
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(options.ParallelScale);
+  }
+  renderer->ResetCameraClippingRange();
+
+  // The passes, built explicitly so that PNG and EXR come from one pipeline.
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkSmartPointer<vtkRenderPass> translucent;
+  for (const NamedParameters& pass : options.Passes)
+  {
+    if (pass.Name == "depth-peeling")
+    {
+      auto peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+      peeling->SetTranslucentPass(steps->GetTranslucentPass());
+      peeling->SetMaximumNumberOfPeels(static_cast<int>(Number(pass, "peels", 4)));
+      peeling->SetOcclusionRatio(Number(pass, "occlusion", 0.0));
+      translucent = peeling;
+    }
+  }
+  if (!translucent)
+  {
+    auto oit = vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
+    oit->SetTranslucentPass(steps->GetTranslucentPass());
+    translucent = oit;
+  }
+  steps->SetTranslucentPass(translucent);
+  vtkNew<vtkFXFloatCapturePass> capture;
+  if (!options.OutputFloat.empty())
+  {
+    capture->SetDelegatePass(steps);
+    renderer->SetPass(capture);
+  }
+  else
+  {
+    renderer->SetPass(steps);
+  }
+
+  vtkSmartPointer<vtkRenderWindow> window =
+    vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+  window->AddRenderer(renderer);
+  window->SetSize(options.Width, options.Height);
+  window->Render();
+  if (messages->Errors > 0)
+  {
+    log << "vtkfx-render: rendering failed with " << messages->Errors << " VTK error(s), above\n";
+    return 1;
+  }
+
+  const int w = options.Width, h = options.Height;
+  if (!options.Output.empty())
+  {
+    vtkNew<vtkUnsignedCharArray> pixels;
+    // RGB, as VTK's vtkWindowToImageFilter writes by default: the picture as
+    // seen on screen, whatever the background alpha (the EXR keeps alpha).
+    window->GetPixelData(0, 0, w - 1, h - 1, 0, pixels);
+    WriteImage(options.Output, w, h, 3, OIIO::TypeDesc::UINT8, pixels->GetPointer(0));
+  }
+  if (!options.OutputFloat.empty())
+  {
+    if (capture->GetCaptureWidth() != w || capture->GetCaptureHeight() != h)
+    {
+      log << "vtkfx-render: the float capture is " << capture->GetCaptureWidth() << "x"
+          << capture->GetCaptureHeight() << ", not " << w << "x" << h << "\n";
+      return 1;
+    }
+    WriteImage(options.OutputFloat, w, h, 4, OIIO::TypeDesc::FLOAT, capture->GetRGBA().data());
+  }
+  window->Finalize(); // releases the passes' GL resources while the context exists
+  return messages->Errors > 0 ? 1 : 0;
+}
+}
