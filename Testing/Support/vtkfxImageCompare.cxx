@@ -58,12 +58,15 @@ std::string ImageComparison::Summary() const
 ImageComparison CompareImageFiles(const std::string& rendered, const std::string& baseline,
   const ImageTolerance& tolerance, const std::string& diffPath)
 {
-  OIIO::ImageBuf a(rendered);
+  // Keep alpha as stored: by default OIIO premultiplies RGBA PNGs on read.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::ImageBuf a(rendered, 0, 0, nullptr, &config);
   if (!a.read(0, 0, true, OIIO::TypeDesc::FLOAT))
   {
     return Fail("cannot read the rendered image " + rendered + ": " + a.geterror());
   }
-  OIIO::ImageBuf b(baseline);
+  OIIO::ImageBuf b(baseline, 0, 0, nullptr, &config);
   if (!b.read(0, 0, true, OIIO::TypeDesc::FLOAT))
   {
     return Fail("baseline " + baseline +
@@ -88,9 +91,12 @@ ImageComparison CompareImageFiles(const std::string& rendered, const std::string
   const float failThreshold = static_cast<float>(tolerance.PixelTolerance / Levels);
   const OIIO::ImageBufAlgo::CompareResults cmp =
     OIIO::ImageBufAlgo::compare(a, b, failThreshold, failThreshold);
-  if (cmp.error)
+  // cmp.error is also set when values exceed the threshold; a real failure
+  // leaves a message.
+  const std::string oiioError = OIIO::geterror();
+  if (cmp.error && !oiioError.empty())
   {
-    return Fail("OpenImageIO could not compare the images: " + OIIO::geterror());
+    return Fail("OpenImageIO could not compare the images: " + oiioError);
   }
   ImageComparison result;
   result.Width = sa.width;

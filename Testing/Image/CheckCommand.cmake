@@ -1,0 +1,15 @@
+# Runs COMMAND; checks its exit status is EXPECT_RC and its standard error is
+# one line matching EXPECT_REGEX (or empty when EXPECT_REGEX is ^$).
+string(REPLACE "^^" ";" COMMAND "${COMMAND}")
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+string(REGEX REPLACE "\n$" "" err "${err}")
+if(NOT rc STREQUAL EXPECT_RC)
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}; stderr:\n${err}")
+endif()
+if(err MATCHES "\n")
+  message(FATAL_ERROR "stderr has more than one line:\n${err}")
+endif()
+if(NOT err MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_REGEX}':\n${err}")
+endif()
+message(STATUS "exit ${rc}: ${err}")

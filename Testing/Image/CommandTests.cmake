@@ -1,0 +1,28 @@
+# vtkfx-render on bad input: exit status 2 and exactly one line naming the
+# problem (Testing/Image/CheckCommand.cmake checks both).
+set(vtkfx_check_command "${CMAKE_CURRENT_LIST_DIR}/CheckCommand.cmake")
+function(vtkfx_command_test name rc regex)
+  string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;${ARGN}")
+  add_test(NAME command.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}"
+    "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}" -P "${vtkfx_check_command}")
+  set_tests_properties(command.${name} PROPERTIES LABELS "command")
+endfunction()
+
+set(out "${vtkfx_test_output}/command.png")
+# An STL with no triangles, and a file that is not what its extension says.
+file(WRITE "${vtkfx_test_output}/empty.stl" "solid empty\nendsolid empty\n")
+file(WRITE "${vtkfx_test_output}/garbage.vtp" "this is not XML\n")
+file(WRITE "${vtkfx_test_output}/mesh.txt" "not a mesh format\n")
+
+vtkfx_command_test(unknown_option 2 "^vtkfx-render: unknown option '--frobnicate'" --frobnicate)
+vtkfx_command_test(missing_file 2 "^vtkfx-render: --input /nonexistent/mesh.vtp: no such file$" --input /nonexistent/mesh.vtp --output ${out})
+vtkfx_command_test(unreadable_file 2 "^vtkfx-render: --input .*garbage.vtp: cannot be read \\(Error parsing XML" --input ${vtkfx_test_output}/garbage.vtp --output ${out})
+vtkfx_command_test(empty_mesh 2 "^vtkfx-render: --input .*empty.stl is an empty mesh" --input ${vtkfx_test_output}/empty.stl --output ${out})
+vtkfx_command_test(unknown_type 2 "unknown file type '.txt' \\(valid: .vtp .vtu .vtk .stl .ply .obj\\)$" --input ${vtkfx_test_output}/mesh.txt --output ${out})
+vtkfx_command_test(unknown_source 2 "unknown source 'sphre' \\(valid: cube, klein, mobius, plane, sphere, torus\\)$" --source sphre --output ${out})
+vtkfx_command_test(out_of_range 2 "^vtkfx-render: --opacity: 7 is out of range \\[0, 1\\]$" --source sphere --opacity 7 --output ${out})
+vtkfx_command_test(unknown_effect 2 "^vtkfx-render: --effect: unknown effect 'glow'" --source sphere --effect glow --output ${out})
+vtkfx_command_test(unknown_pass_parameter 2 "unknown parameter 'layers' \\(valid: peels, occlusion\\)$" --source sphere --pass depth-peeling:layers=2 --output ${out})
+vtkfx_command_test(bad_output_type 2 "^vtkfx-render: cannot write .*command.bmpx" --source sphere --output ${vtkfx_test_output}/command.bmpx)
+vtkfx_command_test(renders 0 "^$" --source sphere --output ${out} --output-float ${vtkfx_test_output}/command.exr)
+vtkfx_command_test(list_effects 0 "^$" --list-effects)

@@ -1,0 +1,13 @@
+# Baseline-image tests, one line each: vtkfx_render_test(<name> <vtkfx-render args>...).
+# Default thresholds (Testing/CMake: PIXEL_TOLERANCE 2, MAX_BAD_PIXELS 0) hold
+# unless a line says otherwise, with its reason.
+set(s 256,256) # baseline size: small files, quick to render
+
+vtkfx_render_test(sphere_lit --size ${s} --source sphere:resolution=64 --color 1,0.5,0.3 --specular 0.5 --specular-power 20)
+vtkfx_render_test(sphere_unlit --size ${s} --source sphere:resolution=64 --color 0.2,0.6,1 --lighting off --background 1,1,1)
+vtkfx_render_test(cube_parallel_front_culled --size ${s} --source cube:size=1,2,1 --culling front --color 0.9,0.9,0.3 --camera-position 3,2,4 --focal-point 0,0,0 --parallel-scale 1.5)
+vtkfx_render_test(translucent_default_oit --size ${s} --source torus --color 1,0.3,0.2 --opacity 0.5 --source sphere:radius=0.9,resolution=48 --color 0.2,0.5,1 --opacity 0.5 --camera-position 0,-3,4 --focal-point 0,0,0)
+vtkfx_render_test(translucent_depth_peeling --size ${s} --source torus --color 1,0.3,0.2 --opacity 0.5 --source sphere:radius=0.9,resolution=48 --color 0.2,0.5,1 --opacity 0.5 --camera-position 0,-3,4 --focal-point 0,0,0 --pass depth-peeling:peels=16)
+vtkfx_render_test(lights_directional_positional --size ${s} --source klein:resolution=96 --specular 0.6 --specular-power 40 --light directional:dir=1,-1,-1,color=1,0.8,0.6 --light positional:pos=0,0,12,focal-point=0,0,0,cone-angle=20,color=0.4,0.6,1 --background 0.05,0.05,0.1)
+vtkfx_render_test(mobius_two_sided --size ${s} --source mobius:resolution=128 --color 0.3,0.9,0.5 --camera-position 2,-3,2 --focal-point 0,0,0 --view-up 0,0,1)
+vtkfx_render_test(plane_view_angle --size 320,200 --source plane:size=2,resolution=8 --color 0.7,0.7,0.7 --view-angle 60 --background 0.3,0.1,0.1)

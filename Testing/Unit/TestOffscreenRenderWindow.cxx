@@ -1,0 +1,165 @@
+// vtkFXOffscreenRenderWindow: headless rendering, resize, several windows,
+// readback formats, extreme sizes and the symbol-order check.
+#include "vtkFXOffscreenRenderWindow.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkFloatArray.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+using vtkfx::test::NewSphereActor;
+using vtkfx::test::NewWindow;
+using vtkfx::test::Pixel;
+
+namespace
+{
+// 0.2, 0.4, 0.6 are exact multiples of 1/255 after rounding: 51, 102, 153.
+void Background(vtkRenderer* renderer)
+{
+  renderer->SetBackground(0.2, 0.4, 0.6);
+  renderer->SetBackgroundAlpha(1.0);
+}
+}
+
+TEST(OffscreenRenderWindow, GLCallsReachOSMesa)
+{
+  std::string why;
+  EXPECT_TRUE(vtkFXOffscreenRenderWindow::CheckSymbolOrder(why)) << why;
+}
+
+TEST(OffscreenRenderWindow, RendersACoreProfileContextHeadless)
+{
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  auto window = NewWindow(renderer, 64, 48);
+  auto* fx = vtkFXOffscreenRenderWindow::SafeDownCast(window);
+  ASSERT_NE(fx, nullptr) << "Debian's VTK has no native OSMesa: NewHeadless must give vtkfx's window";
+  EXPECT_FALSE(fx->HasContext());
+  window->Render();
+  EXPECT_TRUE(fx->HasContext());
+  const std::string version = fx->GetGLVersionString();
+  EXPECT_NE(version.find("Core Profile"), std::string::npos) << version;
+  EXPECT_EQ(fx->GetMultiSamples(), 0);
+  EXPECT_EQ(Pixel(window, 10, 10), (std::array<int, 4>{ 51, 102, 153, 255 }));
+}
+
+TEST(OffscreenRenderWindow, ResizeReallocatesTheBuffer)
+{
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  renderer->AddActor(NewSphereActor(32, 1, 1, 1));
+  auto window = NewWindow(renderer, 64, 48);
+  window->Render();
+  EXPECT_EQ(Pixel(window, 0, 0), (std::array<int, 4>{ 51, 102, 153, 255 }));
+  EXPECT_GT(Pixel(window, 32, 24)[0], 200); // the lit sphere's centre
+
+  window->SetSize(300, 120);
+  window->Render();
+  EXPECT_EQ(window->GetSize()[0], 300);
+  EXPECT_EQ(window->GetSize()[1], 120);
+  vtkNew<vtkUnsignedCharArray> all;
+  window->GetRGBACharPixelData(0, 0, 299, 119, 0, all);
+  EXPECT_EQ(all->GetNumberOfValues(), 300 * 120 * 4);
+  EXPECT_EQ(Pixel(window, 299, 119), (std::array<int, 4>{ 51, 102, 153, 255 }));
+  EXPECT_EQ(Pixel(window, 5, 60), (std::array<int, 4>{ 51, 102, 153, 255 }));
+  EXPECT_GT(Pixel(window, 150, 60)[0], 200); // still centred after the resize
+
+  window->SetSize(16, 16);
+  window->Render();
+  EXPECT_EQ(Pixel(window, 15, 15), (std::array<int, 4>{ 51, 102, 153, 255 }));
+}
+
+TEST(OffscreenRenderWindow, TwoWindowsKeepTheirOwnContexts)
+{
+  vtkNew<vtkRenderer> red, green;
+  red->SetBackground(1, 0, 0);
+  green->SetBackground(0, 1, 0);
+  auto a = NewWindow(red, 40, 30);
+  auto b = NewWindow(green, 50, 20);
+  a->Render();
+  b->Render();
+  a->Render();
+  EXPECT_EQ(Pixel(a, 3, 3)[0], 255);
+  EXPECT_EQ(Pixel(a, 3, 3)[1], 0);
+  EXPECT_EQ(Pixel(b, 3, 3)[0], 0);
+  EXPECT_EQ(Pixel(b, 3, 3)[1], 255);
+  EXPECT_EQ(Pixel(a, 3, 3)[0], 255); // reading b did not disturb a
+  b->Finalize();
+  a->Render(); // a survives b's context going away
+  EXPECT_EQ(Pixel(a, 39, 29)[0], 255);
+}
+
+TEST(OffscreenRenderWindow, ReadbackFormats)
+{
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  renderer->AddActor(NewSphereActor(32, 1, 1, 1));
+  auto window = NewWindow(renderer, 64, 64);
+  window->Render();
+
+  // 8-bit RGB and RGBA
+  vtkNew<vtkUnsignedCharArray> rgb;
+  window->GetPixelData(0, 0, 0, 0, 0, rgb);
+  EXPECT_EQ(rgb->GetNumberOfComponents(), 3);
+  EXPECT_EQ(rgb->GetValue(0), 51);
+  EXPECT_EQ(rgb->GetValue(2), 153);
+
+  // float RGBA from the 8-bit framebuffer: values are k/255
+  vtkNew<vtkFloatArray> rgba;
+  window->GetRGBAPixelData(0, 0, 0, 0, 0, rgba);
+  EXPECT_NEAR(rgba->GetValue(0), 51.0 / 255.0, 1e-6);
+  EXPECT_NEAR(rgba->GetValue(1), 102.0 / 255.0, 1e-6);
+  EXPECT_NEAR(rgba->GetValue(3), 1.0, 1e-6);
+
+  // depth: the far plane on the background, nearer on the sphere
+  EXPECT_FLOAT_EQ(window->GetZbufferDataAtPoint(0, 0), 1.0f);
+  const float centre = window->GetZbufferDataAtPoint(32, 32);
+  EXPECT_GT(centre, 0.0f);
+  EXPECT_LT(centre, 1.0f);
+}
+
+TEST(OffscreenRenderWindow, OneByOneViewport)
+{
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  renderer->AddActor(NewSphereActor(16, 1, 0, 0));
+  auto window = NewWindow(renderer, 1, 1);
+  window->Render();
+  const auto p = Pixel(window, 0, 0);
+  // the single pixel sample is the sphere's centre: red, lit head-on
+  EXPECT_GT(p[0], 200);
+  EXPECT_EQ(p[1], 0);
+  EXPECT_EQ(p[2], 0);
+}
+
+TEST(OffscreenRenderWindow, LargeViewport4096)
+{
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  renderer->AddActor(NewSphereActor(16, 0, 1, 0));
+  auto window = NewWindow(renderer, 4096, 4096);
+  window->Render();
+  EXPECT_EQ(Pixel(window, 4095, 4095), (std::array<int, 4>{ 51, 102, 153, 255 }));
+  const auto centre = Pixel(window, 2048, 2048);
+  EXPECT_EQ(centre[0], 0);
+  EXPECT_GT(centre[1], 200);
+  window->Finalize(); // frees the 64 MiB buffer now, not at exit
+}
+
+TEST(OffscreenRenderWindow, PrintSelfReportsTheContext)
+{
+  vtkNew<vtkFXOffscreenRenderWindow> window;
+  std::ostringstream before;
+  window->Print(before);
+  EXPECT_NE(before.str().find("HasContext: no"), std::string::npos);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  window->SetSize(20, 10);
+  window->Render();
+  std::ostringstream after;
+  window->Print(after);
+  EXPECT_NE(after.str().find("HasContext: yes"), std::string::npos);
+  EXPECT_NE(after.str().find("BufferSize: 20x10"), std::string::npos);
+}

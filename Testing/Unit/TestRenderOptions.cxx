@@ -1,0 +1,116 @@
+// vtkfx-render's command layer: NAME:k=v parsing and validation messages.
+#include "vtkfxRenderOptions.h"
+
+#include <gtest/gtest.h>
+
+using vtkfx::NamedParameters;
+using vtkfx::ParseRenderOptions;
+using vtkfx::UsageError;
+
+namespace
+{
+std::string ErrorOf(const std::vector<std::string>& args)
+{
+  try
+  {
+    ParseRenderOptions(args);
+  }
+  catch (const UsageError& error)
+  {
+    return error.what();
+  }
+  return "(no error)";
+}
+}
+
+TEST(RenderOptions, CommaListsContinueThePreviousValue)
+{
+  const NamedParameters p =
+    NamedParameters::Parse("cutaway:plane=0,1,0,0,back-color=1,0,0,invert=1", "--effect");
+  EXPECT_EQ(p.Name, "cutaway");
+  ASSERT_EQ(p.Parameters.size(), 3u);
+  EXPECT_EQ(p.Parameters[0], std::make_pair(std::string("plane"), std::string("0,1,0,0")));
+  EXPECT_EQ(p.Parameters[1], std::make_pair(std::string("back-color"), std::string("1,0,0")));
+  EXPECT_EQ(p.Parameters[2], std::make_pair(std::string("invert"), std::string("1")));
+  EXPECT_EQ(NamedParameters::Parse("sphere", "--source").Parameters.size(), 0u);
+}
+
+TEST(RenderOptions, MalformedParametersAreRejected)
+{
+  EXPECT_THROW(NamedParameters::Parse(":a=1", "--source"), UsageError);
+  EXPECT_THROW(NamedParameters::Parse("sphere:1,2", "--source"), UsageError);
+  EXPECT_THROW(NamedParameters::Parse("sphere:radius=1,radius=2", "--source"), UsageError);
+  EXPECT_THROW(NamedParameters::Parse("sphere:=3", "--source"), UsageError);
+}
+
+TEST(RenderOptions, ActorOptionsApplyToTheLastActor)
+{
+  const auto options = ParseRenderOptions({ "--source", "sphere:radius=2,center=1,2,3",
+    "--color", "1,0,0", "--source", "cube", "--opacity", "0.25", "--culling", "back",
+    "--output", "x.png" });
+  ASSERT_EQ(options.Actors.size(), 2u);
+  EXPECT_EQ(options.Actors[0].Color, (std::array<double, 3>{ 1, 0, 0 }));
+  EXPECT_EQ(options.Actors[0].Opacity, 1.0);
+  EXPECT_EQ(options.Actors[1].Opacity, 0.25);
+  EXPECT_EQ(options.Actors[1].Culling, "back");
+  EXPECT_EQ(*options.Actors[0].Source.Find("center"), "1,2,3");
+}
+
+TEST(RenderOptions, SceneOptions)
+{
+  const auto options = ParseRenderOptions({ "--source", "torus", "--size", "320,200",
+    "--background", "0.1,0.2,0.3", "--camera-position", "0,0,5", "--focal-point", "0,0,0",
+    "--view-up", "0,1,0", "--view-angle", "45", "--parallel-scale", "2", "--light",
+    "directional:dir=0,0,-1,color=1,0.9,0.8,intensity=0.5", "--light",
+    "positional:pos=1,2,3,cone-angle=30", "--pass", "depth-peeling:peels=8",
+    "--output-float", "x.exr" });
+  EXPECT_EQ(options.Width, 320);
+  EXPECT_EQ(options.Height, 200);
+  EXPECT_TRUE(options.HasPosition);
+  EXPECT_EQ(options.ViewAngle, 45.0);
+  EXPECT_EQ(options.ParallelScale, 2.0);
+  ASSERT_EQ(options.Lights.size(), 2u);
+  EXPECT_EQ(options.Lights[0].Kind, "directional");
+  EXPECT_EQ(options.Lights[0].Color, (std::array<double, 3>{ 1, 0.9, 0.8 }));
+  EXPECT_EQ(options.Lights[0].Intensity, 0.5);
+  EXPECT_EQ(options.Lights[1].ConeAngle, 30.0);
+  ASSERT_EQ(options.Passes.size(), 1u);
+  EXPECT_EQ(*options.Passes[0].Find("peels"), "8");
+}
+
+TEST(RenderOptions, BadInputNamesTheProblem)
+{
+  EXPECT_EQ(ErrorOf({ "--bogus" }), "unknown option '--bogus' (see --help)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphre", "--output", "x.png" }),
+    "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, torus)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere:radius=-1", "--output", "x.png" }),
+    "--source sphere:radius: -1 is out of range [1e-30, 1e+30]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere:radus=1", "--output", "x.png" }),
+    "--source sphere: unknown parameter 'radus' (valid: radius, resolution, center)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--opacity", "1.5", "--output", "x.png" }),
+    "--opacity: 1.5 is out of range [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--opacity", "nan", "--output", "x.png" }),
+    "--opacity: 'nan' is not a number");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--lighting", "maybe" }),
+    "--lighting: 'maybe' (valid: on, off)");
+  EXPECT_EQ(ErrorOf({ "--color", "1,0,0" }),
+    "--color applies to an actor: give --input or --source before it");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--size", "0,10", "--output", "x.png" }),
+    "--size width: 0 is out of range [1, 16384]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
+    "--color: expected three numbers X,Y,Z, got '1,0'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette" }),
+    "--effect: unknown effect 'silhouette' (no effects are available in this build yet; see "
+    "--list-effects)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "depth-peeling:layers=3" }),
+    "--pass depth-peeling: unknown parameter 'layers' (valid: peels, occlusion)");
+  EXPECT_EQ(ErrorOf({ "--light", "spot:pos=1,2,3" }),
+    "--light: unknown light 'spot' (valid: headlight, directional, positional)");
+  EXPECT_EQ(ErrorOf({ "--light", "directional:dir=0,0,0" }),
+    "--light directional:dir must not be 0,0,0");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere" }),
+    "no output: give --output FILE.png and/or --output-float FILE.exr");
+  EXPECT_EQ(ErrorOf({ "--output", "x.png" }),
+    "nothing to render: give at least one --input FILE or --source NAME");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--specular-power" }), "--specular-power needs a value");
+}
