@@ -384,8 +384,11 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     renderer->AddLight(light);
   }
 
-  // The camera: VTK's ResetCamera looking down -Z, then what the options set.
+  // The camera: VTK's ResetCamera looking down -Z (with the view angle and
+  // projection given, as ResetCamera frames with them), then what the options set.
   vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetViewAngle(options.ViewAngle);
+  camera->SetParallelProjection(options.ParallelScale > 0);
   renderer->ResetCamera();
   if (options.HasFocalPoint)
   {
@@ -400,10 +403,8 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     camera->SetViewUp(options.ViewUp.data());
   }
   camera->OrthogonalizeViewUp();
-  camera->SetViewAngle(options.ViewAngle);
   if (options.ParallelScale > 0)
   {
-    camera->ParallelProjectionOn();
     camera->SetParallelScale(options.ParallelScale);
   }
   renderer->ResetCameraClippingRange();
