@@ -22,9 +22,14 @@ install(TARGETS vtkfx-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # Example pipelines: short programs a VTK user would copy from. Each takes
 # --output FILE.png (and --data DIR where it reads Data/ files).
-set(vtkfx_examples)
+set(vtkfx_examples
+  CadPartEdges
+  FloatReadback
+  HeadlessSphere
+  TranslucentIsosurfaces)
 foreach(example IN LISTS vtkfx_examples)
   add_executable(${example} ${example}.cxx)
   target_link_libraries(${example} PRIVATE vtkfx::Effects ${vtkfx_example_vtk_modules})
+  target_compile_definitions(${example} PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
   set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach()

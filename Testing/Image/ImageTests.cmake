@@ -11,3 +11,19 @@ vtkfx_render_test(translucent_depth_peeling --size ${s} --source torus --color 1
 vtkfx_render_test(lights_directional_positional --size ${s} --source klein:resolution=96 --color 0.8,0.8,0.8 --specular 0.6 --specular-power 40 --light directional:dir=1,-1,-1,color=1,0.8,0.6 --light positional:pos=0,0,12,focal-point=0,0,0,cone-angle=20,color=0.4,0.6,1 --background 0.05,0.05,0.1)
 vtkfx_render_test(mobius_two_sided --size ${s} --source mobius:resolution=128 --color 0.3,0.9,0.5 --camera-position 2,-3,2 --focal-point 0,0,0 --view-up 0,0,1)
 vtkfx_render_test(plane_view_angle --size 320,200 --source plane:size=2,resolution=8 --color 0.7,0.7,0.7 --camera-position 0,-1,2 --focal-point 0,0,0 --view-angle 80 --background 0.3,0.1,0.1)
+
+# Datasets of Data/, read through --input.
+set(d "${PROJECT_SOURCE_DIR}/Data")
+vtkfx_render_test(input_cad_part --size ${s} --input ${d}/cad_part.vtp --color 0.75,0.78,0.82 --specular 0.4 --specular-power 40 --camera-position 3,-4,3 --focal-point 0,0,0.6 --view-up 0,0,1 --background 0.95,0.95,0.92)
+vtkfx_render_test(input_nested_isosurfaces --size ${s} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.35 --pass depth-peeling:peels=12 --background 1,1,1)
+vtkfx_render_test(input_trefoil_tube --size ${s} --input ${d}/trefoil_tube.vtp --color 0.85,0.7,0.3 --specular 0.4 --specular-power 30)
+
+# Example pipelines of Examples/.
+vtkfx_example_test(example_headless_sphere HeadlessSphere)
+vtkfx_example_test(example_translucent_isosurfaces TranslucentIsosurfaces --data ${d})
+vtkfx_example_test(example_cad_part_edges CadPartEdges --data ${d})
+vtkfx_example_test(example_float_readback FloatReadback)
+
+# The committed datasets still match what their generator makes.
+add_test(NAME data.matches_generators COMMAND vtkfx-make-data --check ${d})
+set_tests_properties(data.matches_generators PROPERTIES LABELS "data")

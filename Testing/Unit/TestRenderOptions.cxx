@@ -114,3 +114,61 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "nothing to render: give at least one --input FILE or --source NAME");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--specular-power" }), "--specular-power needs a value");
 }
+
+// ---- vtkfx::ReadMesh: every input format vtkfx-render accepts ------------
+#include "vtkfxRenderScene.h"
+
+#include <vtkAppendFilter.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkSphereSource.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+TEST(ReadMesh, EveryInputFormatGivesTheSameTriangles)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(8);
+  sphere->Update();
+  vtkPolyData* mesh = sphere->GetOutput();
+  const std::string dir = VTKFX_TEST_OUTPUT_DIR;
+  auto write = [&](auto&& writer, const std::string& name, vtkDataObject* data) {
+    const std::string path = dir + "/readmesh." + name;
+    writer->SetInputData(data);
+    writer->SetFileName(path.c_str());
+    EXPECT_EQ(writer->Write(), 1) << path;
+    return path;
+  };
+  vtkNew<vtkAppendFilter> toGrid;
+  toGrid->AddInputData(mesh);
+  toGrid->Update();
+  std::vector<std::string> paths;
+  paths.push_back(write(vtkNew<vtkXMLPolyDataWriter>(), "vtp", mesh));
+  paths.push_back(write(vtkNew<vtkXMLUnstructuredGridWriter>(), "vtu", toGrid->GetOutput()));
+  paths.push_back(write(vtkNew<vtkPolyDataWriter>(), "vtk", mesh));
+  paths.push_back(write(vtkNew<vtkSTLWriter>(), "stl", mesh));
+  paths.push_back(write(vtkNew<vtkPLYWriter>(), "ply", mesh));
+  paths.push_back(write(vtkNew<vtkOBJWriter>(), "obj", mesh));
+  for (const std::string& path : paths)
+  {
+    vtkNew<vtkPolyData> read;
+    vtkfx::ReadMesh(path, read);
+    EXPECT_EQ(read->GetNumberOfCells(), mesh->GetNumberOfCells()) << path;
+    double a[6], b[6];
+    read->GetBounds(a);
+    mesh->GetBounds(b);
+    for (int i = 0; i < 6; ++i)
+    {
+      EXPECT_NEAR(a[i], b[i], 1e-6) << path;
+    }
+  }
+  vtkNew<vtkPolyData> unused;
+  EXPECT_THROW(vtkfx::ReadMesh(dir + "/readmesh.xyz", unused), vtkfx::UsageError);
+}
