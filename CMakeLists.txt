@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 include(GNUInstallDirs) # vtk_module_build wants relative destinations
 set(BUILD_SHARED_LIBS ON) # one libvtkfxEffects.so, whose glXGetProcAddressARB executables must see
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}") # installed tools find libvtkfxEffects
 
 option(VTKFX_BUILD_TESTING "Build the tests" ON)
 option(VTKFX_BUILD_EXAMPLES "Build the examples and vtkfx-render" ON)
