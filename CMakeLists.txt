@@ -19,7 +19,7 @@ set(VTKFX_EXTRA_VTK_COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeometry FiltersSources FiltersModeling
   FiltersHybrid FiltersGeneral
   ImagingCore ImagingHybrid IOGeometry IOLegacy IOPLY IOXML IOImage
-  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
 

@@ -51,3 +51,10 @@ include(Image/CommandTests.cmake)
 
 # ---- the installed package, used by a separate CMake project -------------
 include(Downstream/DownstreamTests.cmake)
+
+# ---- the benchmark harness still runs and writes its report --------------
+# (no timing is asserted: only that the table, CSV and plots are written)
+add_test(NAME bench.report_is_written
+  COMMAND ${CMAKE_COMMAND} "-DBENCH=$<TARGET_FILE:vtkfx-bench>"
+    "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckReport.cmake")
+set_tests_properties(bench.report_is_written PROPERTIES LABELS "bench" TIMEOUT 300)

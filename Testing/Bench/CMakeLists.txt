@@ -1,1 +1,15 @@
-# placeholder
+# ./vtkfx bench: Google Benchmark frame times, as ratios to plain VTK in the
+# same run, with the error of approximate methods. Never a ctest test.
+find_package(benchmark REQUIRED)
+add_executable(vtkfx-bench
+  vtkfx-bench.cxx
+  vtkfxBenchReport.cxx
+  vtkfxBenchScenes.cxx)
+target_link_libraries(vtkfx-bench PRIVATE
+  vtkfx::Effects vtkfxImageCompare benchmark::benchmark
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersSources VTK::IOImage VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
+  VTK::glew)
+vtk_module_autoinit(TARGETS vtkfx-bench MODULES
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)
+set_target_properties(vtkfx-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

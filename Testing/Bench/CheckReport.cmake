@@ -1,0 +1,24 @@
+# Runs vtkfx-bench on the smallest scenes for a moment and checks that the
+# report is complete: the CSV has a row per case and every plot is written.
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+execute_process(COMMAND "${BENCH}" --output-dir "${OUT}" --benchmark_filter=/10k
+  --benchmark_min_time=0.01 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vtkfx-bench failed (${rc}):\n${log}")
+endif()
+file(STRINGS "${OUT}/results.csv" rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 4) # header and the three 10k cases
+  message(FATAL_ERROR "results.csv has ${n} lines, expected 4:\n${rows}")
+endif()
+foreach(plot frame_time ratio speed_accuracy)
+  file(SIZE "${OUT}/${plot}.png" size)
+  if(size LESS 5000) # an empty 800x500 PNG is a few hundred bytes
+    message(FATAL_ERROR "${plot}.png is missing or empty (${size} bytes)")
+  endif()
+endforeach()
+file(READ "${OUT}/results.md" table)
+if(NOT table MATCHES "\\| translucent \\| plain VTK \\(default OIT, w=1\\) \\| [0-9]+ \\| [0-9.]+ \\| 1.00 \\|")
+  message(FATAL_ERROR "results.md lacks the translucent baseline row:\n${table}")
+endif()

@@ -1,0 +1,90 @@
+// vtkfx-bench: frame time of scenes with and without vtkfx, each as a ratio to
+// plain VTK rendering of the same scene measured in the same run, and the
+// error of each approximate method against an exact reference.
+//
+//   vtkfx-bench --output-dir DIR [Google Benchmark flags]
+//
+// Writes DIR/results.csv, DIR/results.md and the plots DIR/frame_time.png and
+// DIR/ratio.png. llvmpipe renders on the CPU, so absolute times say little
+// from one machine to the next; the ratios are what to compare.
+#include "vtkfxBenchReport.h"
+#include "vtkfxBenchScenes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Keeps every run for the report after the console has shown it.
+class CollectingReporter : public benchmark::ConsoleReporter
+{
+public:
+  void ReportRuns(const std::vector<Run>& runs) override
+  {
+    benchmark::ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs)
+    {
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred)
+      {
+        this->Times[run.run_name.function_name] = run.GetAdjustedRealTime(); // without /real_time
+      }
+    }
+  }
+  std::map<std::string, double> Times; // ms per frame, by benchmark name
+};
+}
+
+int main(int argc, char* argv[])
+{
+  std::string outputDir = ".";
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--output-dir" && i + 1 < argc)
+    {
+      outputDir = argv[++i];
+    }
+    else
+    {
+      args.push_back(argv[i]);
+    }
+  }
+  // Half a second a case unless told otherwise (--benchmark_min_time).
+  static char defaultMinTime[] = "--benchmark_min_time=0.5";
+  args.insert(args.begin() + 1, defaultMinTime);
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(count, args.data()))
+  {
+    return 2;
+  }
+
+  vtkfx::bench::Bench bench(512, 512);
+  std::vector<vtkfx::bench::Case> cases = vtkfx::bench::BaselineCases();
+  for (vtkfx::bench::Case& c : cases)
+  {
+    benchmark::RegisterBenchmark(c.Name().c_str(),
+      [&bench, &c](benchmark::State& state) { bench.Run(c, state); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime(); // llvmpipe's threads do the work: wall time, not CPU time
+  }
+  CollectingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  std::vector<vtkfx::bench::Case> measured; // --benchmark_filter may leave some out
+  for (vtkfx::bench::Case& c : cases)
+  {
+    auto it = reporter.Times.find(c.Name());
+    if (it != reporter.Times.end())
+    {
+      c.MillisecondsPerFrame = it->second;
+      measured.push_back(c);
+    }
+  }
+  cases = measured;
+  bench.MeasureErrors(cases);
+  return vtkfx::bench::WriteReport(cases, outputDir) ? 0 : 1;
+}

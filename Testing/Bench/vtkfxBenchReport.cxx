@@ -1,0 +1,205 @@
+#include "vtkfxBenchReport.h"
+
+#include "vtkFXOffscreenRenderWindow.h"
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace vtkfx
+{
+namespace bench
+{
+namespace
+{
+const Case* BaselineOf(const Case& c, const std::vector<Case>& cases)
+{
+  for (const Case& other : cases)
+  {
+    if (other.Scene == c.Scene && other.Method == c.Baseline && other.Triangles == c.Triangles)
+    {
+      return &other;
+    }
+  }
+  return nullptr;
+}
+
+double Ratio(const Case& c, const std::vector<Case>& cases)
+{
+  const Case* base = BaselineOf(c, cases);
+  return base && base->MillisecondsPerFrame > 0 && c.MillisecondsPerFrame > 0
+    ? c.MillisecondsPerFrame / base->MillisecondsPerFrame
+    : -1.0;
+}
+
+std::string Fixed(double value, int digits)
+{
+  if (value < 0)
+  {
+    return "";
+  }
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+enum class Measure
+{
+  Time,  ///< ms per frame against triangles
+  Ratio, ///< ratio to the baseline against triangles
+  Error  ///< error RMS against ms per frame: the speed-accuracy trade
+};
+
+// One line per (scene, method).
+bool Plot(const std::vector<Case>& cases, const std::string& path, const std::string& title,
+  const std::string& yTitle, Measure measure)
+{
+  const bool ratio = measure == Measure::Ratio;
+  const bool error = measure == Measure::Error;
+  double largest = 0;
+  std::map<std::string, std::vector<const Case*>> series;
+  std::vector<std::string> order;
+  for (const Case& c : cases)
+  {
+    const std::string name = c.Scene + ": " + c.Method;
+    if (!series.count(name))
+    {
+      order.push_back(name);
+    }
+    series[name].push_back(&c);
+  }
+  vtkNew<vtkChartXY> chart;
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(error ? "ms per frame" : "triangles");
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure == Measure::Time); // two decades
+  const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
+    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  int colour = 0;
+  for (const std::string& name : order)
+  {
+    auto table = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName("x");
+    y->SetName(name.c_str());
+    for (const Case* c : series[name])
+    {
+      const double value =
+        error ? c->ErrorRms : ratio ? Ratio(*c, cases) : c->MillisecondsPerFrame;
+      if (value >= 0 && c->MillisecondsPerFrame > 0)
+      {
+        x->InsertNextValue(error ? c->MillisecondsPerFrame : c->ActualTriangles);
+        y->InsertNextValue(value);
+        largest = std::max(largest, value);
+      }
+    }
+    if (x->GetNumberOfTuples() == 0)
+    {
+      continue;
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    tables.push_back(table);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, 1);
+    const unsigned char* rgb = palette[colour++ % 6];
+    line->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    line->SetWidth(2.0);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line))
+    {
+      points->SetMarkerStyle(vtkPlotPoints::CIRCLE); // a lone point is visible too
+      points->SetMarkerSize(8);
+    }
+  }
+  if (measure != Measure::Time)
+  {
+    // from 0, so that the baseline rows (ratio 1, error 0) show
+    chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(1.0, largest) * 1.1);
+  }
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(chart);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  renderer->AddActor(actor);
+  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+  window->AddRenderer(renderer);
+  window->SetSize(800, 500);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ReadFrontBufferOff(); // VTK reads its own render framebuffer, not OSMesa's
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->Write();
+  window->Finalize();
+  return true;
+}
+}
+
+bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
+{
+  std::ofstream csv(dir + "/results.csv");
+  csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels\n";
+  for (const Case& c : cases)
+  {
+    csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
+        << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
+        << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << "\n";
+  }
+
+  std::ostringstream md;
+  md << "# vtkfx benchmarks\n\n"
+     << "512x512, llvmpipe through OSMesa. Frame time is Render() plus glFinish(); the ratio is\n"
+     << "to the row named in \"ratio to\", the same scene measured in the same run. Error is\n"
+     << "against an exact reference (dual depth peeling with 64 peels), in 8-bit levels\n"
+     << "(RMS over all channels, and the largest channel difference).\n\n"
+     << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|\n";
+  for (const Case& c : cases)
+  {
+    md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
+       << Fixed(c.MillisecondsPerFrame, 2) << " | " << Fixed(Ratio(c, cases), 2) << " | "
+       << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " |\n";
+  }
+  md << "\n![frame time](frame_time.png)\n\n![ratio](ratio.png)\n\n"
+     << "![speed against accuracy](speed_accuracy.png)\n";
+  std::ofstream(dir + "/results.md") << md.str();
+  std::cout << "\n" << md.str();
+
+  return Plot(cases, dir + "/frame_time.png", "Frame time at 512x512 (llvmpipe)", "ms per frame",
+           Measure::Time) &&
+    Plot(cases, dir + "/ratio.png", "Frame time as a ratio to plain VTK, same scene", "ratio",
+      Measure::Ratio) &&
+    Plot(cases, dir + "/speed_accuracy.png", "Error against the exact reference vs frame time",
+      "error RMS (8-bit levels)", Measure::Error);
+}
+}
+}

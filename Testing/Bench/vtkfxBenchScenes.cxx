@@ -1,0 +1,210 @@
+#include "vtkfxBenchScenes.h"
+
+#include "vtkFXOffscreenRenderWindow.h"
+#include "vtkfxImageCompare.h" // the error against the reference
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkDualDepthPeelingPass.h>
+#include <vtkNew.h>
+#include <vtkOrderIndependentTranslucentPass.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h> // glFinish
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace vtkfx
+{
+namespace bench
+{
+namespace
+{
+// Three nested spheres (the translucent scene needs layers), sharing the
+// triangle budget.
+const double Radii[3] = { 0.5, 0.36, 0.22 };
+const double Colours[3][3] = { { 0.9, 0.3, 0.2 }, { 0.3, 0.8, 0.3 }, { 0.2, 0.4, 0.9 } };
+
+std::string Count(int n)
+{
+  return n >= 1000000 ? std::to_string(n / 1000000) + "M" : std::to_string(n / 1000) + "k";
+}
+}
+
+std::string Case::Name() const
+{
+  return this->Scene + "/" + this->Method + "/" + Count(this->Triangles);
+}
+
+std::vector<Case> BaselineCases()
+{
+  std::vector<Case> cases;
+  for (int triangles : { 10000, 100000, 1000000 })
+  {
+    Case opaque;
+    opaque.Scene = "opaque";
+    opaque.Method = opaque.Baseline = "plain VTK";
+    opaque.Triangles = triangles;
+    cases.push_back(opaque);
+
+    Case oit = opaque;
+    oit.Scene = "translucent";
+    oit.Method = oit.Baseline = "plain VTK (default OIT, w=1)";
+    oit.Opacity = 0.4;
+    oit.Approximate = true;
+    cases.push_back(oit);
+
+    Case peeling = oit;
+    peeling.Method = "VTK dual depth peeling (8 peels)";
+    peeling.Peels = 8;
+    cases.push_back(peeling);
+  }
+  return cases;
+}
+
+Bench::Bench(int width, int height)
+  : Width(width)
+  , Height(height)
+{
+  this->Window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+  this->Window->SetSize(width, height);
+}
+
+Bench::~Bench()
+{
+  // Renderers not in the window at the end still hold GL resources.
+  this->Window->MakeCurrent();
+  for (auto& entry : this->Renderers)
+  {
+    entry.second->ReleaseGraphicsResources(this->Window);
+  }
+  this->Window->Finalize();
+}
+
+vtkRenderer* Bench::RendererFor(const Case& c)
+{
+  const std::string key = c.Name();
+  auto found = this->Renderers.find(key);
+  if (found != this->Renderers.end())
+  {
+    return found->second;
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[c.Triangles];
+  if (meshes.empty())
+  {
+    // A sphere of resolution r has 2r(r-2) triangles; split the budget by area.
+    double areas = 0;
+    for (double r : Radii)
+    {
+      areas += r * r;
+    }
+    for (double r : Radii)
+    {
+      const double share = c.Triangles * r * r / areas;
+      const int resolution = static_cast<int>(std::ceil(1 + std::sqrt(1 + share / 2)));
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetRadius(r);
+      sphere->SetThetaResolution(resolution);
+      sphere->SetPhiResolution(resolution);
+      sphere->Update();
+      meshes.push_back(sphere->GetOutput());
+    }
+  }
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  for (size_t i = 0; i < meshes.size(); ++i)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(meshes[i]);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(Colours[i][0], Colours[i][1], Colours[i][2]);
+    actor->GetProperty()->SetOpacity(c.Opacity);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecularPower(20);
+    renderer->AddActor(actor);
+  }
+  renderer->SetBackground(1, 1, 1);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->ResetCamera();
+  vtkNew<vtkRenderStepsPass> steps;
+  if (c.Peels > 0)
+  {
+    vtkNew<vtkDualDepthPeelingPass> peeling;
+    peeling->SetTranslucentPass(steps->GetTranslucentPass());
+    peeling->SetMaximumNumberOfPeels(c.Peels);
+    peeling->SetOcclusionRatio(0.0);
+    steps->SetTranslucentPass(peeling);
+  }
+  else
+  {
+    vtkNew<vtkOrderIndependentTranslucentPass> oit; // VTK's default translucency
+    oit->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(oit);
+  }
+  renderer->SetPass(steps);
+  this->Renderers[key] = renderer;
+  return renderer;
+}
+
+void Bench::Run(Case& c, benchmark::State& state)
+{
+  vtkRenderer* renderer = this->RendererFor(c);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(renderer);
+  this->Window->Render(); // builds the shaders and buffers outside the timing
+  glFinish();
+  for (auto _ : state)
+  {
+    this->Window->Render();
+    glFinish(); // llvmpipe queues the work: wait for the frame
+  }
+  c.ActualTriangles = 0;
+  for (const auto& mesh : this->Meshes[c.Triangles])
+  {
+    c.ActualTriangles += static_cast<int>(mesh->GetNumberOfPolys());
+  }
+  state.counters["triangles"] = c.ActualTriangles;
+}
+
+std::vector<unsigned char> Bench::Capture(const Case& c)
+{
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(this->RendererFor(c));
+  this->Window->Render();
+  vtkNew<vtkUnsignedCharArray> rgba;
+  this->Window->GetRGBACharPixelData(0, 0, this->Width - 1, this->Height - 1, 0, rgba);
+  return std::vector<unsigned char>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+}
+
+void Bench::MeasureErrors(std::vector<Case>& cases)
+{
+  for (Case& c : cases)
+  {
+    if (!c.Approximate)
+    {
+      continue;
+    }
+    // The exact reference: dual depth peeling until no fragment is left.
+    Case exact = c;
+    exact.Method = "reference (dual depth peeling, 64 peels)";
+    exact.Peels = 64;
+    const std::vector<unsigned char> reference = this->Capture(exact);
+    const std::vector<unsigned char> image = this->Capture(c);
+    const ImageComparison diff =
+      CompareRGBA8(image.data(), reference.data(), this->Width, this->Height, ImageTolerance());
+    c.ErrorRms = diff.Rms;
+    c.ErrorMax = diff.MaxError;
+    this->Renderers[exact.Name()]->ReleaseGraphicsResources(this->Window);
+    this->Renderers.erase(exact.Name());
+  }
+}
+}
+}

@@ -1,0 +1,67 @@
+// The benchmark scenes: plain VTK, opaque and translucent, from 10k to 1M
+// triangles. Effects add their cases next to these.
+#ifndef vtkfxBenchScenes_h
+#define vtkfxBenchScenes_h
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
+namespace benchmark
+{
+class State;
+}
+
+namespace vtkfx
+{
+namespace bench
+{
+/// One row of the results: a scene, a method and a mesh size.
+struct Case
+{
+  std::string Scene;     ///< "opaque" or "translucent"
+  std::string Method;    ///< e.g. "plain VTK", "VTK dual depth peeling"
+  std::string Baseline;  ///< the Method of the same scene this row is a ratio to
+  int Triangles = 0;     ///< requested; the mesh has about this many
+  double Opacity = 1.0;
+  int Peels = 0;         ///< > 0: VTK's dual depth peeling with this many peels
+  bool Approximate = false; ///< measure its error against the exact reference
+
+  double MillisecondsPerFrame = -1;
+  int ActualTriangles = 0;
+  double ErrorRms = -1, ErrorMax = -1; ///< levels (0..255) against the reference
+
+  std::string Name() const;
+};
+
+/// The foundation's rows: plain VTK, opaque and translucent (VTK's default
+/// order-independent translucency and its dual depth peeling), 10k to 1M.
+std::vector<Case> BaselineCases();
+
+/// Renders the cases in one headless window; caches meshes and renderers.
+class Bench
+{
+public:
+  Bench(int width, int height);
+  ~Bench();
+  void Run(Case& c, benchmark::State& state);
+  /// Error of each Approximate case against the exact reference of its scene.
+  void MeasureErrors(std::vector<Case>& cases);
+
+private:
+  vtkRenderer* RendererFor(const Case& c);
+  std::vector<unsigned char> Capture(const Case& c);
+  vtkSmartPointer<vtkRenderWindow> Window;
+  std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
+  std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name
+  int Width, Height;
+};
+}
+}
+
+#endif
