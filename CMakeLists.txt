@@ -22,6 +22,7 @@ set(VTKFX_EXTRA_VTK_COMPONENTS
   ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
+include(vtkfxOpenImageIO) # vtkfx::OpenImageIO for image comparison and vtkfx-render
 
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"

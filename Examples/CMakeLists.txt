@@ -4,7 +4,7 @@ set(vtkfx_example_vtk_modules
   VTK::FiltersSources VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2)
 
-include(vtkfxOpenImageIO)
+
 
 # The command layer, a library so that the unit tests can drive its parser.
 add_library(vtkfxRenderCommand STATIC

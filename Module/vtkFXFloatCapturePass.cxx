@@ -4,6 +4,9 @@
 #include "vtkTextureObject.h"   // the colour and depth textures
 #include "vtk_glew.h"           // glGetTexImage
 
+#include <algorithm> // std::count_if
+#include <cmath>     // std::isfinite
+
 vtkStandardNewMacro(vtkFXFloatCapturePass);
 
 //------------------------------------------------------------------------------
@@ -72,6 +75,14 @@ float vtkFXFloatCapturePass::GetDepth(int x, int y) const
     return -1.0f;
   }
   return this->Depth[static_cast<size_t>(y) * this->Width + x];
+}
+
+//------------------------------------------------------------------------------
+size_t vtkFXFloatCapturePass::CountNonFiniteValues() const
+{
+  auto nonFinite = [](float v) { return !std::isfinite(v); };
+  return static_cast<size_t>(std::count_if(this->RGBA.begin(), this->RGBA.end(), nonFinite) +
+    std::count_if(this->Depth.begin(), this->Depth.end(), nonFinite));
 }
 
 //------------------------------------------------------------------------------

@@ -71,6 +71,12 @@ public:
   float GetDepth(int x, int y) const;
 
   /**
+   * How many captured colour and depth values are NaN or infinite: an effect's
+   * formula at its extremes must leave this at 0.
+   */
+  size_t CountNonFiniteValues() const;
+
+  /**
    * All captured values, rows bottom to top: 4 floats a pixel for colour,
    * 1 for depth.
    */

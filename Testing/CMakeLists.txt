@@ -17,7 +17,7 @@ add_executable(vtkfx-unit-tests
 target_compile_definitions(vtkfx-unit-tests PRIVATE
   VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}")
 target_link_libraries(vtkfx-unit-tests PRIVATE
-  vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand glm::glm GTest::gtest_main
+  vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
   VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2)
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST

@@ -1,7 +1,7 @@
 # Image comparison (OpenImageIO) for baseline tests: a library for the unit
 # tests and the vtkfx-compare command that image tests, in vtkfx and in
 # downstream projects, run.
-include(vtkfxOpenImageIO)
+
 
 add_library(vtkfxImageCompare STATIC vtkfxImageCompare.cxx)
 target_include_directories(vtkfxImageCompare PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderStepsPass.h>
+#include <vtkShaderProperty.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 
@@ -285,4 +286,31 @@ TEST(FloatReadback, DepthCanBeLeftOut)
   EXPECT_EQ(capture.Pass->GetDepth(1, 1), -1.0f);
   float rgba[4];
   EXPECT_FALSE(capture.Pass->GetPixel(8, 0, rgba)) << "outside the capture";
+}
+
+TEST(FloatReadback, NonFiniteValuesAreCounted)
+{
+  Capture capture(16, 16);
+  vtkNew<vtkPlaneSource> plane;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> quad;
+  quad->SetMapper(mapper);
+  quad->GetProperty()->LightingOff();
+  capture.Renderer->AddActor(quad);
+  capture.Window->Render();
+  EXPECT_EQ(capture.Pass->CountNonFiniteValues(), 0u);
+
+  // A shader that divides by zero at run time: red 0/0 (NaN), green 1/0 (Inf).
+  quad->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Light::Impl", false,
+    "//VTK::Light::Impl\n  float zero = opacityUniform - opacityUniform;\n"
+    "  gl_FragData[0].rg = vec2(zero / zero, 1.0 / zero);\n",
+    false);
+  capture.Window->Render();
+  const glm::dvec4 centre = capture.At(8, 8);
+  EXPECT_TRUE(std::isnan(centre.r));
+  EXPECT_TRUE(std::isinf(centre.g));
+  const size_t covered = capture.Pass->CountNonFiniteValues();
+  EXPECT_GT(covered, 2u * 20u) << "two non-finite channels on every covered pixel";
+  EXPECT_EQ(covered % 2, 0u);
 }

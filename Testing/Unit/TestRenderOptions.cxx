@@ -172,3 +172,41 @@ TEST(ReadMesh, EveryInputFormatGivesTheSameTriangles)
   vtkNew<vtkPolyData> unused;
   EXPECT_THROW(vtkfx::ReadMesh(dir + "/readmesh.xyz", unused), vtkfx::UsageError);
 }
+
+// ---- vtkfx::RenderScene: what the PNG and EXR files hold ------------------
+#include <OpenImageIO/imagebuf.h>
+
+#include <sstream>
+
+TEST(RenderScene, PngAndExrHoldTheSceneTopRowFirst)
+{
+  const std::string dir = VTKFX_TEST_OUTPUT_DIR;
+  // Red above green, unlit; a colour that 8 bits cannot hold exactly.
+  const auto options = ParseRenderOptions({ "--source", "plane:size=1,center=0,0.5,0", "--color",
+    "0.9,0.1234,0.2", "--lighting", "off", "--source", "plane:size=1,center=0,-0.5,0", "--color",
+    "0.1,0.8,0.3", "--lighting", "off", "--size", "40,80", "--output", dir + "/scene.png",
+    "--output-float", dir + "/scene.exr" });
+  std::ostringstream log;
+  ASSERT_EQ(vtkfx::RenderScene(options, log), 0) << log.str();
+
+  OIIO::ImageBuf exr(dir + "/scene.exr");
+  ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << exr.geterror();
+  ASSERT_EQ(exr.spec().width, 40);
+  ASSERT_EQ(exr.spec().height, 80);
+  ASSERT_EQ(exr.spec().nchannels, 4);
+  float top[4], bottom[4];
+  exr.getpixel(20, 20, top, 4); // image rows run top to bottom
+  exr.getpixel(20, 60, bottom, 4);
+  EXPECT_NEAR(top[0], 0.9, 1e-6);
+  EXPECT_NEAR(top[1], 0.1234, 1e-6);
+  EXPECT_NEAR(top[3], 1.0, 1e-6);
+  EXPECT_NEAR(bottom[1], 0.8, 1e-6);
+
+  OIIO::ImageBuf png(dir + "/scene.png");
+  ASSERT_TRUE(png.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << png.geterror();
+  ASSERT_EQ(png.spec().nchannels, 3);
+  png.getpixel(20, 20, top, 3);
+  png.getpixel(20, 60, bottom, 3);
+  EXPECT_NEAR(top[1] * 255, 0.1234 * 255, 0.51);
+  EXPECT_NEAR(bottom[1] * 255, 0.8 * 255, 0.51);
+}
