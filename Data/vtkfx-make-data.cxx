@@ -11,25 +11,26 @@
 // cad_part.vtp            a stepped shaft with a flange and a hexagonal nut,
 //                         normals split at 30 degrees: sharp creases
 // trefoil_tube.vtp        a tube around a trefoil knot: a smooth closed body
+//
+// Every file is a closed, outward-facing surface; --check verifies that too.
 #include <vtkAppendPolyData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFeatureEdges.h>
 #include <vtkFlyingEdges3D.h>
+#include <vtkMath.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkParametricFunctionSource.h>
-#include <vtkParametricSpline.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
-#include <vtkPolyLine.h>
 #include <vtkRotationalExtrusionFilter.h>
 #include <vtkSmartPointer.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangle.h>
 #include <vtkTriangleFilter.h>
-#include <vtkTubeFilter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -112,6 +113,36 @@ vtkSmartPointer<vtkPolyData> Revolve(
   return turned->GetOutput();
 }
 
+// Sweeping a profile point that lies on the axis makes zero-area triangles;
+// they carry no normal and break vtkPolyDataNormals' orientation traversal
+// (half of each cap came out inward-facing). Keep only real triangles.
+vtkSmartPointer<vtkPolyData> DropDegenerateTriangles(vtkPolyData* input)
+{
+  vtkNew<vtkCellArray> kept;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkCellArray* polys = input->GetPolys();
+  polys->InitTraversal();
+  while (polys->GetNextCell(n, ids))
+  {
+    double a[3], b[3], c[3];
+    input->GetPoint(ids[0], a);
+    input->GetPoint(ids[1], b);
+    input->GetPoint(ids[2], c);
+    if (n == 3 && vtkTriangle::TriangleArea(a, b, c) > 1e-12)
+    {
+      kept->InsertNextCell(3, ids);
+    }
+  }
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->SetPoints(input->GetPoints());
+  output->SetPolys(kept);
+  vtkNew<vtkCleanPolyData> unused; // drops the points no triangle uses any more
+  unused->SetInputData(output);
+  unused->Update();
+  return unused->GetOutput();
+}
+
 vtkSmartPointer<vtkPolyData> CadPart()
 {
   // shaft: flange, body, neck, tip; the profile starts and ends on the axis
@@ -135,8 +166,9 @@ vtkSmartPointer<vtkPolyData> CadPart()
   triangles->SetInputConnection(clean->GetOutputPort());
   triangles->PassLinesOff(); // triangles that collapsed on the axis became lines: drop them
   triangles->PassVertsOff();
+  triangles->Update();
   vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputConnection(triangles->GetOutputPort());
+  normals->SetInputData(DropDegenerateTriangles(triangles->GetOutput()));
   normals->SetFeatureAngle(30.0);
   normals->SplittingOn();
   normals->ConsistencyOn();
@@ -145,31 +177,104 @@ vtkSmartPointer<vtkPolyData> CadPart()
   return normals->GetOutput();
 }
 
+// A tube of radius 0.45 around the trefoil knot c(t) = (sin t + 2 sin 2t,
+// cos t - 2 cos 2t, -sin 3t), built on its Frenet frame, which is periodic, so
+// that the last ring is the first: the surface is closed, with exact normals.
 vtkSmartPointer<vtkPolyData> TrefoilTube()
 {
-  vtkNew<vtkPoints> knot;
-  const int samples = 60;
-  for (int i = 0; i < samples; ++i)
+  const int along = 240, around = 24;
+  const double radius = 0.45;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  for (int i = 0; i < along; ++i)
   {
-    const double t = 2.0 * M_PI * i / samples;
-    knot->InsertNextPoint(std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t),
-      -std::sin(3 * t));
+    const double t = 2.0 * M_PI * i / along;
+    const double c[3] = { std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t),
+      -std::sin(3 * t) };
+    const double d1[3] = { std::cos(t) + 4 * std::cos(2 * t), -std::sin(t) + 4 * std::sin(2 * t),
+      -3 * std::cos(3 * t) };
+    const double d2[3] = { -std::sin(t) - 8 * std::sin(2 * t), -std::cos(t) + 8 * std::cos(2 * t),
+      9 * std::sin(3 * t) };
+    double tangent[3] = { d1[0], d1[1], d1[2] }, binormal[3], normal[3];
+    vtkMath::Normalize(tangent);
+    vtkMath::Cross(d1, d2, binormal);
+    vtkMath::Normalize(binormal);
+    vtkMath::Cross(binormal, tangent, normal);
+    for (int j = 0; j < around; ++j)
+    {
+      const double phi = 2.0 * M_PI * j / around;
+      double n[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        n[k] = std::cos(phi) * normal[k] + std::sin(phi) * binormal[k];
+      }
+      points->InsertNextPoint(c[0] + radius * n[0], c[1] + radius * n[1], c[2] + radius * n[2]);
+      normals->InsertNextTuple(n);
+    }
   }
-  vtkNew<vtkParametricSpline> spline;
-  spline->SetPoints(knot);
-  spline->ClosedOn();
-  vtkNew<vtkParametricFunctionSource> curve;
-  curve->SetParametricFunction(spline);
-  curve->SetUResolution(240);
-  vtkNew<vtkTubeFilter> tube;
-  tube->SetInputConnection(curve->GetOutputPort());
-  tube->SetRadius(0.45);
-  tube->SetNumberOfSides(24);
-  tube->CappingOff();
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(tube->GetOutputPort());
-  triangles->Update();
-  return triangles->GetOutput();
+  vtkNew<vtkCellArray> triangles;
+  auto id = [&](int i, int j) -> vtkIdType { return (i % along) * around + (j % around); };
+  for (int i = 0; i < along; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      // wound so that the normals above point out of the tube
+      const vtkIdType a[3] = { id(i, j), id(i, j + 1), id(i + 1, j + 1) };
+      const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i + 1, j) };
+      triangles->InsertNextCell(3, a);
+      triangles->InsertNextCell(3, b);
+    }
+  }
+  auto tube = vtkSmartPointer<vtkPolyData>::New();
+  tube->SetPoints(points);
+  tube->SetPolys(triangles);
+  tube->GetPointData()->SetNormals(normals);
+  return tube;
+}
+
+// Closed and outward: no boundary or non-manifold edges, and a positive
+// volume by the divergence theorem (sum of p0 . (p1 x p2) / 6).
+bool ClosedAndOutward(vtkPolyData* input, std::string& why)
+{
+  vtkNew<vtkCleanPolyData> merged; // normals split at creases duplicate the points there
+  merged->SetInputData(input);
+  merged->Update();
+  vtkPolyData* mesh = merged->GetOutput();
+  vtkNew<vtkFeatureEdges> open;
+  open->SetInputData(mesh);
+  open->BoundaryEdgesOn();
+  open->NonManifoldEdgesOn();
+  open->FeatureEdgesOff();
+  open->ManifoldEdgesOff();
+  open->Update();
+  if (open->GetOutput()->GetNumberOfCells() > 0)
+  {
+    why = std::to_string(open->GetOutput()->GetNumberOfCells()) + " open or non-manifold edges";
+    return false;
+  }
+  double volume = 0;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  polys->InitTraversal();
+  while (polys->GetNextCell(n, ids))
+  {
+    double p[3][3], cross[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids[k], p[k]);
+    }
+    vtkMath::Cross(p[1], p[2], cross);
+    volume += vtkMath::Dot(p[0], cross) / 6.0;
+  }
+  if (volume <= 0)
+  {
+    why = "faces point inwards (signed volume " + std::to_string(volume) + ")";
+    return false;
+  }
+  return true;
 }
 
 const std::map<std::string, std::function<vtkSmartPointer<vtkPolyData>()>>& Datasets()
@@ -241,15 +346,14 @@ int main(int argc, char* argv[])
     reader->SetFileName(path.c_str());
     reader->Update();
     std::string why;
-    if (!Same(reader->GetOutput(), data, why))
+    if (!Same(reader->GetOutput(), data, why) || !ClosedAndOutward(reader->GetOutput(), why))
     {
-      std::cerr << path << " does not match its generator (" << why
-                << "): run vtkfx-make-data --output Data\n";
+      std::cerr << path << ": " << why << " (regenerate with vtkfx-make-data --output Data)\n";
       ++failures;
     }
     else
     {
-      std::cout << path << " matches its generator\n";
+      std::cout << path << " matches its generator, closed and outward-facing\n";
     }
   }
   return failures ? 1 : 0;
