@@ -1,6 +1,11 @@
 set(classes
+  vtkFXEffect
+  vtkFXEffectStack
   vtkFXFloatCapturePass
-  vtkFXOffscreenRenderWindow)
+  vtkFXOffscreenRenderWindow
+  vtkFXPolyDataMapper
+  vtkFXShaderCode
+  vtkFXSilhouetteEffect)
 
 # GLSL lives in glsl/*.glsl and is embedded as C strings at build time, the way
 # VTK embeds its own templates.

@@ -2,6 +2,7 @@
 
 #include <cerrno>  // strtod range errors
 #include <cmath>   // std::isfinite
+#include <algorithm> // std::find
 #include <cstdlib> // std::strtod
 #include <sstream> // messages
 
@@ -119,8 +120,41 @@ void CheckPass(const NamedParameters& pass)
 
 void CheckEffect(const NamedParameters& effect)
 {
-  throw UsageError("--effect: unknown effect '" + effect.Name +
-    "' (no effects are available in this build yet; see --list-effects)");
+  std::vector<std::string> names;
+  for (const EffectSpec& spec : EffectSpecs())
+  {
+    names.push_back(spec.Name);
+    if (spec.Name != effect.Name)
+    {
+      continue;
+    }
+    std::vector<std::string> keys;
+    for (const EffectParameter& parameter : spec.Parameters)
+    {
+      keys.push_back(parameter.Key);
+    }
+    effect.CheckKeys(keys, "--effect " + effect.Name);
+    for (const EffectParameter& parameter : spec.Parameters)
+    {
+      const std::string* value = effect.Find(parameter.Key);
+      if (!value)
+      {
+        continue;
+      }
+      const std::string what = "--effect " + effect.Name + ":" + parameter.Key;
+      if (parameter.Choices.empty())
+      {
+        ParseNumber(*value, what, parameter.Min, parameter.Max);
+      }
+      else if (std::find(parameter.Choices.begin(), parameter.Choices.end(), *value) ==
+        parameter.Choices.end())
+      {
+        throw UsageError(what + ": '" + *value + "' (valid: " + Join(parameter.Choices) + ")");
+      }
+    }
+    return;
+  }
+  throw UsageError("--effect: unknown effect '" + effect.Name + "' (valid: " + Join(names) + ")");
 }
 
 LightOptions ParseLight(const std::string& text)
@@ -187,6 +221,19 @@ LightOptions ParseLight(const std::string& text)
   }
   return light;
 }
+}
+
+//------------------------------------------------------------------------------
+const std::vector<EffectSpec>& EffectSpecs()
+{
+  static const std::vector<EffectSpec> specs = {
+    { "silhouette",
+      "silhouette enhancement (book chapter 9): opacity' = min(1, opacity / |V.N|^exponent)",
+      { { "exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off", 0.0,
+          1e4, {} },
+        { "mode", "fragment", "where opacity' is computed", 0, 0, { "fragment", "vertex" } } } },
+  };
+  return specs;
 }
 
 //------------------------------------------------------------------------------

@@ -41,6 +41,24 @@ int ParseInteger(const std::string& text, const std::string& what, int min, int 
 std::array<double, 3> ParseVector3(const std::string& text, const std::string& what,
   double min = -1e300, double max = 1e300);
 
+/// One parameter of an effect: a number in [Min, Max] or one of Choices.
+struct EffectParameter
+{
+  std::string Key, Default, Help;
+  double Min, Max;
+  std::vector<std::string> Choices;
+};
+
+/// What vtkfx-render knows of an effect: its name, what it does, its parameters.
+struct EffectSpec
+{
+  std::string Name, Description;
+  std::vector<EffectParameter> Parameters;
+};
+
+/// Every effect --effect accepts, in the order --list-effects shows them.
+const std::vector<EffectSpec>& EffectSpecs();
+
 struct ActorOptions
 {
   std::string Input;                       ///< a file, or empty for a source

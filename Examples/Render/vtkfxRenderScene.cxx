@@ -1,6 +1,8 @@
 #include "vtkfxRenderScene.h"
 
+#include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
+#include "vtkFXSilhouetteEffect.h"      // --effect silhouette
 #include "vtkFXOffscreenRenderWindow.h" // the headless window
 
 #include <vtkActor.h>
@@ -280,13 +282,53 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
 //------------------------------------------------------------------------------
 std::string ListEffects()
 {
-  return "Effects (--effect NAME[:k=v,...]): none are available in this build yet.\n"
-         "Passes (--pass NAME[:k=v,...]):\n"
+  std::ostringstream out;
+  out << "Effects (--effect NAME[:k=v,...], repeatable; applied in the order given):\n";
+  for (const EffectSpec& spec : EffectSpecs())
+  {
+    out << "  " << spec.Name << "    " << spec.Description << "\n";
+    for (const EffectParameter& p : spec.Parameters)
+    {
+      out << "    " << p.Key << "=";
+      if (p.Choices.empty())
+      {
+        out << "X in [" << p.Min << ", " << p.Max << "]";
+      }
+      else
+      {
+        for (size_t i = 0; i < p.Choices.size(); ++i)
+        {
+          out << (i ? "|" : "") << p.Choices[i];
+        }
+      }
+      out << " (default " << p.Default << "): " << p.Help << "\n";
+    }
+  }
+  out << "Passes (--pass NAME[:k=v,...]):\n"
          "  depth-peeling    VTK's dual depth peeling for the translucent step\n"
          "    peels=N        maximum number of peels, 1..1000 (default 4)\n"
          "    occlusion=R    stop when fewer than R of the pixels change, 0..1 (default 0)\n"
          "  (without --pass, translucent geometry goes through VTK's default\n"
          "   vtkOrderIndependentTranslucentPass)\n";
+  return out.str();
+}
+
+namespace
+{
+// The vtkfx effect an --effect option describes (validated by the parser).
+vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p)
+{
+  if (p.Name == "silhouette")
+  {
+    auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
+    silhouette->SetExponent(Number(p, "exponent", 1.0));
+    const std::string* mode = p.Find("mode");
+    silhouette->SetMode(mode && *mode == "vertex" ? vtkFXSilhouetteEffect::Vertex
+                                                  : vtkFXSilhouetteEffect::Fragment);
+    return silhouette;
+  }
+  throw UsageError("--effect: unknown effect '" + p.Name + "'");
+}
 }
 
 //------------------------------------------------------------------------------
@@ -352,6 +394,10 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     property->SetSpecularPower(a.SpecularPower);
     property->SetBackfaceCulling(a.Culling == "back");
     property->SetFrontfaceCulling(a.Culling == "front");
+    for (const NamedParameters& effect : a.Effects)
+    {
+      vtkFXEffectStack::For(actor)->AddEffect(MakeEffect(effect));
+    }
     renderer->AddActor(actor);
   }
 

@@ -1,0 +1,34 @@
+#include "vtkFXEffect.h"
+
+//------------------------------------------------------------------------------
+vtkFXEffect::vtkFXEffect()
+{
+  this->CodeTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffect::~vtkFXEffect() = default;
+
+//------------------------------------------------------------------------------
+void vtkFXEffect::SetEnabled(bool enabled)
+{
+  if (enabled != this->Enabled)
+  {
+    this->Enabled = enabled;
+    this->CodeModified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffect::CodeModified()
+{
+  this->CodeTime.Modified();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Enabled: " << (this->Enabled ? "On" : "Off") << "\n";
+}

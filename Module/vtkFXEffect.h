@@ -1,0 +1,77 @@
+/**
+ * @class   vtkFXEffect
+ * @brief   Base class of vtkfx's per-actor effects.
+ *
+ * An effect is a small object with documented parameters that contributes
+ * GLSL to an actor's shaders (GetShaderCode) and sets its uniforms on each
+ * draw (SetUniforms). Attach it to an actor you already have:
+ *
+ * @code
+ * vtkNew<vtkFXSilhouetteEffect> silhouette;
+ * vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+ * @endcode
+ *
+ * Subclasses call Modified() in setters that change only uniform values, and
+ * CodeModified() in setters that change the generated code (a mode): the
+ * first costs nothing at the next render, the second one shader rebuild.
+ * Uniform names must start with the context's prefix, so that two effects of
+ * the same kind on one actor do not collide.
+ *
+ * @sa vtkFXEffectStack vtkFXShaderCode vtkFXPolyDataMapper
+ */
+#ifndef vtkFXEffect_h
+#define vtkFXEffect_h
+
+#include "vtkFXShaderCode.h" // GetShaderCode's argument
+#include "vtkObject.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <string> // the uniform prefix
+
+class vtkActor;
+class vtkShaderProgram;
+
+class VTKFXEFFECTS_EXPORT vtkFXEffect : public vtkObject
+{
+public:
+  vtkTypeMacro(vtkFXEffect, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The effect's name in vtkfx-render and in error messages, e.g. "silhouette".
+  virtual const char* GetEffectName() const = 0;
+
+  ///@{
+  /// An effect that is off contributes no code at all. Default: on.
+  /// (Changing it changes the code: one rebuild.)
+  virtual void SetEnabled(bool enabled);
+  vtkGetMacro(Enabled, bool);
+  vtkBooleanMacro(Enabled, bool);
+  ///@}
+
+  /// The code this effect adds, for the shaders VTK generated in `context`.
+  virtual void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) = 0;
+
+  /// Sets this effect's uniforms (names start with `prefix`) on `program`
+  /// for `actor`; called on every draw.
+  virtual void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) = 0;
+
+  /// The last time the generated code changed (a mode, Enabled).
+  vtkMTimeType GetCodeMTime() const { return this->CodeTime.GetMTime(); }
+
+protected:
+  vtkFXEffect();
+  ~vtkFXEffect() override;
+
+  /// Marks the code as changed (and the object as modified).
+  void CodeModified();
+
+  bool Enabled = true;
+
+private:
+  vtkFXEffect(const vtkFXEffect&) = delete;
+  void operator=(const vtkFXEffect&) = delete;
+
+  vtkTimeStamp CodeTime;
+};
+
+#endif

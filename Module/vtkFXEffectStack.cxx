@@ -1,0 +1,573 @@
+#include "vtkFXEffectStack.h"
+
+#include "vtkActor.h"                 // the actor given to the effects
+#include "vtkFXCommonFunctions.h"     // GLSL: vtkfxSafeNormalize
+#include "vtkFXEffect.h"              // the effects
+#include "vtkFXPolyDataMapper.h"      // merges its effects with the actor's
+#include "vtkInformation.h"           // the actor's property keys
+#include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
+#include "vtkObjectFactory.h"         // for vtkStandardNewMacro
+#include "vtkPointData.h"             // does the input have point normals
+#include "vtkPolyData.h"              // the mapper's input
+#include "vtkPolyDataMapper.h"        // the mapper's input
+#include "vtkProperty.h"              // flat interpolation drops normals
+#include "vtkShader.h"                // the trial compile
+#include "vtkShaderProgram.h"         // Substitute, uniforms
+
+#include <algorithm>  // std::find
+#include <functional> // std::hash
+#include <sstream>    // code and messages
+
+vtkStandardNewMacro(vtkFXEffectStack);
+
+namespace
+{
+// The private tags, each inserted on a line of its own next to a VTK tag.
+const char* const VertexDec = "//VTKFX::Dec";
+const char* const VertexImpl = "//VTKFX::Impl";
+const char* const FragmentDec = "//VTKFX::Dec";
+const char* const FragmentUniformFlow = "//VTKFX::UniformFlow::Impl";
+const char* const FragmentPreLight = "//VTKFX::PreLight::Impl";
+const char* const FragmentPostLight = "//VTKFX::PostLight::Impl";
+const char* const GeometryDec = "//VTKFX::Dec";
+const char* const GeometryImpl = "//VTKFX::Impl";
+
+bool Has(const std::string& source, const std::string& text)
+{
+  return source.find(text) != std::string::npos;
+}
+
+// Inserts `tag` on its own line before or after VTK's `anchor`.
+bool InsertTag(std::string& source, const std::string& anchor, const char* tag, bool after)
+{
+  const std::string replacement =
+    after ? anchor + "\n" + tag : std::string(tag) + "\n" + anchor;
+  return vtkShaderProgram::Substitute(source, anchor, replacement, false);
+}
+
+// Replaces a private tag with code, or removes the tag and its line break.
+void FillTag(std::string& source, const char* tag, const std::string& code)
+{
+  if (code.empty())
+  {
+    if (!vtkShaderProgram::Substitute(source, std::string("\n") + tag, "", false))
+    {
+      vtkShaderProgram::Substitute(source, std::string(tag) + "\n", "", false);
+    }
+    return;
+  }
+  vtkShaderProgram::Substitute(source, tag, code, false);
+}
+
+void RemoveAllTags(std::string& vs, std::string& gs, std::string& fs)
+{
+  for (const char* tag : { VertexDec, VertexImpl })
+  {
+    FillTag(vs, tag, "");
+  }
+  for (const char* tag : { FragmentDec, FragmentUniformFlow, FragmentPreLight, FragmentPostLight })
+  {
+    FillTag(fs, tag, "");
+  }
+  for (const char* tag : { GeometryDec, GeometryImpl })
+  {
+    FillTag(gs, tag, "");
+  }
+}
+
+// What the shader cache does last (vtkOpenGLShaderCache::ReplaceShaderValues
+// in VTK 9.1), so that the trial compile sees what the driver will see.
+std::string FinalSource(std::string source, vtkShader::Type type, bool geometryShader)
+{
+  std::string version = "#version 150\n#define highp\n#define mediump\n#define lowp\n";
+  if (type == vtkShader::Vertex)
+  {
+    version += "#define attribute in\n#define varying out\n";
+  }
+  else if (type == vtkShader::Fragment)
+  {
+    version += "#define varying in\n#define texelFetchBuffer texelFetch\n"
+               "#define texture1D texture\n#define texture2D texture\n#define texture3D texture\n";
+  }
+  vtkShaderProgram::Substitute(source, "//VTK::System::Dec", version, false);
+  if (type == vtkShader::Fragment)
+  {
+    if (geometryShader)
+    {
+      vtkShaderProgram::Substitute(source, "VSOut", "GSOut", true);
+    }
+    std::string outputs;
+    for (int i = 0; Has(source, "gl_FragData[" + std::to_string(i) + "]"); ++i)
+    {
+      const std::string name = "fragOutput" + std::to_string(i);
+      vtkShaderProgram::Substitute(source, "gl_FragData[" + std::to_string(i) + "]", name, true);
+      outputs += "out vec4 " + name + ";\n";
+    }
+    vtkShaderProgram::Substitute(source, "//VTK::Output::Dec", outputs, false);
+  }
+  return source;
+}
+
+std::string Declare(const std::string& source, const std::string& declaration)
+{
+  // VTK declares e.g. "uniform mat4 MCVCMatrix;" only when it needs it.
+  return Has(source, declaration) ? std::string() : declaration + "\n";
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffectStack::vtkFXEffectStack()
+{
+  this->ListTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffectStack::~vtkFXEffectStack()
+{
+  this->RemoveAllEffects();
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffectStack* vtkFXEffectStack::Find(vtkProp* prop)
+{
+  vtkInformation* info = prop ? prop->GetPropertyKeys() : nullptr;
+  if (!info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return nullptr;
+  }
+  const int n = info->Length(vtkOpenGLRenderPass::RenderPasses());
+  for (int i = 0; i < n; ++i)
+  {
+    if (auto* stack =
+          vtkFXEffectStack::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    {
+      return stack;
+    }
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffectStack* vtkFXEffectStack::For(vtkActor* actor)
+{
+  if (!actor)
+  {
+    vtkGenericWarningMacro(<< "vtkFXEffectStack::For: no actor given");
+    return nullptr;
+  }
+  if (vtkFXEffectStack* existing = vtkFXEffectStack::Find(actor))
+  {
+    return existing;
+  }
+  vtkInformation* info = actor->GetPropertyKeys();
+  if (!info)
+  {
+    vtkNew<vtkInformation> keys;
+    actor->SetPropertyKeys(keys);
+    info = keys;
+  }
+  vtkNew<vtkFXEffectStack> stack;
+  info->Append(vtkOpenGLRenderPass::RenderPasses(), stack);
+  actor->Modified();
+  return stack;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::Detach(vtkActor* actor)
+{
+  vtkFXEffectStack* stack = vtkFXEffectStack::Find(actor);
+  if (!stack)
+  {
+    return;
+  }
+  vtkInformation* info = actor->GetPropertyKeys();
+  info->Remove(vtkOpenGLRenderPass::RenderPasses(), stack);
+  if (info->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  {
+    info->Remove(vtkOpenGLRenderPass::RenderPasses());
+  }
+  actor->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::ListModified()
+{
+  this->ListTime.Modified();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::AddEffect(vtkFXEffect* effect)
+{
+  this->InsertEffect(this->GetNumberOfEffects(), effect);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::InsertEffect(int index, vtkFXEffect* effect)
+{
+  if (!effect)
+  {
+    vtkErrorMacro(<< "InsertEffect: no effect given");
+    return;
+  }
+  effect->Register(this);
+  this->RemoveEffect(effect);
+  index = std::max(0, std::min(index, this->GetNumberOfEffects()));
+  this->Effects.insert(this->Effects.begin() + index, effect);
+  this->ListModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::RemoveEffect(vtkFXEffect* effect)
+{
+  auto it = std::find(this->Effects.begin(), this->Effects.end(), effect);
+  if (it != this->Effects.end())
+  {
+    this->Effects.erase(it);
+    effect->UnRegister(this);
+    this->ListModified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::RemoveAllEffects()
+{
+  while (!this->Effects.empty())
+  {
+    this->RemoveEffect(this->Effects.back());
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffect* vtkFXEffectStack::GetEffect(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfEffects() ? this->Effects[index] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkFXEffect*> vtkFXEffectStack::EnabledEffects() const
+{
+  std::vector<vtkFXEffect*> enabled;
+  for (vtkFXEffect* effect : this->Effects)
+  {
+    if (effect->GetEnabled())
+    {
+      enabled.push_back(effect);
+    }
+  }
+  return enabled;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkFXEffectStack::GetShaderStageMTime()
+{
+  vtkMTimeType time = this->ListTime.GetMTime();
+  for (vtkFXEffect* effect : this->Effects)
+  {
+    time = std::max(time, effect->GetCodeMTime());
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::Render(const vtkRenderState*)
+{
+  vtkErrorMacro(<< "a vtkFXEffectStack belongs to an actor (vtkFXEffectStack::For(actor)), "
+                   "not to vtkRenderer::SetPass");
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::PreReplaceShaderValues(
+  std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (!vtkFXPolyDataMapper::SafeDownCast(mapper)) // that mapper merges the effects itself
+  {
+    this->Pre(this->EnabledEffects(), vs, gs, fs);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::Pre(
+  const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs, std::string& fs)
+{
+  if (effects.empty())
+  {
+    return; // VTK's own shaders, untouched
+  }
+  bool ok = InsertTag(vs, "//VTK::CustomUniforms::Dec", VertexDec, true) &&
+    InsertTag(vs, "//VTK::CustomEnd::Impl", VertexImpl, false) &&
+    InsertTag(fs, "//VTK::CustomUniforms::Dec", FragmentDec, true) &&
+    InsertTag(fs, "//VTK::UniformFlow::Impl", FragmentUniformFlow, true) &&
+    InsertTag(fs, "//VTK::Light::Impl", FragmentPreLight, false) &&
+    InsertTag(fs, "//VTK::Light::Impl", FragmentPostLight, true);
+  if (ok && !gs.empty())
+  {
+    ok = InsertTag(gs, "//VTK::Output::Dec", GeometryDec, true) &&
+      InsertTag(gs, "//VTK::Picking::Impl", GeometryImpl, true);
+  }
+  if (!ok)
+  {
+    vtkErrorMacro(<< "the actor's shader templates lack VTK's tags (replaced whole by a "
+                     "vtkShaderProperty?): its effects are left out");
+    RemoveAllTags(vs, gs, fs);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::PostReplaceShaderValues(std::string& vs, std::string& gs,
+  std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
+  {
+    this->Post(this->EnabledEffects(), vs, gs, fs, mapper, prop);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::string& vs,
+  std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (effects.empty() || !Has(fs, FragmentPreLight))
+  {
+    return;
+  }
+  auto* actor = vtkActor::SafeDownCast(prop);
+
+  // What VTK generated for this draw.
+  vtkFXShaderCode::Context context;
+  context.Lit = Has(fs, "uniform vec3 lightColor0");
+  context.GeometryShader = !gs.empty();
+  auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
+  vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
+  context.PointNormals = input && input->GetPointData()->GetNormals() &&
+    !(actor && actor->GetProperty()->GetInterpolation() == VTK_FLAT);
+
+  vtkFXShaderCode merged;
+  std::ostringstream names;
+  for (size_t i = 0; i < effects.size(); ++i)
+  {
+    context.Prefix = "vtkfx" + std::to_string(i) + "_";
+    vtkFXShaderCode code;
+    effects[i]->GetShaderCode(context, code);
+    merged.Append(code);
+    names << (i ? ", " : "") << effects[i]->GetEffectName();
+  }
+  const bool normalVarying = merged.RequireNormal && context.PointNormals;
+  const bool positionVarying = merged.RequireView || (merged.RequireNormal && !context.PointNormals);
+  std::vector<vtkFXShaderCode::Varying> varyings = merged.Varyings;
+  if (normalVarying)
+  {
+    varyings.push_back({ "vec3", "vtkfxNormalVC" });
+  }
+  if (positionVarying)
+  {
+    varyings.push_back({ "vec4", "vtkfxPositionVC" });
+  }
+  std::string functions = std::string(vtkFXCommonFunctions) + "\n";
+  for (const auto& function : merged.Functions)
+  {
+    functions += function.second + "\n";
+  }
+
+  // Vertex shader.
+  std::ostringstream vdec, vimpl;
+  vdec << "// vtkfx: " << names.str() << "\n";
+  if (positionVarying || merged.RequireView)
+  {
+    vdec << Declare(vs, "uniform mat4 MCVCMatrix;");
+  }
+  if (merged.RequireView)
+  {
+    vdec << Declare(vs, "uniform int cameraParallel;");
+  }
+  if (normalVarying)
+  {
+    vdec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
+  }
+  for (const auto& v : varyings)
+  {
+    vdec << "out " << v.Type << " " << v.Name << "VSOutput;\n";
+  }
+  vdec << functions << merged.VertexDeclarations;
+  vimpl << "  // vtkfx: " << names.str() << "\n";
+  if (positionVarying || merged.RequireView)
+  {
+    vimpl << "  vec4 vtkfxPosVC = MCVCMatrix * vertexMC;\n";
+  }
+  if (positionVarying)
+  {
+    vimpl << "  vtkfxPositionVCVSOutput = vtkfxPosVC;\n";
+  }
+  if (merged.RequireNormal)
+  {
+    if (normalVarying)
+    {
+      vimpl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n"
+               "  vec3 vtkfxN = vtkfxNormalVCVSOutput;\n"
+               "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
+    }
+    else
+    {
+      vimpl << "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n  bool vtkfxHasN = false; // no point normals\n";
+    }
+  }
+  if (merged.RequireView)
+  {
+    // under parallel projection the viewer is along +z, not at the camera position
+    vimpl << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -vtkfxPosVC.xyz;\n"
+             "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
+  }
+  vimpl << merged.VertexImpl;
+
+  // Fragment shader.
+  std::ostringstream fdec, fflow, fpre, fpost;
+  fdec << "// vtkfx: " << names.str() << "\n";
+  if (merged.RequireView)
+  {
+    fdec << Declare(fs, "uniform int cameraParallel;");
+  }
+  for (const auto& v : varyings)
+  {
+    fdec << "in " << v.Type << " " << v.Name << "VSOutput;\n";
+  }
+  fdec << functions << merged.FragmentDeclarations;
+  if (merged.RequireNormal && !context.PointNormals)
+  {
+    // derivatives only in uniform control flow, before any discard
+    fflow << "  vec3 vtkfxFdx = dFdx(vtkfxPositionVCVSOutput.xyz);\n"
+             "  vec3 vtkfxFdy = dFdy(vtkfxPositionVCVSOutput.xyz);\n";
+  }
+  fpre << "  // vtkfx: " << names.str() << "\n";
+  if (merged.RequireNormal)
+  {
+    fpre << (normalVarying ? "  vec3 vtkfxN = vtkfxNormalVCVSOutput;\n"
+                           : "  vec3 vtkfxN = cross(vtkfxFdx, vtkfxFdy); // face normal\n")
+         << "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
+  }
+  if (merged.RequireView)
+  {
+    fpre << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0)"
+            " : -vtkfxPositionVCVSOutput.xyz;\n"
+            "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
+  }
+  fpre << merged.FragmentPreLight;
+  fpost << merged.FragmentPostLight;
+
+  // Geometry shader (edges shown): pass every varying through.
+  std::ostringstream gdec, gimpl;
+  for (const auto& v : varyings)
+  {
+    gdec << "in " << v.Type << " " << v.Name << "VSOutput[];\nout " << v.Type << " " << v.Name
+         << "GSOutput;\n";
+    gimpl << "    " << v.Name << "GSOutput = " << v.Name << "VSOutput[i];\n";
+  }
+
+  std::string newVS = vs, newGS = gs, newFS = fs;
+  FillTag(newVS, VertexDec, vdec.str());
+  FillTag(newVS, VertexImpl, vimpl.str());
+  FillTag(newFS, FragmentDec, fdec.str());
+  FillTag(newFS, FragmentUniformFlow, fflow.str());
+  FillTag(newFS, FragmentPreLight, fpre.str());
+  FillTag(newFS, FragmentPostLight, fpost.str());
+  FillTag(newGS, GeometryDec, gdec.str());
+  FillTag(newGS, GeometryImpl, gimpl.str());
+
+  // Compile each new configuration once before VTK does; on failure, report
+  // and draw the actor without effects.
+  const size_t key = std::hash<std::string>()(newVS + "\x1f" + newGS + "\x1f" + newFS);
+  bool usable = this->Compiled.count(key) > 0;
+  if (!usable && !this->Failed.count(key))
+  {
+    std::string stage, log;
+    usable = this->TestCompile(newVS, newGS, newFS, stage, log);
+    if (usable)
+    {
+      this->Compiled.insert(key);
+    }
+    else
+    {
+      this->Failed.insert(key);
+      vtkErrorMacro(<< "effects [" << names.str() << "] on " << prop->GetClassName() << " ("
+                    << prop << "): the "
+                    << stage << " shader failed to compile, so the actor is drawn without them."
+                    << " GLSL log:\n"
+                    << log);
+    }
+  }
+  if (!usable)
+  {
+    RemoveAllTags(vs, gs, fs);
+    return;
+  }
+  vs = newVS;
+  gs = newGS;
+  fs = newFS;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::TestCompile(const std::string& vs, const std::string& gs,
+  const std::string& fs, std::string& stage, std::string& log) const
+{
+  const struct
+  {
+    vtkShader::Type Type;
+    const std::string* Source;
+    const char* Name;
+  } stages[] = { { vtkShader::Vertex, &vs, "vertex" }, { vtkShader::Geometry, &gs, "geometry" },
+    { vtkShader::Fragment, &fs, "fragment" } };
+  for (const auto& s : stages)
+  {
+    if (s.Source->empty())
+    {
+      continue;
+    }
+    vtkNew<vtkShader> shader;
+    shader->SetType(s.Type);
+    shader->SetSource(FinalSource(*s.Source, s.Type, !gs.empty()));
+    if (!shader->Compile())
+    {
+      stage = s.Name;
+      log = shader->GetError();
+      return false;
+    }
+    shader->Cleanup();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper,
+  vtkProp* prop, vtkOpenGLVertexArrayObject*)
+{
+  if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
+  {
+    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::SetUniforms(
+  const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program, vtkProp* prop)
+{
+  auto* actor = vtkActor::SafeDownCast(prop);
+  for (size_t i = 0; i < effects.size(); ++i)
+  {
+    effects[i]->SetUniforms(program, "vtkfx" + std::to_string(i) + "_", actor);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Effects (" << this->Effects.size() << ", in composition order):\n";
+  for (vtkFXEffect* effect : this->Effects)
+  {
+    os << indent.GetNextIndent() << effect->GetEffectName()
+       << (effect->GetEnabled() ? "" : " (off)") << "\n";
+  }
+  os << indent << "NumberOfFailedConfigurations: " << this->Failed.size() << "\n";
+}

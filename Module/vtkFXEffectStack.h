@@ -1,0 +1,137 @@
+/**
+ * @class   vtkFXEffectStack
+ * @brief   The ordered effects of one actor, merged into its shaders.
+ *
+ * A VTK application enables effects on an actor it already has, with VTK's
+ * own vtkPolyDataMapper:
+ *
+ * @code
+ * vtkNew<vtkFXSilhouetteEffect> silhouette;
+ * vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+ * @endcode
+ *
+ * The stack is a vtkOpenGLRenderPass that is never installed on a renderer:
+ * it lives in the actor's vtkOpenGLRenderPass::RenderPasses() information
+ * key, where vtkOpenGLPolyDataMapper looks for shader hooks on every build
+ * and draw. That gives the two-phase substitution of vtkSSAOPass: before
+ * VTK's own replacements (PreReplaceShaderValues) the stack inserts private
+ * tags next to VTK's (`//VTKFX::Dec`, `//VTKFX::PreLight::Impl`, ...); after
+ * them (PostReplaceShaderValues), knowing what VTK generated (lit or not,
+ * point normals or not, a geometry shader for edges or not), it fills the tags
+ * with the code of every enabled effect, in the stack's order. Effects that
+ * touch the same point all take effect, in that order. Uniforms are set in
+ * SetShaderParameters on every draw; GetShaderStageMTime tells the mapper to
+ * rebuild only when an effect's code changed (a mode, Enabled, the list).
+ *
+ * VTK's vtkShaderProperty is not used: it keys replacements by tag string, so
+ * they apply in alphabetical order and a second replacement of a tag
+ * overwrites the first; the stack owns the merge instead.
+ *
+ * Guarantees:
+ * - With no enabled effect the shaders are VTK's own, character for character.
+ * - The generated code holds only what the enabled effects and modes need.
+ * - The merged shaders are compiled once per new configuration before VTK
+ *   uses them; if one fails, the stack reports the effects, the stage and the
+ *   GLSL log through vtkErrorMacro and the actor is drawn without effects
+ *   (until the configuration changes).
+ *
+ * vtkFXPolyDataMapper embeds a stack of its own for pipelines built around a
+ * vtkfx mapper; on an actor drawn by one, the mapper's effects come first and
+ * the actor's after them, merged by the mapper.
+ *
+ * @sa vtkFXEffect vtkFXShaderCode vtkFXPolyDataMapper vtkOpenGLRenderPass
+ */
+#ifndef vtkFXEffectStack_h
+#define vtkFXEffectStack_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <set>    // the configurations already compiled
+#include <string> // shader sources
+#include <vector> // the effects
+
+class vtkActor;
+class vtkFXEffect;
+class vtkProp;
+
+class VTKFXEFFECTS_EXPORT vtkFXEffectStack : public vtkOpenGLRenderPass
+{
+public:
+  static vtkFXEffectStack* New();
+  vtkTypeMacro(vtkFXEffectStack, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The stack attached to `actor`: For creates and attaches one if there is
+   * none (the actor's property keys hold the reference); Find returns nullptr
+   * then. Detach removes it (the actor's shaders become VTK's own again).
+   */
+  static vtkFXEffectStack* For(vtkActor* actor);
+  static vtkFXEffectStack* Find(vtkProp* prop);
+  static void Detach(vtkActor* actor);
+  ///@}
+
+  ///@{
+  /**
+   * The effects, in composition order: an effect's code runs after the code
+   * of the effects before it at every insertion point. Adding an effect that
+   * is already in the stack moves it to the end.
+   */
+  void AddEffect(vtkFXEffect* effect);
+  void InsertEffect(int index, vtkFXEffect* effect);
+  void RemoveEffect(vtkFXEffect* effect);
+  void RemoveAllEffects();
+  int GetNumberOfEffects() const { return static_cast<int>(this->Effects.size()); }
+  vtkFXEffect* GetEffect(int index) const;
+  /// The effects that are on, in order: those that contribute code.
+  std::vector<vtkFXEffect*> EnabledEffects() const;
+  ///@}
+
+  /**
+   * How many times a merged configuration failed to compile (each is
+   * reported once).
+   */
+  int GetNumberOfFailedConfigurations() const { return static_cast<int>(this->Failed.size()); }
+
+  /// Not a renderer pass: reports an error if installed with vtkRenderer::SetPass.
+  void Render(const vtkRenderState* s) override;
+
+  ///@{
+  /// The mapper's hooks (see the class description).
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
+  ///@}
+
+protected:
+  vtkFXEffectStack();
+  ~vtkFXEffectStack() override;
+
+private:
+  vtkFXEffectStack(const vtkFXEffectStack&) = delete;
+  void operator=(const vtkFXEffectStack&) = delete;
+
+  friend class vtkFXPolyDataMapper; // merges its effects with the actor's
+  void Pre(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
+    std::string& fs);
+  void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
+    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
+  static void SetUniforms(
+    const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program, vtkProp* prop);
+  void ListModified();
+  bool TestCompile(const std::string& vs, const std::string& gs, const std::string& fs,
+    std::string& stage, std::string& log) const;
+
+  std::vector<vtkFXEffect*> Effects; // registered references
+  vtkTimeStamp ListTime;             // the list or the order changed
+  std::set<size_t> Compiled;         // hashes of merged sources that compiled
+  std::set<size_t> Failed;           // ... and of those that did not
+};
+
+#endif

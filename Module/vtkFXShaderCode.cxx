@@ -1,0 +1,27 @@
+#include "vtkFXShaderCode.h"
+
+//------------------------------------------------------------------------------
+void vtkFXShaderCode::AddVarying(const std::string& type, const std::string& name)
+{
+  this->Varyings.push_back({ type, name });
+}
+
+//------------------------------------------------------------------------------
+void vtkFXShaderCode::AddFunction(const std::string& name, const std::string& code)
+{
+  this->Functions.emplace(name, code);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
+{
+  this->VertexDeclarations += other.VertexDeclarations;
+  this->VertexImpl += other.VertexImpl;
+  this->FragmentDeclarations += other.FragmentDeclarations;
+  this->FragmentPreLight += other.FragmentPreLight;
+  this->FragmentPostLight += other.FragmentPostLight;
+  this->RequireNormal = this->RequireNormal || other.RequireNormal;
+  this->RequireView = this->RequireView || other.RequireView;
+  this->Varyings.insert(this->Varyings.end(), other.Varyings.begin(), other.Varyings.end());
+  this->Functions.insert(other.Functions.begin(), other.Functions.end());
+}

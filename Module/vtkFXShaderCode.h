@@ -1,0 +1,78 @@
+/**
+ * @class   vtkFXShaderCode
+ * @brief   The GLSL one effect contributes to an actor's shaders, by insertion
+ *          point, and what VTK's generated shaders already hold.
+ *
+ * vtkFXEffectStack asks each effect for its code in composition order and
+ * merges it: declarations first, then the code of each point in order. The
+ * stack also provides, once for all effects, the values effects commonly
+ * need (RequireNormal, RequireView): in the fragment shader `vec3 vtkfxN`
+ * (unit view-space normal, bool `vtkfxHasN` false where the normal is zero,
+ * infinite or NaN) and `vec3 vtkfxV` (unit direction to the viewer in view
+ * space, bool `vtkfxHasV`); in the vertex shader the same names for the
+ * vertex.
+ *
+ * Not a vtkObject: a plain value filled during a shader build.
+ *
+ * @sa vtkFXEffect vtkFXEffectStack
+ */
+#ifndef vtkFXShaderCode_h
+#define vtkFXShaderCode_h
+
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <map>    // functions by name
+#include <string> // code
+#include <vector> // varyings
+
+class VTKFXEFFECTS_EXPORT vtkFXShaderCode
+{
+public:
+  /// What the shaders VTK generated for this draw already have.
+  struct Context
+  {
+    std::string Prefix;           ///< unique per effect in the stack, e.g. "vtkfx0_"
+    bool Lit = false;             ///< VTK's fragment shader computes lighting
+    bool PointNormals = false;    ///< the mapper sends point normals (normalMC)
+    bool GeometryShader = false;  ///< edges are shown: a geometry shader is inserted
+  };
+
+  ///@{
+  /// Code by insertion point. Vertex: declarations, and code at the end of
+  /// main (positions done). Fragment: declarations; code before VTK's
+  /// lighting (change `opacity`, `diffuseColor`, `ambientColor`; they flow
+  /// into the lit result); code after it (change `gl_FragData[0]`).
+  std::string VertexDeclarations;
+  std::string VertexImpl;
+  std::string FragmentDeclarations;
+  std::string FragmentPreLight;
+  std::string FragmentPostLight;
+  ///@}
+
+  ///@{
+  /// Shared values the stack computes once (see the class description).
+  bool RequireNormal = false;
+  bool RequireView = false;
+  ///@}
+
+  /// A value computed in the vertex shader and interpolated: write
+  /// `<name>VSOutput` in VertexImpl, read `<name>VSOutput` in the fragment
+  /// code. The stack declares it in every stage (geometry shader included).
+  void AddVarying(const std::string& type, const std::string& name);
+
+  /// A GLSL function (or constant) emitted once per shader however many
+  /// effects add it; `name` identifies it.
+  void AddFunction(const std::string& name, const std::string& code);
+
+  struct Varying
+  {
+    std::string Type, Name;
+  };
+  std::vector<Varying> Varyings;
+  std::map<std::string, std::string> Functions;
+
+  /// Appends another effect's code after this one's.
+  void Append(const vtkFXShaderCode& other);
+};
+
+#endif

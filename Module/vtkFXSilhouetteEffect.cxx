@@ -1,0 +1,71 @@
+#include "vtkFXSilhouetteEffect.h"
+
+#include "vtkFXSilhouetteFunctions.h" // GLSL: vtkfxSilhouetteOpacity
+#include "vtkObjectFactory.h"         // for vtkStandardNewMacro
+#include "vtkShaderProgram.h"         // uniforms
+
+vtkStandardNewMacro(vtkFXSilhouetteEffect);
+
+//------------------------------------------------------------------------------
+vtkFXSilhouetteEffect::vtkFXSilhouetteEffect() = default;
+vtkFXSilhouetteEffect::~vtkFXSilhouetteEffect() = default;
+
+//------------------------------------------------------------------------------
+void vtkFXSilhouetteEffect::SetMode(int mode)
+{
+  mode = mode == Vertex ? Vertex : Fragment;
+  if (mode != this->Mode)
+  {
+    this->Mode = mode;
+    this->CodeModified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkFXSilhouetteEffect::GetModeAsString(int mode)
+{
+  return mode == Vertex ? "vertex" : "fragment";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSilhouetteEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  code.RequireNormal = true;
+  code.RequireView = true;
+  code.AddFunction("vtkfxSilhouetteOpacity", vtkFXSilhouetteFunctions);
+  code.FragmentDeclarations += "uniform float " + p + "exponent;\n";
+  // |V.N| where both are known; 1 (alpha unchanged) where the normal is not.
+  const std::string vDotN = "(vtkfxHasN && vtkfxHasV ? dot(vtkfxV, vtkfxN) : 1.0)";
+  if (this->Mode == Vertex && context.PointNormals)
+  {
+    code.VertexDeclarations +=
+      "uniform float " + p + "exponent;\n" + "uniform float opacityUniform;\n";
+    code.AddVarying("float", p + "alpha");
+    code.VertexImpl += "  " + p + "alphaVSOutput = vtkfxSilhouetteOpacity(opacityUniform, " +
+      vDotN + ", " + p + "exponent);\n";
+    code.FragmentPreLight += "  opacity = " + p + "alphaVSOutput; // silhouette, per vertex\n";
+    return;
+  }
+  code.FragmentPreLight +=
+    "  opacity = vtkfxSilhouetteOpacity(opacity, " + vDotN + ", " + p + "exponent);\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSilhouetteEffect::SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor*)
+{
+  const std::string name = prefix + "exponent";
+  if (program->IsUniformUsed(name.c_str()))
+  {
+    program->SetUniformf(name.c_str(), static_cast<float>(this->Exponent));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSilhouetteEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Exponent: " << this->Exponent << "\n";
+  os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
+}

@@ -1,0 +1,94 @@
+/**
+ * @class   vtkFXSilhouetteEffect
+ * @brief   Silhouette enhancement: translucent surfaces grow more opaque
+ *          where they turn away from the viewer.
+ *
+ * The opacity alpha of each fragment becomes
+ *
+ *     alpha' = min(1, alpha / |V.N|^p)
+ *
+ * with V the unit direction to the viewer, N the unit surface normal, both in
+ * view coordinates, and p the Exponent. p = 1 is the physical model: a thin
+ * translucent layer seen at an angle is traversed over a length 1/|V.N|
+ * (Kraus, "Scale-Invariant Volume Rendering", IEEE Visualization 2005,
+ * section 5.1; chapter 9 of the Wikibook "GLSL Programming/Unity"). Larger p
+ * widens the opaque rim, smaller p narrows it, p = 0 switches the effect off
+ * (alpha' = alpha).
+ *
+ * - Mode Fragment (default): N and V are interpolated and renormalised per
+ *   fragment, as the book does. Vertex: alpha' is computed per vertex from
+ *   the actor's opacity and interpolated: cheaper, coarser on coarse meshes,
+ *   and it ignores per-vertex alpha from scalars.
+ * - N is the view-space normal: VTK's normal matrix, the inverse transpose of
+ *   the model-view matrix, so non-uniform scaling is handled. Without point
+ *   normals (or with flat interpolation) the face normal is used, and vertex
+ *   mode behaves like fragment mode.
+ * - V is the direction to the camera under perspective projection and the
+ *   view direction (+z in view space) under parallel projection.
+ * - Extremes: alpha = 0 stays 0; |V.N| = 0 gives 1; p = 0 gives alpha; a
+ *   zero, infinite or NaN normal leaves alpha unchanged. No division by zero
+ *   happens in the shader, so no NaN or Inf reaches the framebuffer.
+ *
+ * Works with lighting on or off, edges shown or not, and VTK's translucent
+ * passes (default OIT and depth peeling).
+ *
+ * @sa vtkFXEffect vtkFXEffectStack
+ */
+#ifndef vtkFXSilhouetteEffect_h
+#define vtkFXSilhouetteEffect_h
+
+#include "vtkFXEffect.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+class VTKFXEFFECTS_EXPORT vtkFXSilhouetteEffect : public vtkFXEffect
+{
+public:
+  static vtkFXSilhouetteEffect* New();
+  vtkTypeMacro(vtkFXSilhouetteEffect, vtkFXEffect);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetEffectName() const override { return "silhouette"; }
+
+  ///@{
+  /**
+   * The exponent p of |V.N|, in [0, 10000]. Default: 1 (the physical model).
+   * A uniform: changing it does not rebuild the shader.
+   */
+  vtkSetClampMacro(Exponent, double, 0.0, 10000.0);
+  vtkGetMacro(Exponent, double);
+  ///@}
+
+  enum Modes
+  {
+    Fragment = 0, ///< per fragment, as the book does
+    Vertex = 1    ///< per vertex, interpolated
+  };
+
+  ///@{
+  /**
+   * Where alpha' is computed: Fragment (default) or Vertex. Changing it
+   * rebuilds the shader once.
+   */
+  virtual void SetMode(int mode);
+  vtkGetMacro(Mode, int);
+  void SetModeToFragment() { this->SetMode(Fragment); }
+  void SetModeToVertex() { this->SetMode(Vertex); }
+  static const char* GetModeAsString(int mode);
+  ///@}
+
+  void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
+  void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+
+protected:
+  vtkFXSilhouetteEffect();
+  ~vtkFXSilhouetteEffect() override;
+
+  double Exponent = 1.0;
+  int Mode = Fragment;
+
+private:
+  vtkFXSilhouetteEffect(const vtkFXSilhouetteEffect&) = delete;
+  void operator=(const vtkFXSilhouetteEffect&) = delete;
+};
+
+#endif
