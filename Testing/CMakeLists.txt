@@ -10,16 +10,19 @@ file(MAKE_DIRECTORY "${vtkfx_test_output}")
 
 # ---- unit tests ---------------------------------------------------------
 add_executable(vtkfx-unit-tests
+  Unit/TestEffectFramework.cxx
   Unit/TestFloatReadback.cxx
   Unit/TestImageCompare.cxx
   Unit/TestOffscreenRenderWindow.cxx
-  Unit/TestRenderOptions.cxx)
+  Unit/TestRenderOptions.cxx
+  Unit/TestSilhouetteEffect.cxx)
 target_compile_definitions(vtkfx-unit-tests PRIVATE
   VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}")
 target_link_libraries(vtkfx-unit-tests PRIVATE
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
-  VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2)
+  VTK::CommonTransforms VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
+  VTK::RenderingOpenGL2)
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT 300)
 

@@ -3,6 +3,7 @@
 // under VTK's headlight is computed per pixel by casting a ray through the
 // pixel centre into the same triangle mesh.
 #include "vtkFXFloatCapturePass.h"
+#include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCamera.h>
@@ -25,6 +26,9 @@
 #include <optional>
 #include <sstream>
 
+using vtkfx::test::CameraModel;
+using vtkfx::test::Hit;
+using vtkfx::test::Intersect;
 using vtkfx::test::NewWindow;
 
 namespace
@@ -51,98 +55,6 @@ struct Capture
   }
 };
 
-// The camera as the scene defines it: view and projection built by GLM from
-// the camera's position, focal point, view-up, view angle and clipping range.
-struct CameraModel
-{
-  glm::dmat4 View, Projection;
-  glm::dvec4 Viewport;
-
-  CameraModel(vtkCamera* camera, int width, int height)
-  {
-    const double* p = camera->GetPosition();
-    const double* f = camera->GetFocalPoint();
-    const double* u = camera->GetViewUp();
-    const double* range = camera->GetClippingRange();
-    this->View = glm::lookAt(glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]),
-      glm::dvec3(u[0], u[1], u[2]));
-    this->Projection = glm::perspective(glm::radians(camera->GetViewAngle()),
-      static_cast<double>(width) / height, range[0], range[1]);
-    this->Viewport = glm::dvec4(0, 0, width, height);
-  }
-
-  // World-space ray through the centre of pixel (x, y).
-  void Ray(int x, int y, glm::dvec3& origin, glm::dvec3& direction) const
-  {
-    const glm::dvec3 nearPoint = glm::unProject(
-      glm::dvec3(x + 0.5, y + 0.5, 0.0), this->View, this->Projection, this->Viewport);
-    const glm::dvec3 farPoint = glm::unProject(
-      glm::dvec3(x + 0.5, y + 0.5, 1.0), this->View, this->Projection, this->Viewport);
-    origin = nearPoint;
-    direction = glm::normalize(farPoint - nearPoint);
-  }
-
-  double WindowDepth(const glm::dvec3& world) const
-  {
-    const glm::dvec4 clip = this->Projection * this->View * glm::dvec4(world, 1.0);
-    return 0.5 * clip.z / clip.w + 0.5;
-  }
-};
-
-struct Hit
-{
-  glm::dvec3 Position, Normal; // normal interpolated from the vertex normals, normalized
-};
-
-// Nearest ray-triangle hit (Moller-Trumbore), with the vertex normals
-// interpolated barycentrically: what GL's perspective-correct interpolation
-// computes for a varying.
-std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d)
-{
-  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
-  double best = 1e300;
-  std::optional<Hit> hit;
-  vtkIdType npts;
-  const vtkIdType* ids;
-  auto point = [&](vtkIdType id) {
-    double x[3];
-    mesh->GetPoint(id, x);
-    return glm::dvec3(x[0], x[1], x[2]);
-  };
-  auto normal = [&](vtkIdType id) {
-    double n[3];
-    normals->GetTuple(id, n);
-    return glm::dvec3(n[0], n[1], n[2]);
-  };
-  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
-  {
-    mesh->GetCellPoints(cell, npts, ids);
-    for (vtkIdType k = 1; k + 1 < npts; ++k) // fan, as the mapper triangulates
-    {
-      const glm::dvec3 a = point(ids[0]), b = point(ids[k]), c = point(ids[k + 1]);
-      const glm::dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
-      const double det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-15)
-      {
-        continue;
-      }
-      const glm::dvec3 tv = o - a;
-      const double u = glm::dot(tv, pv) / det;
-      const glm::dvec3 qv = glm::cross(tv, e1);
-      const double v = glm::dot(d, qv) / det;
-      const double t = glm::dot(e2, qv) / det;
-      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best)
-      {
-        continue;
-      }
-      best = t;
-      const glm::dvec3 n =
-        (1 - u - v) * normal(ids[0]) + u * normal(ids[k]) + v * normal(ids[k + 1]);
-      hit = Hit{ o + t * d, glm::normalize(n) };
-    }
-  }
-  return hit;
-}
 }
 
 TEST(FloatReadback, UnlitQuadIsItsColourExactly)
@@ -240,7 +152,7 @@ TEST(FloatReadback, LitSphereMatchesBlinnPhongUnderTheHeadlight)
         continue;
       }
       // Headlight: L = V = H = +z in view space.
-      const glm::dvec3 n = glm::normalize(toView * hit->Normal);
+      const glm::dvec3 n = glm::normalize(toView * glm::normalize(hit->Normal));
       const double nDotL = std::max(0.0, n.z);
       const glm::dvec3 expected = ka * colour + kd * nDotL * colour * light +
         ks * std::pow(nDotL, power) * specularColour * light;

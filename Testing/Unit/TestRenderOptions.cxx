@@ -99,9 +99,14 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--size width: 0 is out of range [1, 16384]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
     "--color: expected three numbers X,Y,Z, got '1,0'");
-  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette" }),
-    "--effect: unknown effect 'silhouette' (no effects are available in this build yet; see "
-    "--list-effects)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
+    "--effect: unknown effect 'glow' (valid: silhouette)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:mode=pixel" }),
+    "--effect silhouette:mode: 'pixel' (valid: fragment, vertex)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:exponent=-1" }),
+    "--effect silhouette:exponent: -1 is out of range [0, 10000]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:power=2" }),
+    "--effect silhouette: unknown parameter 'power' (valid: exponent, mode)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "depth-peeling:layers=3" }),
     "--pass depth-peeling: unknown parameter 'layers' (valid: peels, occlusion)");
   EXPECT_EQ(ErrorOf({ "--light", "spot:pos=1,2,3" }),

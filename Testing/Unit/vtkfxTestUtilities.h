@@ -13,7 +13,12 @@
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+
 #include <array>
+#include <string>
 
 namespace vtkfx
 {
@@ -41,6 +46,50 @@ inline vtkSmartPointer<vtkActor> NewSphereActor(int resolution, double r, double
   actor->GetProperty()->SetColor(r, g, b);
   return actor;
 }
+
+/// Collects VTK's messages while it lives (errors counted), instead of
+/// printing them.
+class MessageCapture : public vtkOutputWindow
+{
+public:
+  static MessageCapture* New();
+  vtkTypeMacro(MessageCapture, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_ERROR)
+    {
+      ++this->Errors;
+    }
+    this->Text += text ? text : "";
+    this->Text += "\n";
+  }
+  std::string Text;
+  int Errors = 0;
+};
+inline MessageCapture* MessageCapture::New()
+{
+  VTK_STANDARD_NEW_BODY(MessageCapture);
+}
+
+/// Installs a MessageCapture as VTK's output window for a scope.
+struct CapturedMessages
+{
+  vtkNew<MessageCapture> Capture;
+  vtkSmartPointer<vtkOutputWindow> Previous = vtkOutputWindow::GetInstance();
+  vtkLogger::Verbosity PreviousVerbosity = vtkLogger::GetCurrentVerbosityCutoff();
+  CapturedMessages()
+  {
+    vtkOutputWindow::SetInstance(this->Capture);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // expected errors stay quiet
+  }
+  ~CapturedMessages()
+  {
+    vtkOutputWindow::SetInstance(this->Previous);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_INFO);
+  }
+  const std::string& Text() const { return this->Capture->Text; }
+  int Errors() const { return this->Capture->Errors; }
+};
 
 /// RGBA8 of pixel (x, y) (GL convention, bottom-left origin).
 inline std::array<int, 4> Pixel(vtkRenderWindow* window, int x, int y)

@@ -1,0 +1,387 @@
+// The effect framework: VTK's shaders untouched without effects, composition
+// in order, rebuilds only when code changes, compile failures reported with
+// the actor drawn without its effects, the vtkfx mapper, edges (geometry
+// shader), lighting, and VTK's translucent passes.
+#include "vtkFXEffect.h"
+#include "vtkFXEffectStack.h"
+#include "vtkFXFloatCapturePass.h"
+#include "vtkFXPolyDataMapper.h"
+#include "vtkFXSilhouetteEffect.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkDualDepthPeelingPass.h>
+#include <vtkOrderIndependentTranslucentPass.h>
+#include <vtkPlaneSource.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <sstream>
+
+using namespace vtkfx::test;
+
+namespace
+{
+// A test effect that writes one line of GLSL before the lighting.
+class LineEffect : public vtkFXEffect
+{
+public:
+  static LineEffect* New();
+  vtkTypeMacro(LineEffect, vtkFXEffect);
+  const char* GetEffectName() const override { return this->Name.c_str(); }
+  void GetShaderCode(const vtkFXShaderCode::Context&, vtkFXShaderCode& code) override
+  {
+    code.FragmentPreLight += "  " + this->Line + "\n";
+  }
+  void SetUniforms(vtkShaderProgram*, const std::string&, vtkActor*) override {}
+  std::string Name = "line", Line;
+};
+vtkStandardNewMacro(LineEffect);
+
+vtkSmartPointer<LineEffect> NewLine(const std::string& name, const std::string& line)
+{
+  auto effect = vtkSmartPointer<LineEffect>::New();
+  effect->Name = name;
+  effect->Line = line;
+  return effect;
+}
+
+// Records the shader sources and the programs a mapper draws with.
+struct ShaderRecorder
+{
+  std::set<vtkShaderProgram*> Programs;
+  std::string VS, GS, FS;
+  vtkNew<vtkCallbackCommand> Callback;
+
+  explicit ShaderRecorder(vtkMapper* mapper)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* recorder = static_cast<ShaderRecorder*>(self);
+      auto* program = static_cast<vtkShaderProgram*>(data);
+      recorder->Programs.insert(program);
+      recorder->VS = program->GetVertexShader()->GetSource();
+      recorder->FS = program->GetFragmentShader()->GetSource();
+      recorder->GS = program->GetGeometryShader() ? program->GetGeometryShader()->GetSource() : "";
+    });
+    mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Callback);
+  }
+};
+
+// An unlit white quad (or lit sphere) over black, read back as floats.
+struct Scene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkFXFloatCapturePass> Capture;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+
+  explicit Scene(vtkPolyDataMapper* mapper = nullptr, bool sphere = false)
+  {
+    this->Mapper = mapper ? mapper : vtkPolyDataMapper::New();
+    if (!mapper)
+    {
+      this->Mapper->Delete();
+    }
+    if (sphere)
+    {
+      vtkNew<vtkSphereSource> source;
+      source->SetThetaResolution(24);
+      source->SetPhiResolution(24);
+      this->Mapper->SetInputConnection(source->GetOutputPort());
+    }
+    else
+    {
+      vtkNew<vtkPlaneSource> source;
+      this->Mapper->SetInputConnection(source->GetOutputPort());
+    }
+    this->Actor->SetMapper(this->Mapper);
+    this->Actor->GetProperty()->SetColor(1, 1, 1);
+    this->Actor->GetProperty()->SetLighting(sphere);
+    this->Capture->SetDelegatePass(this->Steps);
+    this->Renderer->SetPass(this->Capture);
+    this->Renderer->AddActor(this->Actor);
+    this->Window = NewWindow(this->Renderer, 32, 32);
+  }
+  ~Scene() { this->Window->Finalize(); }
+  float Red()
+  {
+    this->Window->Render();
+    float rgba[4];
+    this->Capture->GetPixel(16, 16, rgba);
+    return rgba[0];
+  }
+};
+}
+
+TEST(EffectFramework, WithoutEffectsTheShadersAreVTKsOwn)
+{
+  for (bool lit : { false, true })
+  {
+    for (bool edges : { false, true })
+    {
+      vtkNew<vtkRenderer> renderer;
+      auto actor = NewSphereActor(16, 1, 1, 1);
+      actor->GetProperty()->SetLighting(lit);
+      actor->GetProperty()->SetEdgeVisibility(edges);
+      renderer->AddActor(actor);
+      auto window = NewWindow(renderer, 32, 32);
+      ShaderRecorder shaders(actor->GetMapper());
+      window->Render();
+      const std::string vs = shaders.VS, gs = shaders.GS, fs = shaders.FS;
+      ASSERT_FALSE(fs.empty());
+      EXPECT_EQ(gs.empty(), !edges);
+
+      // an empty stack, then an effect that is off: VTK's shaders still
+      vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
+      window->Render();
+      EXPECT_EQ(shaders.VS, vs);
+      EXPECT_EQ(shaders.GS, gs);
+      EXPECT_EQ(shaders.FS, fs);
+      vtkNew<vtkFXSilhouetteEffect> silhouette;
+      silhouette->EnabledOff();
+      stack->AddEffect(silhouette);
+      window->Render();
+      EXPECT_EQ(shaders.FS, fs);
+
+      // on: the effect's code is there
+      silhouette->EnabledOn();
+      window->Render();
+      EXPECT_NE(shaders.FS.find("vtkfxSilhouetteOpacity(opacity"), std::string::npos);
+      EXPECT_NE(shaders.VS, vs);
+
+      // removed, detached: VTK's own again, character for character
+      stack->RemoveEffect(silhouette);
+      window->Render();
+      EXPECT_EQ(shaders.VS, vs);
+      EXPECT_EQ(shaders.GS, gs);
+      EXPECT_EQ(shaders.FS, fs);
+      vtkFXEffectStack::Detach(actor);
+      EXPECT_EQ(vtkFXEffectStack::Find(actor), nullptr);
+      window->Render();
+      EXPECT_EQ(shaders.FS, fs);
+      window->Finalize();
+    }
+  }
+}
+
+TEST(EffectFramework, ShadersCarryOnlyTheModeInUse)
+{
+  vtkNew<vtkRenderer> renderer;
+  auto actor = NewSphereActor(16, 1, 1, 1);
+  actor->GetProperty()->SetOpacity(0.5);
+  renderer->AddActor(actor);
+  auto window = NewWindow(renderer, 32, 32);
+  ShaderRecorder shaders(actor->GetMapper());
+  vtkNew<vtkFXSilhouetteEffect> silhouette;
+  vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+  window->Render();
+  EXPECT_NE(shaders.FS.find("opacity = vtkfxSilhouetteOpacity(opacity"), std::string::npos);
+  EXPECT_EQ(shaders.VS.find("alphaVSOutput"), std::string::npos);
+  silhouette->SetModeToVertex();
+  window->Render();
+  EXPECT_NE(shaders.VS.find("vtkfx0_alphaVSOutput = vtkfxSilhouetteOpacity"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("vtkfxSilhouetteOpacity(opacity"), std::string::npos);
+  window->Finalize();
+}
+
+TEST(EffectFramework, UniformChangesDoNotRecompileModeChangesRecompileOnce)
+{
+  vtkNew<vtkRenderer> renderer;
+  auto actor = NewSphereActor(16, 1, 1, 1);
+  actor->GetProperty()->SetOpacity(0.5);
+  renderer->AddActor(actor);
+  auto window = NewWindow(renderer, 32, 32);
+  ShaderRecorder shaders(actor->GetMapper());
+  vtkNew<vtkFXSilhouetteEffect> silhouette;
+  vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+  window->Render();
+  const size_t programs = shaders.Programs.size();
+  ASSERT_GE(programs, 1u);
+  const vtkMTimeType stage = vtkFXEffectStack::Find(actor)->GetShaderStageMTime();
+  for (double p : { 0.5, 2.0, 8.0, 64.0 })
+  {
+    silhouette->SetExponent(p);
+    window->Render();
+  }
+  EXPECT_EQ(shaders.Programs.size(), programs) << "a uniform must not recompile";
+  EXPECT_EQ(vtkFXEffectStack::Find(actor)->GetShaderStageMTime(), stage) << "nor rebuild";
+
+  silhouette->SetModeToVertex();
+  window->Render();
+  window->Render();
+  EXPECT_EQ(shaders.Programs.size(), programs + 1) << "a mode change compiles once";
+  silhouette->SetModeToFragment(); // back: the shader cache has it
+  window->Render();
+  EXPECT_EQ(shaders.Programs.size(), programs + 1);
+  window->Finalize();
+}
+
+TEST(EffectFramework, EffectsOnOnePointComposeInOrder)
+{
+  // alpha 0.4; "halve" then "add" gives 0.4, "add" then "halve" 0.3.
+  auto halve = NewLine("halve", "opacity = opacity * 0.5;");
+  auto add = NewLine("add", "opacity = opacity + 0.2;");
+  Scene scene;
+  scene.Actor->GetProperty()->SetOpacity(0.4);
+  vtkFXEffectStack* stack = vtkFXEffectStack::For(scene.Actor);
+  stack->AddEffect(halve);
+  stack->AddEffect(add);
+  EXPECT_NEAR(scene.Red(), 0.4, 1e-6);
+  stack->InsertEffect(0, add); // moves it first
+  ASSERT_EQ(stack->GetNumberOfEffects(), 2);
+  EXPECT_EQ(stack->GetEffect(0), add.Get());
+  EXPECT_NEAR(scene.Red(), 0.3, 1e-6);
+
+  // a colour effect and the opacity effects all take effect
+  auto tint = NewLine("tint", "diffuseColor = vec3(0.5, 0.0, 0.0);");
+  stack->AddEffect(tint);
+  EXPECT_NEAR(scene.Red(), 0.5 * 0.3, 1e-6);
+}
+
+TEST(EffectFramework, CompileFailureIsReportedAndTheActorDrawnWithoutEffects)
+{
+  Scene scene;
+  scene.Actor->GetProperty()->SetOpacity(0.4);
+  vtkFXEffectStack* stack = vtkFXEffectStack::For(scene.Actor);
+  stack->AddEffect(NewLine("halve", "opacity = opacity * 0.5;"));
+  stack->AddEffect(NewLine("broken", "opacity = undeclaredThing;"));
+  CapturedMessages messages;
+  const float red = scene.Red();
+  EXPECT_NEAR(red, 0.4, 1e-6) << "drawn without any effect";
+  EXPECT_EQ(messages.Errors(), 1) << messages.Text();
+  EXPECT_NE(messages.Text().find("effects [halve, broken]"), std::string::npos) << messages.Text();
+  EXPECT_NE(messages.Text().find("the fragment shader failed to compile"), std::string::npos);
+  EXPECT_NE(messages.Text().find("undeclaredThing"), std::string::npos) << "the GLSL log";
+  EXPECT_EQ(stack->GetNumberOfFailedConfigurations(), 1);
+  scene.Red(); // reported once, not on every frame
+  EXPECT_EQ(messages.Errors(), 1);
+
+  // fixing the stack brings the effects back
+  stack->RemoveEffect(stack->GetEffect(1));
+  EXPECT_NEAR(scene.Red(), 0.2, 1e-6);
+  EXPECT_EQ(messages.Errors(), 1);
+}
+
+TEST(EffectFramework, TheVtkfxMapperCarriesEffectsBeforeTheActorsOwn)
+{
+  vtkNew<vtkFXPolyDataMapper> mapper;
+  Scene scene(mapper);
+  scene.Actor->GetProperty()->SetOpacity(0.4);
+  mapper->GetEffects()->AddEffect(NewLine("halve", "opacity = opacity * 0.5;"));
+  EXPECT_NEAR(scene.Red(), 0.2, 1e-6);
+  // the actor's effects run after the mapper's
+  vtkFXEffectStack::For(scene.Actor)->AddEffect(NewLine("add", "opacity = opacity + 0.2;"));
+  EXPECT_NEAR(scene.Red(), 0.4, 1e-6);
+  std::ostringstream out;
+  mapper->Print(out);
+  EXPECT_NE(out.str().find("halve"), std::string::npos) << out.str();
+}
+
+TEST(EffectFramework, SilhouetteThroughTheVtkfxMapperEqualsTheStockMapper)
+{
+  auto render = [](bool fxMapper) {
+    vtkNew<vtkFXPolyDataMapper> mapper;
+    Scene scene(fxMapper ? mapper.Get() : nullptr, true);
+    scene.Actor->GetProperty()->SetOpacity(0.3);
+    scene.Actor->GetProperty()->LightingOff();
+    vtkNew<vtkFXSilhouetteEffect> silhouette;
+    silhouette->SetExponent(2);
+    (fxMapper ? mapper->GetEffects() : vtkFXEffectStack::For(scene.Actor))->AddEffect(silhouette);
+    scene.Window->Render();
+    return scene.Capture->GetRGBA();
+  };
+  const std::vector<float> stock = render(false), fx = render(true);
+  ASSERT_EQ(stock.size(), fx.size());
+  EXPECT_EQ(stock, fx);
+}
+
+TEST(EffectFramework, SilhouetteWorksLitWithEdgesAndInVTKsTranslucentPasses)
+{
+  for (const char* translucency : { "plain", "oit", "depth-peeling" })
+  {
+    for (bool edges : { false, true })
+    {
+      vtkNew<vtkRenderer> renderer;
+      renderer->SetBackground(1, 1, 1);
+      auto actor = NewSphereActor(48, 0.2, 0.4, 1.0);
+      actor->GetProperty()->SetOpacity(0.2);
+      actor->GetProperty()->SetEdgeVisibility(edges);
+      actor->GetProperty()->SetEdgeColor(0.2, 0.4, 1.0); // edges the surface's colour
+      renderer->AddActor(actor);
+      vtkNew<vtkRenderStepsPass> steps;
+      vtkSmartPointer<vtkRenderPass> pass;
+      if (std::string(translucency) == "oit")
+      {
+        auto oit = vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
+        oit->SetTranslucentPass(steps->GetTranslucentPass());
+        pass = oit;
+      }
+      else if (std::string(translucency) == "depth-peeling")
+      {
+        auto peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+        peeling->SetTranslucentPass(steps->GetTranslucentPass());
+        pass = peeling;
+      }
+      if (pass)
+      {
+        steps->SetTranslucentPass(pass);
+      }
+      renderer->SetPass(steps);
+      auto window = NewWindow(renderer, 96, 96);
+      CapturedMessages messages;
+      window->Render();
+      const auto centreBefore = Pixel(window, 48, 48);
+      vtkNew<vtkFXSilhouetteEffect> silhouette;
+      vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+      window->Render();
+      EXPECT_EQ(messages.Errors(), 0) << translucency << (edges ? " edges " : " ") << messages.Text();
+      // near the rim the surface is now much more opaque (less of the white
+      // background shows); at the centre (V.N ~ 1) almost nothing changes
+      const auto centre = Pixel(window, 48, 48);
+      vtkFXEffectStack::Find(actor)->GetEffect(0)->EnabledOff();
+      window->Render();
+      int rimX = 95; // the last pixel of row 48 that the sphere covers, one inside
+      while (rimX > 48 && Pixel(window, rimX, 48)[0] == 255)
+      {
+        --rimX;
+      }
+      rimX -= 1;
+      const auto rimWithout = Pixel(window, rimX, 48);
+      vtkFXEffectStack::Find(actor)->GetEffect(0)->EnabledOn();
+      window->Render();
+      const auto rimWith = Pixel(window, rimX, 48);
+      EXPECT_NEAR(centre[0], centreBefore[0], 3) << translucency;
+      EXPECT_LT(rimWith[0], rimWithout[0] - 40) << translucency << (edges ? " edges" : "");
+      window->Finalize();
+    }
+  }
+}
+
+TEST(EffectFramework, AttachingAndMisuse)
+{
+  EXPECT_EQ(vtkFXEffectStack::For(nullptr), nullptr);
+  vtkNew<vtkActor> actor;
+  vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
+  EXPECT_EQ(vtkFXEffectStack::For(actor), stack) << "one stack an actor";
+  CapturedMessages messages;
+  stack->AddEffect(nullptr);
+  EXPECT_EQ(messages.Errors(), 1);
+  EXPECT_NE(messages.Text().find("no effect given"), std::string::npos);
+  vtkNew<vtkFXSilhouetteEffect> effect;
+  stack->AddEffect(effect);
+  stack->AddEffect(effect); // once only
+  EXPECT_EQ(stack->GetNumberOfEffects(), 1);
+  EXPECT_EQ(stack->GetEffect(5), nullptr);
+  std::ostringstream out;
+  stack->Print(out);
+  EXPECT_NE(out.str().find("Effects (1, in composition order)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("silhouette"), std::string::npos);
+  EXPECT_NE(out.str().find("NumberOfFailedConfigurations: 0"), std::string::npos);
+}

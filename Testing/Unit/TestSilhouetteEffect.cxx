@@ -1,0 +1,395 @@
+// vtkFXSilhouetteEffect against its CPU model (GLM, double precision):
+// alpha' = min(1, alpha / |V.N|^p) at every covered pixel, in both modes,
+// under perspective and parallel projection, with non-uniform scaling, and at
+// the extremes. The actor is unlit white over black with back faces culled,
+// so a pixel's red channel is alpha' itself (one layer, alpha blending into a
+// float framebuffer).
+#include "vtkFXEffectStack.h"
+#include "vtkFXFloatCapturePass.h"
+#include "vtkFXSilhouetteEffect.h"
+#include "vtkfxReferenceModel.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkFloatArray.h>
+#include <vtkPlaneSource.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkTransform.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <iostream>
+#include <limits>
+
+using namespace vtkfx::test;
+
+namespace
+{
+// The book's formula, with the extremes resolved as the effect documents.
+double ModelAlpha(double alpha, double vDotN, double p, bool normalValid = true)
+{
+  if (!(alpha > 0))
+  {
+    return 0;
+  }
+  alpha = std::min(alpha, 1.0);
+  if (!normalValid || p == 0)
+  {
+    return alpha;
+  }
+  const double dp = std::pow(std::min(std::abs(vDotN), 1.0), p);
+  return dp <= alpha ? 1.0 : alpha / dp;
+}
+
+struct Scene
+{
+  int Width, Height;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkFXFloatCapturePass> Capture;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkFXSilhouetteEffect> Silhouette;
+  vtkSmartPointer<vtkPolyData> Mesh;
+
+  Scene(vtkPolyData* mesh, double opacity, int width = 96, int height = 80)
+    : Width(width)
+    , Height(height)
+    , Mesh(mesh)
+  {
+    this->Capture->SetDelegatePass(this->Steps);
+    this->Renderer->SetPass(this->Capture);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Mapper->SetInputData(mesh);
+    this->Actor->SetMapper(this->Mapper);
+    vtkProperty* property = this->Actor->GetProperty();
+    property->SetColor(1, 1, 1);
+    property->LightingOff();
+    property->SetOpacity(opacity);
+    property->BackfaceCullingOn(); // one layer: red = alpha'
+    this->Renderer->AddActor(this->Actor);
+    vtkFXEffectStack::For(this->Actor)->AddEffect(this->Silhouette);
+    this->Window = NewWindow(this->Renderer, width, height);
+  }
+  ~Scene() { this->Window->Finalize(); }
+
+  vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
+
+  void Render()
+  {
+    this->Renderer->ResetCameraClippingRange();
+    this->Window->Render();
+  }
+
+  glm::dmat4 Model()
+  {
+    vtkMatrix4x4* m = this->Actor->GetMatrix();
+    glm::dmat4 model;
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        model[c][r] = m->GetElement(r, c); // GLM is column-major
+      }
+    }
+    return model;
+  }
+
+  struct Stats
+  {
+    int Covered = 0, Mismatches = 0;
+    double Worst = 0, SumSquares = 0;
+    double Rms() const { return Covered ? std::sqrt(SumSquares / Covered) : 0; }
+  };
+
+  // Compares every pixel with `expected(hit, view-space normal, V)`.
+  Stats Compare(const std::function<double(const Hit&, const glm::dvec3&, const glm::dvec3&)>& expected,
+    double tolerance, bool expectAll = true)
+  {
+    const CameraModel camera(this->Camera(), this->Width, this->Height);
+    const glm::dmat4 model = this->Model();
+    Stats stats;
+    for (int y = 0; y < this->Height; ++y)
+    {
+      for (int x = 0; x < this->Width; ++x)
+      {
+        glm::dvec3 o, d;
+        camera.Ray(x, y, o, d);
+        float rgba[4];
+        this->Capture->GetPixel(x, y, rgba);
+        const std::optional<Hit> hit = Intersect(this->Mesh, o, d, model);
+        if (!hit)
+        {
+          // silhouette-edge pixel centres may be decided differently
+          stats.Mismatches += rgba[0] > 1e-7f ? 1 : 0;
+          continue;
+        }
+        const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
+        const double want = expected(*hit, n, camera.ToViewer(hit->Position));
+        const double error = std::abs(rgba[0] - want);
+        if (expectAll)
+        {
+          EXPECT_NEAR(rgba[0], want, tolerance) << "pixel " << x << "," << y;
+        }
+        stats.Worst = std::max(stats.Worst, error);
+        stats.SumSquares += error * error;
+        ++stats.Covered;
+      }
+    }
+    EXPECT_LE(stats.Mismatches, 4) << "pixel centres on a silhouette edge";
+    EXPECT_EQ(this->Capture->CountNonFiniteValues(), 0u) << "no NaN or Inf on screen";
+    return stats;
+  }
+};
+
+vtkSmartPointer<vtkPolyData> Sphere(int resolution, double radius = 0.5)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->SetRadius(radius);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+// A unit square at z = 0 facing +z, with every point normal set to `n`.
+vtkSmartPointer<vtkPolyData> QuadWithNormals(double nx, double ny, double nz)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 4);
+  plane->Update();
+  auto quad = vtkSmartPointer<vtkPolyData>::New();
+  quad->DeepCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetName("Normals");
+  for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+  {
+    normals->InsertNextTuple3(nx, ny, nz);
+  }
+  quad->GetPointData()->SetNormals(normals);
+  return quad;
+}
+
+const double Tolerance = 1e-4; // float32 interpolation; the target is 1e-3
+}
+
+TEST(SilhouetteEffect, FragmentModeMatchesTheModelUnderPerspective)
+{
+  Scene scene(Sphere(48), 0.3);
+  scene.Camera()->SetPosition(0.3, 0.4, 2.2); // off-axis: V varies across the sphere
+  scene.Render();
+  const auto stats = scene.Compare(
+    [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+      return ModelAlpha(0.3, glm::dot(v, n), 1.0);
+    },
+    Tolerance);
+  EXPECT_GT(stats.Covered, 1500);
+  std::cout << "fragment mode, perspective: " << stats.Covered << " pixels, worst "
+            << stats.Worst << "\n";
+}
+
+TEST(SilhouetteEffect, ParallelProjectionUsesTheViewDirection)
+{
+  Scene scene(Sphere(48), 0.25);
+  scene.Silhouette->SetExponent(1.5);
+  scene.Camera()->ParallelProjectionOn();
+  scene.Camera()->SetParallelScale(0.6);
+  scene.Camera()->SetPosition(0.0, 0.0, 3.0);
+  scene.Render();
+  const auto stats = scene.Compare(
+    [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+      EXPECT_EQ(v, glm::dvec3(0, 0, 1));
+      return ModelAlpha(0.25, glm::dot(v, n), 1.5);
+    },
+    Tolerance);
+  EXPECT_GT(stats.Covered, 2000);
+
+  // The direction to the camera position would be a different, wrong model.
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dvec3 eye(0.0, 0.0, 3.0);
+  auto wrong = [&](const Hit& hit, const glm::dvec3& n, const glm::dvec3&) {
+    const glm::dvec3 toEye = glm::normalize(glm::dmat3(camera.View) * (eye - hit.Position));
+    return ModelAlpha(0.25, glm::dot(toEye, n), 1.5);
+  };
+  EXPECT_GT(scene.Compare(wrong, 0, false).Worst, 0.02);
+}
+
+TEST(SilhouetteEffect, NormalsUseTheInverseTransposeUnderNonUniformScaling)
+{
+  Scene scene(Sphere(48), 0.3);
+  scene.Actor->SetScale(1.0, 2.2, 0.5); // an ellipsoid
+  scene.Actor->RotateZ(30);
+  scene.Actor->RotateX(20);
+  scene.Renderer->ResetCamera();
+  scene.Render();
+  const auto stats = scene.Compare(
+    [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+      return ModelAlpha(0.3, glm::dot(v, n), 1.0);
+    },
+    Tolerance);
+  EXPECT_GT(stats.Covered, 600);
+
+  // Transforming normals with the plain model matrix is visibly wrong here.
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dmat4 model = scene.Model();
+  auto plainModel = [&](const Hit& hit, const glm::dvec3&, const glm::dvec3& v) {
+    const glm::dvec3 n = glm::normalize(glm::dmat3(camera.View * model) * hit.Normal);
+    return ModelAlpha(0.3, glm::dot(v, n), 1.0);
+  };
+  EXPECT_GT(scene.Compare(plainModel, 0, false).Worst, 0.05);
+}
+
+TEST(SilhouetteEffect, VertexModeInterpolatesPerVertexOpacity)
+{
+  const auto mesh = Sphere(16);
+  Scene scene(mesh, 0.3);
+  scene.Silhouette->SetModeToVertex();
+  scene.Camera()->SetPosition(0.2, 0.3, 2.0);
+  scene.Render();
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dmat4 model = scene.Model();
+  // alpha' at each vertex from its own normal and view direction, then
+  // interpolated with the hit's barycentric weights.
+  auto vertexAlpha = [&](vtkIdType id) {
+    double p[3], n[3];
+    mesh->GetPoint(id, p);
+    mesh->GetPointData()->GetNormals()->GetTuple(id, n);
+    const glm::dvec3 world(model * glm::dvec4(p[0], p[1], p[2], 1));
+    Hit at{ world, glm::dvec3(n[0], n[1], n[2]), glm::dvec3(1, 0, 0) };
+    return ModelAlpha(
+      0.3, glm::dot(camera.ToViewer(world), ViewNormal(at, model, camera.View)), 1.0);
+  };
+  double worstAgainstFragment = 0;
+  const auto stats = scene.Compare(
+    [&](const Hit& hit, const glm::dvec3& n, const glm::dvec3& v) {
+      // find the hit's triangle again: the one whose barycentrics reproduce the point
+      double closest = 1e300, value = 0;
+      for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+      {
+        vtkIdType npts;
+        const vtkIdType* ids;
+        mesh->GetCellPoints(cell, npts, ids);
+        glm::dvec3 q(0.0);
+        double pts[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          mesh->GetPoint(ids[k], pts[k]);
+          q += hit.Barycentric[k] * glm::dvec3(model * glm::dvec4(pts[k][0], pts[k][1], pts[k][2], 1));
+        }
+        const double distance = glm::length(q - hit.Position);
+        if (distance < closest)
+        {
+          closest = distance;
+          value = hit.Barycentric[0] * vertexAlpha(ids[0]) +
+            hit.Barycentric[1] * vertexAlpha(ids[1]) + hit.Barycentric[2] * vertexAlpha(ids[2]);
+        }
+      }
+      worstAgainstFragment =
+        std::max(worstAgainstFragment, std::abs(value - ModelAlpha(0.3, glm::dot(v, n), 1.0)));
+      return value;
+    },
+    Tolerance);
+  EXPECT_GT(stats.Covered, 1000);
+  // On a 16x16 sphere per-vertex opacity is visibly coarser than per-fragment.
+  EXPECT_GT(worstAgainstFragment, 0.05);
+  std::cout << "vertex mode on 16x16: worst difference from per-fragment " << worstAgainstFragment
+            << "\n";
+}
+
+TEST(SilhouetteEffect, ExponentZeroLeavesTheOpacity)
+{
+  Scene scene(Sphere(32), 0.35);
+  scene.Silhouette->SetExponent(0);
+  scene.Render();
+  scene.Compare([](const Hit&, const glm::dvec3&, const glm::dvec3&) { return 0.35; }, 1e-6);
+}
+
+TEST(SilhouetteEffect, LargeExponentsStayFinite)
+{
+  for (double p : { 64.0, 10000.0 })
+  {
+    Scene scene(Sphere(48), 0.3);
+    scene.Silhouette->SetExponent(p);
+    scene.Render();
+    scene.Compare(
+      [p](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+        return ModelAlpha(0.3, glm::dot(v, n), p);
+      },
+      p > 100 ? 2e-3 : Tolerance); // |V.N|^1e4 amplifies float32's 1e-7 in V.N 1e4 times
+  }
+}
+
+TEST(SilhouetteEffect, GrazingExactlyGivesFullOpacity)
+{
+  // Normals perpendicular to the view direction: V.N = 0 exactly.
+  Scene scene(QuadWithNormals(1, 0, 0), 0.4);
+  scene.Actor->GetProperty()->BackfaceCullingOff();
+  scene.Camera()->ParallelProjectionOn();
+  scene.Renderer->ResetCamera();
+  scene.Render();
+  scene.Compare([](const Hit&, const glm::dvec3&, const glm::dvec3&) { return 1.0; }, 1e-6);
+}
+
+TEST(SilhouetteEffect, ZeroOpacityStaysZeroEvenAtGrazing)
+{
+  // 0 / 0 must not become NaN: nothing is drawn at all.
+  Scene scene(QuadWithNormals(1, 0, 0), 0.0);
+  scene.Actor->GetProperty()->BackfaceCullingOff();
+  scene.Camera()->ParallelProjectionOn();
+  scene.Renderer->ResetCamera();
+  scene.Render();
+  scene.Compare([](const Hit&, const glm::dvec3&, const glm::dvec3&) { return 0.0; }, 1e-7);
+}
+
+TEST(SilhouetteEffect, FullOpacityStaysOne)
+{
+  Scene scene(Sphere(32), 1.0);
+  scene.Render();
+  scene.Compare([](const Hit&, const glm::dvec3&, const glm::dvec3&) { return 1.0; }, 1e-6);
+}
+
+TEST(SilhouetteEffect, ZeroAndNaNNormalsLeaveTheOpacity)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double n : { 0.0, nan })
+  {
+    Scene scene(QuadWithNormals(n, n, n), 0.4);
+    scene.Actor->GetProperty()->BackfaceCullingOff();
+    scene.Render();
+    scene.Compare([](const Hit&, const glm::dvec3&, const glm::dvec3&) { return 0.4; }, 1e-6);
+  }
+}
+
+TEST(SilhouetteEffect, TinyAndHugeCoordinates)
+{
+  for (double radius : { 1e-6, 1e6 })
+  {
+    Scene scene(Sphere(48, radius), 0.3);
+    scene.Renderer->ResetCamera();
+    scene.Render();
+    const auto stats = scene.Compare(
+      [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+        return ModelAlpha(0.3, glm::dot(v, n), 1.0);
+      },
+      Tolerance);
+    EXPECT_GT(stats.Covered, 1000) << "radius " << radius;
+  }
+}
+
+TEST(SilhouetteEffect, PrintSelfReportsEveryParameter)
+{
+  vtkNew<vtkFXSilhouetteEffect> effect;
+  effect->SetExponent(2.5);
+  effect->SetModeToVertex();
+  std::ostringstream out;
+  effect->Print(out);
+  EXPECT_NE(out.str().find("Exponent: 2.5"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("Mode: vertex"), std::string::npos);
+  EXPECT_NE(out.str().find("Enabled: On"), std::string::npos);
+  effect->SetExponent(-3); // clamped to [0, 10000]
+  EXPECT_EQ(effect->GetExponent(), 0.0);
+  effect->SetExponent(1e9);
+  EXPECT_EQ(effect->GetExponent(), 10000.0);
+}

@@ -1,0 +1,154 @@
+// CPU reference models for float-readback tests (GLM, double precision):
+// the camera rebuilt from the scene's parameters, and rays through pixel
+// centres intersected with the very triangles the mapper draws.
+#ifndef vtkfxReferenceModel_h
+#define vtkfxReferenceModel_h
+
+#include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <optional>
+
+namespace vtkfx
+{
+namespace test
+{
+/// The camera as the scene defines it: view and projection built by GLM from
+/// the camera's position, focal point, view-up, view angle (or parallel
+/// scale) and clipping range.
+struct CameraModel
+{
+  glm::dmat4 View, Projection;
+  glm::dvec4 Viewport;
+  bool Parallel = false;
+
+  CameraModel(vtkCamera* camera, int width, int height)
+  {
+    const double* p = camera->GetPosition();
+    const double* f = camera->GetFocalPoint();
+    const double* u = camera->GetViewUp();
+    const double* range = camera->GetClippingRange();
+    const double aspect = static_cast<double>(width) / height;
+    this->View = glm::lookAt(glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]),
+      glm::dvec3(u[0], u[1], u[2]));
+    this->Parallel = camera->GetParallelProjection() != 0;
+    if (this->Parallel)
+    {
+      const double s = camera->GetParallelScale();
+      this->Projection = glm::ortho(-s * aspect, s * aspect, -s, s, range[0], range[1]);
+    }
+    else
+    {
+      this->Projection =
+        glm::perspective(glm::radians(camera->GetViewAngle()), aspect, range[0], range[1]);
+    }
+    this->Viewport = glm::dvec4(0, 0, width, height);
+  }
+
+  /// World-space ray through the centre of pixel (x, y).
+  void Ray(int x, int y, glm::dvec3& origin, glm::dvec3& direction) const
+  {
+    const glm::dvec3 nearPoint = glm::unProject(
+      glm::dvec3(x + 0.5, y + 0.5, 0.0), this->View, this->Projection, this->Viewport);
+    const glm::dvec3 farPoint = glm::unProject(
+      glm::dvec3(x + 0.5, y + 0.5, 1.0), this->View, this->Projection, this->Viewport);
+    origin = nearPoint;
+    direction = glm::normalize(farPoint - nearPoint);
+  }
+
+  double WindowDepth(const glm::dvec3& world) const
+  {
+    const glm::dvec4 clip = this->Projection * this->View * glm::dvec4(world, 1.0);
+    return 0.5 * clip.z / clip.w + 0.5;
+  }
+
+  /// Unit direction to the viewer in view space at a world position: towards
+  /// the eye under perspective, +z under parallel projection.
+  glm::dvec3 ToViewer(const glm::dvec3& world) const
+  {
+    if (this->Parallel)
+    {
+      return glm::dvec3(0, 0, 1);
+    }
+    return -glm::normalize(glm::dvec3(this->View * glm::dvec4(world, 1.0)));
+  }
+};
+
+struct Hit
+{
+  glm::dvec3 Position;    ///< world space
+  glm::dvec3 Normal;      ///< model-space normal interpolated from the vertex normals (not normalized)
+  glm::dvec3 Barycentric; ///< weights of the triangle's three points
+};
+
+/// Nearest hit (Moller-Trumbore) of a world-space ray with the mesh placed by
+/// `model`, with the model-space vertex normals interpolated barycentrically:
+/// what GL's perspective-correct interpolation computes for a varying.
+inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d,
+  const glm::dmat4& model = glm::dmat4(1.0))
+{
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  double best = 1e300;
+  std::optional<Hit> hit;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  auto point = [&](vtkIdType id) {
+    double x[3];
+    mesh->GetPoint(id, x);
+    return glm::dvec3(model * glm::dvec4(x[0], x[1], x[2], 1.0));
+  };
+  auto normal = [&](vtkIdType id) {
+    double n[3] = { 0, 0, 0 };
+    if (normals)
+    {
+      normals->GetTuple(id, n);
+    }
+    return glm::dvec3(n[0], n[1], n[2]);
+  };
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    mesh->GetCellPoints(cell, npts, ids);
+    for (vtkIdType k = 1; k + 1 < npts; ++k) // fan, as the mapper triangulates
+    {
+      const glm::dvec3 a = point(ids[0]), b = point(ids[k]), c = point(ids[k + 1]);
+      const glm::dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
+      const double det = glm::dot(e1, pv);
+      if (std::abs(det) < 1e-300)
+      {
+        continue;
+      }
+      const glm::dvec3 tv = o - a;
+      const double u = glm::dot(tv, pv) / det;
+      const glm::dvec3 qv = glm::cross(tv, e1);
+      const double v = glm::dot(d, qv) / det;
+      const double t = glm::dot(e2, qv) / det;
+      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best)
+      {
+        continue;
+      }
+      best = t;
+      const glm::dvec3 w(1 - u - v, u, v);
+      hit = Hit{ o + t * d, w.x * normal(ids[0]) + w.y * normal(ids[k]) + w.z * normal(ids[k + 1]),
+        w };
+    }
+  }
+  return hit;
+}
+
+/// View-space unit normal of a hit: the interpolated model-space normal
+/// through the inverse transpose of the model-view matrix.
+inline glm::dvec3 ViewNormal(const Hit& hit, const glm::dmat4& model, const glm::dmat4& view)
+{
+  const glm::dmat3 modelView(view * model);
+  return glm::normalize(glm::transpose(glm::inverse(modelView)) * hit.Normal);
+}
+}
+}
+
+#endif
