@@ -11,6 +11,8 @@
 // cad_part.vtp            a stepped shaft with a flange and a hexagonal nut,
 //                         normals split at 30 degrees: sharp creases
 // trefoil_tube.vtp        a tube around a trefoil knot: a smooth closed body
+// jellyfish.vtp           a jellyfish-like isosurface (bell and tentacles):
+//                         the translucent silhouette scene
 //
 // Every file is a closed, outward-facing surface; --check verifies that too.
 #include <vtkAppendPolyData.h>
@@ -25,6 +27,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkRotationalExtrusionFilter.h>
 #include <vtkSmartPointer.h>
 #include <vtkTransform.h>
@@ -234,6 +237,58 @@ vtkSmartPointer<vtkPolyData> TrefoilTube()
   return tube;
 }
 
+// A jellyfish-like body: the isosurface 0.5 of a synthetic density made of a
+// bell (a thick spherical cap) and six wavy tentacles hanging from its rim,
+// decimated to keep the file small. The translucent silhouette scene.
+vtkSmartPointer<vtkPolyData> Jellyfish()
+{
+  const int nx = 56, ny = 56, nz = 64;
+  vtkNew<vtkImageData> grid;
+  grid->SetDimensions(nx, ny, nz);
+  grid->SetOrigin(-1.1, -1.1, -1.7);
+  grid->SetSpacing(2.2 / (nx - 1), 2.2 / (ny - 1), 2.6 / (nz - 1));
+  vtkNew<vtkDoubleArray> density;
+  density->SetName("density");
+  density->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * nz);
+  for (vtkIdType i = 0; i < density->GetNumberOfTuples(); ++i)
+  {
+    double p[3];
+    grid->GetPoint(i, p);
+    // bell: a shell of radius 0.7 around (0, 0, -0.2), upper part only
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + (p[2] + 0.2) * (p[2] + 0.2));
+    const double upper = 1.0 / (1.0 + std::exp(-(p[2] + 0.15) / 0.04));
+    double value = upper * std::exp(-std::pow((r - 0.62) / 0.13, 2));
+    // tentacles: wavy lines below the rim, thinning downwards
+    for (int k = 0; k < 6; ++k)
+    {
+      const double a = 2.0 * M_PI * k / 6.0;
+      const double cx = 0.42 * std::cos(a) + 0.07 * std::sin(5.0 * p[2] + k);
+      const double cy = 0.42 * std::sin(a) + 0.07 * std::cos(4.0 * p[2] + 2.0 * k);
+      const double d2 = (p[0] - cx) * (p[0] - cx) + (p[1] - cy) * (p[1] - cy);
+      const double width = 0.05 * (1.0 + 0.4 * (p[2] + 1.5));
+      const double along = p[2] < -0.05 && p[2] > -1.5 ? 1.0 : 0.0;
+      value = std::max(value, along * std::exp(-d2 / (width * width)));
+    }
+    density->SetValue(i, value);
+  }
+  grid->GetPointData()->SetScalars(density);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(grid);
+  contour->SetValue(0, 0.5);
+  contour->ComputeNormalsOff();
+  contour->ComputeScalarsOff();
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputConnection(contour->GetOutputPort());
+  decimate->SetTargetReduction(0.6);
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(decimate->GetOutputPort());
+  normals->SplittingOff(); // smooth: the silhouette effect needs continuous normals
+  normals->ConsistencyOn();
+  normals->AutoOrientNormalsOn();
+  normals->Update();
+  return normals->GetOutput();
+}
+
 // Closed and outward: no boundary or non-manifold edges, and a positive
 // volume by the divergence theorem (sum of p0 . (p1 x p2) / 6).
 bool ClosedAndOutward(vtkPolyData* input, std::string& why)
@@ -283,6 +338,7 @@ const std::map<std::string, std::function<vtkSmartPointer<vtkPolyData>()>>& Data
     { "nested_isosurfaces.vtp", NestedIsosurfaces },
     { "cad_part.vtp", CadPart },
     { "trefoil_tube.vtp", TrefoilTube },
+    { "jellyfish.vtp", Jellyfish },
   };
   return sets;
 }

@@ -26,6 +26,7 @@ set(vtkfx_examples
   CadPartEdges
   FloatReadback
   HeadlessSphere
+  SilhouetteJellyfish
   TranslucentIsosurfaces)
 foreach(example IN LISTS vtkfx_examples)
   add_executable(${example} ${example}.cxx)
