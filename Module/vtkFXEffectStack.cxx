@@ -356,12 +356,19 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   const bool normalVarying = merged.RequireNormal && context.PointNormals;
   const bool positionVarying = merged.RequireView || (merged.RequireNormal && !context.PointNormals);
+  // Lit shaders already interpolate the view-space position and normal: reuse them.
+  const bool vtkPosition =
+    Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
+  const bool vtkNormal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
+    Has(fs, "in vec3 normalVCVSOutput;");
+  const std::string positionName = vtkPosition ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
+  const std::string normalName = vtkNormal ? "normalVCVSOutput" : "vtkfxNormalVCVSOutput";
   std::vector<vtkFXShaderCode::Varying> varyings = merged.Varyings;
-  if (normalVarying)
+  if (normalVarying && !vtkNormal)
   {
     varyings.push_back({ "vec3", "vtkfxNormalVC" });
   }
-  if (positionVarying)
+  if (positionVarying && !vtkPosition)
   {
     varyings.push_back({ "vec4", "vtkfxPositionVC" });
   }
@@ -374,15 +381,17 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   // Vertex shader.
   std::ostringstream vdec, vimpl;
   vdec << "// vtkfx: " << names.str() << "\n";
-  if (positionVarying || merged.RequireView)
+  const bool vertexPosition =
+    (positionVarying && !vtkPosition) || (merged.RequireView && merged.RequireVertexValues);
+  if (vertexPosition)
   {
     vdec << Declare(vs, "uniform mat4 MCVCMatrix;");
   }
-  if (merged.RequireView)
+  if (merged.RequireView && merged.RequireVertexValues)
   {
     vdec << Declare(vs, "uniform int cameraParallel;");
   }
-  if (normalVarying)
+  if (normalVarying && !vtkNormal)
   {
     vdec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
   }
@@ -392,28 +401,27 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   vdec << functions << merged.VertexDeclarations;
   vimpl << "  // vtkfx: " << names.str() << "\n";
-  if (positionVarying || merged.RequireView)
+  if (vertexPosition)
   {
-    vimpl << "  vec4 vtkfxPosVC = MCVCMatrix * vertexMC;\n";
+    vimpl << (vtkPosition ? "  vec4 vtkfxPosVC = vertexVCVSOutput;\n"
+                          : "  vec4 vtkfxPosVC = MCVCMatrix * vertexMC;\n");
   }
-  if (positionVarying)
+  if (positionVarying && !vtkPosition)
   {
     vimpl << "  vtkfxPositionVCVSOutput = vtkfxPosVC;\n";
   }
-  if (merged.RequireNormal)
+  if (normalVarying && !vtkNormal)
   {
-    if (normalVarying)
-    {
-      vimpl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n"
-               "  vec3 vtkfxN = vtkfxNormalVCVSOutput;\n"
-               "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
-    }
-    else
-    {
-      vimpl << "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n  bool vtkfxHasN = false; // no point normals\n";
-    }
+    vimpl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n";
   }
-  if (merged.RequireView)
+  if (merged.RequireNormal && merged.RequireVertexValues)
+  {
+    vimpl << (normalVarying ? "  vec3 vtkfxN = " + normalName + ";\n"
+                              "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
+                            : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
+                              "  bool vtkfxHasN = false; // no point normals\n");
+  }
+  if (merged.RequireView && merged.RequireVertexValues)
   {
     // under parallel projection the viewer is along +z, not at the camera position
     vimpl << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -vtkfxPosVC.xyz;\n"
@@ -436,20 +444,22 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   if (merged.RequireNormal && !context.PointNormals)
   {
     // derivatives only in uniform control flow, before any discard
-    fflow << "  vec3 vtkfxFdx = dFdx(vtkfxPositionVCVSOutput.xyz);\n"
-             "  vec3 vtkfxFdy = dFdy(vtkfxPositionVCVSOutput.xyz);\n";
+    fflow << "  vec3 vtkfxFdx = dFdx(" << positionName << ".xyz);\n"
+          << "  vec3 vtkfxFdy = dFdy(" << positionName << ".xyz);\n";
   }
   fpre << "  // vtkfx: " << names.str() << "\n";
   if (merged.RequireNormal)
   {
-    fpre << (normalVarying ? "  vec3 vtkfxN = vtkfxNormalVCVSOutput;\n"
-                           : "  vec3 vtkfxN = cross(vtkfxFdx, vtkfxFdy); // face normal\n")
-         << "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
+    fpre << (normalVarying ? "  vec3 vtkfxNRaw = " + normalName + ";\n"
+                           : std::string("  vec3 vtkfxNRaw = cross(vtkfxFdx, vtkfxFdy); // face normal\n"))
+         << "  vec3 vtkfxN = vtkfxNRaw;\n"
+            "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
   }
   if (merged.RequireView)
   {
-    fpre << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0)"
-            " : -vtkfxPositionVCVSOutput.xyz;\n"
+    fpre << "  vec3 vtkfxVRaw = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -" << positionName
+         << ".xyz;\n"
+            "  vec3 vtkfxV = vtkfxVRaw;\n"
             "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
   }
   fpre << merged.FragmentPreLight;

@@ -22,6 +22,7 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->FragmentPostLight += other.FragmentPostLight;
   this->RequireNormal = this->RequireNormal || other.RequireNormal;
   this->RequireView = this->RequireView || other.RequireView;
+  this->RequireVertexValues = this->RequireVertexValues || other.RequireVertexValues;
   this->Varyings.insert(this->Varyings.end(), other.Varyings.begin(), other.Varyings.end());
   this->Functions.insert(other.Functions.begin(), other.Functions.end());
 }

@@ -9,8 +9,9 @@
  * need (RequireNormal, RequireView): in the fragment shader `vec3 vtkfxN`
  * (unit view-space normal, bool `vtkfxHasN` false where the normal is zero,
  * infinite or NaN) and `vec3 vtkfxV` (unit direction to the viewer in view
- * space, bool `vtkfxHasV`); in the vertex shader the same names for the
- * vertex.
+ * space, bool `vtkfxHasV`), and the same before normalization, `vtkfxNRaw`
+ * and `vtkfxVRaw` (what an effect uses goes in; the compiler drops the rest); in the vertex shader, with RequireVertexValues,
+ * the same names for the vertex.
  *
  * Not a vtkObject: a plain value filled during a shader build.
  *
@@ -53,6 +54,8 @@ public:
   /// Shared values the stack computes once (see the class description).
   bool RequireNormal = false;
   bool RequireView = false;
+  /// The vertex shader needs them too (not only as interpolated varyings).
+  bool RequireVertexValues = false;
   ///@}
 
   /// A value computed in the vertex shader and interpolated: write

@@ -40,6 +40,7 @@ void vtkFXSilhouetteEffect::GetShaderCode(
   const std::string vDotN = "(vtkfxHasN && vtkfxHasV ? dot(vtkfxV, vtkfxN) : 1.0)";
   if (this->Mode == Vertex && context.PointNormals)
   {
+    code.RequireVertexValues = true;
     code.VertexDeclarations +=
       "uniform float " + p + "exponent;\n" + "uniform float opacityUniform;\n";
     code.AddVarying("float", p + "alpha");
@@ -48,8 +49,10 @@ void vtkFXSilhouetteEffect::GetShaderCode(
     code.FragmentPreLight += "  opacity = " + p + "alphaVSOutput; // silhouette, per vertex\n";
     return;
   }
-  code.FragmentPreLight +=
-    "  opacity = vtkfxSilhouetteOpacity(opacity, " + vDotN + ", " + p + "exponent);\n";
+  // Per fragment only the angle matters: one inverse square root for both vectors.
+  code.FragmentPreLight += "  {\n    float c = vtkfxAbsCosine(vtkfxVRaw, vtkfxNRaw);\n"
+                           "    opacity = vtkfxSilhouetteOpacity(opacity, c < 0.0 ? 1.0 : c, " +
+    p + "exponent);\n  }\n";
 }
 
 //------------------------------------------------------------------------------

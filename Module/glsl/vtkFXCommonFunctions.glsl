@@ -1,15 +1,28 @@
 // vtkfx: helpers every effect's shader code may use (emitted once a shader).
 
 // Normalizes v in place; false (v unchanged) when v is zero, infinite or NaN,
-// where GLSL's normalize is undefined. Dividing by the largest component
-// first keeps dot(v, v) finite for lengths up to the float range.
+// where GLSL's normalize is undefined. Lengths from about 1e-18 to 1e18 are
+// normalized (dot(v, v) stays a normal float).
 bool vtkfxSafeNormalize(inout vec3 v)
 {
-  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-  if (!(m > 0.0) || isinf(m))
+  float l2 = dot(v, v);
+  if (!(l2 > 1e-36) || isinf(l2))
   {
     return false;
   }
-  v = normalize(v / m);
+  v *= inversesqrt(l2);
   return true;
+}
+
+// |cos| of the angle between a and b, |a.b| / (|a| |b|), clamped to [0, 1];
+// -1 when either is zero, infinite or NaN. One inverse square root, for
+// effects that need only the angle (cheaper than normalizing both).
+float vtkfxAbsCosine(vec3 a, vec3 b)
+{
+  float l2 = dot(a, a) * dot(b, b);
+  if (!(l2 > 1e-36) || isinf(l2))
+  {
+    return -1.0;
+  }
+  return min(abs(dot(a, b)) * inversesqrt(l2), 1.0);
 }

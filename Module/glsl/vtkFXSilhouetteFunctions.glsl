@@ -14,6 +14,7 @@ float vtkfxSilhouetteOpacity(float alpha, float vDotN, float p)
   }
   float a = min(alpha, 1.0);
   float d = min(abs(vDotN), 1.0);
-  float dp = (p == 0.0) ? 1.0 : pow(d, p);
+  // p = 1 (the physical model) skips pow: p is a uniform, so the branch is coherent
+  float dp = (p == 1.0) ? d : ((p == 0.0) ? 1.0 : pow(d, p));
   return (dp <= a) ? 1.0 : a / dp;
 }

@@ -3,7 +3,7 @@
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(COMMAND "${BENCH}" --output-dir "${OUT}" --benchmark_filter=/10k
-  --benchmark_min_time=0.01 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+  --benchmark_min_time=0.01 --benchmark_repetitions=1 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "vtkfx-bench failed (${rc}):\n${log}")
 endif()

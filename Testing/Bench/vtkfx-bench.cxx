@@ -27,7 +27,9 @@ public:
     benchmark::ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
     {
-      if (run.run_type == Run::RT_Iteration && !run.error_occurred)
+      // the median of the repetitions when there are several, else the run
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if ((median || run.run_type == Run::RT_Iteration) && !run.error_occurred)
       {
         this->Times[run.run_name.function_name] = run.GetAdjustedRealTime(); // without /real_time
       }
@@ -52,9 +54,12 @@ int main(int argc, char* argv[])
       args.push_back(argv[i]);
     }
   }
-  // Half a second a case unless told otherwise (--benchmark_min_time).
+  // Unless told otherwise: half a second a case, the median of three
+  // repetitions (this machine is shared, single runs are noisy).
   static char defaultMinTime[] = "--benchmark_min_time=0.5";
-  args.insert(args.begin() + 1, defaultMinTime);
+  static char defaultRepetitions[] = "--benchmark_repetitions=3";
+  static char defaultAggregates[] = "--benchmark_report_aggregates_only=true";
+  args.insert(args.begin() + 1, { defaultMinTime, defaultRepetitions, defaultAggregates });
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data()))
@@ -64,6 +69,10 @@ int main(int argc, char* argv[])
 
   vtkfx::bench::Bench bench(512, 512);
   std::vector<vtkfx::bench::Case> cases = vtkfx::bench::BaselineCases();
+  for (const vtkfx::bench::Case& c : vtkfx::bench::SilhouetteCases())
+  {
+    cases.push_back(c);
+  }
   for (vtkfx::bench::Case& c : cases)
   {
     benchmark::RegisterBenchmark(c.Name().c_str(),

@@ -1,10 +1,15 @@
 #include "vtkfxBenchScenes.h"
 
+#include "vtkFXEffectStack.h"
+#include "vtkFXFloatCapturePass.h"
 #include "vtkFXOffscreenRenderWindow.h"
+#include "vtkFXSilhouetteEffect.h"
 #include "vtkfxImageCompare.h" // the error against the reference
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkNew.h>
 #include <vtkOrderIndependentTranslucentPass.h>
@@ -41,7 +46,10 @@ std::string Count(int n)
 
 std::string Case::Name() const
 {
-  return this->Scene + "/" + this->Method + "/" + Count(this->Triangles);
+  const std::string size = this->Resolution > 0
+    ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
+    : Count(this->Triangles);
+  return this->Scene + "/" + this->Method + "/" + size;
 }
 
 std::vector<Case> BaselineCases()
@@ -66,6 +74,35 @@ std::vector<Case> BaselineCases()
     peeling.Method = "VTK dual depth peeling (8 peels)";
     peeling.Peels = 8;
     cases.push_back(peeling);
+  }
+  return cases;
+}
+
+std::vector<Case> SilhouetteCases()
+{
+  std::vector<Case> cases;
+  for (int resolution : { 20, 100, 300, 1000 })
+  {
+    for (bool lit : { false, true })
+    {
+    Case plain;
+    plain.Lit = lit;
+    plain.Scene = lit ? "silhouette sphere, lit" : "silhouette sphere";
+    plain.Method = plain.Baseline = "plain VTK translucent";
+    plain.Resolution = resolution;
+    plain.Triangles = 2 * resolution * (resolution - 2);
+    plain.Opacity = 0.3;
+    plain.Approximate = true; // the error of leaving the effect out
+    cases.push_back(plain);
+    Case fragment = plain;
+    fragment.Method = "silhouette fragment";
+    fragment.Effect = "silhouette-fragment";
+    cases.push_back(fragment);
+    Case vertex = plain;
+    vertex.Method = "silhouette vertex";
+    vertex.Effect = "silhouette-vertex";
+    cases.push_back(vertex);
+    }
   }
   return cases;
 }
@@ -96,6 +133,18 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   if (found != this->Renderers.end())
   {
     return found->second;
+  }
+  if (c.Resolution > 0)
+  {
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    this->AddSilhouetteScene(c, renderer);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkOrderIndependentTranslucentPass> oit; // VTK's default translucency
+    oit->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(oit);
+    renderer->SetPass(steps);
+    this->Renderers[key] = renderer;
+    return renderer;
   }
   std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[c.Triangles];
   if (meshes.empty())
@@ -154,6 +203,99 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   return renderer;
 }
 
+void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-c.Resolution];
+  if (meshes.empty())
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(0.5);
+    sphere->SetThetaResolution(c.Resolution);
+    sphere->SetPhiResolution(c.Resolution);
+    sphere->Update();
+    meshes.push_back(sphere->GetOutput());
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(meshes[0]);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(1, 1, 1);
+  actor->GetProperty()->SetOpacity(c.Opacity);
+  actor->GetProperty()->SetLighting(c.Lit);
+  actor->GetProperty()->SetSpecular(c.Lit ? 0.4 : 0.0);
+  actor->GetProperty()->BackfaceCullingOn(); // one layer: red (unlit) or alpha is alpha'
+  if (!c.Effect.empty())
+  {
+    vtkNew<vtkFXSilhouetteEffect> silhouette;
+    silhouette->SetMode(c.Effect == "silhouette-vertex" ? vtkFXSilhouetteEffect::Vertex
+                                                        : vtkFXSilhouetteEffect::Fragment);
+    vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+  }
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  renderer->ResetCamera();
+}
+
+void Bench::MeasureSilhouetteError(Case& c)
+{
+  // Float readback of alpha' (plain alpha blending into a float target)...
+  vtkNew<vtkRenderer> renderer;
+  this->AddSilhouetteScene(c, renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFXFloatCapturePass> capture;
+  capture->SetDelegatePass(steps);
+  renderer->SetPass(capture);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(renderer);
+  this->Window->Render();
+
+  // ...against the exact alpha' of the true sphere (radius 0.5 at the origin),
+  // in double precision, over the pixels both cover.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double* eye = camera->GetPosition();
+  vtkNew<vtkMatrix4x4> view;
+  view->DeepCopy(camera->GetViewTransformMatrix());
+  double sum = 0, worst = 0;
+  int covered = 0;
+  for (int y = 0; y < this->Height; ++y)
+  {
+    for (int x = 0; x < this->Width; ++x)
+    {
+      float rgba[4];
+      capture->GetPixel(x, y, rgba);
+      // unlit white over black: red is alpha'; lit: the framebuffer alpha is
+      // (background alpha 0, alpha blended with ONE, ONE_MINUS_SRC_ALPHA)
+      const float measured = c.Lit ? rgba[3] : rgba[0];
+      // the ray from the eye through the pixel centre, in world coordinates
+      renderer->SetDisplayPoint(x + 0.5, y + 0.5, 0.0);
+      renderer->DisplayToWorld();
+      const double* w = renderer->GetWorldPoint();
+      double d[3] = { w[0] / w[3] - eye[0], w[1] / w[3] - eye[1], w[2] / w[3] - eye[2] };
+      vtkMath::Normalize(d);
+      // |eye + t d| = 0.5
+      const double b = vtkMath::Dot(eye, d), cc = vtkMath::Dot(eye, eye) - 0.25;
+      const double disc = b * b - cc;
+      if (disc < 0 || measured <= 0.0f)
+      {
+        continue;
+      }
+      const double t = -b - std::sqrt(disc);
+      double n[3] = { eye[0] + t * d[0], eye[1] + t * d[1], eye[2] + t * d[2] };
+      vtkMath::Normalize(n); // the sphere's normal; V = -d: V.N in any frame
+      const double vDotN = std::abs(vtkMath::Dot(n, d));
+      const double exact = std::min(1.0, c.Opacity / vDotN);
+      const double error = std::abs(measured - exact);
+      sum += error * error;
+      worst = std::max(worst, error);
+      ++covered;
+    }
+  }
+  c.ErrorRms = covered ? std::sqrt(sum / covered) * 255.0 : -1;
+  c.ErrorMax = worst * 255.0;
+  renderer->ReleaseGraphicsResources(this->Window);
+  this->Window->GetRenderers()->RemoveAllItems();
+}
+
 void Bench::Run(Case& c, benchmark::State& state)
 {
   vtkRenderer* renderer = this->RendererFor(c);
@@ -167,7 +309,7 @@ void Bench::Run(Case& c, benchmark::State& state)
     glFinish(); // llvmpipe queues the work: wait for the frame
   }
   c.ActualTriangles = 0;
-  for (const auto& mesh : this->Meshes[c.Triangles])
+  for (const auto& mesh : this->Meshes[c.Resolution > 0 ? -c.Resolution : c.Triangles])
   {
     c.ActualTriangles += static_cast<int>(mesh->GetNumberOfPolys());
   }
@@ -190,6 +332,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
   {
     if (!c.Approximate)
     {
+      continue;
+    }
+    if (c.Resolution > 0)
+    {
+      this->MeasureSilhouetteError(c);
       continue;
     }
     // The exact reference: dual depth peeling until no fragment is left.

@@ -31,6 +31,9 @@ struct Case
   double Opacity = 1.0;
   int Peels = 0;         ///< > 0: VTK's dual depth peeling with this many peels
   bool Approximate = false; ///< measure its error against the exact reference
+  std::string Effect;    ///< "", "silhouette-fragment" or "silhouette-vertex"
+  int Resolution = 0;    ///< silhouette scene: the sphere's theta and phi resolution
+  bool Lit = false;      ///< silhouette scene: VTK's headlight on (error read from alpha)
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
@@ -42,6 +45,12 @@ struct Case
 /// The foundation's rows: plain VTK, opaque and translucent (VTK's default
 /// order-independent translucency and its dual depth peeling), 10k to 1M.
 std::vector<Case> BaselineCases();
+
+/// Silhouette enhancement: one translucent sphere (opacity 0.3, unlit, back
+/// faces culled) tessellated from 20x20 to 1000x1000, without the effect
+/// (plain VTK), per fragment and per vertex; errors against the exact
+/// alpha' of the true sphere.
+std::vector<Case> SilhouetteCases();
 
 /// Renders the cases in one headless window; caches meshes and renderers.
 class Bench
@@ -56,6 +65,8 @@ public:
 private:
   vtkRenderer* RendererFor(const Case& c);
   std::vector<unsigned char> Capture(const Case& c);
+  void MeasureSilhouetteError(Case& c);
+  void AddSilhouetteScene(const Case& c, vtkRenderer* renderer);
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name

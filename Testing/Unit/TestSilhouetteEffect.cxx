@@ -105,7 +105,7 @@ struct Scene
 
   // Compares every pixel with `expected(hit, view-space normal, V)`.
   Stats Compare(const std::function<double(const Hit&, const glm::dvec3&, const glm::dvec3&)>& expected,
-    double tolerance, bool expectAll = true)
+    double tolerance, bool expectAll = true, int channel = 0)
   {
     const CameraModel camera(this->Camera(), this->Width, this->Height);
     const glm::dmat4 model = this->Model();
@@ -122,15 +122,15 @@ struct Scene
         if (!hit)
         {
           // silhouette-edge pixel centres may be decided differently
-          stats.Mismatches += rgba[0] > 1e-7f ? 1 : 0;
+          stats.Mismatches += rgba[channel] > 1e-7f ? 1 : 0;
           continue;
         }
         const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
         const double want = expected(*hit, n, camera.ToViewer(hit->Position));
-        const double error = std::abs(rgba[0] - want);
+        const double error = std::abs(rgba[channel] - want);
         if (expectAll)
         {
-          EXPECT_NEAR(rgba[0], want, tolerance) << "pixel " << x << "," << y;
+          EXPECT_NEAR(rgba[channel], want, tolerance) << "pixel " << x << "," << y;
         }
         stats.Worst = std::max(stats.Worst, error);
         stats.SumSquares += error * error;
@@ -188,6 +188,27 @@ TEST(SilhouetteEffect, FragmentModeMatchesTheModelUnderPerspective)
   EXPECT_GT(stats.Covered, 1500);
   std::cout << "fragment mode, perspective: " << stats.Covered << " pixels, worst "
             << stats.Worst << "\n";
+}
+
+TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
+{
+  // Lit, the framebuffer's alpha is alpha' (background alpha 0; blending
+  // keeps src alpha + dst alpha (1 - src alpha)), whatever the lit colour.
+  for (int mode : { vtkFXSilhouetteEffect::Fragment, vtkFXSilhouetteEffect::Vertex })
+  {
+    Scene scene(Sphere(mode == vtkFXSilhouetteEffect::Vertex ? 96 : 48), 0.3);
+    scene.Actor->GetProperty()->LightingOn();
+    scene.Actor->GetProperty()->SetSpecular(0.5);
+    scene.Silhouette->SetMode(mode);
+    scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+    scene.Render();
+    scene.Compare(
+      [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
+        return ModelAlpha(0.3, glm::dot(v, n), 1.0);
+      },
+      mode == vtkFXSilhouetteEffect::Vertex ? 0.05 : Tolerance, // vertex: interpolated at the rim
+      true, 3);
+  }
 }
 
 TEST(SilhouetteEffect, ParallelProjectionUsesTheViewDirection)
