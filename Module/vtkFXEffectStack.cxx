@@ -370,7 +370,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   if (positionVarying && !vtkPosition)
   {
-    varyings.push_back({ "vec4", "vtkfxPositionVC" });
+    varyings.push_back({ "vec3", "vtkfxPositionVC" }); // w is 1: three floats to interpolate
   }
   std::string functions = std::string(vtkFXCommonFunctions) + "\n";
   for (const auto& function : merged.Functions)
@@ -408,7 +408,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   if (positionVarying && !vtkPosition)
   {
-    vimpl << "  vtkfxPositionVCVSOutput = vtkfxPosVC;\n";
+    vimpl << "  vtkfxPositionVCVSOutput = vtkfxPosVC.xyz;\n";
   }
   if (normalVarying && !vtkNormal)
   {

@@ -544,7 +544,8 @@ Actors (repeatable, one actor each):
                               klein:resolution=64
   --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
   --ambient X   --diffuse X   --specular X   --specular-power X
-  --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects)
+  --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):
+                              silhouette[:exponent=1,mode=fragment|vertex]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
   --size W,H (512,512)   --background R,G,B (0,0,0)

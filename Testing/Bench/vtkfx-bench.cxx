@@ -12,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib> // setenv
 #include <iostream>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ public:
 
 int main(int argc, char* argv[])
 {
+  // One llvmpipe rasterizer thread: with two cores and a shared machine, the
+  // default (a thread a core, beside the main thread) made ratios swing by 3x
+  // between runs; single-threaded they repeat within a few percent. Set
+  // LP_NUM_THREADS yourself to measure otherwise.
+  setenv("LP_NUM_THREADS", "1", 0);
   std::string outputDir = ".";
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i)

@@ -97,7 +97,8 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(error ? "ms per frame" : "triangles");
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure == Measure::Time); // two decades
+  // times span decades; so do errors (0 is drawn at the 0.001 floor)
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure != Measure::Ratio);
   const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
     { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
   std::vector<vtkSmartPointer<vtkTable>> tables;
@@ -110,8 +111,11 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
     y->SetName(name.c_str());
     for (const Case* c : series[name])
     {
-      const double value =
-        error ? c->ErrorRms : ratio ? Ratio(*c, cases) : c->MillisecondsPerFrame;
+      double value = error ? c->ErrorRms : ratio ? Ratio(*c, cases) : c->MillisecondsPerFrame;
+      if (error && value >= 0)
+      {
+        value = std::max(value, 1e-3);
+      }
       if (value >= 0 && c->MillisecondsPerFrame > 0)
       {
         x->InsertNextValue(error ? c->MillisecondsPerFrame : c->ActualTriangles);
@@ -137,7 +141,7 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
       points->SetMarkerSize(8);
     }
   }
-  if (measure != Measure::Time)
+  if (measure == Measure::Ratio)
   {
     // from 0, so that the baseline rows (ratio 1, error 0) show
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
@@ -199,7 +203,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     Plot(cases, dir + "/ratio.png", "Frame time as a ratio to plain VTK, same scene", "ratio",
       Measure::Ratio) &&
     Plot(cases, dir + "/speed_accuracy.png", "Error against the exact reference vs frame time",
-      "error RMS (8-bit levels)", Measure::Error);
+      "error RMS (8-bit levels, 0 drawn at 0.001)", Measure::Error);
 }
 }
 }

@@ -301,8 +301,13 @@ void Bench::Run(Case& c, benchmark::State& state)
   vtkRenderer* renderer = this->RendererFor(c);
   this->Window->GetRenderers()->RemoveAllItems();
   this->Window->AddRenderer(renderer);
-  this->Window->Render(); // builds the shaders and buffers outside the timing
-  glFinish();
+  // Outside the timing: build the shaders and buffers, and let llvmpipe touch
+  // every page of them (the first frames of a large mesh are slower).
+  for (int warmup = 0; warmup < 3; ++warmup)
+  {
+    this->Window->Render();
+    glFinish();
+  }
   for (auto _ : state)
   {
     this->Window->Render();
@@ -314,6 +319,12 @@ void Bench::Run(Case& c, benchmark::State& state)
     c.ActualTriangles += static_cast<int>(mesh->GetNumberOfPolys());
   }
   state.counters["triangles"] = c.ActualTriangles;
+  // Free this case's buffers before the next case: with the renderers of
+  // earlier cases holding their (large) buffers, frame times of later cases
+  // swung by 3x on the 2-core machine.
+  renderer->ReleaseGraphicsResources(this->Window);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Renderers.erase(c.Name());
 }
 
 std::vector<unsigned char> Bench::Capture(const Case& c)
