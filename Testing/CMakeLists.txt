@@ -17,7 +17,7 @@ add_executable(vtkfx-unit-tests
   Unit/TestRenderOptions.cxx
   Unit/TestSilhouetteEffect.cxx)
 target_compile_definitions(vtkfx-unit-tests PRIVATE
-  VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}")
+  VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-unit-tests PRIVATE
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore

@@ -14,6 +14,7 @@
 #include <vtkPlaneSource.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkTransform.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
@@ -209,6 +210,63 @@ TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
       mode == vtkFXSilhouetteEffect::Vertex ? 0.05 : Tolerance, // vertex: interpolated at the rim
       true, 3);
   }
+}
+
+TEST(SilhouetteEffect, RealLookingMeshAtSampledPixels)
+{
+  // Data/jellyfish.vtp: a decimated isosurface with tentacles, not closed-form.
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(VTKFX_DATA_DIR "/jellyfish.vtp");
+  reader->Update();
+  Scene scene(reader->GetOutput(), 0.2, 120, 120);
+  scene.Camera()->SetPosition(0, -4, 1.2);
+  scene.Camera()->SetFocalPoint(0, 0, -0.5);
+  scene.Camera()->SetViewUp(0, 0, 1);
+  scene.Renderer->ResetCamera();
+  scene.Render();
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dmat4 model = scene.Model();
+  int checked = 0;
+  for (int y = 1; y < scene.Height; y += 3)
+  {
+    for (int x = 1; x < scene.Width; x += 3)
+    {
+      glm::dvec3 o, d;
+      camera.Ray(x, y, o, d);
+      const std::optional<Hit> hit = Intersect(scene.Mesh, o, d, model);
+      float rgba[4];
+      scene.Capture->GetPixel(x, y, rgba);
+      if (!hit)
+      {
+        continue;
+      }
+      // Behind the nearest front face other front faces may blend in (the
+      // tentacles cross the bell): only pixels with a single front layer
+      // compare exactly, so count layers along the ray.
+      int frontLayers = 0;
+      glm::dvec3 from = o;
+      for (std::optional<Hit> h = hit; h; h = Intersect(scene.Mesh, from, d, model))
+      {
+        frontLayers += glm::dot(glm::dmat3(camera.View * model) * h->Normal, glm::dmat3(camera.View) * d) < 0 ? 1 : 0;
+        from = h->Position + 1e-9 * d;
+        if (frontLayers > 1)
+        {
+          break;
+        }
+      }
+      if (frontLayers != 1)
+      {
+        continue;
+      }
+      const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
+      EXPECT_NEAR(rgba[0], ModelAlpha(0.2, glm::dot(camera.ToViewer(hit->Position), n), 1.0),
+        Tolerance)
+        << "pixel " << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 150);
+  EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
 }
 
 TEST(SilhouetteEffect, ParallelProjectionUsesTheViewDirection)
