@@ -134,18 +134,37 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     return found->second;
   }
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
   if (c.Resolution > 0)
   {
-    auto renderer = vtkSmartPointer<vtkRenderer>::New();
     this->AddSilhouetteScene(c, renderer);
-    vtkNew<vtkRenderStepsPass> steps;
+  }
+  else
+  {
+    this->AddNestedSpheres(c, renderer);
+  }
+  vtkNew<vtkRenderStepsPass> steps;
+  if (c.Peels > 0)
+  {
+    vtkNew<vtkDualDepthPeelingPass> peeling;
+    peeling->SetTranslucentPass(steps->GetTranslucentPass());
+    peeling->SetMaximumNumberOfPeels(c.Peels);
+    peeling->SetOcclusionRatio(0.0);
+    steps->SetTranslucentPass(peeling);
+  }
+  else
+  {
     vtkNew<vtkOrderIndependentTranslucentPass> oit; // VTK's default translucency
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
-    renderer->SetPass(steps);
-    this->Renderers[key] = renderer;
-    return renderer;
   }
+  renderer->SetPass(steps);
+  this->Renderers[key] = renderer;
+  return renderer;
+}
+
+void Bench::AddNestedSpheres(const Case& c, vtkRenderer* renderer)
+{
   std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[c.Triangles];
   if (meshes.empty())
   {
@@ -167,7 +186,6 @@ vtkRenderer* Bench::RendererFor(const Case& c)
       meshes.push_back(sphere->GetOutput());
     }
   }
-  auto renderer = vtkSmartPointer<vtkRenderer>::New();
   for (size_t i = 0; i < meshes.size(); ++i)
   {
     vtkNew<vtkPolyDataMapper> mapper;
@@ -183,24 +201,6 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   renderer->SetBackground(1, 1, 1);
   renderer->GetActiveCamera()->Elevation(20);
   renderer->ResetCamera();
-  vtkNew<vtkRenderStepsPass> steps;
-  if (c.Peels > 0)
-  {
-    vtkNew<vtkDualDepthPeelingPass> peeling;
-    peeling->SetTranslucentPass(steps->GetTranslucentPass());
-    peeling->SetMaximumNumberOfPeels(c.Peels);
-    peeling->SetOcclusionRatio(0.0);
-    steps->SetTranslucentPass(peeling);
-  }
-  else
-  {
-    vtkNew<vtkOrderIndependentTranslucentPass> oit; // VTK's default translucency
-    oit->SetTranslucentPass(steps->GetTranslucentPass());
-    steps->SetTranslucentPass(oit);
-  }
-  renderer->SetPass(steps);
-  this->Renderers[key] = renderer;
-  return renderer;
 }
 
 void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)

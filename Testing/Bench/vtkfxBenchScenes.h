@@ -67,6 +67,7 @@ private:
   std::vector<unsigned char> Capture(const Case& c);
   void MeasureSilhouetteError(Case& c);
   void AddSilhouetteScene(const Case& c, vtkRenderer* renderer);
+  void AddNestedSpheres(const Case& c, vtkRenderer* renderer);
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name
