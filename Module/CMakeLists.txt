@@ -3,6 +3,7 @@ set(classes
   vtkFXEffectStack
   vtkFXFloatCapturePass
   vtkFXOffscreenRenderWindow
+  vtkFXOrderIndependentPass
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect)

@@ -115,7 +115,34 @@ void CheckPass(const NamedParameters& pass)
     }
     return;
   }
-  throw UsageError("--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling)");
+  if (pass.Name == "oit")
+  {
+    pass.CheckKeys({ "method", "weight", "peels" }, "--pass oit");
+    if (const std::string* v = pass.Find("method"))
+    {
+      const std::vector<std::string> methods = { "additive", "multiplicative", "book", "weighted",
+        "peeling" };
+      if (std::find(methods.begin(), methods.end(), *v) == methods.end())
+      {
+        throw UsageError("--pass oit:method: '" + *v + "' (valid: " + Join(methods) + ")");
+      }
+    }
+    if (const std::string* v = pass.Find("weight"))
+    {
+      const int w = ParseInteger(*v, "--pass oit:weight", 0, 10);
+      if (w != 0 && w < 7)
+      {
+        throw UsageError("--pass oit:weight: " + *v + " (valid: 0 for w = 1, or 7, 8, 9, 10: "
+          "the equations of McGuire and Bavoil 2013)");
+      }
+    }
+    if (const std::string* v = pass.Find("peels"))
+    {
+      ParseInteger(*v, "--pass oit:peels", 1, 10000);
+    }
+    return;
+  }
+  throw UsageError("--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling, oit)");
 }
 
 void CheckEffect(const NamedParameters& effect)
@@ -548,6 +575,8 @@ Actors (repeatable, one actor each):
                               silhouette[:exponent=1,mode=fragment|vertex]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
+                              oit[:method=additive|multiplicative|book|weighted|peeling,
+                                  weight=0|7|8|9|10,peels=16]
   --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection

@@ -4,6 +4,7 @@
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
 #include "vtkFXOffscreenRenderWindow.h" // the headless window
+#include "vtkFXOrderIndependentPass.h"  // --pass oit
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -308,6 +309,10 @@ std::string ListEffects()
          "  depth-peeling    VTK's dual depth peeling for the translucent step\n"
          "    peels=N        maximum number of peels, 1..1000 (default 4)\n"
          "    occlusion=R    stop when fewer than R of the pixels change, 0..1 (default 0)\n"
+         "  oit              vtkfx's order-independent translucency\n"
+         "    method=additive|multiplicative|book|weighted|peeling (default weighted)\n"
+         "    weight=0|7|8|9|10  weighted: McGuire-Bavoil equation, 0 for w = 1 (default 7)\n"
+         "    peels=N        peeling: maximum number of peels, 1..10000 (default 16)\n"
          "  (without --pass, translucent geometry goes through VTK's default\n"
          "   vtkOrderIndependentTranslucentPass)\n";
   return out.str();
@@ -467,6 +472,25 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
       peeling->SetMaximumNumberOfPeels(static_cast<int>(Number(pass, "peels", 4)));
       peeling->SetOcclusionRatio(Number(pass, "occlusion", 0.0));
       translucent = peeling;
+    }
+  }
+  for (const NamedParameters& pass : options.Passes)
+  {
+    if (pass.Name == "oit")
+    {
+      auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
+      const std::string* method = pass.Find("method");
+      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Peeling; ++m)
+      {
+        if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
+        {
+          oit->SetMethod(m);
+        }
+      }
+      oit->SetWeightFunction(static_cast<int>(Number(pass, "weight", 7)));
+      oit->SetNumberOfPeels(static_cast<int>(Number(pass, "peels", 16)));
+      oit->SetTranslucentPass(steps->GetTranslucentPass());
+      translucent = oit;
     }
   }
   if (!translucent)

@@ -1,0 +1,144 @@
+/**
+ * @class   vtkFXOrderIndependentPass
+ * @brief   Order-independent translucency for the translucent step of a
+ *          renderer: the book's blending (chapter 8), weighted blended OIT,
+ *          or VTK's dual depth peeling.
+ *
+ * Install it the way VTK installs its own translucent passes:
+ *
+ * @code
+ * vtkNew<vtkRenderStepsPass> steps;
+ * vtkNew<vtkFXOrderIndependentPass> oit;
+ * oit->SetMethodToWeighted();
+ * oit->SetTranslucentPass(steps->GetTranslucentPass());
+ * steps->SetTranslucentPass(oit);
+ * renderer->SetPass(steps);
+ * @endcode
+ *
+ * Methods (SetMethod):
+ * - Additive (chapter 8, "Blend SrcAlpha One"): result = background +
+ *   sum(alpha C). Order independent; brightens, never attenuates.
+ * - Multiplicative ("Blend Zero OneMinusSrcAlpha"): result = background x
+ *   prod(1 - alpha). Attenuation only: the fragments' colours are not used.
+ * - Book: the two passes of chapter 8, the multiplicative attenuation of the
+ *   background by every fragment, then the additive colour: background x
+ *   prod(1 - alpha) + sum(alpha C), the order-independent approximation of
+ *   alpha blending that is good for small alpha.
+ * - Weighted: weighted blended OIT (McGuire and Bavoil, "Weighted Blended
+ *   Order-Independent Transparency", JCGT 2(2) 2013): the weighted average
+ *   of the fragments' colours, over the background attenuated by
+ *   prod(1 - alpha). WeightFunction selects the paper's equation 7, 8, 9 or
+ *   10, or 0 for w = 1 (VTK's own vtkOrderIndependentTranslucentPass).
+ *   Accumulation targets are 32-bit float, so weights cannot overflow half
+ *   floats.
+ * - Peeling: VTK's vtkDualDepthPeelingPass with NumberOfPeels peels: exact up
+ *   to the peel count, the baseline to beat.
+ *
+ * For every method translucent fragments are depth-tested against the opaque
+ * geometry (they do not write depth), the framebuffer's alpha ends as
+ * 1 - (1 - alpha_before) prod(1 - alpha), opaque actors are untouched, and a
+ * frame without translucent geometry costs nothing extra.
+ *
+ * @sa vtkOrderIndependentTranslucentPass vtkDualDepthPeelingPass vtkRenderStepsPass
+ */
+#ifndef vtkFXOrderIndependentPass_h
+#define vtkFXOrderIndependentPass_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+class vtkDualDepthPeelingPass;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+
+class VTKFXEFFECTS_EXPORT vtkFXOrderIndependentPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkFXOrderIndependentPass* New();
+  vtkTypeMacro(vtkFXOrderIndependentPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    Additive = 0,
+    Multiplicative = 1,
+    Book = 2,
+    Weighted = 3,
+    Peeling = 4
+  };
+
+  ///@{
+  /// The method. Default: Weighted.
+  virtual void SetMethod(int method);
+  vtkGetMacro(Method, int);
+  void SetMethodToAdditive() { this->SetMethod(Additive); }
+  void SetMethodToMultiplicative() { this->SetMethod(Multiplicative); }
+  void SetMethodToBook() { this->SetMethod(Book); }
+  void SetMethodToWeighted() { this->SetMethod(Weighted); }
+  void SetMethodToPeeling() { this->SetMethod(Peeling); }
+  static const char* GetMethodAsString(int method);
+  ///@}
+
+  ///@{
+  /**
+   * Weighted method: the weight function, an equation number of McGuire and
+   * Bavoil (7, 8, 9 or 10), or 0 for w = 1. Default: 7.
+   */
+  virtual void SetWeightFunction(int function);
+  vtkGetMacro(WeightFunction, int);
+  ///@}
+
+  ///@{
+  /// Peeling method: the maximum number of peels, in [1, 10000]. Default: 16.
+  vtkSetClampMacro(NumberOfPeels, int, 1, 10000);
+  vtkGetMacro(NumberOfPeels, int);
+  ///@}
+
+  ///@{
+  /// The delegate that renders the translucent geometry (usually the
+  /// vtkRenderStepsPass's own translucent pass).
+  virtual void SetTranslucentPass(vtkRenderPass* pass);
+  vtkGetObjectMacro(TranslucentPass, vtkRenderPass);
+  ///@}
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
+
+protected:
+  vtkFXOrderIndependentPass();
+  ~vtkFXOrderIndependentPass() override;
+
+private:
+  vtkFXOrderIndependentPass(const vtkFXOrderIndependentPass&) = delete;
+  void operator=(const vtkFXOrderIndependentPass&) = delete;
+
+  void RenderBlended(const vtkRenderState* s);
+  void RenderWeighted(const vtkRenderState* s);
+  void RenderPeeling(const vtkRenderState* s);
+
+  int Method = Weighted;
+  int WeightFunction = 7;
+  int NumberOfPeels = 16;
+  vtkRenderPass* TranslucentPass = nullptr;
+  vtkTimeStamp CodeTime;      // the weighted shader code changed
+  bool InWeightedStep = false; // the shader hooks apply only while accumulating
+  double ClippingRange[2] = { 0.1, 1000.0 };
+  bool ParallelProjection = false;
+
+  vtkDualDepthPeelingPass* PeelingPass = nullptr;
+  vtkOpenGLFramebufferObject* Framebuffer = nullptr;
+  vtkTextureObject* AccumulationTexture = nullptr;
+  vtkTextureObject* WeightTexture = nullptr;
+  vtkTextureObject* DepthTexture = nullptr;
+  vtkOpenGLQuadHelper* FinalQuad = nullptr;
+};
+
+#endif
