@@ -14,6 +14,7 @@ add_executable(vtkfx-unit-tests
   Unit/TestFloatReadback.cxx
   Unit/TestImageCompare.cxx
   Unit/TestOffscreenRenderWindow.cxx
+  Unit/TestOrderIndependentPass.cxx
   Unit/TestRenderOptions.cxx
   Unit/TestSilhouetteEffect.cxx)
 target_compile_definitions(vtkfx-unit-tests PRIVATE

@@ -1,0 +1,378 @@
+// vtkFXOrderIndependentPass against CPU models (double precision) of layers
+// of translucent quads seen head-on: the exactly sorted composite, and each
+// method's own formula. Float readback, so the comparisons are on values.
+#include "vtkFXFloatCapturePass.h"
+#include "vtkFXOrderIndependentPass.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkCamera.h>
+#include <vtkPlaneSource.h>
+#include <vtkRenderStepsPass.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+using namespace vtkfx::test;
+
+namespace
+{
+struct Layer
+{
+  double Z;          // world z of the quad (the camera looks down -z)
+  double Colour[3];
+  double Alpha;
+};
+
+using Rgb = std::array<double, 3>;
+
+// Front (largest z) to back.
+std::vector<Layer> Sorted(std::vector<Layer> layers)
+{
+  std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) { return a.Z > b.Z; });
+  return layers;
+}
+
+Rgb Exact(const std::vector<Layer>& layers, const Rgb& bg)
+{
+  Rgb c{ 0, 0, 0 };
+  double through = 1;
+  for (const Layer& l : Sorted(layers))
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      c[i] += through * l.Alpha * l.Colour[i];
+    }
+    through *= 1 - l.Alpha;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    c[i] += through * bg[i];
+  }
+  return c;
+}
+
+double Transmittance(const std::vector<Layer>& layers)
+{
+  double t = 1;
+  for (const Layer& l : layers)
+  {
+    t *= 1 - l.Alpha;
+  }
+  return t;
+}
+
+// The paper's weights (McGuire and Bavoil 2013, eq. 7-10) times alpha.
+double Weight(int function, double alpha, double z, double d)
+{
+  const double a = std::abs(z);
+  auto clampw = [](double w) { return std::max(1e-2, std::min(3e3, w)); };
+  switch (function)
+  {
+    case 7:
+      return alpha * clampw(10.0 / (1e-5 + std::pow(a / 5, 2) + std::pow(a / 200, 6)));
+    case 8:
+      return alpha * clampw(10.0 / (1e-5 + std::pow(a / 10, 3) + std::pow(a / 200, 6)));
+    case 9:
+      return alpha * clampw(0.03 / (1e-5 + std::pow(a / 200, 4)));
+    case 10:
+      return alpha * std::max(1e-2, 3e3 * std::pow(1 - d, 3));
+    default:
+      return 1.0;
+  }
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkFXOrderIndependentPass> OIT;
+  vtkNew<vtkFXFloatCapturePass> Capture;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  std::vector<Layer> Layers;
+  Rgb Background{ 0.2, 0.3, 0.4 };
+  double CameraZ = 10;
+
+  explicit Scene(const std::vector<Layer>& layers, int size = 16)
+    : Layers(layers)
+  {
+    for (const Layer& l : layers)
+    {
+      vtkNew<vtkPlaneSource> plane; // 4x4 quads, far larger than the view
+      plane->SetOrigin(-2, -2, l.Z);
+      plane->SetPoint1(2, -2, l.Z);
+      plane->SetPoint2(-2, 2, l.Z);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(plane->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(l.Colour[0], l.Colour[1], l.Colour[2]);
+      actor->GetProperty()->SetOpacity(l.Alpha);
+      actor->GetProperty()->LightingOff();
+      this->Renderer->AddActor(actor);
+    }
+    this->Renderer->SetBackground(this->Background.data());
+    this->Renderer->SetBackgroundAlpha(0.0);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(0.5);
+    camera->SetPosition(0, 0, this->CameraZ);
+    camera->SetFocalPoint(0, 0, 0);
+    this->OIT->SetTranslucentPass(this->Steps->GetTranslucentPass());
+    this->Steps->SetTranslucentPass(this->OIT);
+    this->Capture->SetDelegatePass(this->Steps);
+    this->Renderer->SetPass(this->Capture);
+    this->Window = NewWindow(this->Renderer, size, size);
+  }
+  ~Scene() { this->Window->Finalize(); }
+
+  std::array<float, 4> Render(int x = -1, int y = -1)
+  {
+    camera()->SetClippingRange(0.5, 100.0); // fixed: the weights depend on it
+    this->Window->Render();
+    const int w = this->Capture->GetCaptureWidth();
+    std::array<float, 4> rgba{};
+    this->Capture->GetPixel(x < 0 ? w / 2 : x, y < 0 ? w / 2 : y, rgba.data());
+    return rgba;
+  }
+  vtkCamera* camera() { return this->Renderer->GetActiveCamera(); }
+
+  // The method's own formula.
+  Rgb Model(int method, int weight = 7)
+  {
+    const Rgb& bg = this->Background;
+    const double t = Transmittance(this->Layers);
+    Rgb c{ 0, 0, 0 };
+    switch (method)
+    {
+      case vtkFXOrderIndependentPass::Additive:
+        for (int i = 0; i < 3; ++i)
+        {
+          c[i] = bg[i];
+          for (const Layer& l : this->Layers)
+          {
+            c[i] += l.Alpha * l.Colour[i];
+          }
+        }
+        return c;
+      case vtkFXOrderIndependentPass::Multiplicative:
+        return { bg[0] * t, bg[1] * t, bg[2] * t };
+      case vtkFXOrderIndependentPass::Book:
+        for (int i = 0; i < 3; ++i)
+        {
+          c[i] = bg[i] * t;
+          for (const Layer& l : this->Layers)
+          {
+            c[i] += l.Alpha * l.Colour[i];
+          }
+        }
+        return c;
+      case vtkFXOrderIndependentPass::Weighted:
+      {
+        double sum[3] = { 0, 0, 0 }, weights = 0;
+        const double n = 0.5, f = 100.0;
+        for (const Layer& l : this->Layers)
+        {
+          const double z = this->CameraZ - l.Z; // view depth
+          const double d = (z - n) / (f - n);   // window depth, parallel projection
+          const double w = Weight(weight, l.Alpha, z, d);
+          for (int i = 0; i < 3; ++i)
+          {
+            sum[i] += l.Colour[i] * l.Alpha * w;
+          }
+          weights += l.Alpha * w;
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          c[i] = sum[i] / weights * (1 - t) + bg[i] * t;
+        }
+        return c;
+      }
+      default:
+        return Exact(this->Layers, bg);
+    }
+  }
+};
+
+std::vector<Layer> Layers(int n, double alpha)
+{
+  std::vector<Layer> layers;
+  for (int k = 0; k < n; ++k)
+  {
+    const double h = static_cast<double>(k) / std::max(1, n - 1);
+    layers.push_back({ 1.0 - 2.0 * h, { 1.0 - h, 0.3 + 0.5 * h, 0.2 + 0.7 * (k % 2) }, alpha });
+  }
+  // draw order: not depth order
+  std::rotate(layers.begin(), layers.begin() + n / 2, layers.end());
+  return layers;
+}
+
+double MaxError(const std::array<float, 4>& got, const Rgb& want)
+{
+  double e = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    e = std::max(e, std::abs(got[i] - want[i]));
+  }
+  return e;
+}
+}
+
+TEST(OrderIndependentPass, EveryMethodMatchesItsFormula)
+{
+  for (int n : { 2, 8 })
+  {
+    for (int method = vtkFXOrderIndependentPass::Additive;
+         method <= vtkFXOrderIndependentPass::Weighted; ++method)
+    {
+      for (int weight : { 0, 7, 8, 9, 10 })
+      {
+        if (method != vtkFXOrderIndependentPass::Weighted && weight != 0)
+        {
+          continue;
+        }
+        Scene scene(Layers(n, 0.3));
+        scene.OIT->SetMethod(method);
+        if (method == vtkFXOrderIndependentPass::Weighted)
+        {
+          scene.OIT->SetWeightFunction(weight);
+        }
+        const auto got = scene.Render();
+        const Rgb want = scene.Model(method, weight);
+        EXPECT_LT(MaxError(got, want), 1e-5)
+          << vtkFXOrderIndependentPass::GetMethodAsString(method) << " w" << weight << ", " << n
+          << " layers";
+        // coverage: 1 - prod(1 - alpha) over a background of alpha 0
+        EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
+        std::cout << vtkFXOrderIndependentPass::GetMethodAsString(method) << " w" << weight << ", "
+                  << n << " layers: error against the sorted composite "
+                  << MaxError(got, Exact(scene.Layers, scene.Background)) << "\n";
+        EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+      }
+    }
+  }
+}
+
+TEST(OrderIndependentPass, WeightOneIsVTKsAverage)
+{
+  // VTK's vtkOrderIndependentTranslucentPass: red over green, alpha 0.5 each,
+  // gives the same colour whichever is in front.
+  Scene front({ { 0.5, { 1, 0, 0 }, 0.5 }, { -0.5, { 0, 1, 0 }, 0.5 } });
+  Scene back({ { -0.5, { 1, 0, 0 }, 0.5 }, { 0.5, { 0, 1, 0 }, 0.5 } });
+  front.OIT->SetWeightFunction(0);
+  back.OIT->SetWeightFunction(0);
+  const auto a = front.Render(), b = back.Render();
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(a[i], b[i], 1e-6);
+  }
+  EXPECT_NEAR(a[0], 0.5 * 0.75 + 0.2 * 0.25, 1e-6); // average 0.5, coverage 0.75
+}
+
+TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
+{
+  for (int n : { 2, 8 })
+  {
+    Scene scene(Layers(n, 0.4));
+    scene.OIT->SetMethodToPeeling();
+    scene.OIT->SetNumberOfPeels(n + 2);
+    const auto got = scene.Render();
+    // dual depth peeling blends in 8-bit textures
+    EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 2.5 / 255) << n << " layers";
+  }
+}
+
+TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
+{
+  for (int method = vtkFXOrderIndependentPass::Additive;
+       method <= vtkFXOrderIndependentPass::Peeling; ++method)
+  {
+    // an opaque quad between two translucent ones
+    Scene scene({ { 0.5, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 1.0 }, { -0.5, { 0, 1, 0 }, 0.5 } });
+    scene.OIT->SetMethod(method);
+    const auto got = scene.Render();
+    const std::vector<Layer> visible = { scene.Layers[0] };
+    Scene reference(visible); // the model: the front quad over the opaque blue
+    reference.Background = { 0, 0, 1 };
+    const Rgb want = reference.Model(method == vtkFXOrderIndependentPass::Peeling
+        ? vtkFXOrderIndependentPass::Peeling
+        : method);
+    EXPECT_LT(MaxError(got, want), method == vtkFXOrderIndependentPass::Peeling ? 2.5 / 255 : 1e-5)
+      << vtkFXOrderIndependentPass::GetMethodAsString(method);
+  }
+}
+
+TEST(OrderIndependentPass, ExtremesStayFinite)
+{
+  for (int method = vtkFXOrderIndependentPass::Additive;
+       method <= vtkFXOrderIndependentPass::Peeling; ++method)
+  {
+    // alpha -> 0: the background shows unchanged
+    {
+      Scene scene(Layers(8, 1e-6));
+      scene.OIT->SetMethod(method);
+      const auto got = scene.Render();
+      EXPECT_LT(MaxError(got, scene.Background), 1e-4)
+        << vtkFXOrderIndependentPass::GetMethodAsString(method);
+      EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+    }
+    // near-opaque layers over a depth range of 1e-3 to 1e4 (weights at their clamps)
+    {
+      Scene scene({ { 9.999, { 1, 0, 0 }, 0.999 }, { 0.0, { 0, 1, 0 }, 0.999 },
+        { -9990.0, { 0, 0, 1 }, 0.999 } });
+      scene.OIT->SetMethod(method);
+      scene.camera()->SetClippingRange(1e-3, 1e4);
+      scene.Window->Render();
+      EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u)
+        << vtkFXOrderIndependentPass::GetMethodAsString(method);
+    }
+  }
+}
+
+TEST(OrderIndependentPass, CoplanarLayersAreDeterministic)
+{
+  Scene scene({ { 0.0, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 1, 0 }, 0.5 } });
+  const auto first = scene.Render();
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_EQ(scene.Render(), first);
+  }
+}
+
+TEST(OrderIndependentPass, TinyAndHugeViewports)
+{
+  for (int size : { 1, 4096 })
+  {
+    Scene scene(Layers(4, 0.3), size);
+    CapturedMessages messages;
+    const auto got = scene.Render();
+    EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+    EXPECT_LT(MaxError(got, scene.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5) << size;
+  }
+}
+
+TEST(OrderIndependentPass, NoTranslucentGeometryNoWork)
+{
+  Scene scene({ { 0.0, { 0, 0, 1 }, 1.0 } }); // opaque only
+  const auto got = scene.Render();
+  EXPECT_EQ(scene.OIT->GetNumberOfRenderedProps(), 0);
+  EXPECT_NEAR(got[2], 1.0, 1e-6);
+}
+
+TEST(OrderIndependentPass, PrintSelfAndBadWeights)
+{
+  vtkNew<vtkFXOrderIndependentPass> pass;
+  CapturedMessages messages;
+  pass->SetWeightFunction(3);
+  EXPECT_EQ(messages.Errors(), 1);
+  EXPECT_EQ(pass->GetWeightFunction(), 7);
+  pass->SetMethodToBook();
+  pass->SetNumberOfPeels(0);
+  std::ostringstream out;
+  pass->Print(out);
+  EXPECT_NE(out.str().find("Method: book"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("WeightFunction: 7"), std::string::npos);
+  EXPECT_NE(out.str().find("NumberOfPeels: 1"), std::string::npos);
+}
