@@ -26,6 +26,7 @@ set(vtkfx_examples
   CadPartEdges
   FloatReadback
   HeadlessSphere
+  OrderIndependentMethods
   SilhouetteJellyfish
   TranslucentIsosurfaces)
 foreach(example IN LISTS vtkfx_examples)

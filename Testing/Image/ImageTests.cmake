@@ -35,3 +35,14 @@ vtkfx_render_test(silhouette_vertex --size ${s} --source sphere:resolution=10 --
 vtkfx_render_test(silhouette_lit_depth_peeling --size ${s} --input ${d}/trefoil_tube.vtp --color 0.3,0.8,0.6 --opacity 0.2 --specular 0.4 --specular-power 30 --effect silhouette:exponent=2 --pass depth-peeling:peels=8)
 vtkfx_example_test(example_silhouette_jellyfish SilhouetteJellyfish --data ${d})
 vtkfx_render_test(silhouette_exponents --size 384,160 --source sphere:resolution=64,center=-1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=0.25 --culling back --source sphere:resolution=64 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=1 --culling back --source sphere:resolution=64,center=1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=4 --culling back --background 0.05,0.05,0.1)
+
+# Order-independent translucency (Module/vtkFXOrderIndependentPass.h), one test a method,
+# on the nested isosurfaces with an opaque sphere inside.
+set(oit_scene --size ${s} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.3 --source sphere:radius=0.1,center=0.3,0.15,0.05 --color 1,0.8,0.2 --background 0.1,0.1,0.12)
+foreach(method additive multiplicative book peeling)
+  vtkfx_render_test(oit_${method} ${oit_scene} --pass oit:method=${method})
+endforeach()
+foreach(weight 0 7 8 9 10)
+  vtkfx_render_test(oit_weighted_w${weight} ${oit_scene} --pass oit:method=weighted,weight=${weight})
+endforeach()
+vtkfx_example_test(example_order_independent_methods OrderIndependentMethods --data ${d})

@@ -376,3 +376,70 @@ TEST(OrderIndependentPass, PrintSelfAndBadWeights)
   EXPECT_NE(out.str().find("WeightFunction: 7"), std::string::npos);
   EXPECT_NE(out.str().find("NumberOfPeels: 1"), std::string::npos);
 }
+
+// ---- actors carrying per-actor effects composite correctly ----------------
+#include "vtkFXEffectStack.h"
+#include "vtkFXSilhouetteEffect.h"
+
+#include <vtkSphereSource.h>
+
+TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
+{
+  // An unlit white sphere with silhouette enhancement, back faces culled,
+  // over black: one layer, so every method composites alpha' exactly as
+  // plain alpha blending does (VTK's unsorted translucent pass, checked
+  // against the CPU model in TestSilhouetteEffect).
+  auto render = [](int method) {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(32);
+    sphere->SetPhiResolution(32);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(1, 1, 1);
+    actor->GetProperty()->SetOpacity(0.25);
+    actor->GetProperty()->LightingOff();
+    actor->GetProperty()->BackfaceCullingOn();
+    vtkNew<vtkFXSilhouetteEffect> silhouette;
+    vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    renderer->SetBackground(0, 0, 0);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkFXOrderIndependentPass> oit;
+    if (method >= 0)
+    {
+      oit->SetMethod(method);
+      oit->SetTranslucentPass(steps->GetTranslucentPass());
+      steps->SetTranslucentPass(oit);
+    }
+    vtkNew<vtkFXFloatCapturePass> capture;
+    capture->SetDelegatePass(steps);
+    renderer->SetPass(capture);
+    auto window = NewWindow(renderer, 48, 48);
+    window->Render();
+    std::vector<float> red;
+    for (size_t i = 0; i < capture->GetRGBA().size(); i += 4)
+    {
+      red.push_back(capture->GetRGBA()[i]);
+    }
+    window->Finalize();
+    return red;
+  };
+  const std::vector<float> reference = render(-1);
+  for (int method : { vtkFXOrderIndependentPass::Book, vtkFXOrderIndependentPass::Weighted,
+         vtkFXOrderIndependentPass::Peeling })
+  {
+    const std::vector<float> got = render(method);
+    ASSERT_EQ(got.size(), reference.size());
+    double worst = 0;
+    for (size_t i = 0; i < got.size(); ++i)
+    {
+      worst = std::max(worst, static_cast<double>(std::abs(got[i] - reference[i])));
+    }
+    EXPECT_LT(worst, method == vtkFXOrderIndependentPass::Peeling ? 2.5 / 255 : 1e-5)
+      << vtkFXOrderIndependentPass::GetMethodAsString(method);
+    EXPECT_GT(*std::max_element(got.begin(), got.end()), 0.9f) << "the opaque rim is there";
+  }
+}
