@@ -18,6 +18,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
+#include <vtksys/SystemTools.hxx> // the output directory
 
 #include <algorithm>
 #include <fstream>
@@ -130,7 +131,8 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
     table->AddColumn(x);
     table->AddColumn(y);
     tables.push_back(table);
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    // a series of one point is drawn as a point (a line needs two)
+    vtkPlot* line = chart->AddPlot(x->GetNumberOfTuples() < 2 ? vtkChart::POINTS : vtkChart::LINE);
     line->SetInputData(table, 0, 1);
     const unsigned char* rgb = palette[colour++ % 6];
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
@@ -170,6 +172,11 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
 
 bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
 {
+  if (!vtksys::SystemTools::MakeDirectory(dir))
+  {
+    std::cerr << "vtkfx-bench: cannot make the output directory " << dir << "\n";
+    return false;
+  }
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels\n";
   for (const Case& c : cases)

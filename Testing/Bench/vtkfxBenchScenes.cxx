@@ -3,6 +3,7 @@
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOffscreenRenderWindow.h"
+#include "vtkFXOrderIndependentPass.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkfxImageCompare.h" // the error against the reference
 
@@ -13,6 +14,7 @@
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkNew.h>
 #include <vtkOrderIndependentTranslucentPass.h>
+#include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -48,7 +50,7 @@ std::string Case::Name() const
 {
   const std::string size = this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
-    : Count(this->Triangles);
+    : this->Layers > 0 ? std::to_string(this->Layers) + "layers" : Count(this->Triangles);
   return this->Scene + "/" + this->Method + "/" + size;
 }
 
@@ -107,6 +109,89 @@ std::vector<Case> SilhouetteCases()
   return cases;
 }
 
+namespace
+{
+// Layer k of n: a quad at z in [1, -1], its colour, opacity 0.3; drawn in an
+// order that is not the depth order.
+struct LayerSpec
+{
+  double Z, Colour[3], Alpha;
+};
+std::vector<LayerSpec> LayerSpecs(int n)
+{
+  std::vector<LayerSpec> layers;
+  for (int k = 0; k < n; ++k)
+  {
+    const double h = static_cast<double>(k) / std::max(1, n - 1);
+    layers.push_back({ 1.0 - 2.0 * h, { 1.0 - h, 0.3 + 0.5 * h, 0.2 + 0.7 * (k % 2) }, 0.3 });
+  }
+  std::rotate(layers.begin(), layers.begin() + n / 2, layers.end());
+  return layers;
+}
+const double LayerBackground[3] = { 0.2, 0.3, 0.4 };
+}
+
+std::vector<Case> OITCases()
+{
+  std::vector<Case> cases;
+  // With nothing translucent in view the pass must cost nothing.
+  Case opaque;
+  opaque.Scene = "oit, opaque layers only";
+  opaque.Method = opaque.Baseline = "no OIT pass";
+  opaque.Layers = 8;
+  opaque.Triangles = 16;
+  opaque.Opacity = 1.0;
+  opaque.PlainSteps = true;
+  cases.push_back(opaque);
+  Case opaqueWithPass = opaque;
+  opaqueWithPass.PlainSteps = false;
+  opaqueWithPass.Method = "vtkfx weighted eq.7";
+  opaqueWithPass.OIT = "weighted";
+  cases.push_back(opaqueWithPass);
+  for (int size : { 512, 1024 })
+  {
+    for (int layers : { 2, 8, 32, 128 })
+    {
+      Case base;
+      base.Scene = "oit " + std::to_string(layers) + " layers " + std::to_string(size) + "px";
+      base.Method = base.Baseline = "VTK default (w=1, half floats)";
+      base.Layers = layers;
+      base.Triangles = 2 * layers;
+      base.Size = size;
+      base.Approximate = true;
+      base.Opacity = 0.3;
+      cases.push_back(base);
+      for (const char* method : { "book", "weighted" })
+      {
+        Case c = base;
+        c.OIT = method;
+        c.Method = std::string("vtkfx ") + method + (c.OIT == "weighted" ? " eq.7" : "");
+        cases.push_back(c);
+      }
+      Case uniform = base;
+      uniform.OIT = "weighted";
+      uniform.Weight = 0;
+      uniform.Method = "vtkfx weighted w=1";
+      cases.push_back(uniform);
+      // dual depth peeling redraws every layer per peel: at 128 layers that is
+      // minutes a frame on llvmpipe, so it is measured up to 32 layers
+      for (int peels : { layers / 4, layers / 2 }) // dual peeling takes two layers a peel
+      {
+        if (layers > 32 || peels < 1 || (peels == layers / 4 && layers / 4 == layers / 2))
+        {
+          continue;
+        }
+        Case p = base;
+        p.OIT = "peeling";
+        p.Peels = std::max(1, peels);
+        p.Method = "vtkfx peeling " + std::to_string(p.Peels) + " peels";
+        cases.push_back(p);
+      }
+    }
+  }
+  return cases;
+}
+
 Bench::Bench(int width, int height)
   : Width(width)
   , Height(height)
@@ -139,12 +224,35 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     this->AddSilhouetteScene(c, renderer);
   }
+  else if (c.Layers > 0)
+  {
+    this->AddLayers(c, renderer);
+  }
   else
   {
     this->AddNestedSpheres(c, renderer);
   }
   vtkNew<vtkRenderStepsPass> steps;
-  if (c.Peels > 0)
+  if (c.PlainSteps)
+  {
+    // the steps' own (unsorted) translucent pass
+  }
+  else if (!c.OIT.empty())
+  {
+    vtkNew<vtkFXOrderIndependentPass> oit;
+    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Peeling; ++m)
+    {
+      if (c.OIT == vtkFXOrderIndependentPass::GetMethodAsString(m))
+      {
+        oit->SetMethod(m);
+      }
+    }
+    oit->SetWeightFunction(c.Weight);
+    oit->SetNumberOfPeels(std::max(1, c.Peels));
+    oit->SetTranslucentPass(steps->GetTranslucentPass());
+    steps->SetTranslucentPass(oit);
+  }
+  else if (c.Peels > 0)
   {
     vtkNew<vtkDualDepthPeelingPass> peeling;
     peeling->SetTranslucentPass(steps->GetTranslucentPass());
@@ -201,6 +309,32 @@ void Bench::AddNestedSpheres(const Case& c, vtkRenderer* renderer)
   renderer->SetBackground(1, 1, 1);
   renderer->GetActiveCamera()->Elevation(20);
   renderer->ResetCamera();
+}
+
+void Bench::AddLayers(const Case& c, vtkRenderer* renderer)
+{
+  for (const LayerSpec& l : LayerSpecs(c.Layers))
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-2, -2, l.Z);
+    plane->SetPoint1(2, -2, l.Z);
+    plane->SetPoint2(-2, 2, l.Z);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(l.Colour[0], l.Colour[1], l.Colour[2]);
+    actor->GetProperty()->SetOpacity(c.Opacity < 1 ? l.Alpha : 1.0);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+  }
+  renderer->SetBackground(LayerBackground[0], LayerBackground[1], LayerBackground[2]);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.5);
+  camera->SetPosition(0, 0, 10);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetClippingRange(0.5, 100.0);
 }
 
 void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
@@ -301,6 +435,7 @@ void Bench::Run(Case& c, benchmark::State& state)
   vtkRenderer* renderer = this->RendererFor(c);
   this->Window->GetRenderers()->RemoveAllItems();
   this->Window->AddRenderer(renderer);
+  this->Window->SetSize(c.Size, c.Size);
   // Outside the timing: build the shaders and buffers, and let llvmpipe touch
   // every page of them (the first frames of a large mesh are slower).
   for (int warmup = 0; warmup < 3; ++warmup)
@@ -313,10 +448,10 @@ void Bench::Run(Case& c, benchmark::State& state)
     this->Window->Render();
     glFinish(); // llvmpipe queues the work: wait for the frame
   }
-  c.ActualTriangles = 0;
+  c.ActualTriangles = c.Layers > 0 ? c.Triangles : 0;
   for (const auto& mesh : this->Meshes[c.Resolution > 0 ? -c.Resolution : c.Triangles])
   {
-    c.ActualTriangles += static_cast<int>(mesh->GetNumberOfPolys());
+    c.ActualTriangles += c.Layers > 0 ? 0 : static_cast<int>(mesh->GetNumberOfPolys());
   }
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
@@ -331,9 +466,10 @@ std::vector<unsigned char> Bench::Capture(const Case& c)
 {
   this->Window->GetRenderers()->RemoveAllItems();
   this->Window->AddRenderer(this->RendererFor(c));
+  this->Window->SetSize(c.Size, c.Size);
   this->Window->Render();
   vtkNew<vtkUnsignedCharArray> rgba;
-  this->Window->GetRGBACharPixelData(0, 0, this->Width - 1, this->Height - 1, 0, rgba);
+  this->Window->GetRGBACharPixelData(0, 0, c.Size - 1, c.Size - 1, 0, rgba);
   return std::vector<unsigned char>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
 }
 
@@ -348,6 +484,39 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (c.Resolution > 0)
     {
       this->MeasureSilhouetteError(c);
+      continue;
+    }
+    if (c.Layers > 0)
+    {
+      // the exactly sorted composite of the layers over the background
+      std::vector<LayerSpec> layers = LayerSpecs(c.Layers);
+      std::sort(layers.begin(), layers.end(),
+        [](const LayerSpec& a, const LayerSpec& b) { return a.Z > b.Z; });
+      double exact[3] = { 0, 0, 0 }, through = 1;
+      for (const LayerSpec& l : layers)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          exact[i] += through * l.Alpha * l.Colour[i];
+        }
+        through *= 1 - l.Alpha;
+      }
+      const std::vector<unsigned char> image = this->Capture(c);
+      double sum = 0, worst = 0;
+      const size_t pixels = image.size() / 4;
+      for (size_t p = 0; p < pixels; ++p)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const double e = std::abs(image[4 * p + i] - 255.0 * (exact[i] + through * LayerBackground[i]));
+          sum += e * e;
+          worst = std::max(worst, e);
+        }
+      }
+      c.ErrorRms = std::sqrt(sum / (3.0 * pixels));
+      c.ErrorMax = worst;
+      this->Renderers[c.Name()]->ReleaseGraphicsResources(this->Window);
+      this->Renderers.erase(c.Name());
       continue;
     }
     // The exact reference: dual depth peeling until no fragment is left.

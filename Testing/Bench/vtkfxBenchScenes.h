@@ -34,6 +34,11 @@ struct Case
   std::string Effect;    ///< "", "silhouette-fragment" or "silhouette-vertex"
   int Resolution = 0;    ///< silhouette scene: the sphere's theta and phi resolution
   bool Lit = false;      ///< silhouette scene: VTK's headlight on (error read from alpha)
+  int Layers = 0;        ///< OIT scene: full-view translucent quads, out of depth order
+  int Size = 512;        ///< the window's width and height
+  std::string OIT;       ///< OIT scene: "" (VTK's default), or a vtkfx method name
+  int Weight = 7;        ///< OIT scene, weighted: the weight function
+  bool PlainSteps = false; ///< vtkRenderStepsPass as it comes: no translucency pass at all
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
@@ -52,6 +57,11 @@ std::vector<Case> BaselineCases();
 /// alpha' of the true sphere.
 std::vector<Case> SilhouetteCases();
 
+/// Order-independent translucency: 2 to 128 layers of full-view quads at
+/// 512x512 and 1024x1024, through VTK's default pass and vtkfx's methods;
+/// errors against the exactly sorted composite.
+std::vector<Case> OITCases();
+
 /// Renders the cases in one headless window; caches meshes and renderers.
 class Bench
 {
@@ -68,6 +78,7 @@ private:
   void MeasureSilhouetteError(Case& c);
   void AddSilhouetteScene(const Case& c, vtkRenderer* renderer);
   void AddNestedSpheres(const Case& c, vtkRenderer* renderer);
+  void AddLayers(const Case& c, vtkRenderer* renderer);
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name
