@@ -3,6 +3,9 @@
 #include "vtkCamera.h"                    // clipping range for the depth weights
 #include "vtkDualDepthPeelingPass.h"      // the Peeling method
 #include "vtkFXWeightedBlendFinalFS.h"    // GLSL: the final composite
+#include "vtkFXLinkedListNodes.h"         // GLSL: the exact method's buffers
+#include "vtkFXLinkedListResolveCS.h"     // GLSL: its sort and composite
+#include "vtkFXPremultipliedCompositeFS.h" // GLSL: the sorted result over the scene
 #include "vtkFXWeightedBlendWeights.h"    // GLSL: the paper's weight functions
 #include "vtkObjectFactory.h"             // for vtkStandardNewMacro
 #include "vtkOpenGLFramebufferObject.h"   // the accumulation targets
@@ -46,6 +49,11 @@ vtkFXOrderIndependentPass::~vtkFXOrderIndependentPass()
     this->Framebuffer->Delete();
   }
   delete this->FinalQuad;
+  delete this->CompositeQuad;
+  if (this->HeadTexture)
+  {
+    this->HeadTexture->Delete();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -61,7 +69,7 @@ void vtkFXOrderIndependentPass::SetTranslucentPass(vtkRenderPass* pass)
 //------------------------------------------------------------------------------
 void vtkFXOrderIndependentPass::SetMethod(int method)
 {
-  method = std::max(static_cast<int>(Additive), std::min(method, static_cast<int>(Peeling)));
+  method = std::max(static_cast<int>(Additive), std::min(method, static_cast<int>(Exact)));
   if (method != this->Method)
   {
     this->Method = method;
@@ -83,8 +91,10 @@ const char* vtkFXOrderIndependentPass::GetMethodAsString(int method)
       return "book";
     case Weighted:
       return "weighted";
-    default:
+    case Peeling:
       return "peeling";
+    default:
+      return "exact";
   }
 }
 
@@ -101,6 +111,16 @@ void vtkFXOrderIndependentPass::SetWeightFunction(int function)
   {
     this->WeightFunction = function; // a uniform: no rebuild
     this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOrderIndependentPass::SetActiveMethod(int method)
+{
+  if (method != this->ActiveMethod)
+  {
+    this->ActiveMethod = method; // the code the hooks write changes
+    this->CodeTime.Modified();
   }
 }
 
@@ -128,6 +148,7 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
   {
     return; // no extra work without translucent geometry
   }
+  this->SetActiveMethod(this->Method);
   switch (this->Method)
   {
     case Peeling:
@@ -135,6 +156,9 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
       break;
     case Weighted:
       this->RenderWeighted(s);
+      break;
+    case Exact:
+      this->RenderExact(s);
       break;
     default:
       this->RenderBlended(s);
@@ -184,17 +208,9 @@ void vtkFXOrderIndependentPass::RenderPeeling(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
+void vtkFXOrderIndependentPass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int height)
 {
-  vtkRenderer* renderer = s->GetRenderer();
-  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  int width, height, x0, y0;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->GetClippingRange(this->ClippingRange);
-  this->ParallelProjection = camera->GetParallelProjection() != 0;
-
   // Lazily made targets: 32-bit float accumulation (weights up to 3e3 times
   // many layers overflow half floats), a weight sum, and a depth copy.
   if (!this->Framebuffer)
@@ -259,6 +275,22 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
     this->DepthTexture->Resize(width, height);
   }
 
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
+{
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  int width, height, x0, y0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->GetClippingRange(this->ClippingRange);
+  this->ParallelProjection = camera->GetParallelProjection() != 0;
+
+  this->MakeTargets(window, width, height);
+
   state->PushFramebufferBindings();
   this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
   this->Framebuffer->ActivateDrawBuffers(2);
@@ -318,10 +350,213 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+bool vtkFXOrderIndependentPass::AppendFragments(const vtkRenderState* s, int width, int height)
+{
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  // empty lists and a zero count
+  const GLuint empty = 0xFFFFFFFFu;
+  glClearTexImage(this->HeadTexture->GetHandle(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+  const GLuint zeros[2] = { 0, 0 };
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
+  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zeros), zeros);
+  // VTK tracks none of these bindings: bind them before the draws
+  glBindImageTexture(0, this->HeadTexture->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->NodeBuffer);
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, this->CounterBuffer);
+
+  this->PreRender(s);
+  this->InExactStep = true;
+
+  vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+  state->vtkglEnable(GL_DEPTH_TEST); // early fragment tests against the opaque depth
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // lists only
+  this->TranslucentPass->Render(s);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  this->InExactStep = false;
+  this->PostRender(s);
+
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+    GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  GLuint count = 0;
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
+  glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(count), &count);
+  this->LastNumberOfFragments = count;
+  (void)width;
+  (void)height;
+  return count <= static_cast<GLuint>(this->NodeCapacity);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
+{
+  vtkRenderer* renderer = s->GetRenderer();
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkOpenGLState* state = window->GetState();
+  int width, height;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &this->ViewportOrigin[0], &this->ViewportOrigin[1]);
+
+  // Lazily made: the list heads (one uint a pixel), the node pool and the counters.
+  if (!this->HeadTexture)
+  {
+    this->HeadTexture = vtkTextureObject::New();
+    this->HeadTexture->SetContext(window);
+    this->HeadTexture->SetInternalFormat(GL_R32UI);
+    this->HeadTexture->SetFormat(GL_RED_INTEGER);
+    this->HeadTexture->SetDataType(GL_UNSIGNED_INT);
+    this->HeadTexture->Create2DFromRaw(width, height, 1, VTK_UNSIGNED_INT, nullptr);
+    glGenBuffers(1, &this->CounterBuffer);
+    glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
+    glBufferData(GL_ATOMIC_COUNTER_BUFFER, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+    glGenBuffers(1, &this->NodeBuffer);
+    this->NodeCapacity = 0;
+  }
+  else if (static_cast<int>(this->HeadTexture->GetWidth()) != width ||
+    static_cast<int>(this->HeadTexture->GetHeight()) != height)
+  {
+    this->HeadTexture->ReleaseGraphicsResources(window);
+    this->HeadTexture->Create2DFromRaw(width, height, 1, VTK_UNSIGNED_INT, nullptr);
+  }
+  auto allocate = [&](vtkIdType nodes) {
+    this->NodeCapacity = std::min(nodes, this->MaximumNumberOfNodes);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->NodeBuffer);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, this->NodeCapacity * 32, nullptr, GL_DYNAMIC_COPY);
+  };
+  if (this->NodeCapacity == 0)
+  {
+    allocate(std::max<vtkIdType>(1024, vtkIdType(width) * height)); // grows to the need
+  }
+
+  state->vtkglViewport(this->ViewportOrigin[0], this->ViewportOrigin[1], width, height);
+  if (!this->AppendFragments(s, width, height))
+  {
+    // the pool was too small for this frame: grow it to what was counted and
+    // draw the frame again, or, beyond the maximum, fall back for the frame
+    const vtkIdType needed = this->LastNumberOfFragments;
+    if (needed > this->MaximumNumberOfNodes)
+    {
+      ++this->NumberOfOverflows;
+      vtkWarningMacro(<< "exact OIT: " << needed << " translucent fragments exceed "
+                      << "MaximumNumberOfNodes (" << this->MaximumNumberOfNodes
+                      << "): this frame is drawn with the weighted method");
+      this->SetActiveMethod(Weighted); // its shaders, for this frame
+      this->RenderWeighted(s);
+      return;
+    }
+    allocate(needed + needed / 4);
+    this->AppendFragments(s, width, height);
+  }
+
+  // Resolve in a compute shader (raw GL: VTK 9.1 has no compute wrapper): sort
+  // each pixel's list and composite it front to back into a float image.
+  // (A fragment-shader resolve on llvmpipe read stale links in some 4x4
+  // blocks; the compute path does not go through the rasterizer.)
+  if (!this->ResolveProgram)
+  {
+    std::string source = std::string("#version 430 core\n") + vtkFXLinkedListResolveCS;
+    vtkShaderProgram::Substitute(source, "//VTKFX::Nodes", vtkFXLinkedListNodes);
+    const char* text = source.c_str();
+    const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok)
+    {
+      char log[4096] = { 0 };
+      glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+      vtkErrorMacro(<< "exact OIT: the resolve compute shader failed to compile:\n" << log);
+      glDeleteShader(shader);
+      return;
+    }
+    this->ResolveProgram = glCreateProgram();
+    glAttachShader(this->ResolveProgram, shader);
+    glLinkProgram(this->ResolveProgram);
+    glDeleteShader(shader);
+  }
+  this->MakeTargets(window, width, height);
+  window->GetShaderCache()->ReleaseCurrentShader(); // VTK must rebind its own next
+  glUseProgram(this->ResolveProgram);
+  glUniform1i(glGetUniformLocation(this->ResolveProgram, "vtkfxNodeCapacity"),
+    static_cast<GLint>(this->NodeCapacity));
+  glUniform2i(glGetUniformLocation(this->ResolveProgram, "vtkfxViewportSize"), width, height);
+  glBindImageTexture(0, this->HeadTexture->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(
+    1, this->AccumulationTexture->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->NodeBuffer);
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, this->CounterBuffer);
+  glDispatchCompute((width + 7) / 8, (height + 7) / 8, 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+    GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  glUseProgram(0);
+  GLuint counters[2] = { 0, 0 };
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
+  glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(counters), counters);
+  this->LastNumberOfDeepPixels = counters[1];
+
+  state->vtkglViewport(this->ViewportOrigin[0], this->ViewportOrigin[1], width, height);
+  if (!this->CompositeQuad)
+  {
+    this->CompositeQuad =
+      new vtkOpenGLQuadHelper(window, nullptr, vtkFXPremultipliedCompositeFS, "");
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->CompositeQuad->Program);
+  }
+  if (this->CompositeQuad->Program)
+  {
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglDepthFunc(GL_ALWAYS); // over everything drawn: the lists were depth-tested
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    this->AccumulationTexture->Activate();
+    this->CompositeQuad->Program->SetUniformi(
+      "composite", this->AccumulationTexture->GetTextureUnit());
+    this->CompositeQuad->Render();
+    this->AccumulationTexture->Deactivate();
+  }
+  state->vtkglDepthFunc(GL_LEQUAL);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXOrderIndependentPass::PostReplaceShaderValues(
   std::string&, std::string&, std::string& fs, vtkAbstractMapper*, vtkProp*)
 {
-  if (this->Method != Weighted)
+  if (this->ActiveMethod == Exact)
+  {
+    // GL 4.3 features under VTK's "#version 150": the ARB extensions go right
+    // after the version line (the cache writes it at this tag, after us)
+    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec",
+      "//VTK::System::Dec\n"
+      "#extension GL_ARB_shader_storage_buffer_object : require\n"
+      "#extension GL_ARB_shader_atomic_counters : require\n"
+      "#extension GL_ARB_shader_image_load_store : require\n"
+      "#extension GL_ARB_shading_language_420pack : require\n"
+      "#extension GL_ARB_shader_bit_encoding : require\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::Dec",
+      std::string("// vtkfx exact OIT: hidden fragments never reach the lists\n"
+                  "layout(early_fragment_tests) in;\n"
+                  "layout(binding = 0, offset = 0) uniform atomic_uint vtkfxFragmentCount;\n") +
+        vtkFXLinkedListNodes);
+    vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::Impl",
+      "  {\n"
+      "    uint index = atomicCounterIncrement(vtkfxFragmentCount);\n"
+      "    if (index < uint(vtkfxNodeCapacity))\n"
+      "    {\n"
+      "      uint previous = imageAtomicExchange(vtkfxHeads, ivec2(gl_FragCoord.xy) - vtkfxOrigin, index);\n"
+      "      vtkfxNodes[index].color = gl_FragData[0];\n"
+      "      vtkfxNodes[index].link = uvec4(floatBitsToUint(gl_FragCoord.z), previous, 0u, 0u);\n"
+      "    }\n"
+      "  }\n");
+    return true;
+  }
+  if (this->ActiveMethod != Weighted)
   {
     return true;
   }
@@ -346,6 +581,11 @@ bool vtkFXOrderIndependentPass::PostReplaceShaderValues(
 bool vtkFXOrderIndependentPass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper*, vtkProp*, vtkOpenGLVertexArrayObject*)
 {
+  if (this->InExactStep && program->IsUniformUsed("vtkfxNodeCapacity"))
+  {
+    program->SetUniformi("vtkfxNodeCapacity", static_cast<int>(this->NodeCapacity));
+    program->SetUniform2i("vtkfxOrigin", this->ViewportOrigin);
+  }
   if (this->InWeightedStep && program->IsUniformUsed("vtkfxOITWeightFunction"))
   {
     program->SetUniformi("vtkfxOITWeightFunction", this->WeightFunction);
@@ -389,6 +629,23 @@ void vtkFXOrderIndependentPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   delete this->FinalQuad;
   this->FinalQuad = nullptr;
+  if (this->ResolveProgram)
+  {
+    glDeleteProgram(this->ResolveProgram);
+    this->ResolveProgram = 0;
+  }
+  delete this->CompositeQuad;
+  this->CompositeQuad = nullptr;
+  if (this->HeadTexture)
+  {
+    this->HeadTexture->ReleaseGraphicsResources(w);
+    this->HeadTexture->Delete();
+    this->HeadTexture = nullptr;
+    glDeleteBuffers(1, &this->NodeBuffer);
+    glDeleteBuffers(1, &this->CounterBuffer);
+    this->NodeBuffer = this->CounterBuffer = 0;
+    this->NodeCapacity = 0;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -398,5 +655,10 @@ void vtkFXOrderIndependentPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << GetMethodAsString(this->Method) << "\n";
   os << indent << "WeightFunction: " << this->WeightFunction << "\n";
   os << indent << "NumberOfPeels: " << this->NumberOfPeels << "\n";
+  os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";
+  os << indent << "NodeCapacity: " << this->NodeCapacity << "\n";
+  os << indent << "LastNumberOfFragments: " << this->LastNumberOfFragments << "\n";
+  os << indent << "LastNumberOfDeepPixels: " << this->LastNumberOfDeepPixels << "\n";
+  os << indent << "NumberOfOverflows: " << this->NumberOfOverflows << "\n";
   os << indent << "TranslucentPass: " << (this->TranslucentPass ? "set" : "(none)") << "\n";
 }

@@ -33,6 +33,19 @@
  *   floats.
  * - Peeling: VTK's vtkDualDepthPeelingPass with NumberOfPeels peels: exact up
  *   to the peel count, the baseline to beat.
+ * - Exact: per-pixel linked lists (Yang, Hensley, Grun and Thibieroz,
+ *   "Real-Time Concurrent Linked List Construction on the GPU", EGSR 2010):
+ *   one pass over the translucent geometry appends every visible fragment
+ *   (early depth test against the opaque geometry) to its pixel's list in a
+ *   shader storage buffer through an atomic counter; a compute shader sorts
+ *   each list by depth and composites it front to back. The node pool starts
+ *   at one node a pixel and grows to what the scene needs, up to
+ *   MaximumNumberOfNodes; a frame that needs more is drawn with the Weighted
+ *   method instead, counted (GetNumberOfOverflows) and warned about. Pixels
+ *   deeper than 128 fragments keep their nearest 128 sorted and composite the
+ *   rest behind them as their weighted average (GetLastNumberOfDeepPixels).
+ *   Needs GL 4.3 features (shader storage buffers, atomic counters, image
+ *   load/store), which llvmpipe has.
  *
  * For every method translucent fragments are depth-tested against the opaque
  * geometry (they do not write depth), the framebuffer's alpha ends as
@@ -66,7 +79,8 @@ public:
     Multiplicative = 1,
     Book = 2,
     Weighted = 3,
-    Peeling = 4
+    Peeling = 4,
+    Exact = 5
   };
 
   ///@{
@@ -78,6 +92,7 @@ public:
   void SetMethodToBook() { this->SetMethod(Book); }
   void SetMethodToWeighted() { this->SetMethod(Weighted); }
   void SetMethodToPeeling() { this->SetMethod(Peeling); }
+  void SetMethodToExact() { this->SetMethod(Exact); }
   static const char* GetMethodAsString(int method);
   ///@}
 
@@ -94,6 +109,27 @@ public:
   /// Peeling method: the maximum number of peels, in [1, 10000]. Default: 16.
   vtkSetClampMacro(NumberOfPeels, int, 1, 10000);
   vtkGetMacro(NumberOfPeels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Exact method: the most nodes (32 bytes each) the pool may hold, in
+   * [1024, 2^27]. Default: 2^24 (512 MiB).
+   */
+  vtkSetClampMacro(MaximumNumberOfNodes, vtkIdType, 1024, vtkIdType(1) << 27);
+  vtkGetMacro(MaximumNumberOfNodes, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Exact method, for the last frame: the translucent fragments stored, the
+   * pool's size, and the pixels deeper than the per-pixel sort limit; and
+   * the frames so far that needed more nodes than MaximumNumberOfNodes.
+   */
+  vtkGetMacro(LastNumberOfFragments, vtkIdType);
+  vtkGetMacro(NodeCapacity, vtkIdType);
+  vtkGetMacro(LastNumberOfDeepPixels, vtkIdType);
+  vtkGetMacro(NumberOfOverflows, int);
   ///@}
 
   ///@{
@@ -123,13 +159,30 @@ private:
   void RenderBlended(const vtkRenderState* s);
   void RenderWeighted(const vtkRenderState* s);
   void RenderPeeling(const vtkRenderState* s);
+  void RenderExact(const vtkRenderState* s);
+  bool AppendFragments(const vtkRenderState* s, int width, int height);
+  void MakeTargets(vtkOpenGLRenderWindow* window, int width, int height);
 
+  void SetActiveMethod(int method);
   int Method = Weighted;
+  int ActiveMethod = Weighted; // the method being drawn (Exact falls back to Weighted)
   int WeightFunction = 7;
   int NumberOfPeels = 16;
   vtkRenderPass* TranslucentPass = nullptr;
   vtkTimeStamp CodeTime;      // the weighted shader code changed
   bool InWeightedStep = false; // the shader hooks apply only while accumulating
+  bool InExactStep = false;
+  int ViewportOrigin[2] = { 0, 0 };
+  vtkIdType MaximumNumberOfNodes = vtkIdType(1) << 24;
+  vtkIdType NodeCapacity = 0;
+  vtkIdType LastNumberOfFragments = 0;
+  vtkIdType LastNumberOfDeepPixels = 0;
+  int NumberOfOverflows = 0;
+  unsigned int NodeBuffer = 0;    // GL names: VTK 9.1 wraps none of these
+  unsigned int CounterBuffer = 0;
+  vtkTextureObject* HeadTexture = nullptr;
+  unsigned int ResolveProgram = 0; // the compute shader that sorts and composites
+  vtkOpenGLQuadHelper* CompositeQuad = nullptr;
   double ClippingRange[2] = { 0.1, 1000.0 };
   bool ParallelProjection = false;
 

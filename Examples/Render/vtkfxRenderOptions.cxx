@@ -121,7 +121,7 @@ void CheckPass(const NamedParameters& pass)
     if (const std::string* v = pass.Find("method"))
     {
       const std::vector<std::string> methods = { "additive", "multiplicative", "book", "weighted",
-        "peeling" };
+        "peeling", "exact" };
       if (std::find(methods.begin(), methods.end(), *v) == methods.end())
       {
         throw UsageError("--pass oit:method: '" + *v + "' (valid: " + Join(methods) + ")");
@@ -575,7 +575,7 @@ Actors (repeatable, one actor each):
                               silhouette[:exponent=1,mode=fragment|vertex]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
-                              oit[:method=additive|multiplicative|book|weighted|peeling,
+                              oit[:method=additive|multiplicative|book|weighted|peeling|exact,
                                   weight=0|7|8|9|10,peels=16]
   --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)

@@ -310,7 +310,7 @@ std::string ListEffects()
          "    peels=N        maximum number of peels, 1..1000 (default 4)\n"
          "    occlusion=R    stop when fewer than R of the pixels change, 0..1 (default 0)\n"
          "  oit              vtkfx's order-independent translucency\n"
-         "    method=additive|multiplicative|book|weighted|peeling (default weighted)\n"
+         "    method=additive|multiplicative|book|weighted|peeling|exact (default weighted)\n"
          "    weight=0|7|8|9|10  weighted: McGuire-Bavoil equation, 0 for w = 1 (default 7)\n"
          "    peels=N        peeling: maximum number of peels, 1..10000 (default 16)\n"
          "  (without --pass, translucent geometry goes through VTK's default\n"
@@ -480,7 +480,7 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     {
       auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
       const std::string* method = pass.Find("method");
-      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Peeling; ++m)
+      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
       {
         if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
         {

@@ -287,7 +287,7 @@ TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 {
   for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::Peeling; ++method)
+       method <= vtkFXOrderIndependentPass::Exact; ++method)
   {
     // an opaque quad between two translucent ones
     Scene scene({ { 0.5, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 1.0 }, { -0.5, { 0, 1, 0 }, 0.5 } });
@@ -296,9 +296,7 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
     const std::vector<Layer> visible = { scene.Layers[0] };
     Scene reference(visible); // the model: the front quad over the opaque blue
     reference.Background = { 0, 0, 1 };
-    const Rgb want = reference.Model(method == vtkFXOrderIndependentPass::Peeling
-        ? vtkFXOrderIndependentPass::Peeling
-        : method);
+    const Rgb want = reference.Model(method);
     EXPECT_LT(MaxError(got, want), method == vtkFXOrderIndependentPass::Peeling ? 2.5 / 255 : 1e-5)
       << vtkFXOrderIndependentPass::GetMethodAsString(method);
   }
@@ -307,7 +305,7 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 TEST(OrderIndependentPass, ExtremesStayFinite)
 {
   for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::Peeling; ++method)
+       method <= vtkFXOrderIndependentPass::Exact; ++method)
   {
     // alpha -> 0: the background shows unchanged
     {
@@ -370,11 +368,14 @@ TEST(OrderIndependentPass, PrintSelfAndBadWeights)
   EXPECT_EQ(pass->GetWeightFunction(), 7);
   pass->SetMethodToBook();
   pass->SetNumberOfPeels(0);
+  pass->SetMaximumNumberOfNodes(10); // clamped to 1024
   std::ostringstream out;
   pass->Print(out);
   EXPECT_NE(out.str().find("Method: book"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("WeightFunction: 7"), std::string::npos);
   EXPECT_NE(out.str().find("NumberOfPeels: 1"), std::string::npos);
+  EXPECT_NE(out.str().find("MaximumNumberOfNodes: 1024"), std::string::npos);
+  EXPECT_NE(out.str().find("NumberOfOverflows: 0"), std::string::npos);
 }
 
 // ---- actors carrying per-actor effects composite correctly ----------------
@@ -429,7 +430,7 @@ TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
   };
   const std::vector<float> reference = render(-1);
   for (int method : { vtkFXOrderIndependentPass::Book, vtkFXOrderIndependentPass::Weighted,
-         vtkFXOrderIndependentPass::Peeling })
+         vtkFXOrderIndependentPass::Peeling, vtkFXOrderIndependentPass::Exact })
   {
     const std::vector<float> got = render(method);
     ASSERT_EQ(got.size(), reference.size());
@@ -442,4 +443,89 @@ TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
       << vtkFXOrderIndependentPass::GetMethodAsString(method);
     EXPECT_GT(*std::max_element(got.begin(), got.end()), 0.9f) << "the opaque rim is there";
   }
+}
+
+
+// ---- the exact method: per-pixel linked lists --------------------------------
+
+TEST(OrderIndependentPass, ExactMatchesTheSortedCompositeUpTo128Layers)
+{
+  for (int n : { 2, 8, 32, 128 })
+  {
+    Scene scene(Layers(n, 0.3));
+    scene.OIT->SetMethodToExact();
+    const auto got = scene.Render();
+    const Rgb want = Exact(scene.Layers, scene.Background);
+    EXPECT_LT(MaxError(got, want), 1.0 / 255) << n << " layers";
+    EXPECT_LT(MaxError(got, want), 1e-5) << n << " layers: float32 all the way";
+    EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
+    EXPECT_EQ(scene.OIT->GetLastNumberOfFragments(), static_cast<vtkIdType>(n) * 16 * 16);
+    EXPECT_EQ(scene.OIT->GetLastNumberOfDeepPixels(), 0);
+    EXPECT_EQ(scene.OIT->GetNumberOfOverflows(), 0);
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+  }
+}
+
+TEST(OrderIndependentPass, ExactDeeperThanTheSortLimit)
+{
+  // 140 layers: the nearest 128 sorted, the 12 behind them averaged; at
+  // alpha 0.3 what is behind 128 layers weighs 0.7^128, nothing.
+  Scene scene(Layers(140, 0.3));
+  scene.OIT->SetMethodToExact();
+  const auto got = scene.Render();
+  EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
+  EXPECT_EQ(scene.OIT->GetLastNumberOfDeepPixels(), 16 * 16) << "every pixel is counted";
+}
+
+TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
+{
+  // 8 layers over 64x64 pixels: 32768 fragments, more than the first pool
+  // (one node a pixel): the pool grows within the frame, the result is exact.
+  Scene grows(Layers(8, 0.3), 64);
+  grows.OIT->SetMethodToExact();
+  const auto a = grows.Render();
+  EXPECT_LT(MaxError(a, Exact(grows.Layers, grows.Background)), 1e-5);
+  EXPECT_GE(grows.OIT->GetNodeCapacity(), 8 * 64 * 64);
+  EXPECT_EQ(grows.OIT->GetNumberOfOverflows(), 0);
+
+  // A cap below the need: the frame is drawn with the weighted method,
+  // counted and warned about; no garbage, no crash.
+  Scene capped(Layers(8, 0.3), 64);
+  capped.OIT->SetMethodToExact();
+  capped.OIT->SetMaximumNumberOfNodes(1024);
+  CapturedMessages messages;
+  const auto b = capped.Render();
+  EXPECT_EQ(capped.OIT->GetNumberOfOverflows(), 1);
+  EXPECT_LE(capped.OIT->GetNodeCapacity(), 1024);
+  EXPECT_NE(messages.Text().find("exceed MaximumNumberOfNodes"), std::string::npos)
+    << messages.Text();
+  EXPECT_LT(MaxError(b, capped.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5);
+}
+
+TEST(OrderIndependentPass, ExactIsDeterministicForCoplanarLayers)
+{
+  Scene scene({ { 0.0, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 1, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 0.5 } });
+  scene.OIT->SetMethodToExact();
+  const auto first = scene.Render();
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_EQ(scene.Render(), first);
+  }
+}
+
+TEST(OrderIndependentPass, ExactBudgetAt4096)
+{
+  // 2 layers over 4096^2 pixels need 2^25 nodes (1 GiB): above the default
+  // cap of 2^24 (512 MiB), so the pool stays at the cap and the frame falls
+  // back to the weighted method, counted; memory stays within the budget.
+  Scene scene(Layers(2, 0.3), 4096);
+  scene.OIT->SetMethodToExact();
+  CapturedMessages messages;
+  const auto got = scene.Render();
+  EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+  EXPECT_LE(scene.OIT->GetNodeCapacity(), scene.OIT->GetMaximumNumberOfNodes());
+  EXPECT_EQ(scene.OIT->GetNumberOfOverflows(), 1);
+  EXPECT_EQ(scene.OIT->GetLastNumberOfFragments(), vtkIdType(2) * 4096 * 4096);
+  EXPECT_LT(MaxError(got, scene.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5);
+  scene.Window->Finalize(); // frees the pool now
 }

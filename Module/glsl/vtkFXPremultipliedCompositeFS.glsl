@@ -1,0 +1,15 @@
+//VTK::System::Dec
+// vtkfx OIT: composites a premultiplied-alpha texture over what is drawn
+// (blend ONE, ONE_MINUS_SRC_ALPHA).
+in vec2 texCoord;
+uniform sampler2D composite;
+//VTK::Output::Dec
+void main()
+{
+  vec4 c = texture(composite, texCoord);
+  if (c.a <= 0.0 && c.r + c.g + c.b <= 0.0)
+  {
+    discard; // no translucent fragment here
+  }
+  gl_FragData[0] = c;
+}
