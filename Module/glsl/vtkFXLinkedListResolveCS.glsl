@@ -33,61 +33,60 @@ void main()
     return;
   }
   uint capacity = uint(vtkfxNodeCapacity);
-  // Selection by repeated traversal: no local array to sort.
+  // Gather the nearest VTKFX_MAX_LAYERS fragments into local arrays, kept
+  // sorted by (depth, index) by insertion; the others are averaged behind.
+  float depths[VTKFX_MAX_LAYERS];
+  uint nodes[VTKFX_MAX_LAYERS];
+  int n = 0;
+  vec3 restColour = vec3(0.0);
+  float restAlpha = 0.0, restThrough = 1.0;
+  uint index = head;
+  for (uint guard = 0u; index != 0xFFFFFFFFu && index < capacity && guard < capacity; ++guard)
+  {
+    float z = uintBitsToFloat(vtkfxNodes[index].link.x);
+    uint next = vtkfxNodes[index].link.y;
+    uint node = index;
+    if (n == VTKFX_MAX_LAYERS)
+    {
+      // the farther of this fragment and the farthest kept one joins the rest
+      bool farther = !vtkfxAfter(depths[n - 1], nodes[n - 1], z, node);
+      uint rest = farther ? node : nodes[n - 1];
+      vec4 c = vtkfxNodes[rest].color;
+      restColour += c.a * c.rgb;
+      restAlpha += c.a;
+      restThrough *= 1.0 - c.a;
+      if (farther)
+      {
+        index = next;
+        continue;
+      }
+      --n;
+    }
+    int k = n;
+    while (k > 0 && vtkfxAfter(depths[k - 1], nodes[k - 1], z, node))
+    {
+      depths[k] = depths[k - 1];
+      nodes[k] = nodes[k - 1];
+      --k;
+    }
+    depths[k] = z;
+    nodes[k] = node;
+    ++n;
+    index = next;
+  }
   vec3 colour = vec3(0.0);
   float through = 1.0;
-  float lastDepth = -1.0;
-  uint lastIndex = 0u;
-  int layers = 0;
-  for (; layers < VTKFX_MAX_LAYERS; ++layers)
+  for (int k = 0; k < n; ++k)
   {
-    float bestDepth = 2.0;
-    uint best = 0xFFFFFFFFu;
-    uint index = head;
-    for (uint guard = 0u; index != 0xFFFFFFFFu && index < capacity && guard < capacity; ++guard)
-    {
-      float z = uintBitsToFloat(vtkfxNodes[index].link.x);
-      if (vtkfxAfter(z, index, lastDepth, lastIndex) &&
-        (best == 0xFFFFFFFFu || !vtkfxAfter(z, index, bestDepth, best)))
-      {
-        bestDepth = z;
-        best = index;
-      }
-      index = vtkfxNodes[index].link.y;
-    }
-    if (best == 0xFFFFFFFFu)
-    {
-      break; // every fragment is composited
-    }
-    vec4 c = vtkfxNodes[best].color;
+    vec4 c = vtkfxNodes[nodes[k]].color;
     colour += through * c.a * c.rgb;
     through *= 1.0 - c.a;
-    lastDepth = bestDepth;
-    lastIndex = best;
   }
-  if (layers == VTKFX_MAX_LAYERS)
+  if (restAlpha > 0.0)
   {
-    // the rest, behind the last composited fragment, as their weighted average
-    vec3 restColour = vec3(0.0);
-    float restAlpha = 0.0, restThrough = 1.0;
-    uint index = head;
-    for (uint guard = 0u; index != 0xFFFFFFFFu && index < capacity && guard < capacity; ++guard)
-    {
-      if (vtkfxAfter(uintBitsToFloat(vtkfxNodes[index].link.x), index, lastDepth, lastIndex))
-      {
-        vec4 c = vtkfxNodes[index].color;
-        restColour += c.a * c.rgb;
-        restAlpha += c.a;
-        restThrough *= 1.0 - c.a;
-      }
-      index = vtkfxNodes[index].link.y;
-    }
-    if (restAlpha > 0.0)
-    {
-      atomicCounterIncrement(vtkfxPixelsOverLimit);
-      colour += through * (restColour / restAlpha) * (1.0 - restThrough);
-      through *= restThrough;
-    }
+    atomicCounterIncrement(vtkfxPixelsOverLimit);
+    colour += through * (restColour / restAlpha) * (1.0 - restThrough);
+    through *= restThrough;
   }
   imageStore(vtkfxResult, pixel, vec4(colour, 1.0 - through));
 }

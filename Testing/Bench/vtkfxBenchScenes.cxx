@@ -168,6 +168,10 @@ std::vector<Case> OITCases()
         c.Method = std::string("vtkfx ") + method + (c.OIT == "weighted" ? " eq.7" : "");
         cases.push_back(c);
       }
+      Case exact = base;
+      exact.OIT = "exact";
+      exact.Method = "vtkfx exact (per-pixel lists)";
+      cases.push_back(exact);
       Case uniform = base;
       uniform.OIT = "weighted";
       uniform.Weight = 0;
@@ -240,7 +244,7 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   else if (!c.OIT.empty())
   {
     vtkNew<vtkFXOrderIndependentPass> oit;
-    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Peeling; ++m)
+    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
     {
       if (c.OIT == vtkFXOrderIndependentPass::GetMethodAsString(m))
       {
