@@ -253,6 +253,7 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     }
     oit->SetWeightFunction(c.Weight);
     oit->SetNumberOfPeels(std::max(1, c.Peels));
+    oit->SetMaximumNumberOfNodes(vtkIdType(1) << 26); // 2 GiB: 128 layers at 512x512
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
   }
