@@ -1,7 +1,8 @@
 // Nested translucent isosurfaces (an onion of density shells,
 // Data/nested_isosurfaces.vtp) through each vtkfx order-independent method,
 // side by side: book blending, weighted blended OIT (w = 1, VTK's average,
-// and McGuire and Bavoil's equation 7), and dual depth peeling (exact).
+// and McGuire and Bavoil's equation 7), dual depth peeling, and per-pixel
+// linked lists (exact).
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
@@ -30,14 +31,14 @@ int main(int argc, char* argv[])
   colours->Build();
 
   auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
-  window->SetSize(512, 128);
+  window->SetSize(640, 128);
   const struct
   {
     int Method, Weight;
   } methods[] = { { vtkFXOrderIndependentPass::Book, 0 },
     { vtkFXOrderIndependentPass::Weighted, 0 }, { vtkFXOrderIndependentPass::Weighted, 7 },
-    { vtkFXOrderIndependentPass::Peeling, 0 } };
-  for (int i = 0; i < 4; ++i)
+    { vtkFXOrderIndependentPass::Peeling, 0 }, { vtkFXOrderIndependentPass::Exact, 0 } };
+  for (int i = 0; i < 5; ++i)
   {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(reader->GetOutputPort());
@@ -59,7 +60,7 @@ int main(int argc, char* argv[])
     renderer->SetPass(steps);
     renderer->AddActor(shells);
     renderer->SetBackground(0.1, 0.1, 0.12);
-    renderer->SetViewport(i / 4.0, 0.0, (i + 1) / 4.0, 1.0);
+    renderer->SetViewport(i / 5.0, 0.0, (i + 1) / 5.0, 1.0);
     renderer->GetActiveCamera()->Elevation(25);
     renderer->GetActiveCamera()->Azimuth(30);
     renderer->ResetCamera();

@@ -178,12 +178,14 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     return false;
   }
   std::ofstream csv(dir + "/results.csv");
-  csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels\n";
+  csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels,"
+         "percent_pixels_over_1_level\n";
   for (const Case& c : cases)
   {
     csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
         << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
-        << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << "\n";
+        << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
+        << Fixed(c.PercentOver, 1) << "\n";
   }
 
   std::ostringstream md;
@@ -192,13 +194,15 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
      << "to the row named in \"ratio to\", the same scene measured in the same run. Error is\n"
      << "against an exact reference (dual depth peeling with 64 peels), in 8-bit levels\n"
      << "(RMS over all channels, and the largest channel difference).\n\n"
-     << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max |\n"
-     << "|---|---|---:|---:|---:|---|---:|---:|\n";
+     << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max | "
+        "% px over 1 level |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|---:|\n";
   for (const Case& c : cases)
   {
     md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
        << Fixed(c.MillisecondsPerFrame, 2) << " | " << Fixed(Ratio(c, cases), 2) << " | "
-       << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " |\n";
+       << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " | "
+       << Fixed(c.PercentOver, 1) << " |\n";
   }
   md << "\n![frame time](frame_time.png)\n\n![ratio](ratio.png)\n\n"
      << "![speed against accuracy](speed_accuracy.png)\n";

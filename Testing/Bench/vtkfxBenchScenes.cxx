@@ -508,16 +508,21 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
       }
       const std::vector<unsigned char> image = this->Capture(c);
       double sum = 0, worst = 0;
+      size_t over = 0;
       const size_t pixels = image.size() / 4;
       for (size_t p = 0; p < pixels; ++p)
       {
+        double pixelWorst = 0;
         for (int i = 0; i < 3; ++i)
         {
           const double e = std::abs(image[4 * p + i] - 255.0 * (exact[i] + through * LayerBackground[i]));
           sum += e * e;
-          worst = std::max(worst, e);
+          pixelWorst = std::max(pixelWorst, e);
         }
+        worst = std::max(worst, pixelWorst);
+        over += pixelWorst > 1.0 ? 1 : 0;
       }
+      c.PercentOver = 100.0 * over / pixels;
       c.ErrorRms = std::sqrt(sum / (3.0 * pixels));
       c.ErrorMax = worst;
       this->Renderers[c.Name()]->ReleaseGraphicsResources(this->Window);

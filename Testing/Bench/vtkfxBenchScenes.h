@@ -43,6 +43,7 @@ struct Case
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
   double ErrorRms = -1, ErrorMax = -1; ///< levels (0..255) against the reference
+  double PercentOver = -1; ///< OIT scene: % of pixels with a channel off by more than 1 level
 
   std::string Name() const;
 };

@@ -273,7 +273,7 @@ TEST(OrderIndependentPass, WeightOneIsVTKsAverage)
 
 TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 {
-  for (int n : { 2, 8 })
+  for (int n : { 2, 8, 32 })
   {
     Scene scene(Layers(n, 0.4));
     scene.OIT->SetMethodToPeeling();
