@@ -108,6 +108,18 @@ std::string FinalSource(std::string source, vtkShader::Type type, bool geometryS
   return source;
 }
 
+// The uniform prefix of the i-th enabled effect, made once: SetShaderParameters
+// runs on every draw.
+const std::string& Prefix(size_t i)
+{
+  static std::vector<std::string> prefixes;
+  while (prefixes.size() <= i)
+  {
+    prefixes.push_back("vtkfx" + std::to_string(prefixes.size()) + "_");
+  }
+  return prefixes[i];
+}
+
 std::string Declare(const std::string& source, const std::string& declaration)
 {
   // VTK declares e.g. "uniform mat4 MCVCMatrix;" only when it needs it.
@@ -348,7 +360,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   std::ostringstream names;
   for (size_t i = 0; i < effects.size(); ++i)
   {
-    context.Prefix = "vtkfx" + std::to_string(i) + "_";
+    context.Prefix = Prefix(i);
     vtkFXShaderCode code;
     effects[i]->GetShaderCode(context, code);
     merged.Append(code);
@@ -565,7 +577,7 @@ void vtkFXEffectStack::SetUniforms(
   auto* actor = vtkActor::SafeDownCast(prop);
   for (size_t i = 0; i < effects.size(); ++i)
   {
-    effects[i]->SetUniforms(program, "vtkfx" + std::to_string(i) + "_", actor);
+    effects[i]->SetUniforms(program, Prefix(i), actor);
   }
 }
 

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <tuple>
 #include <sstream>
 
 using namespace vtkfx::test;
@@ -69,6 +70,31 @@ struct ShaderRecorder
       recorder->GS = program->GetGeometryShader() ? program->GetGeometryShader()->GetSource() : "";
     });
     mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Callback);
+  }
+};
+
+// A translucent sphere with silhouette enhancement, drawn once, and the
+// shaders its mapper uses.
+struct SilhouetteSphere
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor = NewSphereActor(16, 1, 1, 1);
+  vtkSmartPointer<vtkRenderWindow> Window;
+  ShaderRecorder Shaders{ Actor->GetMapper() };
+  vtkNew<vtkFXSilhouetteEffect> Silhouette;
+
+  SilhouetteSphere()
+  {
+    this->Actor->GetProperty()->SetOpacity(0.5);
+    this->Renderer->AddActor(this->Actor);
+    this->Window = NewWindow(this->Renderer, 32, 32);
+    vtkFXEffectStack::For(this->Actor)->AddEffect(this->Silhouette);
+    this->Window->Render();
+  }
+  ~SilhouetteSphere() { this->Window->Finalize(); }
+  auto Parts()
+  {
+    return std::tie(this->Actor, this->Window, this->Shaders, this->Silhouette);
   }
 };
 
@@ -173,35 +199,20 @@ TEST(EffectFramework, WithoutEffectsTheShadersAreVTKsOwn)
 
 TEST(EffectFramework, ShadersCarryOnlyTheModeInUse)
 {
-  vtkNew<vtkRenderer> renderer;
-  auto actor = NewSphereActor(16, 1, 1, 1);
-  actor->GetProperty()->SetOpacity(0.5);
-  renderer->AddActor(actor);
-  auto window = NewWindow(renderer, 32, 32);
-  ShaderRecorder shaders(actor->GetMapper());
-  vtkNew<vtkFXSilhouetteEffect> silhouette;
-  vtkFXEffectStack::For(actor)->AddEffect(silhouette);
-  window->Render();
+  SilhouetteSphere scene;
+  auto [actor, window, shaders, silhouette] = scene.Parts();
   EXPECT_NE(shaders.FS.find("opacity = vtkfxSilhouetteOpacity(opacity"), std::string::npos);
   EXPECT_EQ(shaders.VS.find("alphaVSOutput"), std::string::npos);
   silhouette->SetModeToVertex();
   window->Render();
   EXPECT_NE(shaders.VS.find("vtkfx0_alphaVSOutput = vtkfxSilhouetteOpacity"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxSilhouetteOpacity(opacity"), std::string::npos);
-  window->Finalize();
 }
 
 TEST(EffectFramework, UniformChangesDoNotRecompileModeChangesRecompileOnce)
 {
-  vtkNew<vtkRenderer> renderer;
-  auto actor = NewSphereActor(16, 1, 1, 1);
-  actor->GetProperty()->SetOpacity(0.5);
-  renderer->AddActor(actor);
-  auto window = NewWindow(renderer, 32, 32);
-  ShaderRecorder shaders(actor->GetMapper());
-  vtkNew<vtkFXSilhouetteEffect> silhouette;
-  vtkFXEffectStack::For(actor)->AddEffect(silhouette);
-  window->Render();
+  SilhouetteSphere scene;
+  auto [actor, window, shaders, silhouette] = scene.Parts();
   const size_t programs = shaders.Programs.size();
   ASSERT_GE(programs, 1u);
   const vtkMTimeType stage = vtkFXEffectStack::Find(actor)->GetShaderStageMTime();
@@ -220,7 +231,6 @@ TEST(EffectFramework, UniformChangesDoNotRecompileModeChangesRecompileOnce)
   silhouette->SetModeToFragment(); // back: the shader cache has it
   window->Render();
   EXPECT_EQ(shaders.Programs.size(), programs + 1);
-  window->Finalize();
 }
 
 TEST(EffectFramework, EffectsOnOnePointComposeInOrder)
