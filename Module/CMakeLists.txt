@@ -6,7 +6,8 @@ set(classes
   vtkFXOrderIndependentPass
   vtkFXPolyDataMapper
   vtkFXShaderCode
-  vtkFXSilhouetteEffect)
+  vtkFXSilhouetteEffect
+  vtkFXTwoSidedLightingEffect)
 
 # GLSL lives in glsl/*.glsl and is embedded as C strings at build time, the way
 # VTK embeds its own templates.

@@ -351,10 +351,30 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vtkFXShaderCode::Context context;
   context.Lit = Has(fs, "uniform vec3 lightColor0");
   context.GeometryShader = !gs.empty();
+  while (Has(fs, "uniform vec3 lightColor" + std::to_string(context.NumberOfLights) + ";"))
+  {
+    ++context.NumberOfLights;
+  }
+  context.LightComplexity = !context.Lit ? 0
+    : Has(fs, "uniform vec3 lightPositionVC0;")           ? 3
+    : Has(fs, "uniform vec3 lightDirectionVC0;")          ? 2
+                                                           : 1;
+  // VTK 9.1's Color::Impl: a colour texture or cell scalars in texColor,
+  // point scalars in vertexColorVSOutput (renamed by the cache with a GS).
+  context.ScalarColor = Has(fs, "vec4 texColor =") ? "texColor"
+    : Has(fs, "vertexColorVSOutput.rgb;")              ? "vertexColorVSOutput"
+                                                        : "";
+  context.Edges = Has(fs, "float emix =");
   auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
   vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
   context.PointNormals = input && input->GetPointData()->GetNormals() &&
     !(actor && actor->GetProperty()->GetInterpolation() == VTK_FLAT);
+  // Lit shaders already interpolate the view-space position and normal: reuse them.
+  const bool vtkPosition =
+    Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
+  const bool vtkNormal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
+    Has(fs, "in vec3 normalVCVSOutput;");
+  context.NormalFlippedOnBackFaces = vtkNormal;
 
   vtkFXShaderCode merged;
   std::ostringstream names;
@@ -368,11 +388,6 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   const bool normalVarying = merged.RequireNormal && context.PointNormals;
   const bool positionVarying = merged.RequireView || (merged.RequireNormal && !context.PointNormals);
-  // Lit shaders already interpolate the view-space position and normal: reuse them.
-  const bool vtkPosition =
-    Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
-  const bool vtkNormal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
-    Has(fs, "in vec3 normalVCVSOutput;");
   const std::string positionName = vtkPosition ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
   const std::string normalName = vtkNormal ? "normalVCVSOutput" : "vtkfxNormalVCVSOutput";
   std::vector<vtkFXShaderCode::Varying> varyings = merged.Varyings;

@@ -36,6 +36,19 @@ public:
     bool Lit = false;             ///< VTK's fragment shader computes lighting
     bool PointNormals = false;    ///< the mapper sends point normals (normalMC)
     bool GeometryShader = false;  ///< edges are shown: a geometry shader is inserted
+    /// VTK's lighting code: 0 unlit, 1 headlight (lightColor0 only), 2
+    /// directional lights (lightDirectionVC<i>), 3 positional and spot lights
+    /// too (lightPositionVC<i>, lightAttenuation<i>, ...).
+    int LightComplexity = 0;
+    int NumberOfLights = 0;       ///< lights VTK declares uniforms for (lightColor0 ...)
+    /// The fragment's scalar colour as VTK's colour code reads it (point
+    /// scalars, a colour texture or cell scalars), or empty: plain material.
+    std::string ScalarColor;
+    /// vtkfxN is VTK's normal, which VTK 9.1 negates on back faces
+    /// (gl_FrontFacing false); otherwise vtkfxN is the interpolated normal
+    /// as the mesh gives it, or the face normal where there are none.
+    bool NormalFlippedOnBackFaces = false;
+    bool Edges = false;           ///< VTK mixes edge colours into `diffuseColor` and `ambientColor`
   };
 
   ///@{

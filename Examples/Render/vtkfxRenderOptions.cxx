@@ -169,7 +169,11 @@ void CheckEffect(const NamedParameters& effect)
         continue;
       }
       const std::string what = "--effect " + effect.Name + ":" + parameter.Key;
-      if (parameter.Choices.empty())
+      if (parameter.Components == 3)
+      {
+        ParseVector3(*value, what, parameter.Min, parameter.Max);
+      }
+      else if (parameter.Choices.empty())
       {
         ParseNumber(*value, what, parameter.Min, parameter.Max);
       }
@@ -259,6 +263,16 @@ const std::vector<EffectSpec>& EffectSpecs()
       { { "exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off", 0.0,
           1e4, {} },
         { "mode", "fragment", "where opacity' is computed", 0, 0, { "fragment", "vertex" } } } },
+    { "two-sided",
+      "two-sided lighting (book chapters 12 and 14): the back faces in their own material",
+      { { "mode", "pixel", "where the lighting is computed", 0, 0, { "pixel", "vertex" } },
+        { "back-diffuse", "the actor's colour", "the back's diffuse colour R,G,B", 0.0, 1.0, {},
+          3 },
+        { "back-specular", "the actor's", "the back's specular colour R,G,B", 0.0, 1.0, {}, 3 },
+        { "back-shininess", "the actor's", "the back's specular power", 0.0, 1e4, {} },
+        { "back-ambient", "the actor's", "the back's ambient coefficient", 0.0, 1.0, {} },
+        { "back-coloring", "scalars", "what the back of a scalar-coloured actor shows", 0, 0,
+          { "scalars", "material", "tinted" } } } },
   };
   return specs;
 }
@@ -573,6 +587,9 @@ Actors (repeatable, one actor each):
   --ambient X   --diffuse X   --specular X   --specular-power X
   --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):
                               silhouette[:exponent=1,mode=fragment|vertex]
+                              two-sided[:mode=pixel|vertex,back-diffuse=R,G,B,
+                                back-specular=R,G,B,back-shininess=S,back-ambient=K,
+                                back-coloring=scalars|material|tinted]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|exact,

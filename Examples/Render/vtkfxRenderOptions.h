@@ -47,6 +47,7 @@ struct EffectParameter
   std::string Key, Default, Help;
   double Min, Max;
   std::vector<std::string> Choices;
+  int Components = 1; ///< 3: an R,G,B or X,Y,Z triple, each in [Min, Max]
 };
 
 /// What vtkfx-render knows of an effect: its name, what it does, its parameters.

@@ -3,6 +3,7 @@
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
+#include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
 #include "vtkFXOffscreenRenderWindow.h" // the headless window
 #include "vtkFXOrderIndependentPass.h"  // --pass oit
 
@@ -321,7 +322,7 @@ std::string ListEffects()
 namespace
 {
 // The vtkfx effect an --effect option describes (validated by the parser).
-vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p)
+vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* front)
 {
   if (p.Name == "silhouette")
   {
@@ -331,6 +332,39 @@ vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p)
     silhouette->SetMode(mode && *mode == "vertex" ? vtkFXSilhouetteEffect::Vertex
                                                   : vtkFXSilhouetteEffect::Fragment);
     return silhouette;
+  }
+  if (p.Name == "two-sided")
+  {
+    auto twoSided = vtkSmartPointer<vtkFXTwoSidedLightingEffect>::New();
+    const std::string* mode = p.Find("mode");
+    twoSided->SetMode(mode && *mode == "vertex" ? vtkFXTwoSidedLightingEffect::Vertex
+                                                : vtkFXTwoSidedLightingEffect::Pixel);
+    if (const std::string* coloring = p.Find("back-coloring"))
+    {
+      twoSided->SetBackColoring(*coloring == "material" ? vtkFXTwoSidedLightingEffect::MaterialColors
+          : *coloring == "tinted" ? vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial
+                                  : vtkFXTwoSidedLightingEffect::ScalarColors);
+    }
+    if (p.Has("back-diffuse") || p.Has("back-specular") || p.Has("back-shininess") ||
+      p.Has("back-ambient"))
+    {
+      // the back starts as a copy of the front and takes what is given
+      auto back = vtkSmartPointer<vtkProperty>::New();
+      back->DeepCopy(front);
+      if (p.Has("back-diffuse"))
+      {
+        back->SetDiffuseColor(Vector(p, "back-diffuse", { 1, 1, 1 }).data());
+        back->SetAmbientColor(back->GetDiffuseColor());
+      }
+      if (p.Has("back-specular"))
+      {
+        back->SetSpecularColor(Vector(p, "back-specular", { 1, 1, 1 }).data());
+      }
+      back->SetSpecularPower(Number(p, "back-shininess", front->GetSpecularPower()));
+      back->SetAmbient(Number(p, "back-ambient", front->GetAmbient()));
+      twoSided->SetBackProperty(back);
+    }
+    return twoSided;
   }
   throw UsageError("--effect: unknown effect '" + p.Name + "'");
 }
@@ -401,7 +435,7 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     property->SetFrontfaceCulling(a.Culling == "front");
     for (const NamedParameters& effect : a.Effects)
     {
-      vtkFXEffectStack::For(actor)->AddEffect(MakeEffect(effect));
+      vtkFXEffectStack::For(actor)->AddEffect(MakeEffect(effect, property));
     }
     renderer->AddActor(actor);
   }

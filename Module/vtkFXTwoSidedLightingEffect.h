@@ -1,0 +1,138 @@
+/**
+ * @class   vtkFXTwoSidedLightingEffect
+ * @brief   Two-sided lighting: the front and the back of a surface in their
+ *          own materials, lit per pixel or per vertex, scalar colours kept.
+ *
+ * Chapters 12 ("Two-Sided Surfaces", per vertex) and 14 ("Two-Sided Smooth
+ * Surfaces", per pixel) of the Wikibook "GLSL Programming/Unity". The front
+ * material is the actor's vtkProperty; the back material is BackProperty if
+ * set, else the actor's BackfaceProperty if it has one, else the front one.
+ * From each material the effect takes the ambient, diffuse and specular
+ * colours (each times its coefficient), the specular power (the shininess)
+ * and the opacity.
+ *
+ * - Mode Pixel (default, chapter 14): Phong's model per fragment, the normal
+ *   negated on back faces. Mode Vertex (chapter 12): the vertex shader
+ *   computes the light's diffuse and specular factors for the front and for
+ *   the back, the fragment shader picks one pair by the side of the fragment
+ *   ("fragments are either front-facing or back-facing, vertices are bi") and
+ *   applies the side's colours. This is per-vertex (Gouraud) lighting, which
+ *   VTK 9.1's own shaders no longer offer: cheaper, coarser where the
+ *   highlights are smaller than the triangles. Without point normals (or with
+ *   flat interpolation) both modes light with the face normal per fragment.
+ * - Lights: all of the renderer's lights as VTK 9.1 models them (its light
+ *   complexity): the headlight, directional lights, positional lights with
+ *   attenuation 1/(a0 + a1 d + a2 d^2) and spot cones with their exponent.
+ *   Code is generated for the lights present. With lighting off the sides
+ *   show their ambient + diffuse colours unlit.
+ * - Sides: the front is the side the mesh's winding makes front, whatever
+ *   the actor's transform: a mirroring matrix (negative determinant) turns
+ *   gl_FrontFacing around, and the effect turns it back, so that front and
+ *   back follow the mesh's normals (VTK's sources and vtkPolyDataNormals make
+ *   normals and winding agree). VTK 9.1 itself does not: a mirrored actor is
+ *   lit with its normals reversed.
+ * - Scalar colours (point or cell scalars, a colour texture): BackColoring
+ *   chooses what the back shows: the scalars too (ScalarColors, default), the
+ *   back material's colours (MaterialColors), or the scalars times the back
+ *   material's colours (ScalarsTimesMaterial). The scalars stand for the
+ *   ambient and diffuse colours, as in VTK's default scalar material mode.
+ *   An actor texture modulates both sides (VTK applies it after lighting).
+ * - Extremes: shininess 0 gives a highlight factor of 1 wherever the light
+ *   is in front of the surface (0^0 taken as 1, never pow(0, 0)), 1e4 a
+ *   pinpoint; a light behind the surface or grazing it adds nothing; a zero,
+ *   infinite or NaN normal is lit as if it faced the viewer; a positional
+ *   light with zero attenuation coefficients is not attenuated. No NaN or
+ *   Inf reaches the framebuffer.
+ *
+ * @code
+ * vtkNew<vtkFXTwoSidedLightingEffect> twoSided;
+ * vtkNew<vtkProperty> back;
+ * back->SetDiffuseColor(0.9, 0.3, 0.1);
+ * twoSided->SetBackProperty(back);
+ * vtkFXEffectStack::For(actor)->AddEffect(twoSided);
+ * @endcode
+ *
+ * @sa vtkFXEffect vtkFXEffectStack vtkActor::SetBackfaceProperty
+ */
+#ifndef vtkFXTwoSidedLightingEffect_h
+#define vtkFXTwoSidedLightingEffect_h
+
+#include "vtkFXEffect.h"
+#include "vtkSmartPointer.h"    // the back material
+#include "vtkfxEffectsModule.h" // for the export macro
+
+class vtkProperty;
+
+class VTKFXEFFECTS_EXPORT vtkFXTwoSidedLightingEffect : public vtkFXEffect
+{
+public:
+  static vtkFXTwoSidedLightingEffect* New();
+  vtkTypeMacro(vtkFXTwoSidedLightingEffect, vtkFXEffect);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetEffectName() const override { return "two-sided"; }
+
+  enum Modes
+  {
+    Pixel = 0, ///< per fragment (Phong shading), chapter 14
+    Vertex = 1 ///< per vertex (Gouraud shading), chapter 12
+  };
+
+  ///@{
+  /**
+   * Where the lighting is computed: Pixel (default) or Vertex. Changing it
+   * rebuilds the shader once.
+   */
+  virtual void SetMode(int mode);
+  vtkGetMacro(Mode, int);
+  void SetModeToPixel() { this->SetMode(Pixel); }
+  void SetModeToVertex() { this->SetMode(Vertex); }
+  static const char* GetModeAsString(int mode);
+  ///@}
+
+  ///@{
+  /**
+   * The back faces' material. Default: none, which means the actor's
+   * BackfaceProperty if it has one, else the actor's own property. Only its
+   * values are read, on every draw: changing it rebuilds nothing.
+   */
+  virtual void SetBackProperty(vtkProperty* property);
+  vtkProperty* GetBackProperty() const { return this->BackProperty; }
+  ///@}
+
+  enum BackColorings
+  {
+    ScalarColors = 0,        ///< the back shows the scalar colours too
+    MaterialColors = 1,      ///< the back shows its material's colours
+    ScalarsTimesMaterial = 2 ///< the scalar colours tinted by the back material's
+  };
+
+  ///@{
+  /**
+   * What the back faces of a scalar-coloured actor show: ScalarColors
+   * (default), MaterialColors or ScalarsTimesMaterial. Without scalar
+   * colouring the back always shows its material. Changing it rebuilds the
+   * shader once.
+   */
+  virtual void SetBackColoring(int coloring);
+  vtkGetMacro(BackColoring, int);
+  static const char* GetBackColoringAsString(int coloring);
+  ///@}
+
+  void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
+  void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+
+protected:
+  vtkFXTwoSidedLightingEffect();
+  ~vtkFXTwoSidedLightingEffect() override;
+
+  int Mode = Pixel;
+  int BackColoring = ScalarColors;
+  vtkSmartPointer<vtkProperty> BackProperty;
+
+private:
+  vtkFXTwoSidedLightingEffect(const vtkFXTwoSidedLightingEffect&) = delete;
+  void operator=(const vtkFXTwoSidedLightingEffect&) = delete;
+};
+
+#endif
