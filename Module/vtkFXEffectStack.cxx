@@ -349,7 +349,9 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
 
   // What VTK generated for this draw.
   vtkFXShaderCode::Context context;
-  context.Lit = Has(fs, "uniform vec3 lightColor0");
+  // VTK 9.1 may declare light uniforms for unlit actors too; the specular
+  // material appears only when it computes lighting
+  context.Lit = Has(fs, "uniform vec3 lightColor0") && Has(fs, "uniform float specularPowerUniform;");
   context.GeometryShader = !gs.empty();
   while (Has(fs, "uniform vec3 lightColor" + std::to_string(context.NumberOfLights) + ";"))
   {

@@ -16,7 +16,8 @@ add_executable(vtkfx-unit-tests
   Unit/TestOffscreenRenderWindow.cxx
   Unit/TestOrderIndependentPass.cxx
   Unit/TestRenderOptions.cxx
-  Unit/TestSilhouetteEffect.cxx)
+  Unit/TestSilhouetteEffect.cxx
+  Unit/TestTwoSidedLightingEffect.cxx)
 target_compile_definitions(vtkfx-unit-tests PRIVATE
   VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-unit-tests PRIVATE

@@ -100,7 +100,17 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
     "--color: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
-    "--effect: unknown effect 'glow' (valid: silhouette)");
+    "--effect: unknown effect 'glow' (valid: silhouette, two-sided)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0" }),
+    "--effect two-sided:back-diffuse: expected three numbers X,Y,Z, got '1,0'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0,2" }),
+    "--effect two-sided:back-diffuse: 2 is out of range [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:mode=fragment" }),
+    "--effect two-sided:mode: 'fragment' (valid: pixel, vertex)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-coloring=none" }),
+    "--effect two-sided:back-coloring: 'none' (valid: scalars, material, tinted)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-shininess=-1" }),
+    "--effect two-sided:back-shininess: -1 is out of range [0, 10000]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:mode=pixel" }),
     "--effect silhouette:mode: 'pixel' (valid: fragment, vertex)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:exponent=-1" }),

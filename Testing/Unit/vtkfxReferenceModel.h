@@ -85,6 +85,8 @@ struct Hit
   glm::dvec3 Position;    ///< world space
   glm::dvec3 Normal;      ///< model-space normal interpolated from the vertex normals (not normalized)
   glm::dvec3 Barycentric; ///< weights of the triangle's three points
+  vtkIdType Ids[3];       ///< the triangle's three points
+  glm::dvec3 FaceNormal;  ///< model-space normal of the winding, (b - a) x (c - a)
 };
 
 /// Nearest hit (Moller-Trumbore) of a world-space ray with the mesh placed by
@@ -134,8 +136,13 @@ inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, cons
       }
       best = t;
       const glm::dvec3 w(1 - u - v, u, v);
+      double pa[3], pb[3], pc[3];
+      mesh->GetPoint(ids[0], pa);
+      mesh->GetPoint(ids[k], pb);
+      mesh->GetPoint(ids[k + 1], pc);
+      const glm::dvec3 ma(pa[0], pa[1], pa[2]), mb(pb[0], pb[1], pb[2]), mc(pc[0], pc[1], pc[2]);
       hit = Hit{ o + t * d, w.x * normal(ids[0]) + w.y * normal(ids[k]) + w.z * normal(ids[k + 1]),
-        w };
+        w, { ids[0], ids[k], ids[k + 1] }, glm::cross(mb - ma, mc - ma) };
     }
   }
   return hit;
@@ -147,6 +154,13 @@ inline glm::dvec3 ViewNormal(const Hit& hit, const glm::dmat4& model, const glm:
 {
   const glm::dmat3 modelView(view * model);
   return glm::normalize(glm::transpose(glm::inverse(modelView)) * hit.Normal);
+}
+
+/// A model-space direction normal to the surface, to view space (the inverse
+/// transpose of the model-view matrix), not normalized.
+inline glm::dvec3 ToViewNormal(const glm::dvec3& n, const glm::dmat4& model, const glm::dmat4& view)
+{
+  return glm::transpose(glm::inverse(glm::dmat3(view * model))) * n;
 }
 }
 }

@@ -1,0 +1,688 @@
+// vtkFXTwoSidedLightingEffect against a CPU model of the Phong lighting it
+// documents (GLM, double precision), read back as floats at every covered
+// pixel: both sides of an open half sphere in their own materials, every kind
+// of VTK light, per-pixel and per-vertex modes, scalar colours, a mirrored
+// actor, and the extremes (shininess 0 and 1e4, lights behind and grazing,
+// zero and NaN normals, non-uniform scaling, tiny and huge coordinates).
+#include "vtkFXEffectStack.h"
+#include "vtkFXFloatCapturePass.h"
+#include "vtkFXTwoSidedLightingEffect.h"
+#include "vtkfxReferenceModel.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPlaneSource.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <limits>
+#include <sstream>
+
+using namespace vtkfx::test;
+
+namespace
+{
+struct Material
+{
+  glm::dvec3 Ambient, Diffuse, Specular; // each times its coefficient
+  double Ka, Kd, Shininess, Opacity;
+};
+
+Material MaterialOf(vtkProperty* p)
+{
+  auto scaled = [](double k, const double* c) { return k * glm::dvec3(c[0], c[1], c[2]); };
+  return { scaled(p->GetAmbient(), p->GetAmbientColor()),
+    scaled(p->GetDiffuse(), p->GetDiffuseColor()), scaled(p->GetSpecular(), p->GetSpecularColor()),
+    p->GetAmbient(), p->GetDiffuse(), p->GetSpecularPower(), p->GetOpacity() };
+}
+
+struct LightModel
+{
+  bool Headlight = false, Positional = false;
+  glm::dvec3 Color, Direction, Position, Attenuation;
+  double Cone = 180, Exponent = 0;
+};
+
+double SpecularFactor(double x, double p)
+{
+  if (!(p > 0))
+  {
+    return 1;
+  }
+  return x > 0 ? std::pow(std::min(x, 1.0), p) : 0;
+}
+
+// The documented model: the diffuse and specular factors of all lights for
+// unit normal N, direction to the viewer V and view-space position P.
+void AddLights(const std::vector<LightModel>& lights, const glm::dvec3& N, const glm::dvec3& V,
+  const glm::dvec3& P, double shininess, glm::dvec3& d, glm::dvec3& s)
+{
+  for (const LightModel& l : lights)
+  {
+    if (l.Headlight)
+    {
+      const double nl = std::max(0.0, N.z);
+      d += nl * l.Color;
+      s += (nl > 0 ? SpecularFactor(nl, shininess) : 0.0) * l.Color;
+      continue;
+    }
+    glm::dvec3 L = l.Direction;
+    double a = 1;
+    if (l.Positional)
+    {
+      const double dist = glm::length(P - l.Position);
+      L = (P - l.Position) / dist;
+      a = 1 / (l.Attenuation.x + l.Attenuation.y * dist + l.Attenuation.z * dist * dist);
+      if (l.Cone < 90)
+      {
+        const double c = glm::dot(L, l.Direction);
+        a = c >= std::cos(glm::radians(l.Cone)) ? a * SpecularFactor(c, l.Exponent) : 0;
+      }
+    }
+    const double nl = a * glm::dot(N, -L);
+    if (nl > 0)
+    {
+      d += nl * l.Color;
+      s += a * SpecularFactor(glm::dot(glm::reflect(L, N), V), shininess) * l.Color;
+    }
+  }
+}
+
+// Half a sphere (theta 0..180 degrees), open: its inside shows its back faces.
+vtkSmartPointer<vtkPolyData> HalfSphere(int resolution, double radius = 0.5)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->SetStartTheta(0);
+  sphere->SetEndTheta(180);
+  sphere->SetRadius(radius);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+struct Scene
+{
+  int Width, Height;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkFXFloatCapturePass> Capture;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkFXTwoSidedLightingEffect> TwoSided;
+  vtkNew<vtkProperty> Back;
+  vtkSmartPointer<vtkPolyData> Mesh;
+
+  explicit Scene(vtkPolyData* mesh, int width = 96, int height = 80)
+    : Width(width)
+    , Height(height)
+    , Mesh(mesh)
+  {
+    this->Capture->SetDelegatePass(this->Steps);
+    this->Renderer->SetPass(this->Capture);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Mapper->SetInputData(mesh);
+    this->Mapper->ScalarVisibilityOff();
+    this->Actor->SetMapper(this->Mapper);
+    vtkProperty* front = this->Actor->GetProperty();
+    front->SetColor(0.2, 0.45, 0.8);
+    front->SetAmbient(0.1);
+    front->SetDiffuse(0.7);
+    front->SetSpecular(0.3);
+    front->SetSpecularPower(20);
+    this->Back->SetColor(0.9, 0.5, 0.1);
+    this->Back->SetAmbient(0.15);
+    this->Back->SetDiffuse(0.6);
+    this->Back->SetSpecular(0.25);
+    this->Back->SetSpecularColor(1, 0.9, 0.6);
+    this->Back->SetSpecularPower(5);
+    this->TwoSided->SetBackProperty(this->Back);
+    this->Renderer->AddActor(this->Actor);
+    vtkFXEffectStack::For(this->Actor)->AddEffect(this->TwoSided);
+    this->Window = NewWindow(this->Renderer, width, height);
+    // looking into the open half: outside (front) and inside (back) both in view
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0.9, -1.6, 1.1);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+  }
+  ~Scene() { this->Window->Finalize(); }
+
+  void Render()
+  {
+    this->Renderer->ResetCameraClippingRange();
+    this->Window->Render();
+  }
+
+  glm::dmat4 Model()
+  {
+    glm::dmat4 model;
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        model[c][r] = this->Actor->GetMatrix()->GetElement(r, c);
+      }
+    }
+    return model;
+  }
+
+  // The renderer's lights in view space, as VTK 9.1 hands them to its shaders.
+  std::vector<LightModel> Lights(const CameraModel& camera)
+  {
+    std::vector<LightModel> lights;
+    vtkLightCollection* collection = this->Renderer->GetLights();
+    collection->InitTraversal();
+    const bool headlightOnly = collection->GetNumberOfItems() == 1 &&
+      static_cast<vtkLight*>(collection->GetItemAsObject(0))->LightTypeIsHeadlight();
+    for (vtkLight* l = collection->GetNextItem(); l; l = collection->GetNextItem())
+    {
+      if (!l->GetSwitch())
+      {
+        continue;
+      }
+      LightModel m;
+      m.Headlight = headlightOnly;
+      const double* c = l->GetDiffuseColor();
+      m.Color = l->GetIntensity() * glm::dvec3(c[0], c[1], c[2]);
+      double p[3], f[3];
+      l->GetTransformedPosition(p);
+      l->GetTransformedFocalPoint(f);
+      const glm::dvec3 position(p[0], p[1], p[2]), focal(f[0], f[1], f[2]);
+      m.Direction = glm::normalize(glm::dmat3(camera.View) * (focal - position));
+      m.Position = glm::dvec3(camera.View * glm::dvec4(position, 1.0));
+      m.Positional = l->GetPositional() != 0;
+      const double* a = l->GetAttenuationValues();
+      m.Attenuation = glm::dvec3(a[0], a[1], a[2]);
+      m.Cone = l->GetConeAngle();
+      m.Exponent = l->GetExponent();
+      lights.push_back(m);
+    }
+    return lights;
+  }
+
+  struct Stats
+  {
+    int Front = 0, Back = 0, Mismatches = 0;
+    double Worst = 0;
+  };
+
+  using Colour = std::function<glm::dvec3(const Hit&, bool front, const glm::dvec3& shade)>;
+
+  // Compares every covered pixel with the model. `colour`, if given, turns
+  // the hit, its side and the model's lit colour into the expected colour
+  // (for per-vertex or scalar models); `expectAll` false only measures.
+  Stats Compare(double tolerance, bool expectAll = true,
+    const std::function<glm::dvec3(const Hit&, bool, const glm::dvec3&, const glm::dvec3&,
+      const glm::dvec3&)>& expected = nullptr)
+  {
+    const CameraModel camera(this->Renderer->GetActiveCamera(), this->Width, this->Height);
+    const glm::dmat4 model = this->Model();
+    const std::vector<LightModel> lights = this->Lights(camera);
+    const Material front = MaterialOf(this->Actor->GetProperty());
+    const Material back = MaterialOf(this->Back);
+    Stats stats;
+    for (int y = 0; y < this->Height; ++y)
+    {
+      for (int x = 0; x < this->Width; ++x)
+      {
+        glm::dvec3 o, d;
+        camera.Ray(x, y, o, d);
+        float rgba[4];
+        this->Capture->GetPixel(x, y, rgba);
+        const std::optional<Hit> hit = Intersect(this->Mesh, o, d, model);
+        if (!hit)
+        {
+          stats.Mismatches += rgba[0] + rgba[1] + rgba[2] > 1e-7f ? 1 : 0;
+          continue;
+        }
+        const glm::dvec3 P(camera.View * glm::dvec4(hit->Position, 1.0));
+        const glm::dvec3 V = camera.ToViewer(hit->Position);
+        // the side: the winding's normal, through the inverse transpose, towards the viewer
+        const bool isFront = glm::dot(ToViewNormal(hit->FaceNormal, model, camera.View), V) > 0;
+        glm::dvec3 N = ViewNormal(*hit, model, camera.View);
+        N = isFront ? N : -N;
+        glm::dvec3 want;
+        if (expected)
+        {
+          want = expected(*hit, isFront, N, V, P);
+        }
+        else
+        {
+          const Material& m = isFront ? front : back;
+          glm::dvec3 dl(0.0), sl(0.0);
+          AddLights(lights, N, V, P, m.Shininess, dl, sl);
+          want = m.Ambient + dl * m.Diffuse + sl * m.Specular;
+        }
+        (isFront ? stats.Front : stats.Back)++;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double error = std::abs(rgba[c] - want[c]);
+          stats.Worst = std::max(stats.Worst, error);
+          if (expectAll)
+          {
+            EXPECT_NEAR(rgba[c], want[c], tolerance)
+              << "pixel " << x << "," << y << " channel " << c << (isFront ? " front" : " back");
+          }
+        }
+      }
+    }
+    EXPECT_LE(stats.Mismatches, 6) << "pixel centres on the rim may be decided differently";
+    EXPECT_EQ(this->Capture->CountNonFiniteValues(), 0u) << "no NaN or Inf on screen";
+    return stats;
+  }
+};
+
+const double Tolerance = 1e-4; // float32 shading; the target is 1e-3
+
+void AddSpotAndDirectional(vtkRenderer* renderer)
+{
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->SetPosition(-1, -2, 3);
+  sun->SetFocalPoint(0, 0, 0);
+  sun->SetColor(1, 0.95, 0.9);
+  sun->SetIntensity(0.7);
+  renderer->AddLight(sun);
+  vtkNew<vtkLight> spot;
+  spot->SetLightTypeToSceneLight();
+  spot->SetPositional(1);
+  spot->SetPosition(0.4, -0.9, 0.9);
+  spot->SetFocalPoint(0, 0, 0);
+  spot->SetConeAngle(35);
+  spot->SetExponent(3);
+  spot->SetAttenuationValues(0.5, 0.3, 0.2);
+  spot->SetColor(0.9, 0.9, 1);
+  renderer->AddLight(spot);
+}
+}
+
+TEST(TwoSidedLightingEffect, PixelModeMatchesPhongOnBothSidesWithTheHeadlight)
+{
+  Scene scene(HalfSphere(48));
+  scene.Render();
+  const Scene::Stats stats = scene.Compare(Tolerance);
+  EXPECT_GT(stats.Front, 200);
+  EXPECT_GT(stats.Back, 2000);
+  std::cout << "headlight, per pixel: worst " << stats.Worst << " over " << stats.Front
+            << " front and " << stats.Back << " back pixels\n";
+}
+
+TEST(TwoSidedLightingEffect, PixelModeMatchesWithDirectionalAndSpotLights)
+{
+  Scene scene(HalfSphere(48));
+  AddSpotAndDirectional(scene.Renderer);
+  scene.Render();
+  const Scene::Stats stats = scene.Compare(Tolerance);
+  EXPECT_GT(stats.Front, 200);
+  EXPECT_GT(stats.Back, 2000);
+  std::cout << "directional + spot, per pixel: worst " << stats.Worst << "\n";
+}
+
+TEST(TwoSidedLightingEffect, GeneratesCodeForTheLightsPresentOnly)
+{
+  Scene scene(HalfSphere(16));
+  std::string fs;
+  vtkNew<vtkCallbackCommand> record;
+  record->SetClientData(&fs);
+  record->SetCallback([](vtkObject*, unsigned long, void* out, void* program) {
+    *static_cast<std::string*>(out) =
+      static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
+  });
+  scene.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, record);
+  auto count = [&](const std::string& call) {
+    int n = 0;
+    for (size_t at = fs.find(call); at != std::string::npos; at = fs.find(call, at + 1))
+    {
+      ++n;
+    }
+    return n;
+  };
+  scene.Render();
+  EXPECT_EQ(count("vtkfxAddHeadlight(N"), 1);
+  EXPECT_EQ(count("vtkfxAddSceneLight(N"), 0);
+  AddSpotAndDirectional(scene.Renderer);
+  vtkNew<vtkLight> third;
+  third->SetLightTypeToSceneLight();
+  scene.Renderer->AddLight(third);
+  scene.Render();
+  EXPECT_EQ(count("vtkfxAddHeadlight(N"), 0);
+  // the headlight VTK made for the first render stays, so four lights
+  EXPECT_EQ(scene.Renderer->GetLights()->GetNumberOfItems(), 4);
+  EXPECT_EQ(count("vtkfxAddSceneLight(N"), 4);
+}
+
+TEST(TwoSidedLightingEffect, SameMaterialOnBothSidesIsVTKsOwnLighting)
+{
+  // no back material and no BackfaceProperty: the back is the front material
+  // with the normal negated, exactly what VTK's shaders draw
+  Scene scene(HalfSphere(32));
+  AddSpotAndDirectional(scene.Renderer);
+  scene.TwoSided->SetBackProperty(nullptr);
+  scene.Render();
+  std::vector<float> withEffect(scene.Width * scene.Height * 4);
+  for (int i = 0; i < scene.Width * scene.Height; ++i)
+  {
+    scene.Capture->GetPixel(i % scene.Width, i / scene.Width, &withEffect[4 * i]);
+  }
+  vtkFXEffectStack::Detach(scene.Actor);
+  scene.Render();
+  double worst = 0;
+  for (int i = 0; i < scene.Width * scene.Height; ++i)
+  {
+    float vtk[4];
+    scene.Capture->GetPixel(i % scene.Width, i / scene.Width, vtk);
+    for (int c = 0; c < 4; ++c)
+    {
+      worst = std::max(worst, static_cast<double>(std::abs(vtk[c] - withEffect[4 * i + c])));
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(TwoSidedLightingEffect, BackfacePropertyIsTheDefaultBackMaterial)
+{
+  Scene scene(HalfSphere(32));
+  scene.TwoSided->SetBackProperty(nullptr);
+  scene.Actor->SetBackfaceProperty(scene.Back); // the model reads scene.Back
+  scene.Render();
+  scene.Compare(Tolerance);
+}
+
+TEST(TwoSidedLightingEffect, MirroredActorKeepsItsFrontAndBack)
+{
+  for (const glm::dvec3 scale : { glm::dvec3(-1, 1, 1), glm::dvec3(1, -1, -1), glm::dvec3(-2, -1, -0.5) })
+  {
+    Scene scene(HalfSphere(40));
+    scene.Actor->SetScale(scale.x, scale.y, scale.z);
+    scene.Render();
+    const Scene::Stats stats = scene.Compare(Tolerance);
+    // the view of the scaled half sphere differs; both sides in view for the first
+    EXPECT_GT(stats.Front + stats.Back, 2000) << "scale " << scale.x << "," << scale.y << "," << scale.z;
+    if (scale.y > 0)
+    {
+      EXPECT_GT(stats.Front, 200);
+      EXPECT_GT(stats.Back, 2000);
+    }
+  }
+  // VTK 9.1 alone lights a mirrored actor with its normals reversed: far off
+  Scene scene(HalfSphere(40));
+  scene.Actor->SetScale(-1, 1, 1);
+  scene.TwoSided->SetBackProperty(nullptr);
+  vtkFXEffectStack::Detach(scene.Actor);
+  scene.Back->DeepCopy(scene.Actor->GetProperty()); // the model's back = front
+  scene.Render();
+  const Scene::Stats vtk = scene.Compare(Tolerance, false);
+  EXPECT_GT(vtk.Worst, 0.1) << "VTK 9.1 handles mirroring after all: revisit the docs";
+  std::cout << "VTK 9.1's own mirrored actor: worst error " << vtk.Worst << "\n";
+}
+
+TEST(TwoSidedLightingEffect, NonUniformScalingUsesTheInverseTranspose)
+{
+  Scene scene(HalfSphere(40));
+  scene.Actor->SetScale(1.6, 0.7, 1.0);
+  scene.Actor->RotateZ(25);
+  AddSpotAndDirectional(scene.Renderer);
+  scene.Render();
+  scene.Compare(Tolerance);
+}
+
+TEST(TwoSidedLightingEffect, ScalarColoursOnBothSidesFrontOnlyOrTinted)
+{
+  vtkSmartPointer<vtkPolyData> mesh = HalfSphere(32);
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("rgb");
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    colours->InsertNextTuple3(std::round(255 * (x[0] + 0.5)), std::round(255 * (x[2] + 0.5)), 64);
+  }
+  mesh->GetPointData()->SetScalars(colours);
+  auto scalarAt = [&](const Hit& hit) {
+    glm::dvec3 c(0.0);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* t = colours->GetTuple3(hit.Ids[k]);
+      c += hit.Barycentric[k] * glm::dvec3(t[0], t[1], t[2]) / 255.0;
+    }
+    return c;
+  };
+  for (int coloring : { vtkFXTwoSidedLightingEffect::ScalarColors,
+         vtkFXTwoSidedLightingEffect::MaterialColors,
+         vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial })
+  {
+    Scene scene(mesh);
+    scene.Mapper->ScalarVisibilityOn();
+    scene.Mapper->SetColorModeToDirectScalars();
+    scene.TwoSided->SetBackColoring(coloring);
+    scene.Render();
+    const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
+    const std::vector<LightModel> lights = scene.Lights(camera);
+    const Material front = MaterialOf(scene.Actor->GetProperty());
+    const Material back = MaterialOf(scene.Back);
+    const Scene::Stats stats = scene.Compare(2e-3 /* 8-bit colours interpolated in float */,
+      true, [&](const Hit& hit, bool isFront, const glm::dvec3& N, const glm::dvec3& V,
+              const glm::dvec3& P) {
+        const Material& m = isFront ? front : back;
+        const glm::dvec3 s = scalarAt(hit);
+        glm::dvec3 ambient = m.Ka * s, diffuse = m.Kd * s;
+        if (!isFront && coloring == vtkFXTwoSidedLightingEffect::MaterialColors)
+        {
+          ambient = m.Ambient;
+          diffuse = m.Diffuse;
+        }
+        else if (!isFront && coloring == vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial)
+        {
+          ambient = m.Ambient * s;
+          diffuse = m.Diffuse * s;
+        }
+        glm::dvec3 dl(0.0), sl(0.0);
+        AddLights(lights, N, V, P, m.Shininess, dl, sl);
+        return ambient + dl * diffuse + sl * m.Specular;
+      });
+    EXPECT_GT(stats.Back, 300) << vtkFXTwoSidedLightingEffect::GetBackColoringAsString(coloring);
+  }
+}
+
+TEST(TwoSidedLightingEffect, VertexModeInterpolatesBothSidesPerVertexLighting)
+{
+  vtkSmartPointer<vtkPolyData> mesh = HalfSphere(12); // coarse: per-vertex differs visibly
+  Scene scene(mesh);
+  AddSpotAndDirectional(scene.Renderer);
+  scene.TwoSided->SetModeToVertex();
+  scene.Render();
+  const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
+  const std::vector<LightModel> lights = scene.Lights(camera);
+  const Material front = MaterialOf(scene.Actor->GetProperty());
+  const Material back = MaterialOf(scene.Back);
+  const glm::dmat4 model = scene.Model();
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  // the book's chapter 12 model: both sides lit at the vertices, interpolated
+  const Scene::Stats stats = scene.Compare(Tolerance, true,
+    [&](const Hit& hit, bool isFront, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
+      const Material& m = isFront ? front : back;
+      glm::dvec3 dl(0.0), sl(0.0);
+      for (int k = 0; k < 3; ++k)
+      {
+        double x[3], n[3];
+        mesh->GetPoint(hit.Ids[k], x);
+        normals->GetTuple(hit.Ids[k], n);
+        const glm::dvec3 world(model * glm::dvec4(x[0], x[1], x[2], 1.0));
+        const glm::dvec3 P(camera.View * glm::dvec4(world, 1.0));
+        glm::dvec3 N = glm::normalize(ToViewNormal(glm::dvec3(n[0], n[1], n[2]), model, camera.View));
+        N = isFront ? N : -N;
+        glm::dvec3 d(0.0), s(0.0);
+        AddLights(lights, N, camera.ToViewer(world), P, m.Shininess, d, s);
+        dl += hit.Barycentric[k] * d;
+        sl += hit.Barycentric[k] * s;
+      }
+      return m.Ambient + dl * m.Diffuse + sl * m.Specular;
+    });
+  EXPECT_GT(stats.Back, 300);
+  // and against the per-pixel model it is measurably coarser
+  const Scene::Stats perPixel = scene.Compare(Tolerance, false);
+  EXPECT_GT(perPixel.Worst, 0.02);
+  std::cout << "vertex mode on 12x12: worst difference from per-pixel " << perPixel.Worst << "\n";
+}
+
+TEST(TwoSidedLightingEffect, ShininessZeroAndHuge)
+{
+  for (double shininess : { 0.0, 1e4 })
+  {
+    Scene scene(HalfSphere(32));
+    scene.Actor->GetProperty()->SetSpecularPower(shininess);
+    scene.Back->SetSpecularPower(shininess);
+    AddSpotAndDirectional(scene.Renderer);
+    scene.Render();
+    scene.Compare(Tolerance);
+    scene.TwoSided->SetModeToVertex();
+    scene.Render();
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+  }
+}
+
+TEST(TwoSidedLightingEffect, LightExactlyBehindAndGrazing)
+{
+  // a quad in z = 0 seen from +z; directional lights along -z (from the
+  // viewer's side), +z (exactly behind) and along x (grazing)
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 4);
+  plane->Update();
+  for (const glm::dvec3 towards : { glm::dvec3(0, 0, -1), glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0) })
+  {
+    Scene scene(plane->GetOutput(), 32, 32);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(-towards.x, -towards.y, -towards.z);
+    light->SetFocalPoint(0, 0, 0);
+    scene.Renderer->AddLight(light);
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->SetPosition(0, 0, 3);
+    camera->SetViewUp(0, 1, 0);
+    scene.Render();
+    const Scene::Stats stats = scene.Compare(Tolerance);
+    EXPECT_GT(stats.Front, 100);
+    // and from below the back is lit by what lights the back
+    camera->SetPosition(0, 0, -3);
+    scene.Render();
+    EXPECT_GT(scene.Compare(Tolerance).Back, 100);
+  }
+}
+
+TEST(TwoSidedLightingEffect, ZeroAndNaNNormalsAreLitAsFacingTheViewer)
+{
+  for (double value : { 0.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetResolution(4, 4);
+    plane->Update();
+    auto quad = vtkSmartPointer<vtkPolyData>::New();
+    quad->DeepCopy(plane->GetOutput());
+    vtkNew<vtkFloatArray> normals;
+    normals->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+    {
+      normals->InsertNextTuple3(value, value, value);
+    }
+    quad->GetPointData()->SetNormals(normals);
+    for (int mode : { vtkFXTwoSidedLightingEffect::Pixel, vtkFXTwoSidedLightingEffect::Vertex })
+    {
+      Scene scene(quad, 32, 32);
+      scene.TwoSided->SetMode(mode);
+      AddSpotAndDirectional(scene.Renderer);
+      scene.Renderer->GetActiveCamera()->SetPosition(0.3, -0.5, 3);
+      scene.Render();
+      // per vertex the facing-the-viewer lighting is interpolated: only near the per-pixel one
+      const bool perPixel = mode == vtkFXTwoSidedLightingEffect::Pixel;
+      const Scene::Stats stats = scene.Compare(Tolerance, perPixel,
+        [&](const Hit&, bool isFront, const glm::dvec3&, const glm::dvec3& V, const glm::dvec3& P) {
+          const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
+          const Material m = MaterialOf(isFront ? scene.Actor->GetProperty() : scene.Back.Get());
+          glm::dvec3 dl(0.0), sl(0.0);
+          AddLights(scene.Lights(camera), V, V, P, m.Shininess, dl, sl);
+          return m.Ambient + dl * m.Diffuse + sl * m.Specular;
+        });
+      EXPECT_GT(stats.Front, 100) << "normals " << value << " mode " << mode;
+      EXPECT_LT(stats.Worst, perPixel ? Tolerance : 0.05);
+    }
+  }
+}
+
+TEST(TwoSidedLightingEffect, TinyAndHugeCoordinates)
+{
+  for (double radius : { 1e-6, 1e6 })
+  {
+    Scene scene(HalfSphere(32, radius));
+    AddSpotAndDirectional(scene.Renderer); // lights near the origin: positional light far or near
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->SetPosition(0.9 * radius * 2, -1.6 * radius * 2, 1.1 * radius * 2);
+    scene.Render();
+    const Scene::Stats stats = scene.Compare(1e-3 /* positions of 1e6 in float: 0.06 ulp spacing */);
+    EXPECT_GT(stats.Back, 300) << "radius " << radius;
+  }
+}
+
+TEST(TwoSidedLightingEffect, LightingOffShowsEachSidesColour)
+{
+  Scene scene(HalfSphere(32));
+  scene.Actor->GetProperty()->LightingOff();
+  scene.Render();
+  const Material front = MaterialOf(scene.Actor->GetProperty());
+  const Material back = MaterialOf(scene.Back);
+  scene.Compare(Tolerance, true,
+    [&](const Hit&, bool isFront, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
+      const Material& m = isFront ? front : back;
+      return m.Ambient + m.Diffuse;
+    });
+}
+
+TEST(TwoSidedLightingEffect, EdgesKeepTheirColour)
+{
+  Scene scene(HalfSphere(8), 128, 128);
+  scene.Actor->GetProperty()->EdgeVisibilityOn();
+  scene.Actor->GetProperty()->SetEdgeColor(1, 0, 1);
+  scene.Actor->GetProperty()->SetAmbient(1.0); // edges show ambient colour = edge colour
+  scene.Render();
+  int magenta = 0;
+  for (int y = 0; y < scene.Height; ++y)
+  {
+    for (int x = 0; x < scene.Width; ++x)
+    {
+      float rgba[4];
+      scene.Capture->GetPixel(x, y, rgba);
+      magenta += (rgba[0] > 0.95f && rgba[1] < 0.05f && rgba[2] > 0.95f) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(magenta, 100);
+}
+
+TEST(TwoSidedLightingEffect, PrintSelfReportsEveryParameter)
+{
+  vtkNew<vtkFXTwoSidedLightingEffect> effect;
+  effect->SetModeToVertex();
+  effect->SetBackColoring(vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial);
+  std::ostringstream text;
+  effect->Print(text);
+  EXPECT_NE(text.str().find("Mode: vertex"), std::string::npos);
+  EXPECT_NE(text.str().find("BackColoring: tinted"), std::string::npos);
+  EXPECT_NE(text.str().find("BackProperty: (none"), std::string::npos);
+  EXPECT_NE(text.str().find("Enabled: On"), std::string::npos);
+  vtkNew<vtkProperty> back;
+  effect->SetBackProperty(back);
+  text.str("");
+  effect->Print(text);
+  EXPECT_NE(text.str().find("BackProperty: set"), std::string::npos);
+  EXPECT_STREQ(effect->GetEffectName(), "two-sided");
+}
