@@ -28,7 +28,8 @@ set(vtkfx_examples
   HeadlessSphere
   OrderIndependentMethods
   SilhouetteJellyfish
-  TranslucentIsosurfaces)
+  TranslucentIsosurfaces
+  TwoSidedMobius)
 foreach(example IN LISTS vtkfx_examples)
   add_executable(${example} ${example}.cxx)
   target_link_libraries(${example} PRIVATE vtkfx::Effects ${vtkfx_example_vtk_modules})
