@@ -79,6 +79,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  for (const vtkfx::bench::Case& c : vtkfx::bench::TwoSidedCases())
+  {
+    cases.push_back(c);
+  }
   for (const vtkfx::bench::Case& c : vtkfx::bench::OITCases())
   {
     cases.push_back(c);

@@ -5,6 +5,7 @@
 #include "vtkFXOffscreenRenderWindow.h"
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXSilhouetteEffect.h"
+#include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxImageCompare.h" // the error against the reference
 
 #include <vtkActor.h>
@@ -109,8 +110,38 @@ std::vector<Case> SilhouetteCases()
   return cases;
 }
 
+std::vector<Case> TwoSidedCases()
+{
+  std::vector<Case> cases;
+  for (int resolution : { 20, 100, 300, 1000 })
+  {
+    Case plain;
+    plain.TwoSided = true;
+    plain.Scene = "two-sided half sphere";
+    plain.Method = plain.Baseline = "plain VTK lit";
+    plain.Resolution = resolution;
+    plain.Triangles = resolution * (resolution - 2);
+    plain.Approximate = true; // the error of leaving the effect out: the back in the front material
+    cases.push_back(plain);
+    Case pixel = plain;
+    pixel.Method = "two-sided pixel";
+    pixel.Effect = "two-sided-pixel";
+    cases.push_back(pixel);
+    Case vertex = plain;
+    vertex.Method = "two-sided vertex";
+    vertex.Effect = "two-sided-vertex";
+    cases.push_back(vertex);
+  }
+  return cases;
+}
+
 namespace
 {
+// The two-sided scene's materials: blue outside (front), orange inside (back).
+const double TwoSidedFront[3] = { 0.2, 0.45, 0.8 }, TwoSidedBack[3] = { 0.9, 0.5, 0.1 };
+const double TwoSidedKa = 0.1, TwoSidedKd = 0.7, TwoSidedKs = 0.3;
+const double TwoSidedFrontPower = 20, TwoSidedBackPower = 5;
+
 // Layer k of n: a quad at z in [1, -1], its colour, opacity 0.3; drawn in an
 // order that is not the depth order.
 struct LayerSpec
@@ -224,7 +255,11 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     return found->second;
   }
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  if (c.Resolution > 0)
+  if (c.TwoSided)
+  {
+    this->AddTwoSidedScene(c, renderer);
+  }
+  else if (c.Resolution > 0)
   {
     this->AddSilhouetteScene(c, renderer);
   }
@@ -375,6 +410,130 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
   renderer->ResetCamera();
 }
 
+void Bench::AddTwoSidedScene(const Case& c, vtkRenderer* renderer)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-c.Resolution - 1000000];
+  if (meshes.empty())
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(0.5);
+    sphere->SetThetaResolution(c.Resolution);
+    sphere->SetPhiResolution(c.Resolution);
+    sphere->SetEndTheta(180); // the half with y >= 0, open towards -y
+    sphere->Update();
+    meshes.push_back(sphere->GetOutput());
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(meshes[0]);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkProperty* front = actor->GetProperty();
+  front->SetColor(TwoSidedFront[0], TwoSidedFront[1], TwoSidedFront[2]);
+  front->SetAmbient(TwoSidedKa);
+  front->SetDiffuse(TwoSidedKd);
+  front->SetSpecular(TwoSidedKs);
+  front->SetSpecularPower(TwoSidedFrontPower);
+  if (!c.Effect.empty())
+  {
+    vtkNew<vtkProperty> back;
+    back->DeepCopy(front);
+    back->SetColor(TwoSidedBack[0], TwoSidedBack[1], TwoSidedBack[2]);
+    back->SetSpecularPower(TwoSidedBackPower);
+    vtkNew<vtkFXTwoSidedLightingEffect> twoSided;
+    twoSided->SetBackProperty(back);
+    twoSided->SetMode(c.Effect == "two-sided-vertex" ? vtkFXTwoSidedLightingEffect::Vertex
+                                                     : vtkFXTwoSidedLightingEffect::Pixel);
+    vtkFXEffectStack::For(actor)->AddEffect(twoSided);
+  }
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.9, -1.6, 1.1); // into the open half: outside and inside in view
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  renderer->ResetCamera();
+}
+
+void Bench::MeasureTwoSidedError(Case& c)
+{
+  vtkNew<vtkRenderer> renderer;
+  this->AddTwoSidedScene(c, renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFXFloatCapturePass> capture;
+  capture->SetDelegatePass(steps);
+  renderer->SetPass(capture);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(renderer);
+  this->Window->SetSize(this->Width, this->Height);
+  this->Window->Render();
+
+  // The model: the true half sphere (radius 0.5, y >= 0) under VTK's white
+  // headlight, outside in the front material, inside in the back one.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double* eye = camera->GetPosition();
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  double sum = 0, worst = 0;
+  int covered = 0;
+  for (int y = 0; y < this->Height; ++y)
+  {
+    for (int x = 0; x < this->Width; ++x)
+    {
+      renderer->SetDisplayPoint(x + 0.5, y + 0.5, 0.0);
+      renderer->DisplayToWorld();
+      const double* w = renderer->GetWorldPoint();
+      double d[3] = { w[0] / w[3] - eye[0], w[1] / w[3] - eye[1], w[2] / w[3] - eye[2] };
+      vtkMath::Normalize(d);
+      const double b = vtkMath::Dot(eye, d), cc = vtkMath::Dot(eye, eye) - 0.25;
+      const double disc = b * b - cc;
+      float rgba[4];
+      capture->GetPixel(x, y, rgba);
+      if (disc < 0)
+      {
+        continue;
+      }
+      // the nearer hit on the kept half; the far one is the inside
+      double t = -b - std::sqrt(disc);
+      bool outside = eye[1] + t * d[1] >= 0;
+      if (!outside)
+      {
+        t = -b + std::sqrt(disc);
+        if (eye[1] + t * d[1] < 0)
+        {
+          continue;
+        }
+      }
+      const double p[3] = { eye[0] + t * d[0], eye[1] + t * d[1], eye[2] + t * d[2] };
+      if (std::abs(p[1]) < 0.01 || rgba[0] + rgba[1] + rgba[2] <= 0.0f)
+      {
+        continue; // the rim: triangles and the true surface end apart
+      }
+      double n[3] = { 2 * p[0], 2 * p[1], 2 * p[2] }; // outward, unit
+      if (!outside)
+      {
+        n[0] = -n[0], n[1] = -n[1], n[2] = -n[2]; // the back is lit from inside
+      }
+      const double nz = view->GetElement(2, 0) * n[0] + view->GetElement(2, 1) * n[1] +
+        view->GetElement(2, 2) * n[2];
+      const double* colour = outside ? TwoSidedFront : TwoSidedBack;
+      const double power = outside ? TwoSidedFrontPower : TwoSidedBackPower;
+      const double df = std::max(0.0, nz), sf = df > 0 ? std::pow(df, power) : 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        // (vtkProperty::SetColor sets the specular colour too)
+        const double exact = (TwoSidedKa + TwoSidedKd * df + TwoSidedKs * sf) * colour[k];
+        const double error = std::abs(rgba[k] - exact);
+        sum += error * error;
+        worst = std::max(worst, error);
+      }
+      ++covered;
+    }
+  }
+  c.ErrorRms = covered ? std::sqrt(sum / (3 * covered)) * 255.0 : -1;
+  c.ErrorMax = worst * 255.0;
+  renderer->ReleaseGraphicsResources(this->Window);
+  this->Window->GetRenderers()->RemoveAllItems();
+}
+
 void Bench::MeasureSilhouetteError(Case& c)
 {
   // Float readback of alpha' (plain alpha blending into a float target)...
@@ -454,7 +613,10 @@ void Bench::Run(Case& c, benchmark::State& state)
     glFinish(); // llvmpipe queues the work: wait for the frame
   }
   c.ActualTriangles = c.Layers > 0 ? c.Triangles : 0;
-  for (const auto& mesh : this->Meshes[c.Resolution > 0 ? -c.Resolution : c.Triangles])
+  const int meshKey = c.TwoSided ? -c.Resolution - 1000000
+    : c.Resolution > 0           ? -c.Resolution
+                                 : c.Triangles;
+  for (const auto& mesh : this->Meshes[meshKey])
   {
     c.ActualTriangles += c.Layers > 0 ? 0 : static_cast<int>(mesh->GetNumberOfPolys());
   }
@@ -484,6 +646,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
   {
     if (!c.Approximate)
     {
+      continue;
+    }
+    if (c.TwoSided)
+    {
+      this->MeasureTwoSidedError(c);
       continue;
     }
     if (c.Resolution > 0)

@@ -39,6 +39,7 @@ struct Case
   std::string OIT;       ///< OIT scene: "" (VTK's default), or a vtkfx method name
   int Weight = 7;        ///< OIT scene, weighted: the weight function
   bool PlainSteps = false; ///< vtkRenderStepsPass as it comes: no translucency pass at all
+  bool TwoSided = false;   ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex"
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
@@ -57,6 +58,12 @@ std::vector<Case> BaselineCases();
 /// (plain VTK), per fragment and per vertex; errors against the exact
 /// alpha' of the true sphere.
 std::vector<Case> SilhouetteCases();
+
+/// Two-sided lighting: an open half sphere (both sides in view) under VTK's
+/// headlight, tessellated from 20x20 to 1000x1000, drawn by VTK alone (its
+/// back in the front material) and with the effect per pixel and per vertex;
+/// errors against the two-material Phong model of the true half sphere.
+std::vector<Case> TwoSidedCases();
 
 /// Order-independent translucency: 2 to 128 layers of full-view quads at
 /// 512x512 and 1024x1024, through VTK's default pass and vtkfx's methods;
@@ -78,6 +85,8 @@ private:
   std::vector<unsigned char> Capture(const Case& c);
   void MeasureSilhouetteError(Case& c);
   void AddSilhouetteScene(const Case& c, vtkRenderer* renderer);
+  void AddTwoSidedScene(const Case& c, vtkRenderer* renderer);
+  void MeasureTwoSidedError(Case& c);
   void AddNestedSpheres(const Case& c, vtkRenderer* renderer);
   void AddLayers(const Case& c, vtkRenderer* renderer);
   vtkSmartPointer<vtkRenderWindow> Window;
