@@ -83,19 +83,7 @@ struct Scene
     this->Window->Render();
   }
 
-  glm::dmat4 Model()
-  {
-    vtkMatrix4x4* m = this->Actor->GetMatrix();
-    glm::dmat4 model;
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        model[c][r] = m->GetElement(r, c); // GLM is column-major
-      }
-    }
-    return model;
-  }
+  glm::dmat4 Model() { return ToGLM(this->Actor->GetMatrix()); }
 
   struct Stats
   {

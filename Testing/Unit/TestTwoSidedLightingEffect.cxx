@@ -164,18 +164,7 @@ struct Scene
     this->Window->Render();
   }
 
-  glm::dmat4 Model()
-  {
-    glm::dmat4 model;
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        model[c][r] = this->Actor->GetMatrix()->GetElement(r, c);
-      }
-    }
-    return model;
-  }
+  glm::dmat4 Model() { return ToGLM(this->Actor->GetMatrix()); }
 
   // The renderer's lights in view space, as VTK 9.1 hands them to its shaders.
   std::vector<LightModel> Lights(const CameraModel& camera)

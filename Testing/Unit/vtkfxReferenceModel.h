@@ -6,6 +6,7 @@
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -79,6 +80,20 @@ struct CameraModel
     return -glm::normalize(glm::dvec3(this->View * glm::dvec4(world, 1.0)));
   }
 };
+
+/// A VTK matrix (row-major) as a GLM one (column-major).
+inline glm::dmat4 ToGLM(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c);
+    }
+  }
+  return g;
+}
 
 struct Hit
 {
