@@ -7,6 +7,7 @@ set(classes
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect
+  vtkFXToonEffect
   vtkFXTwoSidedLightingEffect)
 
 # GLSL lives in glsl/*.glsl and is embedded as C strings at build time, the way

@@ -169,9 +169,9 @@ void CheckEffect(const NamedParameters& effect)
         continue;
       }
       const std::string what = "--effect " + effect.Name + ":" + parameter.Key;
-      if (parameter.Components == 3)
+      if (parameter.Components != 1)
       {
-        ParseVector3(*value, what, parameter.Min, parameter.Max);
+        ParseNumbers(*value, what, parameter.Components, parameter.Min, parameter.Max);
       }
       else if (parameter.Choices.empty())
       {
@@ -273,6 +273,30 @@ const std::vector<EffectSpec>& EffectSpecs()
         { "back-ambient", "the actor's", "the back's ambient coefficient", 0.0, 1.0, {} },
         { "back-coloring", "scalars", "what the back of a scalar-coloured actor shows", 0, 0,
           { "scalars", "material", "tinted" } } } },
+    { "toon",
+      "toon shading with outlines (book chapter 36): cel bands, stylized highlights, outlines",
+      { { "threshold", "0.1", "the diffuse term below which the unlit colour shows", 0.0, 1.0,
+          {} },
+        { "bands", "2", "cel bands (2 is the book's lit and unlit colours)", 2, 64, {} },
+        { "lit", "the actor's colour", "the lit colour R,G,B", 0.0, 1.0, {}, 3 },
+        { "unlit", "0.5,0.5,0.5", "the unlit colour R,G,B", 0.0, 1.0, {}, 3 },
+        { "ramp", "none", "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, "
+          "lit, unlit)", 0.0, 1.0, {}, -3 },
+        { "outline", "0,0,0", "the outline colour R,G,B", 0.0, 1.0, {}, 3 },
+        { "lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0, 1.0,
+          {} },
+        { "unlit-thickness", "0.4", "normal outlines: the V.N threshold where unlit", 0.0, 1.0,
+          {} },
+        { "specular", "1,1,1,1", "the highlights' colour R,G,B and coverage A (0: none)", 0.0,
+          1.0, {}, 4 },
+        { "shininess", "10", "the highlight test's Phong exponent", 0.0, 1e6, {} },
+        { "outline-method", "normal", "normal: V.N per fragment (the book's); hull: the "
+          "inverted hull; screen: the outline pass on the renderer; none", 0, 0,
+          { "normal", "hull", "screen", "none" } },
+        { "outline-width", "2", "hull and screen outlines: the width in pixels (hull: in world "
+          "units with outline-units=world)", 0.0, 1e30, {} },
+        { "outline-units", "pixels", "what outline-width counts for the hull", 0, 0,
+          { "pixels", "world" } } } },
   };
   return specs;
 }
@@ -391,6 +415,29 @@ std::array<double, 3> ParseVector3(
   }
   return { ParseNumber(parts[0], what, min, max), ParseNumber(parts[1], what, min, max),
     ParseNumber(parts[2], what, min, max) };
+}
+
+std::vector<double> ParseNumbers(
+  const std::string& text, const std::string& what, int count, double min, double max)
+{
+  const std::vector<std::string> parts = Split(text, ',');
+  const size_t n = parts.size();
+  if (count > 0 && n != static_cast<size_t>(count))
+  {
+    throw UsageError(what + ": expected " + std::to_string(count) + " numbers separated by "
+      "commas, got '" + text + "'");
+  }
+  if (count < 0 && (n == 0 || n % static_cast<size_t>(-count) != 0))
+  {
+    throw UsageError(what + ": expected groups of " + std::to_string(-count) +
+      " numbers separated by commas, got '" + text + "'");
+  }
+  std::vector<double> numbers;
+  for (const std::string& part : parts)
+  {
+    numbers.push_back(ParseNumber(part, what, min, max));
+  }
+  return numbers;
 }
 
 //------------------------------------------------------------------------------

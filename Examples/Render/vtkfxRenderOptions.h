@@ -40,6 +40,10 @@ double ParseNumber(const std::string& text, const std::string& what, double min,
 int ParseInteger(const std::string& text, const std::string& what, int min, int max);
 std::array<double, 3> ParseVector3(const std::string& text, const std::string& what,
   double min = -1e300, double max = 1e300);
+/// `count` numbers separated by commas, or with `count` < 0 any positive
+/// multiple of -count of them (a list of triples: -3).
+std::vector<double> ParseNumbers(
+  const std::string& text, const std::string& what, int count, double min, double max);
 
 /// One parameter of an effect: a number in [Min, Max] or one of Choices.
 struct EffectParameter
@@ -47,7 +51,9 @@ struct EffectParameter
   std::string Key, Default, Help;
   double Min, Max;
   std::vector<std::string> Choices;
-  int Components = 1; ///< 3: an R,G,B or X,Y,Z triple, each in [Min, Max]
+  /// How many numbers, each in [Min, Max]: 1, 3 (R,G,B or X,Y,Z), 4 (R,G,B,A),
+  /// or -3 for a list of triples (R,G,B,R,G,B,...).
+  int Components = 1;
 };
 
 /// What vtkfx-render knows of an effect: its name, what it does, its parameters.

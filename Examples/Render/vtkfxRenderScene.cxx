@@ -3,6 +3,7 @@
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
+#include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
 #include "vtkFXOffscreenRenderWindow.h" // the headless window
 #include "vtkFXOrderIndependentPass.h"  // --pass oit
@@ -365,6 +366,42 @@ vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* f
       twoSided->SetBackProperty(back);
     }
     return twoSided;
+  }
+  if (p.Name == "toon")
+  {
+    auto toon = vtkSmartPointer<vtkFXToonEffect>::New();
+    toon->SetDiffuseThreshold(Number(p, "threshold", 0.1));
+    toon->SetNumberOfBands(static_cast<int>(Number(p, "bands", 2)));
+    if (p.Has("lit"))
+    {
+      toon->SetLitColor(Vector(p, "lit", { 1, 1, 1 }).data());
+    }
+    toon->SetUnlitColor(Vector(p, "unlit", { 0.5, 0.5, 0.5 }).data());
+    if (const std::string* ramp = p.Find("ramp"))
+    {
+      const std::vector<double> c = ParseNumbers(*ramp, "ramp", -3, 0.0, 1.0);
+      for (size_t i = 0; i + 2 < c.size(); i += 3)
+      {
+        toon->AddRampColor(c[i], c[i + 1], c[i + 2]);
+      }
+    }
+    toon->SetOutlineColor(Vector(p, "outline", { 0, 0, 0 }).data());
+    toon->SetLitOutlineThickness(Number(p, "lit-thickness", 0.1));
+    toon->SetUnlitOutlineThickness(Number(p, "unlit-thickness", 0.4));
+    if (const std::string* specular = p.Find("specular"))
+    {
+      toon->SetSpecularColor(ParseNumbers(*specular, "specular", 4, 0.0, 1.0).data());
+    }
+    toon->SetShininess(Number(p, "shininess", 10));
+    const std::string* method = p.Find("outline-method");
+    // "screen": the outline pass on the renderer draws them (RenderScene installs it)
+    toon->SetOutlineMethod(!method || *method == "normal" ? vtkFXToonEffect::NormalOutline
+        : *method == "hull"                               ? vtkFXToonEffect::HullOutline
+                                                          : vtkFXToonEffect::NoOutline);
+    toon->SetOutlineWidth(Number(p, "outline-width", 2));
+    const std::string* units = p.Find("outline-units");
+    toon->SetOutlineWidthInWorldUnits(units && *units == "world");
+    return toon;
   }
   throw UsageError("--effect: unknown effect '" + p.Name + "'");
 }

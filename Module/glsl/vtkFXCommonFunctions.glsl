@@ -26,3 +26,14 @@ float vtkfxAbsCosine(vec3 a, vec3 b)
   }
   return min(abs(dot(a, b)) * inversesqrt(l2), 1.0);
 }
+
+// x^p for x in [0, 1] and p >= 0 with 0^0 = 1 (the limit of x^0; GLSL leaves
+// pow(0, 0) undefined) and 0^p = 0 for p > 0 (pow's log2(0) is avoided).
+float vtkfxSpecularFactor(float x, float p)
+{
+  if (!(p > 0.0))
+  {
+    return 1.0;
+  }
+  return (x > 0.0) ? pow(min(x, 1.0), p) : 0.0;
+}

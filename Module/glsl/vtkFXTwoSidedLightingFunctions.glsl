@@ -1,16 +1,6 @@
 // vtkfx two-sided lighting (GLSL Programming/Unity, chapters 12 and 14): VTK's
-// light model, written so that every input gives a finite value.
-
-// x^p for x in [0, 1] and p >= 0 with 0^0 = 1 (the limit of x^0; GLSL leaves
-// pow(0, 0) undefined) and 0^p = 0 for p > 0 (pow's log2(0) is avoided).
-float vtkfxSpecularFactor(float x, float p)
-{
-  if (!(p > 0.0))
-  {
-    return 1.0;
-  }
-  return (x > 0.0) ? pow(min(x, 1.0), p) : 0.0;
-}
+// light model, written so that every input gives a finite value. Uses
+// vtkfxSpecularFactor (vtkFXCommonFunctions.glsl).
 
 // VTK's headlight (light complexity 1): the light and the highlight's half
 // vector along the view axis, so N.L = N.H = N.z. Adds the light's diffuse
