@@ -32,3 +32,9 @@ void vtkFXEffect::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Enabled: " << (this->Enabled ? "On" : "Off") << "\n";
 }
+
+//------------------------------------------------------------------------------
+bool vtkFXEffect::GetDrawsTriangleCopy(vtkActor*, vtkPolyData*)
+{
+  return false;
+}

@@ -29,6 +29,7 @@
 #include <string> // the uniform prefix
 
 class vtkActor;
+class vtkPolyData;
 class vtkShaderProgram;
 
 class VTKFXEFFECTS_EXPORT vtkFXEffect : public vtkObject
@@ -54,6 +55,11 @@ public:
   /// Sets this effect's uniforms (names start with `prefix`) on `program`
   /// for `actor`; called on every draw.
   virtual void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) = 0;
+
+  /// Whether this effect needs a copy of every triangle drawn with `actor`
+  /// (whose mapper draws `input`), emitted by a geometry shader the stack
+  /// adds (see vtkFXShaderCode::Context::TriangleCopy). Default: no.
+  virtual bool GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input);
 
   /// The last time the generated code changed (a mode, Enabled).
   vtkMTimeType GetCodeMTime() const { return this->CodeTime.GetMTime(); }

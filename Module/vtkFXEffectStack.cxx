@@ -4,6 +4,7 @@
 #include "vtkFXCommonFunctions.h"     // GLSL: vtkfxSafeNormalize
 #include "vtkFXEffect.h"              // the effects
 #include "vtkFXPolyDataMapper.h"      // merges its effects with the actor's
+#include "vtkFXTriangleCopyGS.h"      // GLSL: the geometry shader for triangle copies
 #include "vtkInformation.h"           // the actor's property keys
 #include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
 #include "vtkObjectFactory.h"         // for vtkStandardNewMacro
@@ -31,6 +32,7 @@ const char* const FragmentPreLight = "//VTKFX::PreLight::Impl";
 const char* const FragmentPostLight = "//VTKFX::PostLight::Impl";
 const char* const GeometryDec = "//VTKFX::Dec";
 const char* const GeometryImpl = "//VTKFX::Impl";
+const char* const GeometryCopyImpl = "//VTKFX::CopyImpl";
 
 bool Has(const std::string& source, const std::string& text)
 {
@@ -72,6 +74,10 @@ void RemoveAllTags(std::string& vs, std::string& gs, std::string& fs)
   for (const char* tag : { GeometryDec, GeometryImpl })
   {
     FillTag(gs, tag, "");
+  }
+  if (Has(gs, GeometryCopyImpl))
+  {
+    gs.clear(); // the stack's own geometry shader goes with the effects
   }
 }
 
@@ -290,22 +296,44 @@ void vtkFXEffectStack::Render(const vtkRenderState*)
 
 //------------------------------------------------------------------------------
 bool vtkFXEffectStack::PreReplaceShaderValues(
-  std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp*)
+  std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!vtkFXPolyDataMapper::SafeDownCast(mapper)) // that mapper merges the effects itself
   {
-    this->Pre(this->EnabledEffects(), vs, gs, fs);
+    this->Pre(this->EnabledEffects(), vs, gs, fs, mapper, prop);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkFXEffectStack::Pre(
-  const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs, std::string& fs)
+void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string& vs,
+  std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (effects.empty())
   {
     return; // VTK's own shaders, untouched
+  }
+  // A copy of every triangle needs a geometry shader taking triangles: only
+  // for surfaces of polygons alone (VTK draws lines, vertices, wireframes and
+  // edges with the same templates, or with its own geometry shader).
+  auto* actor = vtkActor::SafeDownCast(prop);
+  auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
+  vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
+  if (gs.empty() && actor && input)
+  {
+    bool copy = false;
+    for (vtkFXEffect* effect : effects)
+    {
+      copy = copy || effect->GetDrawsTriangleCopy(actor, input);
+    }
+    vtkProperty* property = actor->GetProperty();
+    const bool trianglesOnly = input->GetNumberOfVerts() == 0 &&
+      input->GetNumberOfLines() == 0 && property->GetRepresentation() == VTK_SURFACE &&
+      !property->GetEdgeVisibility() && !property->GetVertexVisibility();
+    if (copy && trianglesOnly)
+    {
+      gs = vtkFXTriangleCopyGS;
+    }
   }
   bool ok = InsertTag(vs, "//VTK::CustomUniforms::Dec", VertexDec, true) &&
     InsertTag(vs, "//VTK::CustomEnd::Impl", VertexImpl, false) &&
@@ -367,6 +395,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     : Has(fs, "vertexColorVSOutput.rgb;")              ? "vertexColorVSOutput"
                                                         : "";
   context.Edges = Has(fs, "float emix =");
+  context.TriangleCopy = Has(gs, GeometryCopyImpl);
   auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
   vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
   context.PointNormals = input && input->GetPointData()->GetNormals() &&
@@ -469,6 +498,10 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   {
     fdec << "in " << v.Type << " " << v.Name << "VSOutput;\n";
   }
+  if (context.TriangleCopy)
+  {
+    fdec << "flat in int vtkfxCopyVSOutput; // 1 on the triangle copy\n";
+  }
   fdec << functions << merged.FragmentDeclarations;
   if (merged.RequireNormal && !context.PointNormals)
   {
@@ -512,6 +545,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   FillTag(newFS, FragmentPostLight, fpost.str());
   FillTag(newGS, GeometryDec, gdec.str());
   FillTag(newGS, GeometryImpl, gimpl.str());
+  FillTag(newGS, GeometryCopyImpl, merged.GeometryCopyImpl);
 
   // Compile each new configuration once before VTK does; on failure, report
   // and draw the actor without effects.

@@ -119,7 +119,7 @@ private:
 
   friend class vtkFXPolyDataMapper; // merges its effects with the actor's
   void Pre(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
-    std::string& fs);
+    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
   void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
     std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
   static void SetUniforms(

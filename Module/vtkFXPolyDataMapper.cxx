@@ -59,7 +59,7 @@ void vtkFXPolyDataMapper::ReplaceShaderValues(
   std::string vs = source(vtkShader::Vertex), gs = source(vtkShader::Geometry),
               fs = source(vtkShader::Fragment);
   const std::vector<vtkFXEffect*> effects = MergedEffects(this->Effects, act);
-  this->Effects->Pre(effects, vs, gs, fs);
+  this->Effects->Pre(effects, vs, gs, fs, this, act);
   store(vtkShader::Vertex, vs);
   store(vtkShader::Geometry, gs);
   store(vtkShader::Fragment, fs);

@@ -20,6 +20,7 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->FragmentDeclarations += other.FragmentDeclarations;
   this->FragmentPreLight += other.FragmentPreLight;
   this->FragmentPostLight += other.FragmentPostLight;
+  this->GeometryCopyImpl += other.GeometryCopyImpl;
   this->RequireNormal = this->RequireNormal || other.RequireNormal;
   this->RequireView = this->RequireView || other.RequireView;
   this->RequireVertexValues = this->RequireVertexValues || other.RequireVertexValues;

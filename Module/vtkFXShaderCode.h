@@ -49,6 +49,10 @@ public:
     /// as the mesh gives it, or the face normal where there are none.
     bool NormalFlippedOnBackFaces = false;
     bool Edges = false;           ///< VTK mixes edge colours into `diffuseColor` and `ambientColor`
+    /// The stack's geometry shader emits a copy of every triangle (an effect
+    /// asked for it, vtkFXEffect::GetDrawsTriangleCopy): in the fragment
+    /// shader `vtkfxCopyVSOutput` (flat int) is 1 on the copy, 0 on the mesh.
+    bool TriangleCopy = false;
   };
 
   ///@{
@@ -61,6 +65,10 @@ public:
   std::string FragmentDeclarations;
   std::string FragmentPreLight;
   std::string FragmentPostLight;
+  /// With Context::TriangleCopy: geometry-shader code run for each vertex
+  /// of the copy, after the original's values are set; it sets gl_Position
+  /// (the input vertex is `i`, e.g. from `<name>VSOutput[i]`).
+  std::string GeometryCopyImpl;
   ///@}
 
   ///@{

@@ -4,8 +4,11 @@
 #include "vtkFXToonFunctions.h" // GLSL: vtkfxToonLight, vtkfxToonBand, vtkfxToonHighlight
 #include "vtkMatrix4x4.h"        // the transform's determinant
 #include "vtkObjectFactory.h"    // for vtkStandardNewMacro
+#include "vtkPointData.h"        // the hull needs point normals
+#include "vtkPolyData.h"         // the hull needs point normals
 #include "vtkProperty.h"         // the diffuse colour
 #include "vtkShaderProgram.h"    // uniforms
+#include "vtk_glew.h"             // the viewport, for hull widths in pixels
 
 #include <algorithm> // std::min
 #include <sstream>   // generated code
@@ -121,6 +124,14 @@ const char* vtkFXToonEffect::GetOutlineMethodAsString(int method)
 }
 
 //------------------------------------------------------------------------------
+bool vtkFXToonEffect::GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input)
+{
+  // the hull is pushed along the point normals, which flat shading drops
+  return this->OutlineMethod == HullOutline && input->GetPointData()->GetNormals() &&
+    actor->GetProperty()->GetInterpolation() != VTK_FLAT;
+}
+
+//------------------------------------------------------------------------------
 void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
 {
   const std::string& p = context.Prefix;
@@ -152,6 +163,50 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
   code.AddFunction("vtkfxToon", vtkFXToonFunctions);
   code.RequireNormal = true;
   code.RequireView = true;
+
+  const bool hull = this->OutlineMethod == HullOutline && context.TriangleCopy;
+  if (this->OutlineMethod == HullOutline && !context.TriangleCopy)
+  {
+    vtkWarningMacro(<< "toon: the hull outline needs a surface of polygons only (no lines, "
+                       "vertices, wireframe or edges shown) with point normals and smooth "
+                       "interpolation; this actor is drawn without outlines");
+  }
+  if (hull)
+  {
+    // The copy of each triangle is the hull: each vertex pushed out along
+    // its normal, by pixels on screen or by world units (VC is world units:
+    // VTK's view transform is rigid).
+    code.RequireVertexValues = true;
+    code.AddVarying("vec4", p + "hull");
+    code.VertexDeclarations += "uniform float " + p + "hullWidth;\nuniform int " + p +
+      "hullWorld;\nuniform vec2 " + p + "viewport;\n";
+    std::ostringstream vimpl;
+    vimpl << "  { // toon: the inverted hull's vertex\n"
+          << "    vec4 c = gl_Position;\n"
+          << "    // the unit view-space normal as a model-space displacement (VBO shift and\n"
+          << "    // scale included in MCVCMatrix)\n"
+          << "    vec3 dMC = inverse(mat3(MCVCMatrix)) * vtkfxN;\n"
+          << "    vec4 e = MCDCMatrix * vec4(dMC, 0.0);\n"
+          << "    vec4 h = c;\n"
+          << "    if (" << p << "hullWorld != 0)\n"
+          << "      h = c + " << p << "hullWidth * e;\n"
+          << "    else\n    {\n"
+          << "      // the normal's direction on screen, in pixels\n"
+          << "      vec2 s = (e.xy * c.w - c.xy * e.w) * " << p << "viewport;\n"
+          << "      float l = length(s);\n"
+          << "      if (l > 0.0 && !isinf(l) && c.w > 0.0)\n"
+          << "        h.xy += s / l * (2.0 * " << p << "hullWidth / " << p << "viewport) * c.w;\n"
+          << "    }\n"
+          << "    bool finite = !any(isnan(h)) && !any(isinf(h));\n"
+          << "    " << p << "hullVSOutput = (vtkfxHasN && finite) ? h : c;\n"
+          << "  }\n";
+    code.VertexImpl += vimpl.str();
+    code.GeometryCopyImpl += "      gl_Position = " + p + "hullVSOutput[i];\n";
+    code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
+    // only the hull's back faces, and none at width 0 (it would fight the mesh)
+    code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (gl_FrontFacing != (" + p +
+      "mirrored != 0) || !(" + p + "hullWidth > 0.0))) discard; // toon: hull back faces only\n";
+  }
 
   std::ostringstream post;
   post << "  { // toon shading (book chapter 36)\n"
@@ -213,6 +268,10 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
          << "      c = mix(c, lightColor" << n << " * " << p << "specular.rgb, " << p
          << "specular.a);\n";
   }
+  if (hull)
+  {
+    post << "    if (vtkfxCopyVSOutput != 0) c = light0 * " << p << "outline; // the hull\n";
+  }
   if (context.Edges)
   {
     post << "    c = mix(c, edgeColor, emix); // VTK's edges on top\n";
@@ -258,6 +317,17 @@ void vtkFXToonEffect::SetUniforms(vtkShaderProgram* program, const std::string& 
   set1("litThickness", this->LitOutlineThickness);
   set1("unlitThickness", this->UnlitOutlineThickness);
   set1("shininess", this->Shininess);
+  set1("hullWidth", this->OutlineWidth);
+  seti("hullWorld", this->OutlineWidthInWorldUnits ? 1 : 0);
+  const std::string viewport = prefix + "viewport";
+  if (program->IsUniformUsed(viewport.c_str()))
+  {
+    GLint v[4] = { 0, 0, 1, 1 };
+    glGetIntegerv(GL_VIEWPORT, v); // the renderer's, set before its props draw
+    const float size[2] = { static_cast<float>(std::max(v[2], 1)),
+      static_cast<float>(std::max(v[3], 1)) };
+    program->SetUniform2f(viewport.c_str(), size);
+  }
   const std::string specular = prefix + "specular";
   if (program->IsUniformUsed(specular.c_str()))
   {

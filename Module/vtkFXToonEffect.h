@@ -186,6 +186,7 @@ public:
   vtkBooleanMacro(OutlineWidthInWorldUnits, bool);
   ///@}
 
+  bool GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input) override;
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
 
