@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"                    // clipping range for the depth weights
 #include "vtkDualDepthPeelingPass.h"      // the Peeling method
+#include "vtkFXDepthFormat.h"             // a depth texture a blit can fill
 #include "vtkFXWeightedBlendFinalFS.h"    // GLSL: the final composite
 #include "vtkFXLinkedListNodes.h"         // GLSL: the exact method's buffers
 #include "vtkFXLinkedListResolveCS.h"     // GLSL: its sort and composite
@@ -228,37 +229,8 @@ void vtkFXOrderIndependentPass::MakeTargets(vtkOpenGLRenderWindow* window, int w
     this->WeightTexture = makeTexture(GL_R32F, GL_RED, 1);
     this->DepthTexture = vtkTextureObject::New();
     this->DepthTexture->SetContext(window);
-    // The depth is blitted from the framebuffer being drawn (VTK's render
-    // framebuffer, or a vtkFramebufferPass's float depth): a depth blit needs
-    // the same format on both sides, so ask the source what it holds.
-    GLint readBinding = 0;
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readBinding);
-    const GLenum depthAttachment = readBinding ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
-    GLint componentType = GL_UNSIGNED_NORMALIZED, depthBits = 24, stencilBits = 0;
-    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, depthAttachment,
-      GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
-    glGetFramebufferAttachmentParameteriv(
-      GL_READ_FRAMEBUFFER, depthAttachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
-    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER,
-      readBinding ? GL_STENCIL_ATTACHMENT : GL_STENCIL, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
-      &stencilBits);
-    while (glGetError() != GL_NO_ERROR)
-    {
-      // an attachment that is not there: keep the defaults
-    }
-    if (componentType == GL_FLOAT)
-    {
-      this->DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
-    }
-    else if (stencilBits > 0)
-    {
-      this->DepthTexture->AllocateDepthStencil(width, height);
-    }
-    else
-    {
-      this->DepthTexture->AllocateDepth(
-        width, height, depthBits == 32 ? vtkTextureObject::Fixed32 : vtkTextureObject::Fixed24);
-    }
+    // the opaque depth is blitted into it
+    vtkfx::AllocateDepthLikeReadFramebuffer(this->DepthTexture, width, height);
     this->Framebuffer = vtkOpenGLFramebufferObject::New();
     this->Framebuffer->SetContext(window);
     state->PushFramebufferBindings();

@@ -142,7 +142,34 @@ void CheckPass(const NamedParameters& pass)
     }
     return;
   }
-  throw UsageError("--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling, oit)");
+  if (pass.Name == "outline")
+  {
+    pass.CheckKeys({ "width", "color", "opacity", "depth-threshold", "crease-angle" },
+      "--pass outline");
+    if (const std::string* v = pass.Find("width"))
+    {
+      ParseNumber(*v, "--pass outline:width", 0.0, 256.0);
+    }
+    if (const std::string* v = pass.Find("color"))
+    {
+      ParseVector3(*v, "--pass outline:color", 0.0, 1.0);
+    }
+    if (const std::string* v = pass.Find("opacity"))
+    {
+      ParseNumber(*v, "--pass outline:opacity", 0.0, 1.0);
+    }
+    if (const std::string* v = pass.Find("depth-threshold"))
+    {
+      ParseNumber(*v, "--pass outline:depth-threshold", 1e-6, 1e6);
+    }
+    if (const std::string* v = pass.Find("crease-angle"))
+    {
+      ParseNumber(*v, "--pass outline:crease-angle", 0.0, 180.0);
+    }
+    return;
+  }
+  throw UsageError(
+    "--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling, oit, outline)");
 }
 
 void CheckEffect(const NamedParameters& effect)
@@ -637,10 +664,17 @@ Actors (repeatable, one actor each):
                               two-sided[:mode=pixel|vertex,back-diffuse=R,G,B,
                                 back-specular=R,G,B,back-shininess=S,back-ambient=K,
                                 back-coloring=scalars|material|tinted]
+                              toon[:threshold=0.1,bands=2,lit=R,G,B,unlit=R,G,B,
+                                ramp=R,G,B,...,outline=R,G,B,lit-thickness=0.1,
+                                unlit-thickness=0.4,specular=R,G,B,A,shininess=10,
+                                outline-method=normal|hull|screen|none,outline-width=2,
+                                outline-units=pixels|world]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|exact,
                                   weight=0|7|8|9|10,peels=16]
+                              outline[:width=2,color=R,G,B,opacity=1,depth-threshold=0.02,
+                                  crease-angle=40]
   --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection

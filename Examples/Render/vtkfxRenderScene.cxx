@@ -3,6 +3,7 @@
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
+#include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
 #include "vtkFXOffscreenRenderWindow.h" // the headless window
@@ -315,6 +316,10 @@ std::string ListEffects()
          "    method=additive|multiplicative|book|weighted|peeling|exact (default weighted)\n"
          "    weight=0|7|8|9|10  weighted: McGuire-Bavoil equation, 0 for w = 1 (default 7)\n"
          "    peels=N        peeling: maximum number of peels, 1..10000 (default 16)\n"
+         "  outline          screen-space outlines from the depth buffer (vtkFXOutlinePass)\n"
+         "    width=PIXELS   0..256 (default 2)   color=R,G,B (0,0,0)   opacity=A (1)\n"
+         "    depth-threshold=T  relative depth jump that is an edge (default 0.02)\n"
+         "    crease-angle=DEG   normal change that is a crease, 180: none (default 40)\n"
          "  (without --pass, translucent geometry goes through VTK's default\n"
          "   vtkOrderIndependentTranslucentPass)\n";
   return out.str();
@@ -571,15 +576,49 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     translucent = oit;
   }
   steps->SetTranslucentPass(translucent);
+  // Screen-space outlines around everything drawn: --pass outline, or the
+  // first toon effect with outline-method=screen (its colour and width).
+  vtkSmartPointer<vtkRenderPass> scene = steps;
+  vtkSmartPointer<vtkFXOutlinePass> outline;
+  for (const NamedParameters& pass : options.Passes)
+  {
+    if (pass.Name == "outline" && !outline)
+    {
+      outline = vtkSmartPointer<vtkFXOutlinePass>::New();
+      outline->SetWidth(Number(pass, "width", 2));
+      outline->SetColor(Vector(pass, "color", { 0, 0, 0 }).data());
+      outline->SetOpacity(Number(pass, "opacity", 1));
+      outline->SetDepthThreshold(Number(pass, "depth-threshold", 0.02));
+      outline->SetCreaseAngle(Number(pass, "crease-angle", 40));
+    }
+  }
+  for (const ActorOptions& a : options.Actors)
+  {
+    for (const NamedParameters& effect : a.Effects)
+    {
+      const std::string* method = effect.Find("outline-method");
+      if (effect.Name == "toon" && method && *method == "screen" && !outline)
+      {
+        outline = vtkSmartPointer<vtkFXOutlinePass>::New();
+        outline->SetWidth(Number(effect, "outline-width", 2));
+        outline->SetColor(Vector(effect, "outline", { 0, 0, 0 }).data());
+      }
+    }
+  }
+  if (outline)
+  {
+    outline->SetDelegatePass(steps);
+    scene = outline;
+  }
   vtkNew<vtkFXFloatCapturePass> capture;
   if (!options.OutputFloat.empty())
   {
-    capture->SetDelegatePass(steps);
+    capture->SetDelegatePass(scene);
     renderer->SetPass(capture);
   }
   else
   {
-    renderer->SetPass(steps);
+    renderer->SetPass(scene);
   }
 
   vtkSmartPointer<vtkRenderWindow> window =

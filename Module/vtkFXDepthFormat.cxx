@@ -1,0 +1,39 @@
+#include "vtkFXDepthFormat.h"
+
+#include "vtkTextureObject.h" // AllocateDepth
+#include "vtk_glew.h"         // framebuffer queries
+
+namespace vtkfx
+{
+void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int height)
+{
+  GLint readBinding = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readBinding);
+  const GLenum depthAttachment = readBinding ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  GLint componentType = GL_UNSIGNED_NORMALIZED, depthBits = 24, stencilBits = 0;
+  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, depthAttachment,
+    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depthAttachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER,
+    readBinding ? GL_STENCIL_ATTACHMENT : GL_STENCIL, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+    &stencilBits);
+  while (glGetError() != GL_NO_ERROR)
+  {
+    // an attachment that is not there: keep the defaults
+  }
+  if (componentType == GL_FLOAT)
+  {
+    texture->AllocateDepth(width, height, vtkTextureObject::Float32);
+  }
+  else if (stencilBits > 0)
+  {
+    texture->AllocateDepthStencil(width, height);
+  }
+  else
+  {
+    texture->AllocateDepth(
+      width, height, depthBits == 32 ? vtkTextureObject::Fixed32 : vtkTextureObject::Fixed24);
+  }
+}
+}
