@@ -27,8 +27,8 @@ endforeach()
 
 vtk_module_add_module(vtkfx::Effects
   CLASSES ${classes}
-  SOURCES vtkFXGLXProcAddress.cxx vtkFXDepthFormat.cxx ${glsl_sources}
-  PRIVATE_HEADERS vtkFXDepthFormat.h ${glsl_headers})
+  SOURCES vtkFXGLXProcAddress.cxx vtkFXRenderTarget.cxx ${glsl_sources}
+  PRIVATE_HEADERS vtkFXRenderTarget.h ${glsl_headers})
 
 vtk_module_link(vtkfx::Effects PRIVATE vtkfx::OSMesa ${CMAKE_DL_LIBS})
 # VTK calls GL 1.x entry points (glClear, glEnable, ...) directly; they reach

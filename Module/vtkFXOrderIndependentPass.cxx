@@ -2,7 +2,7 @@
 
 #include "vtkCamera.h"                    // clipping range for the depth weights
 #include "vtkDualDepthPeelingPass.h"      // the Peeling method
-#include "vtkFXDepthFormat.h"             // a depth texture a blit can fill
+#include "vtkFXRenderTarget.h"            // the area drawn, a depth texture a blit can fill
 #include "vtkFXWeightedBlendFinalFS.h"    // GLSL: the final composite
 #include "vtkFXLinkedListNodes.h"         // GLSL: the exact method's buffers
 #include "vtkFXLinkedListResolveCS.h"     // GLSL: its sort and composite
@@ -256,7 +256,7 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   int width, height, x0, y0;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  vtkfx::GetTargetArea(s, width, height, x0, y0);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->GetClippingRange(this->ClippingRange);
   this->ParallelProjection = camera->GetParallelProjection() != 0;
@@ -367,7 +367,7 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   int width, height;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &this->ViewportOrigin[0], &this->ViewportOrigin[1]);
+  vtkfx::GetTargetArea(s, width, height, this->ViewportOrigin[0], this->ViewportOrigin[1]);
 
   // Lazily made: the list heads (one uint a pixel), the node pool and the counters.
   if (!this->HeadTexture)

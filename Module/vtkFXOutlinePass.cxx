@@ -1,7 +1,7 @@
 #include "vtkFXOutlinePass.h"
 
 #include "vtkCamera.h"                  // the projection, to rebuild positions
-#include "vtkFXDepthFormat.h"           // a depth texture a blit can fill
+#include "vtkFXRenderTarget.h"          // the area drawn, a depth texture a blit can fill
 #include "vtkFXOutlineCompositeFS.h"    // GLSL: step 3
 #include "vtkFXOutlineEdgesFS.h"        // GLSL: step 1
 #include "vtkFXOutlineRowsFS.h"         // GLSL: step 2
@@ -132,7 +132,7 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
   int width, height, x0, y0;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  vtkfx::GetTargetArea(s, width, height, x0, y0);
   if (width < 1 || height < 1)
   {
     return;
@@ -140,6 +140,9 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   this->MakeTargets(window, width, height);
 
   vtkCamera* camera = renderer->GetActiveCamera();
+  // VTK 9.1's camera returns the projection for the renderer transposed (GL's
+  // column order), and SetUniformMatrix uploads rows as columns: the inverse
+  // of what it returns reaches GLSL as the inverse projection itself.
   vtkNew<vtkMatrix4x4> inverseProjection;
   vtkMatrix4x4::Invert(camera->GetProjectionTransformMatrix(renderer), inverseProjection);
   const int size[2] = { width, height };
@@ -165,7 +168,7 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   {
     this->DepthTexture->Activate();
     program->SetUniformi("depthTexture", this->DepthTexture->GetTextureUnit());
-    program->SetUniformMatrix("inverseProjection", inverseProjection); // uploaded transposed
+    program->SetUniformMatrix("inverseProjection", inverseProjection);
     program->SetUniform2i("size", size);
     program->SetUniformi("parallel", camera->GetParallelProjection());
     program->SetUniformf("depthThreshold", static_cast<float>(this->DepthThreshold));

@@ -170,6 +170,9 @@ public:
   /** How the effect draws outlines. Default NormalOutline. Changing it rebuilds the shader once. */
   virtual void SetOutlineMethod(int method);
   vtkGetMacro(OutlineMethod, int);
+  void SetOutlineMethodToNone() { this->SetOutlineMethod(NoOutline); }
+  void SetOutlineMethodToNormal() { this->SetOutlineMethod(NormalOutline); }
+  void SetOutlineMethodToHull() { this->SetOutlineMethod(HullOutline); }
   static const char* GetOutlineMethodAsString(int method);
   ///@}
 

@@ -17,6 +17,8 @@ add_executable(vtkfx-unit-tests
   Unit/TestOrderIndependentPass.cxx
   Unit/TestRenderOptions.cxx
   Unit/TestSilhouetteEffect.cxx
+  Unit/TestOutlinePass.cxx
+  Unit/TestToonEffect.cxx
   Unit/TestTwoSidedLightingEffect.cxx)
 target_compile_definitions(vtkfx-unit-tests PRIVATE
   VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")

@@ -12,7 +12,7 @@
 // Background pixels (depth 1) are never edge pixels.
 in vec2 texCoord;
 uniform sampler2D depthTexture;
-uniform mat4 inverseProjection; // VTK's row-major matrix: applied as v * M
+uniform mat4 inverseProjection; // NDC to view coordinates
 uniform ivec2 size;
 uniform int parallel;
 uniform float depthThreshold;
@@ -29,7 +29,7 @@ vec3 positionAt(ivec2 p)
   float d = depthAt(p);
   vec4 ndc = vec4((vec2(clamp(p, ivec2(0), size - 1)) + 0.5) / vec2(size) * 2.0 - 1.0,
     d * 2.0 - 1.0, 1.0);
-  vec4 v = ndc * inverseProjection;
+  vec4 v = inverseProjection * ndc;
   return v.xyz / v.w;
 }
 
@@ -47,14 +47,17 @@ float nearness(ivec2 p)
 }
 
 // The geometric normal at p, from the one-sided differences that stay on
-// p's surface (the smaller depth change on each axis).
+// p's surface (the smaller depth change on each axis, the inner side on the
+// image's border).
 vec3 normalAt(ivec2 p)
 {
   vec3 P = positionAt(p);
   vec3 L = positionAt(p - ivec2(1, 0)), R = positionAt(p + ivec2(1, 0));
   vec3 D = positionAt(p - ivec2(0, 1)), U = positionAt(p + ivec2(0, 1));
-  vec3 dx = (abs(R.z - P.z) < abs(P.z - L.z)) ? R - P : P - L;
-  vec3 dy = (abs(U.z - P.z) < abs(P.z - D.z)) ? U - P : P - D;
+  bool right = p.x == 0 || (p.x < size.x - 1 && abs(R.z - P.z) < abs(P.z - L.z));
+  bool up = p.y == 0 || (p.y < size.y - 1 && abs(U.z - P.z) < abs(P.z - D.z));
+  vec3 dx = right ? R - P : P - L;
+  vec3 dy = up ? U - P : P - D;
   vec3 n = cross(dx, dy);
   float l = length(n);
   return (l > 0.0 && !isinf(l)) ? n / l : vec3(0.0, 0.0, 1.0);
@@ -74,7 +77,9 @@ void main()
   for (int axis = 0; axis < 2 && !edge; ++axis)
   {
     ivec2 step = axis == 0 ? ivec2(1, 0) : ivec2(0, 1);
-    edge = 2.0 * m - nearness(p - step) - nearness(p + step) > scale;
+    // on the image's border the far neighbour is unknown: no depth edge there
+    bool inside = all(greaterThanEqual(p - step, ivec2(0))) && all(lessThan(p + step, size));
+    edge = inside && 2.0 * m - nearness(p - step) - nearness(p + step) > scale;
   }
   if (!edge && creaseCosine >= -1.0)
   {
@@ -82,7 +87,8 @@ void main()
     for (int axis = 0; axis < 2 && !edge; ++axis)
     {
       ivec2 q = p + (axis == 0 ? ivec2(1, 0) : ivec2(0, 1));
-      bool sameSurface = depthAt(q) < 1.0 && abs(nearness(q) - m) <= 4.0 * scale;
+      bool sameSurface = all(lessThan(q, size)) && depthAt(q) < 1.0 &&
+        abs(nearness(q) - m) <= 4.0 * scale;
       edge = sameSurface && dot(n, normalAt(q)) < creaseCosine;
     }
   }

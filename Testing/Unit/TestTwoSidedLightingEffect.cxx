@@ -45,22 +45,6 @@ Material MaterialOf(vtkProperty* p)
     p->GetAmbient(), p->GetDiffuse(), p->GetSpecularPower(), p->GetOpacity() };
 }
 
-struct LightModel
-{
-  bool Headlight = false, Positional = false;
-  glm::dvec3 Color, Direction, Position, Attenuation;
-  double Cone = 180, Exponent = 0;
-};
-
-double SpecularFactor(double x, double p)
-{
-  if (!(p > 0))
-  {
-    return 1;
-  }
-  return x > 0 ? std::pow(std::min(x, 1.0), p) : 0;
-}
-
 // The documented model: the diffuse and specular factors of all lights for
 // unit normal N, direction to the viewer V and view-space position P.
 void AddLights(const std::vector<LightModel>& lights, const glm::dvec3& N, const glm::dvec3& V,
@@ -75,19 +59,9 @@ void AddLights(const std::vector<LightModel>& lights, const glm::dvec3& N, const
       s += (nl > 0 ? SpecularFactor(nl, shininess) : 0.0) * l.Color;
       continue;
     }
-    glm::dvec3 L = l.Direction;
-    double a = 1;
-    if (l.Positional)
-    {
-      const double dist = glm::length(P - l.Position);
-      L = (P - l.Position) / dist;
-      a = 1 / (l.Attenuation.x + l.Attenuation.y * dist + l.Attenuation.z * dist * dist);
-      if (l.Cone < 90)
-      {
-        const double c = glm::dot(L, l.Direction);
-        a = c >= std::cos(glm::radians(l.Cone)) ? a * SpecularFactor(c, l.Exponent) : 0;
-      }
-    }
+    glm::dvec3 toLight;
+    const double a = l.Towards(P, toLight);
+    const glm::dvec3 L = -toLight; // the way the light travels
     const double nl = a * glm::dot(N, -L);
     if (nl > 0)
     {
@@ -166,38 +140,9 @@ struct Scene
 
   glm::dmat4 Model() { return ToGLM(this->Actor->GetMatrix()); }
 
-  // The renderer's lights in view space, as VTK 9.1 hands them to its shaders.
   std::vector<LightModel> Lights(const CameraModel& camera)
   {
-    std::vector<LightModel> lights;
-    vtkLightCollection* collection = this->Renderer->GetLights();
-    collection->InitTraversal();
-    const bool headlightOnly = collection->GetNumberOfItems() == 1 &&
-      static_cast<vtkLight*>(collection->GetItemAsObject(0))->LightTypeIsHeadlight();
-    for (vtkLight* l = collection->GetNextItem(); l; l = collection->GetNextItem())
-    {
-      if (!l->GetSwitch())
-      {
-        continue;
-      }
-      LightModel m;
-      m.Headlight = headlightOnly;
-      const double* c = l->GetDiffuseColor();
-      m.Color = l->GetIntensity() * glm::dvec3(c[0], c[1], c[2]);
-      double p[3], f[3];
-      l->GetTransformedPosition(p);
-      l->GetTransformedFocalPoint(f);
-      const glm::dvec3 position(p[0], p[1], p[2]), focal(f[0], f[1], f[2]);
-      m.Direction = glm::normalize(glm::dmat3(camera.View) * (focal - position));
-      m.Position = glm::dvec3(camera.View * glm::dvec4(position, 1.0));
-      m.Positional = l->GetPositional() != 0;
-      const double* a = l->GetAttenuationValues();
-      m.Attenuation = glm::dvec3(a[0], a[1], a[2]);
-      m.Cone = l->GetConeAngle();
-      m.Exponent = l->GetExponent();
-      lights.push_back(m);
-    }
-    return lights;
+    return ViewLights(this->Renderer, camera.View);
   }
 
   struct Stats

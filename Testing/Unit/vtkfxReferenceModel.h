@@ -6,15 +6,20 @@
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 namespace vtkfx
 {
@@ -176,6 +181,86 @@ inline glm::dvec3 ViewNormal(const Hit& hit, const glm::dmat4& model, const glm:
 inline glm::dvec3 ToViewNormal(const glm::dvec3& n, const glm::dmat4& model, const glm::dmat4& view)
 {
   return glm::transpose(glm::inverse(glm::dmat3(view * model))) * n;
+}
+
+/// x^p on [0, 1] with 0^0 = 1, as the effects document it.
+inline double SpecularFactor(double x, double p)
+{
+  if (!(p > 0))
+  {
+    return 1;
+  }
+  return x > 0 ? std::pow(std::min(x, 1.0), p) : 0;
+}
+
+/// One of the renderer's lights in view space, as VTK 9.1 hands it to its
+/// shaders: Direction is the way the light travels.
+struct LightModel
+{
+  bool Headlight = false, Positional = false;
+  glm::dvec3 Color, Direction, Position, Attenuation;
+  double Cone = 180, Exponent = 0;
+
+  /// The unit direction from view-space point P to the light and the
+  /// light's attenuation there (cone included).
+  double Towards(const glm::dvec3& P, glm::dvec3& L) const
+  {
+    if (this->Headlight)
+    {
+      L = glm::dvec3(0, 0, 1);
+      return 1;
+    }
+    if (!this->Positional)
+    {
+      L = -this->Direction;
+      return 1;
+    }
+    const double dist = glm::length(P - this->Position);
+    const glm::dvec3 toFragment = (P - this->Position) / dist;
+    L = -toFragment;
+    double a = 1 / (this->Attenuation.x + this->Attenuation.y * dist + this->Attenuation.z * dist * dist);
+    if (this->Cone < 90)
+    {
+      const double c = glm::dot(toFragment, this->Direction);
+      a = c >= std::cos(glm::radians(this->Cone)) ? a * SpecularFactor(c, this->Exponent) : 0;
+    }
+    return a;
+  }
+};
+
+/// The renderer's switched-on lights (after a render) in the camera's view
+/// space; a lone headlight is VTK's light complexity 1.
+inline std::vector<LightModel> ViewLights(vtkRenderer* renderer, const glm::dmat4& view)
+{
+  std::vector<LightModel> lights;
+  vtkLightCollection* collection = renderer->GetLights();
+  collection->InitTraversal();
+  const bool headlightOnly = collection->GetNumberOfItems() == 1 &&
+    static_cast<vtkLight*>(collection->GetItemAsObject(0))->LightTypeIsHeadlight();
+  for (vtkLight* l = collection->GetNextItem(); l; l = collection->GetNextItem())
+  {
+    if (!l->GetSwitch())
+    {
+      continue;
+    }
+    LightModel m;
+    m.Headlight = headlightOnly;
+    const double* c = l->GetDiffuseColor();
+    m.Color = l->GetIntensity() * glm::dvec3(c[0], c[1], c[2]);
+    double p[3], f[3];
+    l->GetTransformedPosition(p);
+    l->GetTransformedFocalPoint(f);
+    const glm::dvec3 position(p[0], p[1], p[2]), focal(f[0], f[1], f[2]);
+    m.Direction = glm::normalize(glm::dmat3(view) * (focal - position));
+    m.Position = glm::dvec3(view * glm::dvec4(position, 1.0));
+    m.Positional = l->GetPositional() != 0;
+    const double* a = l->GetAttenuationValues();
+    m.Attenuation = glm::dvec3(a[0], a[1], a[2]);
+    m.Cone = l->GetConeAngle();
+    m.Exponent = l->GetExponent();
+    lights.push_back(m);
+  }
+  return lights;
 }
 }
 }

@@ -1,10 +1,24 @@
-#include "vtkFXDepthFormat.h"
+#include "vtkFXRenderTarget.h"
 
-#include "vtkTextureObject.h" // AllocateDepth
-#include "vtk_glew.h"         // framebuffer queries
+#include "vtkOpenGLFramebufferObject.h" // a framebuffer's size
+#include "vtkRenderState.h"             // the framebuffer drawn into
+#include "vtkRenderer.h"                // the renderer's tile
+#include "vtkTextureObject.h"           // AllocateDepth
+#include "vtk_glew.h"                   // framebuffer queries
 
 namespace vtkfx
 {
+void GetTargetArea(const vtkRenderState* s, int& width, int& height, int& x0, int& y0)
+{
+  if (auto* framebuffer = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+  {
+    framebuffer->GetLastSize(width, height);
+    x0 = y0 = 0;
+    return;
+  }
+  s->GetRenderer()->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+}
+
 void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int height)
 {
   GLint readBinding = 0;

@@ -1,0 +1,22 @@
+// vtkfx (private): where a pass draws, and depth textures a blit can fill.
+#ifndef vtkFXRenderTarget_h
+#define vtkFXRenderTarget_h
+
+class vtkRenderState;
+class vtkTextureObject;
+
+namespace vtkfx
+{
+/// The area a pass draws into: the renderer's tile of the window, or all of
+/// the framebuffer object the render state names (a vtkFramebufferPass
+/// renders its delegates at the origin of its own framebuffer).
+void GetTargetArea(const vtkRenderState* s, int& width, int& height, int& x0, int& y0);
+
+/// Allocates `texture` (context set) as a width x height depth texture of the
+/// format of the depth attachment of the framebuffer bound for reading (VTK's
+/// render framebuffer, or a pass's float depth): a depth blit needs the same
+/// format on both sides and fails silently otherwise.
+void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int height);
+}
+
+#endif
