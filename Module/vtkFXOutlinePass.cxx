@@ -2,9 +2,10 @@
 
 #include "vtkCamera.h"                  // the projection, to rebuild positions
 #include "vtkFXRenderTarget.h"          // the area drawn, a depth texture a blit can fill
-#include "vtkFXOutlineCompositeFS.h"    // GLSL: step 3
-#include "vtkFXOutlineEdgesFS.h"        // GLSL: step 1
-#include "vtkFXOutlineRowsFS.h"         // GLSL: step 2
+#include "vtkFXOutlineCompositeFS.h"    // GLSL: step 4
+#include "vtkFXOutlineEdgesFS.h"        // GLSL: step 2
+#include "vtkFXOutlineRowsFS.h"         // GLSL: step 3
+#include "vtkFXOutlineSurfaceFS.h"      // GLSL: step 1
 #include "vtkMath.h"                    // radians
 #include "vtkMatrix4x4.h"               // the inverse projection
 #include "vtkObjectFactory.h"           // for vtkStandardNewMacro
@@ -46,21 +47,23 @@ vtkFXOutlinePass::vtkFXOutlinePass() = default;
 //------------------------------------------------------------------------------
 vtkFXOutlinePass::~vtkFXOutlinePass()
 {
-  for (vtkTextureObject* texture : { this->DepthTexture, this->EdgeTexture, this->RowTexture })
+  for (vtkTextureObject* texture :
+    { this->DepthTexture, this->SurfaceTexture, this->EdgeTexture, this->RowTexture })
   {
     if (texture)
     {
       texture->Delete();
     }
   }
-  for (vtkOpenGLFramebufferObject* framebuffer :
-    { this->DepthFramebuffer, this->EdgeFramebuffer, this->RowFramebuffer })
+  for (vtkOpenGLFramebufferObject* framebuffer : { this->DepthFramebuffer,
+         this->SurfaceFramebuffer, this->EdgeFramebuffer, this->RowFramebuffer })
   {
     if (framebuffer)
     {
       framebuffer->Delete();
     }
   }
+  delete this->SurfaceQuad;
   delete this->EdgeQuad;
   delete this->RowQuad;
   delete this->CompositeQuad;
@@ -72,22 +75,24 @@ void vtkFXOutlinePass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int
   if (this->DepthFramebuffer)
   {
     this->DepthTexture->Resize(width, height);
+    this->SurfaceTexture->Resize(width, height);
     this->EdgeTexture->Resize(width, height);
     this->RowTexture->Resize(width, height);
     return;
   }
   vtkOpenGLState* state = window->GetState();
-  auto makeTexture = [&](int internalFormat) {
+  auto makeTexture = [&](int internalFormat, int format, int components) {
     vtkTextureObject* texture = vtkTextureObject::New();
     texture->SetContext(window);
     texture->SetInternalFormat(internalFormat);
-    texture->SetFormat(GL_RED);
+    texture->SetFormat(format);
     texture->SetDataType(GL_FLOAT);
-    texture->Allocate2D(width, height, 1, VTK_FLOAT);
+    texture->Allocate2D(width, height, components, VTK_FLOAT);
     return texture;
   };
-  this->EdgeTexture = makeTexture(GL_R8);
-  this->RowTexture = makeTexture(GL_R32F); // distances in pixels, or 1e30
+  this->SurfaceTexture = makeTexture(GL_RGBA32F, GL_RGBA, 4); // normal and nearness
+  this->EdgeTexture = makeTexture(GL_R8, GL_RED, 1);
+  this->RowTexture = makeTexture(GL_R32F, GL_RED, 1); // distances in pixels, or 1e30
   this->DepthTexture = vtkTextureObject::New();
   this->DepthTexture->SetContext(window);
   vtkfx::AllocateDepthLikeReadFramebuffer(this->DepthTexture, width, height);
@@ -108,6 +113,7 @@ void vtkFXOutlinePass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int
     return framebuffer;
   };
   this->DepthFramebuffer = makeFramebuffer(nullptr, this->DepthTexture);
+  this->SurfaceFramebuffer = makeFramebuffer(this->SurfaceTexture, nullptr);
   this->EdgeFramebuffer = makeFramebuffer(this->EdgeTexture, nullptr);
   this->RowFramebuffer = makeFramebuffer(this->RowTexture, nullptr);
 }
@@ -161,24 +167,35 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglViewport(0, 0, width, height);
 
-  // 1. edge pixels
-  this->EdgeFramebuffer->Bind();
-  this->EdgeFramebuffer->ActivateDrawBuffers(1);
-  if (vtkShaderProgram* program = Ready(this->EdgeQuad, window, vtkFXOutlineEdgesFS))
+  // 1. the normal buffer, from the depths
+  this->SurfaceFramebuffer->Bind();
+  this->SurfaceFramebuffer->ActivateDrawBuffers(1);
+  if (vtkShaderProgram* program = Ready(this->SurfaceQuad, window, vtkFXOutlineSurfaceFS))
   {
     this->DepthTexture->Activate();
     program->SetUniformi("depthTexture", this->DepthTexture->GetTextureUnit());
     program->SetUniformMatrix("inverseProjection", inverseProjection);
     program->SetUniform2i("size", size);
     program->SetUniformi("parallel", camera->GetParallelProjection());
+    this->SurfaceQuad->Render();
+    this->DepthTexture->Deactivate();
+  }
+  // 2. edge pixels
+  this->EdgeFramebuffer->Bind();
+  this->EdgeFramebuffer->ActivateDrawBuffers(1);
+  if (vtkShaderProgram* program = Ready(this->EdgeQuad, window, vtkFXOutlineEdgesFS))
+  {
+    this->SurfaceTexture->Activate();
+    program->SetUniformi("surface", this->SurfaceTexture->GetTextureUnit());
+    program->SetUniform2i("size", size);
     program->SetUniformf("depthThreshold", static_cast<float>(this->DepthThreshold));
     program->SetUniformf("creaseCosine",
       this->CreaseAngle >= 180.0 ? -2.0f
                                  : static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle))));
     this->EdgeQuad->Render();
-    this->DepthTexture->Deactivate();
+    this->SurfaceTexture->Deactivate();
   }
-  // 2. distances along the rows
+  // 3. distances along the rows
   this->RowFramebuffer->Bind();
   this->RowFramebuffer->ActivateDrawBuffers(1);
   if (vtkShaderProgram* program = Ready(this->RowQuad, window, vtkFXOutlineRowsFS))
@@ -192,7 +209,7 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   }
   state->PopFramebufferBindings();
 
-  // 3. the outline over the scene
+  // 4. the outline over the scene
   state->vtkglViewport(x0, y0, width, height);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -218,15 +235,16 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
 void vtkFXOutlinePass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w); // the delegate's
-  for (vtkTextureObject* texture : { this->DepthTexture, this->EdgeTexture, this->RowTexture })
+  for (vtkTextureObject* texture :
+    { this->DepthTexture, this->SurfaceTexture, this->EdgeTexture, this->RowTexture })
   {
     if (texture)
     {
       texture->ReleaseGraphicsResources(w);
     }
   }
-  for (vtkOpenGLFramebufferObject** framebuffer :
-    { &this->DepthFramebuffer, &this->EdgeFramebuffer, &this->RowFramebuffer })
+  for (vtkOpenGLFramebufferObject** framebuffer : { &this->DepthFramebuffer,
+         &this->SurfaceFramebuffer, &this->EdgeFramebuffer, &this->RowFramebuffer })
   {
     if (*framebuffer)
     {
@@ -235,7 +253,8 @@ void vtkFXOutlinePass::ReleaseGraphicsResources(vtkWindow* w)
       *framebuffer = nullptr;
     }
   }
-  for (vtkTextureObject** texture : { &this->DepthTexture, &this->EdgeTexture, &this->RowTexture })
+  for (vtkTextureObject** texture :
+    { &this->DepthTexture, &this->SurfaceTexture, &this->EdgeTexture, &this->RowTexture })
   {
     if (*texture)
     {
@@ -243,7 +262,8 @@ void vtkFXOutlinePass::ReleaseGraphicsResources(vtkWindow* w)
       *texture = nullptr;
     }
   }
-  for (vtkOpenGLQuadHelper** quad : { &this->EdgeQuad, &this->RowQuad, &this->CompositeQuad })
+  for (vtkOpenGLQuadHelper** quad :
+    { &this->SurfaceQuad, &this->EdgeQuad, &this->RowQuad, &this->CompositeQuad })
   {
     if (*quad)
     {

@@ -18,13 +18,15 @@
  * @endcode
  *
  * After the delegate has drawn, the pass copies the depth buffer and runs
- * three full-screen steps:
- * 1. edge pixels: a pixel in front of a depth discontinuity (the second
+ * four full-screen steps:
+ * 1. the normal buffer: each pixel's geometric normal, rebuilt from the
+ *    depths of its neighbours, and its 1/distance;
+ * 2. edge pixels: a pixel in front of a depth discontinuity (the second
  *    difference of 1/distance, which is zero on any plane however slanted,
- *    above DepthThreshold relative to the pixel's own), or whose geometric
- *    normal (rebuilt from the depths of its neighbours) differs from its
- *    right or upper neighbour's by more than CreaseAngle on one surface;
- * 2. and 3. a separable Euclidean distance to the nearest edge pixel, row
+ *    above DepthThreshold relative to the pixel's own), or whose normal
+ *    differs from its right or upper neighbour's by more than CreaseAngle on
+ *    one surface;
+ * 3. and 4. a separable Euclidean distance to the nearest edge pixel, row
  *    then column, within Width / 2 + 1 pixels, and the outline colour
  *    blended over the image where that distance is below Width / 2 (one
  *    pixel of antialiasing).
@@ -110,11 +112,14 @@ protected:
   double CreaseAngle = 40.0;
 
   vtkTextureObject* DepthTexture = nullptr;
+  vtkTextureObject* SurfaceTexture = nullptr; ///< the normal buffer: normal and nearness
   vtkTextureObject* EdgeTexture = nullptr;
   vtkTextureObject* RowTexture = nullptr;
   vtkOpenGLFramebufferObject* DepthFramebuffer = nullptr;
+  vtkOpenGLFramebufferObject* SurfaceFramebuffer = nullptr;
   vtkOpenGLFramebufferObject* EdgeFramebuffer = nullptr;
   vtkOpenGLFramebufferObject* RowFramebuffer = nullptr;
+  vtkOpenGLQuadHelper* SurfaceQuad = nullptr;
   vtkOpenGLQuadHelper* EdgeQuad = nullptr;
   vtkOpenGLQuadHelper* RowQuad = nullptr;
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;

@@ -1,5 +1,5 @@
 //VTK::System::Dec
-// vtkfx screen-space outlines, step 3 of 3 (vtkFXOutlinePass): the distance
+// vtkfx screen-space outlines, step 4 of 4 (vtkFXOutlinePass): the distance
 // to the nearest edge pixel, sqrt(min over dy of row(dy)^2 + dy^2), and the
 // outline colour blended over the scene with the coverage of a line
 // halfWidth wide on each side of the edge pixels' centres (one pixel of

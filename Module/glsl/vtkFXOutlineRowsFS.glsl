@@ -1,5 +1,5 @@
 //VTK::System::Dec
-// vtkfx screen-space outlines, step 2 of 3 (vtkFXOutlinePass): for each
+// vtkfx screen-space outlines, step 3 of 4 (vtkFXOutlinePass): for each
 // pixel, the distance along its row to the nearest edge pixel within
 // `radius`, or 1e30 (the first half of a separable Euclidean distance).
 in vec2 texCoord;

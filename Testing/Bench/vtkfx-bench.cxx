@@ -87,6 +87,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  for (const vtkfx::bench::Case& c : vtkfx::bench::ToonCases())
+  {
+    cases.push_back(c);
+  }
   for (vtkfx::bench::Case& c : cases)
   {
     benchmark::RegisterBenchmark(c.Name().c_str(),
@@ -108,6 +112,7 @@ int main(int argc, char* argv[])
     }
   }
   cases = measured;
+  bench.SetPictureDirectory(outputDir);
   bench.MeasureErrors(cases);
   return vtkfx::bench::WriteReport(cases, outputDir) ? 0 : 1;
 }

@@ -68,7 +68,8 @@ enum class Measure
 {
   Time,  ///< ms per frame against triangles
   Ratio, ///< ratio to the baseline against triangles
-  Error  ///< error RMS against ms per frame: the speed-accuracy trade
+  Error, ///< error RMS against ms per frame: the speed-accuracy trade
+  Missed ///< toon rows: % of true edge pixels missed against ms per frame
 };
 
 // One line per (scene, method).
@@ -76,7 +77,8 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   const std::string& yTitle, Measure measure)
 {
   const bool ratio = measure == Measure::Ratio;
-  const bool error = measure == Measure::Error;
+  const bool missed = measure == Measure::Missed;
+  const bool error = measure == Measure::Error || missed;
   double largest = 0;
   std::map<std::string, std::vector<const Case*>> series;
   std::vector<std::string> order;
@@ -112,7 +114,10 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
     y->SetName(name.c_str());
     for (const Case* c : series[name])
     {
-      double value = error ? c->ErrorRms : ratio ? Ratio(*c, cases) : c->MillisecondsPerFrame;
+      double value = missed ? (c->EdgeCoverage >= 0 ? 100.0 - c->EdgeCoverage : -1.0)
+        : error            ? c->ErrorRms
+        : ratio            ? Ratio(*c, cases)
+                           : c->MillisecondsPerFrame;
       if (error && value >= 0)
       {
         value = std::max(value, 1e-3);
@@ -179,13 +184,14 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
   }
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels,"
-         "percent_pixels_over_1_level\n";
+         "percent_pixels_over_1_level,percent_edges_covered,percent_outline_spurious\n";
   for (const Case& c : cases)
   {
     csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
         << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
         << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
-        << Fixed(c.PercentOver, 1) << "\n";
+        << Fixed(c.PercentOver, 1) << "," << Fixed(c.EdgeCoverage, 1) << ","
+        << Fixed(c.EdgeSpurious, 1) << "\n";
   }
 
   std::ostringstream md;
@@ -193,19 +199,24 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
      << "512x512, llvmpipe through OSMesa. Frame time is Render() plus glFinish(); the ratio is\n"
      << "to the row named in \"ratio to\", the same scene measured in the same run. Error is\n"
      << "against an exact reference (dual depth peeling with 64 peels), in 8-bit levels\n"
-     << "(RMS over all channels, and the largest channel difference).\n\n"
+     << "(RMS over all channels, and the largest channel difference). Toon rows: the share of\n"
+     << "true edge pixels (silhouettes and creases over 40 degrees, found on the mesh) with an\n"
+     << "outline pixel within 1.5 px, and the share of outline pixels farther than 2.5 px from\n"
+     << "any true edge.\n\n"
      << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max | "
-        "% px over 1 level |\n"
-     << "|---|---|---:|---:|---:|---|---:|---:|---:|\n";
+        "% px over 1 level | % edges covered | % outline spurious |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n";
   for (const Case& c : cases)
   {
     md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
        << Fixed(c.MillisecondsPerFrame, 2) << " | " << Fixed(Ratio(c, cases), 2) << " | "
        << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " | "
-       << Fixed(c.PercentOver, 1) << " |\n";
+       << Fixed(c.PercentOver, 1) << " | " << Fixed(c.EdgeCoverage, 1) << " | "
+       << Fixed(c.EdgeSpurious, 1) << " |\n";
   }
   md << "\n![frame time](frame_time.png)\n\n![ratio](ratio.png)\n\n"
-     << "![speed against accuracy](speed_accuracy.png)\n";
+     << "![speed against accuracy](speed_accuracy.png)\n\n"
+     << "![outline quality](outline_quality.png)\n";
   std::ofstream(dir + "/results.md") << md.str();
   std::cout << "\n" << md.str();
 
@@ -214,7 +225,9 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     Plot(cases, dir + "/ratio.png", "Frame time as a ratio to plain VTK, same scene", "ratio",
       Measure::Ratio) &&
     Plot(cases, dir + "/speed_accuracy.png", "Error against the exact reference vs frame time",
-      "error RMS (8-bit levels, 0 drawn at 0.001)", Measure::Error);
+      "error RMS (8-bit levels, 0 drawn at 0.001)", Measure::Error) &&
+    Plot(cases, dir + "/outline_quality.png", "Outlines: true edge pixels missed vs frame time",
+      "% of edge pixels missed (0 drawn at 0.001)", Measure::Missed);
 }
 }
 }

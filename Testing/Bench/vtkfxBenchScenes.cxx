@@ -43,7 +43,9 @@ const double Colours[3][3] = { { 0.9, 0.3, 0.2 }, { 0.3, 0.8, 0.3 }, { 0.2, 0.4,
 
 std::string Count(int n)
 {
-  return n >= 1000000 ? std::to_string(n / 1000000) + "M" : std::to_string(n / 1000) + "k";
+  return n >= 1000000 ? std::to_string(n / 1000000) + "M"
+    : n >= 1000        ? std::to_string(n / 1000) + "k"
+                       : std::to_string(n);
 }
 }
 
@@ -255,7 +257,11 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     return found->second;
   }
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  if (c.TwoSided)
+  if (!c.Toon.empty())
+  {
+    this->AddToonScene(c, renderer);
+  }
+  else if (c.TwoSided)
   {
     this->AddTwoSidedScene(c, renderer);
   }
@@ -306,7 +312,7 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
   }
-  renderer->SetPass(steps);
+  renderer->SetPass(this->ToonPass(c, steps)); // the steps alone but for screen outlines
   this->Renderers[key] = renderer;
   return renderer;
 }
@@ -620,6 +626,10 @@ void Bench::Run(Case& c, benchmark::State& state)
   {
     c.ActualTriangles += c.Layers > 0 ? 0 : static_cast<int>(mesh->GetNumberOfPolys());
   }
+  if (!c.Toon.empty())
+  {
+    c.ActualTriangles = static_cast<int>(this->ToonMeshFor(c)->GetNumberOfPolys());
+  }
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
   // earlier cases holding their (large) buffers, frame times of later cases
@@ -651,6 +661,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (c.TwoSided)
     {
       this->MeasureTwoSidedError(c);
+      continue;
+    }
+    if (!c.Toon.empty())
+    {
+      this->MeasureToonQuality(c);
       continue;
     }
     if (c.Resolution > 0)

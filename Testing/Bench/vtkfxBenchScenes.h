@@ -10,6 +10,7 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkRenderPass;
 class vtkRenderWindow;
 class vtkRenderer;
 namespace benchmark
@@ -40,11 +41,16 @@ struct Case
   int Weight = 7;        ///< OIT scene, weighted: the weight function
   bool PlainSteps = false; ///< vtkRenderStepsPass as it comes: no translucency pass at all
   bool TwoSided = false;   ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex"
+  std::string Toon;        ///< toon scene: "sphere" or a file in Data/
+  int ToonResolution = 0;  ///< toon scene, sphere: its theta and phi resolution
+  std::string Outline;     ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
   double ErrorRms = -1, ErrorMax = -1; ///< levels (0..255) against the reference
   double PercentOver = -1; ///< OIT scene: % of pixels with a channel off by more than 1 level
+  double EdgeCoverage = -1; ///< toon scene: % of true edge pixels with an outline within 1.5 px
+  double EdgeSpurious = -1; ///< toon scene: % of outline pixels farther from any true edge
 
   std::string Name() const;
 };
@@ -70,6 +76,13 @@ std::vector<Case> TwoSidedCases();
 /// errors against the exactly sorted composite.
 std::vector<Case> OITCases();
 
+/// Toon shading: a smooth sphere (40k and 1M triangles), a smooth generated
+/// body and a CAD-like part, drawn by plain VTK and toon-shaded without
+/// outlines, with the book's normal outlines, the inverted hull and the
+/// screen-space outline pass; outline quality against the true silhouette
+/// and crease edges.
+std::vector<Case> ToonCases();
+
 /// Renders the cases in one headless window; caches meshes and renderers.
 class Bench
 {
@@ -79,6 +92,8 @@ public:
   void Run(Case& c, benchmark::State& state);
   /// Error of each Approximate case against the exact reference of its scene.
   void MeasureErrors(std::vector<Case>& cases);
+  /// Where the toon rows' pictures go (each technique and the true edges).
+  void SetPictureDirectory(const std::string& dir) { this->PictureDirectory = dir; }
 
 private:
   vtkRenderer* RendererFor(const Case& c);
@@ -89,6 +104,12 @@ private:
   void MeasureTwoSidedError(Case& c);
   void AddNestedSpheres(const Case& c, vtkRenderer* renderer);
   void AddLayers(const Case& c, vtkRenderer* renderer);
+  vtkPolyData* ToonMeshFor(const Case& c);
+  void AddToonScene(const Case& c, vtkRenderer* renderer);
+  vtkSmartPointer<vtkRenderPass> ToonPass(const Case& c, vtkRenderPass* steps);
+  void MeasureToonQuality(Case& c);
+  std::map<std::string, vtkSmartPointer<vtkPolyData>> ToonMeshCache;
+  std::string PictureDirectory;
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name
