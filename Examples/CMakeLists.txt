@@ -28,6 +28,8 @@ set(vtkfx_examples
   HeadlessSphere
   OrderIndependentMethods
   SilhouetteJellyfish
+  ToonCreature
+  ToonMachinePart
   TranslucentIsosurfaces
   TwoSidedMobius)
 foreach(example IN LISTS vtkfx_examples)

@@ -451,8 +451,10 @@ std::vector<double> ParseNumbers(
   const size_t n = parts.size();
   if (count > 0 && n != static_cast<size_t>(count))
   {
-    throw UsageError(what + ": expected " + std::to_string(count) + " numbers separated by "
-      "commas, got '" + text + "'");
+    const std::string expected = count == 3 ? "three numbers X,Y,Z"
+      : count == 4                          ? "four numbers R,G,B,A"
+                                            : std::to_string(count) + " numbers";
+    throw UsageError(what + ": expected " + expected + ", got '" + text + "'");
   }
   if (count < 0 && (n == 0 || n % static_cast<size_t>(-count) != 0))
   {

@@ -100,7 +100,28 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
     "--color: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
-    "--effect: unknown effect 'glow' (valid: silhouette, two-sided)");
+    "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:specular=1,1,1" }),
+    "--effect toon:specular: expected four numbers R,G,B,A, got '1,1,1'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:ramp=1,0,0,1" }),
+    "--effect toon:ramp: expected groups of 3 numbers separated by commas, got '1,0,0,1'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:ramp=1,0,0,0,2,0" }),
+    "--effect toon:ramp: 2 is out of range [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:outline-method=edges" }),
+    "--effect toon:outline-method: 'edges' (valid: normal, hull, screen, none)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:bands=1" }),
+    "--effect toon:bands: 1 is out of range [2, 64]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:threshold=1.5" }),
+    "--effect toon:threshold: 1.5 is out of range [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:outline-units=mm" }),
+    "--effect toon:outline-units: 'mm' (valid: pixels, world)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "outline:width=300" }),
+    "--pass outline:width: 300 is out of range [0, 256]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "outline:thickness=2" }),
+    "--pass outline: unknown parameter 'thickness' (valid: width, color, opacity, "
+    "depth-threshold, crease-angle)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "glow" }),
+    "--pass: unknown pass 'glow' (valid: depth-peeling, oit, outline)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0" }),
     "--effect two-sided:back-diffuse: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0,2" }),
