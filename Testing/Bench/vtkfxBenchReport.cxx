@@ -95,13 +95,14 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(16);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  // the outline plot's points lie low and left: its legend goes right
+  chart->GetLegend()->SetHorizontalAlignment(missed ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(error ? "ms per frame" : "triangles");
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
   // times span decades; so do errors (0 is drawn at the 0.001 floor)
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure != Measure::Ratio);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure == Measure::Time || measure == Measure::Error);
   const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
     { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
   std::vector<vtkSmartPointer<vtkTable>> tables;
@@ -118,7 +119,7 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
         : error            ? c->ErrorRms
         : ratio            ? Ratio(*c, cases)
                            : c->MillisecondsPerFrame;
-      if (error && value >= 0)
+      if (error && !missed && value >= 0)
       {
         value = std::max(value, 1e-3);
       }
@@ -148,11 +149,11 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
       points->SetMarkerSize(8);
     }
   }
-  if (measure == Measure::Ratio)
+  if (measure == Measure::Ratio || missed)
   {
     // from 0, so that the baseline rows (ratio 1, error 0) show
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-    chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, std::max(1.0, largest) * 1.1);
+    chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, missed ? 100.0 : std::max(1.0, largest) * 1.1);
   }
   vtkNew<vtkContextActor> actor;
   actor->GetScene()->AddItem(chart);
@@ -227,7 +228,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     Plot(cases, dir + "/speed_accuracy.png", "Error against the exact reference vs frame time",
       "error RMS (8-bit levels, 0 drawn at 0.001)", Measure::Error) &&
     Plot(cases, dir + "/outline_quality.png", "Outlines: true edge pixels missed vs frame time",
-      "% of edge pixels missed (0 drawn at 0.001)", Measure::Missed);
+      "% of true edge pixels missed", Measure::Missed);
 }
 }
 }
