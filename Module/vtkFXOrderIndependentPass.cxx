@@ -216,17 +216,9 @@ void vtkFXOrderIndependentPass::MakeTargets(vtkOpenGLRenderWindow* window, int w
   // many layers overflow half floats), a weight sum, and a depth copy.
   if (!this->Framebuffer)
   {
-    auto makeTexture = [&](int internalFormat, int format, int components) {
-      vtkTextureObject* texture = vtkTextureObject::New();
-      texture->SetContext(window);
-      texture->SetInternalFormat(internalFormat);
-      texture->SetFormat(format);
-      texture->SetDataType(GL_FLOAT);
-      texture->Allocate2D(width, height, components, VTK_FLOAT);
-      return texture;
-    };
-    this->AccumulationTexture = makeTexture(GL_RGBA32F, GL_RGBA, 4);
-    this->WeightTexture = makeTexture(GL_R32F, GL_RED, 1);
+    this->AccumulationTexture =
+      vtkfx::NewFloatTexture(window, width, height, GL_RGBA32F, GL_RGBA, 4);
+    this->WeightTexture = vtkfx::NewFloatTexture(window, width, height, GL_R32F, GL_RED, 1);
     this->DepthTexture = vtkTextureObject::New();
     this->DepthTexture->SetContext(window);
     // the opaque depth is blitted into it

@@ -81,18 +81,10 @@ void vtkFXOutlinePass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int
     return;
   }
   vtkOpenGLState* state = window->GetState();
-  auto makeTexture = [&](int internalFormat, int format, int components) {
-    vtkTextureObject* texture = vtkTextureObject::New();
-    texture->SetContext(window);
-    texture->SetInternalFormat(internalFormat);
-    texture->SetFormat(format);
-    texture->SetDataType(GL_FLOAT);
-    texture->Allocate2D(width, height, components, VTK_FLOAT);
-    return texture;
-  };
-  this->SurfaceTexture = makeTexture(GL_RGBA32F, GL_RGBA, 4); // normal and nearness
-  this->EdgeTexture = makeTexture(GL_R8, GL_RED, 1);
-  this->RowTexture = makeTexture(GL_R32F, GL_RED, 1); // distances in pixels, or 1e30
+  // normal and nearness; edge marks; distances in pixels, or 1e30
+  this->SurfaceTexture = vtkfx::NewFloatTexture(window, width, height, GL_RGBA32F, GL_RGBA, 4);
+  this->EdgeTexture = vtkfx::NewFloatTexture(window, width, height, GL_R8, GL_RED, 1);
+  this->RowTexture = vtkfx::NewFloatTexture(window, width, height, GL_R32F, GL_RED, 1);
   this->DepthTexture = vtkTextureObject::New();
   this->DepthTexture->SetContext(window);
   vtkfx::AllocateDepthLikeReadFramebuffer(this->DepthTexture, width, height);

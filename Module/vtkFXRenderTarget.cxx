@@ -1,6 +1,7 @@
 #include "vtkFXRenderTarget.h"
 
 #include "vtkOpenGLFramebufferObject.h" // a framebuffer's size
+#include "vtkOpenGLRenderWindow.h"      // the textures' context
 #include "vtkRenderState.h"             // the framebuffer drawn into
 #include "vtkRenderer.h"                // the renderer's tile
 #include "vtkTextureObject.h"           // AllocateDepth
@@ -17,6 +18,18 @@ void GetTargetArea(const vtkRenderState* s, int& width, int& height, int& x0, in
     return;
   }
   s->GetRenderer()->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+}
+
+vtkTextureObject* NewFloatTexture(vtkOpenGLRenderWindow* window, int width, int height,
+  int internalFormat, int format, int components)
+{
+  vtkTextureObject* texture = vtkTextureObject::New();
+  texture->SetContext(window);
+  texture->SetInternalFormat(internalFormat);
+  texture->SetFormat(format);
+  texture->SetDataType(GL_FLOAT);
+  texture->Allocate2D(width, height, components, VTK_FLOAT);
+  return texture;
 }
 
 void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int height)

@@ -2,6 +2,7 @@
 #ifndef vtkFXRenderTarget_h
 #define vtkFXRenderTarget_h
 
+class vtkOpenGLRenderWindow;
 class vtkRenderState;
 class vtkTextureObject;
 
@@ -11,6 +12,11 @@ namespace vtkfx
 /// the framebuffer object the render state names (a vtkFramebufferPass
 /// renders its delegates at the origin of its own framebuffer).
 void GetTargetArea(const vtkRenderState* s, int& width, int& height, int& x0, int& y0);
+
+/// A new width x height float texture in `window`'s context, e.g.
+/// (GL_RGBA32F, GL_RGBA, 4) or (GL_R32F, GL_RED, 1). The caller deletes it.
+vtkTextureObject* NewFloatTexture(vtkOpenGLRenderWindow* window, int width, int height,
+  int internalFormat, int format, int components);
 
 /// Allocates `texture` (context set) as a width x height depth texture of the
 /// format of the depth attachment of the framebuffer bound for reading (VTK's

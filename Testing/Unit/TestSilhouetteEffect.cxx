@@ -99,20 +99,13 @@ struct Scene
     const CameraModel camera(this->Camera(), this->Width, this->Height);
     const glm::dmat4 model = this->Model();
     Stats stats;
-    for (int y = 0; y < this->Height; ++y)
-    {
-      for (int x = 0; x < this->Width; ++x)
-      {
-        glm::dvec3 o, d;
-        camera.Ray(x, y, o, d);
-        float rgba[4];
-        this->Capture->GetPixel(x, y, rgba);
-        const std::optional<Hit> hit = Intersect(this->Mesh, o, d, model);
+    ForEachPixel(camera, this->Mesh, model, this->Width, this->Height, this->Capture.Get(),
+      [&](int x, int y, const std::optional<Hit>& hit, const float* rgba) {
         if (!hit)
         {
           // silhouette-edge pixel centres may be decided differently
           stats.Mismatches += rgba[channel] > 1e-7f ? 1 : 0;
-          continue;
+          return;
         }
         const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
         const double want = expected(*hit, n, camera.ToViewer(hit->Position));
@@ -124,8 +117,7 @@ struct Scene
         stats.Worst = std::max(stats.Worst, error);
         stats.SumSquares += error * error;
         ++stats.Covered;
-      }
-    }
+      });
     EXPECT_LE(stats.Mismatches, 4) << "pixel centres on a silhouette edge";
     EXPECT_EQ(this->Capture->CountNonFiniteValues(), 0u) << "no NaN or Inf on screen";
     return stats;

@@ -220,19 +220,12 @@ struct Scene
     const ToonModel toon(this->Toon, this->Actor);
     Stats stats;
     int rim = 0;
-    for (int y = 0; y < this->Height; ++y)
-    {
-      for (int x = 0; x < this->Width; ++x)
-      {
-        glm::dvec3 o, d;
-        camera.Ray(x, y, o, d);
-        float rgba[4];
-        this->Capture->GetPixel(x, y, rgba);
-        const std::optional<Hit> hit = Intersect(this->Mesh, o, d, model);
+    ForEachPixel(camera, this->Mesh, model, this->Width, this->Height, this->Capture.Get(),
+      [&](int x, int y, const std::optional<Hit>& hit, const float* rgba) {
         if (!hit)
         {
           rim += rgba[0] + rgba[1] + rgba[2] > 1e-7f ? 1 : 0;
-          continue;
+          return;
         }
         ++stats.Covered;
         const glm::dvec3 P(camera.View * glm::dvec4(hit->Position, 1.0));
@@ -248,7 +241,7 @@ struct Scene
         if (margin < closeMargin)
         {
           ++stats.Close;
-          continue;
+          return;
         }
         const int bands = toon.Ramp.empty() ? toon.Bands : static_cast<int>(toon.Ramp.size());
         stats.Outline += layer == -1;
@@ -260,8 +253,7 @@ struct Scene
           stats.Worst = std::max(stats.Worst, std::abs(rgba[c] - want[c]));
           EXPECT_NEAR(rgba[c], want[c], tolerance) << "pixel " << x << "," << y << " channel " << c;
         }
-      }
-    }
+      });
     EXPECT_LE(rim, 6) << "pixel centres on the rim may be decided differently";
     EXPECT_LE(stats.Close, stats.Covered / 30) << "too many pixels on a decision boundary";
     EXPECT_EQ(this->Capture->CountNonFiniteValues(), 0u) << "no NaN or Inf on screen";

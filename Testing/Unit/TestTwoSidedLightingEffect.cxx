@@ -166,19 +166,12 @@ struct Scene
     const Material front = MaterialOf(this->Actor->GetProperty());
     const Material back = MaterialOf(this->Back);
     Stats stats;
-    for (int y = 0; y < this->Height; ++y)
-    {
-      for (int x = 0; x < this->Width; ++x)
-      {
-        glm::dvec3 o, d;
-        camera.Ray(x, y, o, d);
-        float rgba[4];
-        this->Capture->GetPixel(x, y, rgba);
-        const std::optional<Hit> hit = Intersect(this->Mesh, o, d, model);
+    ForEachPixel(camera, this->Mesh, model, this->Width, this->Height, this->Capture.Get(),
+      [&](int x, int y, const std::optional<Hit>& hit, const float* rgba) {
         if (!hit)
         {
           stats.Mismatches += rgba[0] + rgba[1] + rgba[2] > 1e-7f ? 1 : 0;
-          continue;
+          return;
         }
         const glm::dvec3 P(camera.View * glm::dvec4(hit->Position, 1.0));
         const glm::dvec3 V = camera.ToViewer(hit->Position);
@@ -209,8 +202,7 @@ struct Scene
               << "pixel " << x << "," << y << " channel " << c << (isFront ? " front" : " back");
           }
         }
-      }
-    }
+      });
     EXPECT_LE(stats.Mismatches, 6) << "pixel centres on the rim may be decided differently";
     EXPECT_EQ(this->Capture->CountNonFiniteValues(), 0u) << "no NaN or Inf on screen";
     return stats;

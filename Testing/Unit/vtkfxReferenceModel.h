@@ -168,6 +168,27 @@ inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, cons
   return hit;
 }
 
+/// Calls `f(x, y, hit, rgba)` for every pixel of a width x height capture:
+/// `hit` is the nearest hit of the ray through the pixel's centre with the
+/// mesh placed by `model` (empty where the ray misses), `rgba` the captured
+/// value (any object with GetPixel(x, y, float[4]), e.g. vtkFXFloatCapturePass).
+template <class Capture, class F>
+void ForEachPixel(const CameraModel& camera, vtkPolyData* mesh, const glm::dmat4& model,
+  int width, int height, const Capture* capture, F&& f)
+{
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      glm::dvec3 o, d;
+      camera.Ray(x, y, o, d);
+      float rgba[4] = { 0, 0, 0, 0 };
+      capture->GetPixel(x, y, rgba);
+      f(x, y, Intersect(mesh, o, d, model), rgba);
+    }
+  }
+}
+
 /// View-space unit normal of a hit: the interpolated model-space normal
 /// through the inverse transpose of the model-view matrix.
 inline glm::dvec3 ViewNormal(const Hit& hit, const glm::dmat4& model, const glm::dmat4& view)
