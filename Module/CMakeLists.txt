@@ -1,4 +1,5 @@
 set(classes
+  vtkFXCutawayEffect
   vtkFXEffect
   vtkFXEffectStack
   vtkFXFloatCapturePass

@@ -38,3 +38,8 @@ bool vtkFXEffect::GetDrawsTriangleCopy(vtkActor*, vtkPolyData*)
 {
   return false;
 }
+
+//------------------------------------------------------------------------------
+void vtkFXEffect::SetRendererUniforms(vtkShaderProgram*, const std::string&, vtkActor*, vtkRenderer*)
+{
+}

@@ -30,6 +30,7 @@
 
 class vtkActor;
 class vtkPolyData;
+class vtkRenderer;
 class vtkShaderProgram;
 
 class VTKFXEFFECTS_EXPORT vtkFXEffect : public vtkObject
@@ -55,6 +56,12 @@ public:
   /// Sets this effect's uniforms (names start with `prefix`) on `program`
   /// for `actor`; called on every draw.
   virtual void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) = 0;
+
+  /// Sets the uniforms that need the renderer drawing `actor` (its camera,
+  /// its size), right after SetUniforms; names start with `prefix`. Default:
+  /// none.
+  virtual void SetRendererUniforms(
+    vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer);
 
   /// Whether this effect needs a copy of every triangle drawn with `actor`
   /// (whose mapper draws `input`), emitted by a geometry shader the stack

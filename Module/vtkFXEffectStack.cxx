@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"              // the mapper's input
 #include "vtkPolyDataMapper.h"        // the mapper's input
 #include "vtkProperty.h"              // flat interpolation drops normals
+#include "vtkRenderer.h"              // the renderer drawing the actor, for its camera
 #include "vtkShader.h"                // the trial compile
 #include "vtkShaderProgram.h"         // Substitute, uniforms
 
@@ -28,6 +29,7 @@ const char* const VertexDec = "//VTKFX::Dec";
 const char* const VertexImpl = "//VTKFX::Impl";
 const char* const FragmentDec = "//VTKFX::Dec";
 const char* const FragmentUniformFlow = "//VTKFX::UniformFlow::Impl";
+const char* const FragmentEarly = "//VTKFX::Early::Impl";
 const char* const FragmentPreLight = "//VTKFX::PreLight::Impl";
 const char* const FragmentPostLight = "//VTKFX::PostLight::Impl";
 const char* const GeometryDec = "//VTKFX::Dec";
@@ -67,7 +69,8 @@ void RemoveAllTags(std::string& vs, std::string& gs, std::string& fs)
   {
     FillTag(vs, tag, "");
   }
-  for (const char* tag : { FragmentDec, FragmentUniformFlow, FragmentPreLight, FragmentPostLight })
+  for (const char* tag :
+    { FragmentDec, FragmentUniformFlow, FragmentEarly, FragmentPreLight, FragmentPostLight })
   {
     FillTag(fs, tag, "");
   }
@@ -339,6 +342,7 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
     InsertTag(vs, "//VTK::CustomEnd::Impl", VertexImpl, false) &&
     InsertTag(fs, "//VTK::CustomUniforms::Dec", FragmentDec, true) &&
     InsertTag(fs, "//VTK::UniformFlow::Impl", FragmentUniformFlow, true) &&
+    InsertTag(fs, FragmentUniformFlow, FragmentEarly, true) &&
     InsertTag(fs, "//VTK::Light::Impl", FragmentPreLight, false) &&
     InsertTag(fs, "//VTK::Light::Impl", FragmentPostLight, true);
   if (ok && !gs.empty())
@@ -406,6 +410,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   const bool vtkNormal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
     Has(fs, "in vec3 normalVCVSOutput;");
   context.NormalFlippedOnBackFaces = vtkNormal;
+  context.PositionVC = vtkPosition ? "vertexVCVSOutput.xyz" : "vtkfxPositionVCVSOutput";
 
   vtkFXShaderCode merged;
   std::ostringstream names;
@@ -488,7 +493,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vimpl << merged.VertexImpl;
 
   // Fragment shader.
-  std::ostringstream fdec, fflow, fpre, fpost;
+  std::ostringstream fdec, fflow, fearly, fpre, fpost;
   fdec << "// vtkfx: " << names.str() << "\n";
   if (merged.RequireView)
   {
@@ -509,6 +514,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     fflow << "  vec3 vtkfxFdx = dFdx(" << positionName << ".xyz);\n"
           << "  vec3 vtkfxFdy = dFdy(" << positionName << ".xyz);\n";
   }
+  fearly << merged.FragmentEarly;
   fpre << "  // vtkfx: " << names.str() << "\n";
   if (merged.RequireNormal)
   {
@@ -541,6 +547,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   FillTag(newVS, VertexImpl, vimpl.str());
   FillTag(newFS, FragmentDec, fdec.str());
   FillTag(newFS, FragmentUniformFlow, fflow.str());
+  FillTag(newFS, FragmentEarly, fearly.str());
   FillTag(newFS, FragmentPreLight, fpre.str());
   FillTag(newFS, FragmentPostLight, fpost.str());
   FillTag(newGS, GeometryDec, gdec.str());
@@ -616,19 +623,30 @@ bool vtkFXEffectStack::SetShaderParameters(vtkShaderProgram* program, vtkAbstrac
 {
   if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
   {
-    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop);
+    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop, nullptr);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkFXEffectStack::SetUniforms(
-  const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program, vtkProp* prop)
+void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
+  vtkShaderProgram* program, vtkProp* prop, vtkRenderer* renderer)
 {
   auto* actor = vtkActor::SafeDownCast(prop);
   for (size_t i = 0; i < effects.size(); ++i)
   {
     effects[i]->SetUniforms(program, Prefix(i), actor);
+  }
+  // The renderer drawing the prop, for effects that need its camera: VTK's
+  // render-pass hook does not pass it, but a renderer is a consumer of the
+  // props it holds (vtkViewport::AddViewProp).
+  for (int c = 0; !renderer && prop && c < prop->GetNumberOfConsumers(); ++c)
+  {
+    renderer = vtkRenderer::SafeDownCast(prop->GetConsumer(c));
+  }
+  for (size_t i = 0; renderer && i < effects.size(); ++i)
+  {
+    effects[i]->SetRendererUniforms(program, Prefix(i), actor, renderer);
   }
 }
 

@@ -54,6 +54,7 @@
 class vtkActor;
 class vtkFXEffect;
 class vtkProp;
+class vtkRenderer;
 
 class VTKFXEFFECTS_EXPORT vtkFXEffectStack : public vtkOpenGLRenderPass
 {
@@ -122,8 +123,8 @@ private:
     std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
   void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
     std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
-  static void SetUniforms(
-    const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program, vtkProp* prop);
+  static void SetUniforms(const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program,
+    vtkProp* prop, vtkRenderer* renderer);
   void ListModified();
   bool TestCompile(const std::string& vs, const std::string& gs, const std::string& fs,
     std::string& stage, std::string& log) const;

@@ -138,11 +138,14 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   this->MakeTargets(window, width, height);
 
   vtkCamera* camera = renderer->GetActiveCamera();
-  // VTK 9.1's camera returns the projection for the renderer transposed (GL's
-  // column order), and SetUniformMatrix uploads rows as columns: the inverse
-  // of what it returns reaches GLSL as the inverse projection itself.
+  // SetUniformMatrix uploads rows as GLSL columns: upload the transpose.
+  // (vtkCamera::GetProjectionTransformMatrix(vtkRenderer*) in VTK 9.1 returns
+  // a new, transposed matrix for the caller to delete; the aspect form is the
+  // camera's own, untransposed.)
   vtkNew<vtkMatrix4x4> inverseProjection;
-  vtkMatrix4x4::Invert(camera->GetProjectionTransformMatrix(renderer), inverseProjection);
+  vtkMatrix4x4::Invert(
+    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1), inverseProjection);
+  inverseProjection->Transpose();
   const int size[2] = { width, height };
   const int halfSpan = static_cast<int>(std::ceil(this->Width / 2.0 + 0.5));
 

@@ -80,7 +80,7 @@ void vtkFXPolyDataMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
-  vtkFXEffectStack::SetUniforms(MergedEffects(this->Effects, act), cellBO.Program, act);
+  vtkFXEffectStack::SetUniforms(MergedEffects(this->Effects, act), cellBO.Program, act, ren);
 }
 
 //------------------------------------------------------------------------------

@@ -53,6 +53,9 @@ public:
     /// asked for it, vtkFXEffect::GetDrawsTriangleCopy): in the fragment
     /// shader `vtkfxCopyVSOutput` (flat int) is 1 on the copy, 0 on the mesh.
     bool TriangleCopy = false;
+    /// The fragment's view-space position (vec3) as the fragment shader
+    /// reads it, valid when the effect sets RequireView.
+    std::string PositionVC;
   };
 
   ///@{
@@ -63,6 +66,12 @@ public:
   std::string VertexDeclarations;
   std::string VertexImpl;
   std::string FragmentDeclarations;
+  /// Fragment code at the start of main, after the derivatives and before
+  /// VTK's depth, depth-peeling and clipping code: a discard here reaches
+  /// every stage (vtkDualDepthPeelingPass's depth initialisation returns
+  /// before VTK's clipping code). Only the values declared so far, and
+  /// Context::PositionVC, are there.
+  std::string FragmentEarly;
   std::string FragmentPreLight;
   std::string FragmentPostLight;
   /// With Context::TriangleCopy: geometry-shader code run for each vertex
@@ -94,6 +103,16 @@ public:
   };
   std::vector<Varying> Varyings;
   std::map<std::string, std::string> Functions;
+
+  /// GLSL declaring `vec3 L` (the unit direction from the surface to VTK's
+  /// light i) and `float a` (its attenuation there) for a surface point of
+  /// view-space position `position` and unit normal `normal` (GLSL
+  /// expressions), for the light complexity of `context`: the headlight along
+  /// the view axis, directional lights, positional lights with VTK's
+  /// attenuation and spot cones. Needs the function vtkfxToonLight
+  /// (vtkFXToonFunctions.glsl) at complexity 3.
+  static std::string LightVectorCode(const Context& context, int i, const std::string& normal,
+    const std::string& position, const std::string& L, const std::string& a);
 
   /// Appends another effect's code after this one's.
   void Append(const vtkFXShaderCode& other);

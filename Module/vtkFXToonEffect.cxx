@@ -19,30 +19,6 @@ namespace
 {
 constexpr int MaximumRampColors = 64;
 
-// The call that puts light i's direction in `L` and its attenuation in `a`.
-std::string ToonLight(const vtkFXShaderCode::Context& context, int i, const std::string& L,
-  const std::string& a)
-{
-  const std::string n = std::to_string(i);
-  std::ostringstream code;
-  if (context.LightComplexity == 1)
-  {
-    // VTK's headlight shines along the view axis
-    code << "    vec3 " << L << " = vec3(0.0, 0.0, 1.0);\n    float " << a << " = 1.0;\n";
-  }
-  else if (context.LightComplexity == 2)
-  {
-    code << "    vec3 " << L << " = -lightDirectionVC" << n << ";\n    float " << a << " = 1.0;\n";
-  }
-  else
-  {
-    code << "    vec3 " << L << ";\n    float " << a << " = vtkfxToonLight(N, vertexVC.xyz, "
-         << "lightDirectionVC" << n << ", lightPositionVC" << n << ", lightAttenuation" << n
-         << ", lightConeAngle" << n << ", lightExponent" << n << ", lightPositional" << n
-         << " != 0, " << L << ");\n";
-  }
-  return code.str();
-}
 }
 
 //------------------------------------------------------------------------------
@@ -226,7 +202,7 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
        << "    vec3 V = vtkfxV;\n";
   if (lit)
   {
-    post << ToonLight(context, 0, "L0", "a0") << "    float nl = max(0.0, dot(N, L0));\n"
+    post << vtkFXShaderCode::LightVectorCode(context, 0, "N", "vertexVC.xyz", "L0", "a0") << "    float nl = max(0.0, dot(N, L0));\n"
          << "    float d = a0 * nl;\n    vec3 light0 = lightColor0;\n";
   }
   else
@@ -262,7 +238,7 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
     const std::string n = std::to_string(i);
     if (i > 0)
     {
-      post << ToonLight(context, i, "L" + n, "a" + n);
+      post << vtkFXShaderCode::LightVectorCode(context, i, "N", "vertexVC.xyz", "L" + n, "a" + n);
     }
     post << "    if (vtkfxToonHighlight(N, V, L" << n << ", a" << n << ", " << p << "shininess))\n"
          << "      c = mix(c, lightColor" << n << " * " << p << "specular.rgb, " << p

@@ -324,6 +324,24 @@ const std::vector<EffectSpec>& EffectSpecs()
           "units with outline-units=world)", 0.0, 1e30, {} },
         { "outline-units", "pixels", "what outline-width counts for the hull", 0, 0,
           { "pixels", "world" } } } },
+    { "cutaway",
+      "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
+      { { "plane", "none", "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each)", -1e30, 1e30, {},
+          -4 },
+        { "sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -1e30, 1e30, {},
+          -4 },
+        { "box", "none", "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)",
+          -1e30, 1e30, {}, -6 },
+        { "space", "object", "where the cutters live", 0, 0, { "object", "world" } },
+        { "combine", "union", "what several cutters cut", 0, 0, { "union", "intersection" } },
+        { "invert", "0", "1: keep what the cutters hold, cut the rest", 0, 1, {} },
+        { "back-color", "as VTK draws them", "the back faces' diffuse colour R,G,B", 0.0, 1.0, {},
+          3 },
+        { "cap", "none", "caps on cut closed surfaces, in this colour R,G,B", 0.0, 1.0, {}, 3 },
+        { "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0,
+          {} },
+        { "culling", "none", "which faces to discard (the mesh's front and back)", 0, 0,
+          { "none", "back", "front" } } } },
   };
   return specs;
 }
@@ -671,6 +689,10 @@ Actors (repeatable, one actor each):
                                 unlit-thickness=0.4,specular=R,G,B,A,shininess=10,
                                 outline-method=normal|hull|screen|none,outline-width=2,
                                 outline-units=pixels|world]
+                              cutaway[:plane=NX,NY,NZ,D,sphere=X,Y,Z,R,
+                                box=XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX,space=object|world,
+                                combine=union|intersection,invert=0|1,back-color=R,G,B,
+                                cap=R,G,B,hatch=PX,culling=none|back|front]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|exact,

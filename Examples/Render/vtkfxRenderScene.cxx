@@ -3,6 +3,7 @@
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
+#include "vtkFXCutawayEffect.h"          // --effect cutaway
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
@@ -407,6 +408,67 @@ vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* f
     const std::string* units = p.Find("outline-units");
     toon->SetOutlineWidthInWorldUnits(units && *units == "world");
     return toon;
+  }
+  if (p.Name == "cutaway")
+  {
+    auto cutaway = vtkSmartPointer<vtkFXCutawayEffect>::New();
+    const std::string* space = p.Find("space");
+    const int where = space && *space == "world" ? vtkFXCutawayEffect::WorldSpace
+                                                : vtkFXCutawayEffect::ObjectSpace;
+    auto numbers = [&](const char* key, int group) {
+      const std::string* v = p.Find(key);
+      return v ? ParseNumbers(*v, key, -group, -1e30, 1e30) : std::vector<double>();
+    };
+    const std::vector<double> planes = numbers("plane", 4), spheres = numbers("sphere", 4),
+                              boxes = numbers("box", 6);
+    for (size_t i = 0; i + 3 < planes.size(); i += 4)
+    {
+      if (planes[i] == 0 && planes[i + 1] == 0 && planes[i + 2] == 0)
+      {
+        throw UsageError("--effect cutaway:plane: the normal must not be 0,0,0");
+      }
+      cutaway->AddPlane(planes[i], planes[i + 1], planes[i + 2], planes[i + 3], where);
+    }
+    for (size_t i = 0; i + 3 < spheres.size(); i += 4)
+    {
+      if (spheres[i + 3] < 0)
+      {
+        throw UsageError("--effect cutaway:sphere: the radius must be 0 or more");
+      }
+      cutaway->AddSphere(spheres[i], spheres[i + 1], spheres[i + 2], spheres[i + 3], where);
+    }
+    for (size_t i = 0; i + 5 < boxes.size(); i += 6)
+    {
+      if (boxes[i] > boxes[i + 1] || boxes[i + 2] > boxes[i + 3] || boxes[i + 4] > boxes[i + 5])
+      {
+        throw UsageError("--effect cutaway:box: each minimum must not exceed its maximum");
+      }
+      cutaway->AddBox(boxes[i], boxes[i + 1], boxes[i + 2], boxes[i + 3], boxes[i + 4],
+        boxes[i + 5], where);
+    }
+    const std::string* combine = p.Find("combine");
+    cutaway->SetCombination(combine && *combine == "intersection"
+        ? vtkFXCutawayEffect::Intersection
+        : vtkFXCutawayEffect::Union);
+    cutaway->SetInvert(Number(p, "invert", 0) >= 0.5);
+    if (p.Has("back-color"))
+    {
+      auto back = vtkSmartPointer<vtkProperty>::New();
+      back->DeepCopy(front);
+      back->SetColor(Vector(p, "back-color", { 1, 1, 1 }).data());
+      cutaway->SetBackProperty(back);
+    }
+    if (p.Has("cap"))
+    {
+      cutaway->CappingOn();
+      cutaway->SetCapColor(Vector(p, "cap", { 1, 1, 1 }).data());
+    }
+    cutaway->SetCapHatching(Number(p, "hatch", 0));
+    const std::string* culling = p.Find("culling");
+    cutaway->SetCulling(!culling || *culling == "none" ? vtkFXCutawayEffect::NoCulling
+        : *culling == "back"                           ? vtkFXCutawayEffect::BackCulling
+                                                       : vtkFXCutawayEffect::FrontCulling);
+    return cutaway;
   }
   throw UsageError("--effect: unknown effect '" + p.Name + "'");
 }

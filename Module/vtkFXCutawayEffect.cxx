@@ -1,0 +1,621 @@
+#include "vtkFXCutawayEffect.h"
+
+#include "vtkActor.h"              // the transform, the material, the input
+#include "vtkCamera.h"             // view and projection
+#include "vtkCellArray.h"          // closedness
+#include "vtkCleanPolyData.h"      // closedness: coincident points merged
+#include "vtkFXCutawayFunctions.h" // GLSL: the cutters' distances and intervals
+#include "vtkFXToonFunctions.h"    // GLSL: vtkfxToonLight, for the caps' lighting
+#include "vtkFeatureEdges.h"       // closedness: boundary and non-manifold edges
+#include "vtkMapper.h"             // the input
+#include "vtkMatrix4x4.h"          // the cutters' placements
+#include "vtkObjectFactory.h"      // for vtkStandardNewMacro
+#include "vtkPolyData.h"           // the input
+#include "vtkProp3D.h"             // cutter props
+#include "vtkProperty.h"           // the material's coefficients
+#include "vtkRenderer.h"           // the camera
+#include "vtkShaderProgram.h"      // uniforms
+
+#include <algorithm> // std::min
+#include <cmath>     // std::abs, std::isfinite
+#include <sstream>   // generated code
+
+vtkStandardNewMacro(vtkFXCutawayEffect);
+
+namespace
+{
+const char* const ShapeNames[3] = { "plane", "sphere", "box" };
+const int ParameterCounts[3] = { 4, 4, 6 };
+
+// Uploads `m` so that GLSL reads it as the same matrix (SetUniformMatrix
+// hands rows over as columns).
+void SetMatrix(vtkShaderProgram* program, const std::string& name, vtkMatrix4x4* m)
+{
+  if (program->IsUniformUsed(name.c_str()))
+  {
+    vtkNew<vtkMatrix4x4> transposed;
+    vtkMatrix4x4::Transpose(m, transposed);
+    program->SetUniformMatrix(name.c_str(), transposed);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFXCutawayEffect::vtkFXCutawayEffect() = default;
+vtkFXCutawayEffect::~vtkFXCutawayEffect() = default;
+
+//------------------------------------------------------------------------------
+int vtkFXCutawayEffect::AddCutter(int shape, int space, const double* parameters, int count)
+{
+  Cutter cutter;
+  cutter.Shape = shape;
+  cutter.Space = space == WorldSpace ? WorldSpace : ObjectSpace;
+  std::copy(parameters, parameters + count, cutter.Parameters);
+  this->Cutters.push_back(cutter);
+  this->CodeModified();
+  return static_cast<int>(this->Cutters.size()) - 1;
+}
+
+int vtkFXCutawayEffect::AddPlane(double nx, double ny, double nz, double d, int space)
+{
+  if (nx == 0 && ny == 0 && nz == 0)
+  {
+    vtkErrorMacro(<< "cutaway: a plane needs a normal other than 0, 0, 0; not added");
+    return -1;
+  }
+  const double p[4] = { nx, ny, nz, d };
+  return this->AddCutter(Plane, space, p, 4);
+}
+
+int vtkFXCutawayEffect::AddSphere(double cx, double cy, double cz, double radius, int space)
+{
+  if (!(radius >= 0))
+  {
+    vtkErrorMacro(<< "cutaway: a sphere's radius must be 0 or more, got " << radius
+                  << "; not added");
+    return -1;
+  }
+  const double p[4] = { cx, cy, cz, radius };
+  return this->AddCutter(Sphere, space, p, 4);
+}
+
+int vtkFXCutawayEffect::AddBox(
+  double xmin, double xmax, double ymin, double ymax, double zmin, double zmax, int space)
+{
+  if (!(xmin <= xmax && ymin <= ymax && zmin <= zmax))
+  {
+    vtkErrorMacro(<< "cutaway: a box needs min <= max on every axis; not added");
+    return -1;
+  }
+  const double p[6] = { xmin, xmax, ymin, ymax, zmin, zmax };
+  return this->AddCutter(Box, space, p, 6);
+}
+
+void vtkFXCutawayEffect::RemoveAllCutters()
+{
+  if (!this->Cutters.empty())
+  {
+    this->Cutters.clear();
+    this->CodeModified();
+  }
+}
+
+bool vtkFXCutawayEffect::CheckIndex(int i) const
+{
+  if (i < 0 || i >= this->GetNumberOfCutters())
+  {
+    vtkErrorMacro(<< "cutaway: no cutter " << i << " (it has " << this->GetNumberOfCutters()
+                  << ")");
+    return false;
+  }
+  return true;
+}
+
+int vtkFXCutawayEffect::GetCutterShape(int i) const
+{
+  return this->CheckIndex(i) ? this->Cutters[i].Shape : -1;
+}
+
+int vtkFXCutawayEffect::GetCutterSpace(int i) const
+{
+  return this->CheckIndex(i) ? this->Cutters[i].Space : -1;
+}
+
+void vtkFXCutawayEffect::GetCutterParameters(int i, double parameters[6]) const
+{
+  if (this->CheckIndex(i))
+  {
+    std::copy(this->Cutters[i].Parameters, this->Cutters[i].Parameters + 6, parameters);
+  }
+}
+
+void vtkFXCutawayEffect::SetCutterParameters(int i, const double* parameters)
+{
+  if (this->CheckIndex(i))
+  {
+    Cutter& c = this->Cutters[i];
+    std::copy(parameters, parameters + ParameterCounts[c.Shape], c.Parameters);
+    this->Modified();
+  }
+}
+
+void vtkFXCutawayEffect::SetCutterMatrix(int i, vtkMatrix4x4* matrix)
+{
+  if (this->CheckIndex(i))
+  {
+    this->Cutters[i].Matrix = matrix;
+    this->Modified();
+  }
+}
+
+vtkMatrix4x4* vtkFXCutawayEffect::GetCutterMatrix(int i) const
+{
+  return this->CheckIndex(i) ? this->Cutters[i].Matrix.Get() : nullptr;
+}
+
+void vtkFXCutawayEffect::SetCutterProp(int i, vtkProp3D* prop)
+{
+  if (this->CheckIndex(i))
+  {
+    this->Cutters[i].Prop = prop;
+    this->Modified();
+  }
+}
+
+vtkProp3D* vtkFXCutawayEffect::GetCutterProp(int i) const
+{
+  return this->CheckIndex(i) ? this->Cutters[i].Prop.Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::SetCombination(int combination)
+{
+  combination = combination == Intersection ? Intersection : Union;
+  if (combination != this->Combination)
+  {
+    this->Combination = combination;
+    this->CodeModified();
+  }
+}
+
+const char* vtkFXCutawayEffect::GetCombinationAsString(int combination)
+{
+  return combination == Intersection ? "intersection" : "union";
+}
+
+void vtkFXCutawayEffect::SetInvert(bool invert)
+{
+  if (invert != this->Invert)
+  {
+    this->Invert = invert;
+    this->CodeModified();
+  }
+}
+
+const char* vtkFXCutawayEffect::GetCullingAsString(int culling)
+{
+  return culling == BackCulling ? "back" : culling == FrontCulling ? "front" : "none";
+}
+
+void vtkFXCutawayEffect::SetCapping(bool capping)
+{
+  if (capping != this->Capping)
+  {
+    this->Capping = capping;
+    this->CodeModified();
+  }
+}
+
+void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
+{
+  if (property != this->BackStyle->GetBackProperty())
+  {
+    this->BackStyle->SetBackProperty(property);
+    this->BackStyle->SetBackColoring(vtkFXTwoSidedLightingEffect::ScalarColors);
+    if ((property != nullptr) != this->HasBackStyle)
+    {
+      this->HasBackStyle = property != nullptr;
+      this->CodeModified();
+    }
+    this->Modified();
+  }
+}
+
+vtkProperty* vtkFXCutawayEffect::GetBackProperty() const
+{
+  return this->BackStyle->GetBackProperty();
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXCutawayEffect::IsClosed(vtkPolyData* mesh)
+{
+  if (!mesh || mesh->GetNumberOfPolys() == 0 || mesh->GetNumberOfLines() > 0 ||
+    mesh->GetNumberOfVerts() > 0)
+  {
+    return false;
+  }
+  vtkNew<vtkCleanPolyData> merge; // split normals duplicate points: one point a place
+  merge->SetInputData(mesh);
+  merge->PointMergingOn();
+  merge->SetTolerance(0.0);
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputConnection(merge->GetOutputPort());
+  edges->BoundaryEdgesOn();
+  edges->NonManifoldEdgesOn();
+  edges->FeatureEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->ColoringOff();
+  edges->Update();
+  return edges->GetOutput()->GetNumberOfLines() == 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  const int n = this->GetNumberOfCutters();
+  const bool lit = context.LightComplexity > 0 && context.NumberOfLights > 0;
+  const bool caps = this->Capping && n > 0;
+  code.RequireView = true; // the position, and the direction to the viewer for the caps
+  code.AddFunction("vtkfxCutaway", vtkFXCutawayFunctions);
+
+  std::ostringstream dec;
+  dec << "uniform int " << p << "active; // 0: a cutter is singular, draw uncut\n"
+      << "uniform int " << p << "mirrored; // the actor's transform mirrors: winding reversed\n"
+      << "uniform int " << p << "culling;\n";
+  for (int i = 0; i < n; ++i)
+  {
+    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i << "'s frame\n"
+        << "uniform vec4 " << p << "a" << i << ";\n";
+    if (this->Cutters[i].Shape == Box)
+    {
+      dec << "uniform vec4 " << p << "b" << i << ";\n";
+    }
+  }
+
+  // The discard, before VTK's depth-peeling and clipping code.
+  std::ostringstream early;
+  early << "  { // cutaway (book chapter 6)\n"
+        << "    bool front = gl_FrontFacing != (" << p << "mirrored != 0);\n"
+        << "    if ((" << p << "culling == 1 && !front) || (" << p << "culling == 2 && front))\n"
+        << "      discard;\n";
+  if (n > 0)
+  {
+    // distances in each cutter's frame, positive inside its region; with the
+    // margin, a point on the boundary is kept whether or not the region is inverted
+    const char* margin = this->Invert ? " + " : " - ";
+    early << "    vec3 cutP = " << context.PositionVC << ";\n";
+    for (int i = 0; i < n; ++i)
+    {
+      const std::string k = std::to_string(i);
+      const std::string a = p + "a" + k, b = p + "b" + k;
+      early << "    vec3 q" << k << " = (" << p << "m" << k << " * vec4(cutP, 1.0)).xyz;\n";
+      switch (this->Cutters[i].Shape)
+      {
+        case Plane:
+          early << "    float s" << k << " = vtkfxCutPlane(q" << k << ", " << a << ")" << margin
+                << "vtkfxCutTolerance(q" << k << ", vtkfxCutPlaneSize(" << a << "));\n";
+          break;
+        case Sphere:
+          early << "    float s" << k << " = vtkfxCutSphere(q" << k << ", " << a << ")" << margin
+                << "vtkfxCutTolerance(q" << k << ", " << a << ".w);\n";
+          break;
+        default:
+          early << "    float s" << k << " = vtkfxCutBox(q" << k << ", " << a << ".xyz, " << b
+                << ".xyz)" << margin << "vtkfxCutTolerance(q" << k << ", length(" << b
+                << ".xyz - " << a << ".xyz));\n";
+          break;
+      }
+    }
+    std::string combined = "s0";
+    for (int i = 1; i < n; ++i)
+    {
+      combined = std::string(this->Combination == Intersection ? "min(" : "max(") + combined +
+        ", s" + std::to_string(i) + ")";
+    }
+    early << "    float region = " << combined << "; // > 0: inside the cutters' region\n"
+          << "    if (" << p << "active != 0 && " << (this->Invert ? "region < 0.0" : "region > 0.0")
+          << ")\n      discard;\n";
+  }
+  early << "  }\n";
+  code.FragmentEarly += early.str();
+  code.FragmentDeclarations += dec.str();
+
+  // Back faces in their own material.
+  if (this->HasBackStyle)
+  {
+    vtkFXShaderCode::Context back = context;
+    back.Prefix = p + "b";
+    this->BackStyle->GetShaderCode(back, code);
+  }
+  if (!caps)
+  {
+    return;
+  }
+
+  // Caps: a back face of a closed surface, seen through the cut, becomes the
+  // point where the view ray last crossed into the kept part.
+  std::ostringstream cdec;
+  cdec << "uniform int " << p << "capping; // the mesh is closed\n"
+       << "uniform vec3 " << p << "capColor;\nuniform float " << p << "capHatch;\n"
+       << "uniform float " << p << "ka;\nuniform float " << p << "kd;\n";
+  code.FragmentDeclarations += cdec.str();
+  if (lit && context.LightComplexity >= 3)
+  {
+    code.AddFunction("vtkfxToon", vtkFXToonFunctions);
+  }
+  std::ostringstream post;
+  post << "  if (" << p << "active != 0 && " << p << "capping != 0 && gl_FrontFacing == (" << p
+       << "mirrored != 0))\n"
+       << "  { // cutaway cap\n"
+       << "    vec3 P = " << context.PositionVC << ";\n"
+       << "    vec3 O = (cameraParallel == 1) ? vec3(P.xy, 0.0) : vec3(0.0); // the eye\n"
+       << "    vec3 D = P - O; // the view ray O + t D reaches P at t = 1\n";
+  for (int i = 0; i < n; ++i)
+  {
+    const std::string k = std::to_string(i);
+    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
+    post << "    vec3 o" << k << " = (" << m << " * vec4(O, 1.0)).xyz, d" << k << " = (" << m
+         << " * vec4(D, 0.0)).xyz;\n";
+    switch (this->Cutters[i].Shape)
+    {
+      case Plane:
+        post << "    vec2 I" << k << " = vtkfxPlaneInterval(o" << k << ", d" << k << ", " << a
+             << ");\n";
+        break;
+      case Sphere:
+        post << "    vec2 I" << k << " = vtkfxSphereInterval(o" << k << ", d" << k << ", " << a
+             << ");\n";
+        break;
+      default:
+        post << "    vec2 I" << k << " = vtkfxBoxInterval(o" << k << ", d" << k << ", " << a
+             << ".xyz, " << b << ".xyz);\n";
+        break;
+    }
+  }
+  // t: the last boundary of the cut region before P, from cutter k
+  post << "    float t = -1e30;\n    int k = -1;\n";
+  if (!this->Invert && this->Combination == Union)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const std::string I = "I" + std::to_string(i);
+      post << "    if (" << I << ".x <= " << I << ".y && " << I << ".y <= 1.0 && " << I
+           << ".y > t) { t = " << I << ".y; k = " << i << "; }\n";
+    }
+  }
+  else if (!this->Invert)
+  {
+    // one convex region: [max in, min out]
+    post << "    float tin = -1e30;\n";
+    for (int i = 0; i < n; ++i)
+    {
+      const std::string I = "I" + std::to_string(i);
+      post << "    tin = max(tin, " << I << ".x);\n    if (" << I << ".y < t || k < 0) { t = " << I
+           << ".y; k = " << i << "; }\n";
+    }
+    post << "    if (tin > t || t > 1.0) k = -1;\n";
+  }
+  else
+  {
+    // P is inside the kept region: t is where its stretch of the ray begins
+    post << "    t = 1.0;\n";
+    const int rounds = this->Combination == Union ? n : 1;
+    for (int r = 0; r < rounds; ++r)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const std::string I = "I" + std::to_string(i);
+        if (this->Combination == Union)
+        {
+          post << "    if (" << I << ".x < t && " << I << ".y >= t) { t = " << I << ".x; k = " << i
+               << "; }\n";
+        }
+        else
+        {
+          post << "    if (k < 0 || " << I << ".x > t) { t = " << I << ".x; k = " << i << "; }\n";
+        }
+      }
+    }
+    if (this->Combination == Intersection)
+    {
+      post << "    if (t >= 1.0) k = -1;\n";
+    }
+  }
+  post << "    if (k >= 0 && t > 0.0 && t < 1.0)\n    {\n"
+       << "      vec3 Q = O + t * D;\n      vec3 n = vec3(0.0, 0.0, 1.0);\n";
+  for (int i = 0; i < n; ++i)
+  {
+    const std::string k = std::to_string(i);
+    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
+    post << "      if (k == " << i << ")\n      {\n        vec3 q = (" << m
+         << " * vec4(Q, 1.0)).xyz;\n";
+    switch (this->Cutters[i].Shape)
+    {
+      case Plane:
+        post << "        vec3 g = " << a << ".xyz;\n";
+        break;
+      case Sphere:
+        post << "        vec3 g = q - " << a << ".xyz;\n";
+        break;
+      default:
+        post << "        vec3 g = vtkfxBoxNormal(q, " << a << ".xyz, " << b << ".xyz);\n";
+        break;
+    }
+    // a normal of the cutter's frame to view coordinates: the transpose of
+    // the view-to-frame map
+    post << "        n = transpose(mat3(" << m << ")) * g;\n      }\n";
+  }
+  post << "      if (!vtkfxSafeNormalize(n)) n = vec3(0.0, 0.0, 1.0);\n"
+       << "      if (dot(n, vtkfxV) < 0.0) n = -n; // facing the viewer\n";
+  if (lit)
+  {
+    post << "      vec3 light = vec3(" << p << "ka);\n";
+    for (int i = 0; i < context.NumberOfLights; ++i)
+    {
+      const std::string li = std::to_string(i);
+      post << "    {\n"
+           << vtkFXShaderCode::LightVectorCode(context, i, "n", "Q", "L", "a")
+           << "      light += " << p << "kd * a * max(0.0, dot(n, L)) * lightColor" << li << ";\n"
+           << "    }\n";
+    }
+    post << "      vec3 c = " << p << "capColor * light;\n";
+  }
+  else
+  {
+    post << "      vec3 c = " << p << "capColor;\n";
+  }
+  post << "      if (" << p << "capHatch > 0.0 && fract((gl_FragCoord.x + gl_FragCoord.y) / " << p
+       << "capHatch) < min(1.0, 1.5 / " << p << "capHatch))\n"
+       << "        c *= 0.35; // hatching\n"
+       << "      gl_FragData[0] = vec4(c, opacity);\n"
+       << "    }\n  }\n";
+  code.FragmentPostLight += post.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::SetUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
+{
+  auto seti = [&](const std::string& name, int value) {
+    if (program->IsUniformUsed(name.c_str()))
+    {
+      program->SetUniformi(name.c_str(), value);
+    }
+  };
+  auto set1 = [&](const std::string& name, double value) {
+    if (program->IsUniformUsed(name.c_str()))
+    {
+      program->SetUniformf(name.c_str(), static_cast<float>(value));
+    }
+  };
+  auto set4 = [&](const std::string& name, double x, double y, double z, double w) {
+    if (program->IsUniformUsed(name.c_str()))
+    {
+      const float v[4] = { static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
+        static_cast<float>(w) };
+      program->SetUniform4f(name.c_str(), v);
+    }
+  };
+  seti(prefix + "active", 0); // until the renderer's camera places the cutters
+  seti(prefix + "mirrored", actor && actor->GetMatrix()->Determinant() < 0.0 ? 1 : 0);
+  seti(prefix + "culling", this->Culling);
+  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
+  {
+    const double* c = this->Cutters[i].Parameters;
+    const std::string k = std::to_string(i);
+    if (this->Cutters[i].Shape == Box)
+    {
+      set4(prefix + "a" + k, c[0], c[2], c[4], 0.0);
+      set4(prefix + "b" + k, c[1], c[3], c[5], 0.0);
+    }
+    else
+    {
+      set4(prefix + "a" + k, c[0], c[1], c[2], c[3]);
+    }
+  }
+  if (this->Capping && actor)
+  {
+    vtkPolyData* input =
+      actor->GetMapper() ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
+    if (input != this->ClosedInput || (input && input->GetMTime() != this->ClosedTime))
+    {
+      this->ClosedInput = input;
+      this->ClosedTime = input ? input->GetMTime() : 0;
+      this->ClosedResult = IsClosed(input);
+    }
+    seti(prefix + "capping", this->ClosedResult ? 1 : 0);
+    const std::string color = prefix + "capColor";
+    if (program->IsUniformUsed(color.c_str()))
+    {
+      const float v[3] = { static_cast<float>(this->CapColor[0]),
+        static_cast<float>(this->CapColor[1]), static_cast<float>(this->CapColor[2]) };
+      program->SetUniform3f(color.c_str(), v);
+    }
+    set1(prefix + "capHatch", this->CapHatching);
+    set1(prefix + "ka", actor->GetProperty()->GetAmbient());
+    set1(prefix + "kd", actor->GetProperty()->GetDiffuse());
+  }
+  if (this->HasBackStyle)
+  {
+    this->BackStyle->SetUniforms(program, prefix + "b", actor);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::SetRendererUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  // view coordinates back to world coordinates
+  vtkNew<vtkMatrix4x4> worldFromView;
+  vtkMatrix4x4::Invert(camera->GetViewTransformMatrix(), worldFromView);
+  bool singular = false;
+  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
+  {
+    const Cutter& c = this->Cutters[i];
+    // the cutter's frame in world coordinates
+    vtkNew<vtkMatrix4x4> place;
+    if (c.Prop)
+    {
+      place->DeepCopy(c.Prop->GetMatrix());
+    }
+    else if (c.Space == ObjectSpace && actor)
+    {
+      place->DeepCopy(actor->GetMatrix());
+    }
+    if (c.Matrix)
+    {
+      vtkMatrix4x4::Multiply4x4(place, c.Matrix, place);
+    }
+    const double det = place->Determinant();
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    {
+      singular = true;
+      if (!this->ReportedSingular)
+      {
+        vtkErrorMacro(<< "cutaway on " << (actor ? actor->GetClassName() : "a prop") << " ("
+                      << actor << "): cutter " << i << " (" << ShapeNames[c.Shape]
+                      << ") is placed by a singular matrix (determinant " << det
+                      << "): the actor is drawn uncut");
+      }
+      continue;
+    }
+    vtkNew<vtkMatrix4x4> frameFromView;
+    vtkMatrix4x4::Invert(place, frameFromView);
+    vtkMatrix4x4::Multiply4x4(frameFromView, worldFromView, frameFromView);
+    SetMatrix(program, prefix + "m" + std::to_string(i), frameFromView);
+  }
+  this->ReportedSingular = singular;
+  const std::string active = prefix + "active";
+  if (!singular && program->IsUniformUsed(active.c_str()))
+  {
+    program->SetUniformi(active.c_str(), 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Cutters: " << this->Cutters.size() << "\n";
+  for (size_t i = 0; i < this->Cutters.size(); ++i)
+  {
+    const Cutter& c = this->Cutters[i];
+    os << indent << "  " << i << ": " << ShapeNames[c.Shape] << " (";
+    for (int k = 0; k < ParameterCounts[c.Shape]; ++k)
+    {
+      os << (k ? ", " : "") << c.Parameters[k];
+    }
+    os << ") in " << (c.Prop ? "a prop's frame" : c.Space == WorldSpace ? "world space" : "object space")
+       << (c.Matrix ? ", placed by a matrix" : "") << "\n";
+  }
+  os << indent << "Combination: " << GetCombinationAsString(this->Combination) << "\n";
+  os << indent << "Invert: " << (this->Invert ? "On" : "Off") << "\n";
+  os << indent << "Culling: " << GetCullingAsString(this->Culling) << "\n";
+  os << indent << "BackProperty: " << (this->HasBackStyle ? "set" : "(none)") << "\n";
+  os << indent << "Capping: " << (this->Capping ? "On" : "Off") << "\n";
+  os << indent << "CapColor: " << this->CapColor[0] << ", " << this->CapColor[1] << ", "
+     << this->CapColor[2] << "\n";
+  os << indent << "CapHatching: " << this->CapHatching << "\n";
+}
