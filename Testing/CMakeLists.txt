@@ -10,6 +10,7 @@ file(MAKE_DIRECTORY "${vtkfx_test_output}")
 
 # ---- unit tests ---------------------------------------------------------
 add_executable(vtkfx-unit-tests
+  Unit/TestCutawayEffect.cxx
   Unit/TestEffectFramework.cxx
   Unit/TestFloatReadback.cxx
   Unit/TestImageCompare.cxx
