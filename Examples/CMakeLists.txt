@@ -24,6 +24,7 @@ install(TARGETS vtkfx-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # --output FILE.png (and --data DIR where it reads Data/ files).
 set(vtkfx_examples
   CadPartEdges
+  CutawayShells
   FloatReadback
   HeadlessSphere
   OrderIndependentMethods

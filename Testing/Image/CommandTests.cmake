@@ -26,3 +26,5 @@ vtkfx_command_test(unknown_pass_parameter 2 "unknown parameter 'layers' \\(valid
 vtkfx_command_test(bad_output_type 2 "^vtkfx-render: cannot write .*command.bmpx" --source sphere --output ${vtkfx_test_output}/command.bmpx)
 vtkfx_command_test(renders 0 "^$" --source sphere --output ${out} --output-float ${vtkfx_test_output}/command.exr)
 vtkfx_command_test(list_effects 0 "^$" --list-effects)
+vtkfx_command_test(cutaway_zero_normal 2 "^vtkfx-render: --effect cutaway:plane: the normal must not be 0,0,0$" --source sphere --effect cutaway:plane=0,0,0,1 --output ${out})
+vtkfx_command_test(cutaway_box_order 2 "^vtkfx-render: --effect cutaway:box: each minimum must not exceed its maximum$" --source sphere --effect cutaway:box=1,0,0,1,0,1 --output ${out})

@@ -100,7 +100,21 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
     "--color: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
-    "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon)");
+    "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon, cutaway)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:plane=0,1,0" }),
+    "--effect cutaway:plane: expected groups of 4 numbers separated by commas, got '0,1,0'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:box=0,1,0,1,0" }),
+    "--effect cutaway:box: expected groups of 6 numbers separated by commas, got '0,1,0,1,0'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:space=local" }),
+    "--effect cutaway:space: 'local' (valid: object, world)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:combine=xor" }),
+    "--effect cutaway:combine: 'xor' (valid: union, intersection)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:cap=1,0" }),
+    "--effect cutaway:cap: expected three numbers X,Y,Z, got '1,0'");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:invert=2" }),
+    "--effect cutaway:invert: 2 is out of range [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:culling=both" }),
+    "--effect cutaway:culling: 'both' (valid: none, back, front)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:specular=1,1,1" }),
     "--effect toon:specular: expected four numbers R,G,B,A, got '1,1,1'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:ramp=1,0,0,1" }),
