@@ -4,12 +4,13 @@ find_package(benchmark REQUIRED)
 add_executable(vtkfx-bench
   vtkfx-bench.cxx
   vtkfxBenchReport.cxx
+  vtkfxBenchCutaway.cxx
   vtkfxBenchScenes.cxx
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE
   vtkfx::Effects vtkfxImageCompare benchmark::benchmark
-  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersHybrid VTK::FiltersSources
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
   VTK::IOXML VTK::IOImage VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
   VTK::glew)

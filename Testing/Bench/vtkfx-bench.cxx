@@ -91,6 +91,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  for (const vtkfx::bench::Case& c : vtkfx::bench::CutawayCases())
+  {
+    cases.push_back(c);
+  }
   for (vtkfx::bench::Case& c : cases)
   {
     benchmark::RegisterBenchmark(c.Name().c_str(),

@@ -185,14 +185,16 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
   }
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels,"
-         "percent_pixels_over_1_level,percent_edges_covered,percent_outline_spurious\n";
+         "percent_pixels_over_1_level,percent_edges_covered,percent_outline_spurious,"
+         "cut_update_ms,cut_edge_offset_px\n";
   for (const Case& c : cases)
   {
     csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
         << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
         << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
         << Fixed(c.PercentOver, 1) << "," << Fixed(c.EdgeCoverage, 1) << ","
-        << Fixed(c.EdgeSpurious, 1) << "\n";
+        << Fixed(c.EdgeSpurious, 1) << "," << Fixed(c.UpdateMilliseconds, 2) << ","
+        << Fixed(c.EdgeOffset, 3) << "\n";
   }
 
   std::ostringstream md;
@@ -203,17 +205,19 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
      << "(RMS over all channels, and the largest channel difference). Toon rows: the share of\n"
      << "true edge pixels (silhouettes and creases over 40 degrees, found on the mesh) with an\n"
      << "outline pixel within 1.5 px, and the share of outline pixels farther than 2.5 px from\n"
-     << "any true edge.\n\n"
+     << "any true edge. Cutaway rows: the CPU time to cut again when the cutter moves (geometric\n"
+     << "clipping only), and the cut edge's mean offset from the analytic one in pixels.\n\n"
      << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max | "
-        "% px over 1 level | % edges covered | % outline spurious |\n"
-     << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n";
+        "% px over 1 level | % edges covered | % outline spurious | cut update ms | cut edge px |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Case& c : cases)
   {
     md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
        << Fixed(c.MillisecondsPerFrame, 2) << " | " << Fixed(Ratio(c, cases), 2) << " | "
        << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " | "
        << Fixed(c.PercentOver, 1) << " | " << Fixed(c.EdgeCoverage, 1) << " | "
-       << Fixed(c.EdgeSpurious, 1) << " |\n";
+       << Fixed(c.EdgeSpurious, 1) << " | " << Fixed(c.UpdateMilliseconds, 1) << " | "
+       << Fixed(c.EdgeOffset, 2) << " |\n";
   }
   md << "\n![frame time](frame_time.png)\n\n![ratio](ratio.png)\n\n"
      << "![speed against accuracy](speed_accuracy.png)\n\n"

@@ -9,6 +9,7 @@
 #include "vtkfxImageCompare.h" // the error against the reference
 
 #include <vtkActor.h>
+#include <vtkClipClosedSurface.h> // the cutaway rows' filters, held by the bench
 #include <vtkCamera.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
@@ -260,6 +261,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   if (!c.Toon.empty())
   {
     this->AddToonScene(c, renderer);
+  }
+  else if (!c.Cut.empty())
+  {
+    this->AddCutawayScene(c, renderer);
   }
   else if (c.TwoSided)
   {
@@ -630,6 +635,11 @@ void Bench::Run(Case& c, benchmark::State& state)
   {
     c.ActualTriangles = static_cast<int>(this->ToonMeshFor(c)->GetNumberOfPolys());
   }
+  if (!c.Cut.empty())
+  {
+    c.ActualTriangles = static_cast<int>(this->CutawayMeshes[c.Triangles]->GetNumberOfPolys());
+    this->TimeCutterMoves(c);
+  }
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
   // earlier cases holding their (large) buffers, frame times of later cases
@@ -666,6 +676,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (!c.Toon.empty())
     {
       this->MeasureToonQuality(c);
+      continue;
+    }
+    if (!c.Cut.empty())
+    {
+      this->MeasureCutawayError(c);
       continue;
     }
     if (c.Resolution > 0)

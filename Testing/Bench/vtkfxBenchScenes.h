@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+class vtkClipClosedSurface;
 class vtkPolyData;
 class vtkRenderPass;
 class vtkRenderWindow;
@@ -44,6 +45,7 @@ struct Case
   std::string Toon;        ///< toon scene: "sphere" or a file in Data/
   int ToonResolution = 0;  ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;     ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
+  std::string Cut;         ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
@@ -51,6 +53,8 @@ struct Case
   double PercentOver = -1; ///< OIT scene: % of pixels with a channel off by more than 1 level
   double EdgeCoverage = -1; ///< toon scene: % of true edge pixels with an outline within 1.5 px
   double EdgeSpurious = -1; ///< toon scene: % of outline pixels farther from any true edge
+  double UpdateMilliseconds = -1; ///< cutaway scene: CPU time to cut again when the cutter moves
+  double EdgeOffset = -1;   ///< cutaway scene: the cut edge's mean offset from the analytic one, px
 
   std::string Name() const;
 };
@@ -83,6 +87,12 @@ std::vector<Case> OITCases();
 /// and crease edges.
 std::vector<Case> ToonCases();
 
+/// Cutaways: a sphere of 10k to 1M triangles cut by a plane, uncut (plain
+/// VTK), by VTK's clipping plane, by the cutaway effect's discard, with caps,
+/// and by vtkClipClosedSurface (its CPU time per cutter move apart); the
+/// cut edge's offset from the analytic circle.
+std::vector<Case> CutawayCases();
+
 /// Renders the cases in one headless window; caches meshes and renderers.
 class Bench
 {
@@ -108,6 +118,11 @@ private:
   void AddToonScene(const Case& c, vtkRenderer* renderer);
   vtkSmartPointer<vtkRenderPass> ToonPass(const Case& c, vtkRenderPass* steps);
   void MeasureToonQuality(Case& c);
+  void AddCutawayScene(const Case& c, vtkRenderer* renderer);
+  void TimeCutterMoves(Case& c);
+  void MeasureCutawayError(Case& c);
+  std::map<int, vtkSmartPointer<vtkPolyData>> CutawayMeshes;          // by triangle budget
+  std::map<std::string, vtkSmartPointer<vtkClipClosedSurface>> ClipFilters; // by case name
   std::map<std::string, vtkSmartPointer<vtkPolyData>> ToonMeshCache;
   std::string PictureDirectory;
   vtkSmartPointer<vtkRenderWindow> Window;
