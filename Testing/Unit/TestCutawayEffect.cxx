@@ -415,18 +415,11 @@ TEST(CutawayEffect, DepthPeelingStagesSeeTheCut)
   peeling->SetOcclusionRatio(0.0);
   scene.Steps->SetTranslucentPass(peeling);
   scene.Renderer->GetActiveCamera()->SetPosition(0, 0, 3);
-  std::vector<std::string> sources; // every fragment shader the sphere is drawn with
-  vtkNew<vtkCallbackCommand> record;
-  record->SetClientData(&sources);
-  record->SetCallback([](vtkObject*, unsigned long, void* out, void* program) {
-    static_cast<std::vector<std::string>*>(out)->push_back(
-      static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource());
-  });
-  scene.Actor->GetMapper()->AddObserver(vtkCommand::UpdateShaderEvent, record);
+  ShaderRecorder shaders(scene.Actor->GetMapper()); // every stage's fragment shader
   scene.Render();
   // the depth-initialisation stage returns early: the cut comes before
   int returning = 0;
-  for (const std::string& fs : sources)
+  for (const std::string& fs : shaders.Fragments)
   {
     const size_t back = fs.find("return;");
     if (back != std::string::npos)
@@ -596,23 +589,10 @@ TEST(CutawayEffect, GeneratesTheCuttersInUseOnly)
   scene.Cutaway->AddPlane(0, 1, 0, 0.1);
   scene.Cutaway->AddPlane(1, 0, 0, 0.2);
   scene.Cutaway->AddSphere(0, 0, 0, 0.2);
-  std::string fs;
-  vtkNew<vtkCallbackCommand> record;
-  record->SetClientData(&fs);
-  record->SetCallback([](vtkObject*, unsigned long, void* out, void* program) {
-    *static_cast<std::string*>(out) =
-      static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
-  });
-  scene.Actor->GetMapper()->AddObserver(vtkCommand::UpdateShaderEvent, record);
+  ShaderRecorder shaders(scene.Actor->GetMapper());
   scene.Render();
-  auto count = [&](const std::string& text) {
-    int n = 0;
-    for (size_t at = fs.find(text); at != std::string::npos; at = fs.find(text, at + 1))
-    {
-      ++n;
-    }
-    return n;
-  };
+  const std::string& fs = shaders.FS;
+  auto count = [&](const std::string& text) { return shaders.CountInFS(text); };
   EXPECT_EQ(count("= vtkfxCutPlane("), 2);
   EXPECT_EQ(count("= vtkfxCutSphere("), 1);
   EXPECT_EQ(count("= vtkfxCutBox("), 0);

@@ -52,27 +52,6 @@ vtkSmartPointer<LineEffect> NewLine(const std::string& name, const std::string& 
 }
 
 // Records the shader sources and the programs a mapper draws with.
-struct ShaderRecorder
-{
-  std::set<vtkShaderProgram*> Programs;
-  std::string VS, GS, FS;
-  vtkNew<vtkCallbackCommand> Callback;
-
-  explicit ShaderRecorder(vtkMapper* mapper)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      auto* recorder = static_cast<ShaderRecorder*>(self);
-      auto* program = static_cast<vtkShaderProgram*>(data);
-      recorder->Programs.insert(program);
-      recorder->VS = program->GetVertexShader()->GetSource();
-      recorder->FS = program->GetFragmentShader()->GetSource();
-      recorder->GS = program->GetGeometryShader() ? program->GetGeometryShader()->GetSource() : "";
-    });
-    mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Callback);
-  }
-};
-
 // A translucent sphere with silhouette enhancement, drawn once, and the
 // shaders its mapper uses.
 struct SilhouetteSphere

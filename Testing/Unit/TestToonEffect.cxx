@@ -288,20 +288,12 @@ void AddSceneLights(vtkRenderer* renderer)
   renderer->AddLight(lamp);
 }
 
-// The fragment shader of the actor's last build.
+// The fragment shader of the actor's next build.
 std::string FragmentShader(Scene& scene)
 {
-  std::string fs;
-  vtkNew<vtkCallbackCommand> record;
-  record->SetClientData(&fs);
-  record->SetCallback([](vtkObject*, unsigned long, void* out, void* program) {
-    *static_cast<std::string*>(out) =
-      static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
-  });
-  scene.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, record);
+  ShaderRecorder shaders(scene.Mapper);
   scene.Render();
-  scene.Mapper->RemoveObserver(record);
-  return fs;
+  return shaders.FS;
 }
 }
 
@@ -479,30 +471,20 @@ TEST(ToonEffect, GeneratesOnlyWhatTheSceneNeeds)
 TEST(ToonEffect, UniformChangesCompileNothing)
 {
   Scene scene(Sphere(16));
-  int builds = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&builds);
-  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  ShaderRecorder shaders(scene.Mapper);
   scene.Render();
-  const std::string first = FragmentShader(scene);
-  vtkShaderProgram* program = nullptr;
-  vtkNew<vtkCallbackCommand> grab;
-  grab->SetClientData(&program);
-  grab->SetCallback([](vtkObject*, unsigned long, void* out, void* p) {
-    *static_cast<vtkShaderProgram**>(out) = static_cast<vtkShaderProgram*>(p);
-  });
-  scene.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, grab);
-  scene.Render();
-  vtkShaderProgram* before = program;
+  const std::string first = shaders.FS;
+  const size_t programs = shaders.Programs.size();
   scene.Toon->SetNumberOfBands(5);
   scene.Toon->SetShininess(50);
   scene.Toon->SetUnlitColor(0, 0, 0);
   scene.Toon->SetOutlineWidth(7);
   scene.Render();
-  EXPECT_EQ(program, before) << "the same program: uniforms only";
+  EXPECT_EQ(shaders.Programs.size(), programs) << "the same program: uniforms only";
+  EXPECT_EQ(shaders.FS, first);
   scene.Toon->SetOutlineMethod(vtkFXToonEffect::NoOutline);
   scene.Render();
-  EXPECT_NE(FragmentShader(scene), first) << "a mode change rebuilds";
+  EXPECT_NE(shaders.FS, first) << "a mode change rebuilds";
 }
 
 namespace

@@ -258,22 +258,8 @@ TEST(TwoSidedLightingEffect, PixelModeMatchesWithDirectionalAndSpotLights)
 TEST(TwoSidedLightingEffect, GeneratesCodeForTheLightsPresentOnly)
 {
   Scene scene(HalfSphere(16));
-  std::string fs;
-  vtkNew<vtkCallbackCommand> record;
-  record->SetClientData(&fs);
-  record->SetCallback([](vtkObject*, unsigned long, void* out, void* program) {
-    *static_cast<std::string*>(out) =
-      static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
-  });
-  scene.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, record);
-  auto count = [&](const std::string& call) {
-    int n = 0;
-    for (size_t at = fs.find(call); at != std::string::npos; at = fs.find(call, at + 1))
-    {
-      ++n;
-    }
-    return n;
-  };
+  ShaderRecorder shaders(scene.Mapper);
+  auto count = [&](const std::string& call) { return shaders.CountInFS(call); };
   scene.Render();
   EXPECT_EQ(count("vtkfxAddHeadlight(N"), 1);
   EXPECT_EQ(count("vtkfxAddSceneLight(N"), 0);

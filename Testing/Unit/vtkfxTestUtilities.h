@@ -5,10 +5,13 @@
 #include "vtkFXOffscreenRenderWindow.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
@@ -17,7 +20,11 @@
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 
+#include <vtkWeakPointer.h>
+
 #include <array>
+#include <set>
+#include <vector>
 #include <string>
 
 namespace vtkfx
@@ -89,6 +96,54 @@ struct CapturedMessages
   }
   const std::string& Text() const { return this->Capture->Text; }
   int Errors() const { return this->Capture->Errors; }
+};
+
+/// Records the shaders a mapper draws with (its UpdateShaderEvent) while it
+/// lives: the programs, the last program's sources and every fragment shader.
+struct ShaderRecorder
+{
+  std::set<vtkShaderProgram*> Programs;
+  std::string VS, GS, FS;
+  std::vector<std::string> Fragments;
+  vtkNew<vtkCallbackCommand> Callback;
+  vtkWeakPointer<vtkMapper> Mapper;
+  unsigned long Tag = 0;
+
+  explicit ShaderRecorder(vtkMapper* mapper)
+    : Mapper(mapper)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* recorder = static_cast<ShaderRecorder*>(self);
+      auto* program = static_cast<vtkShaderProgram*>(data);
+      recorder->Programs.insert(program);
+      recorder->VS = program->GetVertexShader()->GetSource();
+      recorder->FS = program->GetFragmentShader()->GetSource();
+      recorder->GS = program->GetGeometryShader() ? program->GetGeometryShader()->GetSource() : "";
+      recorder->Fragments.push_back(recorder->FS);
+    });
+    this->Tag = mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Callback);
+  }
+  ~ShaderRecorder()
+  {
+    if (this->Mapper)
+    {
+      this->Mapper->RemoveObserver(this->Tag);
+    }
+  }
+  ShaderRecorder(const ShaderRecorder&) = delete;
+  void operator=(const ShaderRecorder&) = delete;
+
+  /// How often `text` occurs in the last fragment shader.
+  int CountInFS(const std::string& text) const
+  {
+    int n = 0;
+    for (size_t at = this->FS.find(text); at != std::string::npos; at = this->FS.find(text, at + 1))
+    {
+      ++n;
+    }
+    return n;
+  }
 };
 
 /// RGBA8 of pixel (x, y) (GL convention, bottom-left origin).
