@@ -41,7 +41,10 @@ void SetMatrix(vtkShaderProgram* program, const std::string& name, vtkMatrix4x4*
 }
 
 //------------------------------------------------------------------------------
-vtkFXCutawayEffect::vtkFXCutawayEffect() = default;
+vtkFXCutawayEffect::vtkFXCutawayEffect()
+{
+  this->BackStyle->SetBackColoring(vtkFXTwoSidedLightingEffect::MaterialColors);
+}
 vtkFXCutawayEffect::~vtkFXCutawayEffect() = default;
 
 //------------------------------------------------------------------------------
@@ -211,7 +214,6 @@ void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
   if (property != this->BackStyle->GetBackProperty())
   {
     this->BackStyle->SetBackProperty(property);
-    this->BackStyle->SetBackColoring(vtkFXTwoSidedLightingEffect::ScalarColors);
     if ((property != nullptr) != this->HasBackStyle)
     {
       this->HasBackStyle = property != nullptr;
@@ -224,6 +226,20 @@ void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
 vtkProperty* vtkFXCutawayEffect::GetBackProperty() const
 {
   return this->BackStyle->GetBackProperty();
+}
+
+void vtkFXCutawayEffect::SetBackColoring(int coloring)
+{
+  if (coloring != this->BackStyle->GetBackColoring())
+  {
+    this->BackStyle->SetBackColoring(coloring);
+    this->CodeModified();
+  }
+}
+
+int vtkFXCutawayEffect::GetBackColoring() const
+{
+  return this->BackStyle->GetBackColoring();
 }
 
 //------------------------------------------------------------------------------
@@ -614,6 +630,8 @@ void vtkFXCutawayEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Invert: " << (this->Invert ? "On" : "Off") << "\n";
   os << indent << "Culling: " << GetCullingAsString(this->Culling) << "\n";
   os << indent << "BackProperty: " << (this->HasBackStyle ? "set" : "(none)") << "\n";
+  os << indent << "BackColoring: "
+     << vtkFXTwoSidedLightingEffect::GetBackColoringAsString(this->GetBackColoring()) << "\n";
   os << indent << "Capping: " << (this->Capping ? "On" : "Off") << "\n";
   os << indent << "CapColor: " << this->CapColor[0] << ", " << this->CapColor[1] << ", "
      << this->CapColor[2] << "\n";

@@ -25,7 +25,8 @@
  *   (and so its outward normals) makes front, whatever the actor's
  *   transform (a mirroring one included). BackProperty gives the back faces
  *   seen through the cut their own material, through
- *   vtkFXTwoSidedLightingEffect (scalar colouring kept on both sides).
+ *   vtkFXTwoSidedLightingEffect; a scalar-coloured actor keeps its scalars
+ *   on the front, and on the back if BackColoring says so.
  * - Culling (section 6.0.39): NoCulling (default), BackCulling or
  *   FrontCulling, by that same front, in the shader (VTK's property culling
  *   goes by the winding on screen, which a mirroring transform turns over).
@@ -164,6 +165,18 @@ public:
    */
   virtual void SetBackProperty(vtkProperty* property);
   vtkProperty* GetBackProperty() const;
+  ///@}
+
+  ///@{
+  /**
+   * What the back faces of a scalar-coloured actor show, with a
+   * BackProperty: its colours (vtkFXTwoSidedLightingEffect::MaterialColors,
+   * default: the inside in its own colour, the outside keeps the scalars),
+   * the scalars too (ScalarColors) or the scalars tinted by it
+   * (ScalarsTimesMaterial). One rebuild.
+   */
+  virtual void SetBackColoring(int coloring);
+  int GetBackColoring() const;
   ///@}
 
   enum CullingModes

@@ -337,6 +337,8 @@ const std::vector<EffectSpec>& EffectSpecs()
         { "invert", "0", "1: keep what the cutters hold, cut the rest", 0, 1, {} },
         { "back-color", "as VTK draws them", "the back faces' diffuse colour R,G,B", 0.0, 1.0, {},
           3 },
+        { "back-coloring", "material", "with back-color, what the back of a scalar-coloured "
+          "actor shows", 0, 0, { "material", "scalars", "tinted" } },
         { "cap", "none", "caps on cut closed surfaces, in this colour R,G,B", 0.0, 1.0, {}, 3 },
         { "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0,
           {} },
@@ -692,7 +694,8 @@ Actors (repeatable, one actor each):
                               cutaway[:plane=NX,NY,NZ,D,sphere=X,Y,Z,R,
                                 box=XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX,space=object|world,
                                 combine=union|intersection,invert=0|1,back-color=R,G,B,
-                                cap=R,G,B,hatch=PX,culling=none|back|front]
+                                back-coloring=material|scalars|tinted,cap=R,G,B,hatch=PX,
+                                culling=none|back|front]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|exact,

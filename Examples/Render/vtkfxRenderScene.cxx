@@ -458,6 +458,12 @@ vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* f
       back->SetColor(Vector(p, "back-color", { 1, 1, 1 }).data());
       cutaway->SetBackProperty(back);
     }
+    if (const std::string* coloring = p.Find("back-coloring"))
+    {
+      cutaway->SetBackColoring(*coloring == "scalars" ? vtkFXTwoSidedLightingEffect::ScalarColors
+          : *coloring == "tinted" ? vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial
+                                  : vtkFXTwoSidedLightingEffect::MaterialColors);
+    }
     if (p.Has("cap"))
     {
       cutaway->CappingOn();

@@ -14,10 +14,12 @@
 #include <vtkCubeSource.h>
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
 #include <vtkTransform.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
@@ -437,6 +439,34 @@ TEST(CutawayEffect, DepthPeelingStagesSeeTheCut)
   EXPECT_NEAR(rgba[1], 0.25, 2e-3) << "the plane behind it";
 }
 
+TEST(CutawayEffect, ScalarColouredActorKeepsItsScalarsOutsideTheInsideItsOwn)
+{
+  Scene scene;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(128);
+  sphere->SetPhiResolution(128);
+  sphere->Update();
+  vtkNew<vtkUnsignedCharArray> colours; // one colour: white, as the model's front
+  colours->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < sphere->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    colours->InsertNextTuple3(255, 255, 255);
+  }
+  sphere->GetOutput()->GetPointData()->SetScalars(colours);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(scene.Actor->GetMapper());
+  mapper->SetInputData(sphere->GetOutput());
+  mapper->ScalarVisibilityOn();
+  mapper->SetColorModeToDirectScalars();
+  scene.Actor->GetProperty()->SetColor(0.2, 0.2, 0.2); // not shown: the scalars are
+  scene.Cutaway->AddPlane(0, 1, 0, 0.1);
+  scene.Render();
+  Model model;
+  model.Cut = PlaneCut({ 0, 1, 0 }, 0.1);
+  Scene::Stats stats = scene.Compare(model);
+  EXPECT_GT(stats.Count[Shows::Back], 500) << "the inside in the back material (red)";
+  EXPECT_EQ(scene.Cutaway->GetBackColoring(), vtkFXTwoSidedLightingEffect::MaterialColors);
+}
+
 TEST(CutawayEffect, MirroredActorKeepsItsOutsideFront)
 {
   Scene scene;
@@ -615,7 +645,7 @@ TEST(CutawayEffect, PrintSelfReportsEveryParameter)
   cutaway->Print(text);
   for (const char* line : { "Cutters: 2", "0: plane (0, 1, 0, 0.25) in object space",
          "1: sphere (1, 2, 3, 0.5) in world space", "Combination: intersection", "Invert: Off",
-         "Culling: front", "BackProperty: (none)", "Capping: Off", "CapColor: 0.9, 0.75, 0.3",
+         "Culling: front", "BackProperty: (none)", "BackColoring: material", "Capping: Off", "CapColor: 0.9, 0.75, 0.3",
          "CapHatching: 0", "Enabled: On" })
   {
     EXPECT_NE(text.str().find(line), std::string::npos) << line << " in\n" << text.str();
