@@ -12,9 +12,11 @@
 #include "vtkPolyData.h"              // the mapper's input
 #include "vtkPolyDataMapper.h"        // the mapper's input
 #include "vtkProperty.h"              // flat interpolation drops normals
+#include "vtkRenderWindow.h"          // whose context is current
 #include "vtkRenderer.h"              // the renderer drawing the actor, for its camera
 #include "vtkShader.h"                // the trial compile
 #include "vtkShaderProgram.h"         // Substitute, uniforms
+#include "vtk_glew.h"                 // the viewport, to tell renderers apart
 
 #include <algorithm>  // std::find
 #include <functional> // std::hash
@@ -639,10 +641,53 @@ void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
   }
   // The renderer drawing the prop, for effects that need its camera: VTK's
   // render-pass hook does not pass it, but a renderer is a consumer of the
-  // props it holds (vtkViewport::AddViewProp).
-  for (int c = 0; !renderer && prop && c < prop->GetNumberOfConsumers(); ++c)
+  // props it holds (vtkViewport::AddViewProp). A prop in several renderers:
+  // one of the window whose context is current, whose viewport is GL's now
+  // (by size alone inside a framebuffer pass, which draws at its own origin).
+  if (!renderer && prop)
   {
-    renderer = vtkRenderer::SafeDownCast(prop->GetConsumer(c));
+    std::vector<vtkRenderer*> renderers, all;
+    for (int c = 0; c < prop->GetNumberOfConsumers(); ++c)
+    {
+      if (auto* r = vtkRenderer::SafeDownCast(prop->GetConsumer(c)))
+      {
+        all.push_back(r);
+        if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
+        {
+          renderers.push_back(r);
+        }
+      }
+    }
+    if (renderers.empty())
+    {
+      renderers = all;
+    }
+    renderer = renderers.empty() ? nullptr : renderers[0];
+    if (renderers.size() > 1)
+    {
+      GLint viewport[4] = { 0, 0, 0, 0 };
+      glGetIntegerv(GL_VIEWPORT, viewport);
+      int bySize = -1;
+      for (size_t k = 0; k < renderers.size(); ++k)
+      {
+        int w, h, x, y;
+        renderers[k]->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+        if (w == viewport[2] && h == viewport[3])
+        {
+          if (x == viewport[0] && y == viewport[1])
+          {
+            renderer = renderers[k];
+            bySize = -2;
+            break;
+          }
+          bySize = bySize == -1 ? static_cast<int>(k) : bySize;
+        }
+      }
+      if (bySize >= 0)
+      {
+        renderer = renderers[bySize];
+      }
+    }
   }
   for (size_t i = 0; renderer && i < effects.size(); ++i)
   {

@@ -7,6 +7,7 @@
 #include "vtkFXCutawayEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXPolyDataMapper.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
@@ -465,6 +466,67 @@ TEST(CutawayEffect, ScalarColouredActorKeepsItsScalarsOutsideTheInsideItsOwn)
   Scene::Stats stats = scene.Compare(model);
   EXPECT_GT(stats.Count[Shows::Back], 500) << "the inside in the back material (red)";
   EXPECT_EQ(scene.Cutaway->GetBackColoring(), vtkFXTwoSidedLightingEffect::MaterialColors);
+}
+
+TEST(CutawayEffect, OneActorInTwoRenderersIsCutForEachCamera)
+{
+  // the same cut actor in two viewports with their own cameras, and each
+  // viewport against the actor alone in a window of its own
+  Scene scene;
+  scene.Cutaway->AddPlane(0, 1, 0, 0.1);
+  const glm::dvec3 eyes[2] = { { 0.6, 1.2, 2.2 }, { -1.8, 1.0, -1.2 } };
+  vtkNew<vtkRenderer> views[2];
+  auto window = NewWindow(views[0], 192, 96);
+  window->AddRenderer(views[1]);
+  for (int v = 0; v < 2; ++v)
+  {
+    views[v]->SetViewport(v * 0.5, 0, (v + 1) * 0.5, 1);
+    views[v]->AddActor(scene.Actor);
+    views[v]->GetActiveCamera()->SetPosition(eyes[v].x, eyes[v].y, eyes[v].z);
+    views[v]->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+    views[v]->ResetCameraClippingRange();
+  }
+  window->Render();
+  for (int v = 0; v < 2; ++v)
+  {
+    vtkNew<vtkRenderer> alone;
+    alone->AddActor(scene.Actor);
+    alone->GetActiveCamera()->SetPosition(eyes[v].x, eyes[v].y, eyes[v].z);
+    alone->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+    alone->ResetCameraClippingRange();
+    auto single = NewWindow(alone, 96, 96);
+    single->Render();
+    int differ = 0;
+    for (int y = 0; y < 96; ++y)
+    {
+      for (int x = 0; x < 96; ++x)
+      {
+        differ += Pixel(window, 96 * v + x, y) != Pixel(single, x, y) ? 1 : 0;
+      }
+    }
+    EXPECT_LE(differ, 2) << "viewport " << v;
+    single->Finalize();
+    alone->RemoveActor(scene.Actor);
+  }
+  window->Finalize();
+}
+
+TEST(CutawayEffect, OnTheVtkfxMapperAsOnTheActor)
+{
+  // vtkFXPolyDataMapper hands the effects its renderer itself
+  Scene scene;
+  vtkFXEffectStack::Detach(scene.Actor);
+  vtkNew<vtkFXPolyDataMapper> mapper;
+  mapper->SetInputConnection(scene.Actor->GetMapper()->GetInputConnection(0, 0));
+  mapper->GetEffects()->AddEffect(scene.Cutaway);
+  scene.Actor->SetMapper(mapper);
+  scene.Cutaway->AddPlane(0, 1, 0, 0.1);
+  scene.Cutaway->CappingOn();
+  scene.Render();
+  Model model;
+  model.Cut = PlaneCut({ 0, 1, 0 }, 0.1);
+  model.Caps = true;
+  EXPECT_GT(scene.Compare(model).Count[Shows::Cap], 500);
 }
 
 TEST(CutawayEffect, MirroredActorKeepsItsOutsideFront)
