@@ -84,46 +84,35 @@ struct Model
   }
 };
 
-struct Scene
+vtkSmartPointer<vtkPolyData> Sphere(double radius, int resolution)
 {
-  int Width = 96, Height = 96;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderStepsPass> Steps;
-  vtkNew<vtkFXFloatCapturePass> Capture;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkSmartPointer<vtkActor> Actor;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+struct Scene : MeshScene
+{
   vtkNew<vtkFXCutawayEffect> Cutaway;
   vtkNew<vtkProperty> BackMaterial;
 
   explicit Scene(double radius = 0.5, int resolution = 128)
+    : MeshScene(Sphere(radius, resolution), 96, 96)
   {
-    this->Capture->SetDelegatePass(this->Steps);
-    this->Renderer->SetPass(this->Capture);
-    this->Actor = NewSphereActor(resolution, 1, 1, 1);
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetRadius(radius);
-    sphere->SetThetaResolution(resolution);
-    sphere->SetPhiResolution(resolution);
-    vtkPolyDataMapper::SafeDownCast(this->Actor->GetMapper())->SetInputConnection(sphere->GetOutputPort());
+    this->Actor->GetProperty()->SetColor(1, 1, 1);
     this->Actor->GetProperty()->LightingOff();
     this->BackMaterial->DeepCopy(this->Actor->GetProperty());
     this->BackMaterial->SetColor(Back.r, Back.g, Back.b);
     this->Cutaway->SetBackProperty(this->BackMaterial);
     this->Cutaway->SetCapColor(Cap.r, Cap.g, Cap.b);
     vtkFXEffectStack::For(this->Actor)->AddEffect(this->Cutaway);
-    this->Renderer->AddActor(this->Actor);
-    this->Window = NewWindow(this->Renderer, this->Width, this->Height);
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     camera->SetPosition(1.2 * radius, 2.4 * radius, 4.4 * radius);
     camera->SetFocalPoint(0, 0, 0);
     camera->SetViewUp(0, 1, 0);
-  }
-  ~Scene() { this->Window->Finalize(); }
-
-  void Render()
-  {
-    this->Renderer->ResetCameraClippingRange();
-    this->Window->Render();
   }
 
   static Shows Classify(const float* rgba)
@@ -517,7 +506,7 @@ TEST(CutawayEffect, OnTheVtkfxMapperAsOnTheActor)
   Scene scene;
   vtkFXEffectStack::Detach(scene.Actor);
   vtkNew<vtkFXPolyDataMapper> mapper;
-  mapper->SetInputConnection(scene.Actor->GetMapper()->GetInputConnection(0, 0));
+  mapper->SetInputConnection(scene.Mapper->GetInputConnection(0, 0));
   mapper->GetEffects()->AddEffect(scene.Cutaway);
   scene.Actor->SetMapper(mapper);
   scene.Cutaway->AddPlane(0, 1, 0, 0.1);

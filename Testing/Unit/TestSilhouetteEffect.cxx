@@ -42,46 +42,22 @@ double ModelAlpha(double alpha, double vDotN, double p, bool normalValid = true)
   return dp <= alpha ? 1.0 : alpha / dp;
 }
 
-struct Scene
+struct Scene : MeshScene
 {
-  int Width, Height;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderStepsPass> Steps;
-  vtkNew<vtkFXFloatCapturePass> Capture;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkNew<vtkPolyDataMapper> Mapper;
-  vtkNew<vtkActor> Actor;
   vtkNew<vtkFXSilhouetteEffect> Silhouette;
-  vtkSmartPointer<vtkPolyData> Mesh;
 
   Scene(vtkPolyData* mesh, double opacity, int width = 96, int height = 80)
-    : Width(width)
-    , Height(height)
-    , Mesh(mesh)
+    : MeshScene(mesh, width, height)
   {
-    this->Capture->SetDelegatePass(this->Steps);
-    this->Renderer->SetPass(this->Capture);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Mapper->SetInputData(mesh);
-    this->Actor->SetMapper(this->Mapper);
     vtkProperty* property = this->Actor->GetProperty();
     property->SetColor(1, 1, 1);
     property->LightingOff();
     property->SetOpacity(opacity);
     property->BackfaceCullingOn(); // one layer: red = alpha'
-    this->Renderer->AddActor(this->Actor);
     vtkFXEffectStack::For(this->Actor)->AddEffect(this->Silhouette);
-    this->Window = NewWindow(this->Renderer, width, height);
   }
-  ~Scene() { this->Window->Finalize(); }
 
   vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
-
-  void Render()
-  {
-    this->Renderer->ResetCameraClippingRange();
-    this->Window->Render();
-  }
 
   glm::dmat4 Model() { return ToGLM(this->Actor->GetMatrix()); }
 

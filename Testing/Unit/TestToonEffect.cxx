@@ -156,46 +156,23 @@ struct ToonModel
   }
 };
 
-struct Scene
+struct Scene : MeshScene
 {
-  int Width, Height;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderStepsPass> Steps;
-  vtkNew<vtkFXFloatCapturePass> Capture;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkNew<vtkPolyDataMapper> Mapper;
-  vtkNew<vtkActor> Actor;
   vtkNew<vtkFXToonEffect> Toon;
-  vtkSmartPointer<vtkPolyData> Mesh;
 
   explicit Scene(vtkPolyData* mesh, int width = 96, int height = 88)
-    : Width(width)
-    , Height(height)
-    , Mesh(mesh)
+    : MeshScene(mesh, width, height)
   {
-    this->Capture->SetDelegatePass(this->Steps);
-    this->Renderer->SetPass(this->Capture);
-    this->Mapper->SetInputData(mesh);
     this->Mapper->ScalarVisibilityOff();
-    this->Actor->SetMapper(this->Mapper);
     this->Actor->GetProperty()->SetColor(0.9, 0.55, 0.2);
     this->Toon->SetUnlitColor(0.25, 0.2, 0.4);
     this->Toon->SetOutlineColor(0.05, 0.1, 0.6);
     this->Toon->SetSpecularColor(1, 1, 0.8, 0.75);
-    this->Renderer->AddActor(this->Actor);
     vtkFXEffectStack::For(this->Actor)->AddEffect(this->Toon);
-    this->Window = NewWindow(this->Renderer, width, height);
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     camera->SetPosition(0.3, 0.4, 2.2);
     camera->SetFocalPoint(0, 0, 0);
     camera->SetViewUp(0, 1, 0);
-  }
-  ~Scene() { this->Window->Finalize(); }
-
-  void Render()
-  {
-    this->Renderer->ResetCameraClippingRange();
-    this->Window->Render();
   }
 
   struct Stats

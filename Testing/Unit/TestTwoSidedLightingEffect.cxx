@@ -84,30 +84,15 @@ vtkSmartPointer<vtkPolyData> HalfSphere(int resolution, double radius = 0.5)
   return sphere->GetOutput();
 }
 
-struct Scene
+struct Scene : MeshScene
 {
-  int Width, Height;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderStepsPass> Steps;
-  vtkNew<vtkFXFloatCapturePass> Capture;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkNew<vtkPolyDataMapper> Mapper;
-  vtkNew<vtkActor> Actor;
   vtkNew<vtkFXTwoSidedLightingEffect> TwoSided;
   vtkNew<vtkProperty> Back;
-  vtkSmartPointer<vtkPolyData> Mesh;
 
   explicit Scene(vtkPolyData* mesh, int width = 96, int height = 80)
-    : Width(width)
-    , Height(height)
-    , Mesh(mesh)
+    : MeshScene(mesh, width, height)
   {
-    this->Capture->SetDelegatePass(this->Steps);
-    this->Renderer->SetPass(this->Capture);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Mapper->SetInputData(mesh);
     this->Mapper->ScalarVisibilityOff();
-    this->Actor->SetMapper(this->Mapper);
     vtkProperty* front = this->Actor->GetProperty();
     front->SetColor(0.2, 0.45, 0.8);
     front->SetAmbient(0.1);
@@ -121,21 +106,12 @@ struct Scene
     this->Back->SetSpecularColor(1, 0.9, 0.6);
     this->Back->SetSpecularPower(5);
     this->TwoSided->SetBackProperty(this->Back);
-    this->Renderer->AddActor(this->Actor);
     vtkFXEffectStack::For(this->Actor)->AddEffect(this->TwoSided);
-    this->Window = NewWindow(this->Renderer, width, height);
     // looking into the open half: outside (front) and inside (back) both in view
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     camera->SetPosition(0.9, -1.6, 1.1);
     camera->SetFocalPoint(0, 0, 0);
     camera->SetViewUp(0, 0, 1);
-  }
-  ~Scene() { this->Window->Finalize(); }
-
-  void Render()
-  {
-    this->Renderer->ResetCameraClippingRange();
-    this->Window->Render();
   }
 
   glm::dmat4 Model() { return ToGLM(this->Actor->GetMatrix()); }

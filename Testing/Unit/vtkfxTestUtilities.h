@@ -2,6 +2,7 @@
 #ifndef vtkfxTestUtilities_h
 #define vtkfxTestUtilities_h
 
+#include "vtkFXFloatCapturePass.h"
 #include "vtkFXOffscreenRenderWindow.h"
 
 #include <vtkActor.h>
@@ -9,6 +10,7 @@
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
@@ -53,6 +55,44 @@ inline vtkSmartPointer<vtkActor> NewSphereActor(int resolution, double r, double
   actor->GetProperty()->SetColor(r, g, b);
   return actor;
 }
+
+/// One mesh in one actor, drawn through a float capture (VTK's render steps
+/// as the delegate) into a headless window of width x height: the scene of
+/// the float-readback tests, which add their effect and camera.
+struct MeshScene
+{
+  int Width, Height;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkFXFloatCapturePass> Capture;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkSmartPointer<vtkPolyData> Mesh;
+
+  MeshScene(vtkPolyData* mesh, int width, int height)
+    : Width(width)
+    , Height(height)
+    , Mesh(mesh)
+  {
+    this->Capture->SetDelegatePass(this->Steps);
+    this->Renderer->SetPass(this->Capture);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Mapper->SetInputData(mesh);
+    this->Actor->SetMapper(this->Mapper);
+    this->Renderer->AddActor(this->Actor);
+    this->Window = NewWindow(this->Renderer, width, height);
+  }
+  ~MeshScene() { this->Window->Finalize(); }
+  MeshScene(const MeshScene&) = delete;
+  void operator=(const MeshScene&) = delete;
+
+  void Render()
+  {
+    this->Renderer->ResetCameraClippingRange();
+    this->Window->Render();
+  }
+};
 
 /// Collects VTK's messages while it lives (errors counted), instead of
 /// printing them.
