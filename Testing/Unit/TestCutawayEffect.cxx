@@ -129,6 +129,22 @@ struct Scene : MeshScene
     return glm::length(c) < 1e-6 ? Shows::Nothing : Shows::Unsure;
   }
 
+  // How many pixels show `what`.
+  int CountShowing(Shows what) const
+  {
+    int n = 0;
+    for (int y = 0; y < this->Height; ++y)
+    {
+      for (int x = 0; x < this->Width; ++x)
+      {
+        float rgba[4];
+        this->Capture->GetPixel(x, y, rgba);
+        n += Classify(rgba) == what ? 1 : 0;
+      }
+    }
+    return n;
+  }
+
   struct Stats
   {
     int Compared = 0, Mismatches = 0;
@@ -333,17 +349,7 @@ TEST(CutawayEffect, OpenMeshGetsNoCapsAndNestedSolidsShowTheirOwn)
     scene.Cutaway->AddPlane(0, 1, 0, 0.1);
     scene.Cutaway->CappingOn();
     scene.Render();
-    int caps = 0;
-    for (int y = 0; y < scene.Height; ++y)
-    {
-      for (int x = 0; x < scene.Width; ++x)
-      {
-        float rgba[4];
-        scene.Capture->GetPixel(x, y, rgba);
-        caps += Scene::Classify(rgba) == Shows::Cap ? 1 : 0;
-      }
-    }
-    EXPECT_EQ(caps, 0);
+    EXPECT_EQ(scene.CountShowing(Shows::Cap), 0);
     EXPECT_FALSE(vtkFXCutawayEffect::IsClosed(half->GetOutput()));
   }
   {
@@ -581,18 +587,8 @@ TEST(CutawayEffect, CutterOnAFaceTangentEverythingNothing)
     scene.Renderer->GetActiveCamera()->SetPosition(3, 0, 0);
     scene.Render();
     const std::vector<float> first = scene.Capture->GetRGBA();
-    int front = 0;
-    for (int y = 0; y < scene.Height; ++y)
-    {
-      for (int x = 0; x < scene.Width; ++x)
-      {
-        float rgba[4];
-        scene.Capture->GetPixel(x, y, rgba);
-        front += Scene::Classify(rgba) == Shows::Front ? 1 : 0;
-        EXPECT_NE(Scene::Classify(rgba), Shows::Cap) << x << "," << y;
-      }
-    }
-    EXPECT_GT(front, 1000);
+    EXPECT_GT(scene.CountShowing(Shows::Front), 1000);
+    EXPECT_EQ(scene.CountShowing(Shows::Cap), 0);
     scene.Render();
     EXPECT_EQ(scene.Capture->GetRGBA(), first) << "deterministic";
   }
