@@ -560,6 +560,59 @@ TEST(ToonEffect, HullOfWidthZeroOrWithoutNormalsDrawsNothing)
   EXPECT_EQ(RowCount(bare.Capture, 100, 100, { 1, 0, 0 }), std::make_pair(0, 0));
 }
 
+TEST(ToonEffect, OpenMeshWithoutNormals)
+{
+  // half a sphere, open (boundary edges), no normals: the face normal lights
+  // it; every covered pixel is one of the layers' colours, nothing else
+  vtkNew<vtkSphereSource> half;
+  half->SetThetaResolution(32);
+  half->SetPhiResolution(32);
+  half->SetEndPhi(110);
+  half->Update();
+  vtkSmartPointer<vtkPolyData> mesh = half->GetOutput();
+  mesh->GetPointData()->SetNormals(nullptr);
+  for (const int method : { vtkFXToonEffect::NormalOutline, vtkFXToonEffect::HullOutline })
+  {
+    Scene scene(mesh);
+    AddSceneLights(scene.Renderer);
+    scene.Toon->SetOutlineMethod(method);
+    scene.Toon->SetSpecularColor(1, 1, 1, 1); // highlights replace: a fifth colour, white
+    CapturedMessages messages;
+    scene.Render();
+    EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+    const double* lit = scene.Actor->GetProperty()->GetDiffuseColor();
+    const double* unlit = scene.Toon->GetUnlitColor();
+    const double* outline = scene.Toon->GetOutlineColor();
+    int covered = 0, other = 0;
+    for (int y = 0; y < scene.Height; ++y)
+    {
+      for (int x = 0; x < scene.Width; ++x)
+      {
+        float rgba[4];
+        scene.Capture->GetPixel(x, y, rgba);
+        if (rgba[3] == 0.0f)
+        {
+          continue; // the background
+        }
+        ++covered;
+        // the first light's colour scales the lit colour and the outline
+        const glm::dvec3 c(rgba[0], rgba[1], rgba[2]);
+        bool known = glm::length(c - glm::dvec3(unlit[0], unlit[1], unlit[2])) < 1e-5;
+        for (const glm::dvec3& light : { glm::dvec3(1.0), glm::dvec3(1, 0.95, 0.9) })
+        {
+          known = known || glm::length(c - light * glm::dvec3(lit[0], lit[1], lit[2])) < 1e-5 ||
+            glm::length(c - light * glm::dvec3(outline[0], outline[1], outline[2])) < 1e-5;
+        }
+        known = known || (c.r > 0.75 && c.g > 0.75 && c.b > 0.75); // a highlight, lit by one of the lights
+        other += known ? 0 : 1;
+      }
+    }
+    EXPECT_GT(covered, 1000);
+    EXPECT_EQ(other, 0) << "method " << method;
+  }
+}
+
 TEST(ToonEffect, ExtremeViewports)
 {
   for (const int size : { 1, 4096 })
