@@ -552,6 +552,10 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   FillTag(newFS, FragmentEarly, fearly.str());
   FillTag(newFS, FragmentPreLight, fpre.str());
   FillTag(newFS, FragmentPostLight, fpost.str());
+  if (context.TriangleCopy)
+  {
+    gdec << merged.GeometryDeclarations;
+  }
   FillTag(newGS, GeometryDec, gdec.str());
   FillTag(newGS, GeometryImpl, gimpl.str());
   FillTag(newGS, GeometryCopyImpl, merged.GeometryCopyImpl);

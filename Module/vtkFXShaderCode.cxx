@@ -23,6 +23,7 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->FragmentEarly += other.FragmentEarly;
   this->FragmentPreLight += other.FragmentPreLight;
   this->FragmentPostLight += other.FragmentPostLight;
+  this->GeometryDeclarations += other.GeometryDeclarations;
   this->GeometryCopyImpl += other.GeometryCopyImpl;
   this->RequireNormal = this->RequireNormal || other.RequireNormal;
   this->RequireView = this->RequireView || other.RequireView;

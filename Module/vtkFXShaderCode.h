@@ -74,9 +74,12 @@ public:
   std::string FragmentEarly;
   std::string FragmentPreLight;
   std::string FragmentPostLight;
-  /// With Context::TriangleCopy: geometry-shader code run for each vertex
-  /// of the copy, after the original's values are set; it sets gl_Position
-  /// (the input vertex is `i`, e.g. from `<name>VSOutput[i]`).
+  /// With Context::TriangleCopy: geometry-shader declarations (uniforms),
+  /// and code run for each vertex of the copy (j = 3, 4, 5; the input vertex
+  /// is `i`), after the original's values are set: it sets gl_Position, e.g.
+  /// from `<name>VSOutput[i]`, and may `break` at j == 3 to emit no copy of
+  /// this triangle.
+  std::string GeometryDeclarations;
   std::string GeometryCopyImpl;
   ///@}
 

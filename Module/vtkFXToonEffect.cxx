@@ -177,7 +177,20 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
           << "    " << p << "hullVSOutput = (vtkfxHasN && finite) ? h : c;\n"
           << "  }\n";
     code.VertexImpl += vimpl.str();
-    code.GeometryCopyImpl += "      gl_Position = " + p + "hullVSOutput[i];\n";
+    // Only the copies whose faces are back faces (by the mesh's winding) show:
+    // the others are not emitted at all, which spares their rasterisation.
+    code.GeometryDeclarations +=
+      "uniform float " + p + "hullWidth;\nuniform int " + p + "mirrored;\n";
+    code.GeometryCopyImpl += "      if (j == 3)\n      {\n"
+                             "        vec4 h0 = " + p + "hullVSOutput[0], h1 = " + p +
+      "hullVSOutput[1], h2 = " + p + "hullVSOutput[2];\n"
+      "        bool ahead = h0.w > 0.0 && h1.w > 0.0 && h2.w > 0.0; // else: let GL clip it\n"
+      "        vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;\n"
+      "        bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;\n"
+      "        if (!(" + p + "hullWidth > 0.0) || (ahead && ccw != (" + p + "mirrored != 0)))\n"
+      "          break; // a front face of the hull: hidden, never drawn\n"
+      "      }\n"
+      "      gl_Position = " + p + "hullVSOutput[i];\n";
     code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
     // only the hull's back faces, and none at width 0 (it would fight the mesh)
     code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (gl_FrontFacing != (" + p +
