@@ -6,11 +6,11 @@ project(vtkfx VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 include(GNUInstallDirs) # vtk_module_build wants relative destinations
-set(BUILD_SHARED_LIBS ON) # one libvtkfxEffects.so, whose glXGetProcAddressARB executables must see
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}") # installed tools find libvtkfxEffects
+set(BUILD_SHARED_LIBS ON) # libvtkfxHeadless.so's glXGetProcAddressARB must be seen by executables
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}") # installed tools find vtkfx's libraries
 
 option(VTKFX_BUILD_TESTING "Build the tests" ON)
-option(VTKFX_BUILD_EXAMPLES "Build the examples and vtkfx-render" ON)
+option(VTKFX_BUILD_EXAMPLES "Build the example pipelines (vtkfx-render is always built)" ON)
 option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
@@ -19,14 +19,22 @@ set(VTKFX_EXTRA_VTK_COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeometry FiltersSources FiltersModeling
   FiltersHybrid FiltersGeneral
   ImagingCore ImagingHybrid IOGeometry IOLegacy IOPLY IOXML IOImage
-  ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType)
+  ChartsCore InteractionStyle RenderingContext2D RenderingContextOpenGL2 RenderingFreeType
+  RenderingUI)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
+if(NOT TARGET vtkfx::OSMesa)
+  message(FATAL_ERROR "vtkfx::Headless needs OSMesa (Debian: apt-get install libosmesa6-dev)")
+endif()
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
 include(vtkfxOpenImageIO) # vtkfx::OpenImageIO for image comparison and vtkfx-render
 
+# Two modules: vtkfx::Effects (every effect and pass, for any OpenGL window) and
+# vtkfx::Headless (the OSMesa window; only programs that link it get its GL
+# redirection). Documentation/using-vtkfx.md says which to link.
 vtk_module_scan(
-  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"
-  REQUEST_MODULES  vtkfx::Effects
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/Effects/vtk.module"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/Module/Headless/vtk.module"
+  REQUEST_MODULES  vtkfx::Effects vtkfx::Headless
   PROVIDES_MODULES vtkfx_modules
   ENABLE_TESTS     OFF) # tests are GoogleTest/ctest, not VTK's harness (see Documentation/testing.md)
 
@@ -68,13 +76,11 @@ if(VTKFX_BUILD_TESTING)
   enable_testing()
 endif()
 add_subdirectory(Testing/Support) # image comparison library and vtkfx-compare
-if(VTKFX_BUILD_EXAMPLES)
-  add_subdirectory(Data)
-  add_subdirectory(Examples)
+add_subdirectory(Data)            # the datasets' generator
+add_subdirectory(Examples)        # vtkfx-render always, the example pipelines if asked
+if(VTKFX_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Bench) # before Testing, whose bench test needs the target
 endif()
 if(VTKFX_BUILD_TESTING)
   add_subdirectory(Testing)
-endif()
-if(VTKFX_BUILD_BENCHMARKS)
-  add_subdirectory(Testing/Bench)
 endif()

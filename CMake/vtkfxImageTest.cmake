@@ -4,6 +4,7 @@ vtkfx_add_image_test: one baseline-image test in one line.
   vtkfx_add_image_test(<name>
     COMMAND <program> [<arg>...]     # renders; "--output <png>" is appended
     BASELINE_DIR <dir>               # holds <name>.png
+    | BASELINE <file>                # or the baseline itself (one picture, several tests)
     [PIXEL_TOLERANCE <levels>]       # default 2: a channel off by more is a bad pixel
     [MAX_BAD_PIXELS <n>]             # default 0
     [MAX_ERROR <levels>]             # default 255 (bounded by MAX_BAD_PIXELS)
@@ -20,9 +21,12 @@ set(_vtkfx_image_test_script "${CMAKE_CURRENT_LIST_DIR}/vtkfxRunImageTest.cmake"
 
 function(vtkfx_add_image_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg ""
-    "BASELINE_DIR;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
-  if(NOT arg_COMMAND OR NOT arg_BASELINE_DIR)
-    message(FATAL_ERROR "vtkfx_add_image_test(${name}): COMMAND and BASELINE_DIR are required")
+    "BASELINE_DIR;BASELINE;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
+  if(NOT arg_BASELINE AND arg_BASELINE_DIR)
+    set(arg_BASELINE "${arg_BASELINE_DIR}/${name}.png")
+  endif()
+  if(NOT arg_COMMAND OR NOT arg_BASELINE)
+    message(FATAL_ERROR "vtkfx_add_image_test(${name}): COMMAND and BASELINE_DIR (or BASELINE) are required")
   endif()
   set(defaults PIXEL_TOLERANCE 2 MAX_BAD_PIXELS 0 MAX_ERROR 255 MAX_RMS 1)
   set(loosened FALSE)
@@ -49,7 +53,7 @@ function(vtkfx_add_image_test name)
       "-DCOMMAND=${command}"
       "-DRENDERED=${out}/${name}.png"
       "-DDIFF=${out}/${name}.diff.png"
-      "-DBASELINE=${arg_BASELINE_DIR}/${name}.png"
+      "-DBASELINE=${arg_BASELINE}"
       "-DCOMPARE=${compare}"
       "-DTOLERANCES=--pixel-tolerance^^${arg_PIXEL_TOLERANCE}^^--max-bad-pixels^^${arg_MAX_BAD_PIXELS}^^--max-error^^${arg_MAX_ERROR}^^--max-rms^^${arg_MAX_RMS}"
       -P "${_vtkfx_image_test_script}")

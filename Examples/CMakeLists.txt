@@ -7,18 +7,29 @@ set(vtkfx_example_vtk_modules
 
 
 # The command layer, a library so that the unit tests can drive its parser.
+# It links vtkfx::Effects only: the window comes from the program.
 add_library(vtkfxRenderCommand STATIC
+  Render/vtkfxRenderInteractive.cxx
   Render/vtkfxRenderOptions.cxx
   Render/vtkfxRenderScene.cxx)
 target_include_directories(vtkfxRenderCommand PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Render")
 target_link_libraries(vtkfxRenderCommand
-  PUBLIC vtkfx::Effects
-  PRIVATE ${vtkfx_example_vtk_modules} vtkfx::OpenImageIO)
+  PUBLIC vtkfx::Effects VTK::RenderingCore
+  PRIVATE ${vtkfx_example_vtk_modules} VTK::InteractionStyle VTK::RenderingFreeType
+    vtkfx::OpenImageIO)
 
+# vtkfx-render draws headless (vtkfx::Headless); its twin vtkfx-render-x links
+# vtkfx::Effects alone and draws in VTK's X window (--window x, --interactive).
 add_executable(vtkfx-render Render/vtkfx-render.cxx)
-target_link_libraries(vtkfx-render PRIVATE vtkfxRenderCommand)
-set_target_properties(vtkfx-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-install(TARGETS vtkfx-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+target_compile_definitions(vtkfx-render PRIVATE VTKFX_RENDER_HEADLESS)
+target_link_libraries(vtkfx-render PRIVATE vtkfx::Headless vtkfxRenderCommand)
+add_executable(vtkfx-render-x Render/vtkfx-render.cxx)
+target_link_libraries(vtkfx-render-x PRIVATE vtkfxRenderCommand VTK::RenderingUI X11)
+vtk_module_autoinit(TARGETS vtkfx-render vtkfx-render-x MODULES
+  VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
+set_target_properties(vtkfx-render vtkfx-render-x PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # Example pipelines: short programs a VTK user would copy from. Each takes
 # --output FILE.png (and --data DIR where it reads Data/ files).
@@ -33,9 +44,12 @@ set(vtkfx_examples
   ToonMachinePart
   TranslucentIsosurfaces
   TwoSidedMobius)
+if(NOT VTKFX_BUILD_EXAMPLES)
+  set(vtkfx_examples)
+endif()
 foreach(example IN LISTS vtkfx_examples)
   add_executable(${example} ${example}.cxx)
-  target_link_libraries(${example} PRIVATE vtkfx::Effects ${vtkfx_example_vtk_modules})
+  target_link_libraries(${example} PRIVATE vtkfx::Effects vtkfx::Headless ${vtkfx_example_vtk_modules})
   target_compile_definitions(${example} PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
   set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach()

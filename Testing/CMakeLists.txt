@@ -8,28 +8,57 @@ include("${PROJECT_SOURCE_DIR}/CMake/vtkfxImageTest.cmake")
 set(vtkfx_test_output "${CMAKE_BINARY_DIR}/Testing/Output")
 file(MAKE_DIRECTORY "${vtkfx_test_output}")
 
+# ---- the suite's own X server (Support/vtkfx-xvfb.sh) ---------------------
+# Tests that draw in VTK's X window require the fixture "xvfb" and run through
+# the launcher, which sets DISPLAY to this server and never to the user's.
+set(vtkfx_xvfb_state "${CMAKE_BINARY_DIR}/Testing/xvfb.state")
+set(vtkfx_xvfb_run "${CMAKE_CURRENT_SOURCE_DIR}/Support/vtkfx-xvfb.sh" run "${vtkfx_xvfb_state}")
+add_test(NAME xvfb.start COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Support/vtkfx-xvfb.sh" start "${vtkfx_xvfb_state}")
+add_test(NAME xvfb.stop COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Support/vtkfx-xvfb.sh" stop "${vtkfx_xvfb_state}")
+set_tests_properties(xvfb.start PROPERTIES FIXTURES_SETUP xvfb LABELS "x")
+set_tests_properties(xvfb.stop PROPERTIES FIXTURES_CLEANUP xvfb LABELS "x")
+
+# ---- every public header compiles alone (at build time) -------------------
+include(HeaderTests.cmake)
+
 # ---- unit tests ---------------------------------------------------------
-add_executable(vtkfx-unit-tests
+# The same tests twice: through vtkfx's headless window (vtkfx-unit-tests,
+# which links vtkfx::Headless) and through VTK's own X window on the suite's
+# Xvfb (vtkfx-unit-tests-x, vtkfx::Effects alone, as a desktop program links).
+set(vtkfx_window_tests
   Unit/TestCutawayEffect.cxx
   Unit/TestEffectFramework.cxx
   Unit/TestFloatReadback.cxx
-  Unit/TestImageCompare.cxx
-  Unit/TestOffscreenRenderWindow.cxx
   Unit/TestOrderIndependentPass.cxx
-  Unit/TestRenderOptions.cxx
   Unit/TestSilhouetteEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
   Unit/TestTwoSidedLightingEffect.cxx)
-target_compile_definitions(vtkfx-unit-tests PRIVATE
-  VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
-target_link_libraries(vtkfx-unit-tests PRIVATE
+set(vtkfx_unit_links
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
   VTK::CommonTransforms VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2)
+add_executable(vtkfx-unit-tests ${vtkfx_window_tests}
+  Unit/TestImageCompare.cxx
+  Unit/TestOffscreenRenderWindow.cxx
+  Unit/TestRenderOptions.cxx)
+target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})
+add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests})
+target_compile_definitions(vtkfx-unit-tests-x PRIVATE VTKFX_TEST_WINDOW_X)
+target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI)
+foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
+  target_compile_definitions(${target} PRIVATE
+    VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+  vtk_module_autoinit(TARGETS ${target} MODULES VTK::RenderingOpenGL2 VTK::RenderingUI)
+endforeach()
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT 300)
+# gtest_discover_tests runs the tests (and their listing) through the target's
+# CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
+set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
+gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS "unit;x" TIMEOUT 300 FIXTURES_REQUIRED xvfb)
 
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
@@ -46,9 +75,16 @@ function(vtkfx_render_test name)
   endforeach()
   vtkfx_add_image_test(${name} BASELINE_DIR "${vtkfx_baselines}" ${thresholds}
     COMMAND "$<TARGET_FILE:vtkfx-render>" ${arg_UNPARSED_ARGUMENTS})
+  # The same scene in VTK's X window, against the same baseline and thresholds.
+  vtkfx_add_image_test(x.${name} BASELINE "${vtkfx_baselines}/${name}.png" ${thresholds}
+    COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-render-x>" --window x ${arg_UNPARSED_ARGUMENTS})
+  set_tests_properties(image.x.${name} PROPERTIES FIXTURES_REQUIRED xvfb LABELS "image;x")
 endfunction()
 # Example pipelines (Examples/*.cxx) take --output too.
 function(vtkfx_example_test name example)
+  if(NOT TARGET ${example})
+    return() # -DVTKFX_BUILD_EXAMPLES=OFF
+  endif()
   vtkfx_add_image_test(${name} BASELINE_DIR "${vtkfx_baselines}"
     COMMAND "$<TARGET_FILE:${example}>" ${ARGN})
 endfunction()
@@ -60,9 +96,20 @@ include(Image/CommandTests.cmake)
 # ---- the installed package, used by a separate CMake project -------------
 include(Downstream/DownstreamTests.cmake)
 
+# ---- linking vtkfx::Effects changes nothing in a host ---------------------
+include(Host/HostTests.cmake)
+
+# ---- the documented build options configure in every combination ---------
+add_test(NAME build.option_combinations
+  COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DWORK=${CMAKE_BINARY_DIR}/Testing/options"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckOptions.cmake")
+set_tests_properties(build.option_combinations PROPERTIES LABELS "build" TIMEOUT 600)
+
 # ---- the benchmark harness still runs and writes its report --------------
 # (no timing is asserted: only that the table, CSV and plots are written)
+if(TARGET vtkfx-bench)
 add_test(NAME bench.report_is_written
   COMMAND ${CMAKE_COMMAND} "-DBENCH=$<TARGET_FILE:vtkfx-bench>"
     "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckReport.cmake")
 set_tests_properties(bench.report_is_written PROPERTIES LABELS "bench" TIMEOUT 300)
+endif()

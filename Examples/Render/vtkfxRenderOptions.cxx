@@ -639,6 +639,20 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
     {
       options.OutputFloat = value();
     }
+    else if (option == "--window")
+    {
+      const std::string& v = value();
+      if (v != "headless" && v != "x")
+      {
+        throw UsageError("--window: '" + v + "' (valid: headless, x)");
+      }
+      options.Window = v;
+    }
+    else if (option == "--interactive")
+    {
+      options.Interactive = true;
+      options.Window = "x";
+    }
     else
     {
       throw UsageError("unknown option '" + option + "' (see --help)");
@@ -652,7 +666,11 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
   {
     throw UsageError("nothing to render: give at least one --input FILE or --source NAME");
   }
-  if (options.Output.empty() && options.OutputFloat.empty())
+  if (options.Interactive && options.Window != "x")
+  {
+    throw UsageError("--interactive draws in VTK's X window: --window headless contradicts it");
+  }
+  if (options.Output.empty() && options.OutputFloat.empty() && !options.Interactive)
   {
     throw UsageError("no output: give --output FILE.png and/or --output-float FILE.exr");
   }
@@ -668,8 +686,10 @@ std::string RenderUsage()
 {
   return R"(usage: vtkfx-render [options] --output FILE.png [--output-float FILE.exr]
 
-Renders polydata headless (OSMesa) to PNG, and to linear float RGBA (EXR).
-Actor options apply to the last --input/--source given.
+Renders polydata to PNG, and to linear float RGBA (EXR): headless (OSMesa) by
+default, in VTK's X window with --window x, or interactively with --interactive
+(trackball camera; press h in the window for the keys). Actor options apply to
+the last --input/--source given.
 
 Actors (repeatable, one actor each):
   --input FILE                .vtp .vtu .vtk .stl .ply .obj
@@ -710,6 +730,10 @@ Scene:
   --light positional:pos=X,Y,Z[,focal-point=X,Y,Z,cone-angle=DEG,exponent=E,
                      attenuation=C,L,Q,color=R,G,B,intensity=I]
                               repeatable; default: VTK's headlight
+Window:
+  --window headless|x         headless (default) or VTK's X window on $DISPLAY
+  --interactive               VTK's X window, trackball camera, keys switch effects;
+                              --output files are written when the window closes
   --list-effects   --help
 In NAME:k=v,... a token without '=' continues the previous value:
   --light directional:dir=0,0,-1,color=1,0.9,0.8

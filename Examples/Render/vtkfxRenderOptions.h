@@ -103,6 +103,10 @@ struct RenderOptions
   double ViewAngle = 30.0; ///< vtkCamera default
   double ParallelScale = 0.0; ///< > 0: parallel projection
   std::string Output, OutputFloat;
+  /// "headless" (OSMesa, vtkfx-render) or "x" (VTK's X window, vtkfx-render-x).
+  std::string Window = "headless";
+  /// Draw in VTK's X window with a trackball camera and effect keys (implies Window "x").
+  bool Interactive = false;
   bool ListEffects = false;
   bool Help = false;
 };

@@ -7,7 +7,6 @@
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
-#include "vtkFXOffscreenRenderWindow.h" // the headless window
 #include "vtkFXOrderIndependentPass.h"  // --pass oit
 
 #include <vtkActor.h>
@@ -32,6 +31,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -72,6 +72,22 @@ public:
   int Errors = 0;
 };
 vtkStandardNewMacro(ErrorCountingOutputWindow);
+
+// Installs an ErrorCountingOutputWindow writing to `log` while it lives.
+struct CountedMessages
+{
+  vtkNew<ErrorCountingOutputWindow> Messages;
+  vtkSmartPointer<vtkOutputWindow> Previous = vtkOutputWindow::GetInstance();
+  explicit CountedMessages(std::ostream& log)
+  {
+    this->Messages->Log = &log;
+    vtkOutputWindow::SetInstance(this->Messages);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // messages come once, through here
+  }
+  ~CountedMessages() { vtkOutputWindow::SetInstance(this->Previous); }
+  CountedMessages(const CountedMessages&) = delete;
+  void operator=(const CountedMessages&) = delete;
+};
 
 // The first message VTK logged: "vtkXMLDataParser (0x...): Error parsing XML ..."
 // becomes "Error parsing XML ...".
@@ -481,20 +497,13 @@ vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* f
 }
 
 //------------------------------------------------------------------------------
-int RenderScene(const RenderOptions& options, std::ostream& log)
+Scene BuildScene(const RenderOptions& options, std::ostream& log)
 {
-  vtkNew<ErrorCountingOutputWindow> messages;
-  messages->Log = &log;
-  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
-  vtkOutputWindow::SetInstance(messages);
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // messages come once, through `messages`
-  struct Restore
-  {
-    vtkOutputWindow* Previous;
-    ~Restore() { vtkOutputWindow::SetInstance(this->Previous); }
-  } restore{ previous };
-
-  vtkNew<vtkRenderer> renderer;
+  CountedMessages counted(log);
+  ErrorCountingOutputWindow* messages = counted.Messages;
+  Scene built;
+  built.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkRenderer* renderer = built.Renderer;
   renderer->SetBackground(options.Background[0], options.Background[1], options.Background[2]);
   for (const ActorOptions& a : options.Actors)
   {
@@ -543,11 +552,17 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     property->SetSpecularPower(a.SpecularPower);
     property->SetBackfaceCulling(a.Culling == "back");
     property->SetFrontfaceCulling(a.Culling == "front");
+    built.Effects.emplace_back();
+    built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
-      vtkFXEffectStack::For(actor)->AddEffect(MakeEffect(effect, property));
+      vtkSmartPointer<vtkFXEffect> made = MakeEffect(effect, property);
+      vtkFXEffectStack::For(actor)->AddEffect(made);
+      built.Effects.back().push_back(made);
+      built.EffectNames.back().push_back(effect.Name);
     }
     renderer->AddActor(actor);
+    built.Actors.push_back(actor.Get());
   }
 
   for (const LightOptions& l : options.Lights)
@@ -605,7 +620,8 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
   renderer->ResetCameraClippingRange();
 
   // The passes, built explicitly so that PNG and EXR come from one pipeline.
-  vtkNew<vtkRenderStepsPass> steps;
+  built.Steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+  vtkRenderStepsPass* steps = built.Steps;
   vtkSmartPointer<vtkRenderPass> translucent;
   for (const NamedParameters& pass : options.Passes)
   {
@@ -635,6 +651,7 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
       oit->SetNumberOfPeels(static_cast<int>(Number(pass, "peels", 16)));
       oit->SetTranslucentPass(steps->GetTranslucentPass());
       translucent = oit;
+      built.OIT = oit;
     }
   }
   if (!translucent)
@@ -652,6 +669,7 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
   {
     if (pass.Name == "outline" && !outline)
     {
+      built.OutlineFromPass = true;
       outline = vtkSmartPointer<vtkFXOutlinePass>::New();
       outline->SetWidth(Number(pass, "width", 2));
       outline->SetColor(Vector(pass, "color", { 0, 0, 0 }).data());
@@ -678,21 +696,35 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     outline->SetDelegatePass(steps);
     scene = outline;
   }
-  vtkNew<vtkFXFloatCapturePass> capture;
+  built.Translucent = translucent;
+  built.Outline = outline;
   if (!options.OutputFloat.empty())
   {
-    capture->SetDelegatePass(scene);
-    renderer->SetPass(capture);
+    built.Capture = vtkSmartPointer<vtkFXFloatCapturePass>::New();
+    built.Capture->SetDelegatePass(scene);
+    renderer->SetPass(built.Capture);
   }
   else
   {
     renderer->SetPass(scene);
   }
+  return built;
+}
 
-  vtkSmartPointer<vtkRenderWindow> window =
-    vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+//------------------------------------------------------------------------------
+int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow* window)
+{
+  Scene scene = BuildScene(options, log);
+  CountedMessages counted(log);
+  ErrorCountingOutputWindow* messages = counted.Messages;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkFXFloatCapturePass* capture = scene.Capture;
   window->AddRenderer(renderer);
   window->SetSize(options.Width, options.Height);
+  if (options.Interactive)
+  {
+    RunInteractive(scene, window, log);
+  }
   window->Render();
   if (messages->Errors > 0)
   {
@@ -700,7 +732,8 @@ int RenderScene(const RenderOptions& options, std::ostream& log)
     return 1;
   }
 
-  const int w = options.Width, h = options.Height;
+  // the window's own size: an interactive window may have been resized
+  const int w = window->GetSize()[0], h = window->GetSize()[1];
   if (!options.Output.empty())
   {
     vtkNew<vtkUnsignedCharArray> pixels;

@@ -4,9 +4,22 @@
 
 #include "vtkfxRenderOptions.h" // RenderOptions
 
-#include <iosfwd> // std::ostream
+#include <vtkSmartPointer.h> // Scene members
 
+#include <iosfwd> // std::ostream
+#include <vector> // Scene members
+
+class vtkActor;
+class vtkFXEffect;
+class vtkFXFloatCapturePass;
+class vtkFXOrderIndependentPass;
+class vtkFXOutlinePass;
+class vtkFXToonEffect;
 class vtkPolyData;
+class vtkRenderPass;
+class vtkRenderStepsPass;
+class vtkRenderWindow;
+class vtkRenderer;
 
 namespace vtkfx
 {
@@ -17,10 +30,41 @@ void ReadMesh(const std::string& path, vtkPolyData* output);
 /// Makes the polydata of a --source; throws UsageError on an empty result.
 void MakeSource(const NamedParameters& source, vtkPolyData* output);
 
-/// Renders and writes the outputs. Returns the exit status: 0 when rendered,
-/// 1 when VTK reported an error (GL, shader), with the log on `log`. Throws
-/// UsageError on bad input.
-int RenderScene(const RenderOptions& options, std::ostream& log);
+/// What the options built: the renderer with its actors, each actor's effects
+/// and the passes, so that an interactive window can switch them.
+struct Scene
+{
+  vtkSmartPointer<vtkRenderer> Renderer;
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  /// Per actor, its effects in composition order (the names as given).
+  std::vector<std::vector<vtkSmartPointer<vtkFXEffect>>> Effects;
+  std::vector<std::vector<std::string>> EffectNames;
+  vtkSmartPointer<vtkRenderStepsPass> Steps;
+  vtkSmartPointer<vtkRenderPass> Translucent;      ///< VTK's default, peeling, or vtkfx's OIT
+  vtkSmartPointer<vtkFXOrderIndependentPass> OIT;   ///< --pass oit, else null
+  vtkSmartPointer<vtkFXOutlinePass> Outline;        ///< --pass outline or toon screen outlines
+  bool OutlineFromPass = false;                     ///< Outline came from --pass outline
+  vtkSmartPointer<vtkFXFloatCapturePass> Capture;   ///< --output-float, else null
+};
+
+/// Builds the scene the options describe (no window). Throws UsageError on
+/// bad input; VTK's messages while reading go to `log` (as the first line of
+/// the UsageError when a reader fails).
+Scene BuildScene(const RenderOptions& options, std::ostream& log);
+
+/// Renders into `window` and writes the outputs; in interactive mode runs
+/// the window's event loop first (vtkfxRenderInteractive.cxx). Returns the
+/// exit status: 0 when rendered, 1 when VTK reported an error (GL, shader),
+/// with the log on `log`. Throws UsageError on bad input.
+int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow* window);
+
+/// The interactive loop: trackball camera, keys that switch the effects,
+/// cycle the OIT method and the outline technique, reset the camera, and an
+/// overlay with the key list (h). Returns when the window closes.
+void RunInteractive(Scene& scene, vtkRenderWindow* window, std::ostream& log);
+
+/// The keys RunInteractive answers, one line each (its overlay and --help).
+std::string InteractiveKeys(const Scene& scene);
 
 /// The effects and passes vtkfx-render knows, with parameters, defaults and ranges.
 std::string ListEffects();

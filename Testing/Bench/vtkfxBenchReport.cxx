@@ -1,6 +1,6 @@
 #include "vtkfxBenchReport.h"
 
-#include "vtkFXOffscreenRenderWindow.h"
+#include "vtkFXOffscreenRenderWindow.h" // vtkfx::Headless
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>

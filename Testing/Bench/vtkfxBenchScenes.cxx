@@ -2,7 +2,7 @@
 
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
-#include "vtkFXOffscreenRenderWindow.h"
+#include "vtkFXOffscreenRenderWindow.h" // vtkfx::Headless
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"

@@ -1,5 +1,6 @@
 # Builds Testing/Downstream/project against a vtkfx package and runs it.
 #   -DVTKFX_BUILD=<vtkfx build dir> -DWORK=<scratch dir> -DMODE=install|build-tree
+#   -DXVFB_RUN=<the suite's Xvfb launcher, ^^-separated> for the on-screen program
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 if(MODE STREQUAL "install")
@@ -26,8 +27,13 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --build "${WORK}/build"
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the downstream project failed:\n${out}")
 endif()
-foreach(program downstream downstream_vtk_first)
-  execute_process(COMMAND "${WORK}/build/${program}" RESULT_VARIABLE rc
+string(REPLACE "^^" ";" XVFB_RUN "${XVFB_RUN}")
+foreach(program downstream_headless downstream_headless_vtk_first downstream_onscreen)
+  set(launcher)
+  if(program STREQUAL "downstream_onscreen")
+    set(launcher ${XVFB_RUN})
+  endif()
+  execute_process(COMMAND ${launcher} "${WORK}/build/${program}" RESULT_VARIABLE rc
     OUTPUT_VARIABLE out ERROR_VARIABLE out)
   message(STATUS "${program}: ${out}")
   if(NOT rc EQUAL 0)

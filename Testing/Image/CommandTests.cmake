@@ -28,3 +28,19 @@ vtkfx_command_test(renders 0 "^$" --source sphere --output ${out} --output-float
 vtkfx_command_test(list_effects 0 "^$" --list-effects)
 vtkfx_command_test(cutaway_zero_normal 2 "^vtkfx-render: --effect cutaway:plane: the normal must not be 0,0,0$" --source sphere --effect cutaway:plane=0,0,0,1 --output ${out})
 vtkfx_command_test(cutaway_box_order 2 "^vtkfx-render: --effect cutaway:box: each minimum must not exceed its maximum$" --source sphere --effect cutaway:box=1,0,0,1,0,1 --output ${out})
+
+# GL that cannot be set up headless: one report naming the cause and the fix,
+# exit 1, no crash, earlier output kept (CheckGLFailure.cmake).
+string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--source;sphere;--output;${vtkfx_test_output}/gl-failure.png")
+add_test(NAME command.headless_gl_lookup_order_reported COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/gl-failure.png"
+  -P "${CMAKE_CURRENT_LIST_DIR}/CheckGLFailure.cmake")
+set_tests_properties(command.headless_gl_lookup_order_reported PROPERTIES LABELS "command")
+
+# Windows: --window x and --interactive need a display; without one, exit 2
+# and one line. vtkfx-render hands them to vtkfx-render-x.
+vtkfx_command_test(window_x_without_display 2 "^vtkfx-render: --window x and --interactive need an X display: DISPLAY is not set$" --window x --source sphere --output ${out})
+vtkfx_command_test(interactive_without_display 2 "^vtkfx-render: --window x and --interactive need an X display: DISPLAY is not set$" --interactive --source sphere)
+vtkfx_command_test(window_unknown 2 "^vtkfx-render: --window: 'osmesa' \\(valid: headless, x\\)$" --window osmesa --source sphere --output ${out})
+set_tests_properties(command.window_x_without_display command.interactive_without_display
+  PROPERTIES ENVIRONMENT "DISPLAY=")

@@ -224,6 +224,8 @@ TEST(ReadMesh, EveryInputFormatGivesTheSameTriangles)
 }
 
 // ---- vtkfx::RenderScene: what the PNG and EXR files hold ------------------
+#include "vtkfxTestUtilities.h" // NewWindow
+
 #include <OpenImageIO/imagebuf.h>
 
 #include <sstream>
@@ -237,7 +239,7 @@ TEST(RenderScene, PngAndExrHoldTheSceneTopRowFirst)
     "0.1,0.8,0.3", "--lighting", "off", "--size", "40,80", "--output", dir + "/scene.png",
     "--output-float", dir + "/scene.exr" });
   std::ostringstream log;
-  ASSERT_EQ(vtkfx::RenderScene(options, log), 0) << log.str();
+  ASSERT_EQ(vtkfx::RenderScene(options, log, vtkfx::test::NewWindow()), 0) << log.str();
 
   OIIO::ImageBuf exr(dir + "/scene.exr");
   ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << exr.geterror();

@@ -1,9 +1,12 @@
-// Shared pieces of vtkfx's unit tests: a headless window and small scenes.
+// Shared pieces of vtkfx's unit tests: the window they draw in and small scenes.
 #ifndef vtkfxTestUtilities_h
 #define vtkfxTestUtilities_h
 
 #include "vtkFXFloatCapturePass.h"
+#ifndef VTKFX_TEST_WINDOW_X
 #include "vtkFXOffscreenRenderWindow.h"
+#endif
+#include <vtkRenderWindow.h>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -33,9 +36,23 @@ namespace vtkfx
 {
 namespace test
 {
+/// The window the tests draw in: vtkfx's headless window, or in
+/// vtkfx-unit-tests-x VTK's own (vtkXOpenGLRenderWindow on the suite's Xvfb),
+/// on screen as a desktop program's, without multisampling as the headless one.
+inline vtkSmartPointer<vtkRenderWindow> NewWindow()
+{
+#ifdef VTKFX_TEST_WINDOW_X
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetMultiSamples(0);
+  return window;
+#else
+  return vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+#endif
+}
+
 inline vtkSmartPointer<vtkRenderWindow> NewWindow(vtkRenderer* renderer, int width, int height)
 {
-  auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+  auto window = NewWindow();
   window->AddRenderer(renderer);
   window->SetSize(width, height);
   return window;

@@ -97,7 +97,7 @@ public:
    * values are read, on every draw: changing it rebuilds nothing.
    */
   virtual void SetBackProperty(vtkProperty* property);
-  vtkProperty* GetBackProperty() const { return this->BackProperty; }
+  vtkProperty* GetBackProperty() const; // in the .cxx: vtkProperty is only declared here
   ///@}
 
   enum BackColorings

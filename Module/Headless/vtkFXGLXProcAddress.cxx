@@ -3,8 +3,11 @@
 // lookups return GLVND stubs that never reach OSMesa, VTK logs "GLEW could not
 // be initialized" and the first render crashes. These definitions take the
 // lookups to OSMesaGetProcAddress instead. They win over libGLX's because
-// libvtkfxEffects is a direct dependency of the executable (vtkFXOffscreenRenderWindow
+// libvtkfxHeadless is a direct dependency of the executable (vtkFXOffscreenRenderWindow
 // checks at run time that they did win, and says so if not).
+//
+// They also break GLX for the whole process: that is why they live in
+// vtkfx::Headless and never in vtkfx::Effects.
 //
 // Not needed (and not used) where VTK has native OSMesa or EGL support.
 #include <GL/osmesa.h> // OSMesaGetProcAddress

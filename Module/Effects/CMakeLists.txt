@@ -3,7 +3,6 @@ set(classes
   vtkFXEffect
   vtkFXEffectStack
   vtkFXFloatCapturePass
-  vtkFXOffscreenRenderWindow
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
   vtkFXPolyDataMapper
@@ -28,13 +27,7 @@ endforeach()
 
 vtk_module_add_module(vtkfx::Effects
   CLASSES ${classes}
-  SOURCES vtkFXGLXProcAddress.cxx vtkFXRenderTarget.cxx ${glsl_sources}
+  SOURCES vtkFXRenderTarget.cxx ${glsl_sources}
   PRIVATE_HEADERS vtkFXRenderTarget.h ${glsl_headers})
-
-vtk_module_link(vtkfx::Effects PRIVATE vtkfx::OSMesa ${CMAKE_DL_LIBS})
-# VTK calls GL 1.x entry points (glClear, glEnable, ...) directly; they reach
-# OSMesa only if libOSMesa comes before libOpenGL/libGL in the executable's
-# symbol lookup order. A link option is placed before every library on the
-# link line, so each executable that links vtkfx::Effects needs libOSMesa first.
-vtk_module_link_options(vtkfx::Effects INTERFACE
-  "SHELL:-Wl,--push-state,--no-as-needed $<TARGET_FILE:vtkfx::OSMesa> -Wl,--pop-state")
+# Nothing here knows OSMesa: the effects draw in whatever context the window
+# made current (X, Qt, or vtkfx::Headless's OSMesa window).

@@ -21,9 +21,15 @@
  *
  * What it expects:
  * - libOSMesa before libOpenGL/libGL in the process's symbol lookup order, and
- *   vtkfx's glXGetProcAddressARB before libGLX's. Linking vtkfx::Effects sets
- *   this up (see Module/CMakeLists.txt); the first render checks it and reports
- *   a vtkErrorMacro naming the library that got in the way.
+ *   vtkfx's glXGetProcAddressARB before libGLX's. Linking vtkfx::Headless sets
+ *   this up (see Module/Headless/CMakeLists.txt); the first render checks it.
+ *   When it does not hold (for instance a Python process that loaded VTK's
+ *   OpenGL library before vtkfxHeadless), or when GL cannot be loaded, Render()
+ *   reports it once through vtkErrorMacro, naming the cause and the fix, and
+ *   draws nothing; readback then gives zeros instead of touching GL.
+ * - The process never draws in an X or Qt window as well: the redirection
+ *   this window needs takes GLX's lookups over (link vtkfx::Effects alone for
+ *   on-screen programs).
  * - Multisampling is off by default (SetMultiSamples(0)): dual depth peeling on
  *   llvmpipe needs it off.
  *
@@ -38,12 +44,12 @@
 #define vtkFXOffscreenRenderWindow_h
 
 #include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkfxEffectsModule.h" // for the export macro
+#include "vtkfxHeadlessModule.h" // for the export macro
 
 #include <string> // for the symbol-order report
 #include <vector> // for the OSMesa colour buffer
 
-class VTKFXEFFECTS_EXPORT vtkFXOffscreenRenderWindow : public vtkGenericOpenGLRenderWindow
+class VTKFXHEADLESS_EXPORT vtkFXOffscreenRenderWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
   static vtkFXOffscreenRenderWindow* New();
@@ -58,7 +64,7 @@ public:
 
   /**
    * Checks that GL calls from VTK reach OSMesa: glClear must resolve in
-   * libOSMesa and glXGetProcAddressARB in libvtkfxEffects. Returns true when
+   * libOSMesa and glXGetProcAddressARB in libvtkfxHeadless. Returns true when
    * they do; otherwise fills `why` with the library found instead.
    */
   static bool CheckSymbolOrder(std::string& why);
@@ -68,6 +74,12 @@ public:
    * Initialize).
    */
   bool HasContext() const { return this->Context != nullptr; }
+
+  /**
+   * True when GL could not be set up (wrong symbol order, no context, GLEW
+   * failure): the error was reported once and nothing is drawn.
+   */
+  bool GetGLFailed() const { return this->GLFailed; }
 
   /**
    * GL_VERSION and GL_RENDERER of the context, empty before it exists.
@@ -87,6 +99,26 @@ public:
   vtkTypeBool IsDirect() override;
   void Render() override;
   void Frame() override;
+  ///@}
+
+  ///@{
+  /**
+   * Readback. Without a working context (GetGLFailed) these fill zeros and
+   * return 0 rather than call into GL, which would crash.
+   */
+  unsigned char* GetPixelData(int x, int y, int x2, int y2, int front, int right) override;
+  int GetPixelData(int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data,
+    int right) override;
+  float* GetRGBAPixelData(int x, int y, int x2, int y2, int front, int right = 0) override;
+  int GetRGBAPixelData(int x, int y, int x2, int y2, int front, vtkFloatArray* data,
+    int right = 0) override;
+  unsigned char* GetRGBACharPixelData(
+    int x, int y, int x2, int y2, int front, int right = 0) override;
+  int GetRGBACharPixelData(int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data,
+    int right = 0) override;
+  float* GetZbufferData(int x1, int y1, int x2, int y2) override;
+  int GetZbufferData(int x1, int y1, int x2, int y2, float* z) override;
+  int GetZbufferData(int x1, int y1, int x2, int y2, vtkFloatArray* buffer) override;
   ///@}
 
   /**
@@ -114,11 +146,14 @@ private:
   bool CreateContext();
   void DestroyContext();
   bool BindBuffer();
+  void ReportGLFailure(const std::string& cause);
+  bool CanRead() const { return this->Context && this->Initialized && !this->GLFailed; }
 
   void* Context = nullptr;            // an OSMesaContext
   std::vector<unsigned char> Buffer; // RGBA8 colour buffer OSMesa draws into
   int BufferSize[2] = { 0, 0 };
   bool SymbolOrderChecked = false;
+  bool GLFailed = false; // reported once; nothing is drawn or read back after
 };
 
 #endif

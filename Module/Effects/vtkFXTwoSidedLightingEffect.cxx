@@ -116,6 +116,12 @@ const char* vtkFXTwoSidedLightingEffect::GetBackColoringAsString(int coloring)
 }
 
 //------------------------------------------------------------------------------
+vtkProperty* vtkFXTwoSidedLightingEffect::GetBackProperty() const
+{
+  return this->BackProperty;
+}
+
+//------------------------------------------------------------------------------
 void vtkFXTwoSidedLightingEffect::SetBackProperty(vtkProperty* property)
 {
   if (property != this->BackProperty)

@@ -1,7 +1,9 @@
 #include "vtkFXOffscreenRenderWindow.h"
 
 #include "vtkCommand.h"                    // WindowFrameEvent
+#include "vtkFloatArray.h"                 // readback without a context
 #include "vtkObjectFactory.h"              // for vtkStandardNewMacro
+#include "vtkUnsignedCharArray.h"          // readback without a context
 #include "vtkRenderingOpenGLConfigure.h"   // for VTK_OPENGL_HAS_OSMESA / _EGL
 #include "vtk_glew.h"                      // GLEW before GL/osmesa.h, or gl.h errors
 
@@ -13,6 +15,8 @@
 #include <dlfcn.h> // dladdr/dlsym for the symbol-order check
 
 #include <algorithm> // std::max
+#include <cstdlib>   // std::abs
+#include <cstring>   // zero-filled readback
 #include <sstream>   // the symbol-order report
 
 vtkStandardNewMacro(vtkFXOffscreenRenderWindow);
@@ -29,6 +33,20 @@ std::string LibraryDefining(const char* symbol)
     return "(nowhere)";
   }
   return info.dli_fname;
+}
+
+// The fix to name when the lookup order is wrong, for programs and scripts.
+const char* const OrderFix =
+  "Link vtkfx::Headless into the executable (its link options put libOSMesa first), or, "
+  "where the process loads VTK's OpenGL library before vtkfxHeadless (a Python script "
+  "that imports vtkmodules' rendering first), start it with "
+  "LD_PRELOAD=\"libOSMesa.so.8 libvtkfxHeadless.so\". On a display, use VTK's own "
+  "window and link vtkfx::Effects alone.";
+
+// Pixels in a rectangle, for the zero-filled readback.
+int Pixels(int x, int y, int x2, int y2)
+{
+  return (std::abs(x2 - x) + 1) * (std::abs(y2 - y) + 1);
 }
 }
 
@@ -69,15 +87,16 @@ bool vtkFXOffscreenRenderWindow::CheckSymbolOrder(std::string& why)
   const std::string clearLib = LibraryDefining("glClear");
   if (clearLib.find("OSMesa") == std::string::npos)
   {
-    report << "glClear resolves in " << clearLib
-           << ", not libOSMesa: put libOSMesa before libOpenGL/libGL on the link line "
-              "(linking vtkfx::Effects does this through its link options). ";
+    report << "glClear resolves in " << clearLib << ", not libOSMesa. ";
   }
   const std::string procLib = LibraryDefining("glXGetProcAddressARB");
-  if (procLib.find("vtkfxEffects") == std::string::npos)
+  if (procLib.find("vtkfxHeadless") == std::string::npos)
   {
-    report << "glXGetProcAddressARB resolves in " << procLib
-           << ", not libvtkfxEffects: link vtkfx::Effects before VTK's OpenGL libraries.";
+    report << "glXGetProcAddressARB resolves in " << procLib << ", not libvtkfxHeadless. ";
+  }
+  if (report.tellp() > 0)
+  {
+    report << OrderFix;
   }
   why = report.str();
   return why.empty();
@@ -92,7 +111,7 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
     std::string why;
     if (!vtkFXOffscreenRenderWindow::CheckSymbolOrder(why))
     {
-      vtkErrorMacro(<< "GL calls will not reach OSMesa: " << why);
+      this->ReportGLFailure("GL calls will not reach OSMesa: " + why);
       return false;
     }
   }
@@ -102,7 +121,8 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
   this->Context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!this->Context)
   {
-    vtkErrorMacro(<< "OSMesaCreateContextAttribs failed to make a 3.2 core context");
+    this->ReportGLFailure("OSMesaCreateContextAttribs failed to make a 3.2 core context "
+                          "(Mesa's libOSMesa 22 or later gives 4.5 core with llvmpipe)");
     return false;
   }
   return this->BindBuffer();
@@ -122,7 +142,8 @@ bool vtkFXOffscreenRenderWindow::BindBuffer()
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(this->Context), this->Buffer.data(),
         GL_UNSIGNED_BYTE, width, height))
   {
-    vtkErrorMacro(<< "OSMesaMakeCurrent failed for a " << width << "x" << height << " buffer");
+    this->ReportGLFailure("OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
+      std::to_string(height) + " buffer");
     return false;
   }
   OSMesaPixelStore(OSMESA_Y_UP, 1); // GL's convention, as VTK reads it
@@ -143,9 +164,19 @@ void vtkFXOffscreenRenderWindow::DestroyContext()
 }
 
 //------------------------------------------------------------------------------
+void vtkFXOffscreenRenderWindow::ReportGLFailure(const std::string& cause)
+{
+  if (!this->GLFailed)
+  {
+    vtkErrorMacro(<< cause);
+  }
+  this->GLFailed = true;
+}
+
+//------------------------------------------------------------------------------
 void vtkFXOffscreenRenderWindow::Initialize()
 {
-  if (this->Context)
+  if (this->Context || this->GLFailed)
   {
     return;
   }
@@ -177,9 +208,11 @@ void vtkFXOffscreenRenderWindow::OpenGLInitContext()
     result == GLEW_ERROR_NO_GLX_DISPLAY;
   if (!glLoaded || !GLEW_VERSION_3_2)
   {
-    vtkErrorMacro(<< "GLEW could not load OpenGL 3.2 through OSMesa (glewInit returned "
-                  << result << ": " << reinterpret_cast<const char*>(glewGetErrorString(result))
-                  << ")");
+    std::ostringstream cause;
+    cause << "GLEW could not load OpenGL 3.2 through OSMesa (glewInit returned " << result
+          << ": " << reinterpret_cast<const char*>(glewGetErrorString(result)) << "). "
+          << OrderFix;
+    this->ReportGLFailure(cause.str());
     return;
   }
   this->Initialized = true;
@@ -195,7 +228,10 @@ void vtkFXOffscreenRenderWindow::Finalize()
   if (this->Context)
   {
     this->MakeCurrent();
-    this->ReleaseGraphicsResources(this);
+    if (this->Initialized)
+    {
+      this->ReleaseGraphicsResources(this); // needs the GL VTK loaded
+    }
     this->DestroyContext();
   }
   this->Initialized = false;
@@ -241,14 +277,131 @@ vtkTypeBool vtkFXOffscreenRenderWindow::IsDirect()
 void vtkFXOffscreenRenderWindow::Render()
 {
   this->Initialize();
-  if (!this->Context || !this->Initialized)
+  if (!this->Context || !this->Initialized || this->GLFailed)
   {
-    return; // the error was reported when the context was made
+    this->GLFailed = true;
+    return; // the error was reported once, when the context was made
   }
   this->MakeCurrent();
   // vtkGenericOpenGLRenderWindow::Render saves and restores an embedding
   // application's GL state; this window owns its context, so skip to VTK's.
   this->vtkOpenGLRenderWindow::Render();
+}
+
+//------------------------------------------------------------------------------
+// Readback: VTK's versions bind framebuffers through vtkOpenGLState, which
+// does not exist without a working context.
+unsigned char* vtkFXOffscreenRenderWindow::GetPixelData(
+  int x, int y, int x2, int y2, int front, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetPixelData(x, y, x2, y2, front, right);
+  }
+  const size_t n = static_cast<size_t>(Pixels(x, y, x2, y2)) * 3;
+  auto* data = new unsigned char[n];
+  std::memset(data, 0, n);
+  return data;
+}
+
+int vtkFXOffscreenRenderWindow::GetPixelData(
+  int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetPixelData(x, y, x2, y2, front, data, right);
+  }
+  data->SetNumberOfComponents(3);
+  data->SetNumberOfTuples(Pixels(x, y, x2, y2));
+  data->Fill(0);
+  return 0;
+}
+
+float* vtkFXOffscreenRenderWindow::GetRGBAPixelData(
+  int x, int y, int x2, int y2, int front, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetRGBAPixelData(x, y, x2, y2, front, right);
+  }
+  const size_t n = static_cast<size_t>(Pixels(x, y, x2, y2)) * 4;
+  auto* data = new float[n];
+  std::fill(data, data + n, 0.0f);
+  return data;
+}
+
+int vtkFXOffscreenRenderWindow::GetRGBAPixelData(
+  int x, int y, int x2, int y2, int front, vtkFloatArray* data, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetRGBAPixelData(x, y, x2, y2, front, data, right);
+  }
+  data->SetNumberOfComponents(4);
+  data->SetNumberOfTuples(Pixels(x, y, x2, y2));
+  data->Fill(0);
+  return 0;
+}
+
+unsigned char* vtkFXOffscreenRenderWindow::GetRGBACharPixelData(
+  int x, int y, int x2, int y2, int front, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetRGBACharPixelData(x, y, x2, y2, front, right);
+  }
+  const size_t n = static_cast<size_t>(Pixels(x, y, x2, y2)) * 4;
+  auto* data = new unsigned char[n];
+  std::memset(data, 0, n);
+  return data;
+}
+
+int vtkFXOffscreenRenderWindow::GetRGBACharPixelData(
+  int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data, int right)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetRGBACharPixelData(x, y, x2, y2, front, data, right);
+  }
+  data->SetNumberOfComponents(4);
+  data->SetNumberOfTuples(Pixels(x, y, x2, y2));
+  data->Fill(0);
+  return 0;
+}
+
+float* vtkFXOffscreenRenderWindow::GetZbufferData(int x1, int y1, int x2, int y2)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetZbufferData(x1, y1, x2, y2);
+  }
+  const size_t n = static_cast<size_t>(Pixels(x1, y1, x2, y2));
+  auto* z = new float[n];
+  std::fill(z, z + n, 0.0f);
+  return z;
+}
+
+int vtkFXOffscreenRenderWindow::GetZbufferData(int x1, int y1, int x2, int y2, float* z)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetZbufferData(x1, y1, x2, y2, z);
+  }
+  std::fill(z, z + Pixels(x1, y1, x2, y2), 0.0f);
+  return 0;
+}
+
+int vtkFXOffscreenRenderWindow::GetZbufferData(
+  int x1, int y1, int x2, int y2, vtkFloatArray* buffer)
+{
+  if (this->CanRead())
+  {
+    return this->Superclass::GetZbufferData(x1, y1, x2, y2, buffer);
+  }
+  buffer->SetNumberOfComponents(1);
+  buffer->SetNumberOfTuples(Pixels(x1, y1, x2, y2));
+  buffer->Fill(0);
+  return 0;
 }
 
 //------------------------------------------------------------------------------
@@ -290,5 +443,6 @@ void vtkFXOffscreenRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "HasContext: " << (this->Context ? "yes" : "no") << "\n";
+  os << indent << "GLFailed: " << (this->GLFailed ? "yes" : "no") << "\n";
   os << indent << "BufferSize: " << this->BufferSize[0] << "x" << this->BufferSize[1] << "\n";
 }

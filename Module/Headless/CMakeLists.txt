@@ -1,0 +1,14 @@
+# vtkfx::Headless: the OSMesa window and the GL lookup redirection that makes
+# it work with Debian's X-only VTK 9.1 (Documentation/headless-rendering.md).
+# Only programs that link this library get that redirection.
+vtk_module_add_module(vtkfx::Headless
+  CLASSES vtkFXOffscreenRenderWindow
+  SOURCES vtkFXGLXProcAddress.cxx)
+
+vtk_module_link(vtkfx::Headless PRIVATE vtkfx::OSMesa ${CMAKE_DL_LIBS})
+# VTK calls GL 1.x entry points (glClear, glEnable, ...) directly; they reach
+# OSMesa only if libOSMesa comes before libOpenGL/libGL in the executable's
+# symbol lookup order. A link option is placed before every library on the
+# link line, so each executable that links vtkfx::Headless gets libOSMesa first.
+vtk_module_link_options(vtkfx::Headless INTERFACE
+  "SHELL:-Wl,--push-state,--no-as-needed $<TARGET_FILE:vtkfx::OSMesa> -Wl,--pop-state")
