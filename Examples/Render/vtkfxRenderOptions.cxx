@@ -1,5 +1,7 @@
 #include "vtkfxRenderOptions.h"
 
+#include "vtkfxDescriptions.h" // what --effect and --pass accept
+
 #include <cerrno>  // strtod range errors
 #include <cmath>   // std::isfinite
 #include <algorithm> // std::find
@@ -100,121 +102,6 @@ void CheckSource(const NamedParameters& source)
   }
 }
 
-void CheckPass(const NamedParameters& pass)
-{
-  if (pass.Name == "depth-peeling")
-  {
-    pass.CheckKeys({ "peels", "occlusion" }, "--pass depth-peeling");
-    if (const std::string* v = pass.Find("peels"))
-    {
-      ParseInteger(*v, "--pass depth-peeling:peels", 1, 1000);
-    }
-    if (const std::string* v = pass.Find("occlusion"))
-    {
-      ParseNumber(*v, "--pass depth-peeling:occlusion", 0.0, 1.0);
-    }
-    return;
-  }
-  if (pass.Name == "oit")
-  {
-    pass.CheckKeys({ "method", "weight", "peels" }, "--pass oit");
-    if (const std::string* v = pass.Find("method"))
-    {
-      const std::vector<std::string> methods = { "additive", "multiplicative", "book", "weighted",
-        "peeling", "exact" };
-      if (std::find(methods.begin(), methods.end(), *v) == methods.end())
-      {
-        throw UsageError("--pass oit:method: '" + *v + "' (valid: " + Join(methods) + ")");
-      }
-    }
-    if (const std::string* v = pass.Find("weight"))
-    {
-      const int w = ParseInteger(*v, "--pass oit:weight", 0, 10);
-      if (w != 0 && w < 7)
-      {
-        throw UsageError("--pass oit:weight: " + *v + " (valid: 0 for w = 1, or 7, 8, 9, 10: "
-          "the equations of McGuire and Bavoil 2013)");
-      }
-    }
-    if (const std::string* v = pass.Find("peels"))
-    {
-      ParseInteger(*v, "--pass oit:peels", 1, 10000);
-    }
-    return;
-  }
-  if (pass.Name == "outline")
-  {
-    pass.CheckKeys({ "width", "color", "opacity", "depth-threshold", "crease-angle" },
-      "--pass outline");
-    if (const std::string* v = pass.Find("width"))
-    {
-      ParseNumber(*v, "--pass outline:width", 0.0, 256.0);
-    }
-    if (const std::string* v = pass.Find("color"))
-    {
-      ParseVector3(*v, "--pass outline:color", 0.0, 1.0);
-    }
-    if (const std::string* v = pass.Find("opacity"))
-    {
-      ParseNumber(*v, "--pass outline:opacity", 0.0, 1.0);
-    }
-    if (const std::string* v = pass.Find("depth-threshold"))
-    {
-      ParseNumber(*v, "--pass outline:depth-threshold", 1e-6, 1e6);
-    }
-    if (const std::string* v = pass.Find("crease-angle"))
-    {
-      ParseNumber(*v, "--pass outline:crease-angle", 0.0, 180.0);
-    }
-    return;
-  }
-  throw UsageError(
-    "--pass: unknown pass '" + pass.Name + "' (valid: depth-peeling, oit, outline)");
-}
-
-void CheckEffect(const NamedParameters& effect)
-{
-  std::vector<std::string> names;
-  for (const EffectSpec& spec : EffectSpecs())
-  {
-    names.push_back(spec.Name);
-    if (spec.Name != effect.Name)
-    {
-      continue;
-    }
-    std::vector<std::string> keys;
-    for (const EffectParameter& parameter : spec.Parameters)
-    {
-      keys.push_back(parameter.Key);
-    }
-    effect.CheckKeys(keys, "--effect " + effect.Name);
-    for (const EffectParameter& parameter : spec.Parameters)
-    {
-      const std::string* value = effect.Find(parameter.Key);
-      if (!value)
-      {
-        continue;
-      }
-      const std::string what = "--effect " + effect.Name + ":" + parameter.Key;
-      if (parameter.Components != 1)
-      {
-        ParseNumbers(*value, what, parameter.Components, parameter.Min, parameter.Max);
-      }
-      else if (parameter.Choices.empty())
-      {
-        ParseNumber(*value, what, parameter.Min, parameter.Max);
-      }
-      else if (std::find(parameter.Choices.begin(), parameter.Choices.end(), *value) ==
-        parameter.Choices.end())
-      {
-        throw UsageError(what + ": '" + *value + "' (valid: " + Join(parameter.Choices) + ")");
-      }
-    }
-    return;
-  }
-  throw UsageError("--effect: unknown effect '" + effect.Name + "' (valid: " + Join(names) + ")");
-}
-
 LightOptions ParseLight(const std::string& text)
 {
   const NamedParameters spec = NamedParameters::Parse(text, "--light");
@@ -279,73 +166,6 @@ LightOptions ParseLight(const std::string& text)
   }
   return light;
 }
-}
-
-//------------------------------------------------------------------------------
-const std::vector<EffectSpec>& EffectSpecs()
-{
-  static const std::vector<EffectSpec> specs = {
-    { "silhouette",
-      "silhouette enhancement (book chapter 9): opacity' = min(1, opacity / |V.N|^exponent)",
-      { { "exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off", 0.0,
-          1e4, {} },
-        { "mode", "fragment", "where opacity' is computed", 0, 0, { "fragment", "vertex" } } } },
-    { "two-sided",
-      "two-sided lighting (book chapters 12 and 14): the back faces in their own material",
-      { { "mode", "pixel", "where the lighting is computed", 0, 0, { "pixel", "vertex" } },
-        { "back-diffuse", "the actor's colour", "the back's diffuse colour R,G,B", 0.0, 1.0, {},
-          3 },
-        { "back-specular", "the actor's", "the back's specular colour R,G,B", 0.0, 1.0, {}, 3 },
-        { "back-shininess", "the actor's", "the back's specular power", 0.0, 1e4, {} },
-        { "back-ambient", "the actor's", "the back's ambient coefficient", 0.0, 1.0, {} },
-        { "back-coloring", "scalars", "what the back of a scalar-coloured actor shows", 0, 0,
-          { "scalars", "material", "tinted" } } } },
-    { "toon",
-      "toon shading with outlines (book chapter 36): cel bands, stylized highlights, outlines",
-      { { "threshold", "0.1", "the diffuse term below which the unlit colour shows", 0.0, 1.0,
-          {} },
-        { "bands", "2", "cel bands (2 is the book's lit and unlit colours)", 2, 64, {} },
-        { "lit", "the actor's colour", "the lit colour R,G,B", 0.0, 1.0, {}, 3 },
-        { "unlit", "0.5,0.5,0.5", "the unlit colour R,G,B", 0.0, 1.0, {}, 3 },
-        { "ramp", "none", "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, "
-          "lit, unlit)", 0.0, 1.0, {}, -3 },
-        { "outline", "0,0,0", "the outline colour R,G,B", 0.0, 1.0, {}, 3 },
-        { "lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0, 1.0,
-          {} },
-        { "unlit-thickness", "0.4", "normal outlines: the V.N threshold where unlit", 0.0, 1.0,
-          {} },
-        { "specular", "1,1,1,1", "the highlights' colour R,G,B and coverage A (0: none)", 0.0,
-          1.0, {}, 4 },
-        { "shininess", "10", "the highlight test's Phong exponent", 0.0, 1e6, {} },
-        { "outline-method", "normal", "normal: V.N per fragment (the book's); hull: the "
-          "inverted hull; screen: the outline pass on the renderer; none", 0, 0,
-          { "normal", "hull", "screen", "none" } },
-        { "outline-width", "2", "hull and screen outlines: the width in pixels (hull: in world "
-          "units with outline-units=world)", 0.0, 1e30, {} },
-        { "outline-units", "pixels", "what outline-width counts for the hull", 0, 0,
-          { "pixels", "world" } } } },
-    { "cutaway",
-      "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
-      { { "plane", "none", "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each)", -1e30, 1e30, {},
-          -4 },
-        { "sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -1e30, 1e30, {},
-          -4 },
-        { "box", "none", "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)",
-          -1e30, 1e30, {}, -6 },
-        { "space", "object", "where the cutters live", 0, 0, { "object", "world" } },
-        { "combine", "union", "what several cutters cut", 0, 0, { "union", "intersection" } },
-        { "invert", "0", "1: keep what the cutters hold, cut the rest", 0, 1, {} },
-        { "back-color", "as VTK draws them", "the back faces' diffuse colour R,G,B", 0.0, 1.0, {},
-          3 },
-        { "back-coloring", "material", "with back-color, what the back of a scalar-coloured "
-          "actor shows", 0, 0, { "material", "scalars", "tinted" } },
-        { "cap", "none", "caps on cut closed surfaces, in this colour R,G,B", 0.0, 1.0, {}, 3 },
-        { "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0,
-          {} },
-        { "culling", "none", "which faces to discard (the mesh's front and back)", 0, 0,
-          { "none", "back", "front" } } } },
-  };
-  return specs;
 }
 
 //------------------------------------------------------------------------------
@@ -577,13 +397,13 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
     {
       NamedParameters effect = NamedParameters::Parse(value(), option);
       ActorOptions& actor = lastActor(option);
-      CheckEffect(effect);
+      CheckParameters(FindDescription(option, effect.Name), effect, option);
       actor.Effects.push_back(effect);
     }
     else if (option == "--pass")
     {
       NamedParameters pass = NamedParameters::Parse(value(), option);
-      CheckPass(pass);
+      CheckParameters(FindDescription(option, pass.Name), pass, option);
       options.Passes.push_back(pass);
     }
     else if (option == "--size")

@@ -45,27 +45,6 @@ std::array<double, 3> ParseVector3(const std::string& text, const std::string& w
 std::vector<double> ParseNumbers(
   const std::string& text, const std::string& what, int count, double min, double max);
 
-/// One parameter of an effect: a number in [Min, Max] or one of Choices.
-struct EffectParameter
-{
-  std::string Key, Default, Help;
-  double Min, Max;
-  std::vector<std::string> Choices;
-  /// How many numbers, each in [Min, Max]: 1, 3 (R,G,B or X,Y,Z), 4 (R,G,B,A),
-  /// or -3 for a list of triples (R,G,B,R,G,B,...).
-  int Components = 1;
-};
-
-/// What vtkfx-render knows of an effect: its name, what it does, its parameters.
-struct EffectSpec
-{
-  std::string Name, Description;
-  std::vector<EffectParameter> Parameters;
-};
-
-/// Every effect --effect accepts, in the order --list-effects shows them.
-const std::vector<EffectSpec>& EffectSpecs();
-
 struct ActorOptions
 {
   std::string Input;                       ///< a file, or empty for a source

@@ -1,5 +1,7 @@
 #include "vtkfxRenderScene.h"
 
+#include "vtkfxDescriptions.h" // the effects' factories
+
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
 #include "vtkFXSilhouetteEffect.h"      // --effect silhouette
@@ -104,18 +106,6 @@ std::string FirstMessage(const std::string& text)
     }
   }
   return "VTK reported an error";
-}
-
-double Number(const NamedParameters& p, const char* key, double fallback)
-{
-  const std::string* v = p.Find(key);
-  return v ? ParseNumber(*v, key, -1e300, 1e300) : fallback;
-}
-
-std::array<double, 3> Vector(const NamedParameters& p, const char* key, std::array<double, 3> fb)
-{
-  const std::string* v = p.Find(key);
-  return v ? ParseVector3(*v, key) : fb;
 }
 
 void CheckNotEmpty(vtkPolyData* mesh, const std::string& what)
@@ -227,22 +217,22 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
 void MakeSource(const NamedParameters& p, vtkPolyData* output)
 {
   vtkSmartPointer<vtkAlgorithm> source;
-  const int resolution = static_cast<int>(Number(p, "resolution", -1));
+  const int resolution = static_cast<int>(NumberOf(p, "resolution", -1));
   if (p.Name == "sphere")
   {
     auto s = vtkSmartPointer<vtkSphereSource>::New();
-    s->SetRadius(Number(p, "radius", 0.5));
+    s->SetRadius(NumberOf(p, "radius", 0.5));
     s->SetThetaResolution(resolution > 0 ? resolution : 32);
     s->SetPhiResolution(resolution > 0 ? resolution : 32);
-    const auto c = Vector(p, "center", { 0, 0, 0 });
+    const auto c = VectorOf(p, "center", { 0, 0, 0 });
     s->SetCenter(c.data());
     source = s;
   }
   else if (p.Name == "plane")
   {
     auto s = vtkSmartPointer<vtkPlaneSource>::New();
-    const double h = 0.5 * Number(p, "size", 1.0);
-    const auto c = Vector(p, "center", { 0, 0, 0 });
+    const double h = 0.5 * NumberOf(p, "size", 1.0);
+    const auto c = VectorOf(p, "center", { 0, 0, 0 });
     s->SetOrigin(c[0] - h, c[1] - h, c[2]);
     s->SetPoint1(c[0] + h, c[1] - h, c[2]);
     s->SetPoint2(c[0] - h, c[1] + h, c[2]);
@@ -252,11 +242,11 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
   else if (p.Name == "cube")
   {
     auto s = vtkSmartPointer<vtkCubeSource>::New();
-    const auto size = Vector(p, "size", { 1, 1, 1 });
+    const auto size = VectorOf(p, "size", { 1, 1, 1 });
     s->SetXLength(size[0]);
     s->SetYLength(size[1]);
     s->SetZLength(size[2]);
-    const auto c = Vector(p, "center", { 0, 0, 0 });
+    const auto c = VectorOf(p, "center", { 0, 0, 0 });
     s->SetCenter(c.data());
     source = s;
   }
@@ -266,15 +256,15 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
     if (p.Name == "torus")
     {
       auto f = vtkSmartPointer<vtkParametricTorus>::New();
-      f->SetRingRadius(Number(p, "ring-radius", 1.0));
-      f->SetCrossSectionRadius(Number(p, "cross-section-radius", 0.5));
+      f->SetRingRadius(NumberOf(p, "ring-radius", 1.0));
+      f->SetCrossSectionRadius(NumberOf(p, "cross-section-radius", 0.5));
       function = f;
     }
     else if (p.Name == "mobius")
     {
       auto f = vtkSmartPointer<vtkParametricMobius>::New();
-      f->SetRadius(Number(p, "radius", 1.0));
-      const double halfWidth = 0.5 * Number(p, "width", 0.6);
+      f->SetRadius(NumberOf(p, "radius", 1.0));
+      const double halfWidth = 0.5 * NumberOf(p, "width", 0.6);
       f->SetMinimumV(-halfWidth);
       f->SetMaximumV(halfWidth);
       function = f;
@@ -303,197 +293,98 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
 //------------------------------------------------------------------------------
 std::string ListEffects()
 {
-  std::ostringstream out;
-  out << "Effects (--effect NAME[:k=v,...], repeatable; applied in the order given):\n";
-  for (const EffectSpec& spec : EffectSpecs())
-  {
-    out << "  " << spec.Name << "    " << spec.Description << "\n";
-    for (const EffectParameter& p : spec.Parameters)
-    {
-      out << "    " << p.Key << "=";
-      if (p.Choices.empty())
-      {
-        out << "X in [" << p.Min << ", " << p.Max << "]";
-      }
-      else
-      {
-        for (size_t i = 0; i < p.Choices.size(); ++i)
-        {
-          out << (i ? "|" : "") << p.Choices[i];
-        }
-      }
-      out << " (default " << p.Default << "): " << p.Help << "\n";
-    }
-  }
-  out << "Passes (--pass NAME[:k=v,...]):\n"
-         "  depth-peeling    VTK's dual depth peeling for the translucent step\n"
-         "    peels=N        maximum number of peels, 1..1000 (default 4)\n"
-         "    occlusion=R    stop when fewer than R of the pixels change, 0..1 (default 0)\n"
-         "  oit              vtkfx's order-independent translucency\n"
-         "    method=additive|multiplicative|book|weighted|peeling|exact (default weighted)\n"
-         "    weight=0|7|8|9|10  weighted: McGuire-Bavoil equation, 0 for w = 1 (default 7)\n"
-         "    peels=N        peeling: maximum number of peels, 1..10000 (default 16)\n"
-         "  outline          screen-space outlines from the depth buffer (vtkFXOutlinePass)\n"
-         "    width=PIXELS   0..256 (default 2)   color=R,G,B (0,0,0)   opacity=A (1)\n"
-         "    depth-threshold=T  relative depth jump that is an edge (default 0.02)\n"
-         "    crease-angle=DEG   normal change that is a crease, 180: none (default 40)\n"
-         "  (without --pass, translucent geometry goes through VTK's default\n"
-         "   vtkOrderIndependentTranslucentPass)\n";
-  return out.str();
+  return ListDescriptions();
 }
 
-namespace
+//------------------------------------------------------------------------------
+void InstallPasses(
+  Scene& built, const std::vector<NamedParameters>& passes, const std::vector<NamedParameters>& effects)
 {
-// The vtkfx effect an --effect option describes (validated by the parser).
-vtkSmartPointer<vtkFXEffect> MakeEffect(const NamedParameters& p, vtkProperty* front)
-{
-  if (p.Name == "silhouette")
+  vtkRenderStepsPass* steps = built.Steps;
+  vtkSmartPointer<vtkRenderPass> translucent;
+  built.OIT = nullptr;
+  built.OutlineFromPass = false;
+  for (const NamedParameters& pass : passes)
   {
-    auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
-    silhouette->SetExponent(Number(p, "exponent", 1.0));
-    const std::string* mode = p.Find("mode");
-    silhouette->SetMode(mode && *mode == "vertex" ? vtkFXSilhouetteEffect::Vertex
-                                                  : vtkFXSilhouetteEffect::Fragment);
-    return silhouette;
+    if (pass.Name == "depth-peeling")
+    {
+      auto peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+      peeling->SetTranslucentPass(built.TranslucentGeometry);
+      peeling->SetMaximumNumberOfPeels(static_cast<int>(NumberOf(pass, "peels", 4)));
+      peeling->SetOcclusionRatio(NumberOf(pass, "occlusion", 0.0));
+      translucent = peeling;
+    }
   }
-  if (p.Name == "two-sided")
+  for (const NamedParameters& pass : passes)
   {
-    auto twoSided = vtkSmartPointer<vtkFXTwoSidedLightingEffect>::New();
-    const std::string* mode = p.Find("mode");
-    twoSided->SetMode(mode && *mode == "vertex" ? vtkFXTwoSidedLightingEffect::Vertex
-                                                : vtkFXTwoSidedLightingEffect::Pixel);
-    if (const std::string* coloring = p.Find("back-coloring"))
+    if (pass.Name == "oit")
     {
-      twoSided->SetBackColoring(*coloring == "material" ? vtkFXTwoSidedLightingEffect::MaterialColors
-          : *coloring == "tinted" ? vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial
-                                  : vtkFXTwoSidedLightingEffect::ScalarColors);
-    }
-    if (p.Has("back-diffuse") || p.Has("back-specular") || p.Has("back-shininess") ||
-      p.Has("back-ambient"))
-    {
-      // the back starts as a copy of the front and takes what is given
-      auto back = vtkSmartPointer<vtkProperty>::New();
-      back->DeepCopy(front);
-      if (p.Has("back-diffuse"))
+      auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
+      const std::string* method = pass.Find("method");
+      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
       {
-        back->SetDiffuseColor(Vector(p, "back-diffuse", { 1, 1, 1 }).data());
-        back->SetAmbientColor(back->GetDiffuseColor());
+        if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
+        {
+          oit->SetMethod(m);
+        }
       }
-      if (p.Has("back-specular"))
-      {
-        back->SetSpecularColor(Vector(p, "back-specular", { 1, 1, 1 }).data());
-      }
-      back->SetSpecularPower(Number(p, "back-shininess", front->GetSpecularPower()));
-      back->SetAmbient(Number(p, "back-ambient", front->GetAmbient()));
-      twoSided->SetBackProperty(back);
+      oit->SetWeightFunction(static_cast<int>(NumberOf(pass, "weight", 7)));
+      oit->SetNumberOfPeels(static_cast<int>(NumberOf(pass, "peels", 16)));
+      oit->SetTranslucentPass(built.TranslucentGeometry);
+      translucent = oit;
+      built.OIT = oit;
     }
-    return twoSided;
   }
-  if (p.Name == "toon")
+  if (!translucent)
   {
-    auto toon = vtkSmartPointer<vtkFXToonEffect>::New();
-    toon->SetDiffuseThreshold(Number(p, "threshold", 0.1));
-    toon->SetNumberOfBands(static_cast<int>(Number(p, "bands", 2)));
-    if (p.Has("lit"))
-    {
-      toon->SetLitColor(Vector(p, "lit", { 1, 1, 1 }).data());
-    }
-    toon->SetUnlitColor(Vector(p, "unlit", { 0.5, 0.5, 0.5 }).data());
-    if (const std::string* ramp = p.Find("ramp"))
-    {
-      const std::vector<double> c = ParseNumbers(*ramp, "ramp", -3, 0.0, 1.0);
-      for (size_t i = 0; i + 2 < c.size(); i += 3)
-      {
-        toon->AddRampColor(c[i], c[i + 1], c[i + 2]);
-      }
-    }
-    toon->SetOutlineColor(Vector(p, "outline", { 0, 0, 0 }).data());
-    toon->SetLitOutlineThickness(Number(p, "lit-thickness", 0.1));
-    toon->SetUnlitOutlineThickness(Number(p, "unlit-thickness", 0.4));
-    if (const std::string* specular = p.Find("specular"))
-    {
-      toon->SetSpecularColor(ParseNumbers(*specular, "specular", 4, 0.0, 1.0).data());
-    }
-    toon->SetShininess(Number(p, "shininess", 10));
-    const std::string* method = p.Find("outline-method");
-    // "screen": the outline pass on the renderer draws them (RenderScene installs it)
-    toon->SetOutlineMethod(!method || *method == "normal" ? vtkFXToonEffect::NormalOutline
-        : *method == "hull"                               ? vtkFXToonEffect::HullOutline
-                                                          : vtkFXToonEffect::NoOutline);
-    toon->SetOutlineWidth(Number(p, "outline-width", 2));
-    const std::string* units = p.Find("outline-units");
-    toon->SetOutlineWidthInWorldUnits(units && *units == "world");
-    return toon;
+    auto oit = vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
+    oit->SetTranslucentPass(built.TranslucentGeometry);
+    translucent = oit;
   }
-  if (p.Name == "cutaway")
+  steps->SetTranslucentPass(translucent);
+  // Screen-space outlines around everything drawn: --pass outline, or the
+  // first toon effect with outline-method=screen (its colour and width).
+  vtkSmartPointer<vtkRenderPass> scene = built.Steps;
+  vtkSmartPointer<vtkFXOutlinePass> outline;
+  for (const NamedParameters& pass : passes)
   {
-    auto cutaway = vtkSmartPointer<vtkFXCutawayEffect>::New();
-    const std::string* space = p.Find("space");
-    const int where = space && *space == "world" ? vtkFXCutawayEffect::WorldSpace
-                                                : vtkFXCutawayEffect::ObjectSpace;
-    auto numbers = [&](const char* key, int group) {
-      const std::string* v = p.Find(key);
-      return v ? ParseNumbers(*v, key, -group, -1e30, 1e30) : std::vector<double>();
-    };
-    const std::vector<double> planes = numbers("plane", 4), spheres = numbers("sphere", 4),
-                              boxes = numbers("box", 6);
-    for (size_t i = 0; i + 3 < planes.size(); i += 4)
+    if (pass.Name == "outline" && !outline)
     {
-      if (planes[i] == 0 && planes[i + 1] == 0 && planes[i + 2] == 0)
-      {
-        throw UsageError("--effect cutaway:plane: the normal must not be 0,0,0");
-      }
-      cutaway->AddPlane(planes[i], planes[i + 1], planes[i + 2], planes[i + 3], where);
+      built.OutlineFromPass = true;
+      outline = vtkSmartPointer<vtkFXOutlinePass>::New();
+      outline->SetWidth(NumberOf(pass, "width", 2));
+      outline->SetColor(VectorOf(pass, "color", { 0, 0, 0 }).data());
+      outline->SetOpacity(NumberOf(pass, "opacity", 1));
+      outline->SetDepthThreshold(NumberOf(pass, "depth-threshold", 0.02));
+      outline->SetCreaseAngle(NumberOf(pass, "crease-angle", 40));
     }
-    for (size_t i = 0; i + 3 < spheres.size(); i += 4)
-    {
-      if (spheres[i + 3] < 0)
-      {
-        throw UsageError("--effect cutaway:sphere: the radius must be 0 or more");
-      }
-      cutaway->AddSphere(spheres[i], spheres[i + 1], spheres[i + 2], spheres[i + 3], where);
-    }
-    for (size_t i = 0; i + 5 < boxes.size(); i += 6)
-    {
-      if (boxes[i] > boxes[i + 1] || boxes[i + 2] > boxes[i + 3] || boxes[i + 4] > boxes[i + 5])
-      {
-        throw UsageError("--effect cutaway:box: each minimum must not exceed its maximum");
-      }
-      cutaway->AddBox(boxes[i], boxes[i + 1], boxes[i + 2], boxes[i + 3], boxes[i + 4],
-        boxes[i + 5], where);
-    }
-    const std::string* combine = p.Find("combine");
-    cutaway->SetCombination(combine && *combine == "intersection"
-        ? vtkFXCutawayEffect::Intersection
-        : vtkFXCutawayEffect::Union);
-    cutaway->SetInvert(Number(p, "invert", 0) >= 0.5);
-    if (p.Has("back-color"))
-    {
-      auto back = vtkSmartPointer<vtkProperty>::New();
-      back->DeepCopy(front);
-      back->SetColor(Vector(p, "back-color", { 1, 1, 1 }).data());
-      cutaway->SetBackProperty(back);
-    }
-    if (const std::string* coloring = p.Find("back-coloring"))
-    {
-      cutaway->SetBackColoring(*coloring == "scalars" ? vtkFXTwoSidedLightingEffect::ScalarColors
-          : *coloring == "tinted" ? vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial
-                                  : vtkFXTwoSidedLightingEffect::MaterialColors);
-    }
-    if (p.Has("cap"))
-    {
-      cutaway->CappingOn();
-      cutaway->SetCapColor(Vector(p, "cap", { 1, 1, 1 }).data());
-    }
-    cutaway->SetCapHatching(Number(p, "hatch", 0));
-    const std::string* culling = p.Find("culling");
-    cutaway->SetCulling(!culling || *culling == "none" ? vtkFXCutawayEffect::NoCulling
-        : *culling == "back"                           ? vtkFXCutawayEffect::BackCulling
-                                                       : vtkFXCutawayEffect::FrontCulling);
-    return cutaway;
   }
-  throw UsageError("--effect: unknown effect '" + p.Name + "'");
-}
+  for (const NamedParameters& effect : effects)
+  {
+    const std::string* method = effect.Find("outline-method");
+    if (effect.Name == "toon" && method && *method == "screen" && !outline)
+    {
+      outline = vtkSmartPointer<vtkFXOutlinePass>::New();
+      outline->SetWidth(NumberOf(effect, "outline-width", 2));
+      outline->SetColor(VectorOf(effect, "outline", { 0, 0, 0 }).data());
+    }
+  }
+  if (outline)
+  {
+    outline->SetDelegatePass(steps);
+    scene = outline;
+  }
+  built.Translucent = translucent;
+  built.Outline = outline;
+  if (built.Capture)
+  {
+    built.Capture->SetDelegatePass(scene);
+    built.Renderer->SetPass(built.Capture);
+  }
+  else
+  {
+    built.Renderer->SetPass(scene);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -556,7 +447,8 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
-      vtkSmartPointer<vtkFXEffect> made = MakeEffect(effect, property);
+      vtkSmartPointer<vtkFXEffect> made =
+        FindDescription("--effect", effect.Name).Make(effect, property);
       vtkFXEffectStack::For(actor)->AddEffect(made);
       built.Effects.back().push_back(made);
       built.EffectNames.back().push_back(effect.Name);
@@ -621,93 +513,17 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
 
   // The passes, built explicitly so that PNG and EXR come from one pipeline.
   built.Steps = vtkSmartPointer<vtkRenderStepsPass>::New();
-  vtkRenderStepsPass* steps = built.Steps;
-  vtkSmartPointer<vtkRenderPass> translucent;
-  for (const NamedParameters& pass : options.Passes)
-  {
-    if (pass.Name == "depth-peeling")
-    {
-      auto peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
-      peeling->SetTranslucentPass(steps->GetTranslucentPass());
-      peeling->SetMaximumNumberOfPeels(static_cast<int>(Number(pass, "peels", 4)));
-      peeling->SetOcclusionRatio(Number(pass, "occlusion", 0.0));
-      translucent = peeling;
-    }
-  }
-  for (const NamedParameters& pass : options.Passes)
-  {
-    if (pass.Name == "oit")
-    {
-      auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
-      const std::string* method = pass.Find("method");
-      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
-      {
-        if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
-        {
-          oit->SetMethod(m);
-        }
-      }
-      oit->SetWeightFunction(static_cast<int>(Number(pass, "weight", 7)));
-      oit->SetNumberOfPeels(static_cast<int>(Number(pass, "peels", 16)));
-      oit->SetTranslucentPass(steps->GetTranslucentPass());
-      translucent = oit;
-      built.OIT = oit;
-    }
-  }
-  if (!translucent)
-  {
-    auto oit = vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
-    oit->SetTranslucentPass(steps->GetTranslucentPass());
-    translucent = oit;
-  }
-  steps->SetTranslucentPass(translucent);
-  // Screen-space outlines around everything drawn: --pass outline, or the
-  // first toon effect with outline-method=screen (its colour and width).
-  vtkSmartPointer<vtkRenderPass> scene = steps;
-  vtkSmartPointer<vtkFXOutlinePass> outline;
-  for (const NamedParameters& pass : options.Passes)
-  {
-    if (pass.Name == "outline" && !outline)
-    {
-      built.OutlineFromPass = true;
-      outline = vtkSmartPointer<vtkFXOutlinePass>::New();
-      outline->SetWidth(Number(pass, "width", 2));
-      outline->SetColor(Vector(pass, "color", { 0, 0, 0 }).data());
-      outline->SetOpacity(Number(pass, "opacity", 1));
-      outline->SetDepthThreshold(Number(pass, "depth-threshold", 0.02));
-      outline->SetCreaseAngle(Number(pass, "crease-angle", 40));
-    }
-  }
-  for (const ActorOptions& a : options.Actors)
-  {
-    for (const NamedParameters& effect : a.Effects)
-    {
-      const std::string* method = effect.Find("outline-method");
-      if (effect.Name == "toon" && method && *method == "screen" && !outline)
-      {
-        outline = vtkSmartPointer<vtkFXOutlinePass>::New();
-        outline->SetWidth(Number(effect, "outline-width", 2));
-        outline->SetColor(Vector(effect, "outline", { 0, 0, 0 }).data());
-      }
-    }
-  }
-  if (outline)
-  {
-    outline->SetDelegatePass(steps);
-    scene = outline;
-  }
-  built.Translucent = translucent;
-  built.Outline = outline;
+  built.TranslucentGeometry = built.Steps->GetTranslucentPass();
   if (!options.OutputFloat.empty())
   {
     built.Capture = vtkSmartPointer<vtkFXFloatCapturePass>::New();
-    built.Capture->SetDelegatePass(scene);
-    renderer->SetPass(built.Capture);
   }
-  else
+  std::vector<NamedParameters> effects;
+  for (const ActorOptions& a : options.Actors)
   {
-    renderer->SetPass(scene);
+    effects.insert(effects.end(), a.Effects.begin(), a.Effects.end());
   }
+  InstallPasses(built, options.Passes, effects);
   return built;
 }
 

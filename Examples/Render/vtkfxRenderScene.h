@@ -40,6 +40,7 @@ struct Scene
   std::vector<std::vector<vtkSmartPointer<vtkFXEffect>>> Effects;
   std::vector<std::vector<std::string>> EffectNames;
   vtkSmartPointer<vtkRenderStepsPass> Steps;
+  vtkSmartPointer<vtkRenderPass> TranslucentGeometry; ///< VTK's translucent step, inside any OIT
   vtkSmartPointer<vtkRenderPass> Translucent;      ///< VTK's default, peeling, or vtkfx's OIT
   vtkSmartPointer<vtkFXOrderIndependentPass> OIT;   ///< --pass oit, else null
   vtkSmartPointer<vtkFXOutlinePass> Outline;        ///< --pass outline or toon screen outlines
@@ -51,6 +52,12 @@ struct Scene
 /// bad input; VTK's messages while reading go to `log` (as the first line of
 /// the UsageError when a reader fails).
 Scene BuildScene(const RenderOptions& options, std::ostream& log);
+
+/// (Re)builds the renderer's passes from --pass options (and the toon
+/// effects' screen outlines among `effects`) on top of the scene's render
+/// steps and under its float capture, as BuildScene does.
+void InstallPasses(Scene& scene, const std::vector<NamedParameters>& passes,
+  const std::vector<NamedParameters>& effects);
 
 /// Renders into `window` and writes the outputs; in interactive mode runs
 /// the window's event loop first (vtkfxRenderInteractive.cxx). Returns the

@@ -112,7 +112,14 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:cap=1,0" }),
     "--effect cutaway:cap: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:invert=2" }),
-    "--effect cutaway:invert: 2 is out of range [0, 1]");
+    "--effect cutaway:invert: '2' (valid: 0, 1)");
+  // a flag is 0 or 1, not a number rounded to one
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:invert=0.3" }),
+    "--effect cutaway:invert: '0.3' (valid: 0, 1)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:bands=2.7" }),
+    "--effect toon:bands: '2.7' is not an integer");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "oit:weight=3" }),
+    "--pass oit:weight: '3' (valid: 0, 7, 8, 9, 10)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:culling=both" }),
     "--effect cutaway:culling: 'both' (valid: none, back, front)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:specular=1,1,1" }),
