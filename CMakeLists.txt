@@ -12,6 +12,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}") # installed tools 
 option(VTKFX_BUILD_TESTING "Build the tests" ON)
 option(VTKFX_BUILD_EXAMPLES "Build the example pipelines (vtkfx-render is always built)" ON)
 option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(VTKFX_BUILD_VIEWER "Build vtkfx-viewer, the Qt viewer (needs Qt 5 and VTK's GUISupportQt)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 # VTK modules beyond the module's own, for the examples, tests and benchmarks.
@@ -27,6 +28,12 @@ if(NOT TARGET vtkfx::OSMesa)
 endif()
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
 include(vtkfxOpenImageIO) # vtkfx::OpenImageIO for image comparison and vtkfx-render
+if(VTKFX_BUILD_VIEWER)
+  # Here, not in Examples/Viewer: VTK::GUISupportQt links Qt5::OpenGL, and
+  # imported targets are seen only below the folder that found them.
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
+  find_package(VTK REQUIRED COMPONENTS GUISupportQt)
+endif()
 
 # Two modules: vtkfx::Effects (every effect and pass, for any OpenGL window) and
 # vtkfx::Headless (the OSMesa window; only programs that link it get its GL

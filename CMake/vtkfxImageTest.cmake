@@ -3,6 +3,7 @@ vtkfx_add_image_test: one baseline-image test in one line.
 
   vtkfx_add_image_test(<name>
     COMMAND <program> [<arg>...]     # renders; "--output <png>" is appended
+    [OUTPUT_OPTION <option>]         # the option that names the picture, instead of --output
     BASELINE_DIR <dir>               # holds <name>.png
     | BASELINE <file>                # or the baseline itself (one picture, several tests)
     [PIXEL_TOLERANCE <levels>]       # default 2: a channel off by more is a bad pixel
@@ -21,7 +22,10 @@ set(_vtkfx_image_test_script "${CMAKE_CURRENT_LIST_DIR}/vtkfxRunImageTest.cmake"
 
 function(vtkfx_add_image_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg ""
-    "BASELINE_DIR;BASELINE;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
+    "BASELINE_DIR;BASELINE;OUTPUT_OPTION;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
+  if(NOT arg_OUTPUT_OPTION)
+    set(arg_OUTPUT_OPTION --output)
+  endif()
   if(NOT arg_BASELINE AND arg_BASELINE_DIR)
     set(arg_BASELINE "${arg_BASELINE_DIR}/${name}.png")
   endif()
@@ -51,6 +55,7 @@ function(vtkfx_add_image_test name)
   add_test(NAME image.${name}
     COMMAND ${CMAKE_COMMAND}
       "-DCOMMAND=${command}"
+      "-DOUTPUT_OPTION=${arg_OUTPUT_OPTION}"
       "-DRENDERED=${out}/${name}.png"
       "-DDIFF=${out}/${name}.diff.png"
       "-DBASELINE=${arg_BASELINE}"

@@ -54,3 +54,8 @@ foreach(example IN LISTS vtkfx_examples)
   target_compile_definitions(${example} PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
   set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach()
+
+# The Qt viewer (Debian: libvtk9-qt-dev, qtbase5-dev).
+if(VTKFX_BUILD_VIEWER)
+  add_subdirectory(Viewer)
+endif()

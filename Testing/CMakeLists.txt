@@ -44,13 +44,16 @@ add_executable(vtkfx-unit-tests ${vtkfx_window_tests}
   Unit/TestOffscreenRenderWindow.cxx
   Unit/TestRenderOptions.cxx)
 target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})
-add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests})
+add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests}
+  Unit/TestInteractive.cxx) # the interactive window needs an X display
 target_compile_definitions(vtkfx-unit-tests-x PRIVATE VTKFX_TEST_WINDOW_X)
-target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI)
+target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI
+  VTK::InteractionStyle VTK::RenderingFreeType)
 foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
   target_compile_definitions(${target} PRIVATE
     VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
-  vtk_module_autoinit(TARGETS ${target} MODULES VTK::RenderingOpenGL2 VTK::RenderingUI)
+  vtk_module_autoinit(TARGETS ${target} MODULES VTK::InteractionStyle VTK::RenderingFreeType
+    VTK::RenderingOpenGL2 VTK::RenderingUI)
 endforeach()
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT 300)
@@ -58,7 +61,7 @@ gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TES
 # CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS "unit;x" TIMEOUT 300 FIXTURES_REQUIRED xvfb)
+  PROPERTIES LABELS x TIMEOUT 300 FIXTURES_REQUIRED xvfb) # one label: the list would split
 
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
@@ -89,6 +92,26 @@ function(vtkfx_example_test name example)
     COMMAND "$<TARGET_FILE:${example}>" ${ARGN})
 endfunction()
 include(Image/ImageTests.cmake)
+
+# ---- vtkfx-viewer (Qt): its controls change the pixels as the model says,
+# and a screenshot (panel included) per effect and pass panel -------------
+if(TARGET vtkfx-viewer)
+  add_executable(vtkfx-viewer-tests Viewer/TestViewer.cxx)
+  target_link_libraries(vtkfx-viewer-tests PRIVATE vtkfxViewer Qt5::Test)
+  vtk_module_autoinit(TARGETS vtkfx-viewer-tests MODULES VTK::GUISupportQt VTK::InteractionStyle
+    VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
+  add_test(NAME viewer.controls_change_the_pixels_as_the_model_says
+    COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-viewer-tests>")
+  set_tests_properties(viewer.controls_change_the_pixels_as_the_model_says PROPERTIES
+    FIXTURES_REQUIRED xvfb LABELS "viewer;x" TIMEOUT 300)
+  # vtkfx_viewer_test(<name> <vtkfx-viewer args>...): the whole window after the first frame
+  function(vtkfx_viewer_test name)
+    vtkfx_add_image_test(viewer_${name} BASELINE_DIR "${vtkfx_baselines}" OUTPUT_OPTION --screenshot
+      COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-viewer>" ${ARGN})
+    set_tests_properties(image.viewer_${name} PROPERTIES FIXTURES_REQUIRED xvfb LABELS "image;viewer;x")
+  endfunction()
+  include(Viewer/ViewerTests.cmake)
+endif()
 
 # ---- vtkfx-render's exit status on bad input ----------------------------
 include(Image/CommandTests.cmake)

@@ -9,6 +9,7 @@
 #include "vtkFXToonEffect.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -239,9 +240,17 @@ std::string InteractiveKeys(const Scene& scene)
 }
 
 //------------------------------------------------------------------------------
-void RunInteractive(Scene& scene, vtkRenderWindow* window, std::ostream& log)
+struct InteractiveSession::Internals
 {
-  InteractiveState state;
+  InteractiveState State;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<InteractiveStyle> Style;
+};
+
+InteractiveSession::InteractiveSession(Scene& scene, vtkRenderWindow* window, std::ostream& log)
+  : I(new Internals)
+{
+  InteractiveState& state = this->I->State;
   state.Built = &scene;
   state.Window = window;
   state.Log = &log;
@@ -273,18 +282,47 @@ void RunInteractive(Scene& scene, vtkRenderWindow* window, std::ostream& log)
   scene.Renderer->AddViewProp(state.Keys);
   scene.Renderer->AddViewProp(state.Status);
 
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<InteractiveStyle> style;
-  style->State = &state;
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(window);
+  this->I->Style->State = &state;
+  this->I->Interactor->SetInteractorStyle(this->I->Style);
+  this->I->Interactor->SetRenderWindow(window);
   window->SetWindowName("vtkfx-render");
-  interactor->Initialize();
-  window->Render();
-  interactor->Start();
+  this->I->Interactor->Initialize();
+}
 
+InteractiveSession::~InteractiveSession()
+{
   // The outputs show the scene, not the overlay.
-  scene.Renderer->RemoveViewProp(state.Keys);
-  scene.Renderer->RemoveViewProp(state.Status);
+  this->I->State.Built->Renderer->RemoveViewProp(this->I->State.Keys);
+  this->I->State.Built->Renderer->RemoveViewProp(this->I->State.Status);
+}
+
+void InteractiveSession::Press(char key)
+{
+  this->I->Interactor->SetKeyEventInformation(0, 0, key, 1, nullptr);
+  this->I->Interactor->InvokeEvent(vtkCommand::KeyPressEvent, nullptr);
+  this->I->Interactor->InvokeEvent(vtkCommand::CharEvent, nullptr);
+}
+
+void InteractiveSession::Run()
+{
+  this->I->State.Window->Render();
+  this->I->Interactor->Start();
+}
+
+std::string InteractiveSession::GetStatus() const
+{
+  return this->I->State.Status->GetInput() ? this->I->State.Status->GetInput() : "";
+}
+
+bool InteractiveSession::GetKeysShown() const
+{
+  return this->I->State.Keys->GetVisibility() != 0;
+}
+
+//------------------------------------------------------------------------------
+void RunInteractive(Scene& scene, vtkRenderWindow* window, std::ostream& log)
+{
+  InteractiveSession session(scene, window, log);
+  session.Run();
 }
 }

@@ -310,7 +310,7 @@ std::vector<double> ParseNumbers(
 }
 
 //------------------------------------------------------------------------------
-RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool needOutput)
 {
   RenderOptions options;
   auto lastActor = [&](const std::string& option) -> ActorOptions& {
@@ -490,7 +490,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args)
   {
     throw UsageError("--interactive draws in VTK's X window: --window headless contradicts it");
   }
-  if (options.Output.empty() && options.OutputFloat.empty() && !options.Interactive)
+  if (options.Output.empty() && options.OutputFloat.empty() && !options.Interactive && needOutput)
   {
     throw UsageError("no output: give --output FILE.png and/or --output-float FILE.exr");
   }

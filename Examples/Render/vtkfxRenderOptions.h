@@ -90,8 +90,9 @@ struct RenderOptions
   bool Help = false;
 };
 
-/// Parses argv (without the program name). Throws UsageError.
-RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
+/// Parses argv (without the program name). Throws UsageError. Without
+/// `needOutput` (the viewer) no --output is required.
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool needOutput = true);
 
 /// The usage text of vtkfx-render.
 std::string RenderUsage();

@@ -297,6 +297,12 @@ std::string ListEffects()
 }
 
 //------------------------------------------------------------------------------
+Scene::Scene() = default;
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+//------------------------------------------------------------------------------
 void InstallPasses(
   Scene& built, const std::vector<NamedParameters>& passes, const std::vector<NamedParameters>& effects)
 {

@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h> // Scene members
 
 #include <iosfwd> // std::ostream
+#include <memory> // InteractiveSession
 #include <vector> // Scene members
 
 class vtkActor;
@@ -34,6 +35,12 @@ void MakeSource(const NamedParameters& source, vtkPolyData* output);
 /// and the passes, so that an interactive window can switch them.
 struct Scene
 {
+  // out of line: the members' classes are only declared here
+  Scene();
+  ~Scene();
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+
   vtkSmartPointer<vtkRenderer> Renderer;
   std::vector<vtkSmartPointer<vtkActor>> Actors;
   /// Per actor, its effects in composition order (the names as given).
@@ -69,6 +76,28 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
 /// cycle the OIT method and the outline technique, reset the camera, and an
 /// overlay with the key list (h). Returns when the window closes.
 void RunInteractive(Scene& scene, vtkRenderWindow* window, std::ostream& log);
+
+/// The interactive window on a scene: the overlay, the trackball style and
+/// its keys, set up on construction; Press does what a key press does (the
+/// same event path), Run starts the event loop until the window closes.
+class InteractiveSession
+{
+public:
+  InteractiveSession(Scene& scene, vtkRenderWindow* window, std::ostream& log);
+  ~InteractiveSession();
+  InteractiveSession(const InteractiveSession&) = delete;
+  void operator=(const InteractiveSession&) = delete;
+  void Press(char key);
+  void Run();
+  /// The status line: what the last key did.
+  std::string GetStatus() const;
+  /// Whether the key list overlay shows.
+  bool GetKeysShown() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> I;
+};
 
 /// The keys RunInteractive answers, one line each (its overlay and --help).
 std::string InteractiveKeys(const Scene& scene);

@@ -45,6 +45,10 @@ case "$action" in
       unset DISPLAY
     fi
     export XAUTHORITY=/dev/null # the server runs without access control files
+    # Qt wants a private runtime folder
+    XDG_RUNTIME_DIR="${state}.runtime"
+    mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+    export XDG_RUNTIME_DIR
     exec "$@"
     ;;
   *)

@@ -1,0 +1,11 @@
+# vtkfx-viewer screenshots, one a panel: the view and the open panel with its
+# controls set from the command line. Values are checked in TestViewer.cxx.
+set(d "${PROJECT_SOURCE_DIR}/Data")
+set(v --size 300,300)
+vtkfx_viewer_test(silhouette ${v} --input ${d}/jellyfish.vtp --color 0.55,0.75,1 --opacity 0.15 --lighting off --effect silhouette:exponent=2 --camera-position 0,-4,1.2 --focal-point 0,0,-0.5 --view-up 0,0,1 --background 0.02,0.05,0.15 --panel silhouette)
+vtkfx_viewer_test(two_sided ${v} --source mobius:resolution=128 --color 0.2,0.5,0.95 --camera-position 1,-5.6,-2.6 --focal-point 0,0,0 --view-up 0,0,1 --effect two-sided:back-diffuse=1,0.55,0.15 --panel two-sided)
+vtkfx_viewer_test(toon ${v} --input ${d}/trefoil_tube.vtp --color 0.9,0.55,0.2 --effect toon:unlit=0.35,0.2,0.15,outline-method=hull,outline-width=3 --background 1,1,0.95 --panel toon)
+vtkfx_viewer_test(cutaway ${v} --source sphere:resolution=96 --color 0.3,0.6,1 --effect cutaway:plane=0,1,0,0.1,cap=1,0.8,0.3,hatch=8 --camera-position 1,2,3 --focal-point 0,0,0 --panel cutaway)
+vtkfx_viewer_test(oit ${v} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.3 --pass oit:method=weighted,weight=8 --background 0.1,0.1,0.12 --panel oit)
+vtkfx_viewer_test(outline ${v} --input ${d}/cad_part.vtp --color 0.8,0.8,0.8 --lighting off --camera-position 3,4,6 --focal-point 0,0,0 --pass outline:width=2,color=0.1,0.1,0.4 --background 1,1,1 --panel outline)
+vtkfx_viewer_test(depth_peeling ${v} --source torus --color 1,0.3,0.2 --opacity 0.5 --source sphere:radius=0.9,resolution=48 --color 0.2,0.5,1 --opacity 0.5 --camera-position 0,-4,5 --focal-point 0,0,0 --pass depth-peeling:peels=16 --panel depth-peeling)
