@@ -13,6 +13,7 @@ option(VTKFX_BUILD_TESTING "Build the tests" ON)
 option(VTKFX_BUILD_EXAMPLES "Build the example pipelines (vtkfx-render is always built)" ON)
 option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VTKFX_BUILD_VIEWER "Build vtkfx-viewer, the Qt viewer (needs Qt 5 and VTK's GUISupportQt)" ON)
+option(VTKFX_BUILD_PYTHON "Build the Python package vtkfx (needs python3-dev and python3-vtk9)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 # VTK modules beyond the module's own, for the examples, tests and benchmarks.
@@ -28,6 +29,12 @@ if(NOT TARGET vtkfx::OSMesa)
 endif()
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
 include(vtkfxOpenImageIO) # vtkfx::OpenImageIO for image comparison and vtkfx-render
+if(VTKFX_BUILD_PYTHON)
+  # Debian's /usr/bin/python3, whatever python3 comes first on PATH
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python vtkfx is built for")
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python)
+endif()
 if(VTKFX_BUILD_VIEWER)
   # Here, not in Examples/Viewer: VTK::GUISupportQt links Qt5::OpenGL, and
   # imported targets are seen only below the folder that found them.
@@ -54,7 +61,8 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkfx"
   CMAKE_DESTINATION  "${vtkfx_cmake_destination}"
   VERSION            "${PROJECT_VERSION}"
-  SOVERSION          "0")
+  SOVERSION          "0"
+  ENABLE_WRAPPING    ${VTKFX_BUILD_PYTHON}) # the hierarchy files Python's wrappers read
 
 # The package: usable from the build tree and from an install.
 include(CMakePackageConfigHelpers)
@@ -85,6 +93,9 @@ endif()
 add_subdirectory(Testing/Support) # image comparison library and vtkfx-compare
 add_subdirectory(Data)            # the datasets' generator
 add_subdirectory(Examples)        # vtkfx-render always, the example pipelines if asked
+if(VTKFX_BUILD_PYTHON)
+  add_subdirectory(Wrapping/Python) # the vtkfx package and vtkfx-python
+endif()
 if(VTKFX_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Bench) # before Testing, whose bench test needs the target
 endif()

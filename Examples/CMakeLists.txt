@@ -14,6 +14,7 @@ add_library(vtkfxRenderCommand STATIC
   Render/vtkfxRenderOptions.cxx
   Render/vtkfxRenderScene.cxx)
 target_include_directories(vtkfxRenderCommand PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Render")
+set_target_properties(vtkfxRenderCommand PROPERTIES POSITION_INDEPENDENT_CODE ON) # into vtkfx._command
 target_link_libraries(vtkfxRenderCommand
   PUBLIC vtkfx::Effects VTK::RenderingCore
   PRIVATE ${vtkfx_example_vtk_modules} VTK::InteractionStyle VTK::RenderingFreeType

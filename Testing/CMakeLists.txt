@@ -113,6 +113,11 @@ if(TARGET vtkfx-viewer)
   include(Viewer/ViewerTests.cmake)
 endif()
 
+# ---- Python (Wrapping/Python): /usr/bin/python3 with the built package ----
+if(VTKFX_BUILD_PYTHON)
+  include(Python/PythonTests.cmake)
+endif()
+
 # ---- vtkfx-render's exit status on bad input ----------------------------
 include(Image/CommandTests.cmake)
 

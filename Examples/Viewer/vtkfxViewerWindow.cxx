@@ -63,6 +63,15 @@ void SetGiven(NamedParameters& given, const std::string& key, const std::string&
   given.Parameters.emplace_back(key, value);
 }
 
+// Back to the default: the parameter is no longer given.
+void Unset(NamedParameters& given, const std::string& key)
+{
+  auto& list = given.Parameters;
+  list.erase(std::remove_if(list.begin(), list.end(),
+               [&key](const std::pair<std::string, std::string>& kv) { return kv.first == key; }),
+    list.end());
+}
+
 // A colour button shows its colour as its background.
 void Paint(QPushButton* button, const std::array<double, 3>& rgb, bool isDefault)
 {
@@ -348,10 +357,7 @@ QWidget* ViewerWindow::BuildControl(
         const std::string value = text->text().toStdString();
         if (value.empty())
         {
-          auto& list = state.Given.Parameters;
-          list.erase(std::remove_if(list.begin(), list.end(),
-                       [&key](const auto& kv) { return kv.first == key; }),
-            list.end());
+          Unset(state.Given, key);
           this->Changed();
           return;
         }
@@ -421,10 +427,7 @@ QWidget* ViewerWindow::BuildControl(
       slider->setValue(toSlider(v));
       if (wordDefault && v <= unset)
       {
-        auto& list = state.Given.Parameters;
-        list.erase(std::remove_if(list.begin(), list.end(),
-                     [&key](const auto& kv) { return kv.first == key; }),
-          list.end());
+        Unset(state.Given, key);
         this->Changed();
         return;
       }

@@ -1,5 +1,7 @@
 #include "vtkFXEffectStack.h"
 
+#include "vtkCollection.h" // GetEnabledEffects
+
 #include "vtkActor.h"                 // the actor given to the effects
 #include "vtkFXCommonFunctions.h"     // GLSL: vtkfxSafeNormalize
 #include "vtkFXEffect.h"              // the effects
@@ -190,6 +192,7 @@ vtkFXEffectStack* vtkFXEffectStack::For(vtkActor* actor)
     info = keys;
   }
   vtkNew<vtkFXEffectStack> stack;
+  stack->Owner = actor;
   info->Append(vtkOpenGLRenderPass::RenderPasses(), stack);
   actor->Modified();
   return stack;
@@ -629,16 +632,30 @@ bool vtkFXEffectStack::SetShaderParameters(vtkShaderProgram* program, vtkAbstrac
 {
   if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
   {
-    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop, nullptr);
+    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop, nullptr, this->Owner);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
 void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
-  vtkShaderProgram* program, vtkProp* prop, vtkRenderer* renderer)
+  vtkShaderProgram* program, vtkProp* prop, vtkRenderer* renderer, vtkProp* owner)
 {
-  auto* actor = vtkActor::SafeDownCast(prop);
+  // A prop in no renderer is drawn on behalf of the stack's owner (a
+  // vtkFollower's device actor, which has no mapper of its own either): the
+  // effects then see the owner, with its mapper, input and renderers.
+  auto inRenderer = [](vtkProp* p) {
+    for (int c = 0; p && c < p->GetNumberOfConsumers(); ++c)
+    {
+      if (vtkRenderer::SafeDownCast(p->GetConsumer(c)))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  vtkProp* holder = !inRenderer(prop) && inRenderer(owner) ? owner : prop;
+  auto* actor = vtkActor::SafeDownCast(holder);
   for (size_t i = 0; i < effects.size(); ++i)
   {
     effects[i]->SetUniforms(program, Prefix(i), actor);
@@ -648,12 +665,12 @@ void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
   // props it holds (vtkViewport::AddViewProp). A prop in several renderers:
   // one of the window whose context is current, whose viewport is GL's now
   // (by size alone inside a framebuffer pass, which draws at its own origin).
-  if (!renderer && prop)
+  if (!renderer && holder)
   {
     std::vector<vtkRenderer*> renderers, all;
-    for (int c = 0; c < prop->GetNumberOfConsumers(); ++c)
+    for (int c = 0; c < holder->GetNumberOfConsumers(); ++c)
     {
-      if (auto* r = vtkRenderer::SafeDownCast(prop->GetConsumer(c)))
+      if (auto* r = vtkRenderer::SafeDownCast(holder->GetConsumer(c)))
       {
         all.push_back(r);
         if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
@@ -710,4 +727,14 @@ void vtkFXEffectStack::PrintSelf(ostream& os, vtkIndent indent)
        << (effect->GetEnabled() ? "" : " (off)") << "\n";
   }
   os << indent << "NumberOfFailedConfigurations: " << this->Failed.size() << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::GetEnabledEffects(vtkCollection* effects) const
+{
+  effects->RemoveAllItems();
+  for (vtkFXEffect* effect : this->EnabledEffects())
+  {
+    effects->AddItem(effect);
+  }
 }

@@ -45,6 +45,7 @@
 #define vtkFXEffectStack_h
 
 #include "vtkOpenGLRenderPass.h"
+#include "vtkWeakPointer.h"      // the actor the stack was made for
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <set>    // the configurations already compiled
@@ -52,6 +53,7 @@
 #include <vector> // the effects
 
 class vtkActor;
+class vtkCollection;
 class vtkFXEffect;
 class vtkProp;
 class vtkRenderer;
@@ -88,6 +90,8 @@ public:
   vtkFXEffect* GetEffect(int index) const;
   /// The effects that are on, in order: those that contribute code.
   std::vector<vtkFXEffect*> EnabledEffects() const;
+  /// EnabledEffects in a collection (the form Python reaches).
+  void GetEnabledEffects(vtkCollection* effects) const;
   ///@}
 
   /**
@@ -124,7 +128,7 @@ private:
   void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
     std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
   static void SetUniforms(const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program,
-    vtkProp* prop, vtkRenderer* renderer);
+    vtkProp* prop, vtkRenderer* renderer, vtkProp* owner = nullptr);
   void ListModified();
   bool TestCompile(const std::string& vs, const std::string& gs, const std::string& fs,
     std::string& stage, std::string& log) const;
@@ -133,6 +137,10 @@ private:
   vtkTimeStamp ListTime;             // the list or the order changed
   std::set<size_t> Compiled;         // hashes of merged sources that compiled
   std::set<size_t> Failed;           // ... and of those that did not
+  // The actor For() made this stack for. VTK may draw it through another
+  // actor: vtkFollower (vedo's Mesh is one) renders a device actor that
+  // carries the follower's keys but is in no renderer.
+  vtkWeakPointer<vtkProp> Owner;
 };
 
 #endif

@@ -1,5 +1,7 @@
 #include "vtkFXFloatCapturePass.h"
 
+#include "vtkFloatArray.h" // the arrays Python reads
+
 #include "vtkObjectFactory.h"   // for vtkStandardNewMacro
 #include "vtkTextureObject.h"   // the colour and depth textures
 #include "vtk_glew.h"           // glGetTexImage
@@ -91,4 +93,20 @@ void vtkFXFloatCapturePass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CaptureDepth: " << (this->CaptureDepth ? "On" : "Off") << "\n";
   os << indent << "CaptureSize: " << this->Width << "x" << this->Height << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXFloatCapturePass::GetRGBAArray(vtkFloatArray* rgba) const
+{
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(this->RGBA.size() / 4));
+  std::copy(this->RGBA.begin(), this->RGBA.end(), rgba->GetPointer(0));
+}
+
+//------------------------------------------------------------------------------
+void vtkFXFloatCapturePass::GetDepthArray(vtkFloatArray* depth) const
+{
+  depth->SetNumberOfComponents(1);
+  depth->SetNumberOfTuples(static_cast<vtkIdType>(this->Depth.size()));
+  std::copy(this->Depth.begin(), this->Depth.end(), depth->GetPointer(0));
 }

@@ -32,6 +32,8 @@
 
 #include <vector> // the captured values
 
+class vtkFloatArray;
+
 class VTKFXEFFECTS_EXPORT vtkFXFloatCapturePass : public vtkFramebufferPass
 {
 public:
@@ -82,6 +84,11 @@ public:
    */
   const std::vector<float>& GetRGBA() const { return this->RGBA; }
   const std::vector<float>& GetDepthValues() const { return this->Depth; }
+
+  /// The same values in VTK arrays (4 and 1 components, rows bottom to top),
+  /// the form Python and numpy reach (vtkmodules.util.numpy_support).
+  void GetRGBAArray(vtkFloatArray* rgba) const;
+  void GetDepthArray(vtkFloatArray* depth) const;
 
 protected:
   vtkFXFloatCapturePass();

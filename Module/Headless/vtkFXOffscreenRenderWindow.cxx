@@ -190,6 +190,13 @@ void vtkFXOffscreenRenderWindow::Initialize()
   this->SetFrontRightBuffer(GL_FRONT_LEFT);
   this->SetBackLeftBuffer(GL_FRONT_LEFT);
   this->SetBackRightBuffer(GL_FRONT_LEFT);
+  // GL first: VTK 9.1's OpenGLInit goes on to set GL state even when GLEW
+  // failed, through null function pointers.
+  this->OpenGLInitContext();
+  if (this->GLFailed || !this->Initialized)
+  {
+    return;
+  }
   this->OpenGLInit();
   this->Mapped = 1;
 }

@@ -106,9 +106,10 @@ public:
    * Readback. Without a working context (GetGLFailed) these fill zeros and
    * return 0 rather than call into GL, which would crash.
    */
-  unsigned char* GetPixelData(int x, int y, int x2, int y2, int front, int right) override;
+  // (the defaults as vtkRenderWindow's: Python's wrappers read this class's)
+  unsigned char* GetPixelData(int x, int y, int x2, int y2, int front, int right = 0) override;
   int GetPixelData(int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data,
-    int right) override;
+    int right = 0) override;
   float* GetRGBAPixelData(int x, int y, int x2, int y2, int front, int right = 0) override;
   int GetRGBAPixelData(int x, int y, int x2, int y2, int front, vtkFloatArray* data,
     int right = 0) override;

@@ -40,3 +40,16 @@ foreach(program downstream_headless downstream_headless_vtk_first downstream_ons
     message(FATAL_ERROR "${program} rendered a wrong picture or failed (${rc}):\n${out}")
   endif()
 endforeach()
+
+# The installed Python package and launcher: relocated (RPATH) and found
+# under the prefix, headless whatever the import order.
+if(MODE STREQUAL "install" AND EXISTS "${WORK}/prefix/bin/vtkfx-python")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=PYTHONPATH
+      "${WORK}/prefix/bin/vtkfx-python" -c
+      "import vtkmodules.vtkRenderingOpenGL2, vtkfx; w = vtkfx.headless_window(8, 8); w.Render(); print(vtkfx.__file__, w.GetGLFailed())"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "installed vtkfx-python: ${out}${err}")
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "^${WORK}/prefix/lib/python3[.0-9]*/dist-packages/vtkfx/__init__.py False")
+    message(FATAL_ERROR "the installed Python package does not import and render from ${WORK}/prefix")
+  endif()
+endif()

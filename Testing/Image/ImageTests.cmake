@@ -28,7 +28,7 @@ vtkfx_example_test(example_float_readback FloatReadback)
 add_test(NAME data.matches_generators COMMAND vtkfx-make-data --check ${d})
 set_tests_properties(data.matches_generators PROPERTIES LABELS "data")
 
-# Silhouette enhancement (Module/vtkFXSilhouetteEffect.h), both modes, lit and unlit,
+# Silhouette enhancement (Module/Effects/vtkFXSilhouetteEffect.h), both modes, lit and unlit,
 # with VTK's default translucency and with depth peeling.
 vtkfx_render_test(silhouette_fragment --size ${s} --input ${d}/jellyfish.vtp --color 0.55,0.75,1 --opacity 0.15 --lighting off --effect silhouette --camera-position 0,-4,1.2 --focal-point 0,0,-0.5 --view-up 0,0,1 --background 0.02,0.05,0.15)
 vtkfx_render_test(silhouette_vertex --size ${s} --source sphere:resolution=10 --color 1,0.6,0.2 --opacity 0.2 --lighting off --effect silhouette:mode=vertex --culling back --background 0.05,0.05,0.1)
@@ -36,7 +36,7 @@ vtkfx_render_test(silhouette_lit_depth_peeling --size ${s} --input ${d}/trefoil_
 vtkfx_example_test(example_silhouette_jellyfish SilhouetteJellyfish --data ${d})
 vtkfx_render_test(silhouette_exponents --size 384,160 --source sphere:resolution=64,center=-1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=0.25 --culling back --source sphere:resolution=64 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=1 --culling back --source sphere:resolution=64,center=1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=4 --culling back --background 0.05,0.05,0.1)
 
-# Order-independent translucency (Module/vtkFXOrderIndependentPass.h), one test a method,
+# Order-independent translucency (Module/Effects/vtkFXOrderIndependentPass.h), one test a method,
 # on the nested isosurfaces with an opaque sphere inside.
 set(oit_scene --size ${s} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.3 --source sphere:radius=0.1,center=0.3,0.15,0.05 --color 1,0.8,0.2 --background 0.1,0.1,0.12)
 foreach(method additive multiplicative book peeling)

@@ -1,0 +1,47 @@
+# The Python package from Debian's /usr/bin/python3: the effects and passes
+# against their models (headless and in VTK's X window), the import orders
+# with and without vtkfx-python, the Python examples against the C++
+# examples' baselines, and a vedo scene headless and on screen.
+set(py /usr/bin/python3)
+set(py_path "PYTHONPATH=${VTKFX_PYTHON_PACKAGE_DIR}:${CMAKE_CURRENT_LIST_DIR}:${PROJECT_SOURCE_DIR}/Examples/Python")
+set(launcher "${CMAKE_BINARY_DIR}/bin/vtkfx-python")
+# headless: no DISPLAY, whatever the caller has
+set(headless ${CMAKE_COMMAND} -E env --unset=DISPLAY "${py_path}")
+set(onscreen ${vtkfx_xvfb_run} ${CMAKE_COMMAND} -E env "${py_path}")
+
+add_test(NAME python.effects_and_passes_match_their_models
+  COMMAND ${headless} ${py} "${CMAKE_CURRENT_LIST_DIR}/test_effects.py")
+add_test(NAME python.x.effects_and_passes_match_their_models
+  COMMAND ${onscreen} VTKFX_TEST_WINDOW=x ${py} "${CMAKE_CURRENT_LIST_DIR}/test_effects.py")
+add_test(NAME python.import_orders_and_the_launcher
+  COMMAND ${onscreen} "VTKFX_PYTHON_LAUNCHER=${launcher}" ${py}
+    "${CMAKE_CURRENT_LIST_DIR}/test_import_order.py")
+set_tests_properties(python.effects_and_passes_match_their_models PROPERTIES LABELS "python")
+set_tests_properties(python.x.effects_and_passes_match_their_models
+  python.import_orders_and_the_launcher PROPERTIES LABELS "python;x" FIXTURES_REQUIRED xvfb)
+
+# The Python examples draw the C++ examples' pictures: the same baselines.
+set(examples "${PROJECT_SOURCE_DIR}/Examples/Python")
+foreach(pair IN ITEMS "HeadlessSphere|example_headless_sphere"
+                      "SilhouetteJellyfish|example_silhouette_jellyfish")
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 script)
+  list(GET pair 1 baseline)
+  vtkfx_add_image_test(python_${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
+    COMMAND ${headless} ${py} "${examples}/${script}.py")
+  vtkfx_add_image_test(python.x.${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
+    COMMAND ${onscreen} ${py} "${examples}/${script}.py" --window x)
+  set_tests_properties(image.python_${baseline} PROPERTIES LABELS "image;python")
+  set_tests_properties(image.python.x.${baseline} PROPERTIES LABELS "image;python;x"
+    FIXTURES_REQUIRED xvfb)
+endforeach()
+
+# vedo (Debian python3-vedo): headless through vtkfx-python (vedo imports VTK
+# before the script can import vtkfx), and in VTK's X window.
+vtkfx_add_image_test(vedo_toon BASELINE_DIR "${vtkfx_baselines}"
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${launcher} "${examples}/VedoToon.py"
+    --data "${PROJECT_SOURCE_DIR}/Data")
+vtkfx_add_image_test(x.vedo_toon BASELINE "${vtkfx_baselines}/vedo_toon.png"
+  COMMAND ${onscreen} ${py} "${examples}/VedoToon.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
+set_tests_properties(image.vedo_toon PROPERTIES LABELS "image;python")
+set_tests_properties(image.x.vedo_toon PROPERTIES LABELS "image;python;x" FIXTURES_REQUIRED xvfb)

@@ -1,0 +1,147 @@
+"""Each effect and pass from plain vtkmodules Python, through vtkfx's
+Pythonic layer, checked by float readback against its model at a few pixels.
+
+Run headless (VTKFX_TEST_WINDOW unset) or in VTK's X window (=x, on the
+suite's Xvfb). Models, with a sphere of radius 100 px centred in 200x200 and
+the pixel centre at distance d px from the middle, r = d / 100:
+- silhouette: opacity' = min(1, opacity / (V.N)^p), V.N = sqrt(1 - r^2);
+- toon: the lit colour where N.L >= threshold, black outline where V.N is
+  below the thickness; no highlight with specular alpha 0;
+- two-sided: a plane seen from behind shows its back material (lighting off);
+- cutaway: the cut half shows the background (back faces culled);
+- OIT: two planes, red behind blue, opacity 0.5 each over black: weighted
+  with w = 1 gives (sum c a / sum a)(1 - prod(1 - a)) = (0.375, 0, 0.375);
+  exact and depth peeling give blue over red = (0.25, 0, 0.5);
+- outline pass: a 2 px line centred on the outermost pixel of the silhouette:
+  that pixel in the outline colour, the next one out half covered.
+"""
+import math
+import unittest
+
+import vtkfx_test_scene as ts  # imports vtkfx first
+
+import vtkfx
+
+
+def centre_of(px):
+    return (px + 0.5 - 100) / 100.0
+
+
+class Effects(unittest.TestCase):
+    def test_silhouette_follows_its_formula(self):
+        a = ts.actor(ts.sphere(), opacity=0.2, lighting=False)
+        a.GetProperty().BackfaceCullingOn()
+        effect = vtkfx.add_effect(a, "silhouette", exponent=2)
+        self.assertEqual(effect.GetExponent(), 2)
+        r = ts.scene(a)
+        rgba = ts.render(r, ts.window(r))
+        for px in (100, 150, 180, 186):
+            vn = math.sqrt(1 - centre_of(px) ** 2)
+            model = min(1.0, 0.2 / vn ** 2)
+            self.assertAlmostEqual(rgba[100, px, 0], model, delta=0.01, msg="x=%d" % px)
+        self.assertEqual(vtkfx.effects(a), [effect])
+
+    def test_toon_bands_and_outline(self):
+        a = ts.actor(ts.sphere(), color=(1, 0, 0))
+        vtkfx.add_effect(a, "toon", lit=(1, 0, 0), unlit=(0.2, 0, 0), specular=(1, 1, 1, 0),
+                         threshold=0.5, lit_thickness=0.1, unlit_thickness=0.1)
+        r = ts.scene(a)
+        rgba = ts.render(r, ts.window(r))
+        # the headlight: N.L = V.N = sqrt(1 - r^2)
+        centre = rgba[100, 100, :3]
+        self.assertTrue(all(abs(c - m) < 1e-4 for c, m in zip(centre, (1, 0, 0))), centre)
+        band = rgba[100, 100 + 90, :3]  # r = 0.905: N.L = 0.43 < 0.5, V.N > 0.1: unlit band
+        self.assertTrue(all(abs(c - m) < 1e-4 for c, m in zip(band, (0.2, 0, 0))), band)
+        rim = rgba[100, 199, :3]  # r = 0.995: V.N = 0.1 - outline
+        self.assertTrue(all(c < 1e-4 for c in rim), rim)
+
+    def test_two_sided_back_material(self):
+        a = ts.actor(ts.plane(0.0), color=(0.3, 0.8, 0.5), lighting=False)
+        vtkfx.add_effect(a, "two-sided", back_diffuse=(0.8, 0.2, 0.3))
+        r = ts.scene(a)
+        r.GetActiveCamera().Azimuth(180)  # look at the back
+        r.ResetCameraClippingRange()
+        rgba = ts.render(r, ts.window(r))
+        for c, m in zip(rgba[100, 100, :3], (0.8, 0.2, 0.3)):
+            self.assertAlmostEqual(c, m, delta=1e-3)
+
+    def test_cutaway_discards_the_cut_half(self):
+        a = ts.actor(ts.sphere(), color=(0.2, 0.6, 1), lighting=False)
+        vtkfx.add_effect(a, "cutaway", plane=(1, 0, 0, 0), culling="back")
+        r = ts.scene(a)
+        rgba = ts.render(r, ts.window(r))
+        for c, m in zip(rgba[100, 50, :3], (0.2, 0.6, 1)):
+            self.assertAlmostEqual(c, m, delta=1e-5)
+        self.assertTrue(all(abs(c) < 1e-6 for c in rgba[100, 150, :3]), rgba[100, 150])
+
+    def test_a_follower_draws_its_effects_too(self):
+        # vtkFollower (vedo's Mesh is one) draws through a device actor that is
+        # in no renderer: the renderer-dependent uniforms must still be set.
+        from vtkmodules.vtkRenderingCore import vtkFollower
+
+        s = ts.sphere()
+        a = vtkFollower()
+        a.SetMapper(ts.actor(s).GetMapper())
+        a.GetProperty().SetColor(0.2, 0.6, 1)
+        a.GetProperty().LightingOff()
+        vtkfx.add_effect(a, "cutaway", plane=(1, 0, 0, 0), culling="back")
+        r = ts.scene(a)
+        rgba = ts.render(r, ts.window(r))
+        self.assertAlmostEqual(rgba[100, 50, 2], 1.0, delta=1e-5)
+        self.assertTrue(all(abs(c) < 1e-6 for c in rgba[100, 150, :3]), rgba[100, 150])
+
+    def test_bad_parameters_raise_vtkfx_renders_messages(self):
+        a = ts.actor(ts.sphere())
+        with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "
+                                    r"\(valid: normal, hull, screen, none\)$"):
+            vtkfx.add_effect(a, "toon", outline_method="glow")
+        with self.assertRaisesRegex(ValueError, r"unknown effect 'blur'"):
+            vtkfx.add_effect(a, "blur")
+        with self.assertRaisesRegex(ValueError, r"^--effect silhouette:exponent: -1 is out of range"):
+            vtkfx.add_effect(a, "silhouette", exponent=-1)
+        self.assertEqual(vtkfx.effects(a), [])
+
+
+class Passes(unittest.TestCase):
+    def two_planes(self):
+        red = ts.actor(ts.plane(0.0), color=(1, 0, 0), opacity=0.5, lighting=False)
+        blue = ts.actor(ts.plane(0.5), color=(0, 0, 1), opacity=0.5, lighting=False)
+        return ts.scene(red, blue)
+
+    def check(self, rgba, model):
+        for c, m in zip(rgba[100, 100, :3], model):
+            self.assertAlmostEqual(c, m, delta=2e-3)
+
+    def test_oit_weighted_and_exact(self):
+        r = self.two_planes()
+        vtkfx.set_pass(r, "oit", method="weighted", weight=0)
+        w = ts.window(r)
+        self.check(ts.render(r, w), (0.375, 0, 0.375))
+        r2 = self.two_planes()
+        steps = vtkfx.set_pass(r2, "oit", method="exact")
+        self.assertEqual(steps.GetTranslucentPass().GetClassName(), "vtkFXOrderIndependentPass")
+        self.check(ts.render(r2, ts.window(r2)), (0.25, 0, 0.5))
+
+    def test_depth_peeling(self):
+        r = self.two_planes()
+        vtkfx.set_pass(r, "depth-peeling", peels=8)
+        self.check(ts.render(r, ts.window(r)), (0.25, 0, 0.5))
+
+    def test_outline_pass_marks_the_silhouette(self):
+        a = ts.actor(ts.sphere(), lighting=False)
+        r = ts.scene(a, scale=1.0)  # radius 50 px
+        vtkfx.set_pass(r, "outline", width=2, color=(1, 0, 0))
+        rgba = ts.render(r, ts.window(r))
+        self.assertTrue(all(abs(c - 1) < 1e-5 for c in rgba[100, 100, :3]), rgba[100, 100])
+        # A 2 px line centred on the outermost sphere pixel (x = 149, centre at
+        # 49.5 px): that pixel fully red, the one outside it half covered.
+        edge, outside = rgba[100, 149, :3], rgba[100, 150, :3]
+        self.assertTrue(edge[0] > 0.99 and edge[1] < 0.01 and edge[2] < 0.01, edge)
+        self.assertAlmostEqual(outside[0], 0.5, delta=0.05, msg=str(outside))
+        self.assertLess(outside[1], 0.01, outside)
+        with self.assertRaisesRegex(ValueError, r"^--pass outline:width: 300 is out of range"):
+            vtkfx.set_pass(r, "outline", width=300)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

@@ -1,0 +1,125 @@
+"""The one-line switches: vtkfx-render's effects and passes from Python.
+
+Keyword arguments are vtkfx-render's parameters with ``_`` for ``-``; values
+are numbers, booleans (flags), strings (choices) or sequences (colours,
+lists). They are checked by vtkfx-render's own command layer (the same
+descriptions, the same messages, raised as ValueError) and the effects are
+made by the same factories.
+"""
+import numbers
+
+from . import _command, _loading
+
+
+def _value(key, value):
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, numbers.Number):
+        return repr(float(value)) if isinstance(value, float) else str(value)
+    if isinstance(value, str):
+        return value
+    try:
+        flat = []
+        for item in value:
+            if isinstance(item, (list, tuple)):
+                flat.extend(item)  # ramp=[(r, g, b), ...]
+            else:
+                flat.append(item)
+        return ",".join(_value(key, v) for v in flat)
+    except TypeError:
+        raise ValueError("%s: cannot use %r as a value" % (key, value)) from None
+
+
+def _spec(name, params):
+    if not isinstance(name, str) or not name:
+        raise ValueError("the effect or pass name must be a non-empty string, got %r" % (name,))
+    parts = []
+    for key, value in params.items():
+        cli = key.replace("_", "-")
+        parts.append(cli + "=" + _value(cli, value))
+    return name + (":" + ",".join(parts) if parts else "")
+
+
+def add_effect(actor, name, **params):
+    """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway) to the
+    actor's effect stack, after any it has; returns the effect. A vedo Mesh
+    is a vtkActor and works as it is."""
+    return _command.add_effect(actor, _spec(name, params))
+
+
+def set_pass(renderer, name, **params):
+    """Installs vtkfx-render's pass chain with one pass (depth-peeling, oit,
+    outline) on the renderer; returns the renderer's new pass."""
+    return _command.set_passes(renderer, [_spec(name, params)])
+
+
+def set_passes(renderer, passes):
+    """Several passes at once: ``[("oit", {"method": "exact"}), ("outline", {})]``."""
+    return _command.set_passes(renderer, [_spec(name, dict(params)) for name, params in passes])
+
+
+def effects(actor, enabled_only=False):
+    """The actor's effects, in composition order."""
+    import vtkfx
+
+    stack = vtkfx.vtkFXEffectStack.Find(actor)
+    if stack is None:
+        return []
+    found = [stack.GetEffect(i) for i in range(stack.GetNumberOfEffects())]
+    return [e for e in found if e.GetEnabled()] if enabled_only else found
+
+
+def list_effects():
+    """vtkfx-render --list-effects: every effect and pass with its parameters."""
+    return _command.list_effects()
+
+
+def headless_window(width=512, height=512):
+    """A render window that needs no X display (OSMesa). Raises RuntimeError
+    naming the fix when this process loaded VTK's OpenGL library first."""
+    _loading.check_headless_order()
+    headless = _loading.load_headless()
+    window = headless.vtkFXOffscreenRenderWindow.NewHeadless()
+    window.SetSize(width, height)
+    return window
+
+
+def float_capture(renderer):
+    """Puts a vtkFXFloatCapturePass around what the renderer draws (its pass,
+    or VTK's render steps) and returns it; after a render, read_float gives
+    the linear, unclamped colour."""
+    import vtkfx
+    from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass
+
+    capture = vtkfx.vtkFXFloatCapturePass()
+    current = renderer.GetPass()
+    capture.SetDelegatePass(current if current is not None else vtkRenderStepsPass())
+    renderer.SetPass(capture)
+    return capture
+
+
+def read_float(capture, depth=False):
+    """The last capture as a numpy array: (height, width, 4) RGBA rows from
+    the bottom (GL's order), or (height, width) window-space depths."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+
+    array = vtkFloatArray()
+    (capture.GetDepthArray if depth else capture.GetRGBAArray)(array)
+    shape = (capture.GetCaptureHeight(), capture.GetCaptureWidth())
+    values = vtk_to_numpy(array).copy()
+    return values.reshape(shape if depth else shape + (4,))
+
+
+def vedo_headless(plotter):
+    """Moves a vedo Plotter made with offscreen=True into a headless window
+    (OSMesa) before it draws anything: vedo builds VTK's own window, which
+    needs an X display. Returns the plotter."""
+    old = plotter.window
+    window = headless_window(*old.GetSize())
+    for renderer in plotter.renderers:
+        # off the old window first: its destructor would unset the renderers' window
+        old.RemoveRenderer(renderer)
+        window.AddRenderer(renderer)
+    plotter.window = window
+    return plotter
