@@ -23,14 +23,23 @@ set_tests_properties(python.x.effects_and_passes_match_their_models
 # The Python examples draw the C++ examples' pictures: the same baselines.
 set(examples "${PROJECT_SOURCE_DIR}/Examples/Python")
 foreach(pair IN ITEMS "HeadlessSphere|example_headless_sphere"
-                      "SilhouetteJellyfish|example_silhouette_jellyfish")
+    "TranslucentIsosurfaces|example_translucent_isosurfaces" "CadPartEdges|example_cad_part_edges"
+    "FloatReadback|example_float_readback" "SilhouetteJellyfish|example_silhouette_jellyfish"
+    "OrderIndependentMethods|example_order_independent_methods"
+    "TwoSidedMobius|example_two_sided_mobius" "ToonCreature|example_toon_creature"
+    "ToonMachinePart|example_toon_machine_part" "CutawayShells|example_cutaway_shells")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 script)
   list(GET pair 1 baseline)
   vtkfx_add_image_test(python_${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
-    COMMAND ${headless} ${py} "${examples}/${script}.py")
-  vtkfx_add_image_test(python.x.${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
-    COMMAND ${onscreen} ${py} "${examples}/${script}.py" --window x)
+    COMMAND ${headless} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data")
+  set(x_thresholds)
+  if(script STREQUAL "CadPartEdges")
+    # measured: 205 pixels, all on the 2 px crease lines, up to 229 levels
+    set(x_thresholds MAX_BAD_PIXELS 260 MAX_RMS 9 REASON "its 2 px wide lines rasterise differently in VTK's X window's GL context than in the OSMesa one (only line pixels differ)")
+  endif()
+  vtkfx_add_image_test(python.x.${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png" ${x_thresholds}
+    COMMAND ${onscreen} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
   set_tests_properties(image.python_${baseline} PROPERTIES LABELS "image;python")
   set_tests_properties(image.python.x.${baseline} PROPERTIES LABELS "image;python;x"
     FIXTURES_REQUIRED xvfb)

@@ -64,6 +64,8 @@ class Headless(unittest.TestCase):
 
     def test_vtkfx_first_works(self):
         self.assert_red(run(VTKFX_FIRST + scene(HEADLESS)))
+        # `import vtk` (every VTK module, as older scripts do) after vtkfx
+        self.assert_red(run("import vtkfx\nimport vtk\n" + scene(HEADLESS)))
 
     def test_vtk_gl_first_raises_naming_the_fix(self):
         code = VTK_GL_FIRST + (
@@ -105,7 +107,7 @@ class OnScreen(unittest.TestCase):
     def test_both_orders_draw_in_vtks_x_window(self):
         self.assertTrue(DISPLAY, "run through the suite's Xvfb launcher (Testing/Support/vtkfx-xvfb.sh)")
         display = DISPLAY
-        for order in (VTK_GL_FIRST, VTKFX_FIRST):
+        for order in (VTK_GL_FIRST, VTKFX_FIRST, "import vtk\nimport vtkfx\n"):
             rc, out, err = run(order + scene(ONSCREEN) + "print(w.GetClassName())\n",
                                display=display)
             self.assertEqual(rc, 0, err)
