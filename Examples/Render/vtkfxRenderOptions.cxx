@@ -5,6 +5,7 @@
 #include <cerrno>  // strtod range errors
 #include <cmath>   // std::isfinite
 #include <algorithm> // std::find
+#include <cctype>  // std::tolower
 #include <cstdlib> // std::strtod
 #include <sstream> // messages
 
@@ -20,6 +21,15 @@ std::string Join(const std::vector<std::string>& items, const char* separator = 
     out += (out.empty() ? "" : separator) + item;
   }
   return out;
+}
+
+std::string Lower(std::string text)
+{
+  for (char& c : text)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return text;
 }
 
 std::vector<std::string> Split(const std::string& text, char separator)
@@ -458,6 +468,13 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     else if (option == "--output-float")
     {
       options.OutputFloat = value();
+      const std::string ext = Lower(options.OutputFloat.substr(
+        std::min(options.OutputFloat.size(), options.OutputFloat.rfind('.'))));
+      if (ext != ".exr" && ext != ".tif" && ext != ".tiff" && ext != ".pfm")
+      {
+        throw UsageError("--output-float " + options.OutputFloat +
+          ": not a float image type (valid: .exr .tif .tiff .pfm)");
+      }
     }
     else if (option == "--window")
     {

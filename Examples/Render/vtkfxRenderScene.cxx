@@ -45,7 +45,12 @@
 
 #include <OpenImageIO/imageio.h> // PNG and EXR output
 
+#include <cerrno>   // rename failures
+#include <cstdio>   // std::rename
+#include <cstring>  // std::strerror
 #include <fstream>
+#include <sys/stat.h> // stat: outputs must be regular files
+#include <unistd.h>   // access, getpid
 #include <sstream>
 
 namespace vtkfx
@@ -116,25 +121,80 @@ void CheckNotEmpty(vtkPolyData* mesh, const std::string& what)
   }
 }
 
-void WriteImage(const std::string& path, int width, int height, int channels,
-  OIIO::TypeDesc type, const void* bottomUpPixels)
+// Checks that `path` can be written before anything is rendered: a known
+// image type and a writable folder. Throws UsageError naming the option.
+void CheckOutputPath(const std::string& path, const std::string& option)
 {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out)
+  if (path.empty())
+  {
+    return;
+  }
+  struct stat existing;
+  if (stat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode))
+  {
+    throw UsageError(option + " " + path + ": not a regular file"); // a device, a folder
+  }
+  if (!OIIO::ImageOutput::create(path))
   {
     throw UsageError("cannot write " + path + ": unknown image type (use .png or .exr)");
   }
-  OIIO::ImageSpec spec(width, height, channels, type);
-  if (!out->open(path, spec))
+  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  folder = folder.empty() ? "." : folder;
+  if (!vtksys::SystemTools::FileIsDirectory(folder))
   {
-    throw UsageError("cannot write " + path + ": " + out->geterror());
+    throw UsageError(option + " " + path + ": no such folder " + folder);
+  }
+  if (access(folder.c_str(), W_OK) != 0)
+  {
+    throw UsageError(option + " " + path + ": the folder " + folder + " is not writable");
+  }
+}
+
+// Writes an image to a temporary file beside `path` (same type), checking
+// every step; returns the temporary's name, or throws WriteError with the reason
+// (the temporary removed). The caller renames it over `path` once every
+// output is written, so a failure leaves earlier files as they were.
+struct WriteError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+std::string WriteTemporary(const std::string& path, int width, int height, int channels,
+  OIIO::TypeDesc type, const void* bottomUpPixels)
+{
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  const std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
+    vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".vtkfx-" +
+    std::to_string(getpid()) + vtksys::SystemTools::GetFilenameLastExtension(path);
+  auto fail = [&](const std::string& why) {
+    vtksys::SystemTools::RemoveFile(temporary);
+    throw WriteError("cannot write " + path + ": " + why);
+  };
+  auto out = OIIO::ImageOutput::create(temporary);
+  OIIO::ImageSpec spec(width, height, channels, type);
+  if (!out || !out->open(temporary, spec))
+  {
+    fail(out ? out->geterror() : "unknown image type");
   }
   const size_t rowBytes = static_cast<size_t>(width) * channels * type.size();
   // GL rows run bottom to top; images top to bottom: start at the last row
   // and step backwards.
   const char* lastRow = static_cast<const char*>(bottomUpPixels) + rowBytes * (height - 1);
-  out->write_image(type, lastRow, OIIO::AutoStride, -static_cast<OIIO::stride_t>(rowBytes));
-  out->close();
+  const bool written =
+    out->write_image(type, lastRow, OIIO::AutoStride, -static_cast<OIIO::stride_t>(rowBytes));
+  const std::string error = out->geterror();
+  if (!out->close() || !written || !error.empty())
+  {
+    fail(error.empty() ? "the write failed (is the disk full?)" : error);
+  }
+  // OIIO may report a full disk only through the file's size: read it back.
+  auto in = OIIO::ImageInput::open(temporary);
+  if (!in || in->spec().width != width || in->spec().height != height)
+  {
+    fail("the written file does not read back (is the disk full?)");
+  }
+  in->close();
+  return temporary;
 }
 }
 
@@ -536,6 +596,9 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
 //------------------------------------------------------------------------------
 int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow* window)
 {
+  // nothing is rendered, nothing written, until every output can be written
+  CheckOutputPath(options.Output, "--output");
+  CheckOutputPath(options.OutputFloat, "--output-float");
   Scene scene = BuildScene(options, log);
   CountedMessages counted(log);
   ErrorCountingOutputWindow* messages = counted.Messages;
@@ -556,23 +619,51 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
 
   // the window's own size: an interactive window may have been resized
   const int w = window->GetSize()[0], h = window->GetSize()[1];
-  if (!options.Output.empty())
+  std::vector<std::pair<std::string, std::string>> written; // temporary, final
+  try
   {
-    vtkNew<vtkUnsignedCharArray> pixels;
-    // RGB, as VTK's vtkWindowToImageFilter writes by default: the picture as
-    // seen on screen, whatever the background alpha (the EXR keeps alpha).
-    window->GetPixelData(0, 0, w - 1, h - 1, 0, pixels);
-    WriteImage(options.Output, w, h, 3, OIIO::TypeDesc::UINT8, pixels->GetPointer(0));
-  }
-  if (!options.OutputFloat.empty())
-  {
-    if (capture->GetCaptureWidth() != w || capture->GetCaptureHeight() != h)
+    if (!options.Output.empty())
     {
-      log << "vtkfx-render: the float capture is " << capture->GetCaptureWidth() << "x"
-          << capture->GetCaptureHeight() << ", not " << w << "x" << h << "\n";
+      vtkNew<vtkUnsignedCharArray> pixels;
+      // RGB, as VTK's vtkWindowToImageFilter writes by default: the picture as
+      // seen on screen, whatever the background alpha (the EXR keeps alpha).
+      window->GetPixelData(0, 0, w - 1, h - 1, 0, pixels);
+      written.emplace_back(WriteTemporary(options.Output, w, h, 3, OIIO::TypeDesc::UINT8,
+                             pixels->GetPointer(0)),
+        options.Output);
+    }
+    if (!options.OutputFloat.empty())
+    {
+      if (capture->GetCaptureWidth() != w || capture->GetCaptureHeight() != h)
+      {
+        log << "vtkfx-render: the float capture is " << capture->GetCaptureWidth() << "x"
+            << capture->GetCaptureHeight() << ", not " << w << "x" << h << "\n";
+        throw WriteError("no float picture of the window's size");
+      }
+      written.emplace_back(WriteTemporary(options.OutputFloat, w, h, 4, OIIO::TypeDesc::FLOAT,
+                             capture->GetRGBA().data()),
+        options.OutputFloat);
+    }
+  }
+  catch (const WriteError& error)
+  {
+    for (const auto& file : written)
+    {
+      vtksys::SystemTools::RemoveFile(file.first);
+    }
+    log << "vtkfx-render: " << error.what() << "\n";
+    window->Finalize();
+    return 1;
+  }
+  for (const auto& file : written)
+  {
+    if (std::rename(file.first.c_str(), file.second.c_str()) != 0)
+    {
+      log << "vtkfx-render: cannot write " << file.second << ": " << std::strerror(errno) << "\n";
+      vtksys::SystemTools::RemoveFile(file.first);
+      window->Finalize();
       return 1;
     }
-    WriteImage(options.OutputFloat, w, h, 4, OIIO::TypeDesc::FLOAT, capture->GetRGBA().data());
   }
   window->Finalize(); // releases the passes' GL resources while the context exists
   return messages->Errors > 0 ? 1 : 0;

@@ -362,14 +362,19 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   vtkfx::GetTargetArea(s, width, height, this->ViewportOrigin[0], this->ViewportOrigin[1]);
 
   // Lazily made: the list heads (one uint a pixel), the node pool and the counters.
-  if (!this->HeadTexture)
-  {
-    this->HeadTexture = vtkTextureObject::New();
-    this->HeadTexture->SetContext(window);
+  // The formats go before every creation: vtkTextureObject's
+  // ReleaseGraphicsResources resets them (a resize used to leave IF=0).
+  auto createHeads = [&]() {
     this->HeadTexture->SetInternalFormat(GL_R32UI);
     this->HeadTexture->SetFormat(GL_RED_INTEGER);
     this->HeadTexture->SetDataType(GL_UNSIGNED_INT);
     this->HeadTexture->Create2DFromRaw(width, height, 1, VTK_UNSIGNED_INT, nullptr);
+  };
+  if (!this->HeadTexture)
+  {
+    this->HeadTexture = vtkTextureObject::New();
+    this->HeadTexture->SetContext(window);
+    createHeads();
     glGenBuffers(1, &this->CounterBuffer);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
@@ -380,7 +385,7 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
     static_cast<int>(this->HeadTexture->GetHeight()) != height)
   {
     this->HeadTexture->ReleaseGraphicsResources(window);
-    this->HeadTexture->Create2DFromRaw(width, height, 1, VTK_UNSIGNED_INT, nullptr);
+    createHeads();
   }
   auto allocate = [&](vtkIdType nodes) {
     this->NodeCapacity = std::min(nodes, this->MaximumNumberOfNodes);

@@ -44,3 +44,15 @@ vtkfx_command_test(interactive_without_display 2 "^vtkfx-render: --window x and 
 vtkfx_command_test(window_unknown 2 "^vtkfx-render: --window: 'osmesa' \\(valid: headless, x\\)$" --window osmesa --source sphere --output ${out})
 set_tests_properties(command.window_x_without_display command.interactive_without_display
   PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# Outputs: every path is checked before anything is written, so a bad second
+# output leaves the first as it was (CheckKeptOutput.cmake); float outputs
+# need a float image type; device files are refused.
+string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--source;sphere;--output;${vtkfx_test_output}/keep.png;--output-float;/nonexistent/k.exr")
+add_test(NAME command.bad_second_output_keeps_the_first COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/keep.png" "-DEXPECT_RC=2"
+  "-DEXPECT_REGEX=^vtkfx-render: --output-float /nonexistent/k.exr: no such folder /nonexistent$"
+  -P "${CMAKE_CURRENT_LIST_DIR}/CheckKeptOutput.cmake")
+set_tests_properties(command.bad_second_output_keeps_the_first PROPERTIES LABELS "command")
+vtkfx_command_test(float_output_not_float 2 "^vtkfx-render: --output-float .*x.png: not a float image type \\(valid: .exr .tif .tiff .pfm\\)$" --source sphere --output-float ${vtkfx_test_output}/x.png)
+vtkfx_command_test(output_device_refused 2 "^vtkfx-render: --output /dev/null: not a regular file$" --source sphere --output /dev/null)

@@ -255,6 +255,33 @@ TEST(OrderIndependentPass, EveryMethodMatchesItsFormula)
   }
 }
 
+TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
+{
+  // Each method drawn, resized larger and odd, to 1x1 and back, and after
+  // ReleaseGraphicsResources: the formula at every size, no VTK error. (The
+  // exact method used to lose its list heads' format on a resize.)
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
+       ++method)
+  {
+    CapturedMessages messages;
+    Scene scene(Layers(3, 0.4));
+    scene.OIT->SetMethod(method);
+    const Rgb want = scene.Model(method);
+    const char* name = vtkFXOrderIndependentPass::GetMethodAsString(method);
+    // dual depth peeling blends in 8-bit textures (PeelingIsExactUpToItsPeelCount)
+    const double tolerance = method == vtkFXOrderIndependentPass::Peeling ? 2.5 / 255 : 1e-5;
+    EXPECT_LT(MaxError(scene.Render(), want), tolerance) << name << " 16x16";
+    for (const std::array<int, 2> size : { std::array<int, 2>{ 33, 17 }, { 1, 1 }, { 16, 16 } })
+    {
+      scene.Window->SetSize(size[0], size[1]);
+      EXPECT_LT(MaxError(scene.Render(), want), tolerance) << name << " " << size[0] << "x" << size[1];
+    }
+    scene.OIT->ReleaseGraphicsResources(scene.Window);
+    EXPECT_LT(MaxError(scene.Render(), want), tolerance) << name << " after ReleaseGraphicsResources";
+    EXPECT_EQ(messages.Errors(), 0) << name << ": " << messages.Text();
+  }
+}
+
 TEST(OrderIndependentPass, WeightOneIsVTKsAverage)
 {
   // VTK's vtkOrderIndependentTranslucentPass: red over green, alpha 0.5 each,
