@@ -10,6 +10,7 @@ set(vtkfx_example_vtk_modules
 # It links vtkfx::Effects only: the window comes from the program.
 add_library(vtkfxRenderCommand STATIC
   Render/vtkfxDescriptions.cxx
+  Render/vtkfxMeshValidation.cxx
   Render/vtkfxRenderInteractive.cxx
   Render/vtkfxRenderOptions.cxx
   Render/vtkfxRenderScene.cxx)

@@ -41,6 +41,7 @@ set(vtkfx_unit_links
   VTK::RenderingOpenGL2)
 add_executable(vtkfx-unit-tests ${vtkfx_window_tests}
   Unit/TestImageCompare.cxx
+  Unit/TestMeshValidation.cxx
   Unit/TestOffscreenRenderWindow.cxx
   Unit/TestRenderOptions.cxx)
 target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})

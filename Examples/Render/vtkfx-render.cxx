@@ -105,4 +105,9 @@ int main(int argc, char* argv[])
     std::cerr << "vtkfx-render: " << error.what() << "\n";
     return 2;
   }
+  catch (const std::exception& error) // never a signal: out of memory and the like
+  {
+    std::cerr << "vtkfx-render: " << error.what() << "\n";
+    return 2;
+  }
 }

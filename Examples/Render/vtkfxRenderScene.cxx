@@ -1,6 +1,7 @@
 #include "vtkfxRenderScene.h"
 
 #include "vtkfxDescriptions.h" // the effects' factories
+#include "vtkfxMeshValidation.h" // hostile files stop here
 
 #include "vtkFXEffectStack.h"          // --effect
 #include "vtkFXFloatCapturePass.h"      // --output-float
@@ -211,6 +212,8 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
   }
   const std::string ext = vtksys::SystemTools::LowerCase(
     vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string what = "--input " + path;
+  CheckMeshFile(path, ext, what); // what VTK's readers would crash on, before they run
   vtkSmartPointer<vtkAlgorithm> reader;
   bool needsSurface = false;
   if (ext == ".vtp")
@@ -263,14 +266,23 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
     surface->SetInputConnection(reader->GetOutputPort());
     last = surface;
   }
-  last->Update();
+  try
+  {
+    last->Update();
+  }
+  catch (const std::exception& error) // std::bad_alloc for a header's absurd counts
+  {
+    throw UsageError(what + ": cannot be read (" + error.what() +
+      ": the file claims more data than it holds or memory can take)");
+  }
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
   if (!mesh)
   {
     throw UsageError("--input " + path + ": not a polygonal or unstructured dataset");
   }
   output->ShallowCopy(mesh);
-  CheckNotEmpty(output, "--input " + path);
+  CheckNotEmpty(output, what);
+  CheckMesh(output, what);
 }
 
 //------------------------------------------------------------------------------

@@ -56,3 +56,12 @@ add_test(NAME command.bad_second_output_keeps_the_first COMMAND ${CMAKE_COMMAND}
 set_tests_properties(command.bad_second_output_keeps_the_first PROPERTIES LABELS "command")
 vtkfx_command_test(float_output_not_float 2 "^vtkfx-render: --output-float .*x.png: not a float image type \\(valid: .exr .tif .tiff .pfm\\)$" --source sphere --output-float ${vtkfx_test_output}/x.png)
 vtkfx_command_test(output_device_refused 2 "^vtkfx-render: --output /dev/null: not a regular file$" --source sphere --output /dev/null)
+
+# Hostile meshes that crashed vtkfx-render with a signal (Unit/TestMeshValidation.cxx has the
+# full set): exit 2 and one line.
+file(WRITE "${vtkfx_test_output}/zero-index.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
+file(WRITE "${vtkfx_test_output}/count255.ply" "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n255 0 1 2\n")
+file(WRITE "${vtkfx_test_output}/huge-header.vtp" "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"2147483647\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n")
+vtkfx_command_test(hostile_obj_zero_index 2 "^vtkfx-render: --input .*zero-index.obj: line 4: index 0 in '0' \\(zero and relative" --input ${vtkfx_test_output}/zero-index.obj --output ${out})
+vtkfx_command_test(hostile_ply_list_count 2 "^vtkfx-render: --input .*count255.ply: face 0 lists 255 values but its line holds 3$" --input ${vtkfx_test_output}/count255.ply --output ${out})
+vtkfx_command_test(hostile_vtp_header 2 "^vtkfx-render: --input .*huge-header.vtp: cannot be read \\(" --input ${vtkfx_test_output}/huge-header.vtp --output ${out})

@@ -1,0 +1,142 @@
+// Hostile mesh files: vtkfx::ReadMesh refuses each with one message naming
+// the file and the problem, before VTK's readers or the camera could crash
+// (each of these crashed vtkfx-render with a signal, or looped, before).
+#include "vtkfxMeshValidation.h"
+#include "vtkfxRenderOptions.h"
+#include "vtkfxRenderScene.h"
+
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+namespace
+{
+std::string Write(const std::string& name, const std::string& bytes)
+{
+  const std::string path = std::string(VTKFX_TEST_OUTPUT_DIR) + "/hostile-" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// The message ReadMesh gives, after "--input <path>: ".
+std::string Refusal(const std::string& name, const std::string& bytes)
+{
+  const std::string path = Write(name, bytes);
+  vtkNew<vtkPolyData> mesh;
+  try
+  {
+    vtkfx::ReadMesh(path, mesh);
+  }
+  catch (const vtkfx::UsageError& error)
+  {
+    const std::string message = error.what();
+    const std::string prefix = "--input " + path + ": ";
+    EXPECT_EQ(message.rfind(prefix, 0), 0u) << message;
+    return message.substr(std::min(message.size(), prefix.size()));
+  }
+  return "(read without complaint)";
+}
+
+const char* const PlyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                              "property float y\nproperty float z\nelement face 1\n"
+                              "property list uchar int vertex_indices\nend_header\n"
+                              "0 0 0\n1 0 0\n0 1 0\n";
+const char* const Triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+}
+
+TEST(MeshValidation, ObjIndicesZeroNegativeOrPastTheEnd)
+{
+  EXPECT_EQ(Refusal("zero.obj", std::string(Triangle) + "f 0 1 2\n"),
+    "line 4: index 0 in '0' (zero and relative (negative) indices are not supported by VTK "
+    "9.1's reader)");
+  EXPECT_EQ(Refusal("negative.obj", std::string(Triangle) + "f -1 -2 -3\n"),
+    "line 4: index -1 in '-1' (zero and relative (negative) indices are not supported by VTK "
+    "9.1's reader)");
+  EXPECT_EQ(Refusal("range.obj", std::string(Triangle) + "f 1 2 5\n"),
+    "line 4: index 5 in '5' (valid: 1 to 3, the vertices defined before it)");
+  EXPECT_EQ(Refusal("normal.obj", std::string(Triangle) + "vn 0 0 1\nf 1//1 2//2 3//1\n"),
+    "line 5: index 2 in '2//2' (valid: 1 to 1, the normals defined before it)");
+  EXPECT_EQ(Refusal("good.obj", std::string(Triangle) + "vn 0 0 1\nf 1//1 2//1 3//1\n"),
+    "(read without complaint)");
+}
+
+TEST(MeshValidation, PlyCountsListsAndIndices)
+{
+  std::string huge = PlyHeader;
+  huge.replace(huge.find("vertex 3"), 8, "vertex 268435456");
+  EXPECT_EQ(Refusal("huge.ply", huge).rfind("the header's counts need at least 1610612738 bytes", 0),
+    0u);
+  std::string negative = PlyHeader;
+  negative.replace(negative.find("vertex 3"), 8, "vertex -5");
+  EXPECT_EQ(Refusal("negative.ply", negative),
+    "element vertex has count -5 (valid: 0 to 2147483647)");
+  EXPECT_EQ(Refusal("count255.ply", std::string(PlyHeader) + "255 0 1 2\n"),
+    "face 0 lists 255 values but its line holds 3");
+  EXPECT_EQ(Refusal("range.ply", std::string(PlyHeader) + "3 0 1 7\n"),
+    "a polygon refers to point 7, but the mesh has 3 points (valid: 0 to 2)");
+  const std::string header(PlyHeader, std::string(PlyHeader).find("0 0 0\n"));
+  EXPECT_EQ(Refusal("truncated.ply", header + "0 0 0\n1 0 0\n"),
+    "the header's counts need at least 20 bytes, but 12 follow it (a truncated file or a false "
+    "header)");
+  // long enough, but a vertex short: one element a line in ASCII PLY
+  EXPECT_EQ(Refusal("short.ply", header + "0.0000000000 0.0000000000 0.0000000000\n"
+                                          "1.0000000000 0.0000000000 0.0000000000\n"),
+    "the file ends inside element vertex (2 of 3)");
+  EXPECT_EQ(Refusal("noheader.ply", "ply\nformat ascii 1.0\n"),
+    "no end_header in the first 64 KiB (not a PLY file?)");
+  EXPECT_EQ(Refusal("good.ply", std::string(PlyHeader) + "3 0 1 2\n"), "(read without complaint)");
+}
+
+TEST(MeshValidation, BinaryStlCountsAndAbsurdXmlHeaders)
+{
+  std::string stl(80, '\0');
+  stl += std::string("\xff\xff\xff\x7f", 4) + std::string(100, '\x5a');
+  EXPECT_EQ(Refusal("garbage.stl", stl),
+    "the header claims 2147483647 triangles (107374182434 bytes) but the file has 184");
+  EXPECT_EQ(Refusal("short.stl", std::string(20, 'x')),
+    "20 bytes: too short for a binary STL (84 at least)");
+  const std::string vtp = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">"
+                          "<PolyData><Piece NumberOfPoints=\"2147483647\" NumberOfPolys=\"1\">"
+                          "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" "
+                          "format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys>"
+                          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 "
+                          "2</DataArray><DataArray type=\"Int64\" Name=\"offsets\" "
+                          "format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n";
+  EXPECT_EQ(Refusal("hugepoints.vtp", vtp).rfind("cannot be read (", 0), 0u)
+    << "std::bad_alloc from the reader becomes the refusal";
+  std::string range = vtp;
+  range.replace(range.find("2147483647"), 10, "3");
+  range.replace(range.find("0 1 2<"), 5, "0 1 9");
+  EXPECT_EQ(Refusal("range.vtp", range),
+    "a polygon refers to point 9, but the mesh has 3 points (valid: 0 to 2)");
+}
+
+TEST(MeshValidation, NonFiniteCoordinatesAreRefused)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(std::nan(""), 0, 0);
+  points->InsertNextPoint(0, INFINITY, 0);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, ids);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  try
+  {
+    vtkfx::CheckMesh(mesh, "--input m.vtp");
+    ADD_FAILURE() << "NaN and Inf were accepted";
+  }
+  catch (const vtkfx::UsageError& error)
+  {
+    EXPECT_STREQ(error.what(), "--input m.vtp: 2 of 3 points have NaN or infinite coordinates");
+  }
+}
