@@ -39,10 +39,14 @@ P Color(const char* key, const char* def, const char* help)
   return { key, T::Color, def, help, 0, 1, 1, {}, 3 };
 }
 P Numbers(const char* key, const char* def, const char* help, int components, double min,
-  double max)
+  double max, int maxGroups = 0)
 {
-  return { key, T::Numbers, def, help, min, max, max, {}, components };
+  return { key, T::Numbers, def, help, min, max, max, {}, components, maxGroups };
 }
+
+// Cutters: each one costs every fragment of the actor (measured: 50 planes 9 s, 200 planes
+// 55 s a frame at 512x512 on llvmpipe); past this many a cutaway stops being interactive.
+constexpr int MaximumCutters = 16;
 
 std::string Join(const std::vector<std::string>& items, const char* separator = ", ")
 {
@@ -133,6 +137,13 @@ vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
   }
   toon->SetShininess(NumberOf(p, "shininess", 10));
   const std::string method = ChoiceOf(p, "outline-method", "normal");
+  const bool world = ChoiceOf(p, "outline-units", "pixels") == "world";
+  if (!world && NumberOf(p, "outline-width", 2) > 256)
+  {
+    // the outline pass and the hull in pixels both stop at 256
+    throw UsageError("--effect toon:outline-width: " + *p.Find("outline-width") +
+      " pixels, at most 256 (or outline-units=world)");
+  }
   // "screen": the outline pass on the renderer draws them (the scene installs it)
   toon->SetOutlineMethod(method == "normal" ? vtkFXToonEffect::NormalOutline
       : method == "hull"                    ? vtkFXToonEffect::HullOutline
@@ -153,6 +164,12 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
   };
   const std::vector<double> planes = numbers("plane", 4), spheres = numbers("sphere", 4),
                             boxes = numbers("box", 6);
+  const size_t cutters = planes.size() / 4 + spheres.size() / 4 + boxes.size() / 6;
+  if (cutters > static_cast<size_t>(MaximumCutters))
+  {
+    throw UsageError("--effect cutaway: " + std::to_string(cutters) + " cutters, at most " +
+      std::to_string(MaximumCutters) + " (each costs every fragment)");
+  }
   for (size_t i = 0; i + 3 < planes.size(); i += 4)
   {
     if (planes[i] == 0 && planes[i + 1] == 0 && planes[i + 2] == 0)
@@ -276,8 +293,9 @@ const std::vector<Description>& EffectDescriptions()
         Color("lit", "the actor's colour", "the lit colour R,G,B"),
         Color("unlit", "0.5,0.5,0.5", "the unlit colour R,G,B"),
         Numbers("ramp", "none",
-          "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, lit, unlit)", -3, 0.0,
-          1.0),
+          "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, lit, unlit; at most "
+          "64 colours, vtkFXToonEffect's limit)",
+          -3, 0.0, 1.0, 64),
         Color("outline", "0,0,0", "the outline colour R,G,B"),
         Number("lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0,
           1.0, 1),
@@ -291,7 +309,7 @@ const std::vector<Description>& EffectDescriptions()
           "pass on the renderer; none",
           { "normal", "hull", "screen", "none" }),
         Number("outline-width", "2",
-          "hull and screen outlines: the width in pixels (hull: in world units with "
+          "hull and screen outlines: the width in pixels, at most 256 (hull: in world units with "
           "outline-units=world)",
           0.0, 1e30, 20),
         Choice("outline-units", "pixels", "what outline-width counts for the hull",
@@ -299,12 +317,14 @@ const std::vector<Description>& EffectDescriptions()
       MakeToon },
     { "cutaway",
       "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
-      { Numbers("plane", "none", "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each)", -4, -1e30,
-          1e30),
+      { Numbers("plane", "none",
+          "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each; 16 cutters in all at most)", -4,
+          -1e30, 1e30, MaximumCutters),
         Numbers("sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -4, -1e30,
-          1e30),
+          1e30, MaximumCutters),
         Numbers("box", "none",
-          "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)", -6, -1e30, 1e30),
+          "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)", -6, -1e30, 1e30,
+          MaximumCutters),
         Choice("space", "object", "where the cutters live", { "object", "world" }),
         Choice("combine", "union", "what several cutters cut", { "union", "intersection" }),
         Flag("invert", "0", "1: keep what the cutters hold, cut the rest"),
@@ -409,8 +429,16 @@ void CheckParameters(
         ParseVector3(*value, what, 0.0, 1.0);
         break;
       case ParameterType::Numbers:
-        ParseNumbers(*value, what, p.Components, p.Min, p.Max);
+      {
+        const std::vector<double> numbers = ParseNumbers(*value, what, p.Components, p.Min, p.Max);
+        const size_t groups = p.Components < 0 ? numbers.size() / -p.Components : 1;
+        if (p.MaxGroups > 0 && groups > static_cast<size_t>(p.MaxGroups))
+        {
+          throw UsageError(what + ": " + std::to_string(groups) + " given, at most " +
+            std::to_string(p.MaxGroups));
+        }
         break;
+      }
     }
   }
 }
@@ -447,6 +475,10 @@ std::string ListDescriptions()
             out << (p.Components < 0 ? "a multiple of " + std::to_string(-p.Components)
                                      : std::to_string(p.Components))
                 << " numbers in [" << p.Min << ", " << p.Max << "]";
+            if (p.MaxGroups > 0)
+            {
+              out << ", at most " << p.MaxGroups << " groups";
+            }
             break;
         }
         out << " (default " << p.Default << "): " << p.Help << "\n";

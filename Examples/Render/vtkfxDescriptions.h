@@ -42,6 +42,7 @@ struct ParameterDescription
   double SliderMax = 1; ///< the slider's upper end (Number, Integer): the useful range
   std::vector<std::string> Choices;
   int Components = 1; ///< Numbers: how many, or -k for any positive multiple of k
+  int MaxGroups = 0;  ///< Numbers with -k: at most this many groups of k (0: no limit)
 
   /// True when Default is a value a control can show (not words).
   bool HasValueDefault() const;

@@ -65,3 +65,6 @@ file(WRITE "${vtkfx_test_output}/huge-header.vtp" "<?xml version=\"1.0\"?>\n<VTK
 vtkfx_command_test(hostile_obj_zero_index 2 "^vtkfx-render: --input .*zero-index.obj: line 4: index 0 in '0' \\(zero and relative" --input ${vtkfx_test_output}/zero-index.obj --output ${out})
 vtkfx_command_test(hostile_ply_list_count 2 "^vtkfx-render: --input .*count255.ply: face 0 lists 255 values but its line holds 3$" --input ${vtkfx_test_output}/count255.ply --output ${out})
 vtkfx_command_test(hostile_vtp_header 2 "^vtkfx-render: --input .*huge-header.vtp: cannot be read \\(" --input ${vtkfx_test_output}/huge-header.vtp --output ${out})
+# Costs capped where they stop being interactive, with the limits the classes have.
+vtkfx_command_test(toon_outline_width_capped 2 "^vtkfx-render: --effect toon:outline-width: 1e30 pixels, at most 256 \\(or outline-units=world\\)$" --source sphere --effect toon:outline-width=1e30 --output ${out})
+vtkfx_command_test(cutaway_cutters_capped 2 "^vtkfx-render: --effect cutaway: 18 cutters, at most 16 \\(each costs every fragment\\)$" --source sphere --effect cutaway:plane=0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,sphere=0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1 --output ${out})

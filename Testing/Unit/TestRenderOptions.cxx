@@ -118,6 +118,17 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--effect cutaway:invert: '0.3' (valid: 0, 1)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "toon:bands=2.7" }),
     "--effect toon:bands: '2.7' is not an integer");
+  // growing costs are capped where they stop being interactive (--list-effects says so)
+  std::string ramp = "toon:ramp=0.5,0.5,0.5", planes = "cutaway:plane=0,1,0,0";
+  for (int i = 1; i < 65; ++i)
+  {
+    ramp += ",0.5,0.5,0.5";
+    planes += i < 17 ? ",0,1,0,0" : "";
+  }
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", ramp }),
+    "--effect toon:ramp: 65 given, at most 64");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", planes }),
+    "--effect cutaway:plane: 17 given, at most 16");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "oit:weight=3" }),
     "--pass oit:weight: '3' (valid: 0, 7, 8, 9, 10)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:culling=both" }),
