@@ -58,14 +58,16 @@ struct SourceKey
 const std::map<std::string, std::vector<SourceKey>>& SourceKeys()
 {
   static const std::map<std::string, std::vector<SourceKey>> keys = {
-    { "sphere", { { "radius", 1e-30, 1e30, 1 }, { "resolution", 3, 4096, 1 },
-                  { "center", -1e30, 1e30, 3 } } },
-    { "plane", { { "size", 1e-30, 1e30, 1 }, { "resolution", 1, 4096, 1 },
-                 { "center", -1e30, 1e30, 3 } } },
-    { "cube", { { "size", 1e-30, 1e30, 3 }, { "center", -1e30, 1e30, 3 } } },
-    { "torus", { { "ring-radius", 1e-30, 1e30, 1 }, { "cross-section-radius", 1e-30, 1e30, 1 },
+    // sizes and positions within what GL's float arithmetic draws (a sphere of
+    // radius 1e-30 came out black): [1e-15, 1e15]
+    { "sphere", { { "radius", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 },
+                  { "center", -1e15, 1e15, 3 } } },
+    { "plane", { { "size", 1e-15, 1e15, 1 }, { "resolution", 1, 4096, 1 },
+                 { "center", -1e15, 1e15, 3 } } },
+    { "cube", { { "size", 1e-15, 1e15, 3 }, { "center", -1e15, 1e15, 3 } } },
+    { "torus", { { "ring-radius", 1e-15, 1e15, 1 }, { "cross-section-radius", 1e-15, 1e15, 1 },
                  { "resolution", 3, 4096, 1 } } },
-    { "mobius", { { "radius", 1e-30, 1e30, 1 }, { "width", 1e-30, 1e30, 1 },
+    { "mobius", { { "radius", 1e-15, 1e15, 1 }, { "width", 1e-15, 1e15, 1 },
                   { "resolution", 3, 4096, 1 } } },
     { "klein", { { "resolution", 3, 4096, 1 } } },
   };
@@ -432,12 +434,12 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     }
     else if (option == "--camera-position")
     {
-      options.CameraPosition = ParseVector3(value(), option);
+      options.CameraPosition = ParseVector3(value(), option, -1e15, 1e15);
       options.HasPosition = true;
     }
     else if (option == "--focal-point")
     {
-      options.FocalPoint = ParseVector3(value(), option);
+      options.FocalPoint = ParseVector3(value(), option, -1e15, 1e15);
       options.HasFocalPoint = true;
     }
     else if (option == "--view-up")

@@ -19,6 +19,7 @@
 #include <vtkDualDepthPeelingPass.h>       // --pass depth-peeling
 #include <vtkGenericDataObjectReader.h>    // .vtk
 #include <vtkLight.h>
+#include <vtkMath.h> // degenerate cameras
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -112,6 +113,14 @@ std::string FirstMessage(const std::string& text)
     }
   }
   return "VTK reported an error";
+}
+
+// X,Y,Z as the options write them.
+std::string Text(const std::array<double, 3>& v)
+{
+  std::ostringstream out;
+  out << v[0] << "," << v[1] << "," << v[2];
+  return out.str();
 }
 
 void CheckNotEmpty(vtkPolyData* mesh, const std::string& what)
@@ -576,11 +585,44 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
   }
   if (options.HasPosition)
   {
+    const double* f = camera->GetFocalPoint();
+    if (f[0] == options.CameraPosition[0] && f[1] == options.CameraPosition[1] &&
+      f[2] == options.CameraPosition[2])
+    {
+      // VTK would move the focal point by a rounding error and draw black
+      throw UsageError("--camera-position " + Text(options.CameraPosition) +
+        " is the focal point" + (options.HasFocalPoint ? "" : " (the scene's centre)") +
+        ": the camera needs a direction to look in");
+    }
     camera->SetPosition(options.CameraPosition.data());
   }
   if (options.HasViewUp)
   {
     camera->SetViewUp(options.ViewUp.data());
+  }
+  // Degenerate cameras: refused, or corrected with a warning saying how.
+  double position[3], focal[3], up[3], direction[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->GetViewUp(up);
+  for (int i = 0; i < 3; ++i)
+  {
+    direction[i] = focal[i] - position[i];
+  }
+  double side[3];
+  vtkMath::Cross(direction, up, side);
+  if (vtkMath::Norm(side) <= 1e-9 * vtkMath::Norm(direction) * vtkMath::Norm(up))
+  {
+    // the axis least aligned with the view direction
+    const int axis = std::abs(direction[0]) <= std::abs(direction[1]) &&
+        std::abs(direction[0]) <= std::abs(direction[2])
+      ? 0
+      : std::abs(direction[1]) <= std::abs(direction[2]) ? 1 : 2;
+    double corrected[3] = { 0, 0, 0 };
+    corrected[axis] = 1;
+    camera->SetViewUp(corrected);
+    log << "vtkfx-render: warning: --view-up is parallel to the view direction; using "
+        << corrected[0] << "," << corrected[1] << "," << corrected[2] << " instead\n";
   }
   camera->OrthogonalizeViewUp();
   if (options.ParallelScale > 0)

@@ -68,3 +68,8 @@ vtkfx_command_test(hostile_vtp_header 2 "^vtkfx-render: --input .*huge-header.vt
 # Costs capped where they stop being interactive, with the limits the classes have.
 vtkfx_command_test(toon_outline_width_capped 2 "^vtkfx-render: --effect toon:outline-width: 1e30 pixels, at most 256 \\(or outline-units=world\\)$" --source sphere --effect toon:outline-width=1e30 --output ${out})
 vtkfx_command_test(cutaway_cutters_capped 2 "^vtkfx-render: --effect cutaway: 18 cutters, at most 16 \\(each costs every fragment\\)$" --source sphere --effect cutaway:plane=0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,sphere=0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1,0,0,0,1 --output ${out})
+# Degenerate cameras and scales: refused with the reason, or corrected with a warning.
+vtkfx_command_test(camera_at_the_focal_point 2 "^vtkfx-render: --camera-position 0,0,0 is the focal point \\(the scene's centre\\): the camera needs a direction to look in$" --source sphere --camera-position 0,0,0 --output ${out})
+vtkfx_command_test(camera_far_away 2 "^vtkfx-render: --camera-position: 1e300 is out of range \\[-1e\\+15, 1e\\+15\\]$" --source sphere --camera-position 0,0,1e300 --output ${out})
+vtkfx_command_test(tiny_sphere 2 "^vtkfx-render: --source sphere:radius: 1e-30 is out of range \\[1e-15, 1e\\+15\\]$" --source sphere:radius=1e-30 --output ${out})
+vtkfx_command_test(view_up_along_the_view 0 "^vtkfx-render: warning: --view-up is parallel to the view direction; using 1,0,0 instead$" --source sphere --view-up 0,0,1 --output ${out})

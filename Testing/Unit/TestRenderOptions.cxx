@@ -84,7 +84,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphre", "--output", "x.png" }),
     "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, torus)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radius=-1", "--output", "x.png" }),
-    "--source sphere:radius: -1 is out of range [1e-30, 1e+30]");
+    "--source sphere:radius: -1 is out of range [1e-15, 1e+15]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radus=1", "--output", "x.png" }),
     "--source sphere: unknown parameter 'radus' (valid: radius, resolution, center)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--opacity", "1.5", "--output", "x.png" }),
