@@ -412,6 +412,37 @@ int vtkFXOffscreenRenderWindow::GetZbufferData(
 }
 
 //------------------------------------------------------------------------------
+void vtkFXOffscreenRenderWindow::PushContext()
+{
+  Current previous{ OSMesaGetCurrentContext(), nullptr, 0, 0 };
+  if (previous.Context)
+  {
+    GLint format = 0;
+    OSMesaGetColorBuffer(static_cast<OSMesaContext>(previous.Context), &previous.Width,
+      &previous.Height, &format, &previous.Buffer);
+  }
+  this->ContextStack.push_back(previous);
+  this->MakeCurrent();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOffscreenRenderWindow::PopContext()
+{
+  if (this->ContextStack.empty())
+  {
+    return;
+  }
+  const Current previous = this->ContextStack.back();
+  this->ContextStack.pop_back();
+  if (previous.Context && previous.Context != OSMesaGetCurrentContext())
+  {
+    OSMesaMakeCurrent(static_cast<OSMesaContext>(previous.Context), previous.Buffer,
+      GL_UNSIGNED_BYTE, previous.Width, previous.Height);
+    OSMesaPixelStore(OSMESA_Y_UP, 1);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkFXOffscreenRenderWindow::Frame()
 {
   // Nothing to swap: VTK's readback reads its own framebuffers.

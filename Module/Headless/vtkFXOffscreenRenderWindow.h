@@ -103,6 +103,19 @@ public:
 
   ///@{
   /**
+   * Make this window's context current for a while and give the previous one
+   * back: VTK frees an actor's GL resources of one window while another
+   * renders (vtkOpenGLResourceFreeCallback). vtkOpenGLRenderWindow's default
+   * leaves the freed window's context current, so the rest of the frame drew
+   * into the wrong window (an actor in two headless windows came out black in
+   * the second); vtkXOpenGLRenderWindow keeps a stack the same way.
+   */
+  void PushContext() override;
+  void PopContext() override;
+  ///@}
+
+  ///@{
+  /**
    * Readback. Without a working context (GetGLFailed) these fill zeros and
    * return 0 rather than call into GL, which would crash.
    */
@@ -155,6 +168,13 @@ private:
   int BufferSize[2] = { 0, 0 };
   bool SymbolOrderChecked = false;
   bool GLFailed = false; // reported once; nothing is drawn or read back after
+  struct Current          // what PushContext found current, for PopContext
+  {
+    void* Context;
+    void* Buffer;
+    int Width, Height;
+  };
+  std::vector<Current> ContextStack;
 };
 
 #endif

@@ -7,6 +7,7 @@
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXSilhouetteEffect.h"
+#include "vtkFXToonEffect.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCallbackCommand.h>
@@ -373,4 +374,45 @@ TEST(EffectFramework, AttachingAndMisuse)
   EXPECT_NE(out.str().find("Effects (1, in composition order)"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("silhouette"), std::string::npos);
   EXPECT_NE(out.str().find("NumberOfFailedConfigurations: 0"), std::string::npos);
+}
+
+TEST(EffectFramework, AnActorInTwoWindowsRemovedAndReaddedAndResized)
+{
+  // One toon-shaded actor (lit red, no highlight) drawn in two windows, each
+  // its own GL context, in turn; taken out of a renderer and put back; the
+  // windows resized to 1x1 and back: the lit centre stays red everywhere.
+  CapturedMessages messages;
+  auto actor = NewSphereActor(48, 1, 0, 0);
+  vtkNew<vtkFXToonEffect> toon;
+  toon->SetLitColor(1, 0, 0);
+  toon->SetSpecularColor(1, 1, 1, 0);
+  vtkFXEffectStack::For(actor)->AddEffect(toon);
+  vtkNew<vtkRenderer> first, second;
+  first->AddActor(actor);
+  second->AddActor(actor);
+  auto a = NewWindow(first, 64, 64);
+  auto b = NewWindow(second, 48, 48);
+  auto centreIsRed = [](vtkRenderWindow* window, const char* what) {
+    window->Render();
+    const int* size = window->GetSize();
+    const auto p = Pixel(window, size[0] / 2, size[1] / 2);
+    EXPECT_TRUE(p[0] == 255 && p[1] == 0 && p[2] == 0)
+      << what << ": " << p[0] << "," << p[1] << "," << p[2];
+  };
+  centreIsRed(a, "first window");
+  centreIsRed(b, "second window");
+  centreIsRed(a, "first window again");
+  first->RemoveActor(actor);
+  a->Render();
+  EXPECT_EQ(Pixel(a, 32, 32)[0], 0) << "removed: the background";
+  first->AddActor(actor);
+  centreIsRed(a, "put back");
+  a->SetSize(1, 1);
+  a->Render();
+  a->SetSize(64, 64);
+  centreIsRed(a, "after 1x1");
+  centreIsRed(b, "the second window after the first's resizes");
+  EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+  b->Finalize();
+  a->Finalize();
 }

@@ -13,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <vector>
+
 #include <sstream>
 
 using namespace vtkfx::test;
@@ -134,6 +137,48 @@ TEST(OutlinePass, SphereSilhouetteGetsALineOfTheWidth)
     EXPECT_EQ(inside, 0.0) << "a smooth sphere has no creases at 40 degrees";
     EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
   }
+}
+
+TEST(OutlinePass, SurvivesResizesOneByOneAndReleasedResources)
+{
+  // The line across the middle row's left silhouette sums to the width at
+  // every size; back at the first size the coverage is what it was.
+  CapturedMessages messages;
+  OutlineScene scene(200, 200, 3.0);
+  auto sphere = SphereSource(96);
+  scene.Add(sphere);
+  auto rowSum = [&scene]() {
+    const int w = scene.Capture->GetCaptureWidth(), h = scene.Capture->GetCaptureHeight();
+    double sum = 0;
+    for (int x = 0; x < w / 2; ++x)
+    {
+      float rgba[4];
+      scene.Capture->GetPixel(x, h / 2, rgba);
+      sum += rgba[0] - rgba[1];
+    }
+    return sum;
+  };
+  scene.Render({ 0, 0, 3 });
+  const std::vector<float> first = scene.Capture->GetRGBA();
+  EXPECT_NEAR(rowSum(), 3.0, 1.0);
+  for (const std::array<int, 2> size : { std::array<int, 2>{ 97, 61 }, { 1, 1 }, { 200, 200 } })
+  {
+    scene.Width = size[0];
+    scene.Height = size[1];
+    scene.Window->SetSize(size[0], size[1]);
+    scene.Render({ 0, 0, 3 });
+    EXPECT_EQ(scene.Capture->GetCaptureWidth(), size[0]);
+    if (size[0] > 1)
+    {
+      EXPECT_NEAR(rowSum(), 3.0, 1.0) << size[0] << "x" << size[1];
+    }
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+  }
+  EXPECT_EQ(scene.Capture->GetRGBA(), first) << "the same picture back at 200x200";
+  scene.Outline->ReleaseGraphicsResources(scene.Window);
+  scene.Render({ 0, 0, 3 });
+  EXPECT_EQ(scene.Capture->GetRGBA(), first) << "after ReleaseGraphicsResources";
+  EXPECT_EQ(messages.Errors(), 0) << messages.Text();
 }
 
 TEST(OutlinePass, SteeplySlantedPlaneHasNoEdgeInside)
