@@ -1,6 +1,8 @@
 #include "vtkFXEffectStack.h"
 
-#include "vtkCollection.h" // GetEnabledEffects
+#include "vtkCallbackCommand.h" // leaving a dying actor
+#include "vtkCollection.h"      // GetEnabledEffects
+#include "vtkCommand.h"         // DeleteEvent
 
 #include "vtkActor.h"                 // the actor given to the effects
 #include "vtkFXCommonFunctions.h"     // GLSL: vtkfxSafeNormalize
@@ -194,6 +196,21 @@ vtkFXEffectStack* vtkFXEffectStack::For(vtkActor* actor)
   vtkNew<vtkFXEffectStack> stack;
   stack->Owner = actor;
   info->Append(vtkOpenGLRenderPass::RenderPasses(), stack);
+  // VTK 9.1's vtkInformationObjectBaseVectorKey::Append takes two references;
+  // Remove(info, value) gives both back, but destroying the information gives
+  // back one, so a stack left on a dying actor leaked (LeakSanitizer). The
+  // stack takes itself off when the actor goes, if no other prop shares the
+  // actor's keys (vtkProp::ShallowCopy shares them).
+  vtkNew<vtkCallbackCommand> release;
+  release->SetClientData(stack);
+  release->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+    vtkInformation* keys = static_cast<vtkProp*>(caller)->GetPropertyKeys();
+    if (keys && keys->GetReferenceCount() == 1)
+    {
+      keys->Remove(vtkOpenGLRenderPass::RenderPasses(), static_cast<vtkFXEffectStack*>(self));
+    }
+  });
+  stack->OwnerObserver = actor->AddObserver(vtkCommand::DeleteEvent, release);
   actor->Modified();
   return stack;
 }
@@ -206,6 +223,8 @@ void vtkFXEffectStack::Detach(vtkActor* actor)
   {
     return;
   }
+  actor->RemoveObserver(stack->OwnerObserver); // the stack leaves by Remove, balanced
+  stack->OwnerObserver = 0;
   vtkInformation* info = actor->GetPropertyKeys();
   info->Remove(vtkOpenGLRenderPass::RenderPasses(), stack);
   if (info->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)

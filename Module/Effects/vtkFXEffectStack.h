@@ -141,6 +141,7 @@ private:
   // actor: vtkFollower (vedo's Mesh is one) renders a device actor that
   // carries the follower's keys but is in no renderer.
   vtkWeakPointer<vtkProp> Owner;
+  unsigned long OwnerObserver = 0; // the owner's DeleteEvent: the stack leaves its keys
 };
 
 #endif

@@ -416,3 +416,28 @@ TEST(EffectFramework, AnActorInTwoWindowsRemovedAndReaddedAndResized)
   b->Finalize();
   a->Finalize();
 }
+
+TEST(EffectFramework, AStackAndItsEffectsGoWithTheirActor)
+{
+  // VTK 9.1's RenderPasses() key takes two references and gives one back
+  // when the actor's keys are destroyed: the stack (and its effects) leaked
+  // (LeakSanitizer). Now both go with the actor, and a detached stack too.
+  vtkWeakPointer<vtkFXEffectStack> stack;
+  vtkWeakPointer<vtkFXEffect> effect;
+  {
+    vtkNew<vtkActor> actor;
+    vtkNew<vtkFXSilhouetteEffect> silhouette;
+    stack = vtkFXEffectStack::For(actor);
+    stack->AddEffect(silhouette);
+    effect = silhouette.Get();
+  }
+  EXPECT_EQ(stack, nullptr) << "the stack outlived its actor";
+  EXPECT_EQ(effect, nullptr) << "the effect outlived its actor";
+  {
+    vtkNew<vtkActor> actor;
+    stack = vtkFXEffectStack::For(actor);
+    vtkFXEffectStack::Detach(actor);
+    EXPECT_EQ(stack, nullptr) << "detached: nothing holds the stack";
+    EXPECT_EQ(vtkFXEffectStack::Find(actor), nullptr);
+  } // and the actor's death after Detach must not touch the stack again
+}
