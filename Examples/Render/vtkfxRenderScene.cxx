@@ -461,7 +461,6 @@ void InstallPasses(
     outline->SetDelegatePass(steps);
     scene = outline;
   }
-  built.Translucent = translucent;
   built.Outline = outline;
   if (built.Capture)
   {

@@ -48,7 +48,6 @@ struct Scene
   std::vector<std::vector<std::string>> EffectNames;
   vtkSmartPointer<vtkRenderStepsPass> Steps;
   vtkSmartPointer<vtkRenderPass> TranslucentGeometry; ///< VTK's translucent step, inside any OIT
-  vtkSmartPointer<vtkRenderPass> Translucent;      ///< VTK's default, peeling, or vtkfx's OIT
   vtkSmartPointer<vtkFXOrderIndependentPass> OIT;   ///< --pass oit, else null
   vtkSmartPointer<vtkFXOutlinePass> Outline;        ///< --pass outline or toon screen outlines
   bool OutlineFromPass = false;                     ///< Outline came from --pass outline
