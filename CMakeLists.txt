@@ -13,6 +13,7 @@ option(VTKFX_BUILD_TESTING "Build the tests" ON)
 option(VTKFX_BUILD_EXAMPLES "Build the example pipelines (vtkfx-render is always built)" ON)
 option(VTKFX_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VTKFX_BUILD_VIEWER "Build vtkfx-viewer, the Qt viewer (needs Qt 5 and VTK's GUISupportQt)" ON)
+option(VTKFX_BUILD_FUZZERS "Build the libFuzzer programs (needs clang; ./vtkfx fuzz)" OFF)
 option(VTKFX_BUILD_PYTHON "Build the Python package vtkfx (needs python3-dev and python3-vtk9)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")

@@ -64,6 +64,15 @@ set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${v
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS x TIMEOUT 300 FIXTURES_REQUIRED xvfb) # one label: the list would split
 
+# ---- a long run: memory bounded, the last picture right (Soak/vtkfx-soak.cxx) ----
+add_executable(vtkfx-soak Soak/vtkfx-soak.cxx)
+target_link_libraries(vtkfx-soak PRIVATE vtkfx::Headless vtkfxRenderCommand VTK::RenderingCore VTK::IOImage)
+vtk_module_autoinit(TARGETS vtkfx-soak MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+add_test(NAME soak.memory_bounded_and_last_picture_right
+  COMMAND vtkfx-soak --frames 2400 --warmup 1200 --rss-bound-mb 32 --leak-bound-mb 4
+    --csv "${vtkfx_test_output}/soak.csv" --output "${vtkfx_test_output}/soak_last.png")
+set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABELS "soak" TIMEOUT 600)
+
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 # vtkfx_render_test(<name> <vtkfx-render args>... [PIXEL_TOLERANCE n] [MAX_BAD_PIXELS n]
@@ -121,6 +130,9 @@ endif()
 
 # ---- vtkfx-render's exit status on bad input ----------------------------
 include(Image/CommandTests.cmake)
+
+# ---- fuzz targets: their seed corpus and regression inputs replayed ------
+include(Fuzz/FuzzTests.cmake)
 
 # ---- the installed package, used by a separate CMake project -------------
 include(Downstream/DownstreamTests.cmake)

@@ -32,6 +32,16 @@ vtkFXOrderIndependentPass::vtkFXOrderIndependentPass()
 //------------------------------------------------------------------------------
 vtkFXOrderIndependentPass::~vtkFXOrderIndependentPass()
 {
+  // The GL names below live in the window's context: a pass replaced in a
+  // renderer that still draws used to leave its node pool behind (8 MiB at
+  // 512x512 each time; the soak test found it).
+  if (this->ContextWindow)
+  {
+    auto* window = static_cast<vtkOpenGLRenderWindow*>(this->ContextWindow.GetPointer());
+    window->PushContext();
+    this->ReleaseOwnResources(window);
+    window->PopContext();
+  }
   this->SetTranslucentPass(nullptr);
   if (this->PeelingPass)
   {
@@ -150,6 +160,7 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
     return; // no extra work without translucent geometry
   }
   this->SetActiveMethod(this->Method);
+  this->ContextWindow = s->GetRenderer()->GetRenderWindow();
   switch (this->Method)
   {
     case Peeling:
@@ -572,6 +583,13 @@ void vtkFXOrderIndependentPass::ReleaseGraphicsResources(vtkWindow* w)
   {
     this->TranslucentPass->ReleaseGraphicsResources(w);
   }
+  this->ReleaseOwnResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOrderIndependentPass::ReleaseOwnResources(vtkWindow* w)
+{
+  this->ContextWindow = nullptr;
   if (this->PeelingPass)
   {
     this->PeelingPass->ReleaseGraphicsResources(w);

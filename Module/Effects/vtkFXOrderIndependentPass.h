@@ -58,6 +58,7 @@
 #define vtkFXOrderIndependentPass_h
 
 #include "vtkOpenGLRenderPass.h"
+#include "vtkWeakPointer.h"      // the window its GL objects live in
 #include "vtkfxEffectsModule.h" // for the export macro
 
 class vtkDualDepthPeelingPass;
@@ -164,6 +165,13 @@ private:
   void MakeTargets(vtkOpenGLRenderWindow* window, int width, int height);
 
   void SetActiveMethod(int method);
+  // What this pass made in its window's context: freed by
+  // ReleaseGraphicsResources (the renderer calls it when the window goes) or,
+  // if the window still lives, with the pass. (VTK's own callback for this,
+  // vtkOpenGLResourceFreeCallback.h, is not among Debian's VTK 9.1 headers.)
+  void ReleaseOwnResources(vtkWindow* w);
+  vtkWeakPointer<vtkWindow> ContextWindow;
+
   int Method = Weighted;
   int ActiveMethod = Weighted; // the method being drawn (Exact falls back to Weighted)
   int WeightFunction = 7;
