@@ -66,40 +66,85 @@ int PlyTypeSize(const std::string& type)
   return it == sizes.end() ? 0 : it->second;
 }
 
+struct PlyProperty
+{
+  int Size = 0;      // a value's bytes; a list's items'
+  int CountSize = 0; // a list: its count's bytes (0: not a list)
+  bool CountSigned = false;
+};
+
 struct PlyElement
 {
   std::string Name;
   long long Count = 0;
-  int Properties = 0;
-  int MinimumBytes = 0;     // binary: the fixed sizes, and each list's count
-  bool SingleList = false;  // one property, a list (faces)
+  std::vector<PlyProperty> Properties;
+  bool SingleList() const { return this->Properties.size() == 1 && this->Properties[0].CountSize; }
+  long long MinimumBytes() const // binary: the fixed sizes, and each list's count
+  {
+    long long bytes = 0;
+    for (const PlyProperty& p : this->Properties)
+    {
+      bytes += p.CountSize ? p.CountSize : p.Size;
+    }
+    return bytes;
+  }
 };
 
-void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
+// VTK 9.1's PLY reader trusts its header's grammar: a property before any
+// element dereferences a null element, so the header is checked line by line.
+std::vector<PlyElement> ReadPlyHeader(
+  std::ifstream& in, std::string& format, std::streamoff& header, const std::string& what)
 {
-  std::string line, format;
+  std::string line;
   std::vector<PlyElement> elements;
-  std::streamoff header = 0;
-  bool ended = false;
-  while (std::getline(in, line) && header < 65536)
+  long long number = 0;
+  auto refuse = [&](const std::string& why) {
+    throw UsageError(what + ": PLY header line " + std::to_string(number) + ": " + why);
+  };
+  while (std::getline(in, line) && in.tellg() < 65536)
   {
     header = in.tellg();
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
     const std::vector<std::string> t = Tokens(line);
-    if (t.empty())
+    if (number == 1)
+    {
+      if (t.size() != 1 || t[0] != "ply")
+      {
+        throw UsageError(what + ": not a PLY file (the first line is not 'ply')");
+      }
+      continue;
+    }
+    if (t.empty() || t[0] == "comment" || t[0] == "obj_info")
     {
       continue;
     }
     if (t[0] == "end_header")
     {
-      ended = true;
-      break;
+      if (format.empty())
+      {
+        refuse("end_header before a format line");
+      }
+      return elements;
     }
-    if (t[0] == "format" && t.size() >= 2)
+    if (t[0] == "format")
     {
+      if (t.size() != 3 || (t[1] != "ascii" && t[1] != "binary_little_endian" &&
+                             t[1] != "binary_big_endian"))
+      {
+        refuse("'" + line + "' (valid: format ascii|binary_little_endian|binary_big_endian 1.0)");
+      }
       format = t[1];
     }
-    else if (t[0] == "element" && t.size() >= 3)
+    else if (t[0] == "element")
     {
+      if (t.size() != 3)
+      {
+        refuse("'" + line + "' (valid: element NAME COUNT)");
+      }
       PlyElement e;
       e.Name = t[1];
       if (!ParseCount(t[2], e.Count) || e.Count < 0 || e.Count > MaximumCount)
@@ -109,34 +154,100 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
       }
       elements.push_back(e);
     }
-    else if (t[0] == "property" && t.size() >= 3 && !elements.empty())
+    else if (t[0] == "property")
     {
-      PlyElement& e = elements.back();
-      ++e.Properties;
-      if (t[1] == "list" && t.size() >= 5)
+      if (elements.empty())
       {
-        if (!PlyTypeSize(t[2]) || !PlyTypeSize(t[3]))
-        {
-          throw UsageError(what + ": unknown PLY list type in '" + line + "'");
-        }
-        e.MinimumBytes += PlyTypeSize(t[2]);
-        e.SingleList = e.Properties == 1;
+        refuse("a property before any element");
       }
-      else
+      PlyProperty p;
+      if (t.size() == 5 && t[1] == "list")
+      {
+        const bool integer = t[2].find("float") == std::string::npos && t[2] != "double";
+        if (!PlyTypeSize(t[2]) || !PlyTypeSize(t[3]) || !integer)
+        {
+          refuse("unknown PLY list type in '" + line + "' (the count an integer type)");
+        }
+        p.CountSize = PlyTypeSize(t[2]);
+        p.CountSigned = t[2][0] != 'u';
+        p.Size = PlyTypeSize(t[3]);
+      }
+      else if (t.size() == 3 && t[1] != "list")
       {
         if (!PlyTypeSize(t[1]))
         {
           throw UsageError(what + ": unknown PLY property type '" + t[1] + "'");
         }
-        e.MinimumBytes += PlyTypeSize(t[1]);
-        e.SingleList = false;
+        p.Size = PlyTypeSize(t[1]);
+      }
+      else
+      {
+        refuse("'" + line + "' (valid: property TYPE NAME, property list TYPE TYPE NAME)");
+      }
+      elements.back().Properties.push_back(p);
+    }
+    else
+    {
+      refuse("unknown keyword '" + t[0] + "'");
+    }
+  }
+  throw UsageError(what + ": no end_header in the first 64 KiB (not a PLY file?)");
+}
+
+// Binary: every list's count read and checked against the bytes left.
+void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, bool big,
+  std::streamoff body, const std::string& what)
+{
+  std::vector<char> value(8);
+  long long left = body;
+  for (const PlyElement& e : elements)
+  {
+    for (long long i = 0; i < e.Count; ++i)
+    {
+      for (const PlyProperty& p : e.Properties)
+      {
+        const int first = p.CountSize ? p.CountSize : p.Size;
+        if (left < first)
+        {
+          throw UsageError(what + ": the file ends inside element " + e.Name + " (" +
+            std::to_string(i) + " of " + std::to_string(e.Count) + ")");
+        }
+        if (!p.CountSize)
+        {
+          in.seekg(first, std::ios::cur);
+          left -= first;
+          continue;
+        }
+        in.read(value.data(), first);
+        left -= first;
+        long long n = 0;
+        for (int b = 0; b < first; ++b)
+        {
+          const int k = big ? b : first - 1 - b;
+          n = (n << 8) | static_cast<unsigned char>(value[k]);
+        }
+        if (p.CountSigned && (n >> (8 * first - 1)))
+        {
+          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists a negative "
+            "number of values");
+        }
+        if (n * p.Size > left)
+        {
+          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
+            std::to_string(n) + " values but only " + std::to_string(left) + " bytes follow");
+        }
+        in.seekg(n * p.Size, std::ios::cur);
+        left -= n * p.Size;
       }
     }
   }
-  if (!ended)
-  {
-    throw UsageError(what + ": no end_header in the first 64 KiB (not a PLY file?)");
-  }
+}
+
+void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
+{
+  std::string format;
+  std::streamoff header = 0;
+  const std::vector<PlyElement> elements = ReadPlyHeader(in, format, header, what);
   const bool ascii = format == "ascii";
   const std::streamoff body = size - header;
   // Every value takes at least one byte in binary, two (a digit and a
@@ -144,7 +255,8 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
   long double needed = 0;
   for (const PlyElement& e : elements)
   {
-    needed += static_cast<long double>(e.Count) * (ascii ? 2.0L * e.Properties : e.MinimumBytes);
+    needed += static_cast<long double>(e.Count) *
+      (ascii ? 2.0L * e.Properties.size() : e.MinimumBytes());
   }
   if (needed > body)
   {
@@ -155,9 +267,11 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
   }
   if (!ascii)
   {
-    return; // binary lists: counted by the reader within the size checked above
+    CheckPlyBinary(in, elements, format == "binary_big_endian", body, what);
+    return;
   }
   // ASCII: one element a line; a list's count must match what its line holds.
+  std::string line;
   for (const PlyElement& e : elements)
   {
     for (long long i = 0; i < e.Count; ++i)
@@ -167,7 +281,7 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
         throw UsageError(what + ": the file ends inside element " + e.Name + " (" +
           std::to_string(i) + " of " + std::to_string(e.Count) + ")");
       }
-      if (!e.SingleList)
+      if (!e.SingleList())
       {
         continue;
       }

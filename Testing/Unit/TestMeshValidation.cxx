@@ -94,6 +94,54 @@ TEST(MeshValidation, PlyCountsListsAndIndices)
   EXPECT_EQ(Refusal("good.ply", std::string(PlyHeader) + "3 0 1 2\n"), "(read without complaint)");
 }
 
+TEST(MeshValidation, PlyHeaderGrammar)
+{
+  // found by the mesh-ply fuzz target: VTK 9.1's reader dereferences a null
+  // element for a property that comes before any
+  EXPECT_EQ(Refusal("property-first.ply",
+              "ply\nformat ascii 1.0\nproperty float y\nelement vertex 1\nend_header\n0\n"),
+    "PLY header line 3: a property before any element");
+  EXPECT_EQ(Refusal("format.ply", "ply\nformat ebcdic 1.0\nend_header\n"),
+    "PLY header line 2: 'format ebcdic 1.0' (valid: format ascii|binary_little_endian|"
+    "binary_big_endian 1.0)");
+  EXPECT_EQ(Refusal("keyword.ply", "ply\nformat ascii 1.0\nelemnt vertex 1\nend_header\n"),
+    "PLY header line 3: unknown keyword 'elemnt'");
+  EXPECT_EQ(Refusal("float-count.ply",
+              "ply\nformat ascii 1.0\nelement face 1\nproperty list float int v\nend_header\n"
+              "1 0\n"),
+    "PLY header line 4: unknown PLY list type in 'property list float int v' (the count an "
+    "integer type)");
+  EXPECT_EQ(Refusal("not.ply", "solid\n"), "not a PLY file (the first line is not 'ply')");
+}
+
+TEST(MeshValidation, BinaryPlyListCounts)
+{
+  // a triangle, then a face whose uchar/int count is checked against the bytes left
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                           "property float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list CT int vertex_indices\nend_header\n";
+  std::string vertices(36, '\0');
+  const std::string indices("\0\0\0\0\1\0\0\0\2\0\0\0", 12);
+  auto ply = [&](const std::string& countType, const std::string& count) {
+    std::string h = head;
+    h.replace(h.find("CT"), 2, countType);
+    return h + vertices + count + indices;
+  };
+  EXPECT_EQ(Refusal("bin-good.ply", ply("uchar", "\3")), "(read without complaint)");
+  EXPECT_EQ(Refusal("bin-255.ply", ply("uchar", "\xff")),
+    "face 0 lists 255 values but only 12 bytes follow");
+  EXPECT_EQ(Refusal("bin-negative.ply", ply("char", "\xff")),
+    "face 0 lists a negative number of values");
+  EXPECT_EQ(Refusal("bin-huge.ply", ply("uint", std::string("\xff\xff\xff\x7f", 4))),
+    "face 0 lists 2147483647 values but only 12 bytes follow");
+  // big-endian counts read the other way round
+  std::string big = ply("ushort", std::string("\0\3", 2));
+  big.replace(big.find("binary_little_endian"), 20, "binary_big_endian");
+  std::string bigVertices = big; // indices as big-endian ints
+  bigVertices.replace(bigVertices.size() - 12, 12, std::string("\0\0\0\0\0\0\0\1\0\0\0\2", 12));
+  EXPECT_EQ(Refusal("bin-be.ply", bigVertices), "(read without complaint)");
+}
+
 TEST(MeshValidation, BinaryStlCountsAndAbsurdXmlHeaders)
 {
   std::string stl(80, '\0');
