@@ -33,7 +33,8 @@ set(vtkfx_window_tests
   Unit/TestSilhouetteEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
-  Unit/TestTwoSidedLightingEffect.cxx)
+  Unit/TestTwoSidedLightingEffect.cxx
+  Unit/TestWindowChanges.cxx)
 set(vtkfx_unit_links
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore

@@ -159,9 +159,23 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
   {
     return; // no extra work without translucent geometry
   }
-  this->SetActiveMethod(this->Method);
   this->ContextWindow = s->GetRenderer()->GetRenderWindow();
-  switch (this->Method)
+  int method = this->Method;
+  if (method == Peeling && s->GetRenderer()->GetRenderWindow()->GetMultiSamples() > 1)
+  {
+    // VTK 9.1's vtkDualDepthPeelingPass draws wrong pixels inside surfaces
+    // with multisampling (plain VTK as well: Testing/Unit/TestWindowChanges.cxx)
+    if (!this->WarnedPeelingMultisampled)
+    {
+      vtkWarningMacro(<< "the peeling method does not work with multisampling (VTK 9.1's dual "
+                         "depth peeling); drawing with the exact method while the window has "
+                      << s->GetRenderer()->GetRenderWindow()->GetMultiSamples() << " samples");
+      this->WarnedPeelingMultisampled = true;
+    }
+    method = Exact;
+  }
+  this->SetActiveMethod(method);
+  switch (method)
   {
     case Peeling:
       this->RenderPeeling(s);
@@ -518,13 +532,18 @@ bool vtkFXOrderIndependentPass::PostReplaceShaderValues(
       "#extension GL_ARB_shader_atomic_counters : require\n"
       "#extension GL_ARB_shader_image_load_store : require\n"
       "#extension GL_ARB_shading_language_420pack : require\n"
-      "#extension GL_ARB_shader_bit_encoding : require\n");
+      "#extension GL_ARB_shader_bit_encoding : require\n"
+      "#extension GL_ARB_gpu_shader5 : require\n"); // gl_SampleMaskIn
     vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::Dec",
       std::string("// vtkfx exact OIT: hidden fragments never reach the lists\n"
                   "layout(early_fragment_tests) in;\n"
                   "layout(binding = 0, offset = 0) uniform atomic_uint vtkfxFragmentCount;\n") +
         vtkFXLinkedListNodes);
+    // With multisampling, a pixel on the edge two triangles share runs the
+    // shader for both: only the fragment that covers sample 0 joins the list,
+    // as one fragment a surface would without multisampling.
     vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::Impl",
+      "  if ((gl_SampleMaskIn[0] & 1) != 0)\n"
       "  {\n"
       "    uint index = atomicCounterIncrement(vtkfxFragmentCount);\n"
       "    if (index < uint(vtkfxNodeCapacity))\n"

@@ -32,7 +32,9 @@
  *   Accumulation targets are 32-bit float, so weights cannot overflow half
  *   floats.
  * - Peeling: VTK's vtkDualDepthPeelingPass with NumberOfPeels peels: exact up
- *   to the peel count, the baseline to beat.
+ *   to the peel count, the baseline to beat. VTK 9.1's dual depth peeling draws
+ *   wrong pixels with multisampling: in a multisampled window this method
+ *   draws with Exact instead (and warns once).
  * - Exact: per-pixel linked lists (Yang, Hensley, Grun and Thibieroz,
  *   "Real-Time Concurrent Linked List Construction on the GPU", EGSR 2010):
  *   one pass over the translucent geometry appends every visible fragment
@@ -174,6 +176,7 @@ private:
 
   int Method = Weighted;
   int ActiveMethod = Weighted; // the method being drawn (Exact falls back to Weighted)
+  bool WarnedPeelingMultisampled = false;
   int WeightFunction = 7;
   int NumberOfPeels = 16;
   vtkRenderPass* TranslucentPass = nullptr;

@@ -1,0 +1,239 @@
+// Every effect and pass through the changes an application's window goes
+// through: resizes (to 1x1 and back), multisampling switched on and off, and
+// ReleaseGraphicsResources between frames. Each scene is built by the command
+// layer (as vtkfx-render and the viewer build theirs). The picture back at the
+// first size, without multisampling, equals the first picture exactly;
+// multisampling changes only pixels on edges of the first picture; VTK reports
+// no error at any step.
+#include "vtkfxRenderOptions.h"
+#include "vtkfxRenderScene.h"
+#include "vtkfxTestUtilities.h"
+
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace vtkfx::test;
+
+namespace
+{
+using Picture = std::vector<unsigned char>;
+
+struct Case
+{
+  const char* Name;
+  std::vector<std::string> Arguments;
+  /// Levels a pixel may differ after resources are made again: 1 where
+  /// translucent geometry goes through VTK 9.1's default
+  /// vtkOrderIndependentTranslucentPass, which differs by 1 in a few pixels
+  /// then (plain VTK too: the plain-translucent case).
+  int Tolerance = 0;
+  /// VTK's own vtkDualDepthPeelingPass: with multisampling it draws wrong
+  /// pixels inside surfaces (plain VTK too: plain-depth-peeling), so only its
+  /// return to the first picture is checked.
+  bool VtkDepthPeeling = false;
+};
+
+const std::vector<Case>& Cases()
+{
+  static const std::vector<Case> cases = {
+    { "plain-translucent", { "--source", "sphere:resolution=32", "--opacity", "0.3" }, 1 },
+    { "plain-opaque", { "--source", "sphere:resolution=32" } },
+    { "silhouette", { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
+                      "silhouette:exponent=2" }, 1 },
+    { "silhouette-vertex", { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
+                             "silhouette:mode=vertex" }, 1 },
+    { "two-sided", { "--source", "mobius:resolution=48", "--effect", "two-sided:back-diffuse=1,0,0",
+                     "--camera-position", "1,2,3" } },
+    { "toon-normal", { "--source", "torus:resolution=48", "--effect", "toon:bands=3" } },
+    { "toon-hull", { "--source", "torus:resolution=48", "--effect",
+                     "toon:outline-method=hull,outline-width=3" } },
+    { "toon-screen", { "--source", "torus:resolution=48", "--effect",
+                       "toon:outline-method=screen,outline-width=2" } },
+    { "cutaway", { "--source", "sphere:resolution=32", "--effect",
+                   "cutaway:plane=0,0,1,0.1,cap=1,0,0,hatch=4", "--camera-position", "1,1,2" } },
+    { "oit-weighted", { "--source", "sphere", "--opacity", "0.5", "--source",
+                        "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
+                        "oit:method=weighted" } },
+    { "oit-exact", { "--source", "sphere", "--opacity", "0.5", "--source",
+                     "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
+                     "oit:method=exact" } },
+    { "oit-peeling", { "--source", "sphere", "--opacity", "0.5", "--source",
+                       "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
+                       "oit:method=peeling" } },
+    { "depth-peeling", { "--source", "sphere", "--opacity", "0.5", "--effect", "silhouette",
+                         "--source", "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5",
+                         "--pass", "depth-peeling" }, 0, true },
+    { "plain-depth-peeling", { "--source", "sphere", "--opacity", "0.5", "--source",
+                               "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
+                               "depth-peeling" }, 0, true },
+    { "outline-pass", { "--source", "cube:size=1,1,1", "--camera-position", "1,1.5,2", "--pass",
+                        "outline:width=2,color=1,0,0" } },
+  };
+  return cases;
+}
+
+struct Drawn
+{
+  vtkfx::Scene Scene;
+  vtkSmartPointer<vtkRenderWindow> Window;
+
+  explicit Drawn(const Case& c)
+  {
+    std::vector<std::string> args = c.Arguments;
+    args.insert(args.end(), { "--background", "0.2,0.3,0.4", "--output", "unused.png" });
+    std::ostringstream log;
+    this->Scene = vtkfx::BuildScene(vtkfx::ParseRenderOptions(args), log);
+    this->Window = NewWindow(this->Scene.Renderer, 64, 48);
+  }
+  ~Drawn() { this->Window->Finalize(); }
+
+  Picture Draw(int width, int height)
+  {
+    this->Window->SetSize(width, height);
+    this->Window->Render();
+    vtkNew<vtkUnsignedCharArray> rgba;
+    this->Window->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, rgba);
+    const unsigned char* p = rgba->GetPointer(0);
+    return Picture(p, p + static_cast<size_t>(width) * height * 4);
+  }
+};
+
+/// Pixels whose colour differs by more than `tolerance` levels.
+int Differing(const Picture& a, const Picture& b, int tolerance = 0)
+{
+  auto off = [tolerance](int x, int y) { return std::abs(x - y) > tolerance; };
+  int n = 0;
+  for (size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)
+  {
+    n += off(a[i], b[i]) || off(a[i + 1], b[i + 1]) || off(a[i + 2], b[i + 2]);
+  }
+  return n + static_cast<int>(a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) / 4;
+}
+
+int MaxDifference(const Picture& a, const Picture& b)
+{
+  int worst = 0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
+  }
+  return worst;
+}
+
+/// Pixels that differ between a and b and are not within one pixel of an
+/// edge of a (a pixel whose 3x3 neighbourhood in a is not of one colour).
+int DifferingOffEdges(const Picture& a, const Picture& b, int width, int height)
+{
+  auto same = [&](int x0, int y0, int x1, int y1) {
+    const size_t i = 4 * (static_cast<size_t>(y0) * width + x0);
+    const size_t j = 4 * (static_cast<size_t>(y1) * width + x1);
+    return a[i] == a[j] && a[i + 1] == a[j + 1] && a[i + 2] == a[j + 2];
+  };
+  int n = 0;
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const size_t i = 4 * (static_cast<size_t>(y) * width + x);
+      if (a[i] == b[i] && a[i + 1] == b[i + 1] && a[i + 2] == b[i + 2])
+      {
+        continue;
+      }
+      bool edge = false;
+      for (int dy = -2; dy <= 2 && !edge; ++dy)
+      {
+        for (int dx = -2; dx <= 2 && !edge; ++dx)
+        {
+          const int u = std::min(width - 1, std::max(0, x + dx));
+          const int v = std::min(height - 1, std::max(0, y + dy));
+          edge = !same(x, y, u, v);
+        }
+      }
+      n += !edge;
+    }
+  }
+  return n;
+}
+
+int NotBackground(const Picture& a)
+{
+  int n = 0;
+  for (size_t i = 0; i < a.size(); i += 4)
+  {
+    n += a[i] != 51 || a[i + 1] != 77 || a[i + 2] != 102; // 0.2,0.3,0.4
+  }
+  return n;
+}
+}
+
+TEST(WindowChanges, EveryEffectAndPassSurvivesResizesAndReleasedResources)
+{
+  for (const Case& c : Cases())
+  {
+    CapturedMessages messages;
+    Drawn drawn(c);
+    const Picture zeroth = drawn.Draw(64, 48);
+    const Picture first = drawn.Draw(64, 48);
+    EXPECT_EQ(Differing(zeroth, first), 0) << c.Name << ": a second frame";
+    EXPECT_GT(NotBackground(first), 200) << c.Name << ": the scene shows";
+    for (const std::array<int, 2> size : { std::array<int, 2>{ 1, 1 }, { 131, 67 }, { 2, 300 } })
+    {
+      const Picture p = drawn.Draw(size[0], size[1]);
+      EXPECT_EQ(p.size(), 4u * size[0] * size[1]) << c.Name;
+    }
+    EXPECT_EQ(Differing(drawn.Draw(64, 48), first), 0) << c.Name << ": back at 64x48";
+    // what VTK frees when a renderer is taken out of a window: the passes'
+    // and the props' resources (vtkRenderer::ReleaseGraphicsResources)
+    drawn.Scene.Renderer->ReleaseGraphicsResources(drawn.Window);
+    const Picture released = drawn.Draw(64, 48);
+    EXPECT_EQ(Differing(released, first, c.Tolerance), 0)
+      << c.Name << ": after the renderer's ReleaseGraphicsResources, by up to "
+      << MaxDifference(released, first);
+    // the window's context destroyed and made again (a Qt widget moved to
+    // another top-level window does this)
+    drawn.Window->Finalize();
+    EXPECT_EQ(Differing(drawn.Draw(64, 48), first, c.Tolerance), 0) << c.Name << ": in a new context";
+    EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
+  }
+}
+
+TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
+{
+  for (const Case& c : Cases())
+  {
+    CapturedMessages messages;
+    Drawn drawn(c);
+    drawn.Window->SetMultiSamples(0);
+    const Picture first = drawn.Draw(64, 48);
+    drawn.Window->SetMultiSamples(4);
+    const Picture multisampled = drawn.Draw(64, 48);
+    if (!c.VtkDepthPeeling)
+    {
+      EXPECT_EQ(DifferingOffEdges(first, multisampled, 64, 48), 0) << c.Name << ": 4 samples";
+    }
+    if (std::string(c.Name) == "plain-opaque") // the window does multisample
+    {
+      EXPECT_GT(Differing(first, multisampled), 0) << c.Name << ": multisampling took effect";
+    }
+    if (std::string(c.Name) == "oit-peeling")
+    {
+      EXPECT_NE(messages.Text().find("drawing with the exact method while the window has 4 samples"),
+        std::string::npos) << messages.Text();
+    }
+    drawn.Window->SetMultiSamples(0);
+    EXPECT_EQ(Differing(drawn.Draw(64, 48), first), 0) << c.Name << ": multisampling off again";
+    EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
+    if (std::string(c.Name) == "oit-peeling")
+    {
+      EXPECT_NE(messages.Text().find("drawing with the exact method while the window has 4 samples"),
+        std::string::npos) << messages.Text();
+    }
+  }
+}
