@@ -3,10 +3,16 @@
 #include "vtkfxRenderOptions.h" // UsageError
 
 #include <vtkCellArray.h>
+#include <vtkCellType.h>
+#include <vtkCellTypes.h>
 #include <vtkDataArray.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -327,6 +333,14 @@ void CheckObj(std::ifstream& in, const std::string& what)
     {
       for (size_t k = 1; k < t.size(); ++k)
       {
+        // v, v/vt, v//vn or v/vt/vn: VTK 9.1's reader dereferences a null
+        // pointer for a trailing slash ("2/", found by the mesh-obj fuzz target)
+        const size_t slashes = std::count(t[k].begin(), t[k].end(), '/');
+        if (t[k].back() == '/' || slashes > 2 || t[k].front() == '/')
+        {
+          throw UsageError(what + ": line " + std::to_string(number) + ": '" + t[k] +
+            "' is no face vertex (valid: v, v/vt, v//vn, v/vt/vn)");
+        }
         std::istringstream parts(t[k]);
         std::string part;
         const long long counts[3] = { vertices, textures, normals };
@@ -362,9 +376,20 @@ void CheckObj(std::ifstream& in, const std::string& what)
 // ---- binary STL: the triangle count against the file's size ---------------
 void CheckStl(std::ifstream& in, std::streamoff size, const std::string& what)
 {
-  char start[6] = { 0 };
-  in.read(start, 5);
-  if (std::strncmp(start, "solid", 5) == 0)
+  // VTK 9.1's reader takes a file for binary when its first 256 bytes hold
+  // a byte that is not text, "solid" or not (a "solid" file with such a byte
+  // claimed 1.9 billion triangles: found by the mesh-stl fuzz target)
+  char start[256] = { 0 };
+  in.read(start, sizeof(start));
+  const std::streamsize got = in.gcount();
+  in.clear();
+  bool text = got >= 5 && std::strncmp(start, "solid", 5) == 0;
+  for (std::streamsize i = 0; i < got && text; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(start[i]);
+    text = c >= 32 ? c < 127 : (c == '\n' || c == '\r' || c == '\t');
+  }
+  if (text)
   {
     return; // ASCII: VTK's reader parses the text
   }
@@ -387,6 +412,318 @@ void CheckStl(std::ifstream& in, std::streamoff size, const std::string& what)
 }
 }
 
+namespace
+{
+// ---- VTK XML: array shapes VTK 9.1's reader would spend minutes on ---------
+void CheckXml(std::ifstream& in, const std::string& what)
+{
+  // a DataArray with billions of components makes the reader loop over them
+  // before it reads a byte (found by the mesh-vtp fuzz target)
+  const std::string key = "NumberOfComponents=\"";
+  std::string line;
+  long long number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    for (size_t at = line.find(key); at != std::string::npos; at = line.find(key, at + 1))
+    {
+      const size_t start = at + key.size();
+      const std::string value = line.substr(start, line.find('"', start) - start);
+      long long n = 0;
+      if (!ParseCount(value, n) || n < 1 || n > 4096)
+      {
+        throw UsageError(what + ": line " + std::to_string(number) + ": NumberOfComponents=\"" +
+          value.substr(0, 24) + "\" (valid: 1 to 4096)");
+      }
+    }
+  }
+}
+
+// ---- legacy VTK: cell sections against their counts ------------------------
+// VTK 9.1's legacy reader walks a cell section by the counts it holds and
+// reads past its end when they lie (found by the mesh-vtk fuzz target).
+class LegacyReader
+{
+public:
+  LegacyReader(std::ifstream& in, bool binary, std::streamoff size, const std::string& what)
+    : In(in)
+    , Binary(binary)
+    , Size(size)
+    , What(what)
+  {
+  }
+
+  bool Line(std::vector<std::string>& tokens)
+  {
+    std::string line;
+    while (std::getline(this->In, line))
+    {
+      tokens = Tokens(line);
+      if (!tokens.empty())
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// n integers of `size` bytes (binary, big-endian) or as text.
+  std::vector<long long> Integers(long long n, int size, const std::string& section)
+  {
+    std::vector<long long> values;
+    values.reserve(static_cast<size_t>(std::min<long long>(n, 1 << 20)));
+    for (long long i = 0; i < n; ++i)
+    {
+      long long v = 0;
+      if (this->Binary)
+      {
+        unsigned char bytes[8];
+        if (!this->In.read(reinterpret_cast<char*>(bytes), size))
+        {
+          this->Short(section, i, n);
+        }
+        for (int b = 0; b < size; ++b)
+        {
+          v = (v << 8) | bytes[b];
+        }
+        if (size < 8 && (v >> (8 * size - 1))) // sign-extend
+        {
+          v -= 1LL << (8 * size);
+        }
+      }
+      else if (!(this->In >> v))
+      {
+        this->Short(section, i, n);
+      }
+      values.push_back(v);
+    }
+    return values;
+  }
+
+  void Skip(long long n, int size, const std::string& section)
+  {
+    if (this->Binary)
+    {
+      const std::streamoff at = this->In.tellg();
+      if (at < 0 || at + n * size > this->Size)
+      {
+        this->Short(section, (this->Size - at) / std::max(size, 1), n);
+      }
+      this->In.seekg(n * size, std::ios::cur);
+      return;
+    }
+    std::string token;
+    for (long long i = 0; i < n; ++i)
+    {
+      if (!(this->In >> token))
+      {
+        this->Short(section, i, n);
+      }
+    }
+  }
+
+  [[noreturn]] void Short(const std::string& section, long long i, long long n)
+  {
+    throw UsageError(this->What + ": the file ends inside " + section + " (value " +
+      std::to_string(i) + " of " + std::to_string(n) + ")");
+  }
+
+  std::ifstream& In;
+  bool Binary;
+  std::streamoff Size;
+  const std::string& What;
+};
+
+int LegacyTypeSize(const std::string& type)
+{
+  static const std::map<std::string, int> sizes = { { "bit", 0 }, { "char", 1 },
+    { "unsigned_char", 1 }, { "short", 2 }, { "unsigned_short", 2 }, { "int", 4 },
+    { "unsigned_int", 4 }, { "long", 8 }, { "unsigned_long", 8 }, { "float", 4 },
+    { "double", 8 }, { "vtkIdType", 8 }, { "vtktypeint64", 8 }, { "vtktypeint32", 4 } };
+  auto it = sizes.find(type);
+  return it == sizes.end() ? -1 : it->second;
+}
+
+void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& what)
+{
+  std::string version, title, format;
+  std::getline(in, version);
+  std::getline(in, title);
+  std::getline(in, format);
+  const std::vector<std::string> f = Tokens(format);
+  if (version.rfind("# vtk DataFile Version", 0) != 0 || f.size() != 1 ||
+    (f[0] != "ASCII" && f[0] != "BINARY"))
+  {
+    throw UsageError(what + ": not a legacy VTK file (its first lines: '# vtk DataFile "
+      "Version X.Y', a title, ASCII or BINARY)");
+  }
+  LegacyReader reader(in, f[0] == "BINARY", size, what);
+  std::vector<std::string> t;
+  if (!reader.Line(t) || t.size() != 2 || t[0] != "DATASET")
+  {
+    return; // field data or another layout: VTK's reader decides
+  }
+  if (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID")
+  {
+    return; // structured data sets hold no cell lists
+  }
+  long long points = -1;
+  while (reader.Line(t))
+  {
+    const std::string& key = t[0];
+    auto count = [&](const std::string& text, long long& value) {
+      if (!ParseCount(text, value) || value < 0 || value > MaximumCount ||
+        (reader.Binary && value > size))
+      {
+        throw UsageError(what + ": " + key + " has count " + text.substr(0, 24) +
+          " (valid: 0 to the file's size)");
+      }
+    };
+    if (key == "POINTS" && t.size() == 3)
+    {
+      count(t[1], points);
+      const int bytes = LegacyTypeSize(t[2]);
+      if (bytes <= 0)
+      {
+        throw UsageError(what + ": POINTS of type '" + t[2] + "'");
+      }
+      reader.Skip(3 * points, bytes, "POINTS");
+    }
+    else if ((key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
+               key == "TRIANGLE_STRIPS" || key == "CELLS") && t.size() == 3)
+    {
+      long long cells = 0, values = 0;
+      count(t[1], cells);
+      count(t[2], values);
+      std::vector<std::string> next;
+      const std::streampos mark = in.tellg();
+      if (reader.Line(next) && next.size() == 2 && next[0] == "OFFSETS")
+      {
+        // the 5.1 layout: "KEY offsets connectivity", two arrays
+        const int bytes = LegacyTypeSize(next[1]);
+        const std::vector<long long> offsets = reader.Integers(cells, bytes < 4 ? 8 : bytes, key);
+        for (size_t i = 0; i < offsets.size(); ++i)
+        {
+          if (offsets[i] < (i ? offsets[i - 1] : 0) || offsets[i] > values ||
+            (i == 0 && offsets[0] != 0) || (i + 1 == offsets.size() && offsets[i] != values))
+          {
+            throw UsageError(what + ": " + key + " offset " + std::to_string(i) + " is " +
+              std::to_string(offsets[i]) + " (offsets run from 0 up to " +
+              std::to_string(values) + ")");
+          }
+        }
+        if (!reader.Line(next) || next.size() != 2 || next[0] != "CONNECTIVITY")
+        {
+          throw UsageError(what + ": " + key + ": OFFSETS without CONNECTIVITY");
+        }
+        const std::vector<long long> ids =
+          reader.Integers(values, LegacyTypeSize(next[1]) < 4 ? 8 : LegacyTypeSize(next[1]), key);
+        for (long long id : ids)
+        {
+          if (id < 0 || id >= points)
+          {
+            throw UsageError(what + ": " + key + " refers to point " + std::to_string(id) +
+              ", but the file has " + std::to_string(std::max(points, 0LL)) + " points");
+          }
+        }
+        continue;
+      }
+      in.clear();
+      in.seekg(mark);
+      // the older layout: per cell its count, then its point ids
+      const std::vector<long long> list = reader.Integers(values, 4, key);
+      long long at = 0;
+      for (long long c = 0; c < cells; ++c)
+      {
+        if (at >= values || list[at] < 0 || list[at] > values - at - 1)
+        {
+          throw UsageError(what + ": " + key + " cell " + std::to_string(c) + " claims " +
+            (at < values ? std::to_string(list[at]) : std::string("more")) +
+            " points, more than the section's " + std::to_string(values) + " values hold");
+        }
+        for (long long k = 1; k <= list[at]; ++k)
+        {
+          if (list[at + k] < 0 || list[at + k] >= points)
+          {
+            throw UsageError(what + ": " + key + " cell " + std::to_string(c) +
+              " refers to point " + std::to_string(list[at + k]) + ", but the file has " +
+              std::to_string(std::max(points, 0LL)) + " points");
+          }
+        }
+        at += 1 + list[at];
+      }
+      if (at != values)
+      {
+        throw UsageError(what + ": " + key + " holds " + std::to_string(values) +
+          " values but its " + std::to_string(cells) + " cells use " + std::to_string(at));
+      }
+    }
+    else if (key == "CELL_TYPES" && t.size() == 2)
+    {
+      long long n = 0;
+      count(t[1], n);
+      reader.Skip(n, 4, "CELL_TYPES"); // the cells themselves: CheckCells after reading
+    }
+    else
+    {
+      return; // POINT_DATA, CELL_DATA, FIELD...: VTK's reader from here
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+void CheckCells(vtkDataSet* data, const std::string& what)
+{
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+  if (!grid || !grid->GetCells())
+  {
+    return;
+  }
+  // vtkDataSetSurfaceFilter trusts every id and every cell's size (found by
+  // the mesh-vtu fuzz target: a tetra on a mesh of no points)
+  const vtkIdType points = grid->GetNumberOfPoints();
+  vtkCellArray* cells = grid->GetCells();
+  if (cells->GetNumberOfConnectivityIds() > 0)
+  {
+    double range[2];
+    cells->GetConnectivityArray()->GetRange(range, 0);
+    if (range[0] < 0 || range[1] >= static_cast<double>(points))
+    {
+      std::ostringstream why;
+      why << what << ": a cell refers to point "
+          << static_cast<long long>(range[0] < 0 ? range[0] : range[1]) << ", but the mesh has "
+          << points << " points";
+      throw UsageError(why.str());
+    }
+  }
+  vtkNew<vtkGenericCell> cell;
+  for (vtkIdType i = 0; i < grid->GetNumberOfCells(); ++i)
+  {
+    const int type = grid->GetCellType(i);
+    const vtkIdType n = cells->GetCellSize(i);
+    if (type == VTK_POLYHEDRON)
+    {
+      throw UsageError(what + ": cell " + std::to_string(i) + " is a polyhedron (not supported)");
+    }
+    cell->SetCellType(type);
+    if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES || type == VTK_EMPTY_CELL ||
+      cell->GetCellType() != type)
+    {
+      throw UsageError(what + ": cell " + std::to_string(i) + " has the unknown type " +
+        std::to_string(type));
+    }
+    // fixed-size cells come with their points; polygons, lines and strips with none
+    const vtkIdType expected = cell->GetNumberOfPoints();
+    if ((expected > 0 && n != expected) || (expected == 0 && n < 1))
+    {
+      throw UsageError(what + ": cell " + std::to_string(i) + " (" +
+        vtkCellTypes::GetClassNameFromTypeId(type) + ") has " + std::to_string(n) +
+        " points" + (expected ? " instead of " + std::to_string(expected) : std::string()));
+    }
+  }
+}
+
 //------------------------------------------------------------------------------
 void CheckMeshFile(const std::string& path, const std::string& extension, const std::string& what)
 {
@@ -407,6 +744,14 @@ void CheckMeshFile(const std::string& path, const std::string& extension, const 
   else if (extension == ".stl")
   {
     CheckStl(in, size, what);
+  }
+  else if (extension == ".vtp" || extension == ".vtu")
+  {
+    CheckXml(in, what);
+  }
+  else if (extension == ".vtk")
+  {
+    CheckLegacyVtk(in, size, what);
   }
 }
 

@@ -12,12 +12,18 @@
 
 #include <string>
 
+class vtkDataSet;
 class vtkPolyData;
 
 namespace vtkfx
 {
 /// Throws UsageError naming `what` (the option and file) and the problem.
 void CheckMeshFile(const std::string& path, const std::string& extension, const std::string& what);
+
+/// Throws UsageError when an unstructured grid's cell refers to a point that
+/// does not exist, has an unknown type, or has not the points its type needs
+/// (what vtkDataSetSurfaceFilter would crash on). Other data sets pass.
+void CheckCells(vtkDataSet* data, const std::string& what);
 
 /// Throws UsageError when a cell refers to a point that does not exist or a
 /// coordinate is NaN or infinite.

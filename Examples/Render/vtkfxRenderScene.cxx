@@ -15,6 +15,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
+#include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h>       // .vtu/.vtk datasets to polydata
 #include <vtkDualDepthPeelingPass.h>       // --pass depth-peeling
 #include <vtkGenericDataObjectReader.h>    // .vtk
@@ -269,15 +270,22 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
       "--input " + path + ": unknown file type '" + ext + "' (valid: .vtp .vtu .vtk .stl .ply .obj)");
   }
   vtkSmartPointer<vtkAlgorithm> last = reader;
-  if (needsSurface)
-  {
-    auto surface = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
-    surface->SetInputConnection(reader->GetOutputPort());
-    last = surface;
-  }
   try
   {
-    last->Update();
+    reader->Update();
+    if (needsSurface)
+    {
+      // the cells checked before the surface filter walks them
+      CheckCells(vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0)), what);
+      auto surface = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
+      surface->SetInputConnection(reader->GetOutputPort());
+      surface->Update();
+      last = surface;
+    }
+  }
+  catch (const UsageError&)
+  {
+    throw;
   }
   catch (const std::exception& error) // std::bad_alloc for a header's absurd counts
   {

@@ -10,6 +10,11 @@ if(VTKFX_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VTKFX_BUILD_FUZZERS needs clang (libFuzzer): configure with "
     "-DCMAKE_CXX_COMPILER=clang++ (./vtkfx fuzz does)")
 endif()
+if(VTKFX_BUILD_FUZZERS)
+  # coverage for libFuzzer in the code under fuzz only: in the tests' CPU
+  # models it would slow the sanitizer run of the unit tests tenfold
+  target_compile_options(vtkfxRenderCommand PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 foreach(name IN LISTS vtkfx_fuzz_targets)
   if(name STREQUAL "options")
     set(source "${vtkfx_fuzz_dir}/vtkfxFuzzOptions.cxx")

@@ -142,6 +142,64 @@ TEST(MeshValidation, BinaryPlyListCounts)
   EXPECT_EQ(Refusal("bin-be.ply", bigVertices), "(read without complaint)");
 }
 
+TEST(MeshValidation, WhatTheFuzzTargetsFound)
+{
+  // each crashed, hung or exhausted memory in VTK 9.1's readers or its surface
+  // filter (Testing/Fuzz/regressions holds the inputs as found)
+  EXPECT_EQ(Refusal("slash.obj", std::string(Triangle) + "f 1 2/ 3\n"),
+    "line 4: '2/' is no face vertex (valid: v, v/vt, v//vn, v/vt/vn)");
+  std::string stl = "solid" + std::string(75, ' ') + "loop" + std::string(16, '\xff');
+  EXPECT_EQ(Refusal("solid-binary.stl", stl),
+    "the header claims 1886351212 triangles (94317560684 bytes) but the file has 100");
+  EXPECT_EQ(Refusal("components.vtp",
+              "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"1\"><Points>"
+              "<DataArray type=\"Float32\" NumberOfComponents=\"99999999999999\"/></Points>"
+              "</Piece></PolyData></VTKFile>\n"),
+    "line 1: NumberOfComponents=\"99999999999999\" (valid: 1 to 4096)");
+  EXPECT_EQ(Refusal("no-points.vtu",
+              "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">"
+              "<UnstructuredGrid><Piece NumberOfPoints=\"1\" NumberOfCells=\"1\"><Points>"
+              "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0"
+              "</DataArray></Points><Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
+              "format=\"ascii\">0 7 2 3</DataArray><DataArray type=\"Int64\" Name=\"offsets\" "
+              "format=\"ascii\">4</DataArray><DataArray type=\"UInt8\" Name=\"types\" "
+              "format=\"ascii\">10</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>\n"),
+    "a cell refers to point 7, but the mesh has 1 points");
+  const std::string legacy = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
+                             "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  EXPECT_EQ(Refusal("count.vtk", legacy + "POLYGONS 1 4\n100 0 1 2\n"),
+    "POLYGONS cell 0 claims 100 points, more than the section's 4 values hold");
+  EXPECT_EQ(Refusal("range.vtk", legacy + "POLYGONS 1 4\n3 0 1 9\n"),
+    "POLYGONS cell 0 refers to point 9, but the file has 3 points");
+  EXPECT_EQ(Refusal("short.vtk", legacy + "POLYGONS 1 4\n3 0 1\n"),
+    "the file ends inside POLYGONS (value 3 of 4)");
+  EXPECT_EQ(Refusal("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
+                                   "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
+                                   "OFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
+    "POLYGONS offset 1 is 5 (offsets run from 0 up to 3)");
+  EXPECT_EQ(Refusal("good51.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
+                                  "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
+                                  "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
+    "(read without complaint)");
+}
+
+TEST(MeshValidation, TheSeedCorpusIsRead)
+{
+  // the fuzz targets' seeds are well-formed files of each type: refusing one
+  // would mean the checks refuse what VTK reads (slashes.obj holds a relative
+  // index on purpose)
+  const std::string corpus = std::string(VTKFX_DATA_DIR) + "/../Testing/Fuzz/corpus/";
+  for (const char* file : { "mesh-ply/ascii.ply", "mesh-ply/binary-le.ply",
+         "mesh-ply/binary-be.ply", "mesh-obj/tetra.obj", "mesh-stl/ascii.stl",
+         "mesh-stl/binary.stl", "mesh-vtp/ascii.vtp", "mesh-vtp/strips.vtp", "mesh-vtu/tetra.vtu",
+         "mesh-vtk/polydata.vtk", "mesh-vtk/unstructured.vtk", "mesh-vtk/binary.vtk" })
+  {
+    vtkNew<vtkPolyData> mesh;
+    EXPECT_NO_THROW(vtkfx::ReadMesh(corpus + file, mesh)) << file;
+    EXPECT_GE(mesh->GetNumberOfCells(), 1) << file;
+  }
+}
+
 TEST(MeshValidation, BinaryStlCountsAndAbsurdXmlHeaders)
 {
   std::string stl(80, '\0');
