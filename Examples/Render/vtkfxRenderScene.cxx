@@ -177,8 +177,19 @@ std::string WriteTemporary(const std::string& path, int width, int height, int c
   const std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
     vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".vtkfx-" +
     std::to_string(getpid()) + vtksys::SystemTools::GetFilenameLastExtension(path);
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](std::string why) {
     vtksys::SystemTools::RemoveFile(temporary);
+    // OIIO's errors come one a line: one line for the user (the first two)
+    while (!why.empty() && why.back() == '\n')
+    {
+      why.pop_back();
+    }
+    const size_t first = why.find('\n');
+    if (first != std::string::npos)
+    {
+      const size_t second = why.find('\n', first + 1);
+      why = why.substr(0, second).replace(first, 1, "; ") + (second != std::string::npos ? "; ..." : "");
+    }
     throw WriteError("cannot write " + path + ": " + why);
   };
   auto out = OIIO::ImageOutput::create(temporary);
