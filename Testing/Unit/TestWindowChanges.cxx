@@ -10,6 +10,7 @@
 #include "vtkfxTestUtilities.h"
 
 #include <vtkRenderWindow.h>
+#include <vtkActor.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -235,5 +236,48 @@ TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
       EXPECT_NE(messages.Text().find("drawing with the exact method while the window has 4 samples"),
         std::string::npos) << messages.Text();
     }
+  }
+}
+
+TEST(WindowChanges, EveryEffectInTwoWindowsAndTwoRenderers)
+{
+  // The scene's actors also in a second renderer (VTK's default passes) of a
+  // second window, its own GL context, drawn in turn: each window keeps its
+  // own picture, also after the second window and its renderer are gone.
+  for (const Case& c : Cases())
+  {
+    CapturedMessages messages;
+    Drawn drawn(c);
+    const Picture first = drawn.Draw(64, 48);
+    vtkNew<vtkRenderer> other;
+    other->SetBackground(0.2, 0.3, 0.4);
+    for (vtkActor* actor : drawn.Scene.Actors)
+    {
+      other->AddActor(actor);
+    }
+    other->SetActiveCamera(drawn.Scene.Renderer->GetActiveCamera());
+    auto window = NewWindow(other, 64, 48);
+    auto draw = [&](vtkRenderWindow* w) {
+      w->Render();
+      vtkNew<vtkUnsignedCharArray> rgba;
+      w->GetRGBACharPixelData(0, 0, 63, 47, 0, rgba);
+      const unsigned char* p = rgba->GetPointer(0);
+      return Picture(p, p + 64 * 48 * 4);
+    };
+    const Picture second = draw(window);
+    EXPECT_GT(NotBackground(second), 200) << c.Name << ": the second window shows the actors";
+    for (int round = 0; round < 2; ++round)
+    {
+      EXPECT_EQ(Differing(drawn.Draw(64, 48), first, c.Tolerance), 0) << c.Name << ": first window";
+      EXPECT_EQ(Differing(draw(window), second, c.Tolerance), 0) << c.Name << ": second window";
+    }
+    for (vtkActor* actor : drawn.Scene.Actors)
+    {
+      other->RemoveActor(actor);
+    }
+    window->Finalize();
+    EXPECT_EQ(Differing(drawn.Draw(64, 48), first, c.Tolerance), 0)
+      << c.Name << ": after the second window went";
+    EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
   }
 }
