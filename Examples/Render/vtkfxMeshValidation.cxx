@@ -74,6 +74,7 @@ int PlyTypeSize(const std::string& type)
 
 struct PlyProperty
 {
+  std::string Name;
   int Size = 0;      // a value's bytes; a list's items'
   int CountSize = 0; // a list: its count's bytes (0: not a list)
   bool CountSigned = false;
@@ -134,6 +135,26 @@ std::vector<PlyElement> ReadPlyHeader(
       {
         refuse("end_header before a format line");
       }
+      // VTK 9.1's reader needs vertex x, y and z and reads through null
+      // pointers without them (found by the mesh-ply fuzz target)
+      const PlyElement* vertex = nullptr;
+      for (const PlyElement& e : elements)
+      {
+        vertex = e.Name == "vertex" ? &e : vertex;
+      }
+      for (const char* axis : { "x", "y", "z" })
+      {
+        bool found = false;
+        for (const PlyProperty& p : vertex ? vertex->Properties : std::vector<PlyProperty>())
+        {
+          found = found || (p.Name == axis && !p.CountSize);
+        }
+        if (!found)
+        {
+          throw UsageError(what + ": the PLY header has no vertex element with properties x, y "
+            "and z (VTK's reader needs them)");
+        }
+      }
       return elements;
     }
     if (t[0] == "format")
@@ -177,6 +198,7 @@ std::vector<PlyElement> ReadPlyHeader(
         p.CountSize = PlyTypeSize(t[2]);
         p.CountSigned = t[2][0] != 'u';
         p.Size = PlyTypeSize(t[3]);
+        p.Name = t[4];
       }
       else if (t.size() == 3 && t[1] != "list")
       {
@@ -185,6 +207,7 @@ std::vector<PlyElement> ReadPlyHeader(
           throw UsageError(what + ": unknown PLY property type '" + t[1] + "'");
         }
         p.Size = PlyTypeSize(t[1]);
+        p.Name = t[2];
       }
       else
       {
