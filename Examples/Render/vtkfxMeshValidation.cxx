@@ -78,6 +78,7 @@ struct PlyProperty
   int Size = 0;      // a value's bytes; a list's items'
   int CountSize = 0; // a list: its count's bytes (0: not a list)
   bool CountSigned = false;
+  bool IdsSigned = false; // a list's items' type
 };
 
 struct PlyElement
@@ -198,6 +199,7 @@ std::vector<PlyElement> ReadPlyHeader(
         p.CountSize = PlyTypeSize(t[2]);
         p.CountSigned = t[2][0] != 'u';
         p.Size = PlyTypeSize(t[3]);
+        p.IdsSigned = t[3][0] != 'u';
         p.Name = t[4];
       }
       else if (t.size() == 3 && t[1] != "list")
@@ -223,12 +225,53 @@ std::vector<PlyElement> ReadPlyHeader(
   throw UsageError(what + ": no end_header in the first 64 KiB (not a PLY file?)");
 }
 
-// Binary: every list's count read and checked against the bytes left.
+// The face lists VTK 9.1's reader takes point ids from (it builds cells with
+// them before any check: ids past the vertices crashed it, mesh-ply fuzz target).
+bool IsFaceIds(const PlyElement& e, const PlyProperty& p)
+{
+  return e.Name == "face" && p.CountSize && (p.Name == "vertex_indices" || p.Name == "vertex_index");
+}
+
+long long PlyVertexCount(const std::vector<PlyElement>& elements)
+{
+  for (const PlyElement& e : elements)
+  {
+    if (e.Name == "vertex")
+    {
+      return e.Count;
+    }
+  }
+  return 0;
+}
+
+[[noreturn]] void RefusePlyId(const std::string& what, long long face, long long id, long long vertices)
+{
+  throw UsageError(what + ": face " + std::to_string(face) + " refers to vertex " +
+    std::to_string(id) + ", but the file has " + std::to_string(vertices) + " (valid: 0 to " +
+    std::to_string(vertices - 1) + ")");
+}
+
+// Binary: every list's count read and checked against the bytes left, face ids
+// against the vertices.
 void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, bool big,
   std::streamoff body, const std::string& what)
 {
   std::vector<char> value(8);
   long long left = body;
+  const long long vertices = PlyVertexCount(elements);
+  auto integer = [&](int size, bool isSigned) {
+    in.read(value.data(), size);
+    long long v = 0;
+    for (int b = 0; b < size; ++b)
+    {
+      v = (v << 8) | static_cast<unsigned char>(value[big ? b : size - 1 - b]);
+    }
+    if (isSigned && size < 8 && (v >> (8 * size - 1)))
+    {
+      v -= 1LL << (8 * size);
+    }
+    return v;
+  };
   for (const PlyElement& e : elements)
   {
     for (long long i = 0; i < e.Count; ++i)
@@ -265,7 +308,21 @@ void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, 
           throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
             std::to_string(n) + " values but only " + std::to_string(left) + " bytes follow");
         }
-        in.seekg(n * p.Size, std::ios::cur);
+        if (IsFaceIds(e, p))
+        {
+          for (long long k = 0; k < n; ++k)
+          {
+            const long long id = integer(p.Size, p.IdsSigned);
+            if (id < 0 || id >= vertices)
+            {
+              RefusePlyId(what, i, id, vertices);
+            }
+          }
+        }
+        else
+        {
+          in.seekg(n * p.Size, std::ios::cur);
+        }
         left -= n * p.Size;
       }
     }
@@ -299,8 +356,10 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
     CheckPlyBinary(in, elements, format == "binary_big_endian", body, what);
     return;
   }
-  // ASCII: one element a line; a list's count must match what its line holds.
+  // ASCII: one element a line; a list's count must match what its line holds,
+  // face ids must name vertices.
   std::string line;
+  const long long vertices = PlyVertexCount(elements);
   for (const PlyElement& e : elements)
   {
     for (long long i = 0; i < e.Count; ++i)
@@ -309,6 +368,30 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
       {
         throw UsageError(what + ": the file ends inside element " + e.Name + " (" +
           std::to_string(i) + " of " + std::to_string(e.Count) + ")");
+      }
+      if (e.Name == "face")
+      {
+        const std::vector<std::string> t = Tokens(line);
+        size_t at = 0;
+        for (const PlyProperty& p : e.Properties)
+        {
+          long long n = 1;
+          if (p.CountSize && (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
+                               n > static_cast<long long>(t.size() - at)))
+          {
+            throw UsageError(what + ": face " + std::to_string(i) + " lists " +
+              (at <= t.size() && at > 0 ? t[at - 1] : std::string("nothing")) +
+              " values but its line holds " + std::to_string(t.size() - std::min(at, t.size())));
+          }
+          for (long long k = 0; k < n; ++k, ++at)
+          {
+            long long id = 0;
+            if (IsFaceIds(e, p) && (at >= t.size() || !ParseCount(t[at], id) || id < 0 || id >= vertices))
+            {
+              RefusePlyId(what, i, at < t.size() ? id : -1, vertices);
+            }
+          }
+        }
       }
       if (!e.SingleList())
       {
@@ -445,9 +528,34 @@ void CheckXml(std::ifstream& in, const std::string& what)
   const std::string key = "NumberOfComponents=\"";
   std::string line;
   long long number = 0;
+  // a piece's counts against the file's size: a point takes 3 values, a cell
+  // at least one, a value at least a byte, or 1/1032 of one compressed (zlib's
+  // best); a header claiming 2^31 points made VTK allocate 24 GiB
+  std::vector<std::pair<std::string, long long>> counts;
+  bool compressed = false;
+  const std::streamoff size = FileSize(in);
   while (std::getline(in, line))
   {
     ++number;
+    compressed = compressed || line.find("compressor=\"") != std::string::npos;
+    for (const char* name : { "NumberOfPoints", "NumberOfCells", "NumberOfVerts",
+           "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    {
+      const std::string attribute = std::string(name) + "=\"";
+      for (size_t at = line.find(attribute); at != std::string::npos;
+           at = line.find(attribute, at + 1))
+      {
+        const size_t start = at + attribute.size();
+        const std::string value = line.substr(start, line.find('"', start) - start);
+        long long n = 0;
+        if (!ParseCount(value, n) || n < 0)
+        {
+          throw UsageError(what + ": line " + std::to_string(number) + ": " + name + "=\"" +
+            value.substr(0, 24) + "\" (valid: a count)");
+        }
+        counts.emplace_back(name, n);
+      }
+    }
     for (size_t at = line.find(key); at != std::string::npos; at = line.find(key, at + 1))
     {
       const size_t start = at + key.size();
@@ -458,6 +566,18 @@ void CheckXml(std::ifstream& in, const std::string& what)
         throw UsageError(what + ": line " + std::to_string(number) + ": NumberOfComponents=\"" +
           value.substr(0, 24) + "\" (valid: 1 to 4096)");
       }
+    }
+  }
+  const long double room = static_cast<long double>(size) * (compressed ? 1032.0L : 1.0L);
+  for (const auto& count : counts)
+  {
+    const long double needed = static_cast<long double>(count.second) *
+      (count.first == std::string("NumberOfPoints") ? 3 : 1);
+    if (needed > room)
+    {
+      throw UsageError(what + ": " + count.first + "=" + std::to_string(count.second) +
+        " needs more data than the file's " + std::to_string(size) + " bytes can hold" +
+        (compressed ? " compressed" : ""));
     }
   }
 }
@@ -582,9 +702,17 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
   }
   LegacyReader reader(in, f[0] == "BINARY", size, what);
   std::vector<std::string> t;
-  if (!reader.Line(t) || t.size() != 2 || t[0] != "DATASET")
+  if (!reader.Line(t) || t[0] == "FIELD")
   {
-    return; // field data or another layout: VTK's reader decides
+    return; // field data only: VTK's reader decides
+  }
+  // VTK's reader goes on after a garbled DATASET line (found by the mesh-vtk fuzz target)
+  if (t.size() != 2 || t[0] != "DATASET" ||
+    (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID" && t[1] != "STRUCTURED_POINTS" &&
+      t[1] != "STRUCTURED_GRID" && t[1] != "RECTILINEAR_GRID"))
+  {
+    throw UsageError(what + ": line 4 is not 'DATASET POLYDATA|UNSTRUCTURED_GRID|"
+      "STRUCTURED_POINTS|STRUCTURED_GRID|RECTILINEAR_GRID'");
   }
   if (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID")
   {
@@ -687,9 +815,18 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
       count(t[1], n);
       reader.Skip(n, 4, "CELL_TYPES"); // the cells themselves: CheckCells after reading
     }
+    else if (key == "POINT_DATA" || key == "CELL_DATA" || key == "FIELD" || key == "METADATA")
+    {
+      return; // the attributes: VTK's reader from here
+    }
     else
     {
-      return; // POINT_DATA, CELL_DATA, FIELD...: VTK's reader from here
+      // a known section with the wrong number of words, or an unknown one:
+      // VTK's reader would go on reading the next section's bytes as cells
+      throw UsageError(what + ": '" + key + "' with " + std::to_string(t.size() - 1) +
+        " words after it: not a section of a legacy " + std::string("file (valid: POINTS n "
+        "type, VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, "
+        "CELL_DATA, FIELD, METADATA)"));
     }
   }
 }

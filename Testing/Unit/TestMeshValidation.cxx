@@ -79,8 +79,9 @@ TEST(MeshValidation, PlyCountsListsAndIndices)
     "element vertex has count -5 (valid: 0 to 2147483647)");
   EXPECT_EQ(Refusal("count255.ply", std::string(PlyHeader) + "255 0 1 2\n"),
     "face 0 lists 255 values but its line holds 3");
+  // before VTK's reader, which builds cells with the ids (mesh-ply fuzz target)
   EXPECT_EQ(Refusal("range.ply", std::string(PlyHeader) + "3 0 1 7\n"),
-    "a polygon refers to point 7, but the mesh has 3 points (valid: 0 to 2)");
+    "face 0 refers to vertex 7, but the file has 3 (valid: 0 to 2)");
   const std::string header(PlyHeader, std::string(PlyHeader).find("0 0 0\n"));
   EXPECT_EQ(Refusal("truncated.ply", header + "0 0 0\n1 0 0\n"),
     "the header's counts need at least 20 bytes, but 12 follow it (a truncated file or a false "
@@ -137,6 +138,9 @@ TEST(MeshValidation, BinaryPlyListCounts)
     "face 0 lists a negative number of values");
   EXPECT_EQ(Refusal("bin-huge.ply", ply("uint", std::string("\xff\xff\xff\x7f", 4))),
     "face 0 lists 2147483647 values but only 12 bytes follow");
+  std::string range = ply("uchar", "\3");
+  range.replace(range.size() - 4, 4, std::string("\7\0\0\0", 4));
+  EXPECT_EQ(Refusal("bin-range.ply", range), "face 0 refers to vertex 7, but the file has 3 (valid: 0 to 2)");
   // big-endian counts read the other way round
   std::string big = ply("ushort", std::string("\0\3", 2));
   big.replace(big.find("binary_little_endian"), 20, "binary_big_endian");
@@ -176,6 +180,13 @@ TEST(MeshValidation, WhatTheFuzzTargetsFound)
     "POLYGONS cell 0 refers to point 9, but the file has 3 points");
   EXPECT_EQ(Refusal("short.vtk", legacy + "POLYGONS 1 4\n3 0 1\n"),
     "the file ends inside POLYGONS (value 3 of 4)");
+  EXPECT_EQ(Refusal("dataset.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET D0at POLYDATA\n"),
+    "line 4 is not 'DATASET POLYDATA|UNSTRUCTURED_GRID|STRUCTURED_POINTS|STRUCTURED_GRID|"
+    "RECTILINEAR_GRID'");
+  EXPECT_EQ(Refusal("section.vtk", legacy + "POINTS 3 float 1\nPOLYGONS 1 4\n3 0 1 2\n"),
+    "'POINTS' with 3 words after it: not a section of a legacy file (valid: POINTS n type, "
+    "VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, CELL_DATA, "
+    "FIELD, METADATA)");
   EXPECT_EQ(Refusal("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
                                    "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
                                    "OFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
@@ -218,8 +229,16 @@ TEST(MeshValidation, BinaryStlCountsAndAbsurdXmlHeaders)
                           "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 "
                           "2</DataArray><DataArray type=\"Int64\" Name=\"offsets\" "
                           "format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n";
-  EXPECT_EQ(Refusal("hugepoints.vtp", vtp).rfind("cannot be read (", 0), 0u)
-    << "std::bad_alloc from the reader becomes the refusal";
+  // refused before the reader allocates (VTK 9.1 asked for 24 GiB, then threw
+  // std::bad_alloc, which ReadMesh still turns into "cannot be read")
+  EXPECT_EQ(Refusal("hugepoints.vtp", vtp),
+    "NumberOfPoints=2147483647 needs more data than the file's " + std::to_string(vtp.size()) +
+      " bytes can hold");
+  std::string compressed = vtp;
+  compressed.replace(compressed.find("version=\"0.1\""), 13, "version=\"0.1\" compressor=\"vtkZLibDataCompressor\"");
+  EXPECT_EQ(Refusal("hugepoints-z.vtp", compressed),
+    "NumberOfPoints=2147483647 needs more data than the file's " +
+      std::to_string(compressed.size()) + " bytes can hold compressed");
   std::string range = vtp;
   range.replace(range.find("2147483647"), 10, "3");
   range.replace(range.find("0 1 2<"), 5, "0 1 9");
