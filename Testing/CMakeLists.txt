@@ -6,6 +6,12 @@ include(GoogleTest)
 include("${PROJECT_SOURCE_DIR}/CMake/vtkfxImageTest.cmake")
 
 set(vtkfx_test_output "${CMAKE_BINARY_DIR}/Testing/Output")
+# Under AddressSanitizer (./vtkfx test --sanitize) the tests' CPU reference
+# models run up to 40 times slower: their time limits too.
+set(vtkfx_unit_timeout 300)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(vtkfx_unit_timeout 1500)
+endif()
 file(MAKE_DIRECTORY "${vtkfx_test_output}")
 
 # ---- the suite's own X server (Support/vtkfx-xvfb.sh) ---------------------
@@ -58,12 +64,12 @@ foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
     VTK::RenderingOpenGL2 VTK::RenderingUI)
 endforeach()
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS "unit" TIMEOUT 300)
+  PROPERTIES LABELS "unit" TIMEOUT ${vtkfx_unit_timeout})
 # gtest_discover_tests runs the tests (and their listing) through the target's
 # CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS x TIMEOUT 300 FIXTURES_REQUIRED xvfb) # one label: the list would split
+  PROPERTIES LABELS x TIMEOUT ${vtkfx_unit_timeout} FIXTURES_REQUIRED xvfb) # one label: the list would split
 
 # ---- a long run: memory bounded, the last picture right (Soak/vtkfx-soak.cxx) ----
 add_executable(vtkfx-soak Soak/vtkfx-soak.cxx)
@@ -72,7 +78,8 @@ vtk_module_autoinit(TARGETS vtkfx-soak MODULES VTK::RenderingOpenGL2 VTK::Render
 add_test(NAME soak.memory_bounded_and_last_picture_right
   COMMAND vtkfx-soak --frames 2400 --warmup 1200 --rss-bound-mb 32 --leak-bound-mb 4
     --csv "${vtkfx_test_output}/soak.csv" --output "${vtkfx_test_output}/soak_last.png")
-set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABELS "soak" TIMEOUT 600)
+set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABELS "soak"
+  TIMEOUT ${vtkfx_unit_timeout})
 
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
@@ -596,6 +597,8 @@ public:
   {
   }
 
+  /// The next line's words, the first in upper case (VTK's reader takes
+  /// keywords in any case).
   bool Line(std::vector<std::string>& tokens)
   {
     std::string line;
@@ -604,6 +607,10 @@ public:
       tokens = Tokens(line);
       if (!tokens.empty())
       {
+        for (char& c : tokens[0])
+        {
+          c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        }
         return true;
       }
     }
@@ -662,6 +669,15 @@ public:
       {
         this->Short(section, i, n);
       }
+      // a keyword where a value belongs: the section holds fewer values than it
+      // claims (VTK's reader then read from a null stream; mesh-vtk fuzz target)
+      char* end = nullptr;
+      std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0')
+      {
+        throw UsageError(this->What + ": " + section + " holds " + std::to_string(i) + " of its " +
+          std::to_string(n) + " values ('" + token.substr(0, 24) + "' follows)");
+      }
     }
   }
 
@@ -707,6 +723,13 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
     return; // field data only: VTK's reader decides
   }
   // VTK's reader goes on after a garbled DATASET line (found by the mesh-vtk fuzz target)
+  if (t.size() == 2)
+  {
+    for (char& c : t[1])
+    {
+      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+  }
   if (t.size() != 2 || t[0] != "DATASET" ||
     (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID" && t[1] != "STRUCTURED_POINTS" &&
       t[1] != "STRUCTURED_GRID" && t[1] != "RECTILINEAR_GRID"))

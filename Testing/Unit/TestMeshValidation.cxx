@@ -187,6 +187,12 @@ TEST(MeshValidation, WhatTheFuzzTargetsFound)
     "'POINTS' with 3 words after it: not a section of a legacy file (valid: POINTS n type, "
     "VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, CELL_DATA, "
     "FIELD, METADATA)");
+  EXPECT_EQ(Refusal("few-points.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
+                                     "POINTS 1 float\n0 0\nLINES 1 4\n"),
+    "POINTS holds 2 of its 3 values ('LINES' follows)");
+  EXPECT_EQ(Refusal("lower.vtk", "# vtk DataFile Version 3.0\nt\nASCII\ndataset polydata\n"
+                                 "points 3 float\n0 0 0 1 0 0 0 1 0\npolygons 1 4\n3 0 1 2\n"),
+    "(read without complaint)"); // VTK's reader takes keywords in any case
   EXPECT_EQ(Refusal("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
                                    "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
                                    "OFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
