@@ -154,6 +154,11 @@ add_test(NAME build.option_combinations
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckOptions.cmake")
 set_tests_properties(build.option_combinations PROPERTIES LABELS "build" TIMEOUT 600)
 
+# ---- the layout of every C++ file (.clang-format) ------------------------
+add_test(NAME build.format COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_DIR}"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake")
+set_tests_properties(build.format PROPERTIES LABELS "build")
+
 # ---- the benchmark harness still runs and writes its report --------------
 # (no timing is asserted: only that the table, CSV and plots are written)
 if(TARGET vtkfx-bench)

@@ -99,6 +99,13 @@ struct PlyElement
   }
 };
 
+// The face lists VTK 9.1's reader takes point ids from (it builds cells with
+// them before any check: ids past the vertices crashed it, mesh-ply fuzz target).
+bool IsFaceIds(const PlyElement& e, const PlyProperty& p)
+{
+  return e.Name == "face" && p.CountSize && (p.Name == "vertex_indices" || p.Name == "vertex_index");
+}
+
 // VTK 9.1's PLY reader trusts its header's grammar: a property before any
 // element dereferences a null element, so the header is checked line by line.
 std::vector<PlyElement> ReadPlyHeader(
@@ -143,6 +150,21 @@ std::vector<PlyElement> ReadPlyHeader(
       for (const PlyElement& e : elements)
       {
         vertex = e.Name == "vertex" ? &e : vertex;
+      }
+      // and a face element's ids as a list named vertex_indices or vertex_index:
+      // without, it freed a pointer it never set (mesh-ply fuzz target)
+      for (const PlyElement& e : elements)
+      {
+        bool ids = false;
+        for (const PlyProperty& p : e.Properties)
+        {
+          ids = ids || IsFaceIds(e, p);
+        }
+        if (e.Name == "face" && !ids)
+        {
+          throw UsageError(what + ": the PLY face element has no list named vertex_indices or "
+            "vertex_index (VTK's reader needs one)");
+        }
       }
       for (const char* axis : { "x", "y", "z" })
       {
@@ -224,13 +246,6 @@ std::vector<PlyElement> ReadPlyHeader(
     }
   }
   throw UsageError(what + ": no end_header in the first 64 KiB (not a PLY file?)");
-}
-
-// The face lists VTK 9.1's reader takes point ids from (it builds cells with
-// them before any check: ids past the vertices crashed it, mesh-ply fuzz target).
-bool IsFaceIds(const PlyElement& e, const PlyProperty& p)
-{
-  return e.Name == "face" && p.CountSize && (p.Name == "vertex_indices" || p.Name == "vertex_index");
 }
 
 long long PlyVertexCount(const std::vector<PlyElement>& elements)

@@ -113,6 +113,10 @@ TEST(MeshValidation, PlyHeaderGrammar)
     "PLY header line 4: unknown PLY list type in 'property list float int v' (the count an "
     "integer type)");
   EXPECT_EQ(Refusal("not.ply", "solid\n"), "not a PLY file (the first line is not 'ply')");
+  EXPECT_EQ(Refusal("no-ids.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                  "property float y\nproperty float z\nelement face 1\n"
+                                  "property list uchar int vmrtex_indices\nend_header\n0 0 0\n1 0\n"),
+    "the PLY face element has no list named vertex_indices or vertex_index (VTK's reader needs one)");
   EXPECT_EQ(Refusal("no-x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float ex\n"
                                 "end_header\n0\n"),
     "the PLY header has no vertex element with properties x, y and z (VTK's reader needs them)");
