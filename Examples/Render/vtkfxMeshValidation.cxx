@@ -385,42 +385,40 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
         throw UsageError(what + ": the file ends inside element " + e.Name + " (" +
           std::to_string(i) + " of " + std::to_string(e.Count) + ")");
       }
-      if (e.Name == "face")
+      // VTK's reader splits the line at a NUL byte and then reads values
+      // that are not there (strtol on a null pointer; mesh-ply fuzz target)
+      if (line.find('\0') != std::string::npos)
       {
-        const std::vector<std::string> t = Tokens(line);
-        size_t at = 0;
-        for (const PlyProperty& p : e.Properties)
+        throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + ": a NUL byte in an "
+          "ASCII PLY line");
+      }
+      // every property its values: one each, a list its count and that many
+      const std::vector<std::string> t = Tokens(line);
+      size_t at = 0;
+      for (const PlyProperty& p : e.Properties)
+      {
+        long long n = 1;
+        if (p.CountSize && (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
+                             n > static_cast<long long>(t.size() - at)))
         {
-          long long n = 1;
-          if (p.CountSize && (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
-                               n > static_cast<long long>(t.size() - at)))
+          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
+            (at <= t.size() && at > 0 ? t[at - 1] : std::string("nothing")) +
+            " values but its line holds " + std::to_string(t.size() - std::min(at, t.size())));
+        }
+        if (!p.CountSize && at >= t.size())
+        {
+          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " holds " +
+            std::to_string(t.size()) + " values, fewer than its " +
+            std::to_string(e.Properties.size()) + " properties");
+        }
+        for (long long k = 0; k < n; ++k, ++at)
+        {
+          long long id = 0;
+          if (IsFaceIds(e, p) && (!ParseCount(t[at], id) || id < 0 || id >= vertices))
           {
-            throw UsageError(what + ": face " + std::to_string(i) + " lists " +
-              (at <= t.size() && at > 0 ? t[at - 1] : std::string("nothing")) +
-              " values but its line holds " + std::to_string(t.size() - std::min(at, t.size())));
-          }
-          for (long long k = 0; k < n; ++k, ++at)
-          {
-            long long id = 0;
-            if (IsFaceIds(e, p) && (at >= t.size() || !ParseCount(t[at], id) || id < 0 || id >= vertices))
-            {
-              RefusePlyId(what, i, at < t.size() ? id : -1, vertices);
-            }
+            RefusePlyId(what, i, id, vertices);
           }
         }
-      }
-      if (!e.SingleList())
-      {
-        continue;
-      }
-      const std::vector<std::string> t = Tokens(line);
-      long long n = -1;
-      if (t.empty() || !ParseCount(t[0], n) || n < 0 ||
-        n != static_cast<long long>(t.size()) - 1)
-      {
-        throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
-          (t.empty() ? "nothing" : t[0]) + " values but its line holds " +
-          std::to_string(t.empty() ? 0 : t.size() - 1));
       }
     }
   }

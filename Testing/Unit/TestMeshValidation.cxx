@@ -117,6 +117,12 @@ TEST(MeshValidation, PlyHeaderGrammar)
                                   "property float y\nproperty float z\nelement face 1\n"
                                   "property list uchar int vmrtex_indices\nend_header\n0 0 0\n1 0\n"),
     "the PLY face element has no list named vertex_indices or vertex_index (VTK's reader needs one)");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                           "property float y\nproperty float z\nend_header\n";
+  EXPECT_EQ(Refusal("nul.ply", head + "0 0 0\n1 " + std::string(1, '\0') + "5 0\n"),
+    "vertex 1: a NUL byte in an ASCII PLY line");
+  EXPECT_EQ(Refusal("few.ply", head + "0 0 0\n1      0\n"),
+    "vertex 1 holds 2 values, fewer than its 3 properties");
   EXPECT_EQ(Refusal("no-x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float ex\n"
                                 "end_header\n0\n"),
     "the PLY header has no vertex element with properties x, y and z (VTK's reader needs them)");
