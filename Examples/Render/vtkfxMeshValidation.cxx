@@ -140,6 +140,10 @@ std::vector<PlyElement> ReadPlyHeader(
     }
     if (t[0] == "end_header")
     {
+      if (t.size() != 1)
+      {
+        refuse("'end_header' followed by more on its line");
+      }
       if (format.empty())
       {
         refuse("end_header before a format line");
@@ -188,6 +192,10 @@ std::vector<PlyElement> ReadPlyHeader(
       {
         refuse("'" + line + "' (valid: format ascii|binary_little_endian|binary_big_endian 1.0)");
       }
+      if (!format.empty())
+      {
+        refuse("a second format line");
+      }
       format = t[1];
     }
     else if (t[0] == "element")
@@ -195,6 +203,13 @@ std::vector<PlyElement> ReadPlyHeader(
       if (t.size() != 3)
       {
         refuse("'" + line + "' (valid: element NAME COUNT)");
+      }
+      for (const PlyElement& other : elements)
+      {
+        if (other.Name == t[1]) // VTK's reader finds the first by name only
+        {
+          refuse("a second element named " + t[1]);
+        }
       }
       PlyElement e;
       e.Name = t[1];

@@ -113,6 +113,13 @@ TEST(MeshValidation, PlyHeaderGrammar)
     "PLY header line 4: unknown PLY list type in 'property list float int v' (the count an "
     "integer type)");
   EXPECT_EQ(Refusal("not.ply", "solid\n"), "not a PLY file (the first line is not 'ply')");
+  EXPECT_EQ(Refusal("two-vertex.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float w\n"
+                                      "element vertex 1\nend_header\n"),
+    "PLY header line 5: a second element named vertex");
+  EXPECT_EQ(Refusal("two-formats.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n"),
+    "PLY header line 3: a second format line");
+  EXPECT_EQ(Refusal("end-more.ply", "ply\nformat ascii 1.0\nend_header\t0 0 0\n"),
+    "PLY header line 3: 'end_header' followed by more on its line");
   EXPECT_EQ(Refusal("no-ids.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                   "property float y\nproperty float z\nelement face 1\n"
                                   "property list uchar int vmrtex_indices\nend_header\n0 0 0\n1 0\n"),
