@@ -433,6 +433,14 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
           {
             RefusePlyId(what, i, id, vertices);
           }
+          // values are numbers (VTK's reader went astray on a word; mesh-ply fuzz target)
+          char* end = nullptr;
+          std::strtod(t[at].c_str(), &end);
+          if (end == t[at].c_str() || *end != '\0')
+          {
+            throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + ": '" +
+              t[at].substr(0, 24) + "' is not a number");
+          }
         }
       }
     }

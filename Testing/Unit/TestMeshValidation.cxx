@@ -128,6 +128,7 @@ TEST(MeshValidation, PlyHeaderGrammar)
                            "property float y\nproperty float z\nend_header\n";
   EXPECT_EQ(Refusal("nul.ply", head + "0 0 0\n1 " + std::string(1, '\0') + "5 0\n"),
     "vertex 1: a NUL byte in an ASCII PLY line");
+  EXPECT_EQ(Refusal("word.ply", head + "0 0 lis\n1 0 0\n"), "vertex 0: 'lis' is not a number");
   EXPECT_EQ(Refusal("few.ply", head + "0 0 0\n1      0\n"),
     "vertex 1 holds 2 values, fewer than its 3 properties");
   EXPECT_EQ(Refusal("no-x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float ex\n"
