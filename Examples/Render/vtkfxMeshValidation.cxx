@@ -227,6 +227,11 @@ std::vector<PlyElement> ReadPlyHeader(
         refuse("a property before any element");
       }
       PlyProperty p;
+      if (t.size() == 5 && t[1] == "list" && elements.back().Name == "vertex")
+      {
+        // VTK's reader walks a vertex's values as fixed (mesh-ply fuzz target)
+        refuse("a list property in the vertex element");
+      }
       if (t.size() == 5 && t[1] == "list")
       {
         const bool integer = t[2].find("float") == std::string::npos && t[2] != "double";
