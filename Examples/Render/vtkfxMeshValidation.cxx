@@ -125,6 +125,15 @@ std::vector<PlyElement> ReadPlyHeader(
     {
       line.pop_back();
     }
+    // VTK's reader splits header words at spaces and tabs only: a form feed
+    // made "\fchar" a type name to it and "char" to us (mesh-ply fuzz target)
+    for (const char c : line)
+    {
+      if (static_cast<unsigned char>(c) < 32 && c != '\t')
+      {
+        refuse("a control character (" + std::to_string(static_cast<int>(c)) + ")");
+      }
+    }
     const std::vector<std::string> t = Tokens(line);
     if (number == 1)
     {

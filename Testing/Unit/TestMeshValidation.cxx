@@ -119,6 +119,9 @@ TEST(MeshValidation, PlyHeaderGrammar)
   EXPECT_EQ(Refusal("vertex-list.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
                                        "property list uchar int v\nend_header\n0\n"),
     "PLY header line 4: a list property in the vertex element");
+  EXPECT_EQ(Refusal("form-feed.ply", "ply\nformat ascii 1.0\nelement face 1\n"
+                                     "property list \fchar int vertex_indices\nend_header\n"),
+    "PLY header line 4: a control character (12)");
   EXPECT_EQ(Refusal("two-formats.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n"),
     "PLY header line 3: a second format line");
   EXPECT_EQ(Refusal("end-more.ply", "ply\nformat ascii 1.0\nend_header\t0 0 0\n"),
