@@ -20,8 +20,8 @@
 #include <vtkDoubleArray.h>
 #include <vtkFeatureEdges.h>
 #include <vtkFlyingEdges3D.h>
-#include <vtkMath.h>
 #include <vtkImageData.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -68,8 +68,8 @@ vtkSmartPointer<vtkPolyData> NestedIsosurfaces()
     double value = 0;
     for (const Blob& b : blobs)
     {
-      const double d2 = (p[0] - b.x) * (p[0] - b.x) + (p[1] - b.y) * (p[1] - b.y) +
-        (p[2] - b.z) * (p[2] - b.z);
+      const double d2 =
+        (p[0] - b.x) * (p[0] - b.x) + (p[1] - b.y) * (p[1] - b.y) + (p[2] - b.z) * (p[2] - b.z);
       value += b.weight * std::exp(-d2 / (2 * b.sigma * b.sigma));
     }
     density->SetValue(i, value);
@@ -153,9 +153,8 @@ vtkSmartPointer<vtkPolyData> CadPart()
                                { 0.45, 1.1 }, { 0.3, 1.1 }, { 0.3, 1.5 }, { 0.0, 1.5 } },
     72, 0.0);
   // hexagonal nut with a hole, threaded on the body
-  const auto nut = Revolve({ { 0.45, 0.45 }, { 0.75, 0.45 }, { 0.75, 0.75 }, { 0.45, 0.75 },
-                             { 0.45, 0.45 } },
-    6, 30.0);
+  const auto nut = Revolve(
+    { { 0.45, 0.45 }, { 0.75, 0.45 }, { 0.75, 0.75 }, { 0.45, 0.75 }, { 0.45, 0.45 } }, 6, 30.0);
   vtkNew<vtkAppendPolyData> parts;
   parts->AddInputData(shaft);
   parts->AddInputData(nut);
@@ -349,8 +348,8 @@ bool Same(vtkPolyData* a, vtkPolyData* b, std::string& why)
     a->GetNumberOfCells() != b->GetNumberOfCells())
   {
     why = "counts " + std::to_string(a->GetNumberOfPoints()) + "/" +
-      std::to_string(a->GetNumberOfCells()) + " against " +
-      std::to_string(b->GetNumberOfPoints()) + "/" + std::to_string(b->GetNumberOfCells());
+      std::to_string(a->GetNumberOfCells()) + " against " + std::to_string(b->GetNumberOfPoints()) +
+      "/" + std::to_string(b->GetNumberOfCells());
     return false;
   }
   double ba[6], bb[6];

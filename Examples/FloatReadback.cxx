@@ -52,8 +52,8 @@ int main(int argc, char* argv[])
 
   float rgba[4];
   capture->GetPixel(128, 128, rgba);
-  std::cout << "centre pixel, linear float: " << rgba[0] << " " << rgba[1] << " " << rgba[2]
-            << " " << rgba[3] << " (depth " << capture->GetDepth(128, 128) << ")\n";
+  std::cout << "centre pixel, linear float: " << rgba[0] << " " << rgba[1] << " " << rgba[2] << " "
+            << rgba[3] << " (depth " << capture->GetDepth(128, 128) << ")\n";
   WritePNG(window, args.Output);
   window->Finalize(); // release the pass's framebuffer while the context exists
   return 0;

@@ -61,7 +61,8 @@ int main(int argc, char* argv[])
 
   auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
   window->SetSize(720, 256);
-  const int modes[3] = { -1, vtkFXTwoSidedLightingEffect::Pixel, vtkFXTwoSidedLightingEffect::Vertex };
+  const int modes[3] = { -1, vtkFXTwoSidedLightingEffect::Pixel,
+    vtkFXTwoSidedLightingEffect::Vertex };
   for (int i = 0; i < 3; ++i)
   {
     vtkSmartPointer<vtkActor> strip = Strip(i == 2 ? 48 : 192, back);

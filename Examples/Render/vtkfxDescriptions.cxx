@@ -70,8 +70,9 @@ vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkPropert
 {
   auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
   silhouette->SetExponent(NumberOf(p, "exponent", 1.0));
-  silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex" ? vtkFXSilhouetteEffect::Vertex
-                                                                  : vtkFXSilhouetteEffect::Fragment);
+  silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex"
+      ? vtkFXSilhouetteEffect::Vertex
+      : vtkFXSilhouetteEffect::Fragment);
   return silhouette;
 }
 
@@ -287,8 +288,8 @@ const std::vector<Description>& EffectDescriptions()
       MakeTwoSided },
     { "toon",
       "toon shading with outlines (book chapter 36): cel bands, stylized highlights, outlines",
-      { Number("threshold", "0.1", "the diffuse term below which the unlit colour shows", 0.0, 1.0,
-          1),
+      { Number(
+          "threshold", "0.1", "the diffuse term below which the unlit colour shows", 0.0, 1.0, 1),
         Integer("bands", "2", "cel bands (2 is the book's lit and unlit colours)", 2, 64, 16),
         Color("lit", "the actor's colour", "the lit colour R,G,B"),
         Color("unlit", "0.5,0.5,0.5", "the unlit colour R,G,B"),
@@ -299,8 +300,8 @@ const std::vector<Description>& EffectDescriptions()
         Color("outline", "0,0,0", "the outline colour R,G,B"),
         Number("lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0,
           1.0, 1),
-        Number("unlit-thickness", "0.4", "normal outlines: the V.N threshold where unlit", 0.0,
-          1.0, 1),
+        Number(
+          "unlit-thickness", "0.4", "normal outlines: the V.N threshold where unlit", 0.0, 1.0, 1),
         Numbers("specular", "1,1,1,1", "the highlights' colour R,G,B and coverage A (0: none)", 4,
           0.0, 1.0),
         Number("shininess", "10", "the highlight test's Phong exponent", 0.0, 1e6, 100),
@@ -315,16 +316,14 @@ const std::vector<Description>& EffectDescriptions()
         Choice("outline-units", "pixels", "what outline-width counts for the hull",
           { "pixels", "world" }) },
       MakeToon },
-    { "cutaway",
-      "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
+    { "cutaway", "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
       { Numbers("plane", "none",
           "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each; 16 cutters in all at most)", -4,
           -1e30, 1e30, MaximumCutters),
         Numbers("sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -4, -1e30,
           1e30, MaximumCutters),
-        Numbers("box", "none",
-          "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)", -6, -1e30, 1e30,
-          MaximumCutters),
+        Numbers("box", "none", "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)",
+          -6, -1e30, 1e30, MaximumCutters),
         Choice("space", "object", "where the cutters live", { "object", "world" }),
         Choice("combine", "union", "what several cutters cut", { "union", "intersection" }),
         Flag("invert", "0", "1: keep what the cutters hold, cut the rest"),
@@ -333,8 +332,8 @@ const std::vector<Description>& EffectDescriptions()
           "with back-color, what the back of a scalar-coloured actor shows",
           { "material", "scalars", "tinted" }),
         Color("cap", "none", "caps on cut closed surfaces, in this colour R,G,B"),
-        Number("hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0,
-          1000.0, 32),
+        Number(
+          "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0, 32),
         Choice("culling", "none", "which faces to discard (the mesh's front and back)",
           { "none", "back", "front" }) },
       MakeCutaway },
@@ -353,8 +352,7 @@ const std::vector<Description>& PassDescriptions()
     { "oit", "vtkfx's order-independent translucency (vtkFXOrderIndependentPass)",
       { Choice("method", "weighted", "how translucent layers combine",
           { "additive", "multiplicative", "book", "weighted", "peeling", "exact" }),
-        Choice("weight", "7",
-          "weighted: McGuire and Bavoil 2013's weight equation, 0 for w = 1",
+        Choice("weight", "7", "weighted: McGuire and Bavoil 2013's weight equation, 0 for w = 1",
           { "0", "7", "8", "9", "10" }),
         Integer("peels", "16", "peeling: maximum number of peels", 1, 10000, 64) },
       nullptr },

@@ -71,8 +71,8 @@ const Description& FindDescription(const std::string& option, const std::string&
 
 /// Checks every parameter against its description; throws UsageError naming
 /// the option, the parameter and what is valid.
-void CheckParameters(const Description& description, const NamedParameters& given,
-  const std::string& option);
+void CheckParameters(
+  const Description& description, const NamedParameters& given, const std::string& option);
 
 /// The --list-effects text.
 std::string ListDescriptions();

@@ -8,16 +8,16 @@
 #include <vtkDataArray.h>
 #include <vtkGenericCell.h>
 #include <vtkNew.h>
-#include <vtkUnstructuredGrid.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -66,9 +66,9 @@ std::vector<std::string> Tokens(const std::string& line)
 int PlyTypeSize(const std::string& type)
 {
   static const std::map<std::string, int> sizes = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 },
-    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 },
-    { "int", 4 }, { "uint", 4 }, { "float", 4 }, { "int32", 4 }, { "uint32", 4 },
-    { "float32", 4 }, { "double", 8 }, { "float64", 8 } };
+    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 }, { "int", 4 },
+    { "uint", 4 }, { "float", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float32", 4 },
+    { "double", 8 }, { "float64", 8 } };
   auto it = sizes.find(type);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -103,7 +103,8 @@ struct PlyElement
 // them before any check: ids past the vertices crashed it, mesh-ply fuzz target).
 bool IsFaceIds(const PlyElement& e, const PlyProperty& p)
 {
-  return e.Name == "face" && p.CountSize && (p.Name == "vertex_indices" || p.Name == "vertex_index");
+  return e.Name == "face" && p.CountSize &&
+    (p.Name == "vertex_indices" || p.Name == "vertex_index");
 }
 
 // VTK 9.1's PLY reader trusts its header's grammar: a property before any
@@ -175,7 +176,8 @@ std::vector<PlyElement> ReadPlyHeader(
         }
         if (e.Name == "face" && !ids)
         {
-          throw UsageError(what + ": the PLY face element has no list named vertex_indices or "
+          throw UsageError(what +
+            ": the PLY face element has no list named vertex_indices or "
             "vertex_index (VTK's reader needs one)");
         }
       }
@@ -188,7 +190,8 @@ std::vector<PlyElement> ReadPlyHeader(
         }
         if (!found)
         {
-          throw UsageError(what + ": the PLY header has no vertex element with properties x, y "
+          throw UsageError(what +
+            ": the PLY header has no vertex element with properties x, y "
             "and z (VTK's reader needs them)");
         }
       }
@@ -196,8 +199,8 @@ std::vector<PlyElement> ReadPlyHeader(
     }
     if (t[0] == "format")
     {
-      if (t.size() != 3 || (t[1] != "ascii" && t[1] != "binary_little_endian" &&
-                             t[1] != "binary_big_endian"))
+      if (t.size() != 3 ||
+        (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian"))
       {
         refuse("'" + line + "' (valid: format ascii|binary_little_endian|binary_big_endian 1.0)");
       }
@@ -224,8 +227,8 @@ std::vector<PlyElement> ReadPlyHeader(
       e.Name = t[1];
       if (!ParseCount(t[2], e.Count) || e.Count < 0 || e.Count > MaximumCount)
       {
-        throw UsageError(what + ": element " + t[1] + " has count " + t[2] +
-          " (valid: 0 to 2147483647)");
+        throw UsageError(
+          what + ": element " + t[1] + " has count " + t[2] + " (valid: 0 to 2147483647)");
       }
       elements.push_back(e);
     }
@@ -289,7 +292,8 @@ long long PlyVertexCount(const std::vector<PlyElement>& elements)
   return 0;
 }
 
-[[noreturn]] void RefusePlyId(const std::string& what, long long face, long long id, long long vertices)
+[[noreturn]] void RefusePlyId(
+  const std::string& what, long long face, long long id, long long vertices)
 {
   throw UsageError(what + ": face " + std::to_string(face) + " refers to vertex " +
     std::to_string(id) + ", but the file has " + std::to_string(vertices) + " (valid: 0 to " +
@@ -345,7 +349,8 @@ void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, 
         }
         if (p.CountSigned && (n >> (8 * first - 1)))
         {
-          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists a negative "
+          throw UsageError(what + ": " + e.Name + " " + std::to_string(i) +
+            " lists a negative "
             "number of values");
         }
         if (n * p.Size > left)
@@ -386,8 +391,8 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
   long double needed = 0;
   for (const PlyElement& e : elements)
   {
-    needed += static_cast<long double>(e.Count) *
-      (ascii ? 2.0L * e.Properties.size() : e.MinimumBytes());
+    needed +=
+      static_cast<long double>(e.Count) * (ascii ? 2.0L * e.Properties.size() : e.MinimumBytes());
   }
   if (needed > body)
   {
@@ -418,7 +423,8 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
       // that are not there (strtol on a null pointer; mesh-ply fuzz target)
       if (line.find('\0') != std::string::npos)
       {
-        throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + ": a NUL byte in an "
+        throw UsageError(what + ": " + e.Name + " " + std::to_string(i) +
+          ": a NUL byte in an "
           "ASCII PLY line");
       }
       // every property its values: one each, a list its count and that many
@@ -427,8 +433,9 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
       for (const PlyProperty& p : e.Properties)
       {
         long long n = 1;
-        if (p.CountSize && (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
-                             n > static_cast<long long>(t.size() - at)))
+        if (p.CountSize &&
+          (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
+            n > static_cast<long long>(t.size() - at)))
         {
           throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
             (at <= t.size() && at > 0 ? t[at - 1] : std::string("nothing")) +
@@ -519,7 +526,9 @@ void CheckObj(std::ifstream& in, const std::string& what)
             else
             {
               why << "(valid: 1 to " << counts[slot] << ", the "
-                  << (slot == 0 ? "vertices" : slot == 1 ? "texture coordinates" : "normals")
+                  << (slot == 0      ? "vertices"
+                         : slot == 1 ? "texture coordinates"
+                                     : "normals")
                   << " defined before it)";
             }
             throw UsageError(why.str());
@@ -552,19 +561,18 @@ void CheckStl(std::ifstream& in, std::streamoff size, const std::string& what)
   }
   if (size < 84)
   {
-    throw UsageError(what + ": " + std::to_string(size) +
-      " bytes: too short for a binary STL (84 at least)");
+    throw UsageError(
+      what + ": " + std::to_string(size) + " bytes: too short for a binary STL (84 at least)");
   }
   unsigned char count[4];
   in.seekg(80);
   in.read(reinterpret_cast<char*>(count), 4);
-  const std::uint64_t triangles = count[0] | (count[1] << 8) | (count[2] << 16) |
-    (static_cast<std::uint64_t>(count[3]) << 24);
+  const std::uint64_t triangles =
+    count[0] | (count[1] << 8) | (count[2] << 16) | (static_cast<std::uint64_t>(count[3]) << 24);
   if (84 + 50 * triangles > static_cast<std::uint64_t>(size))
   {
-    throw UsageError(what + ": the header claims " + std::to_string(triangles) +
-      " triangles (" + std::to_string(84 + 50 * triangles) + " bytes) but the file has " +
-      std::to_string(size));
+    throw UsageError(what + ": the header claims " + std::to_string(triangles) + " triangles (" +
+      std::to_string(84 + 50 * triangles) + " bytes) but the file has " + std::to_string(size));
   }
 }
 }
@@ -589,8 +597,8 @@ void CheckXml(std::ifstream& in, const std::string& what)
   {
     ++number;
     compressed = compressed || line.find("compressor=\"") != std::string::npos;
-    for (const char* name : { "NumberOfPoints", "NumberOfCells", "NumberOfVerts",
-           "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    for (const char* name : { "NumberOfPoints", "NumberOfCells", "NumberOfVerts", "NumberOfLines",
+           "NumberOfStrips", "NumberOfPolys" })
     {
       const std::string attribute = std::string(name) + "=\"";
       for (size_t at = line.find(attribute); at != std::string::npos;
@@ -747,8 +755,8 @@ int LegacyTypeSize(const std::string& type)
 {
   static const std::map<std::string, int> sizes = { { "bit", 0 }, { "char", 1 },
     { "unsigned_char", 1 }, { "short", 2 }, { "unsigned_short", 2 }, { "int", 4 },
-    { "unsigned_int", 4 }, { "long", 8 }, { "unsigned_long", 8 }, { "float", 4 },
-    { "double", 8 }, { "vtkIdType", 8 }, { "vtktypeint64", 8 }, { "vtktypeint32", 4 } };
+    { "unsigned_int", 4 }, { "long", 8 }, { "unsigned_long", 8 }, { "float", 4 }, { "double", 8 },
+    { "vtkIdType", 8 }, { "vtktypeint64", 8 }, { "vtktypeint32", 4 } };
   auto it = sizes.find(type);
   return it == sizes.end() ? -1 : it->second;
 }
@@ -763,7 +771,8 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
   if (version.rfind("# vtk DataFile Version", 0) != 0 || f.size() != 1 ||
     (f[0] != "ASCII" && f[0] != "BINARY"))
   {
-    throw UsageError(what + ": not a legacy VTK file (its first lines: '# vtk DataFile "
+    throw UsageError(what +
+      ": not a legacy VTK file (its first lines: '# vtk DataFile "
       "Version X.Y', a title, ASCII or BINARY)");
   }
   LegacyReader reader(in, f[0] == "BINARY", size, what);
@@ -784,7 +793,8 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
     (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID" && t[1] != "STRUCTURED_POINTS" &&
       t[1] != "STRUCTURED_GRID" && t[1] != "RECTILINEAR_GRID"))
   {
-    throw UsageError(what + ": line 4 is not 'DATASET POLYDATA|UNSTRUCTURED_GRID|"
+    throw UsageError(what +
+      ": line 4 is not 'DATASET POLYDATA|UNSTRUCTURED_GRID|"
       "STRUCTURED_POINTS|STRUCTURED_GRID|RECTILINEAR_GRID'");
   }
   if (t[1] != "POLYDATA" && t[1] != "UNSTRUCTURED_GRID")
@@ -814,7 +824,8 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
       reader.Skip(3 * points, bytes, "POINTS");
     }
     else if ((key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
-               key == "TRIANGLE_STRIPS" || key == "CELLS") && t.size() == 3)
+               key == "TRIANGLE_STRIPS" || key == "CELLS") &&
+      t.size() == 3)
     {
       long long cells = 0, values = 0;
       count(t[1], cells);
@@ -832,8 +843,8 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
             (i == 0 && offsets[0] != 0) || (i + 1 == offsets.size() && offsets[i] != values))
           {
             throw UsageError(what + ": " + key + " offset " + std::to_string(i) + " is " +
-              std::to_string(offsets[i]) + " (offsets run from 0 up to " +
-              std::to_string(values) + ")");
+              std::to_string(offsets[i]) + " (offsets run from 0 up to " + std::to_string(values) +
+              ")");
           }
         }
         if (!reader.Line(next) || next.size() != 2 || next[0] != "CONNECTIVITY")
@@ -897,9 +908,11 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
       // a known section with the wrong number of words, or an unknown one:
       // VTK's reader would go on reading the next section's bytes as cells
       throw UsageError(what + ": '" + key + "' with " + std::to_string(t.size() - 1) +
-        " words after it: not a section of a legacy " + std::string("file (valid: POINTS n "
-        "type, VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, "
-        "CELL_DATA, FIELD, METADATA)"));
+        " words after it: not a section of a legacy " +
+        std::string(
+          "file (valid: POINTS n "
+          "type, VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, "
+          "CELL_DATA, FIELD, METADATA)"));
     }
   }
 }
@@ -943,16 +956,16 @@ void CheckCells(vtkDataSet* data, const std::string& what)
     if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES || type == VTK_EMPTY_CELL ||
       cell->GetCellType() != type)
     {
-      throw UsageError(what + ": cell " + std::to_string(i) + " has the unknown type " +
-        std::to_string(type));
+      throw UsageError(
+        what + ": cell " + std::to_string(i) + " has the unknown type " + std::to_string(type));
     }
     // fixed-size cells come with their points; polygons, lines and strips with none
     const vtkIdType expected = cell->GetNumberOfPoints();
     if ((expected > 0 && n != expected) || (expected == 0 && n < 1))
     {
       throw UsageError(what + ": cell " + std::to_string(i) + " (" +
-        vtkCellTypes::GetClassNameFromTypeId(type) + ") has " + std::to_string(n) +
-        " points" + (expected ? " instead of " + std::to_string(expected) : std::string()));
+        vtkCellTypes::GetClassNameFromTypeId(type) + ") has " + std::to_string(n) + " points" +
+        (expected ? " instead of " + std::to_string(expected) : std::string()));
     }
   }
 }

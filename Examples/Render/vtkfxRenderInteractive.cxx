@@ -35,9 +35,9 @@ struct InteractiveState
   Scene* Built = nullptr;
   vtkRenderWindow* Window = nullptr;
   std::ostream* Log = nullptr;
-  vtkNew<vtkTextActor> Keys;   // the key list (h)
-  vtkNew<vtkTextActor> Status; // one line: what the last key did
-  int Outline = 0;             // index into OutlineCycle
+  vtkNew<vtkTextActor> Keys;                    // the key list (h)
+  vtkNew<vtkTextActor> Status;                  // one line: what the last key did
+  int Outline = 0;                              // index into OutlineCycle
   vtkSmartPointer<vtkFXOutlinePass> OwnOutline; // made when 'l' reaches "screen"
 
   // Every effect of the scene, numbered from 1 across actors.
@@ -48,8 +48,7 @@ struct InteractiveState
     {
       for (size_t e = 0; e < this->Built->Effects[a].size(); ++e)
       {
-        all.emplace_back(
-          "actor " + std::to_string(a + 1) + " " + this->Built->EffectNames[a][e],
+        all.emplace_back("actor " + std::to_string(a + 1) + " " + this->Built->EffectNames[a][e],
           this->Built->Effects[a][e]);
       }
     }
@@ -161,10 +160,7 @@ struct InteractiveState
     this->Say("camera reset");
   }
 
-  void ToggleKeys()
-  {
-    this->Keys->SetVisibility(!this->Keys->GetVisibility());
-  }
+  void ToggleKeys() { this->Keys->SetVisibility(!this->Keys->GetVisibility()); }
 };
 
 // Trackball camera, with vtkfx's keys taking precedence over VTK's own
@@ -260,8 +256,8 @@ InteractiveSession::InteractiveSession(Scene& scene, vtkRenderWindow* window, st
     {
       const int method = toon->GetOutlineMethod();
       state.Outline = method == vtkFXToonEffect::HullOutline ? 1
-        : method == vtkFXToonEffect::NoOutline           ? (scene.Outline ? 2 : 3)
-                                                         : 0;
+        : method == vtkFXToonEffect::NoOutline               ? (scene.Outline ? 2 : 3)
+                                                             : 0;
       break;
     }
   }

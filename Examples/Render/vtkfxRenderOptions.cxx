@@ -2,12 +2,12 @@
 
 #include "vtkfxDescriptions.h" // what --effect and --pass accept
 
-#include <cerrno>  // strtod range errors
-#include <cmath>   // std::isfinite
 #include <algorithm> // std::find
-#include <cctype>  // std::tolower
-#include <cstdlib> // std::strtod
-#include <sstream> // messages
+#include <cctype>    // std::tolower
+#include <cerrno>    // strtod range errors
+#include <cmath>     // std::isfinite
+#include <cstdlib>   // std::strtod
+#include <sstream>   // messages
 
 namespace vtkfx
 {
@@ -60,15 +60,17 @@ const std::map<std::string, std::vector<SourceKey>>& SourceKeys()
   static const std::map<std::string, std::vector<SourceKey>> keys = {
     // sizes and positions within what GL's float arithmetic draws (a sphere of
     // radius 1e-30 came out black): [1e-15, 1e15]
-    { "sphere", { { "radius", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 },
-                  { "center", -1e15, 1e15, 3 } } },
-    { "plane", { { "size", 1e-15, 1e15, 1 }, { "resolution", 1, 4096, 1 },
-                 { "center", -1e15, 1e15, 3 } } },
+    { "sphere",
+      { { "radius", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 },
+        { "center", -1e15, 1e15, 3 } } },
+    { "plane",
+      { { "size", 1e-15, 1e15, 1 }, { "resolution", 1, 4096, 1 }, { "center", -1e15, 1e15, 3 } } },
     { "cube", { { "size", 1e-15, 1e15, 3 }, { "center", -1e15, 1e15, 3 } } },
-    { "torus", { { "ring-radius", 1e-15, 1e15, 1 }, { "cross-section-radius", 1e-15, 1e15, 1 },
-                 { "resolution", 3, 4096, 1 } } },
-    { "mobius", { { "radius", 1e-15, 1e15, 1 }, { "width", 1e-15, 1e15, 1 },
-                  { "resolution", 3, 4096, 1 } } },
+    { "torus",
+      { { "ring-radius", 1e-15, 1e15, 1 }, { "cross-section-radius", 1e-15, 1e15, 1 },
+        { "resolution", 3, 4096, 1 } } },
+    { "mobius",
+      { { "radius", 1e-15, 1e15, 1 }, { "width", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 } } },
     { "klein", { { "resolution", 3, 4096, 1 } } },
   };
   return keys;
@@ -138,8 +140,8 @@ LightOptions ParseLight(const std::string& text)
   }
   else if (spec.Name == "positional")
   {
-    spec.CheckKeys({ "pos", "focal-point", "color", "intensity", "cone-angle", "exponent",
-                     "attenuation" },
+    spec.CheckKeys(
+      { "pos", "focal-point", "color", "intensity", "cone-angle", "exponent", "attenuation" },
       "--light positional");
     if (!spec.Has("pos"))
     {
@@ -249,8 +251,8 @@ void NamedParameters::CheckKeys(
     }
     if (!known)
     {
-      throw UsageError(option + ": unknown parameter '" + parameter.first + "' (valid: " +
-        (valid.empty() ? std::string("none") : Join(valid)) + ")");
+      throw UsageError(option + ": unknown parameter '" + parameter.first +
+        "' (valid: " + (valid.empty() ? std::string("none") : Join(valid)) + ")");
     }
   }
 }

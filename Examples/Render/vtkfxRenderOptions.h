@@ -38,8 +38,8 @@ struct NamedParameters
 /// Number parsing with range checks; `what` names the option in errors.
 double ParseNumber(const std::string& text, const std::string& what, double min, double max);
 int ParseInteger(const std::string& text, const std::string& what, int min, int max);
-std::array<double, 3> ParseVector3(const std::string& text, const std::string& what,
-  double min = -1e300, double max = 1e300);
+std::array<double, 3> ParseVector3(
+  const std::string& text, const std::string& what, double min = -1e300, double max = 1e300);
 /// `count` numbers separated by commas, or with `count` < 0 any positive
 /// multiple of -count of them (a list of triples: -3).
 std::vector<double> ParseNumbers(
@@ -47,13 +47,13 @@ std::vector<double> ParseNumbers(
 
 struct ActorOptions
 {
-  std::string Input;                       ///< a file, or empty for a source
-  NamedParameters Source;                  ///< when Input is empty
-  std::array<double, 3> Color{ 1, 1, 1 };  ///< vtkProperty default
+  std::string Input;                      ///< a file, or empty for a source
+  NamedParameters Source;                 ///< when Input is empty
+  std::array<double, 3> Color{ 1, 1, 1 }; ///< vtkProperty default
   double Opacity = 1.0;
   bool Lighting = true;
   double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 1.0;
-  std::string Culling = "none"; ///< none | back | front
+  std::string Culling = "none";         ///< none | back | front
   std::vector<NamedParameters> Effects; ///< in composition order
 };
 
@@ -79,7 +79,7 @@ struct RenderOptions
   std::array<double, 3> Background{ 0, 0, 0 };
   bool HasPosition = false, HasFocalPoint = false, HasViewUp = false;
   std::array<double, 3> CameraPosition{ 0, 0, 1 }, FocalPoint{ 0, 0, 0 }, ViewUp{ 0, 1, 0 };
-  double ViewAngle = 30.0; ///< vtkCamera default
+  double ViewAngle = 30.0;    ///< vtkCamera default
   double ParallelScale = 0.0; ///< > 0: parallel projection
   std::string Output, OutputFloat;
   /// "headless" (OSMesa, vtkfx-render) or "x" (VTK's X window, vtkfx-render-x).

@@ -1,31 +1,31 @@
 #include "vtkfxRenderScene.h"
 
-#include "vtkfxDescriptions.h" // the effects' factories
+#include "vtkfxDescriptions.h"   // the effects' factories
 #include "vtkfxMeshValidation.h" // hostile files stop here
 
-#include "vtkFXEffectStack.h"          // --effect
-#include "vtkFXFloatCapturePass.h"      // --output-float
-#include "vtkFXSilhouetteEffect.h"      // --effect silhouette
 #include "vtkFXCutawayEffect.h"          // --effect cutaway
+#include "vtkFXEffectStack.h"            // --effect
+#include "vtkFXFloatCapturePass.h"       // --output-float
+#include "vtkFXOrderIndependentPass.h"   // --pass oit
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
+#include "vtkFXSilhouetteEffect.h"       // --effect silhouette
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
-#include "vtkFXOrderIndependentPass.h"  // --pass oit
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkDataSet.h>
-#include <vtkDataSetSurfaceFilter.h>       // .vtu/.vtk datasets to polydata
-#include <vtkDualDepthPeelingPass.h>       // --pass depth-peeling
-#include <vtkGenericDataObjectReader.h>    // .vtk
+#include <vtkDataSetSurfaceFilter.h>    // .vtu/.vtk datasets to polydata
+#include <vtkDualDepthPeelingPass.h>    // --pass depth-peeling
+#include <vtkGenericDataObjectReader.h> // .vtk
 #include <vtkLight.h>
-#include <vtkMath.h> // degenerate cameras
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
+#include <vtkMath.h>   // degenerate cameras
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkOrderIndependentTranslucentPass.h> // VTK's default translucency
-#include <vtkOutputWindow.h>               // counting VTK's errors
+#include <vtkOutputWindow.h>                    // counting VTK's errors
 #include <vtkPLYReader.h>
 #include <vtkParametricFunctionSource.h>
 #include <vtkParametricKlein.h>
@@ -48,13 +48,13 @@
 
 #include <OpenImageIO/imageio.h> // PNG and EXR output
 
-#include <cerrno>   // rename failures
-#include <cstdio>   // std::rename
-#include <cstring>  // std::strerror
+#include <cerrno>  // rename failures
+#include <cstdio>  // std::rename
+#include <cstring> // std::strerror
 #include <fstream>
+#include <sstream>
 #include <sys/stat.h> // stat: outputs must be regular files
 #include <unistd.h>   // access, getpid
-#include <sstream>
 
 namespace vtkfx
 {
@@ -188,7 +188,8 @@ std::string WriteTemporary(const std::string& path, int width, int height, int c
     if (first != std::string::npos)
     {
       const size_t second = why.find('\n', first + 1);
-      why = why.substr(0, second).replace(first, 1, "; ") + (second != std::string::npos ? "; ..." : "");
+      why = why.substr(0, second).replace(first, 1, "; ") +
+        (second != std::string::npos ? "; ..." : "");
     }
     throw WriteError("cannot write " + path + ": " + why);
   };
@@ -231,8 +232,8 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
   {
     throw UsageError("--input " + path + ": cannot be read");
   }
-  const std::string ext = vtksys::SystemTools::LowerCase(
-    vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
   const std::string what = "--input " + path;
   CheckMeshFile(path, ext, what); // what VTK's readers would crash on, before they run
   vtkSmartPointer<vtkAlgorithm> reader;
@@ -277,8 +278,8 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
   }
   else
   {
-    throw UsageError(
-      "--input " + path + ": unknown file type '" + ext + "' (valid: .vtp .vtu .vtk .stl .ply .obj)");
+    throw UsageError("--input " + path + ": unknown file type '" + ext +
+      "' (valid: .vtp .vtu .vtk .stl .ply .obj)");
   }
   vtkSmartPointer<vtkAlgorithm> last = reader;
   try
@@ -403,8 +404,8 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 //------------------------------------------------------------------------------
-void InstallPasses(
-  Scene& built, const std::vector<NamedParameters>& passes, const std::vector<NamedParameters>& effects)
+void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
+  const std::vector<NamedParameters>& effects)
 {
   vtkRenderStepsPass* steps = built.Steps;
   vtkSmartPointer<vtkRenderPass> translucent;
@@ -608,8 +609,8 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       f[2] == options.CameraPosition[2])
     {
       // VTK would move the focal point by a rounding error and draw black
-      throw UsageError("--camera-position " + Text(options.CameraPosition) +
-        " is the focal point" + (options.HasFocalPoint ? "" : " (the scene's centre)") +
+      throw UsageError("--camera-position " + Text(options.CameraPosition) + " is the focal point" +
+        (options.HasFocalPoint ? "" : " (the scene's centre)") +
         ": the camera needs a direction to look in");
     }
     camera->SetPosition(options.CameraPosition.data());
@@ -635,7 +636,8 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     const int axis = std::abs(direction[0]) <= std::abs(direction[1]) &&
         std::abs(direction[0]) <= std::abs(direction[2])
       ? 0
-      : std::abs(direction[1]) <= std::abs(direction[2]) ? 1 : 2;
+      : std::abs(direction[1]) <= std::abs(direction[2]) ? 1
+                                                         : 2;
     double corrected[3] = { 0, 0, 0 };
     corrected[axis] = 1;
     camera->SetViewUp(corrected);
@@ -700,8 +702,8 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
       // RGB, as VTK's vtkWindowToImageFilter writes by default: the picture as
       // seen on screen, whatever the background alpha (the EXR keeps alpha).
       window->GetPixelData(0, 0, w - 1, h - 1, 0, pixels);
-      written.emplace_back(WriteTemporary(options.Output, w, h, 3, OIIO::TypeDesc::UINT8,
-                             pixels->GetPointer(0)),
+      written.emplace_back(
+        WriteTemporary(options.Output, w, h, 3, OIIO::TypeDesc::UINT8, pixels->GetPointer(0)),
         options.Output);
     }
     if (!options.OutputFloat.empty())

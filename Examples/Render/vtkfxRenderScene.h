@@ -48,10 +48,10 @@ struct Scene
   std::vector<std::vector<std::string>> EffectNames;
   vtkSmartPointer<vtkRenderStepsPass> Steps;
   vtkSmartPointer<vtkRenderPass> TranslucentGeometry; ///< VTK's translucent step, inside any OIT
-  vtkSmartPointer<vtkFXOrderIndependentPass> OIT;   ///< --pass oit, else null
-  vtkSmartPointer<vtkFXOutlinePass> Outline;        ///< --pass outline or toon screen outlines
-  bool OutlineFromPass = false;                     ///< Outline came from --pass outline
-  vtkSmartPointer<vtkFXFloatCapturePass> Capture;   ///< --output-float, else null
+  vtkSmartPointer<vtkFXOrderIndependentPass> OIT;     ///< --pass oit, else null
+  vtkSmartPointer<vtkFXOutlinePass> Outline;          ///< --pass outline or toon screen outlines
+  bool OutlineFromPass = false;                       ///< Outline came from --pass outline
+  vtkSmartPointer<vtkFXFloatCapturePass> Capture;     ///< --output-float, else null
 };
 
 /// Builds the scene the options describe (no window). Throws UsageError on

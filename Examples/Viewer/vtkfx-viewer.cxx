@@ -74,7 +74,8 @@ int main(int argc, char* argv[])
     vtkfx::ViewerWindow window(options);
     if (!panel.empty() && !window.SelectPanel(panel))
     {
-      throw vtkfx::UsageError("--panel: no panel '" + panel + "' (see vtkfx-render --list-effects)");
+      throw vtkfx::UsageError(
+        "--panel: no panel '" + panel + "' (see vtkfx-render --list-effects)");
     }
     if (!screenshot.empty())
     {

@@ -265,19 +265,19 @@ QWidget* ViewerWindow::BuildPanel(const Description& description, PanelState& st
   auto* enabled = new QCheckBox(isPass ? "on the renderer" : "on the actor");
   enabled->setObjectName(QString::fromStdString(description.Name + ".enabled"));
   enabled->setChecked(state.Enabled);
-  QObject::connect(enabled, &QCheckBox::toggled, [this, &state, name = description.Name,
-                                                    isPass](bool on) {
-    state.Enabled = on;
-    if (!isPass && on)
-    {
-      auto& order = this->EffectOrder[this->Actor];
-      if (std::find(order.begin(), order.end(), name) == order.end())
+  QObject::connect(
+    enabled, &QCheckBox::toggled, [this, &state, name = description.Name, isPass](bool on) {
+      state.Enabled = on;
+      if (!isPass && on)
       {
-        order.push_back(name); // a newly switched-on effect composes last
+        auto& order = this->EffectOrder[this->Actor];
+        if (std::find(order.begin(), order.end(), name) == order.end())
+        {
+          order.push_back(name); // a newly switched-on effect composes last
+        }
       }
-    }
-    this->Changed();
-  });
+      this->Changed();
+    });
   layout->addWidget(enabled);
   auto* form = new QFormLayout;
   for (const ParameterDescription& p : description.Parameters)
@@ -382,10 +382,9 @@ QWidget* ViewerWindow::BuildControl(
   const double low = p.Min, high = std::max(p.Min, std::min(p.Max, p.SliderMax));
   const double value = initial.empty() ? p.Min : ParseNumber(initial, name, -1e300, 1e300);
   auto toSlider = [low, high](double v) {
-    return high > low
-      ? static_cast<int>(std::lround((std::min(std::max(v, low), high) - low) / (high - low) *
-          SliderSteps))
-      : 0;
+    return high > low ? static_cast<int>(std::lround(
+                          (std::min(std::max(v, low), high) - low) / (high - low) * SliderSteps))
+                      : 0;
   };
   slider->setRange(0, SliderSteps);
   slider->setValue(toSlider(value));
@@ -422,17 +421,18 @@ QWidget* ViewerWindow::BuildControl(
     box->setValue(wordDefault ? unset : value);
     box->setKeyboardTracking(false); // a typed number applies on Enter, not per keystroke
     spinBox = box;
-    QObject::connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), [=, &state](double v) {
-      QSignalBlocker block(slider);
-      slider->setValue(toSlider(v));
-      if (wordDefault && v <= unset)
-      {
-        Unset(state.Given, key);
-        this->Changed();
-        return;
-      }
-      set(Format(v));
-    });
+    QObject::connect(
+      box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), [=, &state](double v) {
+        QSignalBlocker block(slider);
+        slider->setValue(toSlider(v));
+        if (wordDefault && v <= unset)
+        {
+          Unset(state.Given, key);
+          this->Changed();
+          return;
+        }
+        set(Format(v));
+      });
     QObject::connect(slider, &QSlider::valueChanged,
       [=](int s) { box->setValue(low + (high - low) * s / SliderSteps); });
   }

@@ -70,7 +70,7 @@ private:
   QToolBox* Panels = nullptr;
   QLabel* FrameTime = nullptr;
   QLabel* Problem = nullptr;
-  int Actor = 0; // the actor the effect panels edit
+  int Actor = 0;                                               // the actor the effect panels edit
   std::vector<std::map<std::string, PanelState>> EffectStates; // per actor, by effect name
   std::vector<std::vector<std::string>> EffectOrder;           // per actor: composition order
   std::map<std::string, PanelState> PassStates;

@@ -266,7 +266,8 @@ bool vtkFXCutawayEffect::IsClosed(vtkPolyData* mesh)
 }
 
 //------------------------------------------------------------------------------
-void vtkFXCutawayEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+void vtkFXCutawayEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
 {
   const std::string& p = context.Prefix;
   const int n = this->GetNumberOfCutters();
@@ -281,7 +282,8 @@ void vtkFXCutawayEffect::GetShaderCode(const vtkFXShaderCode::Context& context, 
       << "uniform int " << p << "culling;\n";
   for (int i = 0; i < n; ++i)
   {
-    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i << "'s frame\n"
+    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i
+        << "'s frame\n"
         << "uniform vec4 " << p << "a" << i << ";\n";
     if (this->Cutters[i].Shape == Box)
     {
@@ -318,8 +320,8 @@ void vtkFXCutawayEffect::GetShaderCode(const vtkFXShaderCode::Context& context, 
           break;
         default:
           early << "    float s" << k << " = vtkfxCutBox(q" << k << ", " << a << ".xyz, " << b
-                << ".xyz)" << margin << "vtkfxCutTolerance(q" << k << ", length(" << b
-                << ".xyz - " << a << ".xyz));\n";
+                << ".xyz)" << margin << "vtkfxCutTolerance(q" << k << ", length(" << b << ".xyz - "
+                << a << ".xyz));\n";
           break;
       }
     }
@@ -330,8 +332,8 @@ void vtkFXCutawayEffect::GetShaderCode(const vtkFXShaderCode::Context& context, 
         ", s" + std::to_string(i) + ")";
     }
     early << "    float region = " << combined << "; // > 0: inside the cutters' region\n"
-          << "    if (" << p << "active != 0 && " << (this->Invert ? "region < 0.0" : "region > 0.0")
-          << ")\n      discard;\n";
+          << "    if (" << p << "active != 0 && "
+          << (this->Invert ? "region < 0.0" : "region > 0.0") << ")\n      discard;\n";
   }
   early << "  }\n";
   code.FragmentEarly += early.str();
@@ -623,7 +625,10 @@ void vtkFXCutawayEffect::PrintSelf(ostream& os, vtkIndent indent)
     {
       os << (k ? ", " : "") << c.Parameters[k];
     }
-    os << ") in " << (c.Prop ? "a prop's frame" : c.Space == WorldSpace ? "world space" : "object space")
+    os << ") in "
+       << (c.Prop                     ? "a prop's frame"
+              : c.Space == WorldSpace ? "world space"
+                                      : "object space")
        << (c.Matrix ? ", placed by a matrix" : "") << "\n";
   }
   os << indent << "Combination: " << GetCombinationAsString(this->Combination) << "\n";

@@ -65,9 +65,9 @@
 #include "vtkFXEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h" // the back faces' style
 #include "vtkNew.h"                      // the back faces' style
-#include "vtkSmartPointer.h"    // cutter matrices
-#include "vtkWeakPointer.h"     // cutter props
-#include "vtkfxEffectsModule.h" // for the export macro
+#include "vtkSmartPointer.h"             // cutter matrices
+#include "vtkWeakPointer.h"              // cutter props
+#include "vtkfxEffectsModule.h"          // for the export macro
 
 #include <vector> // the cutters
 

@@ -40,6 +40,7 @@ bool vtkFXEffect::GetDrawsTriangleCopy(vtkActor*, vtkPolyData*)
 }
 
 //------------------------------------------------------------------------------
-void vtkFXEffect::SetRendererUniforms(vtkShaderProgram*, const std::string&, vtkActor*, vtkRenderer*)
+void vtkFXEffect::SetRendererUniforms(
+  vtkShaderProgram*, const std::string&, vtkActor*, vtkRenderer*)
 {
 }

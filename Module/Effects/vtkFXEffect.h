@@ -55,7 +55,8 @@ public:
 
   /// Sets this effect's uniforms (names start with `prefix`) on `program`
   /// for `actor`; called on every draw.
-  virtual void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) = 0;
+  virtual void SetUniforms(
+    vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) = 0;
 
   /// Sets the uniforms that need the renderer drawing `actor` (its camera,
   /// its size), right after SetUniforms; names start with `prefix`. Default:

@@ -4,23 +4,23 @@
 #include "vtkCollection.h"      // GetEnabledEffects
 #include "vtkCommand.h"         // DeleteEvent
 
-#include "vtkActor.h"                 // the actor given to the effects
-#include "vtkFXCommonFunctions.h"     // GLSL: vtkfxSafeNormalize
-#include "vtkFXEffect.h"              // the effects
-#include "vtkFXPolyDataMapper.h"      // merges its effects with the actor's
-#include "vtkFXTriangleCopyGS.h"      // GLSL: the geometry shader for triangle copies
-#include "vtkInformation.h"           // the actor's property keys
+#include "vtkActor.h"                          // the actor given to the effects
+#include "vtkFXCommonFunctions.h"              // GLSL: vtkfxSafeNormalize
+#include "vtkFXEffect.h"                       // the effects
+#include "vtkFXPolyDataMapper.h"               // merges its effects with the actor's
+#include "vtkFXTriangleCopyGS.h"               // GLSL: the geometry shader for triangle copies
+#include "vtkInformation.h"                    // the actor's property keys
 #include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
-#include "vtkObjectFactory.h"         // for vtkStandardNewMacro
-#include "vtkPointData.h"             // does the input have point normals
-#include "vtkPolyData.h"              // the mapper's input
-#include "vtkPolyDataMapper.h"        // the mapper's input
-#include "vtkProperty.h"              // flat interpolation drops normals
-#include "vtkRenderWindow.h"          // whose context is current
-#include "vtkRenderer.h"              // the renderer drawing the actor, for its camera
-#include "vtkShader.h"                // the trial compile
-#include "vtkShaderProgram.h"         // Substitute, uniforms
-#include "vtk_glew.h"                 // the viewport, to tell renderers apart
+#include "vtkObjectFactory.h"                  // for vtkStandardNewMacro
+#include "vtkPointData.h"                      // does the input have point normals
+#include "vtkPolyData.h"                       // the mapper's input
+#include "vtkPolyDataMapper.h"                 // the mapper's input
+#include "vtkProperty.h"                       // flat interpolation drops normals
+#include "vtkRenderWindow.h"                   // whose context is current
+#include "vtkRenderer.h"                       // the renderer drawing the actor, for its camera
+#include "vtkShader.h"                         // the trial compile
+#include "vtkShaderProgram.h"                  // Substitute, uniforms
+#include "vtk_glew.h"                          // the viewport, to tell renderers apart
 
 #include <algorithm>  // std::find
 #include <functional> // std::hash
@@ -50,8 +50,7 @@ bool Has(const std::string& source, const std::string& text)
 // Inserts `tag` on its own line before or after VTK's `anchor`.
 bool InsertTag(std::string& source, const std::string& anchor, const char* tag, bool after)
 {
-  const std::string replacement =
-    after ? anchor + "\n" + tag : std::string(tag) + "\n" + anchor;
+  const std::string replacement = after ? anchor + "\n" + tag : std::string(tag) + "\n" + anchor;
   return vtkShaderProgram::Substitute(source, anchor, replacement, false);
 }
 
@@ -354,9 +353,9 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
       copy = copy || effect->GetDrawsTriangleCopy(actor, input);
     }
     vtkProperty* property = actor->GetProperty();
-    const bool trianglesOnly = input->GetNumberOfVerts() == 0 &&
-      input->GetNumberOfLines() == 0 && property->GetRepresentation() == VTK_SURFACE &&
-      !property->GetEdgeVisibility() && !property->GetVertexVisibility();
+    const bool trianglesOnly = input->GetNumberOfVerts() == 0 && input->GetNumberOfLines() == 0 &&
+      property->GetRepresentation() == VTK_SURFACE && !property->GetEdgeVisibility() &&
+      !property->GetVertexVisibility();
     if (copy && trianglesOnly)
     {
       gs = vtkFXTriangleCopyGS;
@@ -383,8 +382,8 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXEffectStack::PostReplaceShaderValues(std::string& vs, std::string& gs,
-  std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
+bool vtkFXEffectStack::PostReplaceShaderValues(
+  std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
   {
@@ -407,21 +406,22 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vtkFXShaderCode::Context context;
   // VTK 9.1 may declare light uniforms for unlit actors too; the specular
   // material appears only when it computes lighting
-  context.Lit = Has(fs, "uniform vec3 lightColor0") && Has(fs, "uniform float specularPowerUniform;");
+  context.Lit =
+    Has(fs, "uniform vec3 lightColor0") && Has(fs, "uniform float specularPowerUniform;");
   context.GeometryShader = !gs.empty();
   while (Has(fs, "uniform vec3 lightColor" + std::to_string(context.NumberOfLights) + ";"))
   {
     ++context.NumberOfLights;
   }
-  context.LightComplexity = !context.Lit ? 0
-    : Has(fs, "uniform vec3 lightPositionVC0;")           ? 3
-    : Has(fs, "uniform vec3 lightDirectionVC0;")          ? 2
-                                                           : 1;
+  context.LightComplexity = !context.Lit         ? 0
+    : Has(fs, "uniform vec3 lightPositionVC0;")  ? 3
+    : Has(fs, "uniform vec3 lightDirectionVC0;") ? 2
+                                                 : 1;
   // VTK 9.1's Color::Impl: a colour texture or cell scalars in texColor,
   // point scalars in vertexColorVSOutput (renamed by the cache with a GS).
   context.ScalarColor = Has(fs, "vec4 texColor =") ? "texColor"
-    : Has(fs, "vertexColorVSOutput.rgb;")              ? "vertexColorVSOutput"
-                                                        : "";
+    : Has(fs, "vertexColorVSOutput.rgb;")          ? "vertexColorVSOutput"
+                                                   : "";
   context.Edges = Has(fs, "float emix =");
   context.TriangleCopy = Has(gs, GeometryCopyImpl);
   auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
@@ -447,7 +447,8 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     names << (i ? ", " : "") << effects[i]->GetEffectName();
   }
   const bool normalVarying = merged.RequireNormal && context.PointNormals;
-  const bool positionVarying = merged.RequireView || (merged.RequireNormal && !context.PointNormals);
+  const bool positionVarying =
+    merged.RequireView || (merged.RequireNormal && !context.PointNormals);
   const std::string positionName = vtkPosition ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
   const std::string normalName = vtkNormal ? "normalVCVSOutput" : "vtkfxNormalVCVSOutput";
   std::vector<vtkFXShaderCode::Varying> varyings = merged.Varyings;
@@ -503,8 +504,9 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   if (merged.RequireNormal && merged.RequireVertexValues)
   {
-    vimpl << (normalVarying ? "  vec3 vtkfxN = " + normalName + ";\n"
-                              "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
+    vimpl << (normalVarying ? "  vec3 vtkfxN = " + normalName +
+          ";\n"
+          "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
                             : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
                               "  bool vtkfxHasN = false; // no point normals\n");
   }
@@ -542,8 +544,9 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   fpre << "  // vtkfx: " << names.str() << "\n";
   if (merged.RequireNormal)
   {
-    fpre << (normalVarying ? "  vec3 vtkfxNRaw = " + normalName + ";\n"
-                           : std::string("  vec3 vtkfxNRaw = cross(vtkfxFdx, vtkfxFdy); // face normal\n"))
+    fpre << (normalVarying
+                ? "  vec3 vtkfxNRaw = " + normalName + ";\n"
+                : std::string("  vec3 vtkfxNRaw = cross(vtkfxFdx, vtkfxFdy); // face normal\n"))
          << "  vec3 vtkfxN = vtkfxNRaw;\n"
             "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
   }
@@ -597,9 +600,9 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     else
     {
       this->Failed.insert(key);
-      vtkErrorMacro(<< "effects [" << names.str() << "] on " << prop->GetClassName() << " ("
-                    << prop << "): the "
-                    << stage << " shader failed to compile, so the actor is drawn without them."
+      vtkErrorMacro(<< "effects [" << names.str() << "] on " << prop->GetClassName() << " (" << prop
+                    << "): the " << stage
+                    << " shader failed to compile, so the actor is drawn without them."
                     << " GLSL log:\n"
                     << log);
     }
@@ -646,8 +649,8 @@ bool vtkFXEffectStack::TestCompile(const std::string& vs, const std::string& gs,
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXEffectStack::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper,
-  vtkProp* prop, vtkOpenGLVertexArrayObject*)
+bool vtkFXEffectStack::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
   if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
   {

@@ -45,7 +45,7 @@
 #define vtkFXEffectStack_h
 
 #include "vtkOpenGLRenderPass.h"
-#include "vtkWeakPointer.h"      // the actor the stack was made for
+#include "vtkWeakPointer.h"     // the actor the stack was made for
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <set>    // the configurations already compiled

@@ -2,9 +2,9 @@
 
 #include "vtkFloatArray.h" // the arrays Python reads
 
-#include "vtkObjectFactory.h"   // for vtkStandardNewMacro
-#include "vtkTextureObject.h"   // the colour and depth textures
-#include "vtk_glew.h"           // glGetTexImage
+#include "vtkObjectFactory.h" // for vtkStandardNewMacro
+#include "vtkTextureObject.h" // the colour and depth textures
+#include "vtk_glew.h"         // glGetTexImage
 
 #include <algorithm> // std::count_if
 #include <cmath>     // std::isfinite

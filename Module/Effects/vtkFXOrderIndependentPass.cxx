@@ -1,25 +1,25 @@
 #include "vtkFXOrderIndependentPass.h"
 
-#include "vtkCamera.h"                    // clipping range for the depth weights
-#include "vtkDualDepthPeelingPass.h"      // the Peeling method
-#include "vtkFXRenderTarget.h"            // the area drawn, a depth texture a blit can fill
-#include "vtkFXWeightedBlendFinalFS.h"    // GLSL: the final composite
-#include "vtkFXLinkedListNodes.h"         // GLSL: the exact method's buffers
-#include "vtkFXLinkedListResolveCS.h"     // GLSL: its sort and composite
+#include "vtkCamera.h"                     // clipping range for the depth weights
+#include "vtkDualDepthPeelingPass.h"       // the Peeling method
+#include "vtkFXLinkedListNodes.h"          // GLSL: the exact method's buffers
+#include "vtkFXLinkedListResolveCS.h"      // GLSL: its sort and composite
 #include "vtkFXPremultipliedCompositeFS.h" // GLSL: the sorted result over the scene
-#include "vtkFXWeightedBlendWeights.h"    // GLSL: the paper's weight functions
-#include "vtkObjectFactory.h"             // for vtkStandardNewMacro
-#include "vtkOpenGLFramebufferObject.h"   // the accumulation targets
-#include "vtkOpenGLQuadHelper.h"          // the final full-screen quad
-#include "vtkOpenGLRenderWindow.h"        // state
-#include "vtkOpenGLShaderCache.h"         // the final quad's program
-#include "vtkOpenGLState.h"               // blend and depth state
-#include "vtkProp.h"                      // HasTranslucentPolygonalGeometry
-#include "vtkRenderState.h"               // props and renderer
-#include "vtkRenderer.h"                  // viewport, camera
-#include "vtkShaderProgram.h"             // Substitute, uniforms
-#include "vtkTextureObject.h"             // the accumulation targets
-#include "vtk_glew.h"                     // GL enums
+#include "vtkFXRenderTarget.h"             // the area drawn, a depth texture a blit can fill
+#include "vtkFXWeightedBlendFinalFS.h"     // GLSL: the final composite
+#include "vtkFXWeightedBlendWeights.h"     // GLSL: the paper's weight functions
+#include "vtkObjectFactory.h"              // for vtkStandardNewMacro
+#include "vtkOpenGLFramebufferObject.h"    // the accumulation targets
+#include "vtkOpenGLQuadHelper.h"           // the final full-screen quad
+#include "vtkOpenGLRenderWindow.h"         // state
+#include "vtkOpenGLShaderCache.h"          // the final quad's program
+#include "vtkOpenGLState.h"                // blend and depth state
+#include "vtkProp.h"                       // HasTranslucentPolygonalGeometry
+#include "vtkRenderState.h"                // props and renderer
+#include "vtkRenderer.h"                   // viewport, camera
+#include "vtkShaderProgram.h"              // Substitute, uniforms
+#include "vtkTextureObject.h"              // the accumulation targets
+#include "vtk_glew.h"                      // GL enums
 
 vtkStandardNewMacro(vtkFXOrderIndependentPass);
 
@@ -210,12 +210,12 @@ void vtkFXOrderIndependentPass::RenderBlended(const vtkRenderState* s)
   if (this->Method == Additive || this->Method == Book)
   {
     // in the book's two passes coverage was counted by the first
-    state->vtkglBlendFuncSeparate(
-      GL_SRC_ALPHA, GL_ONE, this->Method == Book ? GL_ZERO : GL_ONE,
+    state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE, this->Method == Book ? GL_ZERO : GL_ONE,
       this->Method == Book ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
     this->TranslucentPass->Render(s);
   }
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 
@@ -263,7 +263,6 @@ void vtkFXOrderIndependentPass::MakeTargets(vtkOpenGLRenderWindow* window, int w
     this->WeightTexture->Resize(width, height);
     this->DepthTexture->Resize(width, height);
   }
-
 }
 
 //------------------------------------------------------------------------------
@@ -291,8 +290,8 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // the opaque depth, so that hidden translucent fragments are rejected
-  state->vtkglBlitFramebuffer(x0, y0, x0 + width, y0 + height, 0, 0, width, height,
-    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  state->vtkglBlitFramebuffer(
+    x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   this->Framebuffer->Bind();
 
   this->PreRender(s); // our shader hooks on every prop
@@ -334,7 +333,8 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
   }
   state->vtkglDepthFunc(GL_LEQUAL);
   state->vtkglDepthMask(GL_TRUE);
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 
@@ -514,7 +514,8 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   }
   state->vtkglDepthFunc(GL_LEQUAL);
   state->vtkglDepthMask(GL_TRUE);
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 
@@ -548,7 +549,8 @@ bool vtkFXOrderIndependentPass::PostReplaceShaderValues(
       "    uint index = atomicCounterIncrement(vtkfxFragmentCount);\n"
       "    if (index < uint(vtkfxNodeCapacity))\n"
       "    {\n"
-      "      uint previous = imageAtomicExchange(vtkfxHeads, ivec2(gl_FragCoord.xy) - vtkfxOrigin, index);\n"
+      "      uint previous = imageAtomicExchange(vtkfxHeads, ivec2(gl_FragCoord.xy) - vtkfxOrigin, "
+      "index);\n"
       "      vtkfxNodes[index].color = gl_FragData[0];\n"
       "      vtkfxNodes[index].link = uvec4(floatBitsToUint(gl_FragCoord.z), previous, 0u, 0u);\n"
       "    }\n"

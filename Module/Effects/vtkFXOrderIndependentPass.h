@@ -60,7 +60,7 @@
 #define vtkFXOrderIndependentPass_h
 
 #include "vtkOpenGLRenderPass.h"
-#include "vtkWeakPointer.h"      // the window its GL objects live in
+#include "vtkWeakPointer.h"     // the window its GL objects live in
 #include "vtkfxEffectsModule.h" // for the export macro
 
 class vtkDualDepthPeelingPass;
@@ -180,7 +180,7 @@ private:
   int WeightFunction = 7;
   int NumberOfPeels = 16;
   vtkRenderPass* TranslucentPass = nullptr;
-  vtkTimeStamp CodeTime;      // the weighted shader code changed
+  vtkTimeStamp CodeTime;       // the weighted shader code changed
   bool InWeightedStep = false; // the shader hooks apply only while accumulating
   bool InExactStep = false;
   int ViewportOrigin[2] = { 0, 0 };
@@ -189,7 +189,7 @@ private:
   vtkIdType LastNumberOfFragments = 0;
   vtkIdType LastNumberOfDeepPixels = 0;
   int NumberOfOverflows = 0;
-  unsigned int NodeBuffer = 0;    // GL names: VTK 9.1 wraps none of these
+  unsigned int NodeBuffer = 0; // GL names: VTK 9.1 wraps none of these
   unsigned int CounterBuffer = 0;
   vtkTextureObject* HeadTexture = nullptr;
   unsigned int ResolveProgram = 0; // the compute shader that sorts and composites

@@ -1,11 +1,11 @@
 #include "vtkFXOutlinePass.h"
 
 #include "vtkCamera.h"                  // the projection, to rebuild positions
-#include "vtkFXRenderTarget.h"          // the area drawn, a depth texture a blit can fill
 #include "vtkFXOutlineCompositeFS.h"    // GLSL: step 4
 #include "vtkFXOutlineEdgesFS.h"        // GLSL: step 2
 #include "vtkFXOutlineRowsFS.h"         // GLSL: step 3
 #include "vtkFXOutlineSurfaceFS.h"      // GLSL: step 1
+#include "vtkFXRenderTarget.h"          // the area drawn, a depth texture a blit can fill
 #include "vtkMath.h"                    // radians
 #include "vtkMatrix4x4.h"               // the inverse projection
 #include "vtkObjectFactory.h"           // for vtkStandardNewMacro
@@ -55,8 +55,8 @@ vtkFXOutlinePass::~vtkFXOutlinePass()
       texture->Delete();
     }
   }
-  for (vtkOpenGLFramebufferObject* framebuffer : { this->DepthFramebuffer,
-         this->SurfaceFramebuffer, this->EdgeFramebuffer, this->RowFramebuffer })
+  for (vtkOpenGLFramebufferObject* framebuffer : { this->DepthFramebuffer, this->SurfaceFramebuffer,
+         this->EdgeFramebuffer, this->RowFramebuffer })
   {
     if (framebuffer)
     {
@@ -143,8 +143,8 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   // a new, transposed matrix for the caller to delete; the aspect form is the
   // camera's own, untransposed.)
   vtkNew<vtkMatrix4x4> inverseProjection;
-  vtkMatrix4x4::Invert(
-    camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1), inverseProjection);
+  vtkMatrix4x4::Invert(camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1),
+    inverseProjection);
   inverseProjection->Transpose();
   const int size[2] = { width, height };
   const int halfSpan = static_cast<int>(std::ceil(this->Width / 2.0 + 0.5));
@@ -155,8 +155,8 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   state->PushFramebufferBindings();
   // the scene's depth, from the framebuffer the delegate drew into
   this->DepthFramebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
-  state->vtkglBlitFramebuffer(x0, y0, x0 + width, y0 + height, 0, 0, width, height,
-    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  state->vtkglBlitFramebuffer(
+    x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_SCISSOR_TEST);
@@ -185,8 +185,9 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
     program->SetUniform2i("size", size);
     program->SetUniformf("depthThreshold", static_cast<float>(this->DepthThreshold));
     program->SetUniformf("creaseCosine",
-      this->CreaseAngle >= 180.0 ? -2.0f
-                                 : static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle))));
+      this->CreaseAngle >= 180.0
+        ? -2.0f
+        : static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle))));
     this->EdgeQuad->Render();
     this->SurfaceTexture->Deactivate();
   }
@@ -207,7 +208,8 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   // 4. the outline over the scene
   state->vtkglViewport(x0, y0, width, height);
   state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   state->vtkglDepthMask(GL_FALSE); // the scene's depth stays
   if (vtkShaderProgram* program = Ready(this->CompositeQuad, window, vtkFXOutlineCompositeFS))
   {
@@ -216,9 +218,8 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
     program->SetUniform2i("size", size);
     program->SetUniformi("radius", halfSpan);
     program->SetUniformf("halfWidth", static_cast<float>(this->Width / 2.0));
-    const float color[4] = { static_cast<float>(this->Color[0]),
-      static_cast<float>(this->Color[1]), static_cast<float>(this->Color[2]),
-      static_cast<float>(this->Opacity) };
+    const float color[4] = { static_cast<float>(this->Color[0]), static_cast<float>(this->Color[1]),
+      static_cast<float>(this->Color[2]), static_cast<float>(this->Opacity) };
     program->SetUniform4f("color", color);
     this->CompositeQuad->Render();
     this->RowTexture->Deactivate();

@@ -38,8 +38,8 @@ void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int 
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readBinding);
   const GLenum depthAttachment = readBinding ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
   GLint componentType = GL_UNSIGNED_NORMALIZED, depthBits = 24, stencilBits = 0;
-  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, depthAttachment,
-    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, depthAttachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
   glGetFramebufferAttachmentParameteriv(
     GL_READ_FRAMEBUFFER, depthAttachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
   glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER,

@@ -32,15 +32,15 @@ public:
   /// What the shaders VTK generated for this draw already have.
   struct Context
   {
-    std::string Prefix;           ///< unique per effect in the stack, e.g. "vtkfx0_"
-    bool Lit = false;             ///< VTK's fragment shader computes lighting
-    bool PointNormals = false;    ///< the mapper sends point normals (normalMC)
-    bool GeometryShader = false;  ///< edges are shown: a geometry shader is inserted
+    std::string Prefix;          ///< unique per effect in the stack, e.g. "vtkfx0_"
+    bool Lit = false;            ///< VTK's fragment shader computes lighting
+    bool PointNormals = false;   ///< the mapper sends point normals (normalMC)
+    bool GeometryShader = false; ///< edges are shown: a geometry shader is inserted
     /// VTK's lighting code: 0 unlit, 1 headlight (lightColor0 only), 2
     /// directional lights (lightDirectionVC<i>), 3 positional and spot lights
     /// too (lightPositionVC<i>, lightAttenuation<i>, ...).
     int LightComplexity = 0;
-    int NumberOfLights = 0;       ///< lights VTK declares uniforms for (lightColor0 ...)
+    int NumberOfLights = 0; ///< lights VTK declares uniforms for (lightColor0 ...)
     /// The fragment's scalar colour as VTK's colour code reads it (point
     /// scalars, a colour texture or cell scalars), or empty: plain material.
     std::string ScalarColor;
@@ -48,7 +48,7 @@ public:
     /// (gl_FrontFacing false); otherwise vtkfxN is the interpolated normal
     /// as the mesh gives it, or the face normal where there are none.
     bool NormalFlippedOnBackFaces = false;
-    bool Edges = false;           ///< VTK mixes edge colours into `diffuseColor` and `ambientColor`
+    bool Edges = false; ///< VTK mixes edge colours into `diffuseColor` and `ambientColor`
     /// The stack's geometry shader emits a copy of every triangle (an effect
     /// asked for it, vtkFXEffect::GetDrawsTriangleCopy): in the fragment
     /// shader `vtkfxCopyVSOutput` (flat int) is 1 on the copy, 0 on the mesh.

@@ -56,7 +56,8 @@ void vtkFXSilhouetteEffect::GetShaderCode(
 }
 
 //------------------------------------------------------------------------------
-void vtkFXSilhouetteEffect::SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor*)
+void vtkFXSilhouetteEffect::SetUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor*)
 {
   const std::string name = prefix + "exponent";
   if (program->IsUniformUsed(name.c_str()))

@@ -1,14 +1,14 @@
 #include "vtkFXToonEffect.h"
 
-#include "vtkActor.h"            // the diffuse colour, the transform
+#include "vtkActor.h"           // the diffuse colour, the transform
 #include "vtkFXToonFunctions.h" // GLSL: vtkfxToonLight, vtkfxToonBand, vtkfxToonHighlight
-#include "vtkMatrix4x4.h"        // the transform's determinant
-#include "vtkObjectFactory.h"    // for vtkStandardNewMacro
-#include "vtkPointData.h"        // the hull needs point normals
-#include "vtkPolyData.h"         // the hull needs point normals
-#include "vtkProperty.h"         // the diffuse colour
-#include "vtkShaderProgram.h"    // uniforms
-#include "vtk_glew.h"             // the viewport, for hull widths in pixels
+#include "vtkMatrix4x4.h"       // the transform's determinant
+#include "vtkObjectFactory.h"   // for vtkStandardNewMacro
+#include "vtkPointData.h"       // the hull needs point normals
+#include "vtkPolyData.h"        // the hull needs point normals
+#include "vtkProperty.h"        // the diffuse colour
+#include "vtkShaderProgram.h"   // uniforms
+#include "vtk_glew.h"           // the viewport, for hull widths in pixels
 
 #include <algorithm> // std::min
 #include <sstream>   // generated code
@@ -182,15 +182,19 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
     code.GeometryDeclarations +=
       "uniform float " + p + "hullWidth;\nuniform int " + p + "mirrored;\n";
     code.GeometryCopyImpl += "      if (j == 3)\n      {\n"
-                             "        vec4 h0 = " + p + "hullVSOutput[0], h1 = " + p +
-      "hullVSOutput[1], h2 = " + p + "hullVSOutput[2];\n"
+                             "        vec4 h0 = " +
+      p + "hullVSOutput[0], h1 = " + p + "hullVSOutput[1], h2 = " + p +
+      "hullVSOutput[2];\n"
       "        bool ahead = h0.w > 0.0 && h1.w > 0.0 && h2.w > 0.0; // else: let GL clip it\n"
       "        vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;\n"
       "        bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;\n"
-      "        if (!(" + p + "hullWidth > 0.0) || (ahead && ccw != (" + p + "mirrored != 0)))\n"
+      "        if (!(" +
+      p + "hullWidth > 0.0) || (ahead && ccw != (" + p +
+      "mirrored != 0)))\n"
       "          break; // a front face of the hull: hidden, never drawn\n"
       "      }\n"
-      "      gl_Position = " + p + "hullVSOutput[i];\n";
+      "      gl_Position = " +
+      p + "hullVSOutput[i];\n";
     code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
     // only the hull's back faces, and none at width 0 (it would fight the mesh)
     code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (gl_FrontFacing != (" + p +
@@ -215,7 +219,8 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
        << "    vec3 V = vtkfxV;\n";
   if (lit)
   {
-    post << vtkFXShaderCode::LightVectorCode(context, 0, "N", "vertexVC.xyz", "L0", "a0") << "    float nl = max(0.0, dot(N, L0));\n"
+    post << vtkFXShaderCode::LightVectorCode(context, 0, "N", "vertexVC.xyz", "L0", "a0")
+         << "    float nl = max(0.0, dot(N, L0));\n"
          << "    float d = a0 * nl;\n    vec3 light0 = lightColor0;\n";
   }
   else
@@ -232,8 +237,8 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
   else
   {
     post << "    int band = vtkfxToonBand(d, " << p << "threshold, " << p << "bands);\n"
-         << "    vec3 c = mix(" << p << "unlit, light0 * " << p << "lit, float(band) / float("
-         << p << "bands - 1));\n";
+         << "    vec3 c = mix(" << p << "unlit, light0 * " << p << "lit, float(band) / float(" << p
+         << "bands - 1));\n";
   }
   if (!context.ScalarColor.empty())
   {
@@ -270,7 +275,8 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
 }
 
 //------------------------------------------------------------------------------
-void vtkFXToonEffect::SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
+void vtkFXToonEffect::SetUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
 {
   auto set3 = [&](const char* name, const double* c) {
     const std::string uniform = prefix + name;
@@ -297,8 +303,8 @@ void vtkFXToonEffect::SetUniforms(vtkShaderProgram* program, const std::string& 
   };
   const bool mirrored = actor && actor->GetMatrix()->Determinant() < 0.0;
   seti("mirrored", mirrored ? 1 : 0);
-  set3("lit",
-    this->UseActorColor && actor ? actor->GetProperty()->GetDiffuseColor() : this->LitColor);
+  set3(
+    "lit", this->UseActorColor && actor ? actor->GetProperty()->GetDiffuseColor() : this->LitColor);
   set3("unlit", this->UnlitColor);
   set1("threshold", this->DiffuseThreshold);
   seti("bands", this->NumberOfBands);
@@ -331,8 +337,8 @@ void vtkFXToonEffect::SetUniforms(vtkShaderProgram* program, const std::string& 
     std::vector<float> colors;
     for (const auto& c : this->Ramp)
     {
-      colors.insert(colors.end(), { static_cast<float>(c[0]), static_cast<float>(c[1]),
-                                    static_cast<float>(c[2]) });
+      colors.insert(colors.end(),
+        { static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]) });
     }
     program->SetUniform3fv(ramp.c_str(), static_cast<int>(this->Ramp.size()),
       reinterpret_cast<const float(*)[3]>(colors.data()));

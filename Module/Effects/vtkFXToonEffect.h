@@ -161,7 +161,7 @@ public:
 
   enum OutlineMethods
   {
-    NoOutline = 0,    ///< no outline from the effect (for instance with vtkFXOutlinePass)
+    NoOutline = 0,     ///< no outline from the effect (for instance with vtkFXOutlinePass)
     NormalOutline = 1, ///< the book's V.N test per fragment
     HullOutline = 2    ///< the inverted hull, drawn by a geometry shader
   };

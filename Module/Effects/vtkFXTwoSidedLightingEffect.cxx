@@ -1,11 +1,11 @@
 #include "vtkFXTwoSidedLightingEffect.h"
 
-#include "vtkActor.h"                        // the front material, the transform
+#include "vtkActor.h"                       // the front material, the transform
 #include "vtkFXTwoSidedLightingFunctions.h" // GLSL: vtkfxAddHeadlight, vtkfxAddSceneLight
-#include "vtkMatrix4x4.h"                    // the transform's determinant
-#include "vtkObjectFactory.h"                // for vtkStandardNewMacro
-#include "vtkProperty.h"                     // the materials
-#include "vtkShaderProgram.h"                // uniforms
+#include "vtkMatrix4x4.h"                   // the transform's determinant
+#include "vtkObjectFactory.h"               // for vtkStandardNewMacro
+#include "vtkProperty.h"                    // the materials
+#include "vtkShaderProgram.h"               // uniforms
 
 #include <algorithm> // std::min, std::max
 #include <sstream>   // generated code
@@ -38,8 +38,8 @@ std::string LightUniforms(int complexity, int i)
 // Adds every light's diffuse and specular factors for unit normal N into the
 // vec3 variables d and s.
 std::string AddLights(const vtkFXShaderCode::Context& context, const std::string& N,
-  const std::string& V, const std::string& P, const std::string& shininess,
-  const std::string& d, const std::string& s)
+  const std::string& V, const std::string& P, const std::string& shininess, const std::string& d,
+  const std::string& s)
 {
   std::ostringstream code;
   for (int i = 0; i < context.NumberOfLights; ++i)
@@ -47,8 +47,8 @@ std::string AddLights(const vtkFXShaderCode::Context& context, const std::string
     const std::string n = std::to_string(i);
     if (context.LightComplexity == 1)
     {
-      code << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
-           << d << ", " << s << ");\n";
+      code << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", " << d
+           << ", " << s << ");\n";
     }
     else if (context.LightComplexity == 2)
     {
@@ -92,8 +92,8 @@ const char* vtkFXTwoSidedLightingEffect::GetModeAsString(int mode)
 //------------------------------------------------------------------------------
 void vtkFXTwoSidedLightingEffect::SetBackColoring(int coloring)
 {
-  coloring = std::max(static_cast<int>(ScalarColors),
-    std::min(coloring, static_cast<int>(ScalarsTimesMaterial)));
+  coloring = std::max(
+    static_cast<int>(ScalarColors), std::min(coloring, static_cast<int>(ScalarsTimesMaterial)));
   if (coloring != this->BackColoring)
   {
     this->BackColoring = coloring;
@@ -273,8 +273,9 @@ void vtkFXTwoSidedLightingEffect::GetShaderCode(
          << "    vec3 d = vec3(0.0), s = vec3(0.0);\n"
          << AddLights(context, "N", "vtkfxV", "vertexVC.xyz", "specularPower", "d", "s");
   }
-  post << "    gl_FragData[0] = vec4(ambientColor + d * diffuseColor + s * specularColor, opacity);\n"
-       << "  }\n";
+  post
+    << "    gl_FragData[0] = vec4(ambientColor + d * diffuseColor + s * specularColor, opacity);\n"
+    << "  }\n";
   code.FragmentPostLight += post.str();
 }
 

@@ -1,11 +1,11 @@
 #include "vtkFXOffscreenRenderWindow.h"
 
-#include "vtkCommand.h"                    // WindowFrameEvent
-#include "vtkFloatArray.h"                 // readback without a context
-#include "vtkObjectFactory.h"              // for vtkStandardNewMacro
-#include "vtkUnsignedCharArray.h"          // readback without a context
-#include "vtkRenderingOpenGLConfigure.h"   // for VTK_OPENGL_HAS_OSMESA / _EGL
-#include "vtk_glew.h"                      // GLEW before GL/osmesa.h, or gl.h errors
+#include "vtkCommand.h"                  // WindowFrameEvent
+#include "vtkFloatArray.h"               // readback without a context
+#include "vtkObjectFactory.h"            // for vtkStandardNewMacro
+#include "vtkRenderingOpenGLConfigure.h" // for VTK_OPENGL_HAS_OSMESA / _EGL
+#include "vtkUnsignedCharArray.h"        // readback without a context
+#include "vtk_glew.h"                    // GLEW before GL/osmesa.h, or gl.h errors
 
 #ifndef GLAPI
 #define GLAPI extern // glew.h undefines it; osmesa.h needs it
@@ -115,9 +115,9 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
       return false;
     }
   }
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-    OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-    OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS,
+    8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+    OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
   this->Context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!this->Context)
   {
@@ -216,9 +216,8 @@ void vtkFXOffscreenRenderWindow::OpenGLInitContext()
   if (!glLoaded || !GLEW_VERSION_3_2)
   {
     std::ostringstream cause;
-    cause << "GLEW could not load OpenGL 3.2 through OSMesa (glewInit returned " << result
-          << ": " << reinterpret_cast<const char*>(glewGetErrorString(result)) << "). "
-          << OrderFix;
+    cause << "GLEW could not load OpenGL 3.2 through OSMesa (glewInit returned " << result << ": "
+          << reinterpret_cast<const char*>(glewGetErrorString(result)) << "). " << OrderFix;
     this->ReportGLFailure(cause.str());
     return;
   }

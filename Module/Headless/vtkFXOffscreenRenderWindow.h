@@ -121,15 +121,15 @@ public:
    */
   // (the defaults as vtkRenderWindow's: Python's wrappers read this class's)
   unsigned char* GetPixelData(int x, int y, int x2, int y2, int front, int right = 0) override;
-  int GetPixelData(int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data,
-    int right = 0) override;
+  int GetPixelData(
+    int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data, int right = 0) override;
   float* GetRGBAPixelData(int x, int y, int x2, int y2, int front, int right = 0) override;
-  int GetRGBAPixelData(int x, int y, int x2, int y2, int front, vtkFloatArray* data,
-    int right = 0) override;
+  int GetRGBAPixelData(
+    int x, int y, int x2, int y2, int front, vtkFloatArray* data, int right = 0) override;
   unsigned char* GetRGBACharPixelData(
     int x, int y, int x2, int y2, int front, int right = 0) override;
-  int GetRGBACharPixelData(int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data,
-    int right = 0) override;
+  int GetRGBACharPixelData(
+    int x, int y, int x2, int y2, int front, vtkUnsignedCharArray* data, int right = 0) override;
   float* GetZbufferData(int x1, int y1, int x2, int y2) override;
   int GetZbufferData(int x1, int y1, int x2, int y2, float* z) override;
   int GetZbufferData(int x1, int y1, int x2, int y2, vtkFloatArray* buffer) override;
@@ -163,12 +163,12 @@ private:
   void ReportGLFailure(const std::string& cause);
   bool CanRead() const { return this->Context && this->Initialized && !this->GLFailed; }
 
-  void* Context = nullptr;            // an OSMesaContext
+  void* Context = nullptr;           // an OSMesaContext
   std::vector<unsigned char> Buffer; // RGBA8 colour buffer OSMesa draws into
   int BufferSize[2] = { 0, 0 };
   bool SymbolOrderChecked = false;
   bool GLFailed = false; // reported once; nothing is drawn or read back after
-  struct Current          // what PushContext found current, for PopContext
+  struct Current         // what PushContext found current, for PopContext
   {
     void* Context;
     void* Buffer;

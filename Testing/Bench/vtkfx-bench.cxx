@@ -97,8 +97,8 @@ int main(int argc, char* argv[])
   }
   for (vtkfx::bench::Case& c : cases)
   {
-    benchmark::RegisterBenchmark(c.Name().c_str(),
-      [&bench, &c](benchmark::State& state) { bench.Run(c, state); })
+    benchmark::RegisterBenchmark(
+      c.Name().c_str(), [&bench, &c](benchmark::State& state) { bench.Run(c, state); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime(); // llvmpipe's threads do the work: wall time, not CPU time
   }

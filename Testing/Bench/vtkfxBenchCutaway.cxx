@@ -216,8 +216,7 @@ void Bench::MeasureCutawayError(Case& c)
       const bool white = rgb[0] > 230 && rgb[1] > 230 && rgb[2] > 230;
       mismatches += white != (want[i] == 1) ? 1 : 0;
       // the analytic cut edge: kept outside next to something else
-      edge += want[i] == 1 &&
-          (!want[i - 1] || !want[i + 1] || !want[i - size] || !want[i + size])
+      edge += want[i] == 1 && (!want[i - 1] || !want[i + 1] || !want[i - size] || !want[i + size])
         ? 1
         : 0;
     }

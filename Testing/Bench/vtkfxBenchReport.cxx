@@ -116,9 +116,9 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
     for (const Case* c : series[name])
     {
       double value = missed ? (c->EdgeCoverage >= 0 ? 100.0 - c->EdgeCoverage : -1.0)
-        : error            ? c->ErrorRms
-        : ratio            ? Ratio(*c, cases)
-                           : c->MillisecondsPerFrame;
+        : error             ? c->ErrorRms
+        : ratio             ? Ratio(*c, cases)
+                            : c->MillisecondsPerFrame;
       if (error && !missed && value >= 0)
       {
         value = std::max(value, 1e-3);

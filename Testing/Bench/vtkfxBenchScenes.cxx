@@ -9,11 +9,11 @@
 #include "vtkfxImageCompare.h" // the error against the reference
 
 #include <vtkActor.h>
-#include <vtkClipClosedSurface.h> // the cutaway rows' filters, held by the bench
 #include <vtkCamera.h>
+#include <vtkClipClosedSurface.h> // the cutaway rows' filters, held by the bench
+#include <vtkDualDepthPeelingPass.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
-#include <vtkDualDepthPeelingPass.h>
 #include <vtkNew.h>
 #include <vtkOrderIndependentTranslucentPass.h>
 #include <vtkPlaneSource.h>
@@ -45,8 +45,8 @@ const double Colours[3][3] = { { 0.9, 0.3, 0.2 }, { 0.3, 0.8, 0.3 }, { 0.2, 0.4,
 std::string Count(int n)
 {
   return n >= 1000000 ? std::to_string(n / 1000000) + "M"
-    : n >= 1000        ? std::to_string(n / 1000) + "k"
-                       : std::to_string(n);
+    : n >= 1000       ? std::to_string(n / 1000) + "k"
+                      : std::to_string(n);
 }
 }
 
@@ -54,7 +54,8 @@ std::string Case::Name() const
 {
   const std::string size = this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
-    : this->Layers > 0 ? std::to_string(this->Layers) + "layers" : Count(this->Triangles);
+    : this->Layers > 0 ? std::to_string(this->Layers) + "layers"
+                       : Count(this->Triangles);
   return this->Scene + "/" + this->Method + "/" + size;
 }
 
@@ -91,23 +92,23 @@ std::vector<Case> SilhouetteCases()
   {
     for (bool lit : { false, true })
     {
-    Case plain;
-    plain.Lit = lit;
-    plain.Scene = lit ? "silhouette sphere, lit" : "silhouette sphere";
-    plain.Method = plain.Baseline = "plain VTK translucent";
-    plain.Resolution = resolution;
-    plain.Triangles = 2 * resolution * (resolution - 2);
-    plain.Opacity = 0.3;
-    plain.Approximate = true; // the error of leaving the effect out
-    cases.push_back(plain);
-    Case fragment = plain;
-    fragment.Method = "silhouette fragment";
-    fragment.Effect = "silhouette-fragment";
-    cases.push_back(fragment);
-    Case vertex = plain;
-    vertex.Method = "silhouette vertex";
-    vertex.Effect = "silhouette-vertex";
-    cases.push_back(vertex);
+      Case plain;
+      plain.Lit = lit;
+      plain.Scene = lit ? "silhouette sphere, lit" : "silhouette sphere";
+      plain.Method = plain.Baseline = "plain VTK translucent";
+      plain.Resolution = resolution;
+      plain.Triangles = 2 * resolution * (resolution - 2);
+      plain.Opacity = 0.3;
+      plain.Approximate = true; // the error of leaving the effect out
+      cases.push_back(plain);
+      Case fragment = plain;
+      fragment.Method = "silhouette fragment";
+      fragment.Effect = "silhouette-fragment";
+      cases.push_back(fragment);
+      Case vertex = plain;
+      vertex.Method = "silhouette vertex";
+      vertex.Effect = "silhouette-vertex";
+      cases.push_back(vertex);
     }
   }
   return cases;
@@ -657,7 +658,8 @@ std::vector<unsigned char> Bench::Capture(const Case& c)
   this->Window->Render();
   vtkNew<vtkUnsignedCharArray> rgba;
   this->Window->GetRGBACharPixelData(0, 0, c.Size - 1, c.Size - 1, 0, rgba);
-  return std::vector<unsigned char>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+  return std::vector<unsigned char>(
+    rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
 }
 
 void Bench::MeasureErrors(std::vector<Case>& cases)
@@ -712,7 +714,8 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
         double pixelWorst = 0;
         for (int i = 0; i < 3; ++i)
         {
-          const double e = std::abs(image[4 * p + i] - 255.0 * (exact[i] + through * LayerBackground[i]));
+          const double e =
+            std::abs(image[4 * p + i] - 255.0 * (exact[i] + through * LayerBackground[i]));
           sum += e * e;
           pixelWorst = std::max(pixelWorst, e);
         }

@@ -26,35 +26,35 @@ namespace bench
 /// One row of the results: a scene, a method and a mesh size.
 struct Case
 {
-  std::string Scene;     ///< "opaque" or "translucent"
-  std::string Method;    ///< e.g. "plain VTK", "VTK dual depth peeling"
-  std::string Baseline;  ///< the Method of the same scene this row is a ratio to
-  int Triangles = 0;     ///< requested; the mesh has about this many
+  std::string Scene;    ///< "opaque" or "translucent"
+  std::string Method;   ///< e.g. "plain VTK", "VTK dual depth peeling"
+  std::string Baseline; ///< the Method of the same scene this row is a ratio to
+  int Triangles = 0;    ///< requested; the mesh has about this many
   double Opacity = 1.0;
-  int Peels = 0;         ///< > 0: VTK's dual depth peeling with this many peels
+  int Peels = 0;            ///< > 0: VTK's dual depth peeling with this many peels
   bool Approximate = false; ///< measure its error against the exact reference
-  std::string Effect;    ///< "", "silhouette-fragment" or "silhouette-vertex"
-  int Resolution = 0;    ///< silhouette scene: the sphere's theta and phi resolution
-  bool Lit = false;      ///< silhouette scene: VTK's headlight on (error read from alpha)
-  int Layers = 0;        ///< OIT scene: full-view translucent quads, out of depth order
-  int Size = 512;        ///< the window's width and height
-  std::string OIT;       ///< OIT scene: "" (VTK's default), or a vtkfx method name
-  int Weight = 7;        ///< OIT scene, weighted: the weight function
-  bool PlainSteps = false; ///< vtkRenderStepsPass as it comes: no translucency pass at all
-  bool TwoSided = false;   ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex"
-  std::string Toon;        ///< toon scene: "sphere" or a file in Data/
-  int ToonResolution = 0;  ///< toon scene, sphere: its theta and phi resolution
-  std::string Outline;     ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
-  std::string Cut;         ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
+  std::string Effect;       ///< "", "silhouette-fragment" or "silhouette-vertex"
+  int Resolution = 0;       ///< silhouette scene: the sphere's theta and phi resolution
+  bool Lit = false;         ///< silhouette scene: VTK's headlight on (error read from alpha)
+  int Layers = 0;           ///< OIT scene: full-view translucent quads, out of depth order
+  int Size = 512;           ///< the window's width and height
+  std::string OIT;          ///< OIT scene: "" (VTK's default), or a vtkfx method name
+  int Weight = 7;           ///< OIT scene, weighted: the weight function
+  bool PlainSteps = false;  ///< vtkRenderStepsPass as it comes: no translucency pass at all
+  bool TwoSided = false;  ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex"
+  std::string Toon;       ///< toon scene: "sphere" or a file in Data/
+  int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
+  std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
+  std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
   double ErrorRms = -1, ErrorMax = -1; ///< levels (0..255) against the reference
-  double PercentOver = -1; ///< OIT scene: % of pixels with a channel off by more than 1 level
+  double PercentOver = -1;  ///< OIT scene: % of pixels with a channel off by more than 1 level
   double EdgeCoverage = -1; ///< toon scene: % of true edge pixels with an outline within 1.5 px
   double EdgeSpurious = -1; ///< toon scene: % of outline pixels farther from any true edge
   double UpdateMilliseconds = -1; ///< cutaway scene: CPU time to cut again when the cutter moves
-  double EdgeOffset = -1;   ///< cutaway scene: the cut edge's mean offset from the analytic one, px
+  double EdgeOffset = -1; ///< cutaway scene: the cut edge's mean offset from the analytic one, px
 
   std::string Name() const;
 };
@@ -121,13 +121,13 @@ private:
   void AddCutawayScene(const Case& c, vtkRenderer* renderer);
   void TimeCutterMoves(Case& c);
   void MeasureCutawayError(Case& c);
-  std::map<int, vtkSmartPointer<vtkPolyData>> CutawayMeshes;          // by triangle budget
+  std::map<int, vtkSmartPointer<vtkPolyData>> CutawayMeshes;                // by triangle budget
   std::map<std::string, vtkSmartPointer<vtkClipClosedSurface>> ClipFilters; // by case name
   std::map<std::string, vtkSmartPointer<vtkPolyData>> ToonMeshCache;
   std::string PictureDirectory;
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
-  std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;  // by case name
+  std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;   // by case name
   int Width, Height;
 };
 }

@@ -281,8 +281,8 @@ void Bench::MeasureToonQuality(Case& c)
       for (int dx = -r; dx <= r; ++dx)
       {
         const int qx = x + dx, qy = y + dy;
-        if (dx * dx + dy * dy <= radius * radius && qx >= 0 && qy >= 0 && qx < size &&
-          qy < size && mask[static_cast<size_t>(qy) * size + qx])
+        if (dx * dx + dy * dy <= radius * radius && qx >= 0 && qy >= 0 && qx < size && qy < size &&
+          mask[static_cast<size_t>(qy) * size + qx])
         {
           return true;
         }

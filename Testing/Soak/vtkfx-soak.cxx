@@ -94,8 +94,8 @@ const std::vector<std::string> SceneArguments = { "--source", "sphere:radius=0.6
   "--opacity", "0.6", "--color", "1,0.7,0.2", "--effect", "cutaway:plane=1,0,0,0.3,cap=1,0,0",
   "--effect", "toon:outline-method=hull,outline-width=3", "--source",
   "mobius:radius=1.5,width=0.5,resolution=64", "--color", "0.6,1,0.5", "--effect", "toon:bands=4",
-  "--background", "0.9,0.9,0.9", "--pass", "oit:method=weighted", "--pass",
-  "outline:width=2", "--output", "unused.png" };
+  "--background", "0.9,0.9,0.9", "--pass", "oit:method=weighted", "--pass", "outline:width=2",
+  "--output", "unused.png" };
 
 struct Built
 {
@@ -171,8 +171,9 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "usage: vtkfx-soak [--frames N] [--warmup N] [--rss-bound-mb MB] [--leak-bound-mb MB]\n"
-                   "                  [--csv FILE] [--output LAST.png]\n";
+      std::cerr
+        << "usage: vtkfx-soak [--frames N] [--warmup N] [--rss-bound-mb MB] [--leak-bound-mb MB]\n"
+           "                  [--csv FILE] [--output LAST.png]\n";
       return 2;
     }
   }
@@ -196,10 +197,11 @@ int main(int argc, char* argv[])
       effects.push_back(effect);
     }
   }
-  const std::vector<std::array<int, 2>> sizes = { { 64, 64 }, { 256, 128 }, { 1, 1 },
-    { 512, 512 }, { 97, 61 }, { 200, 200 } };
+  const std::vector<std::array<int, 2>> sizes = { { 64, 64 }, { 256, 128 }, { 1, 1 }, { 512, 512 },
+    { 97, 61 }, { 200, 200 } };
   // the pass chains, replaced every 100 frames
-  const std::vector<std::vector<std::string>> chains = { { "oit:method=weighted", "outline:width=2" },
+  const std::vector<std::vector<std::string>> chains = { { "oit:method=weighted",
+                                                           "outline:width=2" },
     { "depth-peeling:peels=8" }, { "oit:method=exact" }, {} };
   const int methods = vtkFXOrderIndependentPass::Exact - vtkFXOrderIndependentPass::Additive + 1;
 
@@ -256,7 +258,8 @@ int main(int argc, char* argv[])
         }
         floors[p] = std::min(floors[p], allocated);
       }
-      csv << frame << "," << rss << "," << allocated << "," << size[0] << "," << size[1] << "," << chain << "\n";
+      csv << frame << "," << rss << "," << allocated << "," << size[0] << "," << size[1] << ","
+          << chain << "\n";
       double& highest = frame < warmup ? warm : peak;
       highest = std::max(highest, rss);
     }
@@ -270,9 +273,9 @@ int main(int argc, char* argv[])
   {
     std::ofstream(csvPath) << csv.str();
   }
-  std::cout << "vtkfx-soak: " << frames << " frames; resident at most " << warm << " MiB up to frame "
-            << warmup << ", at most " << peak << " MiB after it (growth " << peak - warm
-            << " MiB, bound " << bound << "); least allocated per period after it";
+  std::cout << "vtkfx-soak: " << frames << " frames; resident at most " << warm
+            << " MiB up to frame " << warmup << ", at most " << peak << " MiB after it (growth "
+            << peak - warm << " MiB, bound " << bound << "); least allocated per period after it";
   for (double floor : floors)
   {
     std::cout << " " << floor;

@@ -48,9 +48,9 @@ ImageComparison Fail(const std::string& why)
 std::string ImageComparison::Summary() const
 {
   std::ostringstream out;
-  out << Width << "x" << Height << "x" << Channels << ": max error " << MaxError
-      << " levels at (" << MaxX << "," << MaxY << ") channel " << MaxChannel << ", RMS " << Rms
-      << " levels, " << BadPixels << " bad pixels";
+  out << Width << "x" << Height << "x" << Channels << ": max error " << MaxError << " levels at ("
+      << MaxX << "," << MaxY << ") channel " << MaxChannel << ", RMS " << Rms << " levels, "
+      << BadPixels << " bad pixels";
   return out.str();
 }
 
@@ -77,8 +77,8 @@ ImageComparison CompareImageFiles(const std::string& rendered, const std::string
   if (sa.width != sb.width || sa.height != sb.height)
   {
     std::ostringstream why;
-    why << "size mismatch: rendered " << sa.width << "x" << sa.height << ", baseline "
-        << sb.width << "x" << sb.height;
+    why << "size mismatch: rendered " << sa.width << "x" << sa.height << ", baseline " << sb.width
+        << "x" << sb.height;
     return Fail(why.str());
   }
   if (sa.nchannels != sb.nchannels)
@@ -117,8 +117,8 @@ ImageComparison CompareImageFiles(const std::string& rendered, const std::string
     if (diff.nchannels() == 4)
     {
       // opaque, so that the difference is visible whatever the viewer does with alpha
-      OIIO::ImageBufAlgo::fill(diff, { 1.0f }, OIIO::ROI(0, diff.spec().width, 0,
-        diff.spec().height, 0, 1, 3, 4));
+      OIIO::ImageBufAlgo::fill(
+        diff, { 1.0f }, OIIO::ROI(0, diff.spec().width, 0, diff.spec().height, 0, 1, 3, 4));
     }
     diff.write(diffPath, OIIO::TypeDesc::UINT8);
   }
@@ -126,8 +126,8 @@ ImageComparison CompareImageFiles(const std::string& rendered, const std::string
 }
 
 //------------------------------------------------------------------------------
-ImageComparison CompareRGBA8(const unsigned char* a, const unsigned char* b, int width,
-  int height, const ImageTolerance& tolerance)
+ImageComparison CompareRGBA8(const unsigned char* a, const unsigned char* b, int width, int height,
+  const ImageTolerance& tolerance)
 {
   ImageComparison result;
   result.Width = width;

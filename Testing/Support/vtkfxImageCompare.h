@@ -25,10 +25,10 @@ struct ImageComparison
   bool Passed = false;
   std::string Failure; ///< why it failed, one line; empty when it passed
   int Width = 0, Height = 0, Channels = 0;
-  double MaxError = 0.0; ///< levels
+  double MaxError = 0.0;                  ///< levels
   int MaxX = 0, MaxY = 0, MaxChannel = 0; ///< where MaxError is (row 0 at the top)
-  double Rms = 0.0;      ///< levels
-  long BadPixels = 0;    ///< pixels with a channel over PixelTolerance
+  double Rms = 0.0;                       ///< levels
+  long BadPixels = 0;                     ///< pixels with a channel over PixelTolerance
 
   /// "max error 3 levels at (10,4) channel 1, RMS 0.02 levels, 2 pixels over 2 levels"
   std::string Summary() const;
@@ -42,8 +42,8 @@ ImageComparison CompareImageFiles(const std::string& rendered, const std::string
   const ImageTolerance& tolerance, const std::string& diffPath = std::string());
 
 /// Compares two 8-bit RGBA buffers (rows bottom to top, as GL reads them).
-ImageComparison CompareRGBA8(const unsigned char* a, const unsigned char* b, int width,
-  int height, const ImageTolerance& tolerance);
+ImageComparison CompareRGBA8(const unsigned char* a, const unsigned char* b, int width, int height,
+  const ImageTolerance& tolerance);
 }
 
 #endif

@@ -282,7 +282,8 @@ TEST(CutawayEffect, CutterCarriedByAPropFollowsIt)
   scene.Compare(model);
   carrier->SetPosition(-0.3, 0.35, 0.2); // moving the prop moves the cut, no rebuild needed
   scene.Render();
-  model.Cut = [](const glm::dvec3& x) { return 0.3 - glm::length(x - glm::dvec3(-0.3, 0.35, 0.2)); };
+  model.Cut = [](
+                const glm::dvec3& x) { return 0.3 - glm::length(x - glm::dvec3(-0.3, 0.35, 0.2)); };
   scene.Compare(model);
 }
 
@@ -345,7 +346,8 @@ TEST(CutawayEffect, OpenMeshGetsNoCapsAndNestedSolidsShowTheirOwn)
     half->SetThetaResolution(128);
     half->SetPhiResolution(128);
     half->SetEndPhi(120);
-    vtkPolyDataMapper::SafeDownCast(scene.Actor->GetMapper())->SetInputConnection(half->GetOutputPort());
+    vtkPolyDataMapper::SafeDownCast(scene.Actor->GetMapper())
+      ->SetInputConnection(half->GetOutputPort());
     scene.Cutaway->AddPlane(0, 1, 0, 0.1);
     scene.Cutaway->CappingOn();
     scene.Render();
@@ -353,7 +355,7 @@ TEST(CutawayEffect, OpenMeshGetsNoCapsAndNestedSolidsShowTheirOwn)
     EXPECT_FALSE(vtkFXCutawayEffect::IsClosed(half->GetOutput()));
   }
   {
-    Scene scene; // an inner solid inside the outer one, both cut and capped
+    Scene scene;                // an inner solid inside the outer one, both cut and capped
     vtkNew<vtkCubeSource> cube; // 24 points: closed once they are merged
     cube->Update();
     EXPECT_TRUE(vtkFXCutawayEffect::IsClosed(cube->GetOutput()));
@@ -375,7 +377,8 @@ TEST(CutawayEffect, OpenMeshGetsNoCapsAndNestedSolidsShowTheirOwn)
     scene.Render();
     // the ray to the centre of the cut disc enters both solids there: the inner cap shows
     const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
-    const glm::dvec3 w = glm::project(glm::dvec3(0, 0.1, 0), camera.View, camera.Projection, camera.Viewport);
+    const glm::dvec3 w =
+      glm::project(glm::dvec3(0, 0.1, 0), camera.View, camera.Projection, camera.Viewport);
     float rgba[4];
     scene.Capture->GetPixel(static_cast<int>(w.x), static_cast<int>(w.y), rgba);
     EXPECT_NEAR(rgba[1], 1.0, 1e-5) << "the inner solid's (green) cap";
@@ -581,7 +584,8 @@ TEST(CutawayEffect, CutterOnAFaceTangentEverythingNothing)
   {
     Scene scene; // a cube's +x face lies on the plane x = 0.5: it stays, whole, every time
     vtkNew<vtkCubeSource> cube;
-    vtkPolyDataMapper::SafeDownCast(scene.Actor->GetMapper())->SetInputConnection(cube->GetOutputPort());
+    vtkPolyDataMapper::SafeDownCast(scene.Actor->GetMapper())
+      ->SetInputConnection(cube->GetOutputPort());
     scene.Cutaway->AddPlane(1, 0, 0, 0.5);
     scene.Cutaway->CappingOn();
     scene.Renderer->GetActiveCamera()->SetPosition(3, 0, 0);
@@ -635,7 +639,8 @@ TEST(CutawayEffect, TinyAndHugeScales)
     model.Margin = 4e-3 * scale;
     model.Caps = true;
     model.Cut = [scale](const glm::dvec3& x) {
-      return std::max(x.y - 0.1 * scale, 0.25 * scale - glm::length(x - scale * glm::dvec3(-0.2, 0, 0.3)));
+      return std::max(
+        x.y - 0.1 * scale, 0.25 * scale - glm::length(x - scale * glm::dvec3(-0.2, 0, 0.3)));
     };
     SCOPED_TRACE(scale);
     Scene::Stats stats = scene.Compare(model);
@@ -652,7 +657,8 @@ TEST(CutawayEffect, SingularPlacementIsReportedAndTheActorDrawnUncut)
   scene.Cutaway->SetCutterMatrix(i, flat);
   CapturedMessages messages;
   scene.Render();
-  EXPECT_NE(messages.Text().find("cutter 0 (plane) is placed by a singular matrix"), std::string::npos)
+  EXPECT_NE(
+    messages.Text().find("cutter 0 (plane) is placed by a singular matrix"), std::string::npos)
     << messages.Text();
   EXPECT_NE(messages.Text().find("drawn uncut"), std::string::npos);
   Model model;
@@ -675,7 +681,8 @@ TEST(CutawayEffect, GeneratesTheCuttersInUseOnly)
   EXPECT_EQ(count("= vtkfxCutBox("), 0);
   EXPECT_EQ(count("cutaway cap"), 0) << "no caps asked for";
   // the discard comes before VTK's depth-peeling hook (left in the code as a comment)
-  const size_t discard = fs.find("region > 0.0"), peeling = fs.find("//VTK::DepthPeeling::PreColor");
+  const size_t discard = fs.find("region > 0.0"),
+               peeling = fs.find("//VTK::DepthPeeling::PreColor");
   ASSERT_NE(discard, std::string::npos);
   ASSERT_NE(peeling, std::string::npos);
   EXPECT_LT(discard, peeling);
@@ -692,8 +699,8 @@ TEST(CutawayEffect, PrintSelfReportsEveryParameter)
   cutaway->Print(text);
   for (const char* line : { "Cutters: 2", "0: plane (0, 1, 0, 0.25) in object space",
          "1: sphere (1, 2, 3, 0.5) in world space", "Combination: intersection", "Invert: Off",
-         "Culling: front", "BackProperty: (none)", "BackColoring: material", "Capping: Off", "CapColor: 0.9, 0.75, 0.3",
-         "CapHatching: 0", "Enabled: On" })
+         "Culling: front", "BackProperty: (none)", "BackColoring: material", "Capping: Off",
+         "CapColor: 0.9, 0.75, 0.3", "CapHatching: 0", "Enabled: On" })
   {
     EXPECT_NE(text.str().find(line), std::string::npos) << line << " in\n" << text.str();
   }

@@ -21,8 +21,8 @@
 #include <gtest/gtest.h>
 
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 using namespace vtkfx::test;
 
@@ -72,10 +72,7 @@ struct SilhouetteSphere
     this->Window->Render();
   }
   ~SilhouetteSphere() { this->Window->Finalize(); }
-  auto Parts()
-  {
-    return std::tie(this->Actor, this->Window, this->Shaders, this->Silhouette);
-  }
+  auto Parts() { return std::tie(this->Actor, this->Window, this->Shaders, this->Silhouette); }
 };
 
 // An unlit white quad (or lit sphere) over black, read back as floats.
@@ -331,7 +328,8 @@ TEST(EffectFramework, SilhouetteWorksLitWithEdgesAndInVTKsTranslucentPasses)
       vtkNew<vtkFXSilhouetteEffect> silhouette;
       vtkFXEffectStack::For(actor)->AddEffect(silhouette);
       window->Render();
-      EXPECT_EQ(messages.Errors(), 0) << translucency << (edges ? " edges " : " ") << messages.Text();
+      EXPECT_EQ(messages.Errors(), 0)
+        << translucency << (edges ? " edges " : " ") << messages.Text();
       // near the rim the surface is now much more opaque (less of the white
       // background shows); at the centre (V.N ~ 1) almost nothing changes
       const auto centre = Pixel(window, 48, 48);

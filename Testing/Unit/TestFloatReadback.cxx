@@ -8,13 +8,13 @@
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShaderProperty.h>
-#include <vtkLight.h>
-#include <vtkLightCollection.h>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -172,7 +172,8 @@ TEST(FloatReadback, LitSphereMatchesBlinnPhongUnderTheHeadlight)
   EXPECT_GT(checked, 1500) << "the sphere should cover many pixels";
   EXPECT_GT(grazing, 20) << "the silhouette pixels are at grazing angles";
   RecordProperty("WorstChannelError", std::to_string(worst));
-  std::cout << "checked " << checked << " pixels (" << grazing << " at grazing angles), worst channel error " << worst << "\n";
+  std::cout << "checked " << checked << " pixels (" << grazing
+            << " at grazing angles), worst channel error " << worst << "\n";
 }
 
 TEST(FloatReadback, PrintSelfReportsEveryParameter)

@@ -71,12 +71,12 @@ TEST(MeshValidation, PlyCountsListsAndIndices)
 {
   std::string huge = PlyHeader;
   huge.replace(huge.find("vertex 3"), 8, "vertex 268435456");
-  EXPECT_EQ(Refusal("huge.ply", huge).rfind("the header's counts need at least 1610612738 bytes", 0),
-    0u);
+  EXPECT_EQ(
+    Refusal("huge.ply", huge).rfind("the header's counts need at least 1610612738 bytes", 0), 0u);
   std::string negative = PlyHeader;
   negative.replace(negative.find("vertex 3"), 8, "vertex -5");
-  EXPECT_EQ(Refusal("negative.ply", negative),
-    "element vertex has count -5 (valid: 0 to 2147483647)");
+  EXPECT_EQ(
+    Refusal("negative.ply", negative), "element vertex has count -5 (valid: 0 to 2147483647)");
   EXPECT_EQ(Refusal("count255.ply", std::string(PlyHeader) + "255 0 1 2\n"),
     "face 0 lists 255 values but its line holds 3");
   // before VTK's reader, which builds cells with the ids (mesh-ply fuzz target)
@@ -87,8 +87,10 @@ TEST(MeshValidation, PlyCountsListsAndIndices)
     "the header's counts need at least 20 bytes, but 12 follow it (a truncated file or a false "
     "header)");
   // long enough, but a vertex short: one element a line in ASCII PLY
-  EXPECT_EQ(Refusal("short.ply", header + "0.0000000000 0.0000000000 0.0000000000\n"
-                                          "1.0000000000 0.0000000000 0.0000000000\n"),
+  EXPECT_EQ(Refusal("short.ply",
+              header +
+                "0.0000000000 0.0000000000 0.0000000000\n"
+                "1.0000000000 0.0000000000 0.0000000000\n"),
     "the file ends inside element vertex (2 of 3)");
   EXPECT_EQ(Refusal("noheader.ply", "ply\nformat ascii 1.0\n"),
     "no end_header in the first 64 KiB (not a PLY file?)");
@@ -113,23 +115,28 @@ TEST(MeshValidation, PlyHeaderGrammar)
     "PLY header line 4: unknown PLY list type in 'property list float int v' (the count an "
     "integer type)");
   EXPECT_EQ(Refusal("not.ply", "solid\n"), "not a PLY file (the first line is not 'ply')");
-  EXPECT_EQ(Refusal("two-vertex.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float w\n"
-                                      "element vertex 1\nend_header\n"),
+  EXPECT_EQ(Refusal("two-vertex.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty float w\n"
+              "element vertex 1\nend_header\n"),
     "PLY header line 5: a second element named vertex");
-  EXPECT_EQ(Refusal("vertex-list.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
-                                       "property list uchar int v\nend_header\n0\n"),
+  EXPECT_EQ(Refusal("vertex-list.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\n"
+              "property list uchar int v\nend_header\n0\n"),
     "PLY header line 4: a list property in the vertex element");
-  EXPECT_EQ(Refusal("form-feed.ply", "ply\nformat ascii 1.0\nelement face 1\n"
-                                     "property list \fchar int vertex_indices\nend_header\n"),
+  EXPECT_EQ(Refusal("form-feed.ply",
+              "ply\nformat ascii 1.0\nelement face 1\n"
+              "property list \fchar int vertex_indices\nend_header\n"),
     "PLY header line 4: a control character (12)");
   EXPECT_EQ(Refusal("two-formats.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n"),
     "PLY header line 3: a second format line");
   EXPECT_EQ(Refusal("end-more.ply", "ply\nformat ascii 1.0\nend_header\t0 0 0\n"),
     "PLY header line 3: 'end_header' followed by more on its line");
-  EXPECT_EQ(Refusal("no-ids.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                                  "property float y\nproperty float z\nelement face 1\n"
-                                  "property list uchar int vmrtex_indices\nend_header\n0 0 0\n1 0\n"),
-    "the PLY face element has no list named vertex_indices or vertex_index (VTK's reader needs one)");
+  EXPECT_EQ(Refusal("no-ids.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+              "property float y\nproperty float z\nelement face 1\n"
+              "property list uchar int vmrtex_indices\nend_header\n0 0 0\n1 0\n"),
+    "the PLY face element has no list named vertex_indices or vertex_index (VTK's reader needs "
+    "one)");
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
                            "property float y\nproperty float z\nend_header\n";
   EXPECT_EQ(Refusal("nul.ply", head + "0 0 0\n1 " + std::string(1, '\0') + "5 0\n"),
@@ -137,8 +144,9 @@ TEST(MeshValidation, PlyHeaderGrammar)
   EXPECT_EQ(Refusal("word.ply", head + "0 0 lis\n1 0 0\n"), "vertex 0: 'lis' is not a number");
   EXPECT_EQ(Refusal("few.ply", head + "0 0 0\n1      0\n"),
     "vertex 1 holds 2 values, fewer than its 3 properties");
-  EXPECT_EQ(Refusal("no-x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float ex\n"
-                                "end_header\n0\n"),
+  EXPECT_EQ(Refusal("no-x.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty float ex\n"
+              "end_header\n0\n"),
     "the PLY header has no vertex element with properties x, y and z (VTK's reader needs them)");
 }
 
@@ -158,13 +166,14 @@ TEST(MeshValidation, BinaryPlyListCounts)
   EXPECT_EQ(Refusal("bin-good.ply", ply("uchar", "\3")), "(read without complaint)");
   EXPECT_EQ(Refusal("bin-255.ply", ply("uchar", "\xff")),
     "face 0 lists 255 values but only 12 bytes follow");
-  EXPECT_EQ(Refusal("bin-negative.ply", ply("char", "\xff")),
-    "face 0 lists a negative number of values");
+  EXPECT_EQ(
+    Refusal("bin-negative.ply", ply("char", "\xff")), "face 0 lists a negative number of values");
   EXPECT_EQ(Refusal("bin-huge.ply", ply("uint", std::string("\xff\xff\xff\x7f", 4))),
     "face 0 lists 2147483647 values but only 12 bytes follow");
   std::string range = ply("uchar", "\3");
   range.replace(range.size() - 4, 4, std::string("\7\0\0\0", 4));
-  EXPECT_EQ(Refusal("bin-range.ply", range), "face 0 refers to vertex 7, but the file has 3 (valid: 0 to 2)");
+  EXPECT_EQ(Refusal("bin-range.ply", range),
+    "face 0 refers to vertex 7, but the file has 3 (valid: 0 to 2)");
   // big-endian counts read the other way round
   std::string big = ply("ushort", std::string("\0\3", 2));
   big.replace(big.find("binary_little_endian"), 20, "binary_big_endian");
@@ -211,19 +220,23 @@ TEST(MeshValidation, WhatTheFuzzTargetsFound)
     "'POINTS' with 3 words after it: not a section of a legacy file (valid: POINTS n type, "
     "VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS n size, CELL_TYPES n, POINT_DATA, CELL_DATA, "
     "FIELD, METADATA)");
-  EXPECT_EQ(Refusal("few-points.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
-                                     "POINTS 1 float\n0 0\nLINES 1 4\n"),
+  EXPECT_EQ(Refusal("few-points.vtk",
+              "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
+              "POINTS 1 float\n0 0\nLINES 1 4\n"),
     "POINTS holds 2 of its 3 values ('LINES' follows)");
-  EXPECT_EQ(Refusal("lower.vtk", "# vtk DataFile Version 3.0\nt\nASCII\ndataset polydata\n"
-                                 "points 3 float\n0 0 0 1 0 0 0 1 0\npolygons 1 4\n3 0 1 2\n"),
+  EXPECT_EQ(Refusal("lower.vtk",
+              "# vtk DataFile Version 3.0\nt\nASCII\ndataset polydata\n"
+              "points 3 float\n0 0 0 1 0 0 0 1 0\npolygons 1 4\n3 0 1 2\n"),
     "(read without complaint)"); // VTK's reader takes keywords in any case
-  EXPECT_EQ(Refusal("offsets.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
-                                   "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
-                                   "OFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
+  EXPECT_EQ(Refusal("offsets.vtk",
+              "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
+              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
+              "OFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
     "POLYGONS offset 1 is 5 (offsets run from 0 up to 3)");
-  EXPECT_EQ(Refusal("good51.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
-                                  "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
-                                  "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
+  EXPECT_EQ(Refusal("good51.vtk",
+              "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
+              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
+              "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
     "(read without complaint)");
 }
 
@@ -265,7 +278,8 @@ TEST(MeshValidation, BinaryStlCountsAndAbsurdXmlHeaders)
     "NumberOfPoints=2147483647 needs more data than the file's " + std::to_string(vtp.size()) +
       " bytes can hold");
   std::string compressed = vtp;
-  compressed.replace(compressed.find("version=\"0.1\""), 13, "version=\"0.1\" compressor=\"vtkZLibDataCompressor\"");
+  compressed.replace(
+    compressed.find("version=\"0.1\""), 13, "version=\"0.1\" compressor=\"vtkZLibDataCompressor\"");
   EXPECT_EQ(Refusal("hugepoints-z.vtp", compressed),
     "NumberOfPoints=2147483647 needs more data than the file's " +
       std::to_string(compressed.size()) + " bytes can hold compressed");

@@ -35,7 +35,8 @@ TEST(OffscreenRenderWindow, RendersACoreProfileContextHeadless)
   Background(renderer);
   auto window = NewWindow(renderer, 64, 48);
   auto* fx = vtkFXOffscreenRenderWindow::SafeDownCast(window);
-  ASSERT_NE(fx, nullptr) << "Debian's VTK has no native OSMesa: NewHeadless must give vtkfx's window";
+  ASSERT_NE(fx, nullptr)
+    << "Debian's VTK has no native OSMesa: NewHeadless must give vtkfx's window";
   EXPECT_FALSE(fx->HasContext());
   window->Render();
   EXPECT_TRUE(fx->HasContext());

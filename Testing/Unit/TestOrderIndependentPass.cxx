@@ -21,7 +21,7 @@ namespace
 {
 struct Layer
 {
-  double Z;          // world z of the quad (the camera looks down -z)
+  double Z; // world z of the quad (the camera looks down -z)
   double Colour[3];
   double Alpha;
 };
@@ -241,9 +241,8 @@ TEST(OrderIndependentPass, EveryMethodMatchesItsFormula)
         }
         const auto got = scene.Render();
         const Rgb want = scene.Model(method, weight);
-        EXPECT_LT(MaxError(got, want), 1e-5)
-          << vtkFXOrderIndependentPass::GetMethodAsString(method) << " w" << weight << ", " << n
-          << " layers";
+        EXPECT_LT(MaxError(got, want), 1e-5) << vtkFXOrderIndependentPass::GetMethodAsString(method)
+                                             << " w" << weight << ", " << n << " layers";
         // coverage: 1 - prod(1 - alpha) over a background of alpha 0
         EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
         std::cout << vtkFXOrderIndependentPass::GetMethodAsString(method) << " w" << weight << ", "
@@ -274,10 +273,12 @@ TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
     for (const std::array<int, 2> size : { std::array<int, 2>{ 33, 17 }, { 1, 1 }, { 16, 16 } })
     {
       scene.Window->SetSize(size[0], size[1]);
-      EXPECT_LT(MaxError(scene.Render(), want), tolerance) << name << " " << size[0] << "x" << size[1];
+      EXPECT_LT(MaxError(scene.Render(), want), tolerance)
+        << name << " " << size[0] << "x" << size[1];
     }
     scene.OIT->ReleaseGraphicsResources(scene.Window);
-    EXPECT_LT(MaxError(scene.Render(), want), tolerance) << name << " after ReleaseGraphicsResources";
+    EXPECT_LT(MaxError(scene.Render(), want), tolerance)
+      << name << " after ReleaseGraphicsResources";
     EXPECT_EQ(messages.Errors(), 0) << name << ": " << messages.Text();
   }
 }
@@ -313,11 +314,12 @@ TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 
 TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::Exact; ++method)
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
+       ++method)
   {
     // an opaque quad between two translucent ones
-    Scene scene({ { 0.5, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 1.0 }, { -0.5, { 0, 1, 0 }, 0.5 } });
+    Scene scene(
+      { { 0.5, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 1.0 }, { -0.5, { 0, 1, 0 }, 0.5 } });
     scene.OIT->SetMethod(method);
     const auto got = scene.Render();
     const std::vector<Layer> visible = { scene.Layers[0] };
@@ -331,8 +333,8 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 
 TEST(OrderIndependentPass, ExtremesStayFinite)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::Exact; ++method)
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
+       ++method)
   {
     // alpha -> 0: the background shows unchanged
     {
@@ -471,7 +473,6 @@ TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
     EXPECT_GT(*std::max_element(got.begin(), got.end()), 0.9f) << "the opaque rim is there";
   }
 }
-
 
 // ---- the exact method: per-pixel linked lists --------------------------------
 

@@ -215,8 +215,8 @@ TEST(OutlinePass, CubeCreasesAndSilhouetteButNotItsFaces)
     scene.Render({ 2.2, 1.7, 2.6 });
     // the three visible creases meet at the corner nearest the camera
     const glm::dvec3 corner(0.5, 0.5, 0.5);
-    for (const glm::dvec3& other : { glm::dvec3(-0.5, 0.5, 0.5), glm::dvec3(0.5, -0.5, 0.5),
-           glm::dvec3(0.5, 0.5, -0.5) })
+    for (const glm::dvec3& other :
+      { glm::dvec3(-0.5, 0.5, 0.5), glm::dvec3(0.5, -0.5, 0.5), glm::dvec3(0.5, 0.5, -0.5) })
     {
       const double c = scene.CoverageNear(scene.Project(0.5 * (corner + other)));
       if (crease < 180)
@@ -229,7 +229,8 @@ TEST(OutlinePass, CubeCreasesAndSilhouetteButNotItsFaces)
       }
     }
     // face centres are plain, the silhouette (the far corners' edges) is drawn
-    for (const glm::dvec3& face : { glm::dvec3(0.5, 0, 0), glm::dvec3(0, 0.5, 0), glm::dvec3(0, 0, 0.5) })
+    for (const glm::dvec3& face :
+      { glm::dvec3(0.5, 0, 0), glm::dvec3(0, 0.5, 0), glm::dvec3(0, 0, 0.5) })
     {
       EXPECT_EQ(scene.CoverageNear(scene.Project(face), 3), 0.0);
     }
@@ -317,8 +318,8 @@ TEST(OutlinePass, PrintSelfReportsEveryParameter)
   pass->SetColor(0.1, 0.2, 0.3);
   std::ostringstream text;
   pass->Print(text);
-  for (const char* line : { "Width: 2", "Color: 0.1, 0.2, 0.3", "Opacity: 1", "DepthThreshold: 0.02",
-         "CreaseAngle: 40" })
+  for (const char* line :
+    { "Width: 2", "Color: 0.1, 0.2, 0.3", "Opacity: 1", "DepthThreshold: 0.02", "CreaseAngle: 40" })
   {
     EXPECT_NE(text.str().find(line), std::string::npos) << line << " in\n" << text.str();
   }

@@ -45,9 +45,8 @@ TEST(RenderOptions, MalformedParametersAreRejected)
 
 TEST(RenderOptions, ActorOptionsApplyToTheLastActor)
 {
-  const auto options = ParseRenderOptions({ "--source", "sphere:radius=2,center=1,2,3",
-    "--color", "1,0,0", "--source", "cube", "--opacity", "0.25", "--culling", "back",
-    "--output", "x.png" });
+  const auto options = ParseRenderOptions({ "--source", "sphere:radius=2,center=1,2,3", "--color",
+    "1,0,0", "--source", "cube", "--opacity", "0.25", "--culling", "back", "--output", "x.png" });
   ASSERT_EQ(options.Actors.size(), 2u);
   EXPECT_EQ(options.Actors[0].Color, (std::array<double, 3>{ 1, 0, 0 }));
   EXPECT_EQ(options.Actors[0].Opacity, 1.0);
@@ -58,12 +57,12 @@ TEST(RenderOptions, ActorOptionsApplyToTheLastActor)
 
 TEST(RenderOptions, SceneOptions)
 {
-  const auto options = ParseRenderOptions({ "--source", "torus", "--size", "320,200",
-    "--background", "0.1,0.2,0.3", "--camera-position", "0,0,5", "--focal-point", "0,0,0",
-    "--view-up", "0,1,0", "--view-angle", "45", "--parallel-scale", "2", "--light",
-    "directional:dir=0,0,-1,color=1,0.9,0.8,intensity=0.5", "--light",
-    "positional:pos=1,2,3,cone-angle=30", "--pass", "depth-peeling:peels=8",
-    "--output-float", "x.exr" });
+  const auto options = ParseRenderOptions(
+    { "--source", "torus", "--size", "320,200", "--background", "0.1,0.2,0.3", "--camera-position",
+      "0,0,5", "--focal-point", "0,0,0", "--view-up", "0,1,0", "--view-angle", "45",
+      "--parallel-scale", "2", "--light", "directional:dir=0,0,-1,color=1,0.9,0.8,intensity=0.5",
+      "--light", "positional:pos=1,2,3,cone-angle=30", "--pass", "depth-peeling:peels=8",
+      "--output-float", "x.exr" });
   EXPECT_EQ(options.Width, 320);
   EXPECT_EQ(options.Height, 200);
   EXPECT_TRUE(options.HasPosition);
@@ -174,13 +173,14 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--pass depth-peeling: unknown parameter 'layers' (valid: peels, occlusion)");
   EXPECT_EQ(ErrorOf({ "--light", "spot:pos=1,2,3" }),
     "--light: unknown light 'spot' (valid: headlight, directional, positional)");
-  EXPECT_EQ(ErrorOf({ "--light", "directional:dir=0,0,0" }),
-    "--light directional:dir must not be 0,0,0");
+  EXPECT_EQ(
+    ErrorOf({ "--light", "directional:dir=0,0,0" }), "--light directional:dir must not be 0,0,0");
   EXPECT_EQ(ErrorOf({ "--source", "sphere" }),
     "no output: give --output FILE.png and/or --output-float FILE.exr");
   EXPECT_EQ(ErrorOf({ "--output", "x.png" }),
     "nothing to render: give at least one --input FILE or --source NAME");
-  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--specular-power" }), "--specular-power needs a value");
+  EXPECT_EQ(
+    ErrorOf({ "--source", "sphere", "--specular-power" }), "--specular-power needs a value");
 }
 
 // ---- vtkfx::ReadMesh: every input format vtkfx-render accepts ------------
@@ -195,8 +195,8 @@ TEST(RenderOptions, BadInputNamesTheProblem)
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkSphereSource.h>
-#include <vtkXMLPolyDataWriter.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 TEST(ReadMesh, EveryInputFormatGivesTheSameTriangles)
@@ -252,10 +252,10 @@ TEST(RenderScene, PngAndExrHoldTheSceneTopRowFirst)
 {
   const std::string dir = VTKFX_TEST_OUTPUT_DIR;
   // Red above green, unlit; a colour that 8 bits cannot hold exactly.
-  const auto options = ParseRenderOptions({ "--source", "plane:size=1,center=0,0.5,0", "--color",
-    "0.9,0.1234,0.2", "--lighting", "off", "--source", "plane:size=1,center=0,-0.5,0", "--color",
-    "0.1,0.8,0.3", "--lighting", "off", "--size", "40,80", "--output", dir + "/scene.png",
-    "--output-float", dir + "/scene.exr" });
+  const auto options = ParseRenderOptions(
+    { "--source", "plane:size=1,center=0,0.5,0", "--color", "0.9,0.1234,0.2", "--lighting", "off",
+      "--source", "plane:size=1,center=0,-0.5,0", "--color", "0.1,0.8,0.3", "--lighting", "off",
+      "--size", "40,80", "--output", dir + "/scene.png", "--output-float", dir + "/scene.exr" });
   std::ostringstream log;
   ASSERT_EQ(vtkfx::RenderScene(options, log, vtkfx::test::NewWindow()), 0) << log.str();
 

@@ -69,7 +69,8 @@ struct Scene : MeshScene
   };
 
   // Compares every pixel with `expected(hit, view-space normal, V)`.
-  Stats Compare(const std::function<double(const Hit&, const glm::dvec3&, const glm::dvec3&)>& expected,
+  Stats Compare(
+    const std::function<double(const Hit&, const glm::dvec3&, const glm::dvec3&)>& expected,
     double tolerance, bool expectAll = true, int channel = 0)
   {
     const CameraModel camera(this->Camera(), this->Width, this->Height);
@@ -137,14 +138,13 @@ TEST(SilhouetteEffect, FragmentModeMatchesTheModelUnderPerspective)
   Scene scene(Sphere(48), 0.3);
   scene.Camera()->SetPosition(0.3, 0.4, 2.2); // off-axis: V varies across the sphere
   scene.Render();
-  const auto stats = scene.Compare(
-    [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
-      return ModelAlpha(0.3, glm::dot(v, n), 1.0);
-    },
-    Tolerance);
+  const auto stats =
+    scene.Compare([](const Hit&, const glm::dvec3& n,
+                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+      Tolerance);
   EXPECT_GT(stats.Covered, 1500);
-  std::cout << "fragment mode, perspective: " << stats.Covered << " pixels, worst "
-            << stats.Worst << "\n";
+  std::cout << "fragment mode, perspective: " << stats.Covered << " pixels, worst " << stats.Worst
+            << "\n";
 }
 
 TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
@@ -159,10 +159,8 @@ TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
     scene.Silhouette->SetMode(mode);
     scene.Camera()->SetPosition(0.3, 0.4, 2.2);
     scene.Render();
-    scene.Compare(
-      [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
-        return ModelAlpha(0.3, glm::dot(v, n), 1.0);
-      },
+    scene.Compare([](const Hit&, const glm::dvec3& n,
+                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
       mode == vtkFXSilhouetteEffect::Vertex ? 0.05 : Tolerance, // vertex: interpolated at the rim
       true, 3);
   }
@@ -203,7 +201,10 @@ TEST(SilhouetteEffect, RealLookingMeshAtSampledPixels)
       glm::dvec3 from = o;
       for (std::optional<Hit> h = hit; h; h = Intersect(scene.Mesh, from, d, model))
       {
-        frontLayers += glm::dot(glm::dmat3(camera.View * model) * h->Normal, glm::dmat3(camera.View) * d) < 0 ? 1 : 0;
+        frontLayers +=
+          glm::dot(glm::dmat3(camera.View * model) * h->Normal, glm::dmat3(camera.View) * d) < 0
+          ? 1
+          : 0;
         from = h->Position + 1e-9 * d;
         if (frontLayers > 1)
         {
@@ -215,8 +216,8 @@ TEST(SilhouetteEffect, RealLookingMeshAtSampledPixels)
         continue;
       }
       const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
-      EXPECT_NEAR(rgba[0], ModelAlpha(0.2, glm::dot(camera.ToViewer(hit->Position), n), 1.0),
-        Tolerance)
+      EXPECT_NEAR(
+        rgba[0], ModelAlpha(0.2, glm::dot(camera.ToViewer(hit->Position), n), 1.0), Tolerance)
         << "pixel " << x << "," << y;
       ++checked;
     }
@@ -259,11 +260,10 @@ TEST(SilhouetteEffect, NormalsUseTheInverseTransposeUnderNonUniformScaling)
   scene.Actor->RotateX(20);
   scene.Renderer->ResetCamera();
   scene.Render();
-  const auto stats = scene.Compare(
-    [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
-      return ModelAlpha(0.3, glm::dot(v, n), 1.0);
-    },
-    Tolerance);
+  const auto stats =
+    scene.Compare([](const Hit&, const glm::dvec3& n,
+                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+      Tolerance);
   EXPECT_GT(stats.Covered, 600);
 
   // Transforming normals with the plain model matrix is visibly wrong here.
@@ -311,7 +311,8 @@ TEST(SilhouetteEffect, VertexModeInterpolatesPerVertexOpacity)
         for (int k = 0; k < 3; ++k)
         {
           mesh->GetPoint(ids[k], pts[k]);
-          q += hit.Barycentric[k] * glm::dvec3(model * glm::dvec4(pts[k][0], pts[k][1], pts[k][2], 1));
+          q +=
+            hit.Barycentric[k] * glm::dvec3(model * glm::dvec4(pts[k][0], pts[k][1], pts[k][2], 1));
         }
         const double distance = glm::length(q - hit.Position);
         if (distance < closest)
@@ -348,10 +349,8 @@ TEST(SilhouetteEffect, LargeExponentsStayFinite)
     Scene scene(Sphere(48), 0.3);
     scene.Silhouette->SetExponent(p);
     scene.Render();
-    scene.Compare(
-      [p](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
-        return ModelAlpha(0.3, glm::dot(v, n), p);
-      },
+    scene.Compare([p](const Hit&, const glm::dvec3& n,
+                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), p); },
       p > 100 ? 2e-3 : Tolerance); // |V.N|^1e4 amplifies float32's 1e-7 in V.N 1e4 times
   }
 }
@@ -404,11 +403,10 @@ TEST(SilhouetteEffect, TinyAndHugeCoordinates)
     Scene scene(Sphere(48, radius), 0.3);
     scene.Renderer->ResetCamera();
     scene.Render();
-    const auto stats = scene.Compare(
-      [](const Hit&, const glm::dvec3& n, const glm::dvec3& v) {
-        return ModelAlpha(0.3, glm::dot(v, n), 1.0);
-      },
-      Tolerance);
+    const auto stats =
+      scene.Compare([](const Hit&, const glm::dvec3& n,
+                      const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+        Tolerance);
     EXPECT_GT(stats.Covered, 1000) << "radius " << radius;
   }
 }

@@ -76,8 +76,8 @@ struct ToonModel
   // the smallest distance of a decision to its threshold: a fragment that
   // close may fall either way in float. `layer` tells which layer shows:
   // the band's number, or -1 for the outline, -2 for a highlight.
-  glm::dvec3 Colour(const std::vector<LightModel>& lights, const glm::dvec3& N,
-    const glm::dvec3& V, const glm::dvec3& P, double& margin, int& layer) const
+  glm::dvec3 Colour(const std::vector<LightModel>& lights, const glm::dvec3& N, const glm::dvec3& V,
+    const glm::dvec3& P, double& margin, int& layer) const
   {
     margin = 1e300;
     glm::dvec3 L0(0, 0, 1);
@@ -329,8 +329,8 @@ TEST(ToonEffect, ThresholdsThicknessesAndShininessAtTheirExtremes)
   {
     double Threshold, Lit, Unlit, Shininess;
   };
-  for (const Case& c : { Case{ 0, 0, 0, 0 }, Case{ 1, 1, 1, 1e4 }, Case{ 0, 1, 0, 1 },
-         Case{ 1, 0, 1, 0 } })
+  for (const Case& c :
+    { Case{ 0, 0, 0, 0 }, Case{ 1, 1, 1, 1e4 }, Case{ 0, 1, 0, 1 }, Case{ 1, 0, 1, 0 } })
   {
     Scene scene(Sphere(40));
     AddSceneLights(scene.Renderer);
@@ -433,7 +433,8 @@ TEST(ToonEffect, GeneratesOnlyWhatTheSceneNeeds)
   Scene scene(Sphere(16));
   const std::string headlight = FragmentShader(scene);
   EXPECT_NE(headlight.find("toon shading"), std::string::npos);
-  EXPECT_EQ(headlight.find("vtkfxToonLight("), headlight.rfind("vtkfxToonLight(")) << "declared, never called";
+  EXPECT_EQ(headlight.find("vtkfxToonLight("), headlight.rfind("vtkfxToonLight("))
+    << "declared, never called";
   EXPECT_EQ(headlight.find("ramp"), std::string::npos);
   EXPECT_EQ(headlight.find("vtkfxCopy"), std::string::npos) << "no hull";
   AddSceneLights(scene.Renderer);
@@ -468,7 +469,8 @@ namespace
 {
 // Pixels of `colour` on the row through the image's centre, left of the
 // centre and right of it.
-std::pair<int, int> RowCount(vtkFXFloatCapturePass* capture, int width, int height, glm::dvec3 colour)
+std::pair<int, int> RowCount(
+  vtkFXFloatCapturePass* capture, int width, int height, glm::dvec3 colour)
 {
   int left = 0, right = 0;
   for (int x = 0; x < width; ++x)
@@ -604,7 +606,8 @@ TEST(ToonEffect, OpenMeshWithoutNormals)
           known = known || glm::length(c - light * glm::dvec3(lit[0], lit[1], lit[2])) < 1e-5 ||
             glm::length(c - light * glm::dvec3(outline[0], outline[1], outline[2])) < 1e-5;
         }
-        known = known || (c.r > 0.75 && c.g > 0.75 && c.b > 0.75); // a highlight, lit by one of the lights
+        known = known ||
+          (c.r > 0.75 && c.g > 0.75 && c.b > 0.75); // a highlight, lit by one of the lights
         other += known ? 0 : 1;
       }
     }

@@ -289,14 +289,16 @@ TEST(TwoSidedLightingEffect, BackfacePropertyIsTheDefaultBackMaterial)
 
 TEST(TwoSidedLightingEffect, MirroredActorKeepsItsFrontAndBack)
 {
-  for (const glm::dvec3 scale : { glm::dvec3(-1, 1, 1), glm::dvec3(1, -1, -1), glm::dvec3(-2, -1, -0.5) })
+  for (const glm::dvec3 scale :
+    { glm::dvec3(-1, 1, 1), glm::dvec3(1, -1, -1), glm::dvec3(-2, -1, -0.5) })
   {
     Scene scene(HalfSphere(40));
     scene.Actor->SetScale(scale.x, scale.y, scale.z);
     scene.Render();
     const Scene::Stats stats = scene.Compare(Tolerance);
     // the view of the scaled half sphere differs; both sides in view for the first
-    EXPECT_GT(stats.Front + stats.Back, 2000) << "scale " << scale.x << "," << scale.y << "," << scale.z;
+    EXPECT_GT(stats.Front + stats.Back, 2000)
+      << "scale " << scale.x << "," << scale.y << "," << scale.z;
     if (scale.y > 0)
     {
       EXPECT_GT(stats.Front, 200);
@@ -347,9 +349,9 @@ TEST(TwoSidedLightingEffect, ScalarColoursOnBothSidesFrontOnlyOrTinted)
     }
     return c;
   };
-  for (int coloring : { vtkFXTwoSidedLightingEffect::ScalarColors,
-         vtkFXTwoSidedLightingEffect::MaterialColors,
-         vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial })
+  for (int coloring :
+    { vtkFXTwoSidedLightingEffect::ScalarColors, vtkFXTwoSidedLightingEffect::MaterialColors,
+      vtkFXTwoSidedLightingEffect::ScalarsTimesMaterial })
   {
     Scene scene(mesh);
     scene.Mapper->ScalarVisibilityOn();
@@ -360,9 +362,9 @@ TEST(TwoSidedLightingEffect, ScalarColoursOnBothSidesFrontOnlyOrTinted)
     const std::vector<LightModel> lights = scene.Lights(camera);
     const Material front = MaterialOf(scene.Actor->GetProperty());
     const Material back = MaterialOf(scene.Back);
-    const Scene::Stats stats = scene.Compare(2e-3 /* 8-bit colours interpolated in float */,
-      true, [&](const Hit& hit, bool isFront, const glm::dvec3& N, const glm::dvec3& V,
-              const glm::dvec3& P) {
+    const Scene::Stats stats = scene.Compare(2e-3 /* 8-bit colours interpolated in float */, true,
+      [&](const Hit& hit, bool isFront, const glm::dvec3& N, const glm::dvec3& V,
+        const glm::dvec3& P) {
         const Material& m = isFront ? front : back;
         const glm::dvec3 s = scalarAt(hit);
         glm::dvec3 ambient = m.Ka * s, diffuse = m.Kd * s;
@@ -409,7 +411,8 @@ TEST(TwoSidedLightingEffect, VertexModeInterpolatesBothSidesPerVertexLighting)
         normals->GetTuple(hit.Ids[k], n);
         const glm::dvec3 world(model * glm::dvec4(x[0], x[1], x[2], 1.0));
         const glm::dvec3 P(camera.View * glm::dvec4(world, 1.0));
-        glm::dvec3 N = glm::normalize(ToViewNormal(glm::dvec3(n[0], n[1], n[2]), model, camera.View));
+        glm::dvec3 N =
+          glm::normalize(ToViewNormal(glm::dvec3(n[0], n[1], n[2]), model, camera.View));
         N = isFront ? N : -N;
         glm::dvec3 d(0.0), s(0.0);
         AddLights(lights, N, camera.ToViewer(world), P, m.Shininess, d, s);
@@ -448,7 +451,8 @@ TEST(TwoSidedLightingEffect, LightExactlyBehindAndGrazing)
   vtkNew<vtkPlaneSource> plane;
   plane->SetResolution(4, 4);
   plane->Update();
-  for (const glm::dvec3 towards : { glm::dvec3(0, 0, -1), glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0) })
+  for (const glm::dvec3 towards :
+    { glm::dvec3(0, 0, -1), glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0) })
   {
     Scene scene(plane->GetOutput(), 32, 32);
     vtkNew<vtkLight> light;
@@ -517,7 +521,8 @@ TEST(TwoSidedLightingEffect, TinyAndHugeCoordinates)
     vtkCamera* camera = scene.Renderer->GetActiveCamera();
     camera->SetPosition(0.9 * radius * 2, -1.6 * radius * 2, 1.1 * radius * 2);
     scene.Render();
-    const Scene::Stats stats = scene.Compare(1e-3 /* positions of 1e6 in float: 0.06 ulp spacing */);
+    const Scene::Stats stats =
+      scene.Compare(1e-3 /* positions of 1e6 in float: 0.06 ulp spacing */);
     EXPECT_GT(stats.Back, 300) << "radius " << radius;
   }
 }

@@ -9,8 +9,8 @@
 #include "vtkfxRenderScene.h"
 #include "vtkfxTestUtilities.h"
 
-#include <vtkRenderWindow.h>
 #include <vtkActor.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -46,36 +46,47 @@ const std::vector<Case>& Cases()
   static const std::vector<Case> cases = {
     { "plain-translucent", { "--source", "sphere:resolution=32", "--opacity", "0.3" }, 1 },
     { "plain-opaque", { "--source", "sphere:resolution=32" } },
-    { "silhouette", { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
-                      "silhouette:exponent=2" }, 1 },
-    { "silhouette-vertex", { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
-                             "silhouette:mode=vertex" }, 1 },
-    { "two-sided", { "--source", "mobius:resolution=48", "--effect", "two-sided:back-diffuse=1,0,0",
-                     "--camera-position", "1,2,3" } },
+    { "silhouette",
+      { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
+        "silhouette:exponent=2" },
+      1 },
+    { "silhouette-vertex",
+      { "--source", "sphere:resolution=32", "--opacity", "0.3", "--effect",
+        "silhouette:mode=vertex" },
+      1 },
+    { "two-sided",
+      { "--source", "mobius:resolution=48", "--effect", "two-sided:back-diffuse=1,0,0",
+        "--camera-position", "1,2,3" } },
     { "toon-normal", { "--source", "torus:resolution=48", "--effect", "toon:bands=3" } },
-    { "toon-hull", { "--source", "torus:resolution=48", "--effect",
-                     "toon:outline-method=hull,outline-width=3" } },
-    { "toon-screen", { "--source", "torus:resolution=48", "--effect",
-                       "toon:outline-method=screen,outline-width=2" } },
-    { "cutaway", { "--source", "sphere:resolution=32", "--effect",
-                   "cutaway:plane=0,0,1,0.1,cap=1,0,0,hatch=4", "--camera-position", "1,1,2" } },
-    { "oit-weighted", { "--source", "sphere", "--opacity", "0.5", "--source",
-                        "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
-                        "oit:method=weighted" } },
-    { "oit-exact", { "--source", "sphere", "--opacity", "0.5", "--source",
-                     "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
-                     "oit:method=exact" } },
-    { "oit-peeling", { "--source", "sphere", "--opacity", "0.5", "--source",
-                       "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
-                       "oit:method=peeling" } },
-    { "depth-peeling", { "--source", "sphere", "--opacity", "0.5", "--effect", "silhouette",
-                         "--source", "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5",
-                         "--pass", "depth-peeling" }, 0, true },
-    { "plain-depth-peeling", { "--source", "sphere", "--opacity", "0.5", "--source",
-                               "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass",
-                               "depth-peeling" }, 0, true },
-    { "outline-pass", { "--source", "cube:size=1,1,1", "--camera-position", "1,1.5,2", "--pass",
-                        "outline:width=2,color=1,0,0" } },
+    { "toon-hull",
+      { "--source", "torus:resolution=48", "--effect",
+        "toon:outline-method=hull,outline-width=3" } },
+    { "toon-screen",
+      { "--source", "torus:resolution=48", "--effect",
+        "toon:outline-method=screen,outline-width=2" } },
+    { "cutaway",
+      { "--source", "sphere:resolution=32", "--effect", "cutaway:plane=0,0,1,0.1,cap=1,0,0,hatch=4",
+        "--camera-position", "1,1,2" } },
+    { "oit-weighted",
+      { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
+        "--opacity", "0.5", "--pass", "oit:method=weighted" } },
+    { "oit-exact",
+      { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
+        "--opacity", "0.5", "--pass", "oit:method=exact" } },
+    { "oit-peeling",
+      { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
+        "--opacity", "0.5", "--pass", "oit:method=peeling" } },
+    { "depth-peeling",
+      { "--source", "sphere", "--opacity", "0.5", "--effect", "silhouette", "--source",
+        "plane:size=1.5,center=0,0,-0.3", "--opacity", "0.5", "--pass", "depth-peeling" },
+      0, true },
+    { "plain-depth-peeling",
+      { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
+        "--opacity", "0.5", "--pass", "depth-peeling" },
+      0, true },
+    { "outline-pass",
+      { "--source", "cube:size=1,1,1", "--camera-position", "1,1.5,2", "--pass",
+        "outline:width=2,color=1,0,0" } },
   };
   return cases;
 }
@@ -200,7 +211,8 @@ TEST(WindowChanges, EveryEffectAndPassSurvivesResizesAndReleasedResources)
     // the window's context destroyed and made again (a Qt widget moved to
     // another top-level window does this)
     drawn.Window->Finalize();
-    EXPECT_EQ(Differing(drawn.Draw(64, 48), first, c.Tolerance), 0) << c.Name << ": in a new context";
+    EXPECT_EQ(Differing(drawn.Draw(64, 48), first, c.Tolerance), 0)
+      << c.Name << ": in a new context";
     EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
   }
 }
@@ -225,16 +237,20 @@ TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
     }
     if (std::string(c.Name) == "oit-peeling")
     {
-      EXPECT_NE(messages.Text().find("drawing with the exact method while the window has 4 samples"),
-        std::string::npos) << messages.Text();
+      EXPECT_NE(
+        messages.Text().find("drawing with the exact method while the window has 4 samples"),
+        std::string::npos)
+        << messages.Text();
     }
     drawn.Window->SetMultiSamples(0);
     EXPECT_EQ(Differing(drawn.Draw(64, 48), first), 0) << c.Name << ": multisampling off again";
     EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
     if (std::string(c.Name) == "oit-peeling")
     {
-      EXPECT_NE(messages.Text().find("drawing with the exact method while the window has 4 samples"),
-        std::string::npos) << messages.Text();
+      EXPECT_NE(
+        messages.Text().find("drawing with the exact method while the window has 4 samples"),
+        std::string::npos)
+        << messages.Text();
     }
   }
 }

@@ -41,8 +41,8 @@ struct CameraModel
     const double* u = camera->GetViewUp();
     const double* range = camera->GetClippingRange();
     const double aspect = static_cast<double>(width) / height;
-    this->View = glm::lookAt(glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]),
-      glm::dvec3(u[0], u[1], u[2]));
+    this->View = glm::lookAt(
+      glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]), glm::dvec3(u[0], u[1], u[2]));
     this->Parallel = camera->GetParallelProjection() != 0;
     if (this->Parallel)
     {
@@ -102,8 +102,8 @@ inline glm::dmat4 ToGLM(vtkMatrix4x4* m)
 
 struct Hit
 {
-  glm::dvec3 Position;    ///< world space
-  glm::dvec3 Normal;      ///< model-space normal interpolated from the vertex normals (not normalized)
+  glm::dvec3 Position; ///< world space
+  glm::dvec3 Normal;   ///< model-space normal interpolated from the vertex normals (not normalized)
   glm::dvec3 Barycentric; ///< weights of the triangle's three points
   vtkIdType Ids[3];       ///< the triangle's three points
   glm::dvec3 FaceNormal;  ///< model-space normal of the winding, (b - a) x (c - a)
@@ -173,8 +173,8 @@ inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, cons
 /// mesh placed by `model` (empty where the ray misses), `rgba` the captured
 /// value (any object with GetPixel(x, y, float[4]), e.g. vtkFXFloatCapturePass).
 template <class Capture, class F>
-void ForEachPixel(const CameraModel& camera, vtkPolyData* mesh, const glm::dmat4& model,
-  int width, int height, const Capture* capture, F&& f)
+void ForEachPixel(const CameraModel& camera, vtkPolyData* mesh, const glm::dmat4& model, int width,
+  int height, const Capture* capture, F&& f)
 {
   for (int y = 0; y < height; ++y)
   {
@@ -239,7 +239,8 @@ struct LightModel
     const double dist = glm::length(P - this->Position);
     const glm::dvec3 toFragment = (P - this->Position) / dist;
     L = -toFragment;
-    double a = 1 / (this->Attenuation.x + this->Attenuation.y * dist + this->Attenuation.z * dist * dist);
+    double a =
+      1 / (this->Attenuation.x + this->Attenuation.y * dist + this->Attenuation.z * dist * dist);
     if (this->Cone < 90)
     {
       const double c = glm::dot(toFragment, this->Direction);

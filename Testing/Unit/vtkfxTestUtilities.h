@@ -29,8 +29,8 @@
 
 #include <array>
 #include <set>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace vtkfx
 {

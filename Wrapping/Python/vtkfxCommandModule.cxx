@@ -73,7 +73,8 @@ PyObject* SetPasses(PyObject*, PyObject* args)
   {
     return nullptr;
   }
-  auto* renderer = vtkRenderer::SafeDownCast(vtkPythonUtil::GetPointerFromObject(py, "vtkRenderer"));
+  auto* renderer =
+    vtkRenderer::SafeDownCast(vtkPythonUtil::GetPointerFromObject(py, "vtkRenderer"));
   if (!renderer)
   {
     PyErr_SetString(PyExc_TypeError, "expected a vtkRenderer");
@@ -125,8 +126,8 @@ PyMethodDef Methods[] = {
 };
 
 PyModuleDef Module = { PyModuleDef_HEAD_INIT, "_command",
-  "vtkfx-render's command layer: parameter checking and factories", -1, Methods, nullptr,
-  nullptr, nullptr, nullptr };
+  "vtkfx-render's command layer: parameter checking and factories", -1, Methods, nullptr, nullptr,
+  nullptr, nullptr };
 }
 
 PyMODINIT_FUNC PyInit__command()
