@@ -164,6 +164,15 @@ LightOptions ParseLight(const std::string& text)
     {
       light.Attenuation = ParseVector3(*v, "--light positional:attenuation", 0.0, 1e30);
     }
+    // a spot light (VTK 9.1 tests the cone up to 90 degrees) aims from pos at
+    // its focal point: the same point gives no direction, and VTK's shader a NaN
+    // (a black picture, exit 0, before)
+    if (light.ConeAngle < 180.0 && light.Position == light.FocalPoint)
+    {
+      throw UsageError("--light positional: pos and focal-point are the same point, so the "
+                       "spot light (cone-angle " +
+        spec.Find("cone-angle")->substr(0, 24) + ") has no direction to aim in");
+    }
   }
   else
   {
