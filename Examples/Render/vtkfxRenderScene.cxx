@@ -408,6 +408,17 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
   const std::vector<NamedParameters>& effects)
 {
   vtkRenderStepsPass* steps = built.Steps;
+  // The passes replaced give back what they hold in the window first: VTK 9.1's
+  // vtkOrderIndependentTranslucentPass frees its final quad only there, and
+  // leaked it when dropped (LeakSanitizer, the soak test).
+  if (built.Renderer && built.Renderer->GetRenderWindow() && steps->GetTranslucentPass())
+  {
+    steps->GetTranslucentPass()->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
+  }
+  if (built.Renderer && built.Renderer->GetRenderWindow() && built.Outline)
+  {
+    built.Outline->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
+  }
   vtkSmartPointer<vtkRenderPass> translucent;
   built.OIT = nullptr;
   built.OutlineFromPass = false;
