@@ -48,20 +48,28 @@ set_tests_properties(command.window_x_without_display command.interactive_withou
 # Outputs: every path is checked before anything is written, so a bad second
 # output leaves the first as it was (CheckKeptOutput.cmake); float outputs
 # need a float image type; device files are refused.
-string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--source;sphere;--output;${vtkfx_test_output}/keep.png;--output-float;/nonexistent/k.exr")
-add_test(NAME command.bad_second_output_keeps_the_first COMMAND ${CMAKE_COMMAND}
-  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/keep.png" "-DEXPECT_RC=2"
-  "-DEXPECT_REGEX=^vtkfx-render: --output-float /nonexistent/k.exr: no such folder /nonexistent$"
-  -P "${CMAKE_CURRENT_LIST_DIR}/CheckKeptOutput.cmake")
-set_tests_properties(command.bad_second_output_keeps_the_first PROPERTIES LABELS "command")
+# vtkfx_kept_output_test(<name> <exit status> <regex> <output> <command>...): the
+# command exits so with one line matching, and the earlier <output> stays as it was.
+set(vtkfx_command_dir "${CMAKE_CURRENT_LIST_DIR}")
+function(vtkfx_kept_output_test name rc regex output)
+  string(REPLACE ";" "^^" command "${ARGN}")
+  add_test(NAME command.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}"
+    "-DOUTPUT=${output}" "-DEXPECT_RC=${rc}" "-DEXPECT_REGEX=${regex}"
+    -P "${vtkfx_command_dir}/CheckKeptOutput.cmake")
+  set_tests_properties(command.${name} PROPERTIES LABELS "command")
+endfunction()
+vtkfx_kept_output_test(bad_second_output_keeps_the_first 2
+  "^vtkfx-render: --output-float /nonexistent/k.exr: no such folder /nonexistent$"
+  ${vtkfx_test_output}/keep.png
+  $<TARGET_FILE:vtkfx-render> --source sphere --output ${vtkfx_test_output}/keep.png
+  --output-float /nonexistent/k.exr)
 # A full disk, as a file-size limit of 8 KiB (with-file-size-limit.sh: writes
-# fail with EFBIG as on a full file system; the PNG needs about 25 KiB): exit 1 with the reason, the earlier file kept.
-string(REPLACE ";" "^^" command "${CMAKE_CURRENT_LIST_DIR}/with-file-size-limit.sh;8;$<TARGET_FILE:vtkfx-render>;--source;sphere;--size;600,600;--output;${vtkfx_test_output}/full-disk.png")
-add_test(NAME command.full_disk_keeps_the_earlier_file COMMAND ${CMAKE_COMMAND}
-  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/full-disk.png" "-DEXPECT_RC=1"
-  "-DEXPECT_REGEX=^vtkfx-render: cannot write .*full-disk.png: .*[Ww]rite error"
-  -P "${CMAKE_CURRENT_LIST_DIR}/CheckKeptOutput.cmake")
-set_tests_properties(command.full_disk_keeps_the_earlier_file PROPERTIES LABELS "command")
+# fail with EFBIG as on a full file system; the PNG needs about 25 KiB): exit 1
+# with the reason, the earlier file kept.
+vtkfx_kept_output_test(full_disk_keeps_the_earlier_file 1
+  "^vtkfx-render: cannot write .*full-disk.png: .*[Ww]rite error" ${vtkfx_test_output}/full-disk.png
+  ${CMAKE_CURRENT_LIST_DIR}/with-file-size-limit.sh 8 $<TARGET_FILE:vtkfx-render> --source sphere
+  --size 600,600 --output ${vtkfx_test_output}/full-disk.png)
 vtkfx_command_test(float_output_not_float 2 "^vtkfx-render: --output-float .*x.png: not a float image type \\(valid: .exr .tif .tiff .pfm\\)$" --source sphere --output-float ${vtkfx_test_output}/x.png)
 vtkfx_command_test(output_device_refused 2 "^vtkfx-render: --output /dev/null: not a regular file$" --source sphere --output /dev/null)
 
