@@ -50,6 +50,30 @@ bool ParseCount(const std::string& text, long long& value)
   return *end == '\0' && errno == 0;
 }
 
+/// Whether the whole token is a number (strtod reads it to its end).
+bool IsNumber(const std::string& text)
+{
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0';
+}
+
+/// `size` (up to 8) bytes as an integer, big- or little-endian, sign-extended
+/// when `isSigned`.
+long long DecodeInteger(const unsigned char* bytes, int size, bool big, bool isSigned)
+{
+  long long v = 0;
+  for (int b = 0; b < size; ++b)
+  {
+    v = (v << 8) | bytes[big ? b : size - 1 - b];
+  }
+  if (isSigned && size < 8 && (v >> (8 * size - 1)))
+  {
+    v -= 1LL << (8 * size);
+  }
+  return v;
+}
+
 std::vector<std::string> Tokens(const std::string& line)
 {
   std::istringstream in(line);
@@ -305,21 +329,12 @@ long long PlyVertexCount(const std::vector<PlyElement>& elements)
 void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, bool big,
   std::streamoff body, const std::string& what)
 {
-  std::vector<char> value(8);
   long long left = body;
   const long long vertices = PlyVertexCount(elements);
   auto integer = [&](int size, bool isSigned) {
-    in.read(value.data(), size);
-    long long v = 0;
-    for (int b = 0; b < size; ++b)
-    {
-      v = (v << 8) | static_cast<unsigned char>(value[big ? b : size - 1 - b]);
-    }
-    if (isSigned && size < 8 && (v >> (8 * size - 1)))
-    {
-      v -= 1LL << (8 * size);
-    }
-    return v;
+    unsigned char bytes[8];
+    in.read(reinterpret_cast<char*>(bytes), size);
+    return DecodeInteger(bytes, size, big, isSigned);
   };
   for (const PlyElement& e : elements)
   {
@@ -339,15 +354,9 @@ void CheckPlyBinary(std::ifstream& in, const std::vector<PlyElement>& elements, 
           left -= first;
           continue;
         }
-        in.read(value.data(), first);
+        const long long n = integer(first, p.CountSigned);
         left -= first;
-        long long n = 0;
-        for (int b = 0; b < first; ++b)
-        {
-          const int k = big ? b : first - 1 - b;
-          n = (n << 8) | static_cast<unsigned char>(value[k]);
-        }
-        if (p.CountSigned && (n >> (8 * first - 1)))
+        if (n < 0)
         {
           throw UsageError(what + ": " + e.Name + " " + std::to_string(i) +
             " lists a negative "
@@ -455,9 +464,7 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
             RefusePlyId(what, i, id, vertices);
           }
           // values are numbers (VTK's reader went astray on a word; mesh-ply fuzz target)
-          char* end = nullptr;
-          std::strtod(t[at].c_str(), &end);
-          if (end == t[at].c_str() || *end != '\0')
+          if (!IsNumber(t[at]))
           {
             throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + ": '" +
               t[at].substr(0, 24) + "' is not a number");
@@ -690,14 +697,7 @@ public:
         {
           this->Short(section, i, n);
         }
-        for (int b = 0; b < size; ++b)
-        {
-          v = (v << 8) | bytes[b];
-        }
-        if (size < 8 && (v >> (8 * size - 1))) // sign-extend
-        {
-          v -= 1LL << (8 * size);
-        }
+        v = DecodeInteger(bytes, size, true, true); // legacy binary: big-endian
       }
       else if (!(this->In >> v))
       {
@@ -729,9 +729,7 @@ public:
       }
       // a keyword where a value belongs: the section holds fewer values than it
       // claims (VTK's reader then read from a null stream; mesh-vtk fuzz target)
-      char* end = nullptr;
-      std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0')
+      if (!IsNumber(token))
       {
         throw UsageError(this->What + ": " + section + " holds " + std::to_string(i) + " of its " +
           std::to_string(n) + " values ('" + token.substr(0, 24) + "' follows)");

@@ -91,6 +91,15 @@ const std::vector<Case>& Cases()
   return cases;
 }
 
+/// The window's RGBA8 pixels, bottom row first.
+Picture Read(vtkRenderWindow* window, int width, int height)
+{
+  vtkNew<vtkUnsignedCharArray> rgba;
+  window->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, rgba);
+  const unsigned char* p = rgba->GetPointer(0);
+  return Picture(p, p + static_cast<size_t>(width) * height * 4);
+}
+
 struct Drawn
 {
   vtkfx::Scene Scene;
@@ -110,10 +119,7 @@ struct Drawn
   {
     this->Window->SetSize(width, height);
     this->Window->Render();
-    vtkNew<vtkUnsignedCharArray> rgba;
-    this->Window->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, rgba);
-    const unsigned char* p = rgba->GetPointer(0);
-    return Picture(p, p + static_cast<size_t>(width) * height * 4);
+    return Read(this->Window, width, height);
   }
 };
 
@@ -275,10 +281,7 @@ TEST(WindowChanges, EveryEffectInTwoWindowsAndTwoRenderers)
     auto window = NewWindow(other, 64, 48);
     auto draw = [&](vtkRenderWindow* w) {
       w->Render();
-      vtkNew<vtkUnsignedCharArray> rgba;
-      w->GetRGBACharPixelData(0, 0, 63, 47, 0, rgba);
-      const unsigned char* p = rgba->GetPointer(0);
-      return Picture(p, p + 64 * 48 * 4);
+      return Read(w, 64, 48);
     };
     const Picture second = draw(window);
     EXPECT_GT(NotBackground(second), 200) << c.Name << ": the second window shows the actors";
