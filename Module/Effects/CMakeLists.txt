@@ -3,13 +3,15 @@ set(classes
   vtkFXEffect
   vtkFXEffectStack
   vtkFXFloatCapturePass
+  vtkFXLightModel
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect
   vtkFXToonEffect
-  vtkFXTwoSidedLightingEffect)
+  vtkFXTwoSidedLightingEffect
+  vtkFXUniforms)
 
 # GLSL lives in glsl/*.glsl and is embedded as C strings at build time, the way
 # VTK embeds its own templates.

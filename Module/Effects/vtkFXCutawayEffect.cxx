@@ -5,18 +5,19 @@
 #include "vtkCellArray.h"          // closedness
 #include "vtkCleanPolyData.h"      // closedness: coincident points merged
 #include "vtkFXCutawayFunctions.h" // GLSL: the cutters' distances and intervals
-#include "vtkFXToonFunctions.h"    // GLSL: vtkfxToonLight, for the caps' lighting
+#include "vtkFXLightModel.h"       // the caps' lighting
 #include "vtkFeatureEdges.h"       // closedness: boundary and non-manifold edges
 #include "vtkMapper.h"             // the input
+#include "vtkMath.h"               // distances, for idleness
 #include "vtkMatrix4x4.h"          // the cutters' placements
 #include "vtkObjectFactory.h"      // for vtkStandardNewMacro
 #include "vtkPolyData.h"           // the input
 #include "vtkProp3D.h"             // cutter props
 #include "vtkProperty.h"           // the material's coefficients
 #include "vtkRenderer.h"           // the camera
-#include "vtkShaderProgram.h"      // uniforms
 
 #include <algorithm> // std::min
+#include <array>     // corners
 #include <cmath>     // std::abs, std::isfinite
 #include <sstream>   // generated code
 
@@ -27,16 +28,24 @@ namespace
 const char* const ShapeNames[3] = { "plane", "sphere", "box" };
 const int ParameterCounts[3] = { 4, 4, 6 };
 
-// Uploads `m` so that GLSL reads it as the same matrix (SetUniformMatrix
-// hands rows over as columns).
-void SetMatrix(vtkShaderProgram* program, const std::string& name, vtkMatrix4x4* m)
+// The uniforms: these, then three for each cutter (its frame, its parameters
+// and a box's upper corner).
+const char* const FixedUniforms[] = { "active", "culling", "capping", "capColor", "capHatch", "ka",
+  "kd" };
+enum Uniform
 {
-  if (program->IsUniformUsed(name.c_str()))
-  {
-    vtkNew<vtkMatrix4x4> transposed;
-    vtkMatrix4x4::Transpose(m, transposed);
-    program->SetUniformMatrix(name.c_str(), transposed);
-  }
+  ActiveUniform,
+  CullingUniform,
+  CappingUniform,
+  CapColorUniform,
+  CapHatchUniform,
+  KaUniform,
+  KdUniform,
+  CutterUniforms // the first cutter's frame
+};
+int CutterUniform(int i, int k)
+{
+  return CutterUniforms + 3 * i + k; // k: 0 the frame, 1 a, 2 b
 }
 }
 
@@ -44,8 +53,22 @@ void SetMatrix(vtkShaderProgram* program, const std::string& name, vtkMatrix4x4*
 vtkFXCutawayEffect::vtkFXCutawayEffect()
 {
   this->BackStyle->SetBackColoring(vtkFXTwoSidedLightingEffect::MaterialColors);
+  this->CuttersChanged();
 }
 vtkFXCutawayEffect::~vtkFXCutawayEffect() = default;
+
+//------------------------------------------------------------------------------
+void vtkFXCutawayEffect::CuttersChanged()
+{
+  std::vector<std::string> suffixes(std::begin(FixedUniforms), std::end(FixedUniforms));
+  for (size_t i = 0; i < this->Cutters.size(); ++i)
+  {
+    const std::string k = std::to_string(i);
+    suffixes.insert(suffixes.end(), { "m" + k, "a" + k, "b" + k });
+  }
+  this->Uniforms.SetSuffixes(suffixes);
+  this->CodeModified();
+}
 
 //------------------------------------------------------------------------------
 int vtkFXCutawayEffect::AddCutter(int shape, int space, const double* parameters, int count)
@@ -55,7 +78,7 @@ int vtkFXCutawayEffect::AddCutter(int shape, int space, const double* parameters
   cutter.Space = space == WorldSpace ? WorldSpace : ObjectSpace;
   std::copy(parameters, parameters + count, cutter.Parameters);
   this->Cutters.push_back(cutter);
-  this->CodeModified();
+  this->CuttersChanged();
   return static_cast<int>(this->Cutters.size()) - 1;
 }
 
@@ -99,7 +122,7 @@ void vtkFXCutawayEffect::RemoveAllCutters()
   if (!this->Cutters.empty())
   {
     this->Cutters.clear();
-    this->CodeModified();
+    this->CuttersChanged();
   }
 }
 
@@ -171,42 +194,14 @@ vtkProp3D* vtkFXCutawayEffect::GetCutterProp(int i) const
 }
 
 //------------------------------------------------------------------------------
-void vtkFXCutawayEffect::SetCombination(int combination)
-{
-  combination = combination == Intersection ? Intersection : Union;
-  if (combination != this->Combination)
-  {
-    this->Combination = combination;
-    this->CodeModified();
-  }
-}
-
 const char* vtkFXCutawayEffect::GetCombinationAsString(int combination)
 {
   return combination == Intersection ? "intersection" : "union";
 }
 
-void vtkFXCutawayEffect::SetInvert(bool invert)
-{
-  if (invert != this->Invert)
-  {
-    this->Invert = invert;
-    this->CodeModified();
-  }
-}
-
 const char* vtkFXCutawayEffect::GetCullingAsString(int culling)
 {
   return culling == BackCulling ? "back" : culling == FrontCulling ? "front" : "none";
-}
-
-void vtkFXCutawayEffect::SetCapping(bool capping)
-{
-  if (capping != this->Capping)
-  {
-    this->Capping = capping;
-    this->CodeModified();
-  }
 }
 
 void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
@@ -271,14 +266,14 @@ void vtkFXCutawayEffect::GetShaderCode(
 {
   const std::string& p = context.Prefix;
   const int n = this->GetNumberOfCutters();
-  const bool lit = context.LightComplexity > 0 && context.NumberOfLights > 0;
+  const bool lit = vtkFXLightModel::IsLit(context);
   const bool caps = this->Capping && n > 0;
   code.RequireView = true; // the position, and the direction to the viewer for the caps
+  code.RequireSide = true;
   code.AddFunction("vtkfxCutaway", vtkFXCutawayFunctions);
 
   std::ostringstream dec;
   dec << "uniform int " << p << "active; // 0: a cutter is singular, draw uncut\n"
-      << "uniform int " << p << "mirrored; // the actor's transform mirrors: winding reversed\n"
       << "uniform int " << p << "culling;\n";
   for (int i = 0; i < n; ++i)
   {
@@ -294,8 +289,8 @@ void vtkFXCutawayEffect::GetShaderCode(
   // The discard, before VTK's depth-peeling and clipping code.
   std::ostringstream early;
   early << "  { // cutaway (book chapter 6)\n"
-        << "    bool front = gl_FrontFacing != (" << p << "mirrored != 0);\n"
-        << "    if ((" << p << "culling == 1 && !front) || (" << p << "culling == 2 && front))\n"
+        << "    if ((" << p << "culling == 1 && !vtkfxFront) || (" << p
+        << "culling == 2 && vtkfxFront))\n"
         << "      discard;\n";
   if (n > 0)
   {
@@ -343,7 +338,7 @@ void vtkFXCutawayEffect::GetShaderCode(
   if (this->HasBackStyle)
   {
     vtkFXShaderCode::Context back = context;
-    back.Prefix = p + "b";
+    back.Prefix = p + "b"; // as in SetUniforms
     this->BackStyle->GetShaderCode(back, code);
   }
   if (!caps)
@@ -358,13 +353,8 @@ void vtkFXCutawayEffect::GetShaderCode(
        << "uniform vec3 " << p << "capColor;\nuniform float " << p << "capHatch;\n"
        << "uniform float " << p << "ka;\nuniform float " << p << "kd;\n";
   code.FragmentDeclarations += cdec.str();
-  if (lit && context.LightComplexity >= 3)
-  {
-    code.AddFunction("vtkfxToon", vtkFXToonFunctions);
-  }
   std::ostringstream post;
-  post << "  if (" << p << "active != 0 && " << p << "capping != 0 && gl_FrontFacing == (" << p
-       << "mirrored != 0))\n"
+  post << "  if (" << p << "active != 0 && " << p << "capping != 0 && !vtkfxFront)\n"
        << "  { // cutaway cap\n"
        << "    vec3 P = " << context.PositionVC << ";\n"
        << "    vec3 O = (cameraParallel == 1) ? vec3(P.xy, 0.0) : vec3(0.0); // the eye\n"
@@ -473,7 +463,7 @@ void vtkFXCutawayEffect::GetShaderCode(
     {
       const std::string li = std::to_string(i);
       post << "    {\n"
-           << vtkFXShaderCode::LightVectorCode(context, i, "n", "Q", "L", "a")
+           << vtkFXLightModel::LightVector(context, code, i, "n", "Q", "L", "a")
            << "      light += " << p << "kd * a * max(0.0, dot(n, L)) * lightColor" << li << ";\n"
            << "    }\n";
     }
@@ -495,41 +485,21 @@ void vtkFXCutawayEffect::GetShaderCode(
 void vtkFXCutawayEffect::SetUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
 {
-  auto seti = [&](const std::string& name, int value) {
-    if (program->IsUniformUsed(name.c_str()))
-    {
-      program->SetUniformi(name.c_str(), value);
-    }
-  };
-  auto set1 = [&](const std::string& name, double value) {
-    if (program->IsUniformUsed(name.c_str()))
-    {
-      program->SetUniformf(name.c_str(), static_cast<float>(value));
-    }
-  };
-  auto set4 = [&](const std::string& name, double x, double y, double z, double w) {
-    if (program->IsUniformUsed(name.c_str()))
-    {
-      const float v[4] = { static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
-        static_cast<float>(w) };
-      program->SetUniform4f(name.c_str(), v);
-    }
-  };
-  seti(prefix + "active", 0); // until the renderer's camera places the cutters
-  seti(prefix + "mirrored", actor && actor->GetMatrix()->Determinant() < 0.0 ? 1 : 0);
-  seti(prefix + "culling", this->Culling);
+  vtkFXUniforms& u = this->Uniforms;
+  u.Bind(program, prefix);
+  u.Set(ActiveUniform, 0); // until the renderer's camera places the cutters
+  u.Set(CullingUniform, this->Culling);
   for (int i = 0; i < this->GetNumberOfCutters(); ++i)
   {
     const double* c = this->Cutters[i].Parameters;
-    const std::string k = std::to_string(i);
     if (this->Cutters[i].Shape == Box)
     {
-      set4(prefix + "a" + k, c[0], c[2], c[4], 0.0);
-      set4(prefix + "b" + k, c[1], c[3], c[5], 0.0);
+      u.Set4(CutterUniform(i, 1), c[0], c[2], c[4], 0.0);
+      u.Set4(CutterUniform(i, 2), c[1], c[3], c[5], 0.0);
     }
     else
     {
-      set4(prefix + "a" + k, c[0], c[1], c[2], c[3]);
+      u.Set4(CutterUniform(i, 1), c);
     }
   }
   if (this->Capping && actor)
@@ -542,21 +512,20 @@ void vtkFXCutawayEffect::SetUniforms(
       this->ClosedTime = input ? input->GetMTime() : 0;
       this->ClosedResult = IsClosed(input);
     }
-    seti(prefix + "capping", this->ClosedResult ? 1 : 0);
-    const std::string color = prefix + "capColor";
-    if (program->IsUniformUsed(color.c_str()))
-    {
-      const float v[3] = { static_cast<float>(this->CapColor[0]),
-        static_cast<float>(this->CapColor[1]), static_cast<float>(this->CapColor[2]) };
-      program->SetUniform3f(color.c_str(), v);
-    }
-    set1(prefix + "capHatch", this->CapHatching);
-    set1(prefix + "ka", actor->GetProperty()->GetAmbient());
-    set1(prefix + "kd", actor->GetProperty()->GetDiffuse());
+    u.Set(CappingUniform, this->ClosedResult ? 1 : 0);
+    u.Set3(CapColorUniform, this->CapColor);
+    u.Set(CapHatchUniform, this->CapHatching);
+    u.Set(KaUniform, actor->GetProperty()->GetAmbient());
+    u.Set(KdUniform, actor->GetProperty()->GetDiffuse());
   }
   if (this->HasBackStyle)
   {
-    this->BackStyle->SetUniforms(program, prefix + "b", actor);
+    if (prefix != this->Prefix) // the back style's prefix, made once
+    {
+      this->Prefix = prefix;
+      this->BackPrefix = prefix + "b";
+    }
+    this->BackStyle->SetUniforms(program, this->BackPrefix, actor);
   }
 }
 
@@ -564,6 +533,7 @@ void vtkFXCutawayEffect::SetUniforms(
 void vtkFXCutawayEffect::SetRendererUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
 {
+  this->Uniforms.Bind(program, prefix);
   vtkCamera* camera = renderer->GetActiveCamera();
   // view coordinates back to world coordinates
   vtkNew<vtkMatrix4x4> worldFromView;
@@ -602,14 +572,146 @@ void vtkFXCutawayEffect::SetRendererUniforms(
     vtkNew<vtkMatrix4x4> frameFromView;
     vtkMatrix4x4::Invert(place, frameFromView);
     vtkMatrix4x4::Multiply4x4(frameFromView, worldFromView, frameFromView);
-    SetMatrix(program, prefix + "m" + std::to_string(i), frameFromView);
+    this->Uniforms.SetMatrix(CutterUniform(i, 0), frameFromView);
   }
   this->ReportedSingular = singular;
-  const std::string active = prefix + "active";
-  if (!singular && program->IsUniformUsed(active.c_str()))
+  if (!singular)
   {
-    program->SetUniformi(active.c_str(), 1);
+    this->Uniforms.Set(ActiveUniform, 1);
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkFXCutawayEffect::CutState(vtkActor* actor) const
+{
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper || !mapper->GetInput())
+  {
+    return CutsSome;
+  }
+  double b[6];
+  mapper->GetBounds(b);
+  if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5]))
+  {
+    return CutsSome; // empty or NaN bounds: no judgement
+  }
+  // the corners of the mesh's bounds in world coordinates: their hull holds the mesh
+  std::vector<std::array<double, 4>> world;
+  for (int k = 0; k < 8; ++k)
+  {
+    const double model[4] = { b[k & 1], b[2 + ((k >> 1) & 1)], b[4 + ((k >> 2) & 1)], 1.0 };
+    std::array<double, 4> w;
+    actor->GetMatrix()->MultiplyPoint(model, w.data());
+    world.push_back(w);
+  }
+  // each cutter: does its region miss the hull, or hold all of it? (regions are convex)
+  int misses = 0, holds = 0;
+  for (const Cutter& c : this->Cutters)
+  {
+    vtkNew<vtkMatrix4x4> place; // the cutter's frame in world coordinates
+    if (c.Prop)
+    {
+      place->DeepCopy(c.Prop->GetMatrix());
+    }
+    else if (c.Space == ObjectSpace)
+    {
+      place->DeepCopy(actor->GetMatrix());
+    }
+    if (c.Matrix)
+    {
+      vtkMatrix4x4::Multiply4x4(place, c.Matrix, place);
+    }
+    const double det = place->Determinant();
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    {
+      return CutsSome; // drawn uncut, with an error: not idle
+    }
+    place->Invert();
+    const double* p = c.Parameters;
+    double lowest = VTK_DOUBLE_MAX, highest = -VTK_DOUBLE_MAX; // region distance over the corners
+    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    double margin = 0.0;
+    for (const auto& w : world)
+    {
+      double q[4];
+      place->MultiplyPoint(w.data(), q);
+      double inside; // > 0 inside the region, as the shader's distances
+      if (c.Shape == Plane)
+      {
+        inside = (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] - p[3]) /
+          std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      }
+      else if (c.Shape == Sphere)
+      {
+        inside = p[3] - std::sqrt(vtkMath::Distance2BetweenPoints(q, p));
+      }
+      else
+      {
+        inside = std::min(
+          { q[0] - p[0], p[1] - q[0], q[1] - p[2], p[3] - q[1], q[2] - p[4], p[5] - q[2] });
+      }
+      lowest = std::min(lowest, inside);
+      highest = std::max(highest, inside);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], q[a]);
+        hi[a] = std::max(hi[a], q[a]);
+      }
+      // ten times the shader's margin (vtkfxCutTolerance), so the verdict is certain
+      margin = std::max(margin, 1e-5 * (std::sqrt(vtkMath::Dot(q, q)) + std::abs(p[3])));
+    }
+    if (!std::isfinite(lowest) || !std::isfinite(highest))
+    {
+      return CutsSome;
+    }
+    bool miss = highest < -margin; // every corner outside: for planes, the hull is outside
+    if (c.Shape == Sphere)
+    {
+      // the sphere misses the corners' box
+      double d2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double d = std::max({ lo[a] - p[a], 0.0, p[a] - hi[a] });
+        d2 += d * d;
+      }
+      miss = std::sqrt(d2) > p[3] + margin;
+    }
+    else if (c.Shape == Box)
+    {
+      miss = false;
+      for (int a = 0; a < 3; ++a)
+      {
+        miss = miss || hi[a] < p[2 * a] - margin || lo[a] > p[2 * a + 1] + margin;
+      }
+    }
+    misses += miss ? 1 : 0;
+    holds += lowest > margin ? 1 : 0;
+  }
+  const int n = this->GetNumberOfCutters();
+  // the region cut away: the union or intersection of the cutters', or its complement
+  const bool regionMisses = this->Combination == Union ? misses == n : misses > 0;
+  const bool regionHolds = this->Combination == Union ? holds > 0 : holds == n && n > 0;
+  if (this->Invert)
+  {
+    return regionHolds ? CutsNothing : regionMisses ? CutsAll : CutsSome;
+  }
+  return regionMisses ? CutsNothing : regionHolds ? CutsAll : CutsSome;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXCutawayEffect::IsIdle(vtkActor* actor)
+{
+  // culling, a back material and caps change pixels whatever the cutters do
+  // (caps paint the back faces seen through a region in front of the actor)
+  return this->Culling == NoCulling && !this->HasBackStyle && !this->Capping &&
+    this->CutState(actor) == CutsNothing;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXCutawayEffect::HidesActor(vtkActor* actor)
+{
+  return this->GetNumberOfCutters() > 0 && this->CutState(actor) == CutsAll;
 }
 
 //------------------------------------------------------------------------------

@@ -69,6 +69,7 @@
 #include "vtkWeakPointer.h"              // cutter props
 #include "vtkfxEffectsModule.h"          // for the export macro
 
+#include <string> // the uniform prefixes
 #include <vector> // the cutters
 
 class vtkMatrix4x4;
@@ -145,14 +146,14 @@ public:
 
   ///@{
   /** How the cutters combine: Union (default) or Intersection. One rebuild. */
-  virtual void SetCombination(int combination);
+  vtkFXSetCodeClampMacro(Combination, int, Union, Intersection);
   vtkGetMacro(Combination, int);
   static const char* GetCombinationAsString(int combination);
   ///@}
 
   ///@{
   /** Keep what the cutters' region holds and cut the rest. Default off. One rebuild. */
-  virtual void SetInvert(bool invert);
+  vtkFXSetCodeMacro(Invert, bool);
   vtkGetMacro(Invert, bool);
   vtkBooleanMacro(Invert, bool);
   ///@}
@@ -195,7 +196,7 @@ public:
 
   ///@{
   /** Caps on cut closed surfaces. Default off. One rebuild. */
-  virtual void SetCapping(bool capping);
+  vtkFXSetCodeMacro(Capping, bool);
   vtkGetMacro(Capping, bool);
   vtkBooleanMacro(Capping, bool);
   ///@}
@@ -220,6 +221,16 @@ public:
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+  ///@{
+  /**
+   * Idle (no code) when, judged from the mesh's bounds and the cutters'
+   * placement, the cutters cut nothing and there is no culling, back
+   * material or capping; hiding the actor (not rasterized) when they cut all
+   * of it.
+   */
+  bool IsIdle(vtkActor* actor) override;
+  bool HidesActor(vtkActor* actor) override;
+  ///@}
   void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,
     vtkRenderer* renderer) override;
 
@@ -237,6 +248,17 @@ protected:
   };
   int AddCutter(int shape, int space, const double* parameters, int count);
   bool CheckIndex(int i) const;
+  /// The list of cutters changed: new uniform names, new code.
+  void CuttersChanged();
+  /// What the cutters do to `actor`'s mesh, from its bounds: CutsNothing and
+  /// CutsAll only when certain (the bounds' hull against each convex region).
+  enum CutStates
+  {
+    CutsSome,
+    CutsNothing,
+    CutsAll
+  };
+  int CutState(vtkActor* actor) const;
 
   std::vector<Cutter> Cutters;
   int Combination = Union;
@@ -247,6 +269,7 @@ protected:
   double CapHatching = 0.0;
   vtkNew<vtkFXTwoSidedLightingEffect> BackStyle;
   bool HasBackStyle = false;
+  std::string Prefix, BackPrefix; // the back style's uniform prefix, made once per prefix
 
   // the closedness of the last input, by pointer and modification time
   vtkPolyData* ClosedInput = nullptr;

@@ -10,16 +10,6 @@ vtkFXEffect::vtkFXEffect()
 vtkFXEffect::~vtkFXEffect() = default;
 
 //------------------------------------------------------------------------------
-void vtkFXEffect::SetEnabled(bool enabled)
-{
-  if (enabled != this->Enabled)
-  {
-    this->Enabled = enabled;
-    this->CodeModified();
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkFXEffect::CodeModified()
 {
   this->CodeTime.Modified();
@@ -43,4 +33,16 @@ bool vtkFXEffect::GetDrawsTriangleCopy(vtkActor*, vtkPolyData*)
 void vtkFXEffect::SetRendererUniforms(
   vtkShaderProgram*, const std::string&, vtkActor*, vtkRenderer*)
 {
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffect::IsIdle(vtkActor*)
+{
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffect::HidesActor(vtkActor*)
+{
+  return false;
 }

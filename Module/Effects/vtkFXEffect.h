@@ -11,9 +11,11 @@
  * vtkFXEffectStack::For(actor)->AddEffect(silhouette);
  * @endcode
  *
- * Subclasses call Modified() in setters that change only uniform values, and
- * CodeModified() in setters that change the generated code (a mode): the
- * first costs nothing at the next render, the second one shader rebuild.
+ * Setters that change only uniform values call Modified() (vtkSetMacro and
+ * its kin); setters that change the generated code (a mode) call
+ * CodeModified(), most simply through vtkFXSetCodeMacro or
+ * vtkFXSetCodeClampMacro: the first costs nothing at the next render, the
+ * second one shader rebuild.
  * Uniform names must start with the context's prefix, so that two effects of
  * the same kind on one actor do not collide.
  *
@@ -23,10 +25,36 @@
 #define vtkFXEffect_h
 
 #include "vtkFXShaderCode.h" // GetShaderCode's argument
+#include "vtkFXUniforms.h"   // the effect's uniform names
 #include "vtkObject.h"
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <string> // the uniform prefix
+
+/**
+ * A setter for a parameter that is in the generated code (a mode, a switch):
+ * like vtkSetMacro and vtkSetClampMacro, but a change marks the code as
+ * changed (vtkFXEffect::CodeModified), so the shader is rebuilt once.
+ */
+#define vtkFXSetCodeMacro(name, type)                                                              \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    if (this->name != _arg)                                                                        \
+    {                                                                                              \
+      this->name = _arg;                                                                           \
+      this->CodeModified();                                                                        \
+    }                                                                                              \
+  }
+#define vtkFXSetCodeClampMacro(name, type, min, max)                                               \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    const type clamped = _arg < (min) ? (min) : (_arg > (max) ? (max) : _arg);                     \
+    if (this->name != clamped)                                                                     \
+    {                                                                                              \
+      this->name = clamped;                                                                        \
+      this->CodeModified();                                                                        \
+    }                                                                                              \
+  }
 
 class vtkActor;
 class vtkPolyData;
@@ -45,7 +73,7 @@ public:
   ///@{
   /// An effect that is off contributes no code at all. Default: on.
   /// (Changing it changes the code: one rebuild.)
-  virtual void SetEnabled(bool enabled);
+  vtkFXSetCodeMacro(Enabled, bool);
   vtkGetMacro(Enabled, bool);
   vtkBooleanMacro(Enabled, bool);
   ///@}
@@ -69,6 +97,20 @@ public:
   /// adds (see vtkFXShaderCode::Context::TriangleCopy). Default: no.
   virtual bool GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input);
 
+  ///@{
+  /**
+   * What the effect does to `actor` now, judged from its parameters and the
+   * actor's bounds and transform, before each draw. An idle effect changes no
+   * pixel of the actor: the stack leaves its code out for as long as it is
+   * idle (the actor then draws at plain VTK's cost). An effect that hides the
+   * actor removes every pixel of it: the actor is not rasterized. Both must be
+   * certain, never a guess: when in doubt, the effect is active. Defaults:
+   * never idle, never hiding.
+   */
+  virtual bool IsIdle(vtkActor* actor);
+  virtual bool HidesActor(vtkActor* actor);
+  ///@}
+
   /// The last time the generated code changed (a mode, Enabled).
   vtkMTimeType GetCodeMTime() const { return this->CodeTime.GetMTime(); }
 
@@ -78,6 +120,9 @@ protected:
 
   /// Marks the code as changed (and the object as modified).
   void CodeModified();
+
+  /// The effect's uniforms: names made once per prefix (see vtkFXUniforms).
+  vtkFXUniforms Uniforms;
 
   bool Enabled = true;
 

@@ -7,10 +7,11 @@
 #include "vtkActor.h"                          // the actor given to the effects
 #include "vtkFXCommonFunctions.h"              // GLSL: vtkfxSafeNormalize
 #include "vtkFXEffect.h"                       // the effects
-#include "vtkFXPolyDataMapper.h"               // merges its effects with the actor's
 #include "vtkFXTriangleCopyGS.h"               // GLSL: the geometry shader for triangle copies
 #include "vtkInformation.h"                    // the actor's property keys
+#include "vtkInformationIntegerKey.h"          // MapperMergesEffects
 #include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
+#include "vtkMatrix4x4.h"                      // the actor's transform mirrors or not
 #include "vtkObjectFactory.h"                  // for vtkStandardNewMacro
 #include "vtkPointData.h"                      // does the input have point normals
 #include "vtkPolyData.h"                       // the mapper's input
@@ -20,16 +21,28 @@
 #include "vtkRenderer.h"                       // the renderer drawing the actor, for its camera
 #include "vtkShader.h"                         // the trial compile
 #include "vtkShaderProgram.h"                  // Substitute, uniforms
-#include "vtk_glew.h"                          // the viewport, to tell renderers apart
+#include "vtkVersionMacros.h"                  // the VTK the shader reading is checked against
+#include "vtk_glew.h"                          // the viewport
 
 #include <algorithm>  // std::find
 #include <functional> // std::hash
 #include <sstream>    // code and messages
 
 vtkStandardNewMacro(vtkFXEffectStack);
+vtkInformationKeyMacro(vtkFXEffectStack, MapperMergesEffects, Integer);
 
 namespace
 {
+// The VTK whose generated shaders ReadVTKShaders was written for.
+const char* const WrittenForVTK = "9.1";
+
+// A vtkfx mapper calls the stack's merge itself, with its own effects first.
+bool MergedByMapper(vtkAbstractMapper* mapper)
+{
+  vtkInformation* info = mapper ? mapper->GetInformation() : nullptr;
+  return info && info->Has(vtkFXEffectStack::MapperMergesEffects());
+}
+
 // The private tags, each inserted on a line of its own next to a VTK tag.
 const char* const VertexDec = "//VTKFX::Dec";
 const char* const VertexImpl = "//VTKFX::Impl";
@@ -132,6 +145,23 @@ const std::string& Prefix(size_t i)
     prefixes.push_back("vtkfx" + std::to_string(prefixes.size()) + "_");
   }
   return prefixes[i];
+}
+
+// The uniforms of the shared values (vtkFXShaderCode's Require flags).
+void SetSharedUniforms(vtkShaderProgram* program, vtkActor* actor)
+{
+  if (program->IsUniformUsed("vtkfxMirrored"))
+  {
+    program->SetUniformi("vtkfxMirrored", actor && actor->GetMatrix()->Determinant() < 0.0 ? 1 : 0);
+  }
+  if (program->IsUniformUsed("vtkfxViewport"))
+  {
+    GLint v[4] = { 0, 0, 1, 1 };
+    glGetIntegerv(GL_VIEWPORT, v); // the renderer's, set before its props draw
+    const float size[2] = { static_cast<float>(std::max(v[2], 1)),
+      static_cast<float>(std::max(v[3], 1)) };
+    program->SetUniform2f("vtkfxViewport", size);
+  }
 }
 
 std::string Declare(const std::string& source, const std::string& declaration)
@@ -303,14 +333,50 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::EnabledEffects() const
 }
 
 //------------------------------------------------------------------------------
+std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
+{
+  std::vector<vtkFXEffect*> active;
+  bool hides = false;
+  for (vtkFXEffect* effect : this->EnabledEffects())
+  {
+    if (!actor || !effect->IsIdle(actor))
+    {
+      active.push_back(effect);
+      hides = hides || (actor && effect->HidesActor(actor));
+    }
+  }
+  if (active != this->LastActive || hides != this->LastHides)
+  {
+    // the code changes with the set: the mapper rebuilds (or finds the
+    // shader in its cache) once, not every frame
+    this->LastActive = active;
+    this->LastHides = hides;
+    this->ActiveTime.Modified();
+  }
+  return active;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkFXEffectStack::GetShaderStageMTime()
 {
-  vtkMTimeType time = this->ListTime.GetMTime();
+  if (auto* owner = vtkActor::SafeDownCast(this->Owner))
+  {
+    this->ActiveEffects(owner); // before each draw: an effect may have become idle
+  }
+  vtkMTimeType time = std::max(this->ListTime.GetMTime(), this->ActiveTime.GetMTime());
   for (vtkFXEffect* effect : this->Effects)
   {
     time = std::max(time, effect->GetCodeMTime());
   }
   return time;
+}
+
+//------------------------------------------------------------------------------
+vtkActor* vtkFXEffectStack::ActorFor(vtkProp* prop) const
+{
+  // a vtkFollower's device actor is drawn for the stack's owner
+  auto* owner = vtkActor::SafeDownCast(this->Owner);
+  return owner ? owner : vtkActor::SafeDownCast(prop);
 }
 
 //------------------------------------------------------------------------------
@@ -324,9 +390,9 @@ void vtkFXEffectStack::Render(const vtkRenderState*)
 bool vtkFXEffectStack::PreReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!vtkFXPolyDataMapper::SafeDownCast(mapper)) // that mapper merges the effects itself
+  if (!MergedByMapper(mapper))
   {
-    this->Pre(this->EnabledEffects(), vs, gs, fs, mapper, prop);
+    this->Pre(this->ActiveEffects(this->ActorFor(prop)), vs, gs, fs, mapper, prop);
   }
   return true;
 }
@@ -385,25 +451,43 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
 bool vtkFXEffectStack::PostReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
+  if (!MergedByMapper(mapper))
   {
-    this->Post(this->EnabledEffects(), vs, gs, fs, mapper, prop);
+    this->Post(this->ActiveEffects(this->ActorFor(prop)), vs, gs, fs, mapper, prop);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::string& vs,
-  std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
+// Post: the stages of the merge after VTK's replacements.
+namespace
 {
-  if (effects.empty() || !Has(fs, FragmentPreLight))
-  {
-    return;
-  }
-  auto* actor = vtkActor::SafeDownCast(prop);
+// What VTK generated for this draw, as the effects and the stack need it.
+struct VTKShaders
+{
+  vtkFXShaderCode::Context Context;
+  bool Position = false; // VTK interpolates vertexVCVSOutput (lit shaders)
+  bool Normal = false;   // VTK interpolates normalVCVSOutput (lit, point normals)
+};
 
-  // What VTK generated for this draw.
-  vtkFXShaderCode::Context context;
+// Stage 1, the one place that reads the text VTK generated. Written for the
+// shaders of VTK 9.1's vtkOpenGLPolyDataMapper; with another VTK it checks
+// that what it reads is still there, and says what is not.
+bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::string& fs,
+  vtkAbstractMapper* mapper, vtkActor* actor, VTKShaders& out, std::string& problem)
+{
+  // the variables effects write and read, which every fragment shader VTK
+  // 9.1 generates declares (Color::Dec, Light::Impl)
+  for (const char* needed :
+    { "vec3 ambientColor", "vec3 diffuseColor", "float opacity", "gl_FragData[0] =" })
+  {
+    if (!Has(fs, needed))
+    {
+      problem = std::string("VTK's fragment shader has no \"") + needed + "\"";
+      return false;
+    }
+  }
+  vtkFXShaderCode::Context& context = out.Context;
   // VTK 9.1 may declare light uniforms for unlit actors too; the specular
   // material appears only when it computes lighting
   context.Lit =
@@ -417,8 +501,8 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     : Has(fs, "uniform vec3 lightPositionVC0;")  ? 3
     : Has(fs, "uniform vec3 lightDirectionVC0;") ? 2
                                                  : 1;
-  // VTK 9.1's Color::Impl: a colour texture or cell scalars in texColor,
-  // point scalars in vertexColorVSOutput (renamed by the cache with a GS).
+  // Color::Impl: a colour texture or cell scalars in texColor, point scalars
+  // in vertexColorVSOutput (renamed by the cache with a geometry shader)
   context.ScalarColor = Has(fs, "vec4 texColor =") ? "texColor"
     : Has(fs, "vertexColorVSOutput.rgb;")          ? "vertexColorVSOutput"
                                                    : "";
@@ -428,186 +512,316 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
   context.PointNormals = input && input->GetPointData()->GetNormals() &&
     !(actor && actor->GetProperty()->GetInterpolation() == VTK_FLAT);
-  // Lit shaders already interpolate the view-space position and normal: reuse them.
-  const bool vtkPosition =
-    Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
-  const bool vtkNormal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
+  // lit shaders already interpolate the view-space position and normal
+  out.Position = Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
+  out.Normal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
     Has(fs, "in vec3 normalVCVSOutput;");
-  context.NormalFlippedOnBackFaces = vtkNormal;
-  context.PositionVC = vtkPosition ? "vertexVCVSOutput.xyz" : "vtkfxPositionVCVSOutput";
+  // VTK 9.1 negates its normal on back faces
+  context.NormalFlippedOnBackFaces = out.Normal;
+  context.PositionVC = out.Position ? "vertexVCVSOutput.xyz" : "vtkfxPositionVCVSOutput";
+  return true;
+}
 
+// Stage 2: every effect's code, in order, and what the merged code asks for.
+vtkFXShaderCode CollectCode(
+  const std::vector<vtkFXEffect*>& effects, vtkFXShaderCode::Context context, std::string& names)
+{
   vtkFXShaderCode merged;
-  std::ostringstream names;
   for (size_t i = 0; i < effects.size(); ++i)
   {
     context.Prefix = Prefix(i);
     vtkFXShaderCode code;
     effects[i]->GetShaderCode(context, code);
     merged.Append(code);
-    names << (i ? ", " : "") << effects[i]->GetEffectName();
+    names += (i ? ", " : "") + std::string(effects[i]->GetEffectName());
   }
-  const bool normalVarying = merged.RequireNormal && context.PointNormals;
-  const bool positionVarying =
-    merged.RequireView || (merged.RequireNormal && !context.PointNormals);
-  const std::string positionName = vtkPosition ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
-  const std::string normalName = vtkNormal ? "normalVCVSOutput" : "vtkfxNormalVCVSOutput";
-  std::vector<vtkFXShaderCode::Varying> varyings = merged.Varyings;
-  if (normalVarying && !vtkNormal)
+  if (merged.RequireSeenNormal)
   {
-    varyings.push_back({ "vec3", "vtkfxNormalVC" });
+    merged.RequireNormal = merged.RequireView = merged.RequireSide = true;
   }
-  if (positionVarying && !vtkPosition)
+  return merged;
+}
+
+// Stage 3: how the shared values are had, from VTK's values or the stack's.
+struct SharedValues
+{
+  bool NormalVarying;   // the normal is interpolated (point normals)
+  bool PositionVarying; // the view-space position is needed in the fragment shader
+  bool VertexPosition;  // the vertex shader computes vtkfxPosVC
+  std::string PositionName, NormalName;
+  std::vector<vtkFXShaderCode::Varying> Varyings; // the effects' and the stack's own
+  std::string Functions;
+};
+
+SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& vtk)
+{
+  SharedValues plan;
+  const bool pointNormals = vtk.Context.PointNormals;
+  plan.NormalVarying = merged.RequireNormal && pointNormals;
+  plan.PositionVarying = merged.RequireView || (merged.RequireNormal && !pointNormals);
+  plan.VertexPosition =
+    (plan.PositionVarying && !vtk.Position) || (merged.RequireView && merged.RequireVertexValues);
+  plan.PositionName = vtk.Position ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
+  plan.NormalName = vtk.Normal ? "normalVCVSOutput" : "vtkfxNormalVCVSOutput";
+  plan.Varyings = merged.Varyings;
+  if (plan.NormalVarying && !vtk.Normal)
   {
-    varyings.push_back({ "vec3", "vtkfxPositionVC" }); // w is 1: three floats to interpolate
+    plan.Varyings.push_back({ "vec3", "vtkfxNormalVC" });
   }
-  std::string functions = std::string(vtkFXCommonFunctions) + "\n";
+  if (plan.PositionVarying && !vtk.Position)
+  {
+    plan.Varyings.push_back({ "vec3", "vtkfxPositionVC" }); // w is 1: three floats to interpolate
+  }
+  plan.Functions = std::string(vtkFXCommonFunctions) + "\n";
   for (const auto& function : merged.Functions)
   {
-    functions += function.second + "\n";
+    plan.Functions += function.second + "\n";
   }
+  return plan;
+}
 
-  // Vertex shader.
-  std::ostringstream vdec, vimpl;
-  vdec << "// vtkfx: " << names.str() << "\n";
-  const bool vertexPosition =
-    (positionVarying && !vtkPosition) || (merged.RequireView && merged.RequireVertexValues);
-  if (vertexPosition)
+// The code the tags receive.
+struct TagCode
+{
+  std::string VertexDec, VertexImpl;
+  std::string FragmentDec, FragmentFlow, FragmentEarly, FragmentPreLight, FragmentPostLight;
+  std::string GeometryDec, GeometryImpl, GeometryCopyImpl;
+};
+
+// Stage 4: the vertex shader.
+void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKShaders& vtk,
+  const SharedValues& plan, const std::string& names, TagCode& tags)
+{
+  std::ostringstream dec, impl;
+  dec << "// vtkfx: " << names << "\n";
+  if (plan.VertexPosition || merged.RequireModelFromView)
   {
-    vdec << Declare(vs, "uniform mat4 MCVCMatrix;");
+    dec << Declare(vs, "uniform mat4 MCVCMatrix;");
   }
   if (merged.RequireView && merged.RequireVertexValues)
   {
-    vdec << Declare(vs, "uniform int cameraParallel;");
+    dec << Declare(vs, "uniform int cameraParallel;");
   }
-  if (normalVarying && !vtkNormal)
+  if (plan.NormalVarying && !vtk.Normal)
   {
-    vdec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
+    dec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
   }
-  for (const auto& v : varyings)
+  if (merged.RequireViewport && merged.RequireVertexValues)
   {
-    vdec << "out " << v.Type << " " << v.Name << "VSOutput;\n";
+    dec << "uniform vec2 vtkfxViewport; // the viewport's size in pixels\n";
   }
-  vdec << functions << merged.VertexDeclarations;
-  vimpl << "  // vtkfx: " << names.str() << "\n";
-  if (vertexPosition)
+  for (const auto& v : plan.Varyings)
   {
-    vimpl << (vtkPosition ? "  vec4 vtkfxPosVC = vertexVCVSOutput;\n"
+    dec << "out " << v.Type << " " << v.Name << "VSOutput;\n";
+  }
+  dec << plan.Functions << merged.VertexDeclarations;
+  impl << "  // vtkfx: " << names << "\n";
+  if (plan.VertexPosition)
+  {
+    impl << (vtk.Position ? "  vec4 vtkfxPosVC = vertexVCVSOutput;\n"
                           : "  vec4 vtkfxPosVC = MCVCMatrix * vertexMC;\n");
   }
-  if (positionVarying && !vtkPosition)
+  if (plan.PositionVarying && !vtk.Position)
   {
-    vimpl << "  vtkfxPositionVCVSOutput = vtkfxPosVC.xyz;\n";
+    impl << "  vtkfxPositionVCVSOutput = vtkfxPosVC.xyz;\n";
   }
-  if (normalVarying && !vtkNormal)
+  if (plan.NormalVarying && !vtk.Normal)
   {
-    vimpl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n";
+    impl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n";
   }
   if (merged.RequireNormal && merged.RequireVertexValues)
   {
-    vimpl << (normalVarying ? "  vec3 vtkfxN = " + normalName +
+    impl << (plan.NormalVarying ? "  vec3 vtkfxN = " + plan.NormalName +
           ";\n"
           "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
-                            : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
-                              "  bool vtkfxHasN = false; // no point normals\n");
+                                : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
+                                  "  bool vtkfxHasN = false; // no point normals\n");
   }
   if (merged.RequireView && merged.RequireVertexValues)
   {
     // under parallel projection the viewer is along +z, not at the camera position
-    vimpl << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -vtkfxPosVC.xyz;\n"
-             "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
+    impl << "  vec3 vtkfxV = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -vtkfxPosVC.xyz;\n"
+            "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
   }
-  vimpl << merged.VertexImpl;
+  if (merged.RequireModelFromView)
+  {
+    // VBO shift and scale included: MCVCMatrix holds them
+    impl << "  mat3 vtkfxMCFromVC = inverse(mat3(MCVCMatrix));\n";
+  }
+  impl << merged.VertexImpl;
+  tags.VertexDec = dec.str();
+  tags.VertexImpl = impl.str();
+}
 
-  // Fragment shader.
-  std::ostringstream fdec, fflow, fearly, fpre, fpost;
-  fdec << "// vtkfx: " << names.str() << "\n";
+// Stage 5: the fragment shader.
+void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VTKShaders& vtk,
+  const SharedValues& plan, const std::string& names, TagCode& tags)
+{
+  const vtkFXShaderCode::Context& context = vtk.Context;
+  std::ostringstream dec, flow, early, pre;
+  dec << "// vtkfx: " << names << "\n";
   if (merged.RequireView)
   {
-    fdec << Declare(fs, "uniform int cameraParallel;");
+    dec << Declare(fs, "uniform int cameraParallel;");
   }
-  for (const auto& v : varyings)
+  if (merged.RequireSide)
   {
-    fdec << "in " << v.Type << " " << v.Name << "VSOutput;\n";
+    dec << "uniform int vtkfxMirrored; // the actor's transform mirrors: winding reversed\n";
+  }
+  if (merged.RequireViewport)
+  {
+    dec << "uniform vec2 vtkfxViewport; // the viewport's size in pixels\n";
+  }
+  for (const auto& v : plan.Varyings)
+  {
+    dec << "in " << v.Type << " " << v.Name << "VSOutput;\n";
   }
   if (context.TriangleCopy)
   {
-    fdec << "flat in int vtkfxCopyVSOutput; // 1 on the triangle copy\n";
+    dec << "flat in int vtkfxCopyVSOutput; // 1 on the triangle copy\n";
   }
-  fdec << functions << merged.FragmentDeclarations;
+  dec << plan.Functions << merged.FragmentDeclarations;
   if (merged.RequireNormal && !context.PointNormals)
   {
     // derivatives only in uniform control flow, before any discard
-    fflow << "  vec3 vtkfxFdx = dFdx(" << positionName << ".xyz);\n"
-          << "  vec3 vtkfxFdy = dFdy(" << positionName << ".xyz);\n";
+    flow << "  vec3 vtkfxFdx = dFdx(" << plan.PositionName << ".xyz);\n"
+         << "  vec3 vtkfxFdy = dFdy(" << plan.PositionName << ".xyz);\n";
   }
-  fearly << merged.FragmentEarly;
-  fpre << "  // vtkfx: " << names.str() << "\n";
+  if (merged.RequireSide)
+  {
+    early << "  bool vtkfxFront = gl_FrontFacing != (vtkfxMirrored != 0); // the mesh's front\n";
+  }
+  early << merged.FragmentEarly;
+  pre << "  // vtkfx: " << names << "\n";
   if (merged.RequireNormal)
   {
-    fpre << (normalVarying
-                ? "  vec3 vtkfxNRaw = " + normalName + ";\n"
-                : std::string("  vec3 vtkfxNRaw = cross(vtkfxFdx, vtkfxFdy); // face normal\n"))
-         << "  vec3 vtkfxN = vtkfxNRaw;\n"
-            "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
+    pre << (plan.NormalVarying
+               ? "  vec3 vtkfxNRaw = " + plan.NormalName + ";\n"
+               : std::string("  vec3 vtkfxNRaw = cross(vtkfxFdx, vtkfxFdy); // face normal\n"))
+        << "  vec3 vtkfxN = vtkfxNRaw;\n"
+           "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
   }
   if (merged.RequireView)
   {
-    fpre << "  vec3 vtkfxVRaw = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -" << positionName
-         << ".xyz;\n"
-            "  vec3 vtkfxV = vtkfxVRaw;\n"
-            "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
+    pre << "  vec3 vtkfxVRaw = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -" << plan.PositionName
+        << ".xyz;\n"
+           "  vec3 vtkfxV = vtkfxVRaw;\n"
+           "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
   }
-  fpre << merged.FragmentPreLight;
-  fpost << merged.FragmentPostLight;
-
-  // Geometry shader (edges shown): pass every varying through.
-  std::ostringstream gdec, gimpl;
-  for (const auto& v : varyings)
+  if (merged.RequireSeenNormal)
   {
-    gdec << "in " << v.Type << " " << v.Name << "VSOutput[];\nout " << v.Type << " " << v.Name
-         << "GSOutput;\n";
-    gimpl << "    " << v.Name << "GSOutput = " << v.Name << "VSOutput[i];\n";
-  }
-
-  std::string newVS = vs, newGS = gs, newFS = fs;
-  FillTag(newVS, VertexDec, vdec.str());
-  FillTag(newVS, VertexImpl, vimpl.str());
-  FillTag(newFS, FragmentDec, fdec.str());
-  FillTag(newFS, FragmentUniformFlow, fflow.str());
-  FillTag(newFS, FragmentEarly, fearly.str());
-  FillTag(newFS, FragmentPreLight, fpre.str());
-  FillTag(newFS, FragmentPostLight, fpost.str());
-  if (context.TriangleCopy)
-  {
-    gdec << merged.GeometryDeclarations;
-  }
-  FillTag(newGS, GeometryDec, gdec.str());
-  FillTag(newGS, GeometryImpl, gimpl.str());
-  FillTag(newGS, GeometryCopyImpl, merged.GeometryCopyImpl);
-
-  // Compile each new configuration once before VTK does; on failure, report
-  // and draw the actor without effects.
-  const size_t key = std::hash<std::string>()(newVS + "\x1f" + newGS + "\x1f" + newFS);
-  bool usable = this->Compiled.count(key) > 0;
-  if (!usable && !this->Failed.count(key))
-  {
-    std::string stage, log;
-    usable = this->TestCompile(newVS, newGS, newFS, stage, log);
-    if (usable)
+    pre << "  vec3 vtkfxNSeen = vtkfxN; // towards the side seen\n";
+    if (!context.PointNormals)
     {
-      this->Compiled.insert(key);
+      pre << "  if (dot(vtkfxNSeen, vtkfxV) < 0.0) vtkfxNSeen = -vtkfxNSeen; // a face normal\n";
+    }
+    else if (context.NormalFlippedOnBackFaces)
+    {
+      pre << "  if (gl_FrontFacing != vtkfxFront) vtkfxNSeen = -vtkfxNSeen; // VTK's flip, "
+             "mirrored\n";
     }
     else
     {
-      this->Failed.insert(key);
-      vtkErrorMacro(<< "effects [" << names.str() << "] on " << prop->GetClassName() << " (" << prop
-                    << "): the " << stage
-                    << " shader failed to compile, so the actor is drawn without them."
-                    << " GLSL log:\n"
-                    << log);
+      pre << "  if (!vtkfxFront) vtkfxNSeen = -vtkfxNSeen;\n";
+    }
+    pre << "  if (!vtkfxHasN) vtkfxNSeen = vtkfxV; // no usable normal: facing the viewer\n";
+  }
+  pre << merged.FragmentPreLight;
+  tags.FragmentDec = dec.str();
+  tags.FragmentFlow = flow.str();
+  tags.FragmentEarly = early.str();
+  tags.FragmentPreLight = pre.str();
+  tags.FragmentPostLight = merged.FragmentPostLight;
+}
+
+// Stage 6: the geometry shader (edges shown, or the triangle copy): every
+// varying passed through.
+void EmitGeometry(
+  const vtkFXShaderCode& merged, const VTKShaders& vtk, const SharedValues& plan, TagCode& tags)
+{
+  std::ostringstream dec, impl;
+  for (const auto& v : plan.Varyings)
+  {
+    dec << "in " << v.Type << " " << v.Name << "VSOutput[];\nout " << v.Type << " " << v.Name
+        << "GSOutput;\n";
+    impl << "    " << v.Name << "GSOutput = " << v.Name << "VSOutput[i];\n";
+  }
+  if (vtk.Context.TriangleCopy)
+  {
+    if (merged.RequireSide)
+    {
+      dec << "uniform int vtkfxMirrored;\n";
+    }
+    dec << merged.GeometryDeclarations;
+    tags.GeometryCopyImpl = merged.GeometryCopyImpl;
+  }
+  tags.GeometryDec = dec.str();
+  tags.GeometryImpl = impl.str();
+}
+
+// Stage 7: the tags filled.
+void FillTags(const TagCode& tags, std::string& vs, std::string& gs, std::string& fs)
+{
+  FillTag(vs, VertexDec, tags.VertexDec);
+  FillTag(vs, VertexImpl, tags.VertexImpl);
+  FillTag(fs, FragmentDec, tags.FragmentDec);
+  FillTag(fs, FragmentUniformFlow, tags.FragmentFlow);
+  FillTag(fs, FragmentEarly, tags.FragmentEarly);
+  FillTag(fs, FragmentPreLight, tags.FragmentPreLight);
+  FillTag(fs, FragmentPostLight, tags.FragmentPostLight);
+  FillTag(gs, GeometryDec, tags.GeometryDec);
+  FillTag(gs, GeometryImpl, tags.GeometryImpl);
+  FillTag(gs, GeometryCopyImpl, tags.GeometryCopyImpl);
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::string& vs,
+  std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (effects.empty() || !Has(fs, FragmentPreLight))
+  {
+    return;
+  }
+  VTKShaders vtk;
+  std::string problem;
+  if (!ReadVTKShaders(vs, gs, fs, mapper, vtkActor::SafeDownCast(prop), vtk, problem))
+  {
+    if (!this->ReportedUnreadable)
+    {
+      vtkErrorMacro(<< "vtkfx reads the shaders VTK " << WrittenForVTK
+                    << " generates, and this VTK (" << VTK_VERSION << ") generated one it cannot "
+                    << "read: " << problem << ". The effects on " << prop->GetClassName() << " ("
+                    << prop << ") are left out; vtkFXEffectStack's ReadVTKShaders needs updating");
+      this->ReportedUnreadable = true;
+    }
+    RemoveAllTags(vs, gs, fs);
+    return;
+  }
+  std::string names;
+  auto* actor = vtkActor::SafeDownCast(prop);
+  for (vtkFXEffect* effect : effects)
+  {
+    if (actor && effect->HidesActor(actor))
+    {
+      // every pixel removed: every vertex beyond the far plane, nothing rasterized
+      FillTag(vs, VertexImpl,
+        std::string("  // vtkfx: ") + effect->GetEffectName() +
+          " removes all of the actor: not rasterized\n  gl_Position = vec4(0.0, 0.0, 2.0, 1.0);\n");
+      FillTag(fs, FragmentEarly, "  discard;\n");
+      RemoveAllTags(vs, gs, fs); // and the stack's own geometry shader, if any
+      return;
     }
   }
-  if (!usable)
+  const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
+  const SharedValues plan = PlanSharedValues(merged, vtk);
+  TagCode tags;
+  EmitVertex(vs, merged, vtk, plan, names, tags);
+  EmitFragment(fs, merged, vtk, plan, names, tags);
+  EmitGeometry(merged, vtk, plan, tags);
+  std::string newVS = vs, newGS = gs, newFS = fs;
+  FillTags(tags, newVS, newGS, newFS);
+  if (!this->UseIfItCompiles(newVS, newGS, newFS, names, prop))
   {
     RemoveAllTags(vs, gs, fs);
     return;
@@ -615,6 +829,36 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vs = newVS;
   gs = newGS;
   fs = newFS;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::UseIfItCompiles(const std::string& vs, const std::string& gs,
+  const std::string& fs, const std::string& names, vtkProp* prop)
+{
+  // Stage 8: each new configuration compiled once before VTK does; on
+  // failure, reported, and the actor drawn without effects.
+  const size_t key = std::hash<std::string>()(vs + "\x1f" + gs + "\x1f" + fs);
+  if (this->Compiled.count(key))
+  {
+    return true;
+  }
+  if (this->Failed.count(key))
+  {
+    return false;
+  }
+  std::string stage, log;
+  if (this->TestCompile(vs, gs, fs, stage, log))
+  {
+    this->Compiled.insert(key);
+    return true;
+  }
+  this->Failed.insert(key);
+  vtkErrorMacro(<< "effects [" << names << "] on " << prop->GetClassName() << " (" << prop
+                << "): the " << stage
+                << " shader failed to compile, so the actor is drawn without them."
+                << " GLSL log:\n"
+                << log);
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -652,9 +896,10 @@ bool vtkFXEffectStack::TestCompile(const std::string& vs, const std::string& gs,
 bool vtkFXEffectStack::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
-  if (!vtkFXPolyDataMapper::SafeDownCast(mapper))
+  if (!MergedByMapper(mapper))
   {
-    vtkFXEffectStack::SetUniforms(this->EnabledEffects(), program, prop, nullptr, this->Owner);
+    vtkFXEffectStack::SetUniforms(
+      this->ActiveEffects(this->ActorFor(prop)), program, prop, nullptr, this->Owner);
   }
   return true;
 }
@@ -678,6 +923,7 @@ void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
   };
   vtkProp* holder = !inRenderer(prop) && inRenderer(owner) ? owner : prop;
   auto* actor = vtkActor::SafeDownCast(holder);
+  SetSharedUniforms(program, actor);
   for (size_t i = 0; i < effects.size(); ++i)
   {
     effects[i]->SetUniforms(program, Prefix(i), actor);

@@ -34,6 +34,15 @@
  *   uses them; if one fails, the stack reports the effects, the stage and the
  *   GLSL log through vtkErrorMacro and the actor is drawn without effects
  *   (until the configuration changes).
+ * - VTK's generated shader text is read in one function (ReadVTKShaders in
+ *   the .cxx), written for VTK 9.1; if a VTK's shaders lack what it relies
+ *   on, one error names the VTK version and what is missing, and the actor is
+ *   drawn without effects.
+ *
+ * The merge after VTK's replacements (Post) runs in named stages, as
+ * vtkOpenGLPolyDataMapper::ReplaceShaderValues does: ReadVTKShaders,
+ * CollectCode, PlanSharedValues, EmitVertex, EmitFragment, EmitGeometry,
+ * FillTags, UseIfItCompiles.
  *
  * vtkFXPolyDataMapper embeds a stack of its own for pipelines built around a
  * vtkfx mapper; on an actor drawn by one, the mapper's effects come first and
@@ -55,6 +64,7 @@
 class vtkActor;
 class vtkCollection;
 class vtkFXEffect;
+class vtkInformationIntegerKey;
 class vtkProp;
 class vtkRenderer;
 
@@ -90,6 +100,12 @@ public:
   vtkFXEffect* GetEffect(int index) const;
   /// The effects that are on, in order: those that contribute code.
   std::vector<vtkFXEffect*> EnabledEffects() const;
+  /**
+   * The enabled effects that are not idle on `actor` now (vtkFXEffect::
+   * IsIdle): those whose code is in its shaders this frame. A change of this
+   * set counts as a code change (GetShaderStageMTime).
+   */
+  std::vector<vtkFXEffect*> ActiveEffects(vtkActor* actor);
   /// EnabledEffects in a collection (the form Python reaches).
   void GetEnabledEffects(vtkCollection* effects) const;
   ///@}
@@ -99,6 +115,24 @@ public:
    * reported once).
    */
   int GetNumberOfFailedConfigurations() const { return static_cast<int>(this->Failed.size()); }
+
+  ///@{
+  /**
+   * For a mapper that merges effects itself (vtkFXPolyDataMapper): the key
+   * it sets in its own information (vtkAlgorithm::GetInformation) so that
+   * the actor's stack steps aside, and the merge it calls from its
+   * ReplaceShaderValues (Pre before VTK's replacements, Post after them) and
+   * its shader parameters (SetUniforms; `renderer` may be null: the stack
+   * finds it).
+   */
+  static vtkInformationIntegerKey* MapperMergesEffects();
+  void Pre(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
+    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
+  void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
+    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
+  static void SetUniforms(const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program,
+    vtkProp* prop, vtkRenderer* renderer, vtkProp* owner = nullptr);
+  ///@}
 
   /// Not a renderer pass: reports an error if installed with vtkRenderer::SetPass.
   void Render(const vtkRenderState* s) override;
@@ -122,21 +156,21 @@ private:
   vtkFXEffectStack(const vtkFXEffectStack&) = delete;
   void operator=(const vtkFXEffectStack&) = delete;
 
-  friend class vtkFXPolyDataMapper; // merges its effects with the actor's
-  void Pre(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
-    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
-  void Post(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
-    std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
-  static void SetUniforms(const std::vector<vtkFXEffect*>& effects, vtkShaderProgram* program,
-    vtkProp* prop, vtkRenderer* renderer, vtkProp* owner = nullptr);
   void ListModified();
+  vtkActor* ActorFor(vtkProp* prop) const;
+  bool UseIfItCompiles(const std::string& vs, const std::string& gs, const std::string& fs,
+    const std::string& names, vtkProp* prop);
   bool TestCompile(const std::string& vs, const std::string& gs, const std::string& fs,
     std::string& stage, std::string& log) const;
 
-  std::vector<vtkFXEffect*> Effects; // registered references
-  vtkTimeStamp ListTime;             // the list or the order changed
-  std::set<size_t> Compiled;         // hashes of merged sources that compiled
-  std::set<size_t> Failed;           // ... and of those that did not
+  std::vector<vtkFXEffect*> Effects;    // registered references
+  vtkTimeStamp ListTime;                // the list or the order changed
+  std::set<size_t> Compiled;            // hashes of merged sources that compiled
+  std::set<size_t> Failed;              // ... and of those that did not
+  std::vector<vtkFXEffect*> LastActive; // ActiveEffects' last answer
+  bool LastHides = false;
+  vtkTimeStamp ActiveTime;         // ... changed
+  bool ReportedUnreadable = false; // VTK's shaders were not as ReadVTKShaders expects
   // The actor For() made this stack for. VTK may draw it through another
   // actor: vtkFollower (vedo's Mesh is one) renders a device actor that
   // carries the follower's keys but is in no renderer.

@@ -1,11 +1,13 @@
 #include "vtkFXPolyDataMapper.h"
 
-#include "vtkActor.h"         // the actor's own effects
-#include "vtkFXEffect.h"      // the effects
-#include "vtkFXEffectStack.h" // the effects
-#include "vtkObjectFactory.h" // for vtkStandardNewMacro
-#include "vtkOpenGLHelper.h"  // cellBO
-#include "vtkShader.h"        // sources
+#include "vtkActor.h"                 // the actor's own effects
+#include "vtkFXEffect.h"              // the effects
+#include "vtkFXEffectStack.h"         // the effects
+#include "vtkInformation.h"           // MapperMergesEffects
+#include "vtkInformationIntegerKey.h" // MapperMergesEffects
+#include "vtkObjectFactory.h"         // for vtkStandardNewMacro
+#include "vtkOpenGLHelper.h"          // cellBO
+#include "vtkShader.h"                // sources
 
 vtkStandardNewMacro(vtkFXPolyDataMapper);
 
@@ -13,6 +15,8 @@ vtkStandardNewMacro(vtkFXPolyDataMapper);
 vtkFXPolyDataMapper::vtkFXPolyDataMapper()
   : Effects(vtkFXEffectStack::New())
 {
+  // the actor's own stack steps aside: this mapper merges both lists
+  this->GetInformation()->Set(vtkFXEffectStack::MapperMergesEffects(), 1);
 }
 
 //------------------------------------------------------------------------------
@@ -32,10 +36,10 @@ namespace
 // The mapper's enabled effects, then those of the actor's own stack.
 std::vector<vtkFXEffect*> MergedEffects(vtkFXEffectStack* own, vtkActor* actor)
 {
-  std::vector<vtkFXEffect*> effects = own->EnabledEffects();
+  std::vector<vtkFXEffect*> effects = own->ActiveEffects(actor);
   if (vtkFXEffectStack* attached = vtkFXEffectStack::Find(actor))
   {
-    const std::vector<vtkFXEffect*> more = attached->EnabledEffects();
+    const std::vector<vtkFXEffect*> more = attached->ActiveEffects(actor);
     effects.insert(effects.end(), more.begin(), more.end());
   }
   return effects;
@@ -87,6 +91,7 @@ void vtkFXPolyDataMapper::SetMapperShaderParameters(
 bool vtkFXPolyDataMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
+  this->Effects->ActiveEffects(act); // records whether an effect became idle
   return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act) ||
     this->Effects->GetShaderStageMTime() > cellBO.ShaderSourceTime.GetMTime();
 }

@@ -6,16 +6,32 @@
  * vtkFXEffectStack asks each effect for its code in composition order and
  * merges it: declarations first, then the code of each point in order. The
  * stack also provides, once for all effects, the values effects commonly
- * need (RequireNormal, RequireView): in the fragment shader `vec3 vtkfxN`
- * (unit view-space normal, bool `vtkfxHasN` false where the normal is zero,
- * infinite or NaN) and `vec3 vtkfxV` (unit direction to the viewer in view
- * space, bool `vtkfxHasV`), and the same before normalization, `vtkfxNRaw`
- * and `vtkfxVRaw` (what an effect uses goes in; the compiler drops the rest); in the vertex shader, with RequireVertexValues,
- * the same names for the vertex.
+ * need; an effect asks for them (the Require flags) and only what some
+ * effect asked for is emitted. In the fragment shader:
+ * - RequireNormal: `vec3 vtkfxN`, the unit view-space normal (bool
+ *   `vtkfxHasN` false where the normal is zero, infinite or NaN), and
+ *   `vtkfxNRaw` before normalization;
+ * - RequireView: `vec3 vtkfxV`, the unit direction to the viewer in view
+ *   space (`vtkfxHasV`, `vtkfxVRaw`), and Context::PositionVC;
+ * - RequireSide: `bool vtkfxFront`, true on the mesh's front faces whatever
+ *   the actor's transform (a mirroring transform reverses the winding on
+ *   screen; the stack sets `uniform int vtkfxMirrored`), from the early code
+ *   on;
+ * - RequireSeenNormal (implies the three above): `vec3 vtkfxNSeen`, the unit
+ *   normal turned towards the side that is seen (the mesh's normal on front
+ *   faces, its reverse on back faces, a face normal towards the viewer), and
+ *   vtkfxV where there is no usable normal;
+ * - RequireViewport: `uniform vec2 vtkfxViewport`, the size in pixels of the
+ *   viewport being drawn (at least 1 x 1), in every stage.
+ * With RequireVertexValues the vertex shader has vtkfxN, vtkfxHasN, vtkfxV,
+ * vtkfxHasV and `vec4 vtkfxPosVC` for the vertex; with RequireModelFromView
+ * it has `mat3 vtkfxMCFromVC`, the inverse of the linear part of VTK's
+ * MCVCMatrix (model coordinates, with the mapper's shift and scale, from view
+ * coordinates). Light code comes from vtkFXLightModel.
  *
  * Not a vtkObject: a plain value filled during a shader build.
  *
- * @sa vtkFXEffect vtkFXEffectStack
+ * @sa vtkFXEffect vtkFXEffectStack vtkFXLightModel
  */
 #ifndef vtkFXShaderCode_h
 #define vtkFXShaderCode_h
@@ -87,8 +103,12 @@ public:
   /// Shared values the stack computes once (see the class description).
   bool RequireNormal = false;
   bool RequireView = false;
+  bool RequireSide = false;
+  bool RequireSeenNormal = false;
+  bool RequireViewport = false;
   /// The vertex shader needs them too (not only as interpolated varyings).
   bool RequireVertexValues = false;
+  bool RequireModelFromView = false;
   ///@}
 
   /// A value computed in the vertex shader and interpolated: write
@@ -106,16 +126,6 @@ public:
   };
   std::vector<Varying> Varyings;
   std::map<std::string, std::string> Functions;
-
-  /// GLSL declaring `vec3 L` (the unit direction from the surface to VTK's
-  /// light i) and `float a` (its attenuation there) for a surface point of
-  /// view-space position `position` and unit normal `normal` (GLSL
-  /// expressions), for the light complexity of `context`: the headlight along
-  /// the view axis, directional lights, positional lights with VTK's
-  /// attenuation and spot cones. Needs the function vtkfxToonLight
-  /// (vtkFXToonFunctions.glsl) at complexity 3.
-  static std::string LightVectorCode(const Context& context, int i, const std::string& normal,
-    const std::string& position, const std::string& L, const std::string& a);
 
   /// Appends another effect's code after this one's.
   void Append(const vtkFXShaderCode& other);

@@ -2,24 +2,24 @@
 
 #include "vtkFXSilhouetteFunctions.h" // GLSL: vtkfxSilhouetteOpacity
 #include "vtkObjectFactory.h"         // for vtkStandardNewMacro
-#include "vtkShaderProgram.h"         // uniforms
 
 vtkStandardNewMacro(vtkFXSilhouetteEffect);
 
-//------------------------------------------------------------------------------
-vtkFXSilhouetteEffect::vtkFXSilhouetteEffect() = default;
-vtkFXSilhouetteEffect::~vtkFXSilhouetteEffect() = default;
+namespace
+{
+enum Uniform
+{
+  ExponentUniform
+};
+}
 
 //------------------------------------------------------------------------------
-void vtkFXSilhouetteEffect::SetMode(int mode)
+vtkFXSilhouetteEffect::vtkFXSilhouetteEffect()
 {
-  mode = mode == Vertex ? Vertex : Fragment;
-  if (mode != this->Mode)
-  {
-    this->Mode = mode;
-    this->CodeModified();
-  }
+  this->Uniforms.SetSuffixes({ "exponent" });
 }
+
+vtkFXSilhouetteEffect::~vtkFXSilhouetteEffect() = default;
 
 //------------------------------------------------------------------------------
 const char* vtkFXSilhouetteEffect::GetModeAsString(int mode)
@@ -59,11 +59,14 @@ void vtkFXSilhouetteEffect::GetShaderCode(
 void vtkFXSilhouetteEffect::SetUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor*)
 {
-  const std::string name = prefix + "exponent";
-  if (program->IsUniformUsed(name.c_str()))
-  {
-    program->SetUniformf(name.c_str(), static_cast<float>(this->Exponent));
-  }
+  this->Uniforms.Bind(program, prefix);
+  this->Uniforms.Set(ExponentUniform, this->Exponent);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXSilhouetteEffect::IsIdle(vtkActor*)
+{
+  return this->Exponent == 0.0; // |V.N|^0 = 1: alpha' = min(1, alpha) = alpha
 }
 
 //------------------------------------------------------------------------------

@@ -69,7 +69,7 @@ public:
    * Where alpha' is computed: Fragment (default) or Vertex. Changing it
    * rebuilds the shader once.
    */
-  virtual void SetMode(int mode);
+  vtkFXSetCodeClampMacro(Mode, int, Fragment, Vertex);
   vtkGetMacro(Mode, int);
   void SetModeToFragment() { this->SetMode(Fragment); }
   void SetModeToVertex() { this->SetMode(Vertex); }
@@ -78,6 +78,8 @@ public:
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+  /// Idle (no code) at exponent 0, where alpha' = alpha.
+  bool IsIdle(vtkActor* actor) override;
 
 protected:
   vtkFXSilhouetteEffect();

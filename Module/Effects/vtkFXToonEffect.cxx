@@ -1,14 +1,12 @@
 #include "vtkFXToonEffect.h"
 
 #include "vtkActor.h"           // the diffuse colour, the transform
-#include "vtkFXToonFunctions.h" // GLSL: vtkfxToonLight, vtkfxToonBand, vtkfxToonHighlight
-#include "vtkMatrix4x4.h"       // the transform's determinant
+#include "vtkFXLightModel.h"    // VTK's lights
+#include "vtkFXToonFunctions.h" // GLSL: vtkfxToonBand, vtkfxToonHighlight
 #include "vtkObjectFactory.h"   // for vtkStandardNewMacro
 #include "vtkPointData.h"       // the hull needs point normals
 #include "vtkPolyData.h"        // the hull needs point normals
 #include "vtkProperty.h"        // the diffuse colour
-#include "vtkShaderProgram.h"   // uniforms
-#include "vtk_glew.h"           // the viewport, for hull widths in pixels
 
 #include <algorithm> // std::min
 #include <sstream>   // generated code
@@ -19,10 +17,30 @@ namespace
 {
 constexpr int MaximumRampColors = 64;
 
+enum Uniform
+{
+  LitUniform,
+  UnlitUniform,
+  ThresholdUniform,
+  BandsUniform,
+  RampUniform,
+  OutlineUniform,
+  LitThicknessUniform,
+  UnlitThicknessUniform,
+  SpecularUniform,
+  ShininessUniform,
+  HullWidthUniform,
+  HullWorldUniform
+};
 }
 
 //------------------------------------------------------------------------------
-vtkFXToonEffect::vtkFXToonEffect() = default;
+vtkFXToonEffect::vtkFXToonEffect()
+{
+  this->Uniforms.SetSuffixes({ "lit", "unlit", "threshold", "bands", "ramp", "outline",
+    "litThickness", "unlitThickness", "specular", "shininess", "hullWidth", "hullWorld" });
+}
+
 vtkFXToonEffect::~vtkFXToonEffect() = default;
 
 //------------------------------------------------------------------------------
@@ -75,17 +93,6 @@ void vtkFXToonEffect::GetRampColor(int i, double rgb[3]) const
 }
 
 //------------------------------------------------------------------------------
-void vtkFXToonEffect::SetOutlineMethod(int method)
-{
-  method = std::max(static_cast<int>(NoOutline), std::min(method, static_cast<int>(HullOutline)));
-  if (method != this->OutlineMethod)
-  {
-    this->OutlineMethod = method;
-    this->CodeModified();
-  }
-}
-
-//------------------------------------------------------------------------------
 const char* vtkFXToonEffect::GetOutlineMethodAsString(int method)
 {
   switch (method)
@@ -111,12 +118,13 @@ bool vtkFXToonEffect::GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input)
 void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
 {
   const std::string& p = context.Prefix;
-  const bool lit = context.LightComplexity > 0 && context.NumberOfLights > 0;
+  const bool lit = vtkFXLightModel::IsLit(context);
   const int rampColors = this->GetNumberOfRampColors();
+  code.AddFunction("vtkfxToon", vtkFXToonFunctions);
+  code.RequireSeenNormal = true;
 
   std::ostringstream dec;
-  dec << "uniform int " << p << "mirrored; // the actor's transform mirrors: winding reversed\n"
-      << "uniform vec3 " << p << "lit;\nuniform vec3 " << p << "unlit;\n"
+  dec << "uniform vec3 " << p << "lit;\nuniform vec3 " << p << "unlit;\n"
       << "uniform float " << p << "threshold;\n";
   if (rampColors > 0)
   {
@@ -136,90 +144,25 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
     dec << "uniform vec4 " << p << "specular;\nuniform float " << p << "shininess;\n";
   }
   code.FragmentDeclarations += dec.str();
-  code.AddFunction("vtkfxToon", vtkFXToonFunctions);
-  code.RequireNormal = true;
-  code.RequireView = true;
 
-  const bool hull = this->OutlineMethod == HullOutline && context.TriangleCopy;
   if (this->OutlineMethod == HullOutline && !context.TriangleCopy)
   {
     vtkWarningMacro(<< "toon: the hull outline needs a surface of polygons only (no lines, "
                        "vertices, wireframe or edges shown) with point normals and smooth "
                        "interpolation; this actor is drawn without outlines");
   }
+  const bool hull = this->OutlineMethod == HullOutline && context.TriangleCopy;
   if (hull)
   {
-    // The copy of each triangle is the hull: each vertex pushed out along
-    // its normal, by pixels on screen or by world units (VC is world units:
-    // VTK's view transform is rigid).
-    code.RequireVertexValues = true;
-    code.AddVarying("vec4", p + "hull");
-    code.VertexDeclarations += "uniform float " + p + "hullWidth;\nuniform int " + p +
-      "hullWorld;\nuniform vec2 " + p + "viewport;\n";
-    std::ostringstream vimpl;
-    vimpl << "  { // toon: the inverted hull's vertex\n"
-          << "    vec4 c = gl_Position;\n"
-          << "    // the unit view-space normal as a model-space displacement (VBO shift and\n"
-          << "    // scale included in MCVCMatrix)\n"
-          << "    vec3 dMC = inverse(mat3(MCVCMatrix)) * vtkfxN;\n"
-          << "    vec4 e = MCDCMatrix * vec4(dMC, 0.0);\n"
-          << "    vec4 h = c;\n"
-          << "    if (" << p << "hullWorld != 0)\n"
-          << "      h = c + " << p << "hullWidth * e;\n"
-          << "    else\n    {\n"
-          << "      // the normal's direction on screen, in pixels\n"
-          << "      vec2 s = (e.xy * c.w - c.xy * e.w) * " << p << "viewport;\n"
-          << "      float l = length(s);\n"
-          << "      if (l > 0.0 && !isinf(l) && c.w > 0.0)\n"
-          << "        h.xy += s / l * (2.0 * " << p << "hullWidth / " << p << "viewport) * c.w;\n"
-          << "    }\n"
-          << "    bool finite = !any(isnan(h)) && !any(isinf(h));\n"
-          << "    " << p << "hullVSOutput = (vtkfxHasN && finite) ? h : c;\n"
-          << "  }\n";
-    code.VertexImpl += vimpl.str();
-    // Only the copies whose faces are back faces (by the mesh's winding) show:
-    // the others are not emitted at all, which spares their rasterisation.
-    code.GeometryDeclarations +=
-      "uniform float " + p + "hullWidth;\nuniform int " + p + "mirrored;\n";
-    code.GeometryCopyImpl += "      if (j == 3)\n      {\n"
-                             "        vec4 h0 = " +
-      p + "hullVSOutput[0], h1 = " + p + "hullVSOutput[1], h2 = " + p +
-      "hullVSOutput[2];\n"
-      "        bool ahead = h0.w > 0.0 && h1.w > 0.0 && h2.w > 0.0; // else: let GL clip it\n"
-      "        vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;\n"
-      "        bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;\n"
-      "        if (!(" +
-      p + "hullWidth > 0.0) || (ahead && ccw != (" + p +
-      "mirrored != 0)))\n"
-      "          break; // a front face of the hull: hidden, never drawn\n"
-      "      }\n"
-      "      gl_Position = " +
-      p + "hullVSOutput[i];\n";
-    code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
-    // only the hull's back faces, and none at width 0 (it would fight the mesh)
-    code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (gl_FrontFacing != (" + p +
-      "mirrored != 0) || !(" + p + "hullWidth > 0.0))) discard; // toon: hull back faces only\n";
+    this->AddHullCode(context, code);
   }
 
   std::ostringstream post;
   post << "  { // toon shading (book chapter 36)\n"
-       << "    bool front = gl_FrontFacing != (" << p << "mirrored != 0);\n"
-       << "    vec3 N = vtkfxN;\n";
-  if (context.PointNormals)
-  {
-    // towards the viewer on the side seen, whatever the transform
-    post << (context.NormalFlippedOnBackFaces ? "    if (gl_FrontFacing != front) N = -N;\n"
-                                              : "    if (!front) N = -N;\n");
-  }
-  else
-  {
-    post << "    if (dot(N, vtkfxV) < 0.0) N = -N; // the face normal, towards the viewer\n";
-  }
-  post << "    if (!vtkfxHasN) N = vtkfxV; // no usable normal: facing the viewer\n"
-       << "    vec3 V = vtkfxV;\n";
+       << "    vec3 N = vtkfxNSeen;\n    vec3 V = vtkfxV;\n";
   if (lit)
   {
-    post << vtkFXShaderCode::LightVectorCode(context, 0, "N", "vertexVC.xyz", "L0", "a0")
+    post << vtkFXLightModel::LightVector(context, code, 0, "N", context.PositionVC, "L0", "a0")
          << "    float nl = max(0.0, dot(N, L0));\n"
          << "    float d = a0 * nl;\n    vec3 light0 = lightColor0;\n";
   }
@@ -256,7 +199,8 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
     const std::string n = std::to_string(i);
     if (i > 0)
     {
-      post << vtkFXShaderCode::LightVectorCode(context, i, "N", "vertexVC.xyz", "L" + n, "a" + n);
+      post << vtkFXLightModel::LightVector(
+        context, code, i, "N", context.PositionVC, "L" + n, "a" + n);
     }
     post << "    if (vtkfxToonHighlight(N, V, L" << n << ", a" << n << ", " << p << "shininess))\n"
          << "      c = mix(c, lightColor" << n << " * " << p << "specular.rgb, " << p
@@ -275,73 +219,80 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
 }
 
 //------------------------------------------------------------------------------
+void vtkFXToonEffect::AddHullCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  // The copy of each triangle is the hull: each vertex pushed out along its
+  // normal, by pixels on screen or by world units (VC is world units: VTK's
+  // view transform is rigid).
+  const std::string& p = context.Prefix;
+  code.RequireVertexValues = true;
+  code.RequireViewport = true;
+  code.RequireModelFromView = true;
+  code.AddVarying("vec4", p + "hull");
+  code.VertexDeclarations += "uniform float " + p + "hullWidth;\nuniform int " + p + "hullWorld;\n";
+  std::ostringstream vimpl;
+  vimpl << "  { // toon: the inverted hull's vertex\n"
+        << "    vec4 c = gl_Position;\n"
+        << "    vec3 dMC = vtkfxMCFromVC * vtkfxN; // the unit normal as a model displacement\n"
+        << "    vec4 e = MCDCMatrix * vec4(dMC, 0.0);\n"
+        << "    vec4 h = c;\n"
+        << "    if (" << p << "hullWorld != 0)\n"
+        << "      h = c + " << p << "hullWidth * e;\n"
+        << "    else\n    {\n"
+        << "      // the normal's direction on screen, in pixels\n"
+        << "      vec2 s = (e.xy * c.w - c.xy * e.w) * vtkfxViewport;\n"
+        << "      float l = length(s);\n"
+        << "      if (l > 0.0 && !isinf(l) && c.w > 0.0)\n"
+        << "        h.xy += s / l * (2.0 * " << p << "hullWidth / vtkfxViewport) * c.w;\n"
+        << "    }\n"
+        << "    bool finite = !any(isnan(h)) && !any(isinf(h));\n"
+        << "    " << p << "hullVSOutput = (vtkfxHasN && finite) ? h : c;\n"
+        << "  }\n";
+  code.VertexImpl += vimpl.str();
+  // Only the copies whose faces are back faces (by the mesh's winding) show:
+  // the others are not emitted at all, which spares their rasterisation.
+  code.GeometryDeclarations += "uniform float " + p + "hullWidth;\n";
+  code.GeometryCopyImpl += "      if (j == 3)\n      {\n"
+                           "        vec4 h0 = " +
+    p + "hullVSOutput[0], h1 = " + p + "hullVSOutput[1], h2 = " + p +
+    "hullVSOutput[2];\n"
+    "        bool ahead = h0.w > 0.0 && h1.w > 0.0 && h2.w > 0.0; // else: let GL clip it\n"
+    "        vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;\n"
+    "        bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;\n"
+    "        if (!(" +
+    p +
+    "hullWidth > 0.0) || (ahead && ccw != (vtkfxMirrored != 0)))\n"
+    "          break; // a front face of the hull: hidden, never drawn\n"
+    "      }\n"
+    "      gl_Position = " +
+    p + "hullVSOutput[i];\n";
+  code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
+  // only the hull's back faces, and none at width 0 (it would fight the mesh)
+  code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (vtkfxFront || !(" + p +
+    "hullWidth > 0.0))) discard; // toon: hull back faces only\n";
+}
+
+//------------------------------------------------------------------------------
 void vtkFXToonEffect::SetUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
 {
-  auto set3 = [&](const char* name, const double* c) {
-    const std::string uniform = prefix + name;
-    if (program->IsUniformUsed(uniform.c_str()))
-    {
-      const float v[3] = { static_cast<float>(c[0]), static_cast<float>(c[1]),
-        static_cast<float>(c[2]) };
-      program->SetUniform3f(uniform.c_str(), v);
-    }
-  };
-  auto set1 = [&](const char* name, double value) {
-    const std::string uniform = prefix + name;
-    if (program->IsUniformUsed(uniform.c_str()))
-    {
-      program->SetUniformf(uniform.c_str(), static_cast<float>(value));
-    }
-  };
-  auto seti = [&](const char* name, int value) {
-    const std::string uniform = prefix + name;
-    if (program->IsUniformUsed(uniform.c_str()))
-    {
-      program->SetUniformi(uniform.c_str(), value);
-    }
-  };
-  const bool mirrored = actor && actor->GetMatrix()->Determinant() < 0.0;
-  seti("mirrored", mirrored ? 1 : 0);
-  set3(
-    "lit", this->UseActorColor && actor ? actor->GetProperty()->GetDiffuseColor() : this->LitColor);
-  set3("unlit", this->UnlitColor);
-  set1("threshold", this->DiffuseThreshold);
-  seti("bands", this->NumberOfBands);
-  set3("outline", this->OutlineColor);
-  set1("litThickness", this->LitOutlineThickness);
-  set1("unlitThickness", this->UnlitOutlineThickness);
-  set1("shininess", this->Shininess);
-  set1("hullWidth", this->OutlineWidth);
-  seti("hullWorld", this->OutlineWidthInWorldUnits ? 1 : 0);
-  const std::string viewport = prefix + "viewport";
-  if (program->IsUniformUsed(viewport.c_str()))
+  vtkFXUniforms& u = this->Uniforms;
+  u.Bind(program, prefix);
+  u.Set3(LitUniform,
+    this->UseActorColor && actor ? actor->GetProperty()->GetDiffuseColor() : this->LitColor);
+  u.Set3(UnlitUniform, this->UnlitColor);
+  u.Set(ThresholdUniform, this->DiffuseThreshold);
+  u.Set(BandsUniform, this->NumberOfBands);
+  u.Set3(OutlineUniform, this->OutlineColor);
+  u.Set(LitThicknessUniform, this->LitOutlineThickness);
+  u.Set(UnlitThicknessUniform, this->UnlitOutlineThickness);
+  u.Set(ShininessUniform, this->Shininess);
+  u.Set(HullWidthUniform, this->OutlineWidth);
+  u.Set(HullWorldUniform, this->OutlineWidthInWorldUnits ? 1 : 0);
+  u.Set4(SpecularUniform, this->SpecularColor);
+  if (!this->Ramp.empty())
   {
-    GLint v[4] = { 0, 0, 1, 1 };
-    glGetIntegerv(GL_VIEWPORT, v); // the renderer's, set before its props draw
-    const float size[2] = { static_cast<float>(std::max(v[2], 1)),
-      static_cast<float>(std::max(v[3], 1)) };
-    program->SetUniform2f(viewport.c_str(), size);
-  }
-  const std::string specular = prefix + "specular";
-  if (program->IsUniformUsed(specular.c_str()))
-  {
-    const float s[4] = { static_cast<float>(this->SpecularColor[0]),
-      static_cast<float>(this->SpecularColor[1]), static_cast<float>(this->SpecularColor[2]),
-      static_cast<float>(this->SpecularColor[3]) };
-    program->SetUniform4f(specular.c_str(), s);
-  }
-  const std::string ramp = prefix + "ramp";
-  if (!this->Ramp.empty() && program->IsUniformUsed(ramp.c_str()))
-  {
-    std::vector<float> colors;
-    for (const auto& c : this->Ramp)
-    {
-      colors.insert(colors.end(),
-        { static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]) });
-    }
-    program->SetUniform3fv(ramp.c_str(), static_cast<int>(this->Ramp.size()),
-      reinterpret_cast<const float(*)[3]>(colors.data()));
+    u.Set3v(RampUniform, this->Ramp[0].data(), static_cast<int>(this->Ramp.size()));
   }
 }
 

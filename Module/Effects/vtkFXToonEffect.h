@@ -168,7 +168,7 @@ public:
 
   ///@{
   /** How the effect draws outlines. Default NormalOutline. Changing it rebuilds the shader once. */
-  virtual void SetOutlineMethod(int method);
+  vtkFXSetCodeClampMacro(OutlineMethod, int, NoOutline, HullOutline);
   vtkGetMacro(OutlineMethod, int);
   void SetOutlineMethodToNone() { this->SetOutlineMethod(NoOutline); }
   void SetOutlineMethodToNormal() { this->SetOutlineMethod(NormalOutline); }
@@ -194,6 +194,9 @@ public:
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
 
 protected:
+  /// The inverted hull's code (OutlineMethod Hull, the triangle copy present).
+  void AddHullCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code);
+
   vtkFXToonEffect();
   ~vtkFXToonEffect() override;
 

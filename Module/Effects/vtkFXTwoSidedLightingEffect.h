@@ -83,7 +83,7 @@ public:
    * Where the lighting is computed: Pixel (default) or Vertex. Changing it
    * rebuilds the shader once.
    */
-  virtual void SetMode(int mode);
+  vtkFXSetCodeClampMacro(Mode, int, Pixel, Vertex);
   vtkGetMacro(Mode, int);
   void SetModeToPixel() { this->SetMode(Pixel); }
   void SetModeToVertex() { this->SetMode(Vertex); }
@@ -114,7 +114,7 @@ public:
    * colouring the back always shows its material. Changing it rebuilds the
    * shader once.
    */
-  virtual void SetBackColoring(int coloring);
+  vtkFXSetCodeClampMacro(BackColoring, int, ScalarColors, ScalarsTimesMaterial);
   vtkGetMacro(BackColoring, int);
   static const char* GetBackColoringAsString(int coloring);
   ///@}

@@ -9,18 +9,22 @@ if(NOT rc EQUAL 0)
 endif()
 file(STRINGS "${OUT}/results.csv" rows)
 list(LENGTH rows n)
-if(NOT n EQUAL 9) # header, the three 10k baseline cases and the five 10k cutaway cases
-  message(FATAL_ERROR "results.csv has ${n} lines, expected 9:\n${rows}")
+if(NOT n EQUAL 10) # header, the three 10k baseline cases and the six 10k cutaway cases
+  message(FATAL_ERROR "results.csv has ${n} lines, expected 10:\n${rows}")
 endif()
-foreach(plot frame_time ratio speed_accuracy)
+# a chart per scene and measure
+foreach(plot opaque_ratio translucent_ratio translucent_speed_accuracy cutaway_sphere_ratio)
   file(SIZE "${OUT}/${plot}.png" size)
-  if(size LESS 5000) # an empty 800x500 PNG is a few hundred bytes
+  if(size LESS 5000) # an empty 960x480 PNG is a few hundred bytes
     message(FATAL_ERROR "${plot}.png is missing or empty (${size} bytes)")
   endif()
 endforeach()
 file(READ "${OUT}/results.md" table)
 if(NOT table MATCHES "\\| translucent \\| plain VTK \\(default OIT, w=1\\) \\| [0-9]+ \\| [0-9.]+ \\| 1.00 \\|")
   message(FATAL_ERROR "results.md lacks the translucent baseline row:\n${table}")
+endif()
+if(NOT table MATCHES "\\| cutaway sphere \\| cutaway cutting nothing \\(idle\\) \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| plain VTK \\(uncut\\) \\|")
+  message(FATAL_ERROR "results.md lacks the idle cutaway row with its interleaved ratio:\n${table}")
 endif()
 if(NOT table MATCHES "\\| cutaway sphere \\| vtkClipClosedSurface \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| plain VTK \\(uncut\\) \\|[^\n]*\\| [0-9.]+ \\| [0-9.]+ \\|\n")
   message(FATAL_ERROR "results.md lacks the geometric cutaway row with its update time and edge offset:\n${table}")

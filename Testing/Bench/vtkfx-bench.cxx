@@ -4,9 +4,11 @@
 //
 //   vtkfx-bench --output-dir DIR [Google Benchmark flags]
 //
-// Writes DIR/results.csv, DIR/results.md and the plots DIR/frame_time.png and
-// DIR/ratio.png. llvmpipe renders on the CPU, so absolute times say little
-// from one machine to the next; the ratios are what to compare.
+// Writes DIR/results.csv, DIR/results.md and a chart per scene and measure
+// (DIR/<scene>_ratio.png, <scene>_speed_accuracy.png, <scene>_outline_quality.png).
+// llvmpipe renders on the CPU, so absolute times say little from one machine
+// to the next; the ratios are what to compare: each row's frames are drawn
+// interleaved with its baseline's, in one benchmark.
 #include "vtkfxBenchReport.h"
 #include "vtkfxBenchScenes.h"
 
@@ -32,11 +34,17 @@ public:
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       if ((median || run.run_type == Run::RT_Iteration) && !run.error_occurred)
       {
-        this->Times[run.run_name.function_name] = run.GetAdjustedRealTime(); // without /real_time
+        this->Times[run.run_name.function_name] = run.GetAdjustedRealTime(); // without /manual_time
+        auto base = run.counters.find("baseline_ms");
+        if (base != run.counters.end())
+        {
+          this->Baselines[run.run_name.function_name] = base->second.value;
+        }
       }
     }
   }
-  std::map<std::string, double> Times; // ms per frame, by benchmark name
+  std::map<std::string, double> Times;     // ms per frame, by benchmark name
+  std::map<std::string, double> Baselines; // the baseline's, interleaved with it
 };
 }
 
@@ -97,10 +105,20 @@ int main(int argc, char* argv[])
   }
   for (vtkfx::bench::Case& c : cases)
   {
+    for (const vtkfx::bench::Case& other : cases)
+    {
+      if (other.Scene == c.Scene && other.Method == c.Baseline && other.Triangles == c.Triangles)
+      {
+        c.BaselineCase = &other;
+      }
+    }
+  }
+  for (vtkfx::bench::Case& c : cases)
+  {
     benchmark::RegisterBenchmark(
       c.Name().c_str(), [&bench, &c](benchmark::State& state) { bench.Run(c, state); })
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime(); // llvmpipe's threads do the work: wall time, not CPU time
+      ->UseManualTime(); // wall time of the case's own frames (llvmpipe's threads do the work)
   }
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -112,6 +130,8 @@ int main(int argc, char* argv[])
     if (it != reporter.Times.end())
     {
       c.MillisecondsPerFrame = it->second;
+      auto base = reporter.Baselines.find(c.Name());
+      c.BaselineMilliseconds = base != reporter.Baselines.end() ? base->second : -1.0;
       measured.push_back(c);
     }
   }

@@ -65,6 +65,10 @@ std::vector<Case> CutawayCases()
       c.Approximate = true; // the cut edge's offset
       cases.push_back(c);
     }
+    Case idle = plain;
+    idle.Cut = "idle";
+    idle.Method = "cutaway cutting nothing (idle)";
+    cases.push_back(idle);
   }
   return cases;
 }
@@ -115,6 +119,12 @@ void Bench::AddCutawayScene(const Case& c, vtkRenderer* renderer)
   if (c.Cut == "vtk-plane")
   {
     mapper->AddClippingPlane(plane);
+  }
+  else if (c.Cut == "idle")
+  {
+    vtkNew<vtkFXCutawayEffect> cutaway;
+    cutaway->AddPlane(0, 1, 0, 10 * SphereRadius); // y > 5: misses the sphere
+    vtkFXEffectStack::For(actor)->AddEffect(cutaway);
   }
   else if (c.Cut == "discard" || c.Cut == "discard-caps")
   {

@@ -13,14 +13,17 @@
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
+#include <vtkVector.h>
 #include <vtkWindowToImageFilter.h>
 #include <vtksys/SystemTools.hxx> // the output directory
 
 #include <algorithm>
+#include <cctype> // scene names as file names
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -47,6 +50,10 @@ const Case* BaselineOf(const Case& c, const std::vector<Case>& cases)
 
 double Ratio(const Case& c, const std::vector<Case>& cases)
 {
+  if (c.BaselineMilliseconds > 0 && c.MillisecondsPerFrame > 0)
+  {
+    return c.MillisecondsPerFrame / c.BaselineMilliseconds; // interleaved in one benchmark
+  }
   const Case* base = BaselineOf(c, cases);
   return base && base->MillisecondsPerFrame > 0 && c.MillisecondsPerFrame > 0
     ? c.MillisecondsPerFrame / base->MillisecondsPerFrame
@@ -62,6 +69,32 @@ std::string Fixed(double value, int digits)
   std::ostringstream out;
   out << std::fixed << std::setprecision(digits) << value;
   return out.str();
+}
+
+// A chart: the plot, and the legend in a column to its right.
+const int PlotWidth = 620, ChartWidth = 960, ChartHeight = 480;
+
+// A scene's name as a file name: "silhouette sphere, lit" -> "silhouette_sphere_lit".
+std::string Slug(const std::string& scene)
+{
+  std::string slug;
+  for (char ch : scene)
+  {
+    const bool word = std::isalnum(static_cast<unsigned char>(ch)) != 0;
+    if (word)
+    {
+      slug += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    else if (!slug.empty() && slug.back() != '_')
+    {
+      slug += '_';
+    }
+  }
+  while (!slug.empty() && slug.back() == '_')
+  {
+    slug.pop_back();
+  }
+  return slug;
 }
 
 enum class Measure
@@ -84,7 +117,7 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   std::vector<std::string> order;
   for (const Case& c : cases)
   {
-    const std::string name = c.Scene + ": " + c.Method;
+    const std::string name = c.Method; // one chart per scene: a series per method
     if (!series.count(name))
     {
       order.push_back(name);
@@ -95,16 +128,24 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(16);
   chart->SetShowLegend(true);
-  // the outline plot's points lie low and left: its legend goes right
-  chart->GetLegend()->SetHorizontalAlignment(missed ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(error ? "ms per frame" : "triangles");
+  // the plot on the left, its legend beside it on the right, over nothing
+  chart->SetAutoSize(false);
+  chart->SetSize(vtkRectf(0, 0, PlotWidth, ChartHeight));
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CUSTOM);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CUSTOM);
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
+  chart->GetAxis(vtkAxis::BOTTOM)
+    ->SetTitle(error ? "frame time (ms per frame, 512x512)" : "mesh size (triangles)");
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
   // times span decades; so do errors (0 is drawn at the 0.001 floor)
   chart->GetAxis(vtkAxis::LEFT)->SetLogScale(measure == Measure::Time || measure == Measure::Error);
+  // ten distinct colours, and five markers so that no two series share both
   const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
-    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 } };
+    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 },
+    { 188, 189, 34 }, { 23, 190, 207 } };
+  const int markers[] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::SQUARE, vtkPlotPoints::DIAMOND,
+    vtkPlotPoints::CROSS, vtkPlotPoints::PLUS };
   std::vector<vtkSmartPointer<vtkTable>> tables;
   int colour = 0;
   for (const std::string& name : order)
@@ -140,15 +181,19 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
     // a series of one point is drawn as a point (a line needs two)
     vtkPlot* line = chart->AddPlot(x->GetNumberOfTuples() < 2 ? vtkChart::POINTS : vtkChart::LINE);
     line->SetInputData(table, 0, 1);
-    const unsigned char* rgb = palette[colour++ % 6];
+    const unsigned char* rgb = palette[colour % 10];
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
     line->SetWidth(2.0);
-    if (auto* points = vtkPlotPoints::SafeDownCast(line))
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) // vtkPlotLine is one too
     {
-      points->SetMarkerStyle(vtkPlotPoints::CIRCLE); // a lone point is visible too
-      points->SetMarkerSize(8);
+      points->SetMarkerStyle(markers[colour % 5]);
+      points->SetMarkerSize(9);
     }
+    ++colour;
   }
+  // the legend's point is its lower left corner: its top level with the plot's
+  const float legendHeight = 22.0f * static_cast<float>(tables.size()) + 10.0f;
+  chart->GetLegend()->SetPoint(vtkVector2f(PlotWidth + 10, ChartHeight - 40 - legendHeight));
   if (measure == Measure::Ratio || missed)
   {
     // from 0, so that the baseline rows (ratio 1, error 0) show
@@ -162,7 +207,7 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   renderer->AddActor(actor);
   auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
   window->AddRenderer(renderer);
-  window->SetSize(800, 500);
+  window->SetSize(ChartWidth, ChartHeight);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
@@ -219,20 +264,58 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
        << Fixed(c.EdgeSpurious, 1) << " | " << Fixed(c.UpdateMilliseconds, 1) << " | "
        << Fixed(c.EdgeOffset, 2) << " |\n";
   }
-  md << "\n![frame time](frame_time.png)\n\n![ratio](ratio.png)\n\n"
-     << "![speed against accuracy](speed_accuracy.png)\n\n"
-     << "![outline quality](outline_quality.png)\n";
+  // one chart per scene and measure: the ratio to plain VTK against mesh size,
+  // the error against frame time, outline quality against frame time
+  std::vector<std::string> scenes;
+  for (const Case& c : cases)
+  {
+    if (std::find(scenes.begin(), scenes.end(), c.Scene) == scenes.end())
+    {
+      scenes.push_back(c.Scene);
+    }
+  }
+  bool ok = true;
+  std::ostringstream charts;
+  for (const std::string& scene : scenes)
+  {
+    std::vector<Case> rows;
+    bool errors = false, outlines = false;
+    for (const Case& c : cases)
+    {
+      if (c.Scene == scene)
+      {
+        rows.push_back(c);
+        errors = errors || c.ErrorRms >= 0;
+        outlines = outlines || c.EdgeCoverage >= 0;
+      }
+    }
+    const std::string slug = Slug(scene);
+    charts << "## " << scene << "\n\n![" << scene << ": ratio](" << slug << "_ratio.png)\n\n";
+    ok = Plot(rows, dir + "/" + slug + "_ratio.png",
+           scene + ": frame time as a ratio to plain VTK's, frames interleaved",
+           "ratio to plain VTK (frame time / plain frame time)", Measure::Ratio) &&
+      ok;
+    if (errors)
+    {
+      charts << "![" << scene << ": error](" << slug << "_speed_accuracy.png)\n\n";
+      ok = Plot(rows, dir + "/" + slug + "_speed_accuracy.png",
+             scene + ": error against the exact reference vs frame time",
+             "error RMS (8-bit levels; 0 drawn at 0.001)", Measure::Error) &&
+        ok;
+    }
+    if (outlines)
+    {
+      charts << "![" << scene << ": outlines](" << slug << "_outline_quality.png)\n\n";
+      ok = Plot(rows, dir + "/" + slug + "_outline_quality.png",
+             scene + ": true edge pixels missed vs frame time", "true edge pixels missed (%)",
+             Measure::Missed) &&
+        ok;
+    }
+  }
+  md << "\n" << charts.str();
   std::ofstream(dir + "/results.md") << md.str();
   std::cout << "\n" << md.str();
-
-  return Plot(cases, dir + "/frame_time.png", "Frame time at 512x512 (llvmpipe)", "ms per frame",
-           Measure::Time) &&
-    Plot(cases, dir + "/ratio.png", "Frame time as a ratio to plain VTK, same scene", "ratio",
-      Measure::Ratio) &&
-    Plot(cases, dir + "/speed_accuracy.png", "Error against the exact reference vs frame time",
-      "error RMS (8-bit levels, 0 drawn at 0.001)", Measure::Error) &&
-    Plot(cases, dir + "/outline_quality.png", "Outlines: true edge pixels missed vs frame time",
-      "% of true edge pixels missed", Measure::Missed);
+  return ok;
 }
 }
 }

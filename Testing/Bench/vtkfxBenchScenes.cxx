@@ -29,6 +29,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 
 namespace vtkfx
@@ -109,6 +110,11 @@ std::vector<Case> SilhouetteCases()
       vertex.Method = "silhouette vertex";
       vertex.Effect = "silhouette-vertex";
       cases.push_back(vertex);
+      Case idle = plain;
+      idle.Method = "silhouette exponent 0 (idle)";
+      idle.Effect = "silhouette-idle";
+      idle.Approximate = false; // alpha' = alpha: plain VTK's error
+      cases.push_back(idle);
     }
   }
   return cases;
@@ -415,6 +421,7 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
     vtkNew<vtkFXSilhouetteEffect> silhouette;
     silhouette->SetMode(c.Effect == "silhouette-vertex" ? vtkFXSilhouetteEffect::Vertex
                                                         : vtkFXSilhouetteEffect::Fragment);
+    silhouette->SetExponent(c.Effect == "silhouette-idle" ? 0.0 : 1.0);
     vtkFXEffectStack::For(actor)->AddEffect(silhouette);
   }
   renderer->AddActor(actor);
@@ -609,20 +616,57 @@ void Bench::MeasureSilhouetteError(Case& c)
 void Bench::Run(Case& c, benchmark::State& state)
 {
   vtkRenderer* renderer = this->RendererFor(c);
+  // the baseline's frames interleaved with this row's, in one window: both
+  // ratios' terms come from the same seconds of a shared machine
+  const Case* base = c.BaselineCase && c.BaselineCase != &c && c.BaselineCase->Size == c.Size
+    ? c.BaselineCase
+    : nullptr;
+  vtkRenderer* baseRenderer = base ? this->RendererFor(*base) : nullptr;
   this->Window->GetRenderers()->RemoveAllItems();
   this->Window->AddRenderer(renderer);
+  if (baseRenderer)
+  {
+    this->Window->AddRenderer(baseRenderer);
+  }
   this->Window->SetSize(c.Size, c.Size);
+  auto frame = [&](vtkRenderer* drawn) {
+    renderer->SetDraw(drawn == renderer);
+    if (baseRenderer)
+    {
+      baseRenderer->SetDraw(drawn == baseRenderer);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    this->Window->Render();
+    glFinish(); // llvmpipe queues the work: wait for the frame
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   // Outside the timing: build the shaders and buffers, and let llvmpipe touch
   // every page of them (the first frames of a large mesh are slower).
   for (int warmup = 0; warmup < 3; ++warmup)
   {
-    this->Window->Render();
-    glFinish();
+    frame(renderer);
+    if (baseRenderer)
+    {
+      frame(baseRenderer);
+    }
   }
+  double baseSeconds = 0;
+  int baseFrames = 0;
   for (auto _ : state)
   {
-    this->Window->Render();
-    glFinish(); // llvmpipe queues the work: wait for the frame
+    if (baseRenderer)
+    {
+      baseSeconds += frame(baseRenderer);
+      ++baseFrames;
+    }
+    state.SetIterationTime(frame(renderer));
+  }
+  renderer->SetDraw(true);
+  if (baseRenderer)
+  {
+    baseRenderer->SetDraw(true);
+    state.counters["baseline_ms"] = 1000.0 * baseSeconds / std::max(baseFrames, 1);
+    baseRenderer->ReleaseGraphicsResources(this->Window);
   }
   c.ActualTriangles = c.Layers > 0 ? c.Triangles : 0;
   const int meshKey = c.TwoSided ? -c.Resolution - 1000000

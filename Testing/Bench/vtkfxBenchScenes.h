@@ -47,6 +47,12 @@ struct Case
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
 
+  /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
+  /// another row of the same size, its frames are drawn interleaved with this
+  /// row's, one each in turn, and BaselineMilliseconds is their time.
+  const Case* BaselineCase = nullptr;
+  double BaselineMilliseconds = -1;
+
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
   double ErrorRms = -1, ErrorMax = -1; ///< levels (0..255) against the reference

@@ -2,21 +2,25 @@
 // in order, rebuilds only when code changes, compile failures reported with
 // the actor drawn without its effects, the vtkfx mapper, edges (geometry
 // shader), lighting, and VTK's translucent passes.
+#include "vtkFXCutawayEffect.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXToonEffect.h"
+#include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkDualDepthPeelingPass.h>
+#include <vtkLight.h>
 #include <vtkOrderIndependentTranslucentPass.h>
 #include <vtkPlaneSource.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
@@ -184,6 +188,172 @@ TEST(EffectFramework, ShadersCarryOnlyTheModeInUse)
   window->Render();
   EXPECT_NE(shaders.VS.find("vtkfx0_alphaVSOutput = vtkfxSilhouetteOpacity"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxSilhouetteOpacity(opacity"), std::string::npos);
+}
+
+TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
+{
+  // Names only one effect, the light model or one shared value brings in.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> owners = {
+    { "silhouette", { "vtkfxSilhouetteOpacity", "silhouette" } },
+    { "toon", { "vtkfxToonBand", "vtkfxToonHighlight", "toon" } },
+    { "two-sided", { "two-sided", "frontAmbient", "backDiffuse" } },
+    { "cutaway", { "vtkfxCut", "vtkfxPlaneInterval", "cutaway" } },
+    { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
+    { "side", { "vtkfxFront", "vtkfxMirrored" } },
+    { "seen normal", { "vtkfxNSeen" } },
+    { "viewport", { "vtkfxViewport" } },
+    { "model from view", { "vtkfxMCFromVC" } },
+  };
+  struct Case
+  {
+    std::string Name;
+    vtkSmartPointer<vtkFXEffect> Effect;
+    std::set<std::string> Uses; // the owners whose names must be there; the others must not
+  };
+  auto toon = [](int outline) {
+    auto effect = vtkSmartPointer<vtkFXToonEffect>::New();
+    effect->SetOutlineMethod(outline);
+    return effect;
+  };
+  auto cutaway = [](bool caps) {
+    auto effect = vtkSmartPointer<vtkFXCutawayEffect>::New();
+    effect->AddPlane(1, 0, 0, 0);
+    effect->SetCapping(caps);
+    return effect;
+  };
+  const std::vector<Case> cases = {
+    { "silhouette", vtkSmartPointer<vtkFXSilhouetteEffect>::New(), { "silhouette" } },
+    { "toon, normal outline", toon(vtkFXToonEffect::NormalOutline),
+      { "toon", "light model", "side", "seen normal" } },
+    { "toon, hull", toon(vtkFXToonEffect::HullOutline),
+      { "toon", "light model", "side", "seen normal", "viewport", "model from view" } },
+    { "two-sided", vtkSmartPointer<vtkFXTwoSidedLightingEffect>::New(),
+      { "two-sided", "light model", "side", "seen normal" } },
+    { "cutaway", cutaway(false), { "cutaway", "side" } },
+    { "cutaway with caps", cutaway(true), { "cutaway", "side", "light model" } },
+  };
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkLight> spot; // a positional light: VTK's most complete light model
+    spot->SetLightTypeToSceneLight();
+    spot->SetPositional(true);
+    spot->SetPosition(0, 0, 3);
+    spot->SetConeAngle(30);
+    renderer->AddLight(spot);
+    auto actor = NewSphereActor(16, 1, 1, 1);
+    renderer->AddActor(actor);
+    auto window = NewWindow(renderer, 32, 32);
+    ShaderRecorder shaders(actor->GetMapper());
+    vtkFXEffectStack::For(actor)->AddEffect(c.Effect);
+    window->Render();
+    const std::string all = shaders.VS + shaders.GS + shaders.FS;
+    ASSERT_NE(all.find("vtkfx: " + std::string(c.Effect->GetEffectName())), std::string::npos)
+      << c.Name;
+    for (const auto& [owner, names] : owners)
+    {
+      for (const std::string& name : names)
+      {
+        EXPECT_EQ(all.find(name) != std::string::npos, c.Uses.count(owner) > 0)
+          << c.Name << ": " << name << " (" << owner << ")";
+      }
+    }
+    window->Finalize();
+  }
+}
+
+TEST(EffectFramework, IdleEffectsAddNoCodeAndAFullyCutActorIsNotDrawn)
+{
+  vtkNew<vtkRenderer> renderer;
+  auto actor = NewSphereActor(16, 1, 0.5, 0.2); // radius 0.5 at the origin, opaque
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 1);
+  auto window = NewWindow(renderer, 48, 48);
+  ShaderRecorder shaders(actor->GetMapper());
+  CapturedMessages messages;
+  auto image = [&]() {
+    window->Render();
+    vtkNew<vtkUnsignedCharArray> rgba;
+    window->GetRGBACharPixelData(0, 0, 47, 47, 0, rgba);
+    return std::vector<unsigned char>(rgba->GetPointer(0), rgba->GetPointer(0) + 48 * 48 * 4);
+  };
+  const std::vector<unsigned char> plain = image();
+  const std::string vs = shaders.VS, fs = shaders.FS;
+  auto background = [](const std::vector<unsigned char>& rgba) {
+    for (size_t i = 0; i < rgba.size(); i += 4)
+    {
+      if (rgba[i] != 0 || rgba[i + 1] != 0 || rgba[i + 2] != 255)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  vtkNew<vtkFXCutawayEffect> cutaway;
+  cutaway->AddPlane(1, 0, 0, 10); // cuts x > 10: nothing of the sphere
+  vtkFXEffectStack::For(actor)->AddEffect(cutaway);
+  EXPECT_EQ(image(), plain);
+  EXPECT_EQ(shaders.VS, vs) << "an idle cutaway adds no code";
+  EXPECT_EQ(shaders.FS, fs);
+
+  const double cuts[4] = { 1, 0, 0, 0.1 };
+  cutaway->SetCutterParameters(0, cuts);
+  EXPECT_NE(image(), plain);
+  EXPECT_NE(shaders.FS.find("cutaway"), std::string::npos);
+
+  const double all[4] = { 1, 0, 0, -10 }; // x > -10: all of it
+  cutaway->SetCutterParameters(0, all);
+  EXPECT_TRUE(background(image())) << "cut away entirely: nothing drawn";
+  EXPECT_NE(shaders.VS.find("removes all of the actor"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("cutaway (book"), std::string::npos);
+
+  cutaway->InvertOn(); // keeps x > -10: all of it
+  EXPECT_EQ(image(), plain);
+  EXPECT_EQ(shaders.FS, fs);
+  cutaway->InvertOff();
+
+  // object space follows the actor, world space does not
+  actor->SetPosition(20, 0, 0);
+  renderer->ResetCamera();
+  const std::vector<unsigned char> moved = (cutaway->SetEnabled(false), image());
+  cutaway->SetEnabled(true);
+  const double misses[4] = { 1, 0, 0, 10 }; // object space: x > 10 of the mesh, nothing
+  cutaway->SetCutterParameters(0, misses);
+  EXPECT_EQ(image(), moved);
+  EXPECT_EQ(shaders.FS, fs);
+  cutaway->RemoveAllCutters();
+  cutaway->AddPlane(1, 0, 0, 10, vtkFXCutawayEffect::WorldSpace); // the actor is at x = 20
+  EXPECT_TRUE(background(image()));
+  // a sphere cutter beside the mesh, a box holding it
+  cutaway->RemoveAllCutters();
+  cutaway->AddSphere(0, 3, 0, 1);
+  EXPECT_EQ(image(), moved);
+  EXPECT_EQ(shaders.FS, fs);
+  cutaway->AddBox(-1, 1, -1, 1, -1, 1);
+  EXPECT_TRUE(background(image()));
+  // culling changes pixels whatever the cutters do: never idle
+  cutaway->RemoveAllCutters();
+  cutaway->AddSphere(0, 3, 0, 1);
+  cutaway->SetCulling(vtkFXCutawayEffect::BackCulling);
+  image();
+  EXPECT_NE(shaders.FS.find("cutaway"), std::string::npos);
+  EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+
+  // silhouette enhancement with exponent 0 leaves alpha as it is
+  vtkFXEffectStack::Detach(actor);
+  actor->GetProperty()->SetOpacity(0.5);
+  const std::vector<unsigned char> translucent = image();
+  const std::string translucentFS = shaders.FS;
+  vtkNew<vtkFXSilhouetteEffect> silhouette;
+  silhouette->SetExponent(0);
+  vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+  EXPECT_EQ(image(), translucent);
+  EXPECT_EQ(shaders.FS, translucentFS);
+  silhouette->SetExponent(1);
+  EXPECT_NE(image(), translucent);
+  EXPECT_NE(shaders.FS.find("vtkfxSilhouetteOpacity(opacity"), std::string::npos);
+  window->Finalize();
 }
 
 TEST(EffectFramework, UniformChangesDoNotRecompileModeChangesRecompileOnce)

@@ -433,7 +433,7 @@ TEST(ToonEffect, GeneratesOnlyWhatTheSceneNeeds)
   Scene scene(Sphere(16));
   const std::string headlight = FragmentShader(scene);
   EXPECT_NE(headlight.find("toon shading"), std::string::npos);
-  EXPECT_EQ(headlight.find("vtkfxToonLight("), headlight.rfind("vtkfxToonLight("))
+  EXPECT_EQ(headlight.find("vtkfxLightVector("), headlight.rfind("vtkfxLightVector("))
     << "declared, never called";
   EXPECT_EQ(headlight.find("ramp"), std::string::npos);
   EXPECT_EQ(headlight.find("vtkfxCopy"), std::string::npos) << "no hull";

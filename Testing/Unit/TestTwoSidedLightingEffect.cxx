@@ -237,17 +237,17 @@ TEST(TwoSidedLightingEffect, GeneratesCodeForTheLightsPresentOnly)
   ShaderRecorder shaders(scene.Mapper);
   auto count = [&](const std::string& call) { return shaders.CountInFS(call); };
   scene.Render();
-  EXPECT_EQ(count("vtkfxAddHeadlight(N"), 1);
-  EXPECT_EQ(count("vtkfxAddSceneLight(N"), 0);
+  EXPECT_EQ(count("vtkfxAddHeadlight(vtkfxNSeen"), 1);
+  EXPECT_EQ(count("vtkfxAddLight(vtkfxNSeen"), 0);
   AddSpotAndDirectional(scene.Renderer);
   vtkNew<vtkLight> third;
   third->SetLightTypeToSceneLight();
   scene.Renderer->AddLight(third);
   scene.Render();
-  EXPECT_EQ(count("vtkfxAddHeadlight(N"), 0);
+  EXPECT_EQ(count("vtkfxAddHeadlight(vtkfxNSeen"), 0);
   // the headlight VTK made for the first render stays, so four lights
   EXPECT_EQ(scene.Renderer->GetLights()->GetNumberOfItems(), 4);
-  EXPECT_EQ(count("vtkfxAddSceneLight(N"), 4);
+  EXPECT_EQ(count("vtkfxAddLight(vtkfxNSeen"), 4);
 }
 
 TEST(TwoSidedLightingEffect, SameMaterialOnBothSidesIsVTKsOwnLighting)

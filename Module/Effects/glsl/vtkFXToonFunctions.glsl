@@ -1,37 +1,7 @@
 // vtkfx toon shading (GLSL Programming/Unity, chapter 36): the book's
-// stylized diffuse, outline and highlight tests with VTK's lights, written so
-// that every input gives a finite value. Uses vtkfxSpecularFactor
-// (vtkFXCommonFunctions.glsl).
-
-// The unit direction L from the surface to one of VTK's lights and the
-// light's attenuation at the surface (returned). `direction` is the way the
-// light travels (view coordinates, unit), P the fragment's position, N its
-// unit normal. Directional lights are not attenuated; positional ones by
-// 1 / (a0 + a1 d + a2 d^2) and, with a cone angle below 90 degrees, limited to
-// the cone with the spot exponent (VTK's model; the book's 1/d is a0 = 0,
-// a1 = 1, a2 = 0).
-float vtkfxToonLight(vec3 N, vec3 P, vec3 direction, vec3 position, vec3 attenuation,
-  float coneAngle, float spotExponent, bool positional, out vec3 L)
-{
-  L = -direction;
-  if (!positional)
-  {
-    return 1.0;
-  }
-  vec3 fromLight = P - position;
-  float d = length(fromLight);
-  // a fragment at the light itself is lit head-on
-  vec3 toFragment = (d > 0.0 && !isinf(d)) ? fromLight / d : -N;
-  L = -toFragment;
-  float q = attenuation.x + attenuation.y * d + attenuation.z * d * d;
-  float a = (q > 0.0 && !isinf(q)) ? 1.0 / q : ((q > 0.0) ? 0.0 : 1.0);
-  if (coneAngle < 90.0)
-  {
-    float c = dot(toFragment, direction);
-    a = (c >= cos(radians(coneAngle))) ? a * vtkfxSpecularFactor(c, spotExponent) : 0.0;
-  }
-  return a;
-}
+// stylized diffuse, outline and highlight tests, written so that every input
+// gives a finite value; the lights come from vtkFXLightFunctions.glsl. Uses
+// vtkfxSpecularFactor (vtkFXCommonFunctions.glsl).
 
 // The band of the diffuse term d = attenuation * max(0, N.L) among `bands`
 // bands: band 0 below the threshold (the unlit colour), bands 1 ... bands-1

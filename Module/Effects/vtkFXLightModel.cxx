@@ -1,0 +1,92 @@
+#include "vtkFXLightModel.h"
+
+#include "vtkFXLightFunctions.h" // GLSL: vtkfxLightVector, vtkfxAddHeadlight, vtkfxAddLight
+
+#include <sstream> // generated code
+
+namespace
+{
+void AddFunctions(vtkFXShaderCode& code)
+{
+  code.AddFunction("vtkfxLight", vtkFXLightFunctions);
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXLightModel::IsLit(const vtkFXShaderCode::Context& context)
+{
+  return context.LightComplexity > 0 && context.NumberOfLights > 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXLightModel::LightVector(const vtkFXShaderCode::Context& context,
+  vtkFXShaderCode& code, int i, const std::string& normal, const std::string& position,
+  const std::string& L, const std::string& a)
+{
+  const std::string n = std::to_string(i);
+  std::ostringstream out;
+  if (context.LightComplexity == 1)
+  {
+    // VTK's headlight shines along the view axis
+    out << "    vec3 " << L << " = vec3(0.0, 0.0, 1.0);\n    float " << a << " = 1.0;\n";
+  }
+  else if (context.LightComplexity == 2)
+  {
+    out << "    vec3 " << L << " = -lightDirectionVC" << n << ";\n    float " << a << " = 1.0;\n";
+  }
+  else
+  {
+    AddFunctions(code);
+    out << "    vec3 " << L << ";\n    float " << a << " = vtkfxLightVector(" << normal << ", "
+        << position << ", lightDirectionVC" << n << ", lightPositionVC" << n << ", lightAttenuation"
+        << n << ", lightConeAngle" << n << ", lightExponent" << n << ", lightPositional" << n
+        << " != 0, " << L << ");\n";
+  }
+  return out.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& context,
+  vtkFXShaderCode& code, const std::string& N, const std::string& V, const std::string& P,
+  const std::string& shininess, const std::string& diffuse, const std::string& specular)
+{
+  AddFunctions(code);
+  std::ostringstream out;
+  for (int i = 0; i < context.NumberOfLights; ++i)
+  {
+    const std::string n = std::to_string(i);
+    if (context.LightComplexity == 1)
+    {
+      out << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
+          << diffuse << ", " << specular << ");\n";
+      continue;
+    }
+    out << "    {\n"
+        << LightVector(context, code, i, N, P, "L", "a") << "    vtkfxAddLight(" << N << ", " << V
+        << ", L, a, lightColor" << n << ", " << shininess << ", " << diffuse << ", " << specular
+        << ");\n    }\n";
+  }
+  return out.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXLightModel::VertexUniforms(const vtkFXShaderCode::Context& context)
+{
+  std::ostringstream out;
+  for (int i = 0; i < context.NumberOfLights; ++i)
+  {
+    const std::string n = std::to_string(i);
+    out << "uniform vec3 lightColor" << n << ";\n";
+    if (context.LightComplexity >= 2)
+    {
+      out << "uniform vec3 lightDirectionVC" << n << ";\n";
+    }
+    if (context.LightComplexity >= 3)
+    {
+      out << "uniform vec3 lightPositionVC" << n << ";\nuniform vec3 lightAttenuation" << n
+          << ";\nuniform float lightConeAngle" << n << ";\nuniform float lightExponent" << n
+          << ";\nuniform int lightPositional" << n << ";\n";
+    }
+  }
+  return out.str();
+}

@@ -1,0 +1,68 @@
+/**
+ * @class   vtkFXLightModel
+ * @brief   Emits the GLSL that lights a surface point with VTK's lights, for
+ *          every vtkfx effect that lights anything.
+ *
+ * VTK 9.1's fragment shader holds one of three light models (the context's
+ * LightComplexity: 1 the headlight only, 2 directional lights, 3 positional
+ * and spot lights too) for Context::NumberOfLights lights, with uniforms
+ * lightColor<i>, lightDirectionVC<i>, lightPositionVC<i>, lightAttenuation<i>,
+ * lightConeAngle<i>, lightExponent<i> and lightPositional<i>, which VTK sets on
+ * every draw. This class writes the code that reads them, so that every
+ * effect uses the same model and the same names: the light's direction and
+ * attenuation at a point (LightVector), Phong's diffuse and specular terms
+ * summed over all lights (AddLightTerms), and the uniform declarations a
+ * vertex shader needs to do the same per vertex (VertexUniforms). The GLSL
+ * functions are in glsl/vtkFXLightFunctions.glsl; each call adds them to the
+ * code it is for.
+ *
+ * Not a vtkObject: static helpers used while an effect fills its
+ * vtkFXShaderCode.
+ *
+ * @sa vtkFXShaderCode vtkFXToonEffect vtkFXTwoSidedLightingEffect vtkFXCutawayEffect
+ */
+#ifndef vtkFXLightModel_h
+#define vtkFXLightModel_h
+
+#include "vtkFXShaderCode.h"    // the code and its context
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <string> // generated code
+
+class VTKFXEFFECTS_EXPORT vtkFXLightModel
+{
+public:
+  /// Whether VTK lights this draw at all (a light model and at least one light).
+  static bool IsLit(const vtkFXShaderCode::Context& context);
+
+  /**
+   * GLSL statements declaring `vec3 <L>` (the unit direction from the surface
+   * point to light i) and `float <a>` (the light's attenuation there) for the
+   * point of view-space position `position` and unit normal `normal` (GLSL
+   * expressions): the headlight along the view axis, directional lights, or
+   * positional lights with VTK's attenuation and spot cone.
+   */
+  static std::string LightVector(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code,
+    int i, const std::string& normal, const std::string& position, const std::string& L,
+    const std::string& a);
+
+  /**
+   * GLSL statements adding every light's diffuse and specular factors (its
+   * colour times Phong's terms, VTK's model) at a point of unit normal `N`,
+   * unit direction to the viewer `V` and view-space position `P` to the vec3
+   * variables `diffuse` and `specular`, with the exponent `shininess` (GLSL
+   * expressions and names).
+   */
+  static std::string AddLightTerms(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code,
+    const std::string& N, const std::string& V, const std::string& P, const std::string& shininess,
+    const std::string& diffuse, const std::string& specular);
+
+  /**
+   * The declarations of VTK's light uniforms that the fragment shader has,
+   * for a vertex shader that lights vertices (VTK declares them in the
+   * fragment shader only).
+   */
+  static std::string VertexUniforms(const vtkFXShaderCode::Context& context);
+};
+
+#endif
