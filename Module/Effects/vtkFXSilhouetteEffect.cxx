@@ -22,6 +22,25 @@ vtkFXSilhouetteEffect::vtkFXSilhouetteEffect()
 vtkFXSilhouetteEffect::~vtkFXSilhouetteEffect() = default;
 
 //------------------------------------------------------------------------------
+void vtkFXSilhouetteEffect::SetExponent(double p)
+{
+  p = p < 0.0 ? 0.0 : (p > 10000.0 ? 10000.0 : p);
+  if (p != this->Exponent)
+  {
+    const bool linear = this->Exponent == 1.0;
+    this->Exponent = p;
+    if (linear != (p == 1.0) && this->Mode == Fragment)
+    {
+      this->CodeModified(); // p = 1 has its own code (no pow)
+    }
+    else
+    {
+      this->Modified();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 const char* vtkFXSilhouetteEffect::GetModeAsString(int mode)
 {
   return mode == Vertex ? "vertex" : "fragment";
@@ -50,9 +69,12 @@ void vtkFXSilhouetteEffect::GetShaderCode(
     return;
   }
   // Per fragment only the angle matters: one inverse square root for both vectors.
+  // p = 1 (the default) without pow: llvmpipe evaluates both sides of a
+  // choice made by a uniform, so the shader for p = 1 has its own call
+  const std::string exponent = this->Exponent == 1.0 ? "" : ", " + p + "exponent";
   code.FragmentPreLight += "  {\n    float c = vtkfxAbsCosine(vtkfxVRaw, vtkfxNRaw);\n"
-                           "    opacity = vtkfxSilhouetteOpacity(opacity, c < 0.0 ? 1.0 : c, " +
-    p + "exponent);\n  }\n";
+                           "    opacity = vtkfxSilhouetteOpacity(opacity, c < 0.0 ? 1.0 : c" +
+    exponent + ");\n  }\n";
 }
 
 //------------------------------------------------------------------------------

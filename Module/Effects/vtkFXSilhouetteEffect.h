@@ -52,9 +52,12 @@ public:
   ///@{
   /**
    * The exponent p of |V.N|, in [0, 10000]. Default: 1 (the physical model).
-   * A uniform: changing it does not rebuild the shader.
+   * A uniform, with two exceptions: at p = 0 the effect is idle (no code:
+   * alpha' = alpha), and per fragment p = 1 has code of its own without pow
+   * (llvmpipe evaluates pow on every fragment even where a uniform selects it
+   * away), so p becoming or ceasing to be 0 or 1 rebuilds the shader once.
    */
-  vtkSetClampMacro(Exponent, double, 0.0, 10000.0);
+  virtual void SetExponent(double p);
   vtkGetMacro(Exponent, double);
   ///@}
 

@@ -16,6 +16,7 @@
 
 #include <cstdlib> // setenv
 #include <iostream>
+#include <malloc.h> // mallopt
 #include <string>
 #include <vector>
 
@@ -50,6 +51,15 @@ public:
 
 int main(int argc, char* argv[])
 {
+  // Frames of two scenes drawn in turn made glibc give llvmpipe's per-frame
+  // buffers back to the kernel and map them again every frame: page faults
+  // took about a fifth of the main thread and added 10-20 ms at 179k
+  // triangles, more to the larger scene, which skewed interleaved ratios.
+  // Freed memory is kept instead (the largest mmap threshold glibc takes).
+  if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 1 << 30))
+  {
+    std::cerr << "vtkfx-bench: malloc's thresholds could not be set: ratios may be skewed\n";
+  }
   // One llvmpipe rasterizer thread: with two cores and a shared machine, the
   // default (a thread a core, beside the main thread) made ratios swing by 3x
   // between runs; single-threaded they repeat within a few percent. Set

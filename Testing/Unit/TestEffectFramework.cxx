@@ -360,16 +360,28 @@ TEST(EffectFramework, UniformChangesDoNotRecompileModeChangesRecompileOnce)
 {
   SilhouetteSphere scene;
   auto [actor, window, shaders, silhouette] = scene.Parts();
+  // p = 1 (the default) has code of its own, without pow: leaving it compiles once
+  const size_t linear = shaders.Programs.size();
+  ASSERT_GE(linear, 1u);
+  EXPECT_EQ(shaders.FS.find("exponent);"), std::string::npos) << "p = 1: no exponent, no pow";
+  silhouette->SetExponent(0.5);
+  window->Render();
   const size_t programs = shaders.Programs.size();
-  ASSERT_GE(programs, 1u);
+  EXPECT_EQ(programs, linear + 1) << "p = 1 to p != 1 compiles once";
   const vtkMTimeType stage = vtkFXEffectStack::Find(actor)->GetShaderStageMTime();
-  for (double p : { 0.5, 2.0, 8.0, 64.0 })
+  for (double p : { 2.0, 8.0, 64.0, 0.25 })
   {
     silhouette->SetExponent(p);
     window->Render();
   }
   EXPECT_EQ(shaders.Programs.size(), programs) << "a uniform must not recompile";
   EXPECT_EQ(vtkFXEffectStack::Find(actor)->GetShaderStageMTime(), stage) << "nor rebuild";
+  silhouette->SetExponent(1.0); // back: the shader cache has it
+  window->Render();
+  EXPECT_EQ(shaders.Programs.size(), programs);
+  silhouette->SetExponent(0.5);
+  window->Render();
+  EXPECT_EQ(shaders.Programs.size(), programs);
 
   silhouette->SetModeToVertex();
   window->Render();

@@ -18,3 +18,16 @@ float vtkfxSilhouetteOpacity(float alpha, float vDotN, float p)
   float dp = (p == 1.0) ? d : ((p == 0.0) ? 1.0 : pow(d, p));
   return (dp <= a) ? 1.0 : a / dp;
 }
+
+// The same for p = 1 (the physical model), without pow: GPUs skip a branch
+// on a uniform, llvmpipe evaluates both sides of it on every fragment.
+float vtkfxSilhouetteOpacity(float alpha, float vDotN)
+{
+  if (!(alpha > 0.0))
+  {
+    return 0.0;
+  }
+  float a = min(alpha, 1.0);
+  float d = min(abs(vDotN), 1.0);
+  return (d <= a) ? 1.0 : a / d;
+}
