@@ -9,8 +9,8 @@ if(NOT rc EQUAL 0)
 endif()
 file(STRINGS "${OUT}/results.csv" rows)
 list(LENGTH rows n)
-if(NOT n EQUAL 10) # header, the three 10k baseline cases and the six 10k cutaway cases
-  message(FATAL_ERROR "results.csv has ${n} lines, expected 10:\n${rows}")
+if(NOT n EQUAL 11) # header, the three 10k baseline cases and the seven 10k cutaway cases
+  message(FATAL_ERROR "results.csv has ${n} lines, expected 11:\n${rows}")
 endif()
 # a chart per scene and measure
 foreach(plot opaque_ratio translucent_ratio translucent_speed_accuracy cutaway_sphere_ratio)

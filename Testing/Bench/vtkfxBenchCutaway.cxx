@@ -69,6 +69,7 @@ std::vector<Case> CutawayCases()
     idle.Cut = "idle";
     idle.Method = "cutaway cutting nothing (idle)";
     cases.push_back(idle);
+    cases.push_back(HarnessCheck(plain));
   }
   return cases;
 }

@@ -86,6 +86,16 @@ std::vector<Case> BaselineCases()
   return cases;
 }
 
+Case HarnessCheck(const Case& plain)
+{
+  Case twin = plain;
+  twin.Method = "plain VTK again (harness check)";
+  twin.Effect = twin.Cut.empty() ? HarnessCheckEffect : "";
+  twin.Cut = twin.Cut.empty() ? "" : "none";
+  twin.Approximate = false;
+  return twin;
+}
+
 std::vector<Case> SilhouetteCases()
 {
   std::vector<Case> cases;
@@ -115,6 +125,7 @@ std::vector<Case> SilhouetteCases()
       idle.Effect = "silhouette-idle";
       idle.Approximate = false; // alpha' = alpha: plain VTK's error
       cases.push_back(idle);
+      cases.push_back(HarnessCheck(plain));
     }
   }
   return cases;
@@ -416,7 +427,7 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
   actor->GetProperty()->SetLighting(c.Lit);
   actor->GetProperty()->SetSpecular(c.Lit ? 0.4 : 0.0);
   actor->GetProperty()->BackfaceCullingOn(); // one layer: red (unlit) or alpha is alpha'
-  if (!c.Effect.empty())
+  if (!c.Effect.empty() && c.Effect != HarnessCheckEffect)
   {
     vtkNew<vtkFXSilhouetteEffect> silhouette;
     silhouette->SetMode(c.Effect == "silhouette-vertex" ? vtkFXSilhouetteEffect::Vertex
@@ -622,19 +633,13 @@ void Bench::Run(Case& c, benchmark::State& state)
     ? c.BaselineCase
     : nullptr;
   vtkRenderer* baseRenderer = base ? this->RendererFor(*base) : nullptr;
-  this->Window->GetRenderers()->RemoveAllItems();
-  this->Window->AddRenderer(renderer);
-  if (baseRenderer)
-  {
-    this->Window->AddRenderer(baseRenderer);
-  }
   this->Window->SetSize(c.Size, c.Size);
+  // one renderer in the window at a time (two in it, one drawing, gave the
+  // second a bias of its own: an idle effect, VTK's own shader, came out at
+  // 1.1-1.2x at 720 triangles)
   auto frame = [&](vtkRenderer* drawn) {
-    renderer->SetDraw(drawn == renderer);
-    if (baseRenderer)
-    {
-      baseRenderer->SetDraw(drawn == baseRenderer);
-    }
+    this->Window->GetRenderers()->RemoveAllItems();
+    this->Window->AddRenderer(drawn);
     const auto start = std::chrono::steady_clock::now();
     this->Window->Render();
     glFinish(); // llvmpipe queues the work: wait for the frame
@@ -642,7 +647,7 @@ void Bench::Run(Case& c, benchmark::State& state)
   };
   // Outside the timing: build the shaders and buffers, and let llvmpipe touch
   // every page of them (the first frames of a large mesh are slower).
-  for (int warmup = 0; warmup < 3; ++warmup)
+  for (int warmup = 0; warmup < 5; ++warmup)
   {
     frame(renderer);
     if (baseRenderer)
@@ -652,19 +657,31 @@ void Bench::Run(Case& c, benchmark::State& state)
   }
   double baseSeconds = 0;
   int baseFrames = 0;
+  bool baseFirst = true; // the order alternates, so neither is always the one after a switch
   for (auto _ : state)
   {
-    if (baseRenderer)
+    double own = 0;
+    if (baseRenderer && baseFirst)
     {
       baseSeconds += frame(baseRenderer);
-      ++baseFrames;
+      own = frame(renderer);
     }
-    state.SetIterationTime(frame(renderer));
+    else
+    {
+      own = frame(renderer);
+      if (baseRenderer)
+      {
+        baseSeconds += frame(baseRenderer);
+      }
+    }
+    baseFrames += baseRenderer ? 1 : 0;
+    baseFirst = !baseFirst;
+    state.SetIterationTime(own);
   }
-  renderer->SetDraw(true);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(renderer);
   if (baseRenderer)
   {
-    baseRenderer->SetDraw(true);
     state.counters["baseline_ms"] = 1000.0 * baseSeconds / std::max(baseFrames, 1);
     baseRenderer->ReleaseGraphicsResources(this->Window);
   }

@@ -99,6 +99,15 @@ std::vector<Case> ToonCases();
 /// cut edge's offset from the analytic circle.
 std::vector<Case> CutawayCases();
 
+/// The Effect of a harness check: a row that draws its baseline's scene
+/// again, in a renderer of its own, interleaved with the baseline.
+const char* const HarnessCheckEffect = "harness-check";
+
+/// A row that draws plain VTK again, interleaved with plain VTK: its ratio is
+/// the harness's own error (two identical renderers drawn in turn do not
+/// take the same time: 1.1-1.2x at 720 to 20k triangles, about 1.0 beyond).
+Case HarnessCheck(const Case& plain);
+
 /// Renders the cases in one headless window; caches meshes and renderers.
 class Bench
 {
