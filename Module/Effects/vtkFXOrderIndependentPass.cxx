@@ -197,8 +197,10 @@ void vtkFXOrderIndependentPass::RenderBlended(const vtkRenderState* s)
 {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(s->GetRenderer()->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
+  // every state this pass changes is given back as it was
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglEnable(GL_DEPTH_TEST); // against the opaque depth; translucent actors do not write it
   // The framebuffer's alpha is coverage in every method: a' = a + a_dst (1 - a).
@@ -214,8 +216,6 @@ void vtkFXOrderIndependentPass::RenderBlended(const vtkRenderState* s)
       this->Method == Book ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
     this->TranslucentPass->Render(s);
   }
-  state->vtkglBlendFuncSeparate(
-    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 
@@ -279,6 +279,13 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
 
   this->MakeTargets(window, width, height);
 
+  // every state this pass changes is given back as it was
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  vtkOpenGLState::ScopedglColorMask colorMask(state);
+  vtkOpenGLState::ScopedglClearColor clearColor(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
   state->PushFramebufferBindings();
   this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
   this->Framebuffer->ActivateDrawBuffers(2);
@@ -331,10 +338,6 @@ void vtkFXOrderIndependentPass::RenderWeighted(const vtkRenderState* s)
     this->AccumulationTexture->Deactivate();
     this->WeightTexture->Deactivate();
   }
-  state->vtkglDepthFunc(GL_LEQUAL);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglBlendFuncSeparate(
-    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 
@@ -357,12 +360,15 @@ bool vtkFXOrderIndependentPass::AppendFragments(const vtkRenderState* s, int wid
   this->PreRender(s);
   this->InExactStep = true;
 
-  vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
-  state->vtkglEnable(GL_DEPTH_TEST); // early fragment tests against the opaque depth
-  state->vtkglDepthMask(GL_FALSE);
-  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // lists only
-  this->TranslucentPass->Render(s);
-  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  {
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    state->vtkglEnable(GL_DEPTH_TEST); // early fragment tests against the opaque depth
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // lists only
+    this->TranslucentPass->Render(s);
+  }
   this->InExactStep = false;
   this->PostRender(s);
 
@@ -501,6 +507,9 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   }
   if (this->CompositeQuad->Program)
   {
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
     state->vtkglDepthMask(GL_FALSE);
     state->vtkglDepthFunc(GL_ALWAYS); // over everything drawn: the lists were depth-tested
     vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
@@ -512,10 +521,6 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
     this->CompositeQuad->Render();
     this->AccumulationTexture->Deactivate();
   }
-  state->vtkglDepthFunc(GL_LEQUAL);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglBlendFuncSeparate(
-    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   this->NumberOfRenderedProps = this->TranslucentPass->GetNumberOfRenderedProps();
 }
 

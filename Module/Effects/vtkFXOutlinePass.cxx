@@ -205,7 +205,9 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
   }
   state->PopFramebufferBindings();
 
-  // 4. the outline over the scene
+  // 4. the outline over the scene (depth mask and blending given back as they were)
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
   state->vtkglViewport(x0, y0, width, height);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(
@@ -224,7 +226,6 @@ void vtkFXOutlinePass::Render(const vtkRenderState* s)
     this->CompositeQuad->Render();
     this->RowTexture->Deactivate();
   }
-  state->vtkglDepthMask(GL_TRUE);
 }
 
 //------------------------------------------------------------------------------

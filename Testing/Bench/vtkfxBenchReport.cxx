@@ -290,26 +290,24 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
       }
     }
     const std::string slug = Slug(scene);
-    charts << "## " << scene << "\n\n![" << scene << ": ratio](" << slug << "_ratio.png)\n\n";
-    ok = Plot(rows, dir + "/" + slug + "_ratio.png",
-           scene + ": frame time as a ratio to plain VTK's, frames interleaved",
-           "ratio to plain VTK (frame time / plain frame time)", Measure::Ratio) &&
-      ok;
+    auto chart = [&](const std::string& what, const std::string& title, const std::string& y,
+                   Measure measure) {
+      const std::string file = slug + "_" + what + ".png";
+      charts << "![" << scene << ": " << what << "](" << file << ")\n\n";
+      ok = Plot(rows, dir + "/" + file, scene + ": " + title, y, measure) && ok;
+    };
+    charts << "## " << scene << "\n\n";
+    chart("ratio", "frame time as a ratio to plain VTK's, frames interleaved",
+      "ratio to plain VTK (frame time / plain frame time)", Measure::Ratio);
     if (errors)
     {
-      charts << "![" << scene << ": error](" << slug << "_speed_accuracy.png)\n\n";
-      ok = Plot(rows, dir + "/" + slug + "_speed_accuracy.png",
-             scene + ": error against the exact reference vs frame time",
-             "error RMS (8-bit levels; 0 drawn at 0.001)", Measure::Error) &&
-        ok;
+      chart("speed_accuracy", "error against the exact reference vs frame time",
+        "error RMS (8-bit levels; 0 drawn at 0.001)", Measure::Error);
     }
     if (outlines)
     {
-      charts << "![" << scene << ": outlines](" << slug << "_outline_quality.png)\n\n";
-      ok = Plot(rows, dir + "/" + slug + "_outline_quality.png",
-             scene + ": true edge pixels missed vs frame time", "true edge pixels missed (%)",
-             Measure::Missed) &&
-        ok;
+      chart("outline_quality", "true edge pixels missed vs frame time",
+        "true edge pixels missed (%)", Measure::Missed);
     }
   }
   md << "\n" << charts.str();
