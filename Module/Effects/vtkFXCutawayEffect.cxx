@@ -530,6 +530,29 @@ void vtkFXCutawayEffect::SetUniforms(
 }
 
 //------------------------------------------------------------------------------
+bool vtkFXCutawayEffect::PlaceCutter(
+  const Cutter& c, vtkActor* actor, vtkMatrix4x4* place, double& determinant)
+{
+  // the cutter's frame in world coordinates: its prop's, the actor's (object
+  // space) or the world's, then its own matrix
+  place->Identity();
+  if (c.Prop)
+  {
+    place->DeepCopy(c.Prop->GetMatrix());
+  }
+  else if (c.Space == ObjectSpace && actor)
+  {
+    place->DeepCopy(actor->GetMatrix());
+  }
+  if (c.Matrix)
+  {
+    vtkMatrix4x4::Multiply4x4(place, c.Matrix, place);
+  }
+  determinant = place->Determinant();
+  return std::abs(determinant) > 0.0 && std::isfinite(determinant);
+}
+
+//------------------------------------------------------------------------------
 void vtkFXCutawayEffect::SetRendererUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
 {
@@ -542,22 +565,9 @@ void vtkFXCutawayEffect::SetRendererUniforms(
   for (int i = 0; i < this->GetNumberOfCutters(); ++i)
   {
     const Cutter& c = this->Cutters[i];
-    // the cutter's frame in world coordinates
     vtkNew<vtkMatrix4x4> place;
-    if (c.Prop)
-    {
-      place->DeepCopy(c.Prop->GetMatrix());
-    }
-    else if (c.Space == ObjectSpace && actor)
-    {
-      place->DeepCopy(actor->GetMatrix());
-    }
-    if (c.Matrix)
-    {
-      vtkMatrix4x4::Multiply4x4(place, c.Matrix, place);
-    }
-    const double det = place->Determinant();
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    double det = 0.0;
+    if (!PlaceCutter(c, actor, place, det))
     {
       singular = true;
       if (!this->ReportedSingular)
@@ -608,21 +618,9 @@ int vtkFXCutawayEffect::CutState(vtkActor* actor) const
   int misses = 0, holds = 0;
   for (const Cutter& c : this->Cutters)
   {
-    vtkNew<vtkMatrix4x4> place; // the cutter's frame in world coordinates
-    if (c.Prop)
-    {
-      place->DeepCopy(c.Prop->GetMatrix());
-    }
-    else if (c.Space == ObjectSpace)
-    {
-      place->DeepCopy(actor->GetMatrix());
-    }
-    if (c.Matrix)
-    {
-      vtkMatrix4x4::Multiply4x4(place, c.Matrix, place);
-    }
-    const double det = place->Determinant();
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+    vtkNew<vtkMatrix4x4> place;
+    double det = 0.0;
+    if (!PlaceCutter(c, actor, place, det))
     {
       return CutsSome; // drawn uncut, with an error: not idle
     }

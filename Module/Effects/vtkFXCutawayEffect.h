@@ -259,6 +259,9 @@ protected:
     CutsAll
   };
   int CutState(vtkActor* actor) const;
+  /// The cutter's frame in world coordinates into `place`; false when it is singular.
+  static bool PlaceCutter(
+    const Cutter& c, vtkActor* actor, vtkMatrix4x4* place, double& determinant);
 
   std::vector<Cutter> Cutters;
   int Combination = Union;

@@ -93,13 +93,10 @@ void vtkFXTwoSidedLightingEffect::GetShaderCode(
   std::ostringstream dec;
   for (const char* side : Sides)
   {
-    for (const char* name : { "Ambient", "Diffuse", "Specular" })
+    for (int k = 0; k < MaterialUniforms; ++k)
     {
-      dec << "uniform vec3 " << p << side << name << ";\n";
-    }
-    for (const char* name : { "Shininess", "Opacity", "Ka", "Kd" })
-    {
-      dec << "uniform float " << p << side << name << ";\n";
+      dec << (k < ShininessUniform ? "uniform vec3 " : "uniform float ") << p << side
+          << Materials[k] << ";\n";
     }
   }
   code.FragmentDeclarations += dec.str();
