@@ -6,6 +6,7 @@ set(classes
   vtkFXLightModel
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
+  vtkFXPerPixelListStatistics
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect

@@ -4,6 +4,7 @@
 #include "vtkDualDepthPeelingPass.h"       // the Peeling method
 #include "vtkFXLinkedListNodes.h"          // GLSL: the exact method's buffers
 #include "vtkFXLinkedListResolveCS.h"      // GLSL: its sort and composite
+#include "vtkFXPerPixelListStatistics.h"   // what the exact method did
 #include "vtkFXPremultipliedCompositeFS.h" // GLSL: the sorted result over the scene
 #include "vtkFXRenderTarget.h"             // the area drawn, a depth texture a blit can fill
 #include "vtkFXWeightedBlendFinalFS.h"     // GLSL: the final composite
@@ -20,6 +21,8 @@
 #include "vtkShaderProgram.h"              // Substitute, uniforms
 #include "vtkTextureObject.h"              // the accumulation targets
 #include "vtk_glew.h"                      // GL enums
+
+#include <sstream> // the fallback's reason
 
 vtkStandardNewMacro(vtkFXOrderIndependentPass);
 
@@ -349,9 +352,11 @@ bool vtkFXOrderIndependentPass::AppendFragments(const vtkRenderState* s, int wid
   // empty lists and a zero count
   const GLuint empty = 0xFFFFFFFFu;
   glClearTexImage(this->HeadTexture->GetHandle(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-  const GLuint zeros[2] = { 0, 0 };
+  const GLuint zeros[3] = { 0, 0, 0 }; // fragments, pixels over the sort limit, pixels sorted
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
   glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zeros), zeros);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(GLuint), zeros); // the deepest pixel
   // VTK tracks none of these bindings: bind them before the draws
   glBindImageTexture(0, this->HeadTexture->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->NodeBuffer);
@@ -391,6 +396,7 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   vtkOpenGLState* state = window->GetState();
   int width, height;
   vtkfx::GetTargetArea(s, width, height, this->ViewportOrigin[0], this->ViewportOrigin[1]);
+  this->Statistics->Reset();
 
   // Lazily made: the list heads (one uint a pixel), the node pool and the counters.
   // The formats go before every creation: vtkTextureObject's
@@ -408,7 +414,10 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
     createHeads();
     glGenBuffers(1, &this->CounterBuffer);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
-    glBufferData(GL_ATOMIC_COUNTER_BUFFER, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+    glBufferData(GL_ATOMIC_COUNTER_BUFFER, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+    glGenBuffers(1, &this->StatisticsBuffer);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
     glGenBuffers(1, &this->NodeBuffer);
     this->NodeCapacity = 0;
   }
@@ -437,9 +446,14 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
     if (needed > this->MaximumNumberOfNodes)
     {
       ++this->NumberOfOverflows;
-      vtkWarningMacro(<< "exact OIT: " << needed << " translucent fragments exceed "
-                      << "MaximumNumberOfNodes (" << this->MaximumNumberOfNodes
-                      << "): this frame is drawn with the weighted method");
+      std::ostringstream why;
+      why << needed << " translucent fragments exceed MaximumNumberOfNodes ("
+          << this->MaximumNumberOfNodes << ")";
+      vtkWarningMacro(<< "exact OIT: " << why.str()
+                      << ": this frame is drawn with the weighted method");
+      this->Statistics->SetFragments(needed);
+      this->Statistics->SetNodeCapacity(this->NodeCapacity);
+      this->Statistics->SetFallback(why.str());
       this->SetActiveMethod(Weighted); // its shaders, for this frame
       this->RenderWeighted(s);
       return;
@@ -485,15 +499,24 @@ void vtkFXOrderIndependentPass::RenderExact(const vtkRenderState* s)
   glBindImageTexture(
     1, this->AccumulationTexture->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->NodeBuffer);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, this->StatisticsBuffer);
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, this->CounterBuffer);
   glDispatchCompute((width + 7) / 8, (height + 7) / 8, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
     GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   glUseProgram(0);
-  GLuint counters[2] = { 0, 0 };
+  GLuint counters[3] = { 0, 0, 0 };
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
   glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(counters), counters);
+  GLuint deepest = 0;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(deepest), &deepest);
   this->LastNumberOfDeepPixels = counters[1];
+  this->Statistics->SetFragments(this->LastNumberOfFragments);
+  this->Statistics->SetNodeCapacity(this->NodeCapacity);
+  this->Statistics->SetPixelsOverSortLimit(counters[1]);
+  this->Statistics->SetPixelsSorted(counters[2]);
+  this->Statistics->SetDeepestPixel(deepest);
 
   state->vtkglViewport(this->ViewportOrigin[0], this->ViewportOrigin[1], width, height);
   if (!this->CompositeQuad)
@@ -656,7 +679,8 @@ void vtkFXOrderIndependentPass::ReleaseOwnResources(vtkWindow* w)
     this->HeadTexture = nullptr;
     glDeleteBuffers(1, &this->NodeBuffer);
     glDeleteBuffers(1, &this->CounterBuffer);
-    this->NodeBuffer = this->CounterBuffer = 0;
+    glDeleteBuffers(1, &this->StatisticsBuffer);
+    this->NodeBuffer = this->CounterBuffer = this->StatisticsBuffer = 0;
     this->NodeCapacity = 0;
   }
 }
@@ -673,5 +697,7 @@ void vtkFXOrderIndependentPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastNumberOfFragments: " << this->LastNumberOfFragments << "\n";
   os << indent << "LastNumberOfDeepPixels: " << this->LastNumberOfDeepPixels << "\n";
   os << indent << "NumberOfOverflows: " << this->NumberOfOverflows << "\n";
+  os << indent << "LastFrameStatistics:\n";
+  this->Statistics->PrintSelf(os, indent.GetNextIndent());
   os << indent << "TranslucentPass: " << (this->TranslucentPass ? "set" : "(none)") << "\n";
 }

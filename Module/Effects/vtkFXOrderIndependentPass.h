@@ -59,6 +59,8 @@
 #ifndef vtkFXOrderIndependentPass_h
 #define vtkFXOrderIndependentPass_h
 
+#include "vtkFXPerPixelListStatistics.h" // the exact method's statistics (vtkNew)
+#include "vtkNew.h"                      // the statistics
 #include "vtkOpenGLRenderPass.h"
 #include "vtkWeakPointer.h"     // the window its GL objects live in
 #include "vtkfxEffectsModule.h" // for the export macro
@@ -135,6 +137,13 @@ public:
   vtkGetMacro(NumberOfOverflows, int);
   ///@}
 
+  /**
+   * Exact method: what the last frame drawn with it did (fragments, nodes,
+   * pixels sorted, the deepest pixel, pixels over the sort limit, a fallback
+   * and why); IsExact() on it says whether that frame was exactly sorted.
+   */
+  vtkFXPerPixelListStatistics* GetLastFrameStatistics() { return this->Statistics; }
+
   ///@{
   /// The delegate that renders the translucent geometry (usually the
   /// vtkRenderStepsPass's own translucent pass).
@@ -191,6 +200,8 @@ private:
   int NumberOfOverflows = 0;
   unsigned int NodeBuffer = 0; // GL names: VTK 9.1 wraps none of these
   unsigned int CounterBuffer = 0;
+  unsigned int StatisticsBuffer = 0; // the deepest pixel (atomicMax)
+  vtkNew<vtkFXPerPixelListStatistics> Statistics;
   vtkTextureObject* HeadTexture = nullptr;
   unsigned int ResolveProgram = 0; // the compute shader that sorts and composites
   vtkOpenGLQuadHelper* CompositeQuad = nullptr;

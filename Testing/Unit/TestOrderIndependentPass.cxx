@@ -3,6 +3,7 @@
 // method's own formula. Float readback, so the comparisons are on values.
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOrderIndependentPass.h"
+#include "vtkFXPerPixelListStatistics.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCamera.h>
@@ -491,6 +492,15 @@ TEST(OrderIndependentPass, ExactMatchesTheSortedCompositeUpTo128Layers)
     EXPECT_EQ(scene.OIT->GetLastNumberOfDeepPixels(), 0);
     EXPECT_EQ(scene.OIT->GetNumberOfOverflows(), 0);
     EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+    // what the frame did: every pixel's list of n fragments sorted, nothing cut short
+    vtkFXPerPixelListStatistics* stats = scene.OIT->GetLastFrameStatistics();
+    EXPECT_EQ(stats->GetFragments(), static_cast<vtkIdType>(n) * 16 * 16);
+    EXPECT_EQ(stats->GetNodesUsed(), static_cast<vtkIdType>(n) * 16 * 16);
+    EXPECT_EQ(stats->GetPixelsSorted(), 16 * 16);
+    EXPECT_EQ(stats->GetDeepestPixel(), n);
+    EXPECT_EQ(stats->GetPixelsOverSortLimit(), 0);
+    EXPECT_FALSE(stats->GetFellBack());
+    EXPECT_TRUE(stats->IsExact()) << n << " layers";
   }
 }
 
@@ -503,6 +513,11 @@ TEST(OrderIndependentPass, ExactDeeperThanTheSortLimit)
   const auto got = scene.Render();
   EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
   EXPECT_EQ(scene.OIT->GetLastNumberOfDeepPixels(), 16 * 16) << "every pixel is counted";
+  vtkFXPerPixelListStatistics* stats = scene.OIT->GetLastFrameStatistics();
+  EXPECT_EQ(stats->GetDeepestPixel(), 140);
+  EXPECT_EQ(stats->GetPixelsOverSortLimit(), 16 * 16);
+  EXPECT_EQ(stats->GetSortLimit(), 128);
+  EXPECT_FALSE(stats->IsExact()) << "beyond the sort limit the frame says so";
 }
 
 TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
@@ -515,6 +530,9 @@ TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
   EXPECT_LT(MaxError(a, Exact(grows.Layers, grows.Background)), 1e-5);
   EXPECT_GE(grows.OIT->GetNodeCapacity(), 8 * 64 * 64);
   EXPECT_EQ(grows.OIT->GetNumberOfOverflows(), 0);
+  EXPECT_EQ(grows.OIT->GetLastFrameStatistics()->GetFragments(), 8 * 64 * 64);
+  EXPECT_EQ(grows.OIT->GetLastFrameStatistics()->GetPixelsSorted(), 64 * 64);
+  EXPECT_TRUE(grows.OIT->GetLastFrameStatistics()->IsExact());
 
   // A cap below the need: the frame is drawn with the weighted method,
   // counted and warned about; no garbage, no crash.
@@ -527,6 +545,12 @@ TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
   EXPECT_LE(capped.OIT->GetNodeCapacity(), 1024);
   EXPECT_NE(messages.Text().find("exceed MaximumNumberOfNodes"), std::string::npos)
     << messages.Text();
+  vtkFXPerPixelListStatistics* fell = capped.OIT->GetLastFrameStatistics();
+  EXPECT_TRUE(fell->GetFellBack());
+  EXPECT_FALSE(fell->IsExact());
+  EXPECT_EQ(fell->GetFragments(), 8 * 64 * 64);
+  EXPECT_EQ(std::string(fell->GetFallbackReason()),
+    "32768 translucent fragments exceed MaximumNumberOfNodes (1024)");
   EXPECT_LT(MaxError(b, capped.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5);
 }
 

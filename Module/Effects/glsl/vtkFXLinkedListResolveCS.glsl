@@ -5,6 +5,12 @@ layout(local_size_x = 8, local_size_y = 8) in;
 //VTKFX::Nodes
 layout(binding = 1, rgba32f) uniform writeonly image2D vtkfxResult;
 layout(binding = 0, offset = 4) uniform atomic_uint vtkfxPixelsOverLimit;
+layout(binding = 0, offset = 8) uniform atomic_uint vtkfxPixelsSorted;
+// the frame's statistics that need more than a count
+layout(std430, binding = 1) buffer vtkfxStatisticsBuffer
+{
+  uint vtkfxDeepestPixel; // the longest list
+};
 uniform ivec2 vtkfxViewportSize;
 
 // The sort limit: deeper pixels composite their nearest VTKFX_MAX_LAYERS
@@ -41,11 +47,13 @@ void main()
   vec3 restColour = vec3(0.0);
   float restAlpha = 0.0, restThrough = 1.0;
   uint index = head;
+  uint length = 0u;
   for (uint guard = 0u; index != 0xFFFFFFFFu && index < capacity && guard < capacity; ++guard)
   {
     float z = uintBitsToFloat(vtkfxNodes[index].link.x);
     uint next = vtkfxNodes[index].link.y;
     uint node = index;
+    ++length;
     if (n == VTKFX_MAX_LAYERS)
     {
       // the farther of this fragment and the farthest kept one joins the rest
@@ -74,6 +82,8 @@ void main()
     ++n;
     index = next;
   }
+  atomicCounterIncrement(vtkfxPixelsSorted);
+  atomicMax(vtkfxDeepestPixel, length);
   vec3 colour = vec3(0.0);
   float through = 1.0;
   for (int k = 0; k < n; ++k)
