@@ -37,7 +37,7 @@ int main(int argc, char* argv[])
     int Method, Weight;
   } methods[] = { { vtkFXOrderIndependentPass::Book, 0 },
     { vtkFXOrderIndependentPass::Weighted, 0 }, { vtkFXOrderIndependentPass::Weighted, 7 },
-    { vtkFXOrderIndependentPass::Peeling, 0 }, { vtkFXOrderIndependentPass::Exact, 0 } };
+    { vtkFXOrderIndependentPass::Peeling, 0 }, { vtkFXOrderIndependentPass::PerPixelLists, 0 } };
   for (int i = 0; i < 5; ++i)
   {
     vtkNew<vtkPolyDataMapper> mapper;

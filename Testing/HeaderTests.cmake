@@ -3,7 +3,7 @@
 # source per header, compiled as part of the build.
 file(GLOB vtkfx_public_headers CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/Module/Effects/vtkFX*.h" "${PROJECT_SOURCE_DIR}/Module/Headless/vtkFX*.h")
-list(FILTER vtkfx_public_headers EXCLUDE REGEX "vtkFXRenderTarget\\.h$") # a private header
+list(FILTER vtkfx_public_headers EXCLUDE REGEX "vtkFX(RenderTarget|TranslucentTargets)\\.h$") # private
 set(vtkfx_header_sources)
 foreach(header IN LISTS vtkfx_public_headers)
   get_filename_component(name "${header}" NAME_WE)

@@ -21,7 +21,7 @@ colours.SetHueRange(0.6, 0.0)
 colours.Build()
 
 Pass = vtkfx.vtkFXOrderIndependentPass
-methods = [(Pass.Book, 0), (Pass.Weighted, 0), (Pass.Weighted, 7), (Pass.Peeling, 0), (Pass.Exact, 0)]
+methods = [(Pass.Book, 0), (Pass.Weighted, 0), (Pass.Weighted, 7), (Pass.Peeling, 0), (Pass.PerPixelLists, 0)]
 renderers = []
 for i, (method, weight) in enumerate(methods):
     mapper = vtkPolyDataMapper()

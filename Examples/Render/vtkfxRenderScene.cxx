@@ -439,12 +439,17 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
     {
       auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
       const std::string* method = pass.Find("method");
-      for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
+      for (int m = vtkFXOrderIndependentPass::Additive;
+           m <= vtkFXOrderIndependentPass::PerPixelLists; ++m)
       {
         if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
         {
           oit->SetMethod(m);
         }
+      }
+      if (method && *method == "exact") // the former name of lists
+      {
+        oit->SetMethodToPerPixelLists();
       }
       oit->SetWeightFunction(static_cast<int>(NumberOf(pass, "weight", 7)));
       oit->SetNumberOfPeels(static_cast<int>(NumberOf(pass, "peels", 16)));

@@ -1,4 +1,5 @@
 set(classes
+  vtkFXBlendingPass
   vtkFXCutawayEffect
   vtkFXEffect
   vtkFXEffectStack
@@ -6,13 +7,16 @@ set(classes
   vtkFXLightModel
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
+  vtkFXPerPixelListPass
   vtkFXPerPixelListStatistics
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect
   vtkFXToonEffect
+  vtkFXTranslucentPass
   vtkFXTwoSidedLightingEffect
-  vtkFXUniforms)
+  vtkFXUniforms
+  vtkFXWeightedBlendPass)
 
 # GLSL lives in glsl/*.glsl and is embedded as C strings at build time, the way
 # VTK embeds its own templates.
@@ -30,7 +34,7 @@ endforeach()
 
 vtk_module_add_module(vtkfx::Effects
   CLASSES ${classes}
-  SOURCES vtkFXRenderTarget.cxx ${glsl_sources}
-  PRIVATE_HEADERS vtkFXRenderTarget.h ${glsl_headers})
+  SOURCES vtkFXRenderTarget.cxx vtkFXTranslucentTargets.cxx ${glsl_sources}
+  PRIVATE_HEADERS vtkFXRenderTarget.h vtkFXTranslucentTargets.h ${glsl_headers})
 # Nothing here knows OSMesa: the effects draw in whatever context the window
 # made current (X, Qt, or vtkfx::Headless's OSMesa window).

@@ -1,6 +1,6 @@
 /**
  * @class   vtkFXPerPixelListStatistics
- * @brief   What vtkFXOrderIndependentPass's per-pixel list method (Exact) did
+ * @brief   What vtkFXPerPixelListPass (the per-pixel list method) did
  *          in its last frame, so that exactness is a fact the application
  *          can check.
  *
@@ -14,7 +14,7 @@
  * pixels were deeper than the sort limit, and whether the frame fell back to
  * the weighted method and why. IsExact() is true when neither limit was hit.
  *
- * @sa vtkFXOrderIndependentPass
+ * @sa vtkFXPerPixelListPass vtkFXOrderIndependentPass
  */
 #ifndef vtkFXPerPixelListStatistics_h
 #define vtkFXPerPixelListStatistics_h

@@ -220,10 +220,10 @@ std::vector<Case> OITCases()
         c.Method = std::string("vtkfx ") + method + (c.OIT == "weighted" ? " eq.7" : "");
         cases.push_back(c);
       }
-      Case exact = base;
-      exact.OIT = "exact";
-      exact.Method = "vtkfx exact (per-pixel lists)";
-      cases.push_back(exact);
+      Case lists = base;
+      lists.OIT = "lists";
+      lists.Method = "vtkfx per-pixel lists";
+      cases.push_back(lists);
       Case uniform = base;
       uniform.OIT = "weighted";
       uniform.Weight = 0;
@@ -308,7 +308,8 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   else if (!c.OIT.empty())
   {
     vtkNew<vtkFXOrderIndependentPass> oit;
-    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Exact; ++m)
+    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::PerPixelLists;
+         ++m)
     {
       if (c.OIT == vtkFXOrderIndependentPass::GetMethodAsString(m))
       {

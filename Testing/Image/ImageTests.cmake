@@ -36,7 +36,7 @@ vtkfx_render_test(silhouette_lit_depth_peeling --size ${s} --input ${d}/trefoil_
 vtkfx_example_test(example_silhouette_jellyfish SilhouetteJellyfish --data ${d})
 vtkfx_render_test(silhouette_exponents --size 384,160 --source sphere:resolution=64,center=-1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=0.25 --culling back --source sphere:resolution=64 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=1 --culling back --source sphere:resolution=64,center=1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=4 --culling back --background 0.05,0.05,0.1)
 
-# Order-independent translucency (Module/Effects/vtkFXOrderIndependentPass.h), one test a method,
+# Order-independent translucency (vtkFXOrderIndependentPass.h and each method's pass), one test a method,
 # on the nested isosurfaces with an opaque sphere inside.
 set(oit_scene --size ${s} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.3 --source sphere:radius=0.1,center=0.3,0.15,0.05 --color 1,0.8,0.2 --background 0.1,0.1,0.12)
 foreach(method additive multiplicative book peeling)
@@ -46,7 +46,10 @@ foreach(weight 0 7 8 9 10)
   vtkfx_render_test(oit_weighted_w${weight} ${oit_scene} --pass oit:method=weighted,weight=${weight})
 endforeach()
 vtkfx_example_test(example_order_independent_methods OrderIndependentMethods --data ${d})
-vtkfx_render_test(oit_exact ${oit_scene} --pass oit:method=exact)
+vtkfx_render_test(oit_lists ${oit_scene} --pass oit:method=lists)
+# "exact" is the former name of "lists": the same picture.
+vtkfx_add_image_test(oit_exact_is_lists BASELINE "${vtkfx_baselines}/oit_lists.png"
+  COMMAND "$<TARGET_FILE:vtkfx-render>" ${oit_scene} --pass oit:method=exact)
 
 # Two-sided lighting (vtkFXTwoSidedLightingEffect): its values are checked
 # against a CPU model in Unit/TestTwoSidedLightingEffect.cxx; these pin the pictures.

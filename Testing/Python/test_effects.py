@@ -11,7 +11,7 @@ the pixel centre at distance d px from the middle, r = d / 100:
 - cutaway: the cut half shows the background (back faces culled);
 - OIT: two planes, red behind blue, opacity 0.5 each over black: weighted
   with w = 1 gives (sum c a / sum a)(1 - prod(1 - a)) = (0.375, 0, 0.375);
-  exact and depth peeling give blue over red = (0.25, 0, 0.5);
+  per-pixel lists and depth peeling give blue over red = (0.25, 0, 0.5);
 - outline pass: a 2 px line centred on the outermost pixel of the silhouette:
   that pixel in the outline colour, the next one out half covered.
 """
@@ -112,15 +112,26 @@ class Passes(unittest.TestCase):
         for c, m in zip(rgba[100, 100, :3], model):
             self.assertAlmostEqual(c, m, delta=2e-3)
 
-    def test_oit_weighted_and_exact(self):
+    def test_oit_weighted_and_lists(self):
         r = self.two_planes()
         vtkfx.set_pass(r, "oit", method="weighted", weight=0)
         w = ts.window(r)
         self.check(ts.render(r, w), (0.375, 0, 0.375))
         r2 = self.two_planes()
-        steps = vtkfx.set_pass(r2, "oit", method="exact")
+        steps = vtkfx.set_pass(r2, "oit", method="lists")
         self.assertEqual(steps.GetTranslucentPass().GetClassName(), "vtkFXOrderIndependentPass")
         self.check(ts.render(r2, ts.window(r2)), (0.25, 0, 0.5))
+        self.assertTrue(steps.GetTranslucentPass().GetLastFrameStatistics().IsExact())
+
+    def test_each_oit_method_is_a_pass_of_its_own(self):
+        # the wrapped passes, installed by hand as in C++
+        r = self.two_planes()
+        steps = vtkfx.set_pass(r, "oit", method="weighted")  # the steps and their delegate
+        lists = vtkfx.vtkFXPerPixelListPass()
+        lists.SetTranslucentPass(steps.GetTranslucentPass().GetTranslucentPass())
+        steps.SetTranslucentPass(lists)
+        self.check(ts.render(r, ts.window(r)), (0.25, 0, 0.5))
+        self.assertEqual(lists.GetLastFrameStatistics().GetFragments(), 2 * 200 * 200)
 
     def test_depth_peeling(self):
         r = self.two_planes()

@@ -202,8 +202,9 @@ int main(int argc, char* argv[])
   // the pass chains, replaced every 100 frames
   const std::vector<std::vector<std::string>> chains = { { "oit:method=weighted",
                                                            "outline:width=2" },
-    { "depth-peeling:peels=8" }, { "oit:method=exact" }, {} };
-  const int methods = vtkFXOrderIndependentPass::Exact - vtkFXOrderIndependentPass::Additive + 1;
+    { "depth-peeling:peels=8" }, { "oit:method=lists" }, {} };
+  const int methods =
+    vtkFXOrderIndependentPass::PerPixelLists - vtkFXOrderIndependentPass::Additive + 1;
 
   std::ostringstream csv;
   csv << "frame,rss_mib,allocated_mib,width,height,chain\n";

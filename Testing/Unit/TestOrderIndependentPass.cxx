@@ -1,9 +1,12 @@
 // vtkFXOrderIndependentPass against CPU models (double precision) of layers
 // of translucent quads seen head-on: the exactly sorted composite, and each
 // method's own formula. Float readback, so the comparisons are on values.
+#include "vtkFXBlendingPass.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOrderIndependentPass.h"
+#include "vtkFXPerPixelListPass.h"
 #include "vtkFXPerPixelListStatistics.h"
+#include "vtkFXWeightedBlendPass.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCamera.h>
@@ -96,7 +99,9 @@ struct Scene
   Rgb Background{ 0.2, 0.3, 0.4 };
   double CameraZ = 10;
 
-  explicit Scene(const std::vector<Layer>& layers, int size = 16)
+  // `method`: a method's own pass installed instead of the switch (OIT).
+  explicit Scene(
+    const std::vector<Layer>& layers, int size = 16, vtkFXTranslucentPass* method = nullptr)
     : Layers(layers)
   {
     for (const Layer& l : layers)
@@ -121,8 +126,9 @@ struct Scene
     camera->SetParallelScale(0.5);
     camera->SetPosition(0, 0, this->CameraZ);
     camera->SetFocalPoint(0, 0, 0);
-    this->OIT->SetTranslucentPass(this->Steps->GetTranslucentPass());
-    this->Steps->SetTranslucentPass(this->OIT);
+    vtkFXTranslucentPass* installed = method ? method : this->OIT.GetPointer();
+    installed->SetTranslucentPass(this->Steps->GetTranslucentPass());
+    this->Steps->SetTranslucentPass(installed);
     this->Capture->SetDelegatePass(this->Steps);
     this->Renderer->SetPass(this->Capture);
     this->Window = NewWindow(this->Renderer, size, size);
@@ -255,13 +261,73 @@ TEST(OrderIndependentPass, EveryMethodMatchesItsFormula)
   }
 }
 
+TEST(OrderIndependentPass, EachMethodsPassAloneDrawsWhatTheSwitchDraws)
+{
+  // The switch only picks a pass: each pass installed on its own gives the
+  // switch's values, and its method's formula.
+  using OIT = vtkFXOrderIndependentPass;
+  for (int method :
+    { OIT::Additive, OIT::Multiplicative, OIT::Book, OIT::Weighted, OIT::PerPixelLists })
+  {
+    const int weight = method == OIT::Weighted ? 9 : 7;
+    vtkNew<vtkFXBlendingPass> blending;
+    vtkNew<vtkFXWeightedBlendPass> weighted;
+    vtkNew<vtkFXPerPixelListPass> lists;
+    vtkFXTranslucentPass* alone = lists;
+    if (method <= OIT::Book)
+    {
+      blending->SetMode(method);
+      alone = blending;
+    }
+    else if (method == OIT::Weighted)
+    {
+      weighted->SetWeightFunction(weight);
+      alone = weighted;
+    }
+    Scene own(Layers(5, 0.35), 16, alone);
+    Scene switched(Layers(5, 0.35));
+    switched.OIT->SetMethod(method);
+    switched.OIT->SetWeightFunction(weight);
+    const auto a = own.Render(), b = switched.Render();
+    EXPECT_EQ(a, b) << OIT::GetMethodAsString(method);
+    EXPECT_LT(MaxError(a, own.Model(method, weight)), 1e-5) << OIT::GetMethodAsString(method);
+    EXPECT_EQ(alone->GetNumberOfRenderedProps(), 5) << OIT::GetMethodAsString(method);
+  }
+}
+
+TEST(OrderIndependentPass, SwitchingMethodsOnOnePassRebuildsTheShaders)
+{
+  // Each method's pass brings its own shader code: going back and forth on
+  // one switch draws each method's formula every time.
+  Scene scene(Layers(4, 0.4));
+  using OIT = vtkFXOrderIndependentPass;
+  for (int method : { OIT::PerPixelLists, OIT::Weighted, OIT::PerPixelLists, OIT::Book,
+         OIT::Weighted, OIT::Peeling, OIT::PerPixelLists })
+  {
+    scene.OIT->SetMethod(method);
+    const double tolerance = method == OIT::Peeling ? 2.5 / 255 : 1e-5; // 8-bit peels
+    EXPECT_LT(MaxError(scene.Render(), scene.Model(method)), tolerance)
+      << OIT::GetMethodAsString(method);
+  }
+}
+
+TEST(OrderIndependentPass, ExactIsTheFormerNameOfPerPixelLists)
+{
+  vtkNew<vtkFXOrderIndependentPass> pass;
+  pass->SetMethodToExact();
+  EXPECT_EQ(pass->GetMethod(), vtkFXOrderIndependentPass::PerPixelLists);
+  EXPECT_STREQ(vtkFXOrderIndependentPass::GetMethodAsString(pass->GetMethod()), "lists");
+  pass->SetMethod(99); // clamped
+  EXPECT_EQ(pass->GetMethod(), vtkFXOrderIndependentPass::PerPixelLists);
+}
+
 TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
 {
   // Each method drawn, resized larger and odd, to 1x1 and back, and after
   // ReleaseGraphicsResources: the formula at every size, no VTK error. (The
-  // exact method used to lose its list heads' format on a resize.)
-  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
-       ++method)
+  // per-pixel lists used to lose its list heads' format on a resize.)
+  for (int method = vtkFXOrderIndependentPass::Additive;
+       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
   {
     CapturedMessages messages;
     Scene scene(Layers(3, 0.4));
@@ -315,8 +381,8 @@ TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 
 TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
-       ++method)
+  for (int method = vtkFXOrderIndependentPass::Additive;
+       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
   {
     // an opaque quad between two translucent ones
     Scene scene(
@@ -334,8 +400,8 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 
 TEST(OrderIndependentPass, ExtremesStayFinite)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive; method <= vtkFXOrderIndependentPass::Exact;
-       ++method)
+  for (int method = vtkFXOrderIndependentPass::Additive;
+       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
   {
     // alpha -> 0: the background shows unchanged
     {
@@ -460,7 +526,7 @@ TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
   };
   const std::vector<float> reference = render(-1);
   for (int method : { vtkFXOrderIndependentPass::Book, vtkFXOrderIndependentPass::Weighted,
-         vtkFXOrderIndependentPass::Peeling, vtkFXOrderIndependentPass::Exact })
+         vtkFXOrderIndependentPass::Peeling, vtkFXOrderIndependentPass::PerPixelLists })
   {
     const std::vector<float> got = render(method);
     ASSERT_EQ(got.size(), reference.size());
@@ -475,14 +541,14 @@ TEST(OrderIndependentPass, ActorsWithEffectsCompositeCorrectly)
   }
 }
 
-// ---- the exact method: per-pixel linked lists --------------------------------
+// ---- per-pixel linked lists (vtkFXPerPixelListPass) --------------------------------
 
-TEST(OrderIndependentPass, ExactMatchesTheSortedCompositeUpTo128Layers)
+TEST(OrderIndependentPass, PerPixelListsMatchTheSortedCompositeUpTo128Layers)
 {
   for (int n : { 2, 8, 32, 128 })
   {
     Scene scene(Layers(n, 0.3));
-    scene.OIT->SetMethodToExact();
+    scene.OIT->SetMethodToPerPixelLists();
     const auto got = scene.Render();
     const Rgb want = Exact(scene.Layers, scene.Background);
     EXPECT_LT(MaxError(got, want), 1.0 / 255) << n << " layers";
@@ -504,12 +570,12 @@ TEST(OrderIndependentPass, ExactMatchesTheSortedCompositeUpTo128Layers)
   }
 }
 
-TEST(OrderIndependentPass, ExactDeeperThanTheSortLimit)
+TEST(OrderIndependentPass, PerPixelListsDeeperThanTheSortLimit)
 {
   // 140 layers: the nearest 128 sorted, the 12 behind them averaged; at
   // alpha 0.3 what is behind 128 layers weighs 0.7^128, nothing.
   Scene scene(Layers(140, 0.3));
-  scene.OIT->SetMethodToExact();
+  scene.OIT->SetMethodToPerPixelLists();
   const auto got = scene.Render();
   EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
   EXPECT_EQ(scene.OIT->GetLastNumberOfDeepPixels(), 16 * 16) << "every pixel is counted";
@@ -520,12 +586,12 @@ TEST(OrderIndependentPass, ExactDeeperThanTheSortLimit)
   EXPECT_FALSE(stats->IsExact()) << "beyond the sort limit the frame says so";
 }
 
-TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
+TEST(OrderIndependentPass, PerPixelListPoolGrowsAndOverflowFallsBack)
 {
   // 8 layers over 64x64 pixels: 32768 fragments, more than the first pool
   // (one node a pixel): the pool grows within the frame, the result is exact.
   Scene grows(Layers(8, 0.3), 64);
-  grows.OIT->SetMethodToExact();
+  grows.OIT->SetMethodToPerPixelLists();
   const auto a = grows.Render();
   EXPECT_LT(MaxError(a, Exact(grows.Layers, grows.Background)), 1e-5);
   EXPECT_GE(grows.OIT->GetNodeCapacity(), 8 * 64 * 64);
@@ -537,7 +603,7 @@ TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
   // A cap below the need: the frame is drawn with the weighted method,
   // counted and warned about; no garbage, no crash.
   Scene capped(Layers(8, 0.3), 64);
-  capped.OIT->SetMethodToExact();
+  capped.OIT->SetMethodToPerPixelLists();
   capped.OIT->SetMaximumNumberOfNodes(1024);
   CapturedMessages messages;
   const auto b = capped.Render();
@@ -552,12 +618,16 @@ TEST(OrderIndependentPass, ExactPoolGrowsAndOverflowFallsBack)
   EXPECT_EQ(std::string(fell->GetFallbackReason()),
     "32768 translucent fragments exceed MaximumNumberOfNodes (1024)");
   EXPECT_LT(MaxError(b, capped.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5);
+  // the fallback draws with the switch's weight function
+  capped.OIT->SetWeightFunction(9);
+  EXPECT_LT(MaxError(capped.Render(), capped.Model(vtkFXOrderIndependentPass::Weighted, 9)), 1e-5);
+  EXPECT_EQ(capped.OIT->GetNumberOfOverflows(), 2);
 }
 
-TEST(OrderIndependentPass, ExactIsDeterministicForCoplanarLayers)
+TEST(OrderIndependentPass, PerPixelListsAreDeterministicForCoplanarLayers)
 {
   Scene scene({ { 0.0, { 1, 0, 0 }, 0.5 }, { 0.0, { 0, 1, 0 }, 0.5 }, { 0.0, { 0, 0, 1 }, 0.5 } });
-  scene.OIT->SetMethodToExact();
+  scene.OIT->SetMethodToPerPixelLists();
   const auto first = scene.Render();
   for (int i = 0; i < 3; ++i)
   {
@@ -565,13 +635,13 @@ TEST(OrderIndependentPass, ExactIsDeterministicForCoplanarLayers)
   }
 }
 
-TEST(OrderIndependentPass, ExactBudgetAt4096)
+TEST(OrderIndependentPass, PerPixelListBudgetAt4096)
 {
   // 2 layers over 4096^2 pixels need 2^25 nodes (1 GiB): above the default
   // cap of 2^24 (512 MiB), so the pool stays at the cap and the frame falls
   // back to the weighted method, counted; memory stays within the budget.
   Scene scene(Layers(2, 0.3), 4096);
-  scene.OIT->SetMethodToExact();
+  scene.OIT->SetMethodToPerPixelLists();
   CapturedMessages messages;
   const auto got = scene.Render();
   EXPECT_EQ(messages.Errors(), 0) << messages.Text();

@@ -70,9 +70,9 @@ const std::vector<Case>& Cases()
     { "oit-weighted",
       { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
         "--opacity", "0.5", "--pass", "oit:method=weighted" } },
-    { "oit-exact",
+    { "oit-lists",
       { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
-        "--opacity", "0.5", "--pass", "oit:method=exact" } },
+        "--opacity", "0.5", "--pass", "oit:method=lists" } },
     { "oit-peeling",
       { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
         "--opacity", "0.5", "--pass", "oit:method=peeling" } },
@@ -243,8 +243,7 @@ TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
     }
     if (std::string(c.Name) == "oit-peeling")
     {
-      EXPECT_NE(
-        messages.Text().find("drawing with the exact method while the window has 4 samples"),
+      EXPECT_NE(messages.Text().find("drawing with per-pixel lists while the window has 4 samples"),
         std::string::npos)
         << messages.Text();
     }
@@ -253,8 +252,7 @@ TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
     EXPECT_EQ(messages.Errors(), 0) << c.Name << ": " << messages.Text();
     if (std::string(c.Name) == "oit-peeling")
     {
-      EXPECT_NE(
-        messages.Text().find("drawing with the exact method while the window has 4 samples"),
+      EXPECT_NE(messages.Text().find("drawing with per-pixel lists while the window has 4 samples"),
         std::string::npos)
         << messages.Text();
     }

@@ -7,7 +7,7 @@ whose keyword arguments are vtkfx-render's (``outline_method`` for
 
     import vtkfx
     vtkfx.add_effect(actor, "silhouette", exponent=2)
-    vtkfx.set_pass(renderer, "oit", method="exact")
+    vtkfx.set_pass(renderer, "oit", method="lists")
     window = vtkfx.headless_window(512, 512)   # no X display needed
     capture = vtkfx.float_capture(renderer)    # after window.Render(): read_float(capture)
 

@@ -54,7 +54,7 @@ def set_pass(renderer, name, **params):
 
 
 def set_passes(renderer, passes):
-    """Several passes at once: ``[("oit", {"method": "exact"}), ("outline", {})]``."""
+    """Several passes at once: ``[("oit", {"method": "lists"}), ("outline", {})]``."""
     return _command.set_passes(renderer, [_spec(name, dict(params)) for name, params in passes])
 
 

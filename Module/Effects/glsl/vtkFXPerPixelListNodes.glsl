@@ -1,4 +1,4 @@
-// vtkfx exact OIT (per-pixel linked lists, Yang et al., "Real-Time
+// vtkfx per-pixel lists (linked lists, Yang et al., "Real-Time
 // Concurrent Linked List Construction on the GPU", EGSR 2010): the shared
 // declarations.
 // One node a translucent fragment: its straight (not premultiplied) colour,

@@ -1,4 +1,4 @@
-// vtkfx exact OIT, resolve (a compute shader; vtkFXOrderIndependentPass puts
+// vtkfx per-pixel lists, resolve (a compute shader; vtkFXPerPixelListPass puts
 // "#version 430 core" before this text): sort each pixel's fragments by depth
 // and composite them front to back into a premultiplied-alpha image.
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -1,0 +1,78 @@
+// vtkfx (private): the float targets the order-independent passes draw
+// translucent layers into, and the composite of their result over the scene.
+#ifndef vtkFXTranslucentTargets_h
+#define vtkFXTranslucentTargets_h
+
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLFramebufferObject;
+class vtkTextureObject;
+class vtkWindow;
+
+/**
+ * Targets of one order-independent pass, made lazily at the size of the area
+ * drawn and resized with it:
+ * - Colour: RGBA, 32-bit float (the weights of weighted blending reach 3e3
+ *   times many layers, beyond half floats), the sums or the sorted composite;
+ * - Weights (weighted blending only): R, 32-bit float;
+ * - a copy of the opaque depth, so that hidden translucent fragments are
+ *   rejected while the layers accumulate.
+ * Composite draws a full-screen fragment shader over the area with
+ * premultiplied alpha (ONE, ONE_MINUS_SRC_ALPHA, so the framebuffer's alpha
+ * stays coverage), depth untouched; every GL state it changes is given back.
+ */
+class vtkFXTranslucentTargets
+{
+public:
+  enum Kind
+  {
+    ColorOnly,   // an image a compute shader writes
+    Accumulation // colour and weight targets with the opaque depth, to draw into
+  };
+
+  vtkFXTranslucentTargets() = default;
+  ~vtkFXTranslucentTargets(); // the GL objects must be released before (Release)
+  vtkFXTranslucentTargets(const vtkFXTranslucentTargets&) = delete;
+  void operator=(const vtkFXTranslucentTargets&) = delete;
+
+  /// Makes or resizes the targets to width x height in `window`'s context.
+  void Prepare(vtkOpenGLRenderWindow* window, int width, int height, Kind kind);
+
+  /**
+   * Accumulation targets: binds them for drawing (after pushing the
+   * framebuffer bindings), clears colour to (0, 0, 0, 1) and weights to 0,
+   * and copies the opaque depth of the area at (x0, y0) of the framebuffer
+   * that was bound for reading. It sets the viewport to the targets, disables
+   * the scissor test (a renderer's tile is not where the targets are), and
+   * sets the colour mask, clear colour and depth mask: the caller saves these
+   * with vtkOpenGLState's scoped savers around the accumulation. End pops the
+   * bindings.
+   */
+  void BeginAccumulation(vtkOpenGLRenderWindow* window, int x0, int y0);
+  void EndAccumulation(vtkOpenGLRenderWindow* window);
+
+  /**
+   * Draws `fragmentShader` (a vtkOpenGLQuadHelper fragment shader with the
+   * colour target as sampler `accumulation` and the weights as `weights`) over
+   * the area at (x0, y0) of the framebuffer bound for drawing.
+   */
+  void Composite(vtkOpenGLRenderWindow* window, const char* fragmentShader, int x0, int y0);
+
+  vtkTextureObject* GetColor() const { return this->Color; }
+  vtkTextureObject* GetWeights() const { return this->Weights; }
+
+  /// Frees the GL objects (in `window`'s context, current).
+  void Release(vtkWindow* window);
+
+private:
+  int Width = 0;
+  int Height = 0;
+  vtkTextureObject* Color = nullptr;
+  vtkTextureObject* Weights = nullptr;
+  vtkTextureObject* Depth = nullptr;
+  vtkOpenGLFramebufferObject* Framebuffer = nullptr;
+  vtkOpenGLQuadHelper* Quad = nullptr;
+  const char* QuadShader = nullptr; // the source the quad was made from
+};
+
+#endif
