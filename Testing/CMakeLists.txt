@@ -35,8 +35,10 @@ set(vtkfx_window_tests
   Unit/TestCutawayEffect.cxx
   Unit/TestEffectFramework.cxx
   Unit/TestFloatReadback.cxx
+  Unit/TestFresnelEffect.cxx
   Unit/TestOrderIndependentPass.cxx
   Unit/TestSilhouetteEffect.cxx
+  Unit/TestSkylightEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
   Unit/TestTwoSidedLightingEffect.cxx

@@ -1,7 +1,9 @@
 #include "vtkfxDescriptions.h"
 
 #include "vtkFXCutawayEffect.h"
+#include "vtkFXFresnelEffect.h"
 #include "vtkFXSilhouetteEffect.h"
+#include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 
@@ -74,6 +76,32 @@ vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkPropert
       ? vtkFXSilhouetteEffect::Vertex
       : vtkFXSilhouetteEffect::Fragment);
   return silhouette;
+}
+
+vtkSmartPointer<vtkFXEffect> MakeSkylight(const NamedParameters& p, vtkProperty*)
+{
+  auto skylight = vtkSmartPointer<vtkFXSkylightEffect>::New();
+  skylight->SetUpperColor(VectorOf(p, "upper", { 1, 1, 1 }).data());
+  skylight->SetLowerColor(VectorOf(p, "lower", { 0, 0, 0 }).data());
+  const std::array<double, 3> up = VectorOf(p, "up", { 0, 1, 0 });
+  if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0))
+  {
+    throw UsageError("--effect skylight:up: " + *p.Find("up") + " is not a direction");
+  }
+  skylight->SetUp(up.data());
+  skylight->SetMode(ChoiceOf(p, "mode", "pixel") == "vertex" ? vtkFXSkylightEffect::Vertex
+                                                             : vtkFXSkylightEffect::Pixel);
+  return skylight;
+}
+
+vtkSmartPointer<vtkFXEffect> MakeFresnel(const NamedParameters& p, vtkProperty*)
+{
+  auto fresnel = vtkSmartPointer<vtkFXFresnelEffect>::New();
+  fresnel->SetMode(ChoiceOf(p, "mode", "schlick") == "exact" ? vtkFXFresnelEffect::Exact
+                                                             : vtkFXFresnelEffect::Schlick);
+  fresnel->SetRefractiveIndex(NumberOf(p, "index", 1.5));
+  fresnel->SetAffectsOpacity(NumberOf(p, "opacity", 0) != 0);
+  return fresnel;
 }
 
 int BackColoring(const std::string& name)
@@ -337,6 +365,23 @@ const std::vector<Description>& EffectDescriptions()
         Choice("culling", "none", "which faces to discard (the mesh's front and back)",
           { "none", "back", "front" }) },
       MakeCutaway },
+    { "skylight",
+      "diffuse reflection of skylight (book chapter 32): hemisphere lighting, "
+      "(w upper + (1 - w) lower) x diffuse colour with w = (1 + up.N) / 2",
+      { Color("upper", "1,1,1", "the sky's colour R,G,B (the upper hemisphere)"),
+        Color("lower", "0,0,0", "the ground's colour R,G,B (the lower hemisphere)"),
+        Numbers("up", "0,1,0", "the up direction X,Y,Z in world coordinates", 3, -1e6, 1e6),
+        Choice("mode", "pixel", "where w is computed (vertex: the book's shader)",
+          { "pixel", "vertex" }) },
+      MakeSkylight },
+    { "fresnel",
+      "specular highlights at silhouettes (book chapter 31): each light's highlight times the "
+      "Fresnel reflectance F(V.H) of a dielectric",
+      { Choice("mode", "schlick", "Schlick's approximation (the book) or the Fresnel equations",
+          { "schlick", "exact" }),
+        Number("index", "1.5", "the refractive index n (1: no interface)", 1.0, 100.0, 3),
+        Flag("opacity", "0", "the opacity grows with F(N.V): 1 - (1 - opacity)(1 - F)") },
+      MakeFresnel },
   };
   return effects;
 }

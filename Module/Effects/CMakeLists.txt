@@ -4,6 +4,7 @@ set(classes
   vtkFXEffect
   vtkFXEffectStack
   vtkFXFloatCapturePass
+  vtkFXFresnelEffect
   vtkFXLightModel
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
@@ -12,6 +13,7 @@ set(classes
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect
+  vtkFXSkylightEffect
   vtkFXToonEffect
   vtkFXTranslucentPass
   vtkFXTwoSidedLightingEffect

@@ -48,23 +48,54 @@ std::string vtkFXLightModel::LightVector(const vtkFXShaderCode::Context& context
 //------------------------------------------------------------------------------
 std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& context,
   vtkFXShaderCode& code, const std::string& N, const std::string& V, const std::string& P,
-  const std::string& shininess, const std::string& diffuse, const std::string& specular)
+  const std::string& shininess, const std::string& diffuse, const std::string& specular,
+  const std::string& specularWeight)
 {
   AddFunctions(code);
+  const bool weighted = !specularWeight.empty();
+  // a weighted light's highlight goes to its own sum first
+  const std::string s = weighted ? "vtkfxS" : specular;
   std::ostringstream out;
   for (int i = 0; i < context.NumberOfLights; ++i)
   {
     const std::string n = std::to_string(i);
-    if (context.LightComplexity == 1)
+    if (context.LightComplexity == 1 && !weighted)
     {
       out << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
           << diffuse << ", " << specular << ");\n";
       continue;
     }
-    out << "    {\n"
-        << LightVector(context, code, i, N, P, "L", "a") << "    vtkfxAddLight(" << N << ", " << V
-        << ", L, a, lightColor" << n << ", " << shininess << ", " << diffuse << ", " << specular
-        << ");\n    }\n";
+    out << "    {\n";
+    if (context.LightComplexity == 1)
+    {
+      out << "    vec3 L = vec3(0.0, 0.0, 1.0); // VTK's headlight\n";
+    }
+    else
+    {
+      out << LightVector(context, code, i, N, P, "L", "a");
+    }
+    if (weighted)
+    {
+      // L + V is zero only for a light straight behind the surface seen,
+      // which adds no highlight
+      out << "    vec3 H = L + " << V << ";\n    H = dot(H, H) > 0.0 ? normalize(H) : " << N
+          << ";\n    vec3 vtkfxS = vec3(0.0);\n";
+    }
+    if (context.LightComplexity == 1)
+    {
+      out << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
+          << diffuse << ", " << s << ");\n";
+    }
+    else
+    {
+      out << "    vtkfxAddLight(" << N << ", " << V << ", L, a, lightColor" << n << ", "
+          << shininess << ", " << diffuse << ", " << s << ");\n";
+    }
+    if (weighted)
+    {
+      out << "    " << specular << " += (" << specularWeight << ") * vtkfxS;\n";
+    }
+    out << "    }\n";
   }
   return out.str();
 }

@@ -51,11 +51,15 @@ public:
    * colour times Phong's terms, VTK's model) at a point of unit normal `N`,
    * unit direction to the viewer `V` and view-space position `P` to the vec3
    * variables `diffuse` and `specular`, with the exponent `shininess` (GLSL
-   * expressions and names).
+   * expressions and names). With `specularWeight`, a GLSL expression of the
+   * light's unit direction `L` and the unit half vector `H` between it and V
+   * (e.g. a Fresnel factor of dot(H, V)), each light's specular factor is
+   * multiplied by it.
    */
   static std::string AddLightTerms(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code,
     const std::string& N, const std::string& V, const std::string& P, const std::string& shininess,
-    const std::string& diffuse, const std::string& specular);
+    const std::string& diffuse, const std::string& specular,
+    const std::string& specularWeight = std::string());
 
   /**
    * The declarations of VTK's light uniforms that the fragment shader has,

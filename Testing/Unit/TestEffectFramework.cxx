@@ -6,8 +6,10 @@
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFresnelEffect.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXSilhouetteEffect.h"
+#include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxTestUtilities.h"
@@ -198,6 +200,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "toon", { "vtkfxToonBand", "vtkfxToonHighlight", "toon" } },
     { "two-sided", { "two-sided", "frontAmbient", "backDiffuse" } },
     { "cutaway", { "vtkfxCut", "vtkfxPlaneInterval", "cutaway" } },
+    { "skylight", { "vtkfxSkyFraction", "vtkfxSkylight", "skylight" } },
+    { "fresnel", { "vtkfxFresnelSchlick", "vtkfxFresnelExact", "fresnel" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
     { "seen normal", { "vtkfxNSeen" } },
@@ -221,6 +225,11 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetCapping(caps);
     return effect;
   };
+  auto skylight = [](int mode) {
+    auto effect = vtkSmartPointer<vtkFXSkylightEffect>::New();
+    effect->SetMode(mode);
+    return effect;
+  };
   const std::vector<Case> cases = {
     { "silhouette", vtkSmartPointer<vtkFXSilhouetteEffect>::New(), { "silhouette" } },
     { "toon, normal outline", toon(vtkFXToonEffect::NormalOutline),
@@ -231,6 +240,11 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "two-sided", "light model", "side", "seen normal" } },
     { "cutaway", cutaway(false), { "cutaway", "side" } },
     { "cutaway with caps", cutaway(true), { "cutaway", "side", "light model" } },
+    { "skylight", vtkSmartPointer<vtkFXSkylightEffect>::New(),
+      { "skylight", "side", "seen normal" } },
+    { "skylight, per vertex", skylight(vtkFXSkylightEffect::Vertex), { "skylight", "side" } },
+    { "fresnel", vtkSmartPointer<vtkFXFresnelEffect>::New(),
+      { "fresnel", "light model", "side", "seen normal" } },
   };
   for (const Case& c : cases)
   {
@@ -242,6 +256,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     spot->SetConeAngle(30);
     renderer->AddLight(spot);
     auto actor = NewSphereActor(16, 1, 1, 1);
+    actor->GetProperty()->SetSpecular(0.5); // without, the Fresnel effect is idle
     renderer->AddActor(actor);
     auto window = NewWindow(renderer, 32, 32);
     ShaderRecorder shaders(actor->GetMapper());

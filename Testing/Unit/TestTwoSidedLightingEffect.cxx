@@ -45,32 +45,6 @@ Material MaterialOf(vtkProperty* p)
     p->GetAmbient(), p->GetDiffuse(), p->GetSpecularPower(), p->GetOpacity() };
 }
 
-// The documented model: the diffuse and specular factors of all lights for
-// unit normal N, direction to the viewer V and view-space position P.
-void AddLights(const std::vector<LightModel>& lights, const glm::dvec3& N, const glm::dvec3& V,
-  const glm::dvec3& P, double shininess, glm::dvec3& d, glm::dvec3& s)
-{
-  for (const LightModel& l : lights)
-  {
-    if (l.Headlight)
-    {
-      const double nl = std::max(0.0, N.z);
-      d += nl * l.Color;
-      s += (nl > 0 ? SpecularFactor(nl, shininess) : 0.0) * l.Color;
-      continue;
-    }
-    glm::dvec3 toLight;
-    const double a = l.Towards(P, toLight);
-    const glm::dvec3 L = -toLight; // the way the light travels
-    const double nl = a * glm::dot(N, -L);
-    if (nl > 0)
-    {
-      d += nl * l.Color;
-      s += a * SpecularFactor(glm::dot(glm::reflect(L, N), V), shininess) * l.Color;
-    }
-  }
-}
-
 // Half a sphere (theta 0..180 degrees), open: its inside shows its back faces.
 vtkSmartPointer<vtkPolyData> HalfSphere(int resolution, double radius = 0.5)
 {

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -249,6 +250,37 @@ struct LightModel
     return a;
   }
 };
+
+/// Phong's model as vtkFXLightModel documents it (VTK's): the diffuse and
+/// specular factors of all lights added to `d` and `s` for unit normal N,
+/// unit direction to the viewer V and view-space position P. `weight`, if
+/// given, scales each light's specular factor; it gets the unit direction to
+/// the light (the headlight's is +z).
+inline void AddLights(const std::vector<LightModel>& lights, const glm::dvec3& N,
+  const glm::dvec3& V, const glm::dvec3& P, double shininess, glm::dvec3& d, glm::dvec3& s,
+  const std::function<double(const glm::dvec3& toLight)>& weight = nullptr)
+{
+  for (const LightModel& l : lights)
+  {
+    if (l.Headlight)
+    {
+      const double nl = std::max(0.0, N.z);
+      d += nl * l.Color;
+      const double w = weight ? weight(glm::dvec3(0, 0, 1)) : 1.0;
+      s += w * (nl > 0 ? SpecularFactor(nl, shininess) : 0.0) * l.Color;
+      continue;
+    }
+    glm::dvec3 toLight;
+    const double a = l.Towards(P, toLight);
+    const double nl = a * glm::dot(N, toLight);
+    if (nl > 0)
+    {
+      d += nl * l.Color;
+      const double w = weight ? weight(toLight) : 1.0;
+      s += w * a * SpecularFactor(glm::dot(glm::reflect(-toLight, N), V), shininess) * l.Color;
+    }
+  }
+}
 
 /// The renderer's switched-on lights (after a render) in the camera's view
 /// space; a lone headlight is VTK's light complexity 1.

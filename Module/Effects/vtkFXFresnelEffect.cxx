@@ -1,0 +1,91 @@
+#include "vtkFXFresnelEffect.h"
+
+#include "vtkActor.h"              // its property
+#include "vtkFXFresnelFunctions.h" // GLSL: vtkfxFresnelSchlick, vtkfxFresnelExact
+#include "vtkFXLightModel.h"       // the lights, each highlight weighted
+#include "vtkObjectFactory.h"      // for vtkStandardNewMacro
+#include "vtkProperty.h"           // lighting and specular
+
+vtkStandardNewMacro(vtkFXFresnelEffect);
+
+namespace
+{
+enum Uniform
+{
+  IndexUniform
+};
+}
+
+//------------------------------------------------------------------------------
+vtkFXFresnelEffect::vtkFXFresnelEffect()
+{
+  this->Uniforms.SetSuffixes({ "index" });
+}
+
+vtkFXFresnelEffect::~vtkFXFresnelEffect() = default;
+
+//------------------------------------------------------------------------------
+const char* vtkFXFresnelEffect::GetModeAsString(int mode)
+{
+  return mode == Exact ? "exact" : "schlick";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXFresnelEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  const bool lit = vtkFXLightModel::IsLit(context);
+  if (!lit && !this->AffectsOpacity)
+  {
+    return; // nothing to weight
+  }
+  code.RequireSeenNormal = true;
+  code.AddFunction("vtkfxFresnel", vtkFXFresnelFunctions);
+  code.FragmentDeclarations += "uniform float " + p + "index;\n";
+  const std::string F =
+    std::string(this->Mode == Exact ? "vtkfxFresnelExact(" : "vtkfxFresnelSchlick(");
+  if (this->AffectsOpacity)
+  {
+    // reflected light is not transmitted
+    code.FragmentPreLight += "  opacity = 1.0 - (1.0 - opacity) * (1.0 - " + F +
+      "dot(vtkfxNSeen, vtkfxV), " + p + "index)); // fresnel\n";
+  }
+  if (!lit)
+  {
+    return;
+  }
+  code.FragmentPostLight += "  { // fresnel: each light's highlight times F(V.H)\n"
+                            "    vec3 d = vec3(0.0), s = vec3(0.0);\n" +
+    vtkFXLightModel::AddLightTerms(context, code, "vtkfxNSeen", "vtkfxV", context.PositionVC,
+      "specularPower", "d", "s", F + "dot(vtkfxV, H), " + p + "index)") +
+    "    gl_FragData[0].rgb = ambientColor + d * diffuseColor + s * specularColor;\n  }\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXFresnelEffect::SetUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor*)
+{
+  this->Uniforms.Bind(program, prefix);
+  this->Uniforms.Set(IndexUniform, this->RefractiveIndex);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXFresnelEffect::IsIdle(vtkActor* actor)
+{
+  if (this->AffectsOpacity || !actor)
+  {
+    return false;
+  }
+  vtkProperty* property = actor->GetProperty();
+  return !property->GetLighting() || property->GetSpecular() == 0.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXFresnelEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
+  os << indent << "RefractiveIndex: " << this->RefractiveIndex << "\n";
+  os << indent << "AffectsOpacity: " << (this->AffectsOpacity ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,171 @@
+#include "vtkFXSkylightEffect.h"
+
+#include "vtkCamera.h"              // the view transform
+#include "vtkFXLightModel.h"        // IsLit
+#include "vtkFXSkylightFunctions.h" // GLSL: vtkfxSkyFraction, vtkfxSkylight
+#include "vtkMatrix4x4.h"           // the view transform
+#include "vtkObjectFactory.h"       // for vtkStandardNewMacro
+#include "vtkRenderer.h"            // the camera
+
+#include <cmath> // std::isfinite
+
+vtkStandardNewMacro(vtkFXSkylightEffect);
+
+namespace
+{
+enum Uniform
+{
+  UpUniform,
+  UpperUniform,
+  LowerUniform
+};
+}
+
+//------------------------------------------------------------------------------
+vtkFXSkylightEffect::vtkFXSkylightEffect()
+{
+  this->Uniforms.SetSuffixes({ "up", "upper", "lower" });
+}
+
+vtkFXSkylightEffect::~vtkFXSkylightEffect() = default;
+
+//------------------------------------------------------------------------------
+const char* vtkFXSkylightEffect::GetModeAsString(int mode)
+{
+  return mode == Vertex ? "vertex" : "pixel";
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXSkylightEffect::SetColor(const char* name, double* colour, double r, double g, double b)
+{
+  for (double c : { r, g, b })
+  {
+    if (!(c >= 0.0) || !std::isfinite(c))
+    {
+      vtkErrorMacro(<< "skylight: " << name << " (" << r << ", " << g << ", " << b
+                    << ") needs finite components >= 0; kept (" << colour[0] << ", " << colour[1]
+                    << ", " << colour[2] << ")");
+      return false;
+    }
+  }
+  if (colour[0] != r || colour[1] != g || colour[2] != b)
+  {
+    colour[0] = r;
+    colour[1] = g;
+    colour[2] = b;
+    this->Modified(); // uniforms
+  }
+  return true;
+}
+
+void vtkFXSkylightEffect::SetUpperColor(double r, double g, double b)
+{
+  this->SetColor("UpperColor", this->UpperColor, r, g, b);
+}
+
+void vtkFXSkylightEffect::SetLowerColor(double r, double g, double b)
+{
+  this->SetColor("LowerColor", this->LowerColor, r, g, b);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSkylightEffect::SetUp(double x, double y, double z)
+{
+  const double length2 = x * x + y * y + z * z;
+  if (!(length2 > 0.0) || !std::isfinite(length2))
+  {
+    vtkErrorMacro(<< "skylight: Up (" << x << ", " << y << ", " << z
+                  << ") is not a direction; kept (" << this->Up[0] << ", " << this->Up[1] << ", "
+                  << this->Up[2] << ")");
+    return;
+  }
+  if (this->Up[0] != x || this->Up[1] != y || this->Up[2] != z)
+  {
+    this->Up[0] = x;
+    this->Up[1] = y;
+    this->Up[2] = z;
+    this->Modified(); // a uniform
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSkylightEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  code.AddFunction("vtkfxSkylight", vtkFXSkylightFunctions);
+  const std::string uniforms = "uniform vec3 " + p + "up;\n";
+  code.FragmentDeclarations +=
+    uniforms + "uniform vec3 " + p + "upper;\nuniform vec3 " + p + "lower;\n";
+  std::string w;
+  if (this->Mode == Vertex && context.PointNormals)
+  {
+    // the book's shader: w per vertex, for the outward normal; the back of a
+    // face sees the other hemisphere (1 - w)
+    code.RequireNormal = true;
+    code.RequireVertexValues = true;
+    code.RequireSide = true;
+    code.VertexDeclarations += uniforms;
+    code.AddVarying("float", p + "w");
+    code.VertexImpl += "  " + p + "wVSOutput = vtkfxHasN ? vtkfxSkyFraction(vtkfxN, " + p +
+      "up) : 0.5; // skylight, per vertex\n";
+    w = "(vtkfxFront ? " + p + "wVSOutput : 1.0 - " + p + "wVSOutput)";
+  }
+  else
+  {
+    code.RequireSeenNormal = true;
+    w = "vtkfxSkyFraction(vtkfxNSeen, " + p + "up)";
+  }
+  const std::string sky = "vtkfxSkylight(" + w + ", " + p + "upper, " + p + "lower) * diffuseColor";
+  if (vtkFXLightModel::IsLit(context))
+  {
+    code.FragmentPostLight += "  gl_FragData[0].rgb += " + sky + "; // skylight\n";
+  }
+  else
+  {
+    // unlit: the sky instead of VTK's full diffuse colour
+    code.FragmentPostLight +=
+      "  gl_FragData[0].rgb = ambientColor + " + sky + "; // skylight, unlit\n";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSkylightEffect::SetUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor*)
+{
+  this->Uniforms.Bind(program, prefix);
+  this->Uniforms.Set3(UpperUniform, this->UpperColor);
+  this->Uniforms.Set3(LowerUniform, this->LowerColor);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSkylightEffect::SetRendererUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor*, vtkRenderer* renderer)
+{
+  // world to view: VTK's view transform is a rotation and a translation, so
+  // directions turn by its linear part
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  double up[3] = { 0, 0, 0 };
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      up[r] += view->GetElement(r, c) * this->Up[c];
+    }
+  }
+  const double length = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+  this->Uniforms.Bind(program, prefix);
+  this->Uniforms.Set3(UpUniform, up, length > 0.0 ? 1.0 / length : 0.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSkylightEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UpperColor: " << this->UpperColor[0] << ", " << this->UpperColor[1] << ", "
+     << this->UpperColor[2] << "\n";
+  os << indent << "LowerColor: " << this->LowerColor[0] << ", " << this->LowerColor[1] << ", "
+     << this->LowerColor[2] << "\n";
+  os << indent << "Up: " << this->Up[0] << ", " << this->Up[1] << ", " << this->Up[2] << "\n";
+  os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
+}
