@@ -40,9 +40,11 @@ set(vtkfx_examples
   CadPartEdges
   CutawayShells
   FloatReadback
+  FresnelGlass
   HeadlessSphere
   OrderIndependentMethods
   SilhouetteJellyfish
+  SkylitTerrain
   ToonCreature
   ToonMachinePart
   TranslucentIsosurfaces

@@ -45,21 +45,34 @@ void vtkFXFresnelEffect::GetShaderCode(
   code.FragmentDeclarations += "uniform float " + p + "index;\n";
   const std::string F =
     std::string(this->Mode == Exact ? "vtkfxFresnelExact(" : "vtkfxFresnelSchlick(");
+  const std::string body = p + "bodyOpacity";
   if (this->AffectsOpacity)
   {
-    // reflected light is not transmitted
-    code.FragmentPreLight += "  opacity = 1.0 - (1.0 - opacity) * (1.0 - " + F +
-      "dot(vtkfxNSeen, vtkfxV), " + p + "index)); // fresnel\n";
+    // reflected light is not transmitted: the opacity grows with F(N.V)
+    code.FragmentPreLight += "  float " + body +
+      " = opacity;\n  opacity = 1.0 - (1.0 - opacity) * (1.0 - " + F + "dot(vtkfxNSeen, vtkfxV), " +
+      p + "index)); // fresnel\n";
   }
+  // With the opacity mode the colour is written so that blending (which
+  // multiplies it by the new opacity) leaves the body's colour attenuated by
+  // the body's own opacity and the highlight not at all: the book's "neither
+  // the diffuse nor the specular reflection multiplied with the total opacity".
+  const std::string unblend =
+    "opacity > 0.0 ? (" + body + " * body + highlight) / opacity : vec3(0.0)";
   if (!lit)
   {
+    code.FragmentPostLight += "  {\n    vec3 body = gl_FragData[0].rgb, highlight = vec3(0.0);\n"
+                              "    gl_FragData[0].rgb = " +
+      unblend + "; // fresnel, unlit\n  }\n";
     return;
   }
   code.FragmentPostLight += "  { // fresnel: each light's highlight times F(V.H)\n"
                             "    vec3 d = vec3(0.0), s = vec3(0.0);\n" +
     vtkFXLightModel::AddLightTerms(context, code, "vtkfxNSeen", "vtkfxV", context.PositionVC,
       "specularPower", "d", "s", F + "dot(vtkfxV, H), " + p + "index)") +
-    "    gl_FragData[0].rgb = ambientColor + d * diffuseColor + s * specularColor;\n  }\n";
+    "    vec3 body = ambientColor + d * diffuseColor, highlight = s * specularColor;\n" +
+    "    gl_FragData[0].rgb = " + (this->AffectsOpacity ? unblend : "body + highlight") +
+    ";\n  }\n";
 }
 
 //------------------------------------------------------------------------------

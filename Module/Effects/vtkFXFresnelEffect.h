@@ -29,7 +29,10 @@
  * AffectsOpacity (off by default) is the book's consequence for
  * semitransparent surfaces: light that is reflected is not transmitted, so
  * the opacity becomes alpha' = 1 - (1 - alpha)(1 - F(N.V)) with N the normal
- * of the side seen.
+ * of the side seen, and the colour is written so that, blended with alpha',
+ * the surface adds alpha (ambient + diffuse) + specular: the body attenuated
+ * by its own opacity, the highlight (already weighted by F) not attenuated
+ * at all. Without it VTK's blending multiplies the highlight by alpha.
  *
  * The ambient and diffuse terms are VTK's; the normal is the one of the side
  * seen. An unlit actor, or one without specular, is left as VTK draws it

@@ -59,6 +59,25 @@ vtkfx_render_test(two_sided_vertex ${ts_scene} --effect two-sided:mode=vertex,ba
 vtkfx_render_test(two_sided_unlit --size ${s} --source mobius:resolution=128 --color 0.3,0.8,0.5 --lighting off --camera-position 1,-5.6,-2.6 --focal-point 0,0,0 --view-up 0,0,1 --effect two-sided:back-diffuse=0.8,0.2,0.3 --background 0.05,0.05,0.1)
 vtkfx_example_test(example_two_sided_mobius TwoSidedMobius)
 
+# Skylight (vtkFXSkylightEffect): its values are checked against a Monte-Carlo
+# integral of the sky in Unit/TestSkylightEffect.cxx; these pin the pictures.
+set(sky_scene --size ${s} --source torus:resolution=96 --color 0.9,0.85,0.8 --camera-position 0,-6,3.3 --focal-point 0,0,0 --view-up 0,0,1 --background 0.05,0.05,0.08)
+set(sky --effect skylight:upper=0.45,0.65,1,lower=0.45,0.3,0.1,up=0,0,1)
+vtkfx_render_test(skylight_unlit ${sky_scene} --lighting off ${sky})
+vtkfx_render_test(skylight_vertex --size ${s} --source sphere:resolution=12 --color 0.9,0.85,0.8 --lighting off --camera-position 0,-4,1 --focal-point 0,0,0 --view-up 0,0,1 --effect skylight:upper=0.45,0.65,1,lower=0.45,0.3,0.1,up=0,0,1,mode=vertex)
+vtkfx_render_test(skylight_lit ${sky_scene} --specular 0.4 --specular-power 30 --light directional:dir=1,0.5,-0.6,color=1,0.9,0.7,intensity=0.6 --effect skylight:upper=0.25,0.35,0.55,lower=0.2,0.13,0.05,up=0,0,1)
+vtkfx_example_test(example_skylit_terrain SkylitTerrain)
+
+# Fresnel highlights (vtkFXFresnelEffect): checked against the Fresnel
+# equations in Unit/TestFresnelEffect.cxx; these pin the pictures. A torus
+# lit from the front (its head-on highlight fades to F = 4 %) and from behind
+# (the rims catch the light at grazing angles).
+set(fresnel_scene --size ${s} --source torus:resolution=96 --color 0.15,0.25,0.45 --specular 1 --specular-power 10 --light directional:dir=0.3,1,-0.5,intensity=0.5 --light directional:dir=0,-1,-0.15,intensity=3 --camera-position 0,-6,1 --focal-point 0,0,0 --view-up 0,0,1 --background 0.02,0.02,0.04)
+vtkfx_render_test(fresnel_schlick ${fresnel_scene} --effect fresnel)
+vtkfx_render_test(fresnel_exact ${fresnel_scene} --effect fresnel:mode=exact,index=1.33)
+vtkfx_render_test(fresnel_opacity ${fresnel_scene} --opacity 0.3 --effect fresnel:mode=exact,opacity=1 --pass oit:method=lists)
+vtkfx_example_test(example_fresnel_glass FresnelGlass --data ${d})
+
 # Toon shading (vtkFXToonEffect) and screen-space outlines (vtkFXOutlinePass): values are
 # checked against a CPU model in Unit/TestToonEffect.cxx and Unit/TestOutlinePass.cxx; these
 # pin the pictures, one test an outline technique, on the self-occluding trefoil tube.

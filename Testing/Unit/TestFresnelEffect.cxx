@@ -91,8 +91,11 @@ struct Scene : MeshScene
     this->Renderer->AddLight(point);
   }
 
-  // Every covered pixel against the model with reflectance F(c, n).
-  double Compare(const std::function<double(double c, double n)>& F, double tolerance = 1e-4)
+  // Every covered pixel against the model with reflectance F(c, n). With
+  // `bodyOpacity` (the opacity mode, one layer over black): the colour is the
+  // body's times its opacity plus the highlight, the alpha 1 - (1 - a)(1 - F(N.V)).
+  double Compare(const std::function<double(double c, double n)>& F, double tolerance = 1e-4,
+    double bodyOpacity = -1)
   {
     const CameraModel camera(this->Renderer->GetActiveCamera(), this->Width, this->Height);
     const glm::dmat4 model = ToGLM(this->Actor->GetMatrix());
@@ -116,7 +119,13 @@ struct Scene : MeshScene
           const glm::dvec3 H = glm::normalize(L + V);
           return F(glm::dot(V, H), n);
         });
-        const glm::dvec3 want = Ka * Colour + d * Kd * Colour + s * Ks;
+        glm::dvec3 want = Ka * Colour + d * Kd * Colour + s * Ks;
+        if (bodyOpacity >= 0)
+        {
+          want = bodyOpacity * (Ka * Colour + d * Kd * Colour) + s * Ks;
+          const double alpha = 1 - (1 - bodyOpacity) * (1 - F(glm::dot(N, V), n));
+          EXPECT_NEAR(rgba[3], alpha, tolerance) << "pixel " << x << "," << y << " alpha";
+        }
         ++covered;
         for (int c = 0; c < 3; ++c)
         {
@@ -174,7 +183,7 @@ TEST(FresnelEffect, TheReferenceEquationsAtTheirKnownValues)
 
 TEST(FresnelEffect, SchlickModeMatchesPhongWithSchlicksReflectance)
 {
-  Scene scene(Sphere(64));
+  Scene scene(Sphere(40));
   scene.AddBacklights();
   scene.Render();
   std::cout << "schlick: worst " << scene.Compare(Schlick) << "\n";
@@ -184,7 +193,7 @@ TEST(FresnelEffect, ExactModeMatchesTheFresnelEquations)
 {
   for (double n : { 1.33, 1.5, 2.4 })
   {
-    Scene scene(Sphere(64));
+    Scene scene(Sphere(40));
     scene.AddBacklights();
     scene.Fresnel->SetModeToExact();
     scene.Fresnel->SetRefractiveIndex(n);
@@ -197,7 +206,7 @@ TEST(FresnelEffect, TheModesDifferWhereSchlickIsOff)
 {
   // Schlick against the exact equations on the same backlit sphere at n =
   // 2.4 (diamond), where the approximation is furthest off mid-range.
-  Scene schlick(Sphere(64)), exact(Sphere(64));
+  Scene schlick(Sphere(40)), exact(Sphere(40));
   for (Scene* s : { &schlick, &exact })
   {
     s->AddBacklights();
@@ -276,10 +285,11 @@ TEST(FresnelEffect, AHugeIndexAndDegenerateNormalsStayFinite)
 
 TEST(FresnelEffect, OpacityGrowsWithTheReflectanceAtTheViewAngle)
 {
-  // unlit white over black, back faces culled: red is alpha'
+  // unlit white over black, back faces culled: alpha is alpha', red the body
+  // seen through its own opacity (an unlit surface reflects no light)
   for (int mode : { vtkFXFresnelEffect::Schlick, vtkFXFresnelEffect::Exact })
   {
-    Scene scene(Sphere(64));
+    Scene scene(Sphere(40));
     vtkProperty* p = scene.Actor->GetProperty();
     p->SetColor(1, 1, 1);
     p->SetAmbient(0);
@@ -304,12 +314,30 @@ TEST(FresnelEffect, OpacityGrowsWithTheReflectanceAtTheViewAngle)
         const glm::dvec3 N = ViewNormal(*hit, model, camera.View);
         const double alpha =
           1 - (1 - 0.3) * (1 - F(glm::dot(N, camera.ToViewer(hit->Position)), 1.5));
-        EXPECT_NEAR(rgba[0], alpha, 1e-4) << x << "," << y;
-        rim = std::max(rim, static_cast<double>(rgba[0]));
+        EXPECT_NEAR(rgba[3], alpha, 1e-4) << x << "," << y;
+        EXPECT_NEAR(rgba[0], 0.3, 1e-4) << x << "," << y;
+        rim = std::max(rim, static_cast<double>(rgba[3]));
         ++covered;
       });
     EXPECT_GT(covered, 1000);
     EXPECT_GT(rim, 0.6) << "grazing views are nearly opaque";
+  }
+}
+
+TEST(FresnelEffect, InTheOpacityModeTheHighlightIsNotAttenuated)
+{
+  // a translucent backlit sphere, one layer: body x opacity + highlight, and
+  // alpha' from F(N.V), for both modes
+  for (int mode : { vtkFXFresnelEffect::Schlick, vtkFXFresnelEffect::Exact })
+  {
+    Scene scene(Sphere(40));
+    scene.AddBacklights();
+    scene.Actor->GetProperty()->SetOpacity(0.3);
+    scene.Actor->GetProperty()->BackfaceCullingOn();
+    scene.Fresnel->SetMode(mode);
+    scene.Fresnel->AffectsOpacityOn();
+    scene.Render();
+    scene.Compare(mode == vtkFXFresnelEffect::Exact ? FresnelEquations : Schlick, 1e-4, 0.3);
   }
 }
 

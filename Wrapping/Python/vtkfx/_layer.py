@@ -41,7 +41,7 @@ def _spec(name, params):
 
 
 def add_effect(actor, name, **params):
-    """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway) to the
+    """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway, skylight, fresnel) to the
     actor's effect stack, after any it has; returns the effect. A vedo Mesh
     is a vtkActor and works as it is."""
     return _command.add_effect(actor, _spec(name, params))
