@@ -566,9 +566,11 @@ Actors (repeatable, one actor each):
                                 combine=union|intersection,invert=0|1,back-color=R,G,B,
                                 back-coloring=material|scalars|tinted,cap=R,G,B,hatch=PX,
                                 culling=none|back|front]
+                              skylight[:upper=R,G,B,lower=R,G,B,up=X,Y,Z,mode=pixel|vertex]
+                              fresnel[:mode=schlick|exact,index=1.5,opacity=0|1]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
-                              oit[:method=additive|multiplicative|book|weighted|peeling|exact,
+                              oit[:method=additive|multiplicative|book|weighted|peeling|lists,
                                   weight=0|7|8|9|10,peels=16]
                               outline[:width=2,color=R,G,B,opacity=1,depth-threshold=0.02,
                                   crease-angle=40]

@@ -5,6 +5,7 @@ add_executable(vtkfx-bench
   vtkfx-bench.cxx
   vtkfxBenchReport.cxx
   vtkfxBenchCutaway.cxx
+  vtkfxBenchLighting.cxx
   vtkfxBenchScenes.cxx
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")

@@ -288,6 +288,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     this->AddTwoSidedScene(c, renderer);
   }
+  else if (!c.Lighting.empty())
+  {
+    this->AddLightingScene(c, renderer);
+  }
   else if (c.Resolution > 0)
   {
     this->AddSilhouetteScene(c, renderer);
@@ -735,6 +739,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (c.TwoSided)
     {
       this->MeasureTwoSidedError(c);
+      continue;
+    }
+    if (!c.Lighting.empty())
+    {
+      this->MeasureLightingError(c);
       continue;
     }
     if (!c.Toon.empty())

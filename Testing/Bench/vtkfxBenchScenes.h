@@ -46,6 +46,7 @@ struct Case
   int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
+  std::string Lighting; ///< lighting scene: "skylight" or "fresnel" (Effect: the mode)
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -99,6 +100,12 @@ std::vector<Case> ToonCases();
 /// cut edge's offset from the analytic circle.
 std::vector<Case> CutawayCases();
 
+/// Lighting beyond Phong: skylight (pixel, vertex; unlit, the book's shader)
+/// and Fresnel highlights (Schlick, exact; a front light and a backlight) on
+/// a sphere tessellated from 20x20 to 1000x1000, beside plain VTK; errors
+/// against each effect's model on the true sphere.
+std::vector<Case> LightingCases();
+
 /// The Effect of a harness check: a row that draws its baseline's scene
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
@@ -136,6 +143,8 @@ private:
   void AddCutawayScene(const Case& c, vtkRenderer* renderer);
   void TimeCutterMoves(Case& c);
   void MeasureCutawayError(Case& c);
+  void AddLightingScene(const Case& c, vtkRenderer* renderer);
+  void MeasureLightingError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> CutawayMeshes;                // by triangle budget
   std::map<std::string, vtkSmartPointer<vtkClipClosedSurface>> ClipFilters; // by case name
   std::map<std::string, vtkSmartPointer<vtkPolyData>> ToonMeshCache;

@@ -65,6 +65,30 @@ class Effects(unittest.TestCase):
         for c, m in zip(rgba[100, 100, :3], (0.8, 0.2, 0.3)):
             self.assertAlmostEqual(c, m, delta=1e-3)
 
+    def test_skylight_gives_the_sky_facing_up_and_the_ground_facing_down(self):
+        # the plane's normal is +z: up along it sees the sky, against it the ground
+        for up, sky in (((0, 0, 3), (0.4, 0.6, 1.0)), ((0, 0, -1), (0.5, 0.3, 0.1))):
+            a = ts.actor(ts.plane(0.0), color=(0.5, 0.5, 0.5), lighting=False)
+            vtkfx.add_effect(a, "skylight", upper=(0.4, 0.6, 1.0), lower=(0.5, 0.3, 0.1), up=up)
+            r = ts.scene(a)
+            rgba = ts.render(r, ts.window(r))
+            for c, m in zip(rgba[100, 100, :3], sky):
+                self.assertAlmostEqual(c, 0.5 * m, delta=1e-4)
+
+    def test_fresnel_head_on_is_the_head_on_reflectance(self):
+        # VTK's headlight on a plane seen head-on in a parallel view: V = L = H,
+        # so the highlight is f0 = ((n - 1) / (n + 1))^2 of VTK's in both modes
+        for mode in ("schlick", "exact"):
+            a = ts.actor(ts.plane(0.0), color=(0.2, 0.2, 0.2))
+            a.GetProperty().SetSpecular(1.0)
+            a.GetProperty().SetSpecularColor(1, 1, 1)
+            vtkfx.add_effect(a, "fresnel", mode=mode, index=2.0)
+            r = ts.scene(a)
+            rgba = ts.render(r, ts.window(r))
+            f0 = ((2.0 - 1) / (2.0 + 1)) ** 2
+            for c in rgba[100, 100, :3]:
+                self.assertAlmostEqual(c, 0.2 + f0, delta=1e-4)
+
     def test_cutaway_discards_the_cut_half(self):
         a = ts.actor(ts.sphere(), color=(0.2, 0.6, 1), lighting=False)
         vtkfx.add_effect(a, "cutaway", plane=(1, 0, 0, 0), culling="back")
