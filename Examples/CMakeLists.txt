@@ -48,6 +48,7 @@ set(vtkfx_examples
   ToonCreature
   ToonMachinePart
   TranslucentIsosurfaces
+  TranslucentLeaf
   TwoSidedMobius)
 if(NOT VTKFX_BUILD_EXAMPLES)
   set(vtkfx_examples)

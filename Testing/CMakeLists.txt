@@ -41,6 +41,7 @@ set(vtkfx_window_tests
   Unit/TestSkylightEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
+  Unit/TestTranslucentSurfaceEffect.cxx
   Unit/TestTwoSidedLightingEffect.cxx
   Unit/TestWindowChanges.cxx)
 set(vtkfx_unit_links

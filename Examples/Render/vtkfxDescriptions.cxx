@@ -5,6 +5,7 @@
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
+#include "vtkFXTranslucentSurfaceEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 
 #include <vtkProperty.h>
@@ -102,6 +103,15 @@ vtkSmartPointer<vtkFXEffect> MakeFresnel(const NamedParameters& p, vtkProperty*)
   fresnel->SetRefractiveIndex(NumberOf(p, "index", 1.5));
   fresnel->SetAffectsOpacity(NumberOf(p, "opacity", 0) != 0);
   return fresnel;
+}
+
+vtkSmartPointer<vtkFXEffect> MakeTranslucentSurface(const NamedParameters& p, vtkProperty*)
+{
+  auto translucent = vtkSmartPointer<vtkFXTranslucentSurfaceEffect>::New();
+  translucent->SetDiffuseTranslucentColor(VectorOf(p, "diffuse", { 1, 1, 1 }).data());
+  translucent->SetForwardTranslucentColor(VectorOf(p, "forward", { 1, 1, 1 }).data());
+  translucent->SetSharpness(NumberOf(p, "sharpness", 10));
+  return translucent;
 }
 
 int BackColoring(const std::string& name)
@@ -382,6 +392,13 @@ const std::vector<Description>& EffectDescriptions()
         Number("index", "1.5", "the refractive index n (1: no interface)", 1.0, 100.0, 3),
         Flag("opacity", "0", "the opacity grows with F(N.V): 1 - (1 - opacity)(1 - F)") },
       MakeFresnel },
+    { "translucent-surface",
+      "translucent surfaces (book chapter 33): thin surfaces show the light from behind, "
+      "diffusely and forward-scattered",
+      { Color("diffuse", "1,1,1", "the diffusely transmitted light's colour R,G,B"),
+        Color("forward", "1,1,1", "the forward-scattered light's colour R,G,B"),
+        Number("sharpness", "10", "the forward scattering's exponent", 0.0, 1e4, 100) },
+      MakeTranslucentSurface },
   };
   return effects;
 }

@@ -568,6 +568,7 @@ Actors (repeatable, one actor each):
                                 culling=none|back|front]
                               skylight[:upper=R,G,B,lower=R,G,B,up=X,Y,Z,mode=pixel|vertex]
                               fresnel[:mode=schlick|exact,index=1.5,opacity=0|1]
+                              translucent-surface[:diffuse=R,G,B,forward=R,G,B,sharpness=10]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|lists,

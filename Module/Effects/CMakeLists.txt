@@ -16,6 +16,7 @@ set(classes
   vtkFXSkylightEffect
   vtkFXToonEffect
   vtkFXTranslucentPass
+  vtkFXTranslucentSurfaceEffect
   vtkFXTwoSidedLightingEffect
   vtkFXUniforms
   vtkFXWeightedBlendPass)

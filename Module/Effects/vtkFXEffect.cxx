@@ -1,5 +1,7 @@
 #include "vtkFXEffect.h"
 
+#include <cmath> // std::isfinite
+
 //------------------------------------------------------------------------------
 vtkFXEffect::vtkFXEffect()
 {
@@ -45,4 +47,28 @@ bool vtkFXEffect::IsIdle(vtkActor*)
 bool vtkFXEffect::HidesActor(vtkActor*)
 {
   return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffect::SetColorParameter(
+  const char* parameter, double colour[3], double r, double g, double b)
+{
+  for (double c : { r, g, b })
+  {
+    if (!(c >= 0.0) || !std::isfinite(c))
+    {
+      vtkErrorMacro(<< this->GetEffectName() << ": " << parameter << " (" << r << ", " << g << ", "
+                    << b << ") needs finite components >= 0; kept (" << colour[0] << ", "
+                    << colour[1] << ", " << colour[2] << ")");
+      return false;
+    }
+  }
+  if (colour[0] != r || colour[1] != g || colour[2] != b)
+  {
+    colour[0] = r;
+    colour[1] = g;
+    colour[2] = b;
+    this->Modified(); // a uniform
+  }
+  return true;
 }

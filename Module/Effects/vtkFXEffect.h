@@ -121,6 +121,14 @@ protected:
   /// Marks the code as changed (and the object as modified).
   void CodeModified();
 
+  /**
+   * For a colour parameter's setter: sets `colour` to (r, g, b) and marks the
+   * object modified if every component is finite and >= 0 (colours may
+   * exceed 1: a bright light); otherwise a vtkErrorMacro naming the effect and
+   * `parameter`, and the previous value is kept. Returns whether it was set.
+   */
+  bool SetColorParameter(const char* parameter, double colour[3], double r, double g, double b);
+
   /// The effect's uniforms: names made once per prefix (see vtkFXUniforms).
   vtkFXUniforms Uniforms;
 

@@ -101,6 +101,25 @@ std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& conte
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXLightModel::ForEachLight(const vtkFXShaderCode::Context& context,
+  vtkFXShaderCode& code, const std::string& N, const std::string& P, const std::string& statements)
+{
+  std::ostringstream out;
+  for (int i = 0; i < context.NumberOfLights; ++i)
+  {
+    const std::string n = std::to_string(i);
+    out << "    {\n"
+        << (context.LightComplexity == 1
+               ? std::string("    vec3 L = vec3(0.0, 0.0, 1.0); // VTK's headlight\n"
+                             "    float a = 1.0;\n")
+               : LightVector(context, code, i, N, P, "L", "a"))
+        << "    vec3 C = lightColor" << n << ";\n"
+        << statements << "    }\n";
+  }
+  return out.str();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkFXLightModel::VertexUniforms(const vtkFXShaderCode::Context& context)
 {
   std::ostringstream out;

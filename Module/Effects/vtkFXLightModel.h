@@ -62,6 +62,17 @@ public:
     const std::string& specularWeight = std::string());
 
   /**
+   * GLSL statements running `statements` once for every light, with `vec3 L`
+   * (the unit direction from the point to the light), `float a` (the light's
+   * attenuation there, cone included) and `vec3 C` (its colour) declared, for
+   * the point of unit normal `N` and view-space position `P` (GLSL
+   * expressions). VTK's headlight: L = +z, a = 1. For terms Phong's model does
+   * not have (translucency, other reflectance models).
+   */
+  static std::string ForEachLight(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code,
+    const std::string& N, const std::string& P, const std::string& statements);
+
+  /**
    * The declarations of VTK's light uniforms that the fragment shader has,
    * for a vertex shader that lights vertices (VTK declares them in the
    * fragment shader only).

@@ -36,36 +36,14 @@ const char* vtkFXSkylightEffect::GetModeAsString(int mode)
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXSkylightEffect::SetColor(const char* name, double* colour, double r, double g, double b)
-{
-  for (double c : { r, g, b })
-  {
-    if (!(c >= 0.0) || !std::isfinite(c))
-    {
-      vtkErrorMacro(<< "skylight: " << name << " (" << r << ", " << g << ", " << b
-                    << ") needs finite components >= 0; kept (" << colour[0] << ", " << colour[1]
-                    << ", " << colour[2] << ")");
-      return false;
-    }
-  }
-  if (colour[0] != r || colour[1] != g || colour[2] != b)
-  {
-    colour[0] = r;
-    colour[1] = g;
-    colour[2] = b;
-    this->Modified(); // uniforms
-  }
-  return true;
-}
-
 void vtkFXSkylightEffect::SetUpperColor(double r, double g, double b)
 {
-  this->SetColor("UpperColor", this->UpperColor, r, g, b);
+  this->SetColorParameter("UpperColor", this->UpperColor, r, g, b);
 }
 
 void vtkFXSkylightEffect::SetLowerColor(double r, double g, double b)
 {
-  this->SetColor("LowerColor", this->LowerColor, r, g, b);
+  this->SetColorParameter("LowerColor", this->LowerColor, r, g, b);
 }
 
 //------------------------------------------------------------------------------

@@ -104,8 +104,6 @@ protected:
 private:
   vtkFXSkylightEffect(const vtkFXSkylightEffect&) = delete;
   void operator=(const vtkFXSkylightEffect&) = delete;
-
-  bool SetColor(const char* name, double* colour, double r, double g, double b);
 };
 
 #endif

@@ -28,7 +28,8 @@ foreach(pair IN ITEMS "HeadlessSphere|example_headless_sphere"
     "OrderIndependentMethods|example_order_independent_methods"
     "TwoSidedMobius|example_two_sided_mobius" "ToonCreature|example_toon_creature"
     "ToonMachinePart|example_toon_machine_part" "CutawayShells|example_cutaway_shells"
-    "SkylitTerrain|example_skylit_terrain" "FresnelGlass|example_fresnel_glass")
+    "SkylitTerrain|example_skylit_terrain" "FresnelGlass|example_fresnel_glass"
+    "TranslucentLeaf|example_translucent_leaf")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 script)
   list(GET pair 1 baseline)

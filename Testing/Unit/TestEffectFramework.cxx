@@ -11,6 +11,7 @@
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
+#include "vtkFXTranslucentSurfaceEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxTestUtilities.h"
 
@@ -202,6 +203,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "cutaway", { "vtkfxCut", "vtkfxPlaneInterval", "cutaway" } },
     { "skylight", { "vtkfxSkyFraction", "vtkfxSkylight", "skylight" } },
     { "fresnel", { "vtkfxFresnelSchlick", "vtkfxFresnelExact", "fresnel" } },
+    { "translucent surface", { "vtkfxAddTranslucency", "translucent surface" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
     { "seen normal", { "vtkfxNSeen" } },
@@ -245,6 +247,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "skylight, per vertex", skylight(vtkFXSkylightEffect::Vertex), { "skylight", "side" } },
     { "fresnel", vtkSmartPointer<vtkFXFresnelEffect>::New(),
       { "fresnel", "light model", "side", "seen normal" } },
+    { "translucent surface", vtkSmartPointer<vtkFXTranslucentSurfaceEffect>::New(),
+      { "translucent surface", "light model", "side", "seen normal" } },
   };
   for (const Case& c : cases)
   {

@@ -75,6 +75,9 @@ const std::vector<Case>& Cases()
         "directional:dir=0.3,1,-0.2", "--effect", "fresnel:mode=exact,opacity=1", "--opacity",
         "0.5" },
       1 }, // translucent: through VTK's default OIT (see Tolerance)
+    { "translucent-surface",
+      { "--source", "sphere:resolution=32", "--light", "directional:dir=0.3,1,-0.2", "--effect",
+        "translucent-surface:diffuse=0.5,0.9,0.3,sharpness=4", "--culling", "front" } },
     { "oit-weighted",
       { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
         "--opacity", "0.5", "--pass", "oit:method=weighted" } },
