@@ -37,6 +37,7 @@ install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL
 # Example pipelines: short programs a VTK user would copy from. Each takes
 # --output FILE.png (and --data DIR where it reads Data/ files).
 set(vtkfx_examples
+  BrushedMetalPart
   CadPartEdges
   CutawayShells
   FloatReadback

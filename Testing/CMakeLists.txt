@@ -32,6 +32,7 @@ include(HeaderTests.cmake)
 # which links vtkfx::Headless) and through VTK's own X window on the suite's
 # Xvfb (vtkfx-unit-tests-x, vtkfx::Effects alone, as a desktop program links).
 set(vtkfx_window_tests
+  Unit/TestBrushedMetalEffect.cxx
   Unit/TestCutawayEffect.cxx
   Unit/TestEffectFramework.cxx
   Unit/TestFloatReadback.cxx

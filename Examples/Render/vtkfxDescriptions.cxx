@@ -1,5 +1,6 @@
 #include "vtkfxDescriptions.h"
 
+#include "vtkFXBrushedMetalEffect.h"
 #include "vtkFXCutawayEffect.h"
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXSilhouetteEffect.h"
@@ -112,6 +113,23 @@ vtkSmartPointer<vtkFXEffect> MakeTranslucentSurface(const NamedParameters& p, vt
   translucent->SetForwardTranslucentColor(VectorOf(p, "forward", { 1, 1, 1 }).data());
   translucent->SetSharpness(NumberOf(p, "sharpness", 10));
   return translucent;
+}
+
+vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkProperty*)
+{
+  auto metal = vtkSmartPointer<vtkFXBrushedMetalEffect>::New();
+  metal->SetRoughnessX(NumberOf(p, "roughness-x", 0.1));
+  metal->SetRoughnessY(NumberOf(p, "roughness-y", 0.5));
+  metal->SetTangentSource(ChoiceOf(p, "tangent", "axis") == "tangents"
+      ? vtkFXBrushedMetalEffect::FromPointTangents
+      : vtkFXBrushedMetalEffect::FromAxis);
+  const std::array<double, 3> axis = VectorOf(p, "axis", { 1, 0, 0 });
+  if (!(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2] > 0))
+  {
+    throw UsageError("--effect brushed-metal:axis: " + *p.Find("axis") + " is not a direction");
+  }
+  metal->SetAxis(axis.data());
+  return metal;
 }
 
 int BackColoring(const std::string& name)
@@ -399,6 +417,15 @@ const std::vector<Description>& EffectDescriptions()
         Color("forward", "1,1,1", "the forward-scattered light's colour R,G,B"),
         Number("sharpness", "10", "the forward scattering's exponent", 0.0, 1e4, 100) },
       MakeTranslucentSurface },
+    { "brushed-metal",
+      "brushed metal (book chapter 30): Ward's anisotropic highlights, stretched across the "
+      "brush direction",
+      { Number("roughness-x", "0.1", "the roughness along the brush direction", 0.001, 10.0, 1),
+        Number("roughness-y", "0.5", "the roughness across it", 0.001, 10.0, 1),
+        Choice("tangent", "axis", "the brush direction: the axis, or the mesh's point tangents",
+          { "axis", "tangents" }),
+        Numbers("axis", "1,0,0", "the brush direction X,Y,Z in model coordinates", 3, -1e6, 1e6) },
+      MakeBrushedMetal },
   };
   return effects;
 }

@@ -569,6 +569,8 @@ Actors (repeatable, one actor each):
                               skylight[:upper=R,G,B,lower=R,G,B,up=X,Y,Z,mode=pixel|vertex]
                               fresnel[:mode=schlick|exact,index=1.5,opacity=0|1]
                               translucent-surface[:diffuse=R,G,B,forward=R,G,B,sharpness=10]
+                              brushed-metal[:roughness-x=0.1,roughness-y=0.5,tangent=axis|tangents,
+                                axis=X,Y,Z]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|lists,

@@ -1,5 +1,6 @@
 set(classes
   vtkFXBlendingPass
+  vtkFXBrushedMetalEffect
   vtkFXCutawayEffect
   vtkFXEffect
   vtkFXEffectStack

@@ -512,6 +512,9 @@ bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::str
   vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
   context.PointNormals = input && input->GetPointData()->GetNormals() &&
     !(actor && actor->GetProperty()->GetInterpolation() == VTK_FLAT);
+  vtkDataArray* tangents = input ? input->GetPointData()->GetTangents() : nullptr;
+  context.PointTangents = tangents && tangents->IsA("vtkFloatArray") &&
+    tangents->GetNumberOfComponents() == 3; // what VTK 9.1's VBO takes as tangentMC
   // lit shaders already interpolate the view-space position and normal
   out.Position = Has(vs, "out vec4 vertexVCVSOutput;") && Has(fs, "in vec4 vertexVCVSOutput;");
   out.Normal = context.PointNormals && Has(vs, "out vec3 normalVCVSOutput;") &&
@@ -572,6 +575,10 @@ SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& v
   {
     plan.Varyings.push_back({ "vec3", "vtkfxPositionVC" }); // w is 1: three floats to interpolate
   }
+  if (merged.RequireTangent && vtk.Context.PointTangents)
+  {
+    plan.Varyings.push_back({ "vec3", "vtkfxTangentVC" });
+  }
   plan.Functions = std::string(vtkFXCommonFunctions) + "\n";
   for (const auto& function : merged.Functions)
   {
@@ -606,6 +613,12 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   {
     dec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
   }
+  const bool tangents = merged.RequireTangent && vtk.Context.PointTangents;
+  if (tangents)
+  {
+    dec << Declare(vs, "in vec3 tangentMC;")
+        << (plan.NormalVarying && !vtk.Normal ? "" : Declare(vs, "uniform mat3 normalMatrix;"));
+  }
   if (merged.RequireViewport && merged.RequireVertexValues)
   {
     dec << "uniform vec2 vtkfxViewport; // the viewport's size in pixels\n";
@@ -628,6 +641,10 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   if (plan.NormalVarying && !vtk.Normal)
   {
     impl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n";
+  }
+  if (tangents)
+  {
+    impl << "  vtkfxTangentVCVSOutput = normalMatrix * tangentMC; // as VTK turns tangents\n";
   }
   if (merged.RequireNormal && merged.RequireVertexValues)
   {
@@ -725,6 +742,11 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
       pre << "  if (!vtkfxFront) vtkfxNSeen = -vtkfxNSeen;\n";
     }
     pre << "  if (!vtkfxHasN) vtkfxNSeen = vtkfxV; // no usable normal: facing the viewer\n";
+  }
+  if (merged.RequireTangent)
+  {
+    pre << (context.PointTangents ? "  vec3 vtkfxT = vtkfxTangentVCVSOutput; // point tangent\n"
+                                  : "  vec3 vtkfxT = vec3(0.0); // no point tangents\n");
   }
   pre << merged.FragmentPreLight;
   tags.FragmentDec = dec.str();

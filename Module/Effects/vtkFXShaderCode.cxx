@@ -30,6 +30,7 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->RequireViewport = this->RequireViewport || other.RequireViewport;
   this->RequireVertexValues = this->RequireVertexValues || other.RequireVertexValues;
   this->RequireModelFromView = this->RequireModelFromView || other.RequireModelFromView;
+  this->RequireTangent = this->RequireTangent || other.RequireTangent;
   this->Varyings.insert(this->Varyings.end(), other.Varyings.begin(), other.Varyings.end());
   this->Functions.insert(other.Functions.begin(), other.Functions.end());
 }

@@ -23,6 +23,8 @@
  *   vtkfxV where there is no usable normal;
  * - RequireViewport: `uniform vec2 vtkfxViewport`, the size in pixels of the
  *   viewport being drawn (at least 1 x 1), in every stage.
+ * - RequireTangent: `vec3 vtkfxT`, the point tangent (Tangents array) in
+ *   view space, interpolated, not normalized (zero without tangents).
  * With RequireVertexValues the vertex shader has vtkfxN, vtkfxHasN, vtkfxV,
  * vtkfxHasV and `vec4 vtkfxPosVC` for the vertex; with RequireModelFromView
  * it has `mat3 vtkfxMCFromVC`, the inverse of the linear part of VTK's
@@ -72,6 +74,9 @@ public:
     /// The fragment's view-space position (vec3) as the fragment shader
     /// reads it, valid when the effect sets RequireView.
     std::string PositionVC;
+    /// The mapper sends point tangents (a float Tangents array of three
+    /// components: VTK 9.1 puts it in the VBO as tangentMC).
+    bool PointTangents = false;
   };
 
   ///@{
@@ -109,6 +114,10 @@ public:
   /// The vertex shader needs them too (not only as interpolated varyings).
   bool RequireVertexValues = false;
   bool RequireModelFromView = false;
+  /// `vec3 vtkfxT` in the fragment shader: the interpolated point tangent in
+  /// view space (VTK's normal matrix, as VTK transforms tangents), not
+  /// normalized; zero without Context::PointTangents.
+  bool RequireTangent = false;
   ///@}
 
   /// A value computed in the vertex shader and interpolated: write

@@ -87,6 +87,13 @@ vtkfx_render_test(translucent_surface ${ts_shell} --effect translucent-surface:d
 vtkfx_render_test(translucent_surface_two_sided ${ts_shell} --effect two-sided:back-diffuse=0.9,0.7,0.2 --effect translucent-surface:diffuse=0.4,0.8,0.2,forward=0,0,0)
 vtkfx_example_test(example_translucent_leaf TranslucentLeaf)
 
+# Brushed metal (vtkFXBrushedMetalEffect): checked against Ward's model in
+# Unit/TestBrushedMetalEffect.cxx; these pin the pictures.
+set(bm_scene --size ${s} --source sphere:resolution=96 --color 0.62,0.64,0.68 --ambient 0.1 --diffuse 0.35 --specular 0.9 --light directional:dir=-1,1,-1 --light directional:dir=1,0.5,0.2,intensity=0.5 --camera-position 0.5,-3,1 --focal-point 0,0,0 --view-up 0,0,1 --background 0.15,0.16,0.18)
+vtkfx_render_test(brushed_metal_axis ${bm_scene} --effect brushed-metal:roughness-x=0.08,roughness-y=0.5,axis=0,0,1)
+vtkfx_render_test(brushed_metal_isotropic ${bm_scene} --effect brushed-metal:roughness-x=0.25,roughness-y=0.25)
+vtkfx_example_test(example_brushed_metal_part BrushedMetalPart --data ${d})
+
 # Toon shading (vtkFXToonEffect) and screen-space outlines (vtkFXOutlinePass): values are
 # checked against a CPU model in Unit/TestToonEffect.cxx and Unit/TestOutlinePass.cxx; these
 # pin the pictures, one test an outline technique, on the self-occluding trefoil tube.

@@ -2,6 +2,7 @@
 // in order, rebuilds only when code changes, compile failures reported with
 // the actor drawn without its effects, the vtkfx mapper, edges (geometry
 // shader), lighting, and VTK's translucent passes.
+#include "vtkFXBrushedMetalEffect.h"
 #include "vtkFXCutawayEffect.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
@@ -204,6 +205,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "skylight", { "vtkfxSkyFraction", "vtkfxSkylight", "skylight" } },
     { "fresnel", { "vtkfxFresnelSchlick", "vtkfxFresnelExact", "fresnel" } },
     { "translucent surface", { "vtkfxAddTranslucency", "translucent surface" } },
+    { "brushed metal", { "vtkfxAddWard", "vtkfxBrushDirection", "brushed metal" } },
+    { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
     { "seen normal", { "vtkfxNSeen" } },
@@ -249,6 +252,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "fresnel", "light model", "side", "seen normal" } },
     { "translucent surface", vtkSmartPointer<vtkFXTranslucentSurfaceEffect>::New(),
       { "translucent surface", "light model", "side", "seen normal" } },
+    { "brushed metal", vtkSmartPointer<vtkFXBrushedMetalEffect>::New(),
+      { "brushed metal", "light model", "side", "seen normal" } },
   };
   for (const Case& c : cases)
   {

@@ -75,6 +75,9 @@ const std::vector<Case>& Cases()
         "directional:dir=0.3,1,-0.2", "--effect", "fresnel:mode=exact,opacity=1", "--opacity",
         "0.5" },
       1 }, // translucent: through VTK's default OIT (see Tolerance)
+    { "brushed-metal",
+      { "--source", "sphere:resolution=32", "--specular", "0.8", "--effect",
+        "brushed-metal:roughness-x=0.05,roughness-y=0.4,axis=0,0,1" } },
     { "translucent-surface",
       { "--source", "sphere:resolution=32", "--light", "directional:dir=0.3,1,-0.2", "--effect",
         "translucent-surface:diffuse=0.5,0.9,0.3,sharpness=4", "--culling", "front" } },

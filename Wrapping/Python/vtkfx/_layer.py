@@ -42,7 +42,7 @@ def _spec(name, params):
 
 def add_effect(actor, name, **params):
     """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway, skylight,
-    fresnel, translucent-surface) to the actor's effect stack, after any it has;
+    fresnel, translucent-surface, brushed-metal) to the actor's effect stack, after any it has;
     returns the effect. A vedo Mesh is a vtkActor and works as it is."""
     return _command.add_effect(actor, _spec(name, params))
 
