@@ -2,7 +2,8 @@
 // with a flange and a hexagonal nut, turned around the z axis. Left: VTK's
 // Phong highlights, round. Middle: Ward's anisotropic highlights brushed
 // along the shaft (the axis z): smooth along it, rough across, so the
-// highlights stretch around the part. Right: brushed around the shaft, as a
+// highlights stretch around the part (under these lights, onto its far side:
+// the turned faces seen stay dull). Right: brushed around the shaft, as a
 // lathe leaves it (point tangents, circles around z): the highlights run
 // along the shaft.
 #include "ExampleSupport.h"
