@@ -27,7 +27,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkSphereSource.h>
 
 #include <algorithm>
 #include <cmath>
@@ -102,18 +101,8 @@ std::vector<Case> LightingCases()
 
 void Bench::AddLightingScene(const Case& c, vtkRenderer* renderer)
 {
-  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-c.Resolution];
-  if (meshes.empty())
-  {
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetRadius(0.5);
-    sphere->SetThetaResolution(c.Resolution);
-    sphere->SetPhiResolution(c.Resolution);
-    sphere->Update();
-    meshes.push_back(sphere->GetOutput());
-  }
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(meshes[0]);
+  mapper->SetInputData(this->SphereMesh(c.Resolution)); // the silhouette rows' spheres
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   vtkProperty* p = actor->GetProperty();

@@ -411,20 +411,25 @@ void Bench::AddLayers(const Case& c, vtkRenderer* renderer)
   camera->SetClippingRange(0.5, 100.0);
 }
 
-void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
+vtkPolyData* Bench::SphereMesh(int resolution)
 {
-  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-c.Resolution];
+  std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-resolution];
   if (meshes.empty())
   {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetRadius(0.5);
-    sphere->SetThetaResolution(c.Resolution);
-    sphere->SetPhiResolution(c.Resolution);
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
     sphere->Update();
     meshes.push_back(sphere->GetOutput());
   }
+  return meshes[0];
+}
+
+void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
+{
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(meshes[0]);
+  mapper->SetInputData(this->SphereMesh(c.Resolution));
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(1, 1, 1);

@@ -129,6 +129,8 @@ public:
 
 private:
   vtkRenderer* RendererFor(const Case& c);
+  /// A sphere of radius 0.5 at the origin, made once per resolution.
+  vtkPolyData* SphereMesh(int resolution);
   std::vector<unsigned char> Capture(const Case& c);
   void MeasureSilhouetteError(Case& c);
   void AddSilhouetteScene(const Case& c, vtkRenderer* renderer);
