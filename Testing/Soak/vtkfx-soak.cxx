@@ -14,7 +14,12 @@
 // unless something stays behind). Bounded memory: the
 // resident size's peak after the warm-up (two periods by default) exceeds the
 // warm-up's by no more than --rss-bound-mb (the allocator keeps some of what is
-// freed, and llvmpipe's buffers for 512x512 are large). At the
+// freed, and llvmpipe's buffers for 512x512 are large). Under AddressSanitizer
+// the allocated bytes are ASan's own exact count of live blocks, and the
+// resident size is printed but not bounded: ASan keeps freed blocks in its
+// quarantine, never gives its size-class regions back and adds shadow pages,
+// so the resident size swings by +-60 MiB with the window sizes (measured over
+// 2400 frames) whatever the program holds; the plain build bounds it. At the
 // end the scene is put back in its first state and drawn at 128x128; the
 // picture must equal that of the same scene built fresh in a new window.
 //
@@ -35,6 +40,12 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <malloc.h> // mallinfo2
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VTKFX_SOAK_ASAN 1
+#include <sanitizer/allocator_interface.h> // __sanitizer_get_current_allocated_bytes
+#endif
+#endif
 #include <unistd.h>
 
 #include <algorithm>
@@ -71,11 +82,22 @@ vtkStandardNewMacro(CountingOutput);
 
 /// Bytes malloc has handed out and not had back (arenas and mmapped chunks):
 /// unlike the resident size, this does not keep what the allocator holds on to.
+/// Under ASan, malloc is ASan's and mallinfo2 reports nothing: its own count.
 double AllocatedMiB()
 {
+#ifdef VTKFX_SOAK_ASAN
+  return static_cast<double>(__sanitizer_get_current_allocated_bytes()) / (1 << 20);
+#else
   const struct mallinfo2 m = mallinfo2();
   return static_cast<double>(m.uordblks + m.hblkhd) / (1 << 20);
+#endif
 }
+
+#ifdef VTKFX_SOAK_ASAN
+constexpr bool ResidentBounded = false; // see the head of the file
+#else
+constexpr bool ResidentBounded = true;
+#endif
 
 double ResidentMiB()
 {
@@ -276,7 +298,10 @@ int main(int argc, char* argv[])
   }
   std::cout << "vtkfx-soak: " << frames << " frames; resident at most " << warm
             << " MiB up to frame " << warmup << ", at most " << peak << " MiB after it (growth "
-            << peak - warm << " MiB, bound " << bound << "); least allocated per period after it";
+            << peak - warm << " MiB, "
+            << (ResidentBounded ? "bound " + std::to_string(static_cast<int>(bound))
+                                : std::string("not bounded under AddressSanitizer"))
+            << "); least allocated per period after it";
   for (double floor : floors)
   {
     std::cout << " " << floor;
@@ -342,7 +367,7 @@ int main(int argc, char* argv[])
   {
     return Fail("fewer than two periods after the warm-up: no leak measured");
   }
-  if (peak - warm > bound)
+  if (ResidentBounded && peak - warm > bound)
   {
     return Fail("resident memory grew by " + std::to_string(peak - warm) + " MiB after warm-up");
   }
