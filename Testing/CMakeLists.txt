@@ -42,6 +42,7 @@ set(vtkfx_window_tests
   Unit/TestSkylightEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
+  Unit/TestTranslucentBodyEffect.cxx
   Unit/TestTranslucentSurfaceEffect.cxx
   Unit/TestTwoSidedLightingEffect.cxx
   Unit/TestWindowChanges.cxx)

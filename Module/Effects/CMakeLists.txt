@@ -1,5 +1,6 @@
 set(classes
   vtkFXBlendingPass
+  vtkFXBodyThicknessPass
   vtkFXBrushedMetalEffect
   vtkFXCutawayEffect
   vtkFXEffect
@@ -16,6 +17,7 @@ set(classes
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
   vtkFXToonEffect
+  vtkFXTranslucentBodyEffect
   vtkFXTranslucentPass
   vtkFXTranslucentSurfaceEffect
   vtkFXTwoSidedLightingEffect

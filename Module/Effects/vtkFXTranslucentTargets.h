@@ -60,6 +60,8 @@ public:
 
   vtkTextureObject* GetColor() const { return this->Color; }
   vtkTextureObject* GetWeights() const { return this->Weights; }
+  /// The copy of the opaque depth (Accumulation).
+  vtkTextureObject* GetDepth() const { return this->Depth; }
 
   /// Frees the GL objects (in `window`'s context, current).
   void Release(vtkWindow* window);
