@@ -50,6 +50,7 @@ set(vtkfx_examples
   ToonMachinePart
   TranslucentIsosurfaces
   TranslucentLeaf
+  TranslucentOrgan
   TwoSidedMobius)
 if(NOT VTKFX_BUILD_EXAMPLES)
   set(vtkfx_examples)

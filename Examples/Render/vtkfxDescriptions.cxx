@@ -6,6 +6,7 @@
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
+#include "vtkFXTranslucentBodyEffect.h"
 #include "vtkFXTranslucentSurfaceEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 
@@ -130,6 +131,19 @@ vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkPrope
   }
   metal->SetAxis(axis.data());
   return metal;
+}
+
+vtkSmartPointer<vtkFXEffect> MakeTranslucentBody(const NamedParameters& p, vtkProperty*)
+{
+  auto body = vtkSmartPointer<vtkFXTranslucentBodyEffect>::New();
+  const std::string mode = ChoiceOf(p, "mode", "exact");
+  body->SetMode(mode == "book" ? vtkFXTranslucentBodyEffect::Book
+      : mode == "depth"        ? vtkFXTranslucentBodyEffect::Depth
+                               : vtkFXTranslucentBodyEffect::Exact);
+  body->SetSigma(NumberOf(p, "sigma", 1));
+  body->SetWaxiness(NumberOf(p, "waxiness", 0));
+  body->SetTranslucentColor(VectorOf(p, "translucent", { 1, 0.8, 0.6 }).data());
+  return body;
 }
 
 int BackColoring(const std::string& name)
@@ -426,6 +440,18 @@ const std::vector<Description>& EffectDescriptions()
           { "axis", "tangents" }),
         Numbers("axis", "1,0,0", "the brush direction X,Y,Z in model coordinates", 3, -1e6, 1e6) },
       MakeBrushedMetal },
+    { "translucent-body",
+      "translucent bodies (book chapter 34): the book's waxiness and backlight, or the opacity "
+      "1 - exp(-sigma t) of the path length t through the body along each pixel's ray",
+      { Choice("mode", "exact",
+          "book: the book's fakes; depth: nearest entry to farthest exit; exact: every "
+          "entry/exit pair",
+          { "book", "depth", "exact" }),
+        Number(
+          "sigma", "1", "the extinction coefficient per world unit (depth, exact)", 0.0, 1e30, 10),
+        Number("waxiness", "0", "the diffuse term w + (1 - w) max(0, N.L)", 0.0, 1.0, 1),
+        Color("translucent", "1,0.8,0.6", "book: the backlight's colour R,G,B") },
+      MakeTranslucentBody },
   };
   return effects;
 }

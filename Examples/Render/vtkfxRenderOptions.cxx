@@ -571,6 +571,8 @@ Actors (repeatable, one actor each):
                               translucent-surface[:diffuse=R,G,B,forward=R,G,B,sharpness=10]
                               brushed-metal[:roughness-x=0.1,roughness-y=0.5,tangent=axis|tangents,
                                 axis=X,Y,Z]
+                              translucent-body[:mode=book|depth|exact,sigma=1,waxiness=0,
+                                translucent=R,G,B]
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|lists,

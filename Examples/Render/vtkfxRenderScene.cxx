@@ -3,6 +3,7 @@
 #include "vtkfxDescriptions.h"   // the effects' factories
 #include "vtkfxMeshValidation.h" // hostile files stop here
 
+#include "vtkFXBodyThicknessPass.h"
 #include "vtkFXCutawayEffect.h"          // --effect cutaway
 #include "vtkFXEffectStack.h"            // --effect
 #include "vtkFXFloatCapturePass.h"       // --output-float
@@ -464,6 +465,17 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
     oit->SetTranslucentPass(built.TranslucentGeometry);
     translucent = oit;
   }
+  // translucent bodies are measured before the technique draws them
+  for (const NamedParameters& effect : effects)
+  {
+    if (effect.Name == "translucent-body")
+    {
+      auto thickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
+      thickness->SetTranslucentPass(translucent);
+      translucent = thickness;
+      break;
+    }
+  }
   steps->SetTranslucentPass(translucent);
   // Screen-space outlines around everything drawn: --pass outline, or the
   // first toon effect with outline-method=screen (its colour and width).
@@ -569,6 +581,16 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
+      if (effect.Name == "translucent-body")
+      {
+        if (a.Culling != "none")
+        {
+          throw UsageError("--effect translucent-body: the body's thickness needs both faces, "
+                           "not --culling " +
+            a.Culling);
+        }
+        actor->ForceTranslucentOn(); // measured and drawn in the translucent step
+      }
       vtkSmartPointer<vtkFXEffect> made =
         FindDescription("--effect", effect.Name).Make(effect, property);
       vtkFXEffectStack::For(actor)->AddEffect(made);
