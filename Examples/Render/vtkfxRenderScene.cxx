@@ -22,7 +22,7 @@
 #include <vtkGenericDataObjectReader.h> // .vtk
 #include <vtkLight.h>
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
-#include <vtkMath.h>   // degenerate cameras
+#include <vtkMath.h>   // degenerate cameras, the view angle
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkOrderIndependentTranslucentPass.h> // VTK's default translucency
@@ -50,6 +50,7 @@
 #include <OpenImageIO/imageio.h> // PNG and EXR output
 
 #include <cerrno>  // rename failures
+#include <cmath>   // the view angle
 #include <cstdio>  // std::rename
 #include <cstring> // std::strerror
 #include <fstream>
@@ -633,9 +634,14 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
   // The camera: VTK's ResetCamera looking down -Z (with the view angle and
   // projection given, as ResetCamera frames with them), then what the options set.
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetViewAngle(options.ViewAngle);
   camera->SetParallelProjection(options.ParallelScale > 0);
   renderer->ResetCamera();
+  // VTK 9.1's ResetCamera sets the view angle to 30 degrees and frames the
+  // bounds' sphere (radius / sin(15 deg) away): the angle given, framed the same
+  const double reset = std::sin(vtkMath::RadiansFromDegrees(15.0));
+  const double wanted = std::sin(vtkMath::RadiansFromDegrees(0.5 * options.ViewAngle));
+  camera->Dolly(reset / wanted > 0 ? wanted / reset : 1.0);
+  camera->SetViewAngle(options.ViewAngle);
   if (options.HasFocalPoint)
   {
     camera->SetFocalPoint(options.FocalPoint.data());

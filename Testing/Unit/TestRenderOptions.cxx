@@ -1,6 +1,10 @@
 // vtkfx-render's command layer: NAME:k=v parsing and validation messages.
 #include "vtkfxRenderOptions.h"
 
+#include "vtkfxReferenceModel.h"
+
+#include <vtkCamera.h>
+
 #include <gtest/gtest.h>
 
 using vtkfx::NamedParameters;
@@ -100,7 +104,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--color: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
     "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon, cutaway, skylight, "
-    "fresnel, translucent-surface, brushed-metal)");
+    "fresnel, translucent-surface, brushed-metal, translucent-body)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:plane=0,1,0" }),
     "--effect cutaway:plane: expected groups of 4 numbers separated by commas, got '0,1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:box=0,1,0,1,0" }),
@@ -280,4 +284,48 @@ TEST(RenderScene, PngAndExrHoldTheSceneTopRowFirst)
   png.getpixel(20, 60, bottom, 3);
   EXPECT_NEAR(top[1] * 255, 0.1234 * 255, 0.51);
   EXPECT_NEAR(bottom[1] * 255, 0.8 * 255, 0.51);
+}
+
+TEST(RenderScene, TranslucentBodyThicknessReadsBackFromTheFloatOutput)
+{
+  // the contract: lighting off, a black body, an opaque white
+  // background: the float picture is exp(-sigma t), t the sphere's chord
+  // 2 sqrt(R^2 - r^2) along each pixel's ray (r < 0.9 R: the 128-facet mesh
+  // is within 2.5e-3 of the sphere's chord there)
+  const std::string dir = VTKFX_TEST_OUTPUT_DIR;
+  const double sigma = 0.8, R = 1.0;
+  const auto options = ParseRenderOptions({ "--source", "sphere:radius=1,resolution=128", "--color",
+    "0,0,0", "--lighting", "off", "--background", "1,1,1", "--effect", "translucent-body:sigma=0.8",
+    "--size", "48,48", "--camera-position", "0,0,4", "--focal-point", "0,0,0", "--view-angle", "40",
+    "--output-float", dir + "/body.exr" });
+  std::ostringstream log;
+  ASSERT_EQ(vtkfx::RenderScene(options, log, vtkfx::test::NewWindow()), 0) << log.str();
+  OIIO::ImageBuf exr(dir + "/body.exr");
+  ASSERT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << exr.geterror();
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, 0, 4);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewAngle(40);
+  camera->SetClippingRange(1, 10); // the rays' directions do not depend on it
+  const vtkfx::test::CameraModel model(camera, 48, 48);
+  int compared = 0;
+  for (int y = 0; y < 48; ++y)
+  {
+    for (int x = 0; x < 48; ++x)
+    {
+      glm::dvec3 o, d;
+      model.Ray(x, y, o, d);
+      const double along = glm::dot(-o, d), r2 = glm::dot(o, o) - along * along;
+      if (r2 > 0.81 * R * R)
+      {
+        continue;
+      }
+      float rgba[4];
+      exr.getpixel(x, 47 - y, rgba, 4); // image rows run top to bottom
+      const double t = -std::log(static_cast<double>(rgba[0])) / sigma;
+      EXPECT_NEAR(t, 2 * std::sqrt(R * R - r2), 2.5e-3) << "pixel " << x << "," << y;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 700);
 }
