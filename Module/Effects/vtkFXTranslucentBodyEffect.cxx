@@ -173,9 +173,8 @@ void vtkFXTranslucentBodyEffect::SetRendererUniforms(
   this->Uniforms.Set(MeasuredUniform, measurement ? 1 : 0);
   if (!measurement)
   {
-    if (!this->ReportedUnmeasured)
+    if (this->ReportedRenderers.insert(renderer).second)
     {
-      this->ReportedUnmeasured = true;
       vtkErrorMacro(<< "translucent-body on " << (actor ? actor->GetClassName() : "a prop") << " ("
                     << actor << "), mode " << GetModeAsString(this->Mode)
                     << ": no vtkFXBodyThicknessPass measured the body in this frame, so it is "
@@ -185,7 +184,6 @@ void vtkFXTranslucentBodyEffect::SetRendererUniforms(
     }
     return;
   }
-  this->ReportedUnmeasured = false;
   // the measurement covers the renderer's area; the viewport is that area in
   // whatever framebuffer is drawn (the window's, a translucent pass's own)
   GLint viewport[4] = { 0, 0, 0, 0 };

@@ -79,6 +79,7 @@
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <map> // the measurements by actor
+#include <set> // the renderers reported
 
 class vtkTextureObject;
 
@@ -170,7 +171,7 @@ private:
 
   vtkActor* Measuring = nullptr;                       // the actor being measured
   std::map<vtkActor*, vtkTextureObject*> Measurements; // this frame's, by actor
-  bool ReportedUnmeasured = false;
+  std::set<const void*> ReportedRenderers; // unmeasured there: said once (never dereferenced)
 };
 
 #endif

@@ -12,6 +12,7 @@
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
+#include "vtkFXTranslucentBodyEffect.h"
 #include "vtkFXTranslucentSurfaceEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxTestUtilities.h"
@@ -206,6 +207,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "fresnel", { "vtkfxFresnelSchlick", "vtkfxFresnelExact", "fresnel" } },
     { "translucent surface", { "vtkfxAddTranslucency", "translucent surface" } },
     { "brushed metal", { "vtkfxAddWard", "vtkfxBrushDirection", "brushed metal" } },
+    { "translucent body", { "vtkfxBodyDistance", "vtkfxBodyCrossing", "translucent body" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -254,6 +256,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "translucent surface", "light model", "side", "seen normal" } },
     { "brushed metal", vtkSmartPointer<vtkFXBrushedMetalEffect>::New(),
       { "brushed metal", "light model", "side", "seen normal" } },
+    { "translucent body", vtkSmartPointer<vtkFXTranslucentBodyEffect>::New(),
+      { "translucent body", "light model", "side", "seen normal" } },
   };
   for (const Case& c : cases)
   {

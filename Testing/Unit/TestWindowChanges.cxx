@@ -5,11 +5,13 @@
 // first size, without multisampling, equals the first picture exactly;
 // multisampling changes only pixels on edges of the first picture; VTK reports
 // no error at any step.
+#include "vtkFXBodyThicknessPass.h"
 #include "vtkfxRenderOptions.h"
 #include "vtkfxRenderScene.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkActor.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
@@ -81,6 +83,14 @@ const std::vector<Case>& Cases()
     { "translucent-surface",
       { "--source", "sphere:resolution=32", "--light", "directional:dir=0.3,1,-0.2", "--effect",
         "translucent-surface:diffuse=0.5,0.9,0.3,sharpness=4", "--culling", "front" } },
+    { "translucent-body",
+      { "--source", "torus:resolution=48", "--effect", "translucent-body:sigma=1.5", "--pass",
+        "oit:method=lists" },
+      1 },
+    { "translucent-body-book",
+      { "--source", "sphere:resolution=32", "--light", "directional:dir=0,0,1", "--effect",
+        "translucent-body:mode=book,waxiness=0.4" },
+      1 }, // drawn in the translucent step: through VTK's default OIT (see Tolerance)
     { "oit-weighted",
       { "--source", "sphere", "--opacity", "0.5", "--source", "plane:size=1.5,center=0,0,-0.3",
         "--opacity", "0.5", "--pass", "oit:method=weighted" } },
@@ -290,6 +300,15 @@ TEST(WindowChanges, EveryEffectInTwoWindowsAndTwoRenderers)
       other->AddActor(actor);
     }
     other->SetActiveCamera(drawn.Scene.Renderer->GetActiveCamera());
+    // a translucent body is measured in every renderer that draws it
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkFXBodyThicknessPass> thickness;
+    if (std::string(c.Name).rfind("translucent-body", 0) == 0)
+    {
+      thickness->SetTranslucentPass(steps->GetTranslucentPass());
+      steps->SetTranslucentPass(thickness);
+      other->SetPass(steps);
+    }
     auto window = NewWindow(other, 64, 48);
     auto draw = [&](vtkRenderWindow* w) {
       w->Render();
