@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(vtkfx-bench
   vtkfx-bench.cxx
+  vtkfxBenchBodies.cxx
   vtkfxBenchReport.cxx
   vtkfxBenchCutaway.cxx
   vtkfxBenchLighting.cxx
@@ -11,7 +12,7 @@ add_executable(vtkfx-bench
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE
   vtkfx::Effects vtkfx::Headless vtkfxImageCompare benchmark::benchmark
-  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
+  VTK::ChartsCore VTK::CommonComputationalGeometry VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
   VTK::IOXML VTK::IOImage VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
   VTK::glew)

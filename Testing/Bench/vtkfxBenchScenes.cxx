@@ -1,5 +1,7 @@
 #include "vtkfxBenchScenes.h"
 
+#include "vtkFXBodyThicknessPass.h"
+#include "vtkFXBodyThicknessPass.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOffscreenRenderWindow.h" // vtkfx::Headless
@@ -292,6 +294,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     this->AddLightingScene(c, renderer);
   }
+  else if (!c.Body.empty())
+  {
+    this->AddBodyScene(c, renderer);
+  }
   else if (c.Resolution > 0)
   {
     this->AddSilhouetteScene(c, renderer);
@@ -325,6 +331,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     oit->SetMaximumNumberOfNodes(vtkIdType(1) << 26); // 2 GiB: 128 layers at 512x512
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
+  }
+  else if (!c.Body.empty())
+  {
+    steps->SetTranslucentPass(this->BodyPass(steps->GetTranslucentPass()));
   }
   else if (c.Peels > 0)
   {
@@ -409,6 +419,15 @@ void Bench::AddLayers(const Case& c, vtkRenderer* renderer)
   camera->SetPosition(0, 0, 10);
   camera->SetFocalPoint(0, 0, 0);
   camera->SetClippingRange(0.5, 100.0);
+}
+
+vtkSmartPointer<vtkRenderPass> Bench::BodyPass(vtkRenderPass* geometry)
+{
+  vtkNew<vtkOrderIndependentTranslucentPass> oit; // VTK's default translucency
+  oit->SetTranslucentPass(geometry);
+  auto thickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
+  thickness->SetTranslucentPass(oit);
+  return thickness;
 }
 
 vtkPolyData* Bench::SphereMesh(int resolution)
@@ -749,6 +768,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (!c.Lighting.empty())
     {
       this->MeasureLightingError(c);
+      continue;
+    }
+    if (!c.Body.empty())
+    {
+      this->MeasureBodyError(c);
       continue;
     }
     if (!c.Toon.empty())

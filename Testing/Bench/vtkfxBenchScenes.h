@@ -47,6 +47,7 @@ struct Case
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
   std::string Lighting; ///< lighting scene: "skylight" or "fresnel" (Effect: the mode)
+  std::string Body;     ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -106,6 +107,12 @@ std::vector<Case> CutawayCases();
 /// against each effect's model on the true sphere.
 std::vector<Case> LightingCases();
 
+/// Translucent bodies: a black sphere and a torus over white, seen along
+/// parallel rays, coarse and fine, by plain VTK at one opacity and by the
+/// effect's book, two-depth and exact modes; errors of the transmittance
+/// against exp(-sigma t) of the true shape.
+std::vector<Case> BodyCases();
+
 /// The Effect of a harness check: a row that draws its baseline's scene
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
@@ -147,6 +154,11 @@ private:
   void MeasureCutawayError(Case& c);
   void AddLightingScene(const Case& c, vtkRenderer* renderer);
   void MeasureLightingError(Case& c);
+  void AddBodyScene(const Case& c, vtkRenderer* renderer);
+  void MeasureBodyError(Case& c);
+  /// The translucent step of the body rows: a vtkFXBodyThicknessPass around
+  /// VTK's default translucency (`geometry` the steps' own translucent pass).
+  vtkSmartPointer<vtkRenderPass> BodyPass(vtkRenderPass* geometry);
   std::map<int, vtkSmartPointer<vtkPolyData>> CutawayMeshes;                // by triangle budget
   std::map<std::string, vtkSmartPointer<vtkClipClosedSurface>> ClipFilters; // by case name
   std::map<std::string, vtkSmartPointer<vtkPolyData>> ToonMeshCache;
