@@ -466,18 +466,11 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
     oit->SetTranslucentPass(built.TranslucentGeometry);
     translucent = oit;
   }
-  // translucent bodies are measured before the technique draws them
-  for (const NamedParameters& effect : effects)
-  {
-    if (effect.Name == "translucent-body")
-    {
-      auto thickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
-      thickness->SetTranslucentPass(translucent);
-      translucent = thickness;
-      break;
-    }
-  }
-  steps->SetTranslucentPass(translucent);
+  // translucent bodies (translucent-body) are measured before the technique
+  // draws them; without one the pass only hands on
+  auto thickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
+  thickness->SetTranslucentPass(translucent);
+  steps->SetTranslucentPass(thickness);
   // Screen-space outlines around everything drawn: --pass outline, or the
   // first toon effect with outline-method=screen (its colour and width).
   vtkSmartPointer<vtkRenderPass> scene = built.Steps;
@@ -520,6 +513,23 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
   {
     built.Renderer->SetPass(scene);
   }
+}
+
+//------------------------------------------------------------------------------
+void PrepareActorForEffect(const std::string& name, vtkActor* actor)
+{
+  if (name != "translucent-body")
+  {
+    return;
+  }
+  vtkProperty* property = actor->GetProperty();
+  if (property->GetBackfaceCulling() || property->GetFrontfaceCulling())
+  {
+    throw UsageError(std::string("--effect translucent-body: the body's thickness needs both "
+                                 "faces, not --culling ") +
+      (property->GetBackfaceCulling() ? "back" : "front"));
+  }
+  actor->ForceTranslucentOn(); // measured and drawn in the translucent step
 }
 
 //------------------------------------------------------------------------------
@@ -582,16 +592,7 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
-      if (effect.Name == "translucent-body")
-      {
-        if (a.Culling != "none")
-        {
-          throw UsageError("--effect translucent-body: the body's thickness needs both faces, "
-                           "not --culling " +
-            a.Culling);
-        }
-        actor->ForceTranslucentOn(); // measured and drawn in the translucent step
-      }
+      PrepareActorForEffect(effect.Name, actor);
       vtkSmartPointer<vtkFXEffect> made =
         FindDescription("--effect", effect.Name).Make(effect, property);
       vtkFXEffectStack::For(actor)->AddEffect(made);

@@ -54,6 +54,11 @@ struct Scene
   vtkSmartPointer<vtkFXFloatCapturePass> Capture;     ///< --output-float, else null
 };
 
+/// What an effect needs of its actor beyond the effect: translucent-body
+/// makes it translucent (drawn, and measured, in the translucent step) and
+/// refuses a culling property (UsageError). Nothing for the others.
+void PrepareActorForEffect(const std::string& name, vtkActor* actor);
+
 /// Builds the scene the options describe (no window). Throws UsageError on
 /// bad input; VTK's messages while reading go to `log` (as the first line of
 /// the UsageError when a reader fails).

@@ -29,7 +29,8 @@ foreach(pair IN ITEMS "HeadlessSphere|example_headless_sphere"
     "TwoSidedMobius|example_two_sided_mobius" "ToonCreature|example_toon_creature"
     "ToonMachinePart|example_toon_machine_part" "CutawayShells|example_cutaway_shells"
     "SkylitTerrain|example_skylit_terrain" "FresnelGlass|example_fresnel_glass"
-    "TranslucentLeaf|example_translucent_leaf" "BrushedMetalPart|example_brushed_metal_part")
+    "TranslucentLeaf|example_translucent_leaf" "BrushedMetalPart|example_brushed_metal_part"
+    "TranslucentOrgan|example_translucent_organ")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 script)
   list(GET pair 1 baseline)

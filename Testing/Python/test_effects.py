@@ -12,6 +12,7 @@ the pixel centre at distance d px from the middle, r = d / 100:
 - OIT: two planes, red behind blue, opacity 0.5 each over black: weighted
   with w = 1 gives (sum c a / sum a)(1 - prod(1 - a)) = (0.375, 0, 0.375);
   per-pixel lists and depth peeling give blue over red = (0.25, 0, 0.5);
+- translucent body: a black sphere over white shows exp(-sigma t), t = sqrt(1 - r^2);
 - outline pass: a 2 px line centred on the outermost pixel of the silhouette:
   that pixel in the outline colour, the next one out half covered.
 """
@@ -114,6 +115,26 @@ class Effects(unittest.TestCase):
         self.assertAlmostEqual(rgba[100, 50, 2], 1.0, delta=1e-5)
         self.assertTrue(all(abs(c) < 1e-6 for c in rgba[100, 150, :3]), rgba[100, 150])
 
+    def test_translucent_body_reads_its_thickness_back(self):
+        # a black, unlit sphere over white along parallel rays: the picture is
+        # exp(-sigma t), t = 2 sqrt(R^2 - x^2) = sqrt(1 - r^2) for R = 0.5
+        a = ts.actor(ts.sphere(), color=(0, 0, 0), lighting=False)
+        effect = vtkfx.add_effect(a, "translucent-body", sigma=1.5)
+        self.assertEqual(effect.GetMode(), effect.Exact)
+        self.assertTrue(a.GetForceTranslucent())  # drawn, and measured, in the translucent step
+        r = ts.scene(a)
+        r.SetBackground(1, 1, 1)
+        vtkfx.set_pass(r, "oit", method="lists")  # any vtkfx chain measures the bodies
+        rgba = ts.render(r, ts.window(r))
+        for px in (100, 150, 180):
+            t = math.sqrt(1 - centre_of(px) ** 2)
+            self.assertAlmostEqual(rgba[100, px, 0], math.exp(-1.5 * t), delta=1e-3,
+                                   msg="x=%d" % px)
+        culled = ts.actor(ts.sphere())
+        culled.GetProperty().BackfaceCullingOn()
+        with self.assertRaisesRegex(ValueError, r"needs both faces, not --culling back"):
+            vtkfx.add_effect(culled, "translucent-body")
+
     def test_bad_parameters_raise_vtkfx_renders_messages(self):
         a = ts.actor(ts.sphere())
         with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "
@@ -143,16 +164,19 @@ class Passes(unittest.TestCase):
         self.check(ts.render(r, w), (0.375, 0, 0.375))
         r2 = self.two_planes()
         steps = vtkfx.set_pass(r2, "oit", method="lists")
-        self.assertEqual(steps.GetTranslucentPass().GetClassName(), "vtkFXOrderIndependentPass")
+        # the chain: the steps, the bodies' thickness pass (it hands on), the technique
+        self.assertEqual(steps.GetTranslucentPass().GetClassName(), "vtkFXBodyThicknessPass")
+        oit = steps.GetTranslucentPass().GetTranslucentPass()
+        self.assertEqual(oit.GetClassName(), "vtkFXOrderIndependentPass")
         self.check(ts.render(r2, ts.window(r2)), (0.25, 0, 0.5))
-        self.assertTrue(steps.GetTranslucentPass().GetLastFrameStatistics().IsExact())
+        self.assertTrue(oit.GetLastFrameStatistics().IsExact())
 
     def test_each_oit_method_is_a_pass_of_its_own(self):
         # the wrapped passes, installed by hand as in C++
         r = self.two_planes()
         steps = vtkfx.set_pass(r, "oit", method="weighted")  # the steps and their delegate
         lists = vtkfx.vtkFXPerPixelListPass()
-        lists.SetTranslucentPass(steps.GetTranslucentPass().GetTranslucentPass())
+        lists.SetTranslucentPass(steps.GetTranslucentPass().GetTranslucentPass().GetTranslucentPass())
         steps.SetTranslucentPass(lists)
         self.check(ts.render(r, ts.window(r)), (0.25, 0, 0.5))
         self.assertEqual(lists.GetLastFrameStatistics().GetFragments(), 2 * 200 * 200)
