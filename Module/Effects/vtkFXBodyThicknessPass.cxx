@@ -23,7 +23,8 @@
 #include "vtkTextureObject.h"            // the measurements
 #include "vtk_glew.h"                    // GL enums
 
-#include <algorithm> // std::find
+#include <algorithm> // std::min, std::max
+#include <cmath>     // std::floor, std::ceil
 
 vtkStandardNewMacro(vtkFXBodyThicknessPass);
 
@@ -121,8 +122,10 @@ void vtkFXBodyThicknessPass::Render(const vtkRenderState* s)
   // 1-2. every body measured and resolved into its own texture
   for (size_t i = 0; i < bodies.size(); ++i)
   {
-    this->MeasureBody(s, bodies[i], x0, y0);
-    this->ResolveBody(s, bodies[i], this->Measurements[i]);
+    int rect[4];
+    this->BodyRectangle(s, bodies[i], rect);
+    this->MeasureBody(s, bodies[i], x0, y0, rect);
+    this->ResolveBody(s, bodies[i], this->Measurements[i], rect);
   }
   // 3. the translucent geometry, each body reading its measurement
   for (size_t i = 0; i < bodies.size(); ++i)
@@ -141,7 +144,52 @@ void vtkFXBodyThicknessPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-void vtkFXBodyThicknessPass::MeasureBody(const vtkRenderState* s, const Body& body, int x0, int y0)
+void vtkFXBodyThicknessPass::BodyRectangle(const vtkRenderState* s, const Body& body, int rect[4])
+{
+  rect[0] = rect[1] = 0;
+  rect[2] = this->Width;
+  rect[3] = this->Height;
+  const double* bounds = body.Actor->GetBounds();
+  if (!bounds || !(bounds[0] <= bounds[1]))
+  {
+    return; // unknown: all of it
+  }
+  vtkRenderer* renderer = s->GetRenderer();
+  vtkMatrix4x4* clip = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    renderer->GetTiledAspectRatio(), -1.0, 1.0);
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+      bounds[4 + ((corner >> 2) & 1)], 1.0 };
+    double c[4];
+    clip->MultiplyPoint(p, c);
+    if (!(c[3] > 1e-12 * (std::abs(c[0]) + std::abs(c[1]) + std::abs(c[2]))))
+    {
+      return; // a corner at or behind the eye: all of it
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], c[k] / c[3]);
+      hi[k] = std::max(hi[k], c[k] / c[3]);
+    }
+  }
+  // normalized device coordinates to pixels of the area, a pixel of margin
+  const int size[2] = { this->Width, this->Height };
+  for (int k = 0; k < 2; ++k)
+  {
+    const double from = std::floor((0.5 * lo[k] + 0.5) * size[k]) - 1;
+    const double to = std::ceil((0.5 * hi[k] + 0.5) * size[k]) + 1;
+    const int a = static_cast<int>(std::max(0.0, std::min(from, double(size[k]))));
+    const int b = static_cast<int>(std::max(0.0, std::min(to, double(size[k]))));
+    rect[k] = a;
+    rect[2 + k] = std::max(0, b - a);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXBodyThicknessPass::MeasureBody(
+  const vtkRenderState* s, const Body& body, int x0, int y0, const int rect[4])
 {
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
@@ -154,7 +202,10 @@ void vtkFXBodyThicknessPass::MeasureBody(const vtkRenderState* s, const Body& bo
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
-  this->Targets->BeginAccumulation(window, x0, y0); // the opaque depth copied in
+  vtkOpenGLState::ScopedglScissor scissorBox(state);
+  // the body's part of the area alone (its bounds' projection): the clears,
+  // the depth copy and the resolve cost what the body covers
+  this->Targets->BeginAccumulation(window, x0, y0, rect); // the opaque depth copied in
   // crossings start at nothing: 0 to add to, -3e38 to take the maximum of
   const bool maximum = body.Effect->GetMode() == vtkFXTranslucentBodyEffect::Depth;
   const float nothing = -3.0e38f;
@@ -192,7 +243,7 @@ void vtkFXBodyThicknessPass::MeasureBody(const vtkRenderState* s, const Body& bo
 
 //------------------------------------------------------------------------------
 void vtkFXBodyThicknessPass::ResolveBody(
-  const vtkRenderState* s, const Body& body, vtkTextureObject* target)
+  const vtkRenderState* s, const Body& body, vtkTextureObject* target, const int rect[4])
 {
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
@@ -224,8 +275,10 @@ void vtkFXBodyThicknessPass::ResolveBody(
     vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
     vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglColorMask colorMask(state);
+    vtkOpenGLState::ScopedglScissor scissorBox(state);
     state->vtkglViewport(0, 0, this->Width, this->Height);
-    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]); // outside it: never read
+    state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglDisable(GL_BLEND);
     state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

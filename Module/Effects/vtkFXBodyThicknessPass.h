@@ -30,6 +30,7 @@
  * 3. Draw: the delegate draws the translucent geometry, each body's effect
  *    reading its texture (the opacity 1 - exp(-sigma t) shared by the
  *    body's front fragments on the pixel).
+ * Stages 1 and 2 cover the part of the area the body's bounds project to.
  * A frame without bodies is the delegate's alone. GL objects are made
  * lazily at the size of the renderer's area and freed in
  * ReleaseGraphicsResources: 24 bytes a pixel shared, 16 per body.
@@ -81,8 +82,11 @@ private:
     vtkFXTranslucentBodyEffect* Effect;
   };
   std::vector<Body> FindBodies(const vtkRenderState* s) const;
-  void MeasureBody(const vtkRenderState* s, const Body& body, int x0, int y0);
-  void ResolveBody(const vtkRenderState* s, const Body& body, vtkTextureObject* target);
+  /// The part of the area the body's bounds project to (x, y, width, height).
+  void BodyRectangle(const vtkRenderState* s, const Body& body, int rect[4]);
+  void MeasureBody(const vtkRenderState* s, const Body& body, int x0, int y0, const int rect[4]);
+  void ResolveBody(
+    const vtkRenderState* s, const Body& body, vtkTextureObject* target, const int rect[4]);
 
   std::unique_ptr<vtkFXTranslucentTargets> Targets;
   std::vector<vtkTextureObject*> Measurements;       // one per body, owned

@@ -67,19 +67,37 @@ void vtkFXTranslucentTargets::Prepare(
 //------------------------------------------------------------------------------
 void vtkFXTranslucentTargets::BeginAccumulation(vtkOpenGLRenderWindow* window, int x0, int y0)
 {
+  this->BeginAccumulation(window, x0, y0, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkFXTranslucentTargets::BeginAccumulation(
+  vtkOpenGLRenderWindow* window, int x0, int y0, const int rect[4])
+{
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
   this->Framebuffer->ActivateDrawBuffers(2);
   state->vtkglViewport(0, 0, this->Width, this->Height);
-  state->vtkglDisable(GL_SCISSOR_TEST);
+  const int all[4] = { 0, 0, this->Width, this->Height };
+  if (rect)
+  {
+    state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+  }
+  else
+  {
+    rect = all;
+    state->vtkglDisable(GL_SCISSOR_TEST); // a renderer's tile is not where the targets are
+  }
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   state->vtkglClearColor(0.0, 0.0, 0.0, 1.0); // revealage starts at 1, sums at 0
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // the opaque depth, so that hidden translucent fragments are rejected
-  state->vtkglBlitFramebuffer(x0, y0, x0 + this->Width, y0 + this->Height, 0, 0, this->Width,
-    this->Height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  state->vtkglBlitFramebuffer(x0 + rect[0], y0 + rect[1], x0 + rect[0] + rect[2],
+    y0 + rect[1] + rect[3], rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3],
+    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   this->Framebuffer->Bind();
 }
 

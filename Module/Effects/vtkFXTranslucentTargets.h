@@ -49,6 +49,10 @@ public:
    * bindings.
    */
   void BeginAccumulation(vtkOpenGLRenderWindow* window, int x0, int y0);
+  /// The same for the part `rect` (x, y, width, height in the targets) alone:
+  /// cleared and copied there, the scissor test on and set to it (the caller
+  /// saves the scissor box too); nullptr: all of it, as above.
+  void BeginAccumulation(vtkOpenGLRenderWindow* window, int x0, int y0, const int rect[4]);
   void EndAccumulation(vtkOpenGLRenderWindow* window);
 
   /**
