@@ -121,7 +121,9 @@ vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkPrope
   auto metal = vtkSmartPointer<vtkFXBrushedMetalEffect>::New();
   metal->SetRoughnessX(NumberOf(p, "roughness-x", 0.1));
   metal->SetRoughnessY(NumberOf(p, "roughness-y", 0.5));
-  metal->SetTangentSource(ChoiceOf(p, "tangent", "axis") == "tangents"
+  const std::string tangent = ChoiceOf(p, "tangent", "axis");
+  // tcoords: point tangents the command layer made from the texture coordinates
+  metal->SetTangentSource(tangent == "tangents" || tangent == "tcoords"
       ? vtkFXBrushedMetalEffect::FromPointTangents
       : vtkFXBrushedMetalEffect::FromAxis);
   const std::array<double, 3> axis = VectorOf(p, "axis", { 1, 0, 0 });
@@ -436,8 +438,10 @@ const std::vector<Description>& EffectDescriptions()
       "brush direction",
       { Number("roughness-x", "0.1", "the roughness along the brush direction", 0.001, 10.0, 1),
         Number("roughness-y", "0.5", "the roughness across it", 0.001, 10.0, 1),
-        Choice("tangent", "axis", "the brush direction: the axis, or the mesh's point tangents",
-          { "axis", "tangents" }),
+        Choice("tangent", "axis",
+          "the brush direction: the axis, the mesh's point tangents, or the direction its first "
+          "texture coordinate grows in",
+          { "axis", "tangents", "tcoords" }),
         Numbers("axis", "1,0,0", "the brush direction X,Y,Z in model coordinates", 3, -1e6, 1e6) },
       MakeBrushedMetal },
     { "translucent-body",

@@ -569,8 +569,8 @@ Actors (repeatable, one actor each):
                               skylight[:upper=R,G,B,lower=R,G,B,up=X,Y,Z,mode=pixel|vertex]
                               fresnel[:mode=schlick|exact,index=1.5,opacity=0|1]
                               translucent-surface[:diffuse=R,G,B,forward=R,G,B,sharpness=10]
-                              brushed-metal[:roughness-x=0.1,roughness-y=0.5,tangent=axis|tangents,
-                                axis=X,Y,Z]
+                              brushed-metal[:roughness-x=0.1,roughness-y=0.5,
+                                tangent=axis|tangents|tcoords,axis=X,Y,Z]
                               translucent-body[:mode=book|depth|exact,sigma=1,waxiness=0,
                                 translucent=R,G,B]
 Scene:

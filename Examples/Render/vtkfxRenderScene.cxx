@@ -17,9 +17,12 @@
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkDataSet.h>
-#include <vtkDataSetSurfaceFilter.h>    // .vtu/.vtk datasets to polydata
-#include <vtkDualDepthPeelingPass.h>    // --pass depth-peeling
+#include <vtkDataSetSurfaceFilter.h> // .vtu/.vtk datasets to polydata
+#include <vtkDualDepthPeelingPass.h> // --pass depth-peeling
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericDataObjectReader.h> // .vtk
+#include <vtkIntArray.h>
 #include <vtkLight.h>
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
 #include <vtkMath.h>   // degenerate cameras, the view angle
@@ -33,8 +36,11 @@
 #include <vtkParametricMobius.h>
 #include <vtkParametricTorus.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
@@ -42,6 +48,7 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -516,20 +523,69 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
 }
 
 //------------------------------------------------------------------------------
-void PrepareActorForEffect(const std::string& name, vtkActor* actor)
+void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor)
 {
-  if (name != "translucent-body")
+  if (effect.Name == "translucent-body")
+  {
+    vtkProperty* property = actor->GetProperty();
+    if (property->GetBackfaceCulling() || property->GetFrontfaceCulling())
+    {
+      throw UsageError(std::string("--effect translucent-body: the body's thickness needs both "
+                                   "faces, not --culling ") +
+        (property->GetBackfaceCulling() ? "back" : "front"));
+    }
+    actor->ForceTranslucentOn(); // measured and drawn in the translucent step
+    return;
+  }
+  const std::string* tangent = effect.Find("tangent");
+  if (effect.Name != "brushed-metal" || !tangent || *tangent != "tcoords")
   {
     return;
   }
-  vtkProperty* property = actor->GetProperty();
-  if (property->GetBackfaceCulling() || property->GetFrontfaceCulling())
+  // The brush along the first texture coordinate: point tangents dP/du from
+  // vtkPolyDataTangents (triangles and normals first), once per mesh.
+  const char* const marker = "vtkfx tangents from texture coordinates";
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  if (!mapper)
   {
-    throw UsageError(std::string("--effect translucent-body: the body's thickness needs both "
-                                 "faces, not --culling ") +
-      (property->GetBackfaceCulling() ? "back" : "front"));
+    throw UsageError("--effect brushed-metal:tangent=tcoords: the actor has no polydata mapper");
   }
-  actor->ForceTranslucentOn(); // measured and drawn in the translucent step
+  mapper->Update();
+  vtkPolyData* input = mapper->GetInput();
+  if (input && input->GetFieldData()->GetAbstractArray(marker))
+  {
+    return; // done before (the viewer switches effects on and off)
+  }
+  if (!input || !input->GetPointData()->GetTCoords())
+  {
+    throw UsageError("--effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates");
+  }
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  vtkNew<vtkPolyDataNormals> normals; // vtkPolyDataTangents needs them
+  normals->SetInputConnection(triangles->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputConnection(
+    input->GetPointData()->GetNormals() ? triangles->GetOutputPort() : normals->GetOutputPort());
+  tangents->Update();
+  vtkDataArray* computed = tangents->GetOutput()->GetPointData()->GetTangents();
+  if (!computed)
+  {
+    throw UsageError("--effect brushed-metal:tangent=tcoords: no tangents from the texture "
+                     "coordinates (vtkPolyDataTangents)");
+  }
+  auto withTangents = vtkSmartPointer<vtkPolyData>::New();
+  withTangents->ShallowCopy(tangents->GetOutput());
+  vtkNew<vtkFloatArray> floats; // what VTK 9.1's mapper sends as tangentMC
+  floats->DeepCopy(computed);
+  floats->SetName("Tangents");
+  withTangents->GetPointData()->SetTangents(floats);
+  vtkNew<vtkIntArray> done;
+  done->SetName(marker);
+  withTangents->GetFieldData()->AddArray(done);
+  mapper->SetInputData(withTangents);
 }
 
 //------------------------------------------------------------------------------
@@ -592,7 +648,7 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
-      PrepareActorForEffect(effect.Name, actor);
+      PrepareActorForEffect(effect, actor);
       vtkSmartPointer<vtkFXEffect> made =
         FindDescription("--effect", effect.Name).Make(effect, property);
       vtkFXEffectStack::For(actor)->AddEffect(made);

@@ -56,8 +56,11 @@ struct Scene
 
 /// What an effect needs of its actor beyond the effect: translucent-body
 /// makes it translucent (drawn, and measured, in the translucent step) and
-/// refuses a culling property (UsageError). Nothing for the others.
-void PrepareActorForEffect(const std::string& name, vtkActor* actor);
+/// refuses a culling property; brushed-metal:tangent=tcoords gives the
+/// mapper's mesh point tangents along its first texture coordinate
+/// (vtkPolyDataTangents; UsageError without texture coordinates). Nothing
+/// for the others.
+void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor);
 
 /// Builds the scene the options describe (no window). Throws UsageError on
 /// bad input; VTK's messages while reading go to `log` (as the first line of

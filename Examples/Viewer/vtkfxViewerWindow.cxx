@@ -474,7 +474,7 @@ std::string ViewerWindow::Apply()
         allEffects.push_back(given);
         if (static_cast<int>(a) == this->Actor)
         {
-          PrepareActorForEffect(name, actor); // translucent-body: a translucent actor
+          PrepareActorForEffect(given, actor); // translucent-body: a translucent actor, ...
           effects.push_back(FindDescription("--effect", name).Make(given, actor->GetProperty()));
         }
       }

@@ -1,7 +1,6 @@
 #include "vtkfxBenchScenes.h"
 
 #include "vtkFXBodyThicknessPass.h"
-#include "vtkFXBodyThicknessPass.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOffscreenRenderWindow.h" // vtkfx::Headless

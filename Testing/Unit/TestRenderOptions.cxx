@@ -329,3 +329,69 @@ TEST(RenderScene, TranslucentBodyThicknessReadsBackFromTheFloatOutput)
   }
   EXPECT_GT(compared, 700);
 }
+
+#include <vtkFloatArray.h>
+#include <vtkPlaneSource.h>
+#include <vtkPointData.h>
+
+TEST(RenderScene, BrushedMetalAlongTheFirstTextureCoordinate)
+{
+  // a plane whose first texture coordinate grows along y: tangent=tcoords
+  // draws what axis=0,1,0 draws (dP/du = y), not what axis=1,0,0 draws
+  const std::string dir = VTKFX_TEST_OUTPUT_DIR;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(8, 8);
+  plane->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(plane->GetOutput());
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  ASSERT_NE(uv, nullptr);
+  for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
+  {
+    double t[2];
+    uv->GetTuple(i, t);
+    uv->SetTuple2(i, t[1], t[0]); // u along y, v along x
+  }
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName((dir + "/plane_uv.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  auto render = [&](const std::string& tangent) {
+    const auto options = ParseRenderOptions({ "--input", dir + "/plane_uv.vtp", "--color",
+      "0.6,0.62,0.66", "--diffuse", "0.3", "--specular", "0.9", "--light",
+      "directional:dir=0.3,0.5,-1", "--camera-position", "0.2,-0.6,1.6", "--focal-point", "0,0,0",
+      "--size", "64,64", "--effect", "brushed-metal:roughness-x=0.05,roughness-y=0.5," + tangent,
+      "--output-float", dir + "/brushed.exr" });
+    std::ostringstream log;
+    EXPECT_EQ(vtkfx::RenderScene(options, log, vtkfx::test::NewWindow()), 0) << log.str();
+    OIIO::ImageBuf exr(dir + "/brushed.exr");
+    EXPECT_TRUE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << exr.geterror();
+    std::vector<float> values(64 * 64 * 4);
+    exr.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, values.data());
+    return values;
+  };
+  const std::vector<float> tcoords = render("tangent=tcoords"), alongY = render("axis=0,1,0"),
+                           alongX = render("axis=1,0,0");
+  double sameWorst = 0, otherWorst = 0;
+  for (size_t i = 0; i < tcoords.size(); ++i)
+  {
+    sameWorst = std::max(sameWorst, static_cast<double>(std::abs(tcoords[i] - alongY[i])));
+    otherWorst = std::max(otherWorst, static_cast<double>(std::abs(tcoords[i] - alongX[i])));
+  }
+  EXPECT_LT(sameWorst, 1e-4) << "the texture coordinate's direction is the y axis";
+  EXPECT_GT(otherWorst, 0.05) << "and the brush direction matters in this view";
+  // a sphere has no texture coordinates: one usage error, named
+  std::ostringstream log;
+  try
+  {
+    vtkfx::BuildScene(ParseRenderOptions({ "--source", "sphere", "--effect",
+                        "brushed-metal:tangent=tcoords", "--output", "x.png" }),
+      log);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const UsageError& error)
+  {
+    EXPECT_STREQ(
+      error.what(), "--effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates");
+  }
+}

@@ -54,7 +54,7 @@ PyObject* AddEffect(PyObject*, PyObject* args)
     const vtkfx::NamedParameters given = vtkfx::NamedParameters::Parse(text, "--effect");
     const vtkfx::Description& description = vtkfx::FindDescription("--effect", given.Name);
     vtkfx::CheckParameters(description, given, "--effect");
-    vtkfx::PrepareActorForEffect(given.Name, actor);
+    vtkfx::PrepareActorForEffect(given, actor);
     vtkSmartPointer<vtkFXEffect> effect = description.Make(given, actor->GetProperty());
     vtkFXEffectStack::For(actor)->AddEffect(effect);
     return vtkPythonUtil::GetObjectFromPointer(effect);
