@@ -88,36 +88,9 @@ std::vector<std::pair<double, bool>> Crossings(
   vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d)
 {
   std::vector<std::pair<double, bool>> hits;
-  vtkIdType n;
-  const vtkIdType* ids;
-  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
-  {
-    mesh->GetCellPoints(cell, n, ids);
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      double pa[3], pb[3], pc[3];
-      mesh->GetPoint(ids[0], pa);
-      mesh->GetPoint(ids[k], pb);
-      mesh->GetPoint(ids[k + 1], pc);
-      const glm::dvec3 a(pa[0], pa[1], pa[2]), b(pb[0], pb[1], pb[2]), c(pc[0], pc[1], pc[2]);
-      const glm::dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
-      const double det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-300)
-      {
-        continue;
-      }
-      const glm::dvec3 tv = o - a;
-      const double u = glm::dot(tv, pv) / det;
-      const glm::dvec3 qv = glm::cross(tv, e1);
-      const double v = glm::dot(d, qv) / det;
-      const double t = glm::dot(e2, qv) / det;
-      if (u < 0 || v < 0 || u + v > 1 || t <= 0)
-      {
-        continue;
-      }
-      hits.emplace_back(t, glm::dot(glm::cross(e1, e2), d) < 0);
-    }
-  }
+  ForEachRayHit(mesh, o, d, glm::dmat4(1.0),
+    [&](double t, double, double, const vtkIdType*, const glm::dvec3& a, const glm::dvec3& b,
+      const glm::dvec3& c) { hits.emplace_back(t, glm::dot(glm::cross(b - a, c - a), d) < 0); });
   std::sort(hits.begin(), hits.end());
   // a ray through a shared edge or vertex hits each triangle there: one crossing
   std::vector<std::pair<double, bool>> unique;

@@ -110,15 +110,15 @@ struct Hit
   glm::dvec3 FaceNormal;  ///< model-space normal of the winding, (b - a) x (c - a)
 };
 
-/// Nearest hit (Moller-Trumbore) of a world-space ray with the mesh placed by
-/// `model`, with the model-space vertex normals interpolated barycentrically:
-/// what GL's perspective-correct interpolation computes for a varying.
-inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d,
-  const glm::dmat4& model = glm::dmat4(1.0))
+/// Calls `f(t, u, v, ids, a, b, c)` for every triangle of the mesh placed by
+/// `model` (polygons as fans, as the mapper triangulates) that the
+/// world-space ray o + t d (t > 0) crosses (Moller-Trumbore): u, v the
+/// barycentric weights of b and c, ids the triangle's three points, a, b, c
+/// their world positions.
+template <class F>
+void ForEachRayHit(
+  vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d, const glm::dmat4& model, F&& f)
 {
-  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
-  double best = 1e300;
-  std::optional<Hit> hit;
   vtkIdType npts;
   const vtkIdType* ids;
   auto point = [&](vtkIdType id) {
@@ -126,18 +126,10 @@ inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, cons
     mesh->GetPoint(id, x);
     return glm::dvec3(model * glm::dvec4(x[0], x[1], x[2], 1.0));
   };
-  auto normal = [&](vtkIdType id) {
-    double n[3] = { 0, 0, 0 };
-    if (normals)
-    {
-      normals->GetTuple(id, n);
-    }
-    return glm::dvec3(n[0], n[1], n[2]);
-  };
   for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
   {
     mesh->GetCellPoints(cell, npts, ids);
-    for (vtkIdType k = 1; k + 1 < npts; ++k) // fan, as the mapper triangulates
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
     {
       const glm::dvec3 a = point(ids[0]), b = point(ids[k]), c = point(ids[k + 1]);
       const glm::dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
@@ -151,21 +143,50 @@ inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, cons
       const glm::dvec3 qv = glm::cross(tv, e1);
       const double v = glm::dot(d, qv) / det;
       const double t = glm::dot(e2, qv) / det;
-      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best)
+      if (u < 0 || v < 0 || u + v > 1 || t <= 0)
       {
         continue;
+      }
+      const vtkIdType triangle[3] = { ids[0], ids[k], ids[k + 1] };
+      f(t, u, v, triangle, a, b, c);
+    }
+  }
+}
+
+/// Nearest hit of a world-space ray with the mesh placed by `model`, with the
+/// model-space vertex normals interpolated barycentrically: what GL's
+/// perspective-correct interpolation computes for a varying.
+inline std::optional<Hit> Intersect(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d,
+  const glm::dmat4& model = glm::dmat4(1.0))
+{
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  auto normal = [&](vtkIdType id) {
+    double n[3] = { 0, 0, 0 };
+    if (normals)
+    {
+      normals->GetTuple(id, n);
+    }
+    return glm::dvec3(n[0], n[1], n[2]);
+  };
+  double best = 1e300;
+  std::optional<Hit> hit;
+  ForEachRayHit(mesh, o, d, model,
+    [&](double t, double u, double v, const vtkIdType ids[3], const glm::dvec3&, const glm::dvec3&,
+      const glm::dvec3&) {
+      if (t >= best)
+      {
+        return;
       }
       best = t;
       const glm::dvec3 w(1 - u - v, u, v);
       double pa[3], pb[3], pc[3];
       mesh->GetPoint(ids[0], pa);
-      mesh->GetPoint(ids[k], pb);
-      mesh->GetPoint(ids[k + 1], pc);
+      mesh->GetPoint(ids[1], pb);
+      mesh->GetPoint(ids[2], pc);
       const glm::dvec3 ma(pa[0], pa[1], pa[2]), mb(pb[0], pb[1], pb[2]), mc(pc[0], pc[1], pc[2]);
-      hit = Hit{ o + t * d, w.x * normal(ids[0]) + w.y * normal(ids[k]) + w.z * normal(ids[k + 1]),
-        w, { ids[0], ids[k], ids[k + 1] }, glm::cross(mb - ma, mc - ma) };
-    }
-  }
+      hit = Hit{ o + t * d, w.x * normal(ids[0]) + w.y * normal(ids[1]) + w.z * normal(ids[2]), w,
+        { ids[0], ids[1], ids[2] }, glm::cross(mb - ma, mc - ma) };
+    });
   return hit;
 }
 
