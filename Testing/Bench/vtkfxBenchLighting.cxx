@@ -1,18 +1,22 @@
-// The lighting rows of vtkfx-bench (book chapters 31 and 32): a sphere of
+// The lighting rows of vtkfx-bench (book chapters 30 to 33): a sphere of
 // radius 0.5 tessellated from 20x20 to 1000x1000, drawn by plain VTK and with
 // each mode of an effect, frames interleaved with plain VTK's. The error of
 // each row is measured against the effect's model on the true sphere (double
 // precision, analytic normals): for skylight the sky's irradiance, for Fresnel
 // the exact Fresnel equations, so Schlick's row shows what the approximation
-// costs in accuracy beside what it saves in time, and plain VTK's row the
+// costs in accuracy beside what it saves in time; for brushed metal Ward's
+// model (brushed along z), for translucent surfaces Phong's diffuse term plus
+// the book's transmitted light of the backlight; and plain VTK's row the
 // error of leaving the effect out. Errors are of the displayed colour (both
 // clamped to 1), in levels.
 #include "vtkfxBenchScenes.h"
 
+#include "vtkFXBrushedMetalEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXSkylightEffect.h"
+#include "vtkFXTranslucentSurfaceEffect.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -45,6 +49,13 @@ const double GlassColour[3] = { 0.15, 0.25, 0.45 };
 const double Index = 1.5, Power = 10;
 const double LightTravel[2][3] = { { 0.3, 1, -0.5 }, { 0, -1, -0.15 } };
 const double LightIntensity[2] = { 0.5, 1.0 }; // no channel saturates: errors stay visible
+// brushed metal: brushed along the world's z axis, the same two lights
+const double MetalColour[3] = { 0.62, 0.64, 0.68 };
+const double MetalDiffuse = 0.35, MetalSpecular = 0.9, RoughnessX = 0.08, RoughnessY = 0.5;
+// translucent surfaces: the same two lights, the backlight shining through
+const double LeafColour[3] = { 0.3, 0.6, 0.2 };
+const double LeafDiffuse = 0.7, Sharpness = 8;
+const double DiffuseTranslucent[3] = { 0.4, 0.8, 0.2 }, ForwardTranslucent[3] = { 1, 0.9, 0.5 };
 
 // The Fresnel equations (unpolarized light onto a dielectric of index n), by
 // Snell's law and the s and p amplitude coefficients.
@@ -70,7 +81,7 @@ void ToView(vtkMatrix4x4* view, const double w[3], double v[3])
 std::vector<Case> LightingCases()
 {
   std::vector<Case> cases;
-  for (const char* lighting : { "skylight", "fresnel" })
+  for (const char* lighting : { "skylight", "fresnel", "brushed metal", "translucent surface" })
   {
     for (int resolution : { 20, 100, 300, 1000 })
     {
@@ -85,12 +96,13 @@ std::vector<Case> LightingCases()
       cases.push_back(plain);
       const std::vector<std::string> modes = plain.Lighting == "skylight"
         ? std::vector<std::string>{ "pixel", "vertex" }
-        : std::vector<std::string>{ "schlick", "exact" };
+        : plain.Lighting == "fresnel" ? std::vector<std::string>{ "schlick", "exact" }
+                                      : std::vector<std::string>{ "" }; // no modes
       for (const std::string& mode : modes)
       {
         Case c = plain;
-        c.Effect = mode;
-        c.Method = std::string(lighting) + " " + mode;
+        c.Effect = mode.empty() ? "on" : mode;
+        c.Method = std::string(lighting) + (mode.empty() ? "" : " " + mode);
         cases.push_back(c);
       }
       cases.push_back(HarnessCheck(plain));
@@ -125,10 +137,13 @@ void Bench::AddLightingScene(const Case& c, vtkRenderer* renderer)
   }
   else
   {
-    p->SetColor(GlassColour[0], GlassColour[1], GlassColour[2]);
+    const bool metal = c.Lighting == "brushed metal", leaf = c.Lighting == "translucent surface";
+    const double* colour = metal ? MetalColour : leaf ? LeafColour : GlassColour;
+    p->SetColor(colour[0], colour[1], colour[2]);
     p->SetSpecularColor(1, 1, 1);
-    p->SetSpecular(1.0);
+    p->SetSpecular(metal ? MetalSpecular : leaf ? 0.0 : 1.0);
     p->SetSpecularPower(Power);
+    p->SetDiffuse(metal ? MetalDiffuse : leaf ? LeafDiffuse : 1.0);
     for (int k = 0; k < 2; ++k)
     {
       vtkNew<vtkLight> light;
@@ -138,7 +153,23 @@ void Bench::AddLightingScene(const Case& c, vtkRenderer* renderer)
       light->SetIntensity(LightIntensity[k]);
       renderer->AddLight(light);
     }
-    if (effect)
+    if (effect && metal)
+    {
+      vtkNew<vtkFXBrushedMetalEffect> brushed;
+      brushed->SetRoughnessX(RoughnessX);
+      brushed->SetRoughnessY(RoughnessY);
+      brushed->SetAxis(0, 0, 1);
+      vtkFXEffectStack::For(actor)->AddEffect(brushed);
+    }
+    else if (effect && leaf)
+    {
+      vtkNew<vtkFXTranslucentSurfaceEffect> translucent;
+      translucent->SetDiffuseTranslucentColor(DiffuseTranslucent);
+      translucent->SetForwardTranslucentColor(ForwardTranslucent);
+      translucent->SetSharpness(Sharpness);
+      vtkFXEffectStack::For(actor)->AddEffect(translucent);
+    }
+    else if (effect)
     {
       vtkNew<vtkFXFresnelEffect> fresnel;
       fresnel->SetRefractiveIndex(Index);
@@ -208,6 +239,56 @@ void Bench::MeasureLightingError(Case& c)
         {
           const double sky = wUp * Upper[k] + (1 - wUp) * Lower[k];
           want[k] = SkyColour[k] * sky;
+        }
+      }
+      else if (c.Lighting == "brushed metal" || c.Lighting == "translucent surface")
+      {
+        const bool metal = c.Lighting == "brushed metal";
+        double N[3], V[3], Z[3];
+        ToView(view, nw, N);
+        const double minusD[3] = { -d[0], -d[1], -d[2] }, z[3] = { 0, 0, 1 };
+        ToView(view, minusD, V);
+        ToView(view, z, Z);
+        // the brush direction: z's part in the tangent plane (none at the poles)
+        double T[3], B[3];
+        const double nz = vtkMath::Dot(N, Z);
+        for (int i = 0; i < 3; ++i)
+        {
+          T[i] = Z[i] - nz * N[i];
+        }
+        const bool brushed = vtkMath::Dot(T, T) > 1e-6 && vtkMath::Normalize(T) > 0;
+        vtkMath::Cross(N, T, B);
+        double diffuse = 0, specular = 0, dt = 0, ft = 0;
+        for (int k = 0; k < 2; ++k)
+        {
+          const double* L = lights[k];
+          const double nl = vtkMath::Dot(N, L), nv = vtkMath::Dot(N, V);
+          if (nl > 0)
+          {
+            diffuse += LightIntensity[k] * nl;
+            double H[3] = { L[0] + V[0], L[1] + V[1], L[2] + V[2] };
+            vtkMath::Normalize(H);
+            const double hn = vtkMath::Dot(H, N);
+            const double e = brushed ? std::pow(vtkMath::Dot(H, T) / RoughnessX, 2) +
+                std::pow(vtkMath::Dot(H, B) / RoughnessY, 2)
+                                     : std::max(0.0, 1 - hn * hn) / (RoughnessX * RoughnessY);
+            if (metal && nv > 0)
+            {
+              specular += LightIntensity[k] * std::sqrt(nl / nv) * std::exp(-2 * e / (1 + hn));
+            }
+          }
+          else
+          {
+            // a light behind the surface: the book's transmitted light
+            dt += LightIntensity[k] * -nl;
+            ft += LightIntensity[k] * std::pow(std::max(0.0, -vtkMath::Dot(L, V)), Sharpness);
+          }
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          want[k] = metal ? diffuse * MetalDiffuse * MetalColour[k] + MetalSpecular * specular
+                          : diffuse * LeafDiffuse * LeafColour[k] + dt * DiffuseTranslucent[k] +
+              ft * ForwardTranslucent[k];
         }
       }
       else

@@ -46,7 +46,8 @@ struct Case
   int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
-  std::string Lighting; ///< lighting scene: "skylight" or "fresnel" (Effect: the mode)
+  std::string Lighting; ///< lighting scene: "skylight", "fresnel", "brushed metal" or
+                        ///< "translucent surface" (Effect: the mode, or "on")
   std::string Body;     ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
@@ -101,10 +102,11 @@ std::vector<Case> ToonCases();
 /// cut edge's offset from the analytic circle.
 std::vector<Case> CutawayCases();
 
-/// Lighting beyond Phong: skylight (pixel, vertex; unlit, the book's shader)
-/// and Fresnel highlights (Schlick, exact; a front light and a backlight) on
-/// a sphere tessellated from 20x20 to 1000x1000, beside plain VTK; errors
-/// against each effect's model on the true sphere.
+/// Lighting beyond Phong: skylight (pixel, vertex; unlit, the book's shader),
+/// Fresnel highlights (Schlick, exact), brushed metal and translucent surfaces
+/// (a front light and a backlight) on a sphere tessellated from 20x20 to
+/// 1000x1000, beside plain VTK; errors against each effect's model on the
+/// true sphere.
 std::vector<Case> LightingCases();
 
 /// Translucent bodies: a black sphere and a torus over white, seen along
