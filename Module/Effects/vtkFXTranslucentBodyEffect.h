@@ -139,8 +139,8 @@ public:
   /**
    * For vtkFXBodyThicknessPass. Begin/EndMeasurement bracket the draw of
    * `actor` that measures it: its fragments then write their crossings
-   * (vtkfxBodyCrossing) to output 0 and minus their distance to output 1,
-   * nothing else. SetMeasurement hands the resolved measurement of `actor`
+   * (vtkfxBodyCrossing) to output 0 and their count (front 1, back 1024,
+   * blended additively) to output 1, nothing else. SetMeasurement hands the resolved measurement of `actor`
    * (a texture of the renderer's area, active on a texture unit) to the
    * draws that follow; nullptr takes it back.
    */
