@@ -3,6 +3,8 @@
 #include "vtkActor.h"                    // the bodies
 #include "vtkCamera.h"                   // the projection to undo
 #include "vtkFXBodyThicknessResolveFS.h" // GLSL: the resolve
+#include "vtkFXCutawayEffect.h"          // what a cut keeps
+#include "vtkFXCutawayFunctions.h"       // GLSL: ... its intervals
 #include "vtkFXEffectStack.h"            // the bodies' effects
 #include "vtkFXPolyDataMapper.h"         // ... on a vtkfx mapper too
 #include "vtkFXRenderTarget.h"           // the area, float textures
@@ -46,7 +48,10 @@ vtkFXBodyThicknessPass::~vtkFXBodyThicknessPass()
   {
     this->Framebuffer->Delete();
   }
-  delete this->Quad;
+  for (auto& quad : this->Quads)
+  {
+    delete quad.second;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -62,6 +67,8 @@ std::vector<vtkFXBodyThicknessPass::Body> vtkFXBodyThicknessPass::FindBodies(
       continue; // an opaque body is drawn before this step: its effect says so
     }
     std::vector<vtkFXEffectStack*> stacks;
+    const size_t first = bodies.size();
+    std::vector<vtkFXCutawayEffect*> cutaways;
     if (auto* mapper = vtkFXPolyDataMapper::SafeDownCast(actor->GetMapper()))
     {
       stacks.push_back(mapper->GetEffects());
@@ -76,9 +83,17 @@ std::vector<vtkFXBodyThicknessPass::Body> vtkFXBodyThicknessPass::FindBodies(
       {
         if (auto* body = vtkFXTranslucentBodyEffect::SafeDownCast(effect))
         {
-          bodies.push_back({ actor, body });
+          bodies.push_back({ actor, body, {} });
+        }
+        else if (auto* cutaway = vtkFXCutawayEffect::SafeDownCast(effect))
+        {
+          cutaways.push_back(cutaway);
         }
       }
+    }
+    for (size_t i = first; i < bodies.size(); ++i)
+    {
+      bodies[i].Cutaways = cutaways;
     }
   }
   return bodies;
@@ -248,15 +263,40 @@ void vtkFXBodyThicknessPass::ResolveBody(
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  if (!this->Quad)
+  // the cutaways' share of a ray, for the paths' open ends
+  std::string cut = body.Cutaways.empty() ? "" : vtkFXCutawayFunctions;
+  std::vector<std::string> prefixes;
+  for (size_t j = 0; j < body.Cutaways.size(); ++j)
   {
-    this->Quad = new vtkOpenGLQuadHelper(window, nullptr, vtkFXBodyThicknessResolveFS, "");
+    prefixes.push_back("vtkfxCut" + std::to_string(j) + "_");
+    cut += body.Cutaways[j]->GetCutFractionCode(prefixes.back());
+  }
+  cut += "float CutFraction(vec3 O, vec3 D)\n{\n  return min(1.0, 0.0";
+  for (const std::string& prefix : prefixes)
+  {
+    cut += " + " + prefix + "cutFraction(O, D)";
+  }
+  cut += ");\n}\n";
+  if (this->Quads.size() >= 16 && !this->Quads.count(cut))
+  {
+    for (auto& old : this->Quads) // cutters edited again and again: a bounded cache
+    {
+      delete old.second;
+    }
+    this->Quads.clear();
+  }
+  vtkOpenGLQuadHelper*& quad = this->Quads[cut];
+  if (!quad)
+  {
+    std::string source = vtkFXBodyThicknessResolveFS;
+    vtkShaderProgram::Substitute(source, "//VTK::CutFraction::Dec", cut);
+    quad = new vtkOpenGLQuadHelper(window, nullptr, source.c_str(), "");
   }
   else
   {
-    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+    window->GetShaderCache()->ReadyShaderProgram(quad->Program);
   }
-  if (!this->Quad->Program)
+  if (!quad->Program)
   {
     return; // the cache reported the compile error
   }
@@ -291,7 +331,7 @@ void vtkFXBodyThicknessPass::ResolveBody(
       camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0));
     inverse->Invert();
     inverse->Transpose(); // SetUniformMatrix hands the rows to GL as its columns
-    vtkShaderProgram* program = this->Quad->Program;
+    vtkShaderProgram* program = quad->Program;
     vtkTextureObject* accumulation = this->Targets->GetColor();
     vtkTextureObject* counts = this->Targets->GetWeights();
     vtkTextureObject* opaque = this->Targets->GetDepth();
@@ -304,7 +344,12 @@ void vtkFXBodyThicknessPass::ResolveBody(
     program->SetUniformMatrix("inverseProjection", inverse);
     program->SetUniformi("mode", body.Effect->GetMode());
     program->SetUniformi("parallel", camera->GetParallelProjection() ? 1 : 0);
-    this->Quad->Render();
+    for (size_t j = 0; j < body.Cutaways.size(); ++j)
+    {
+      body.Cutaways[j]->SetUniforms(program, prefixes[j], body.Actor);
+      body.Cutaways[j]->SetRendererUniforms(program, prefixes[j], body.Actor, renderer);
+    }
+    quad->Render();
     opaque->Deactivate();
     counts->Deactivate();
     accumulation->Deactivate();
@@ -329,8 +374,11 @@ void vtkFXBodyThicknessPass::ReleaseOwnResources(vtkWindow* w)
     this->Framebuffer->Delete();
     this->Framebuffer = nullptr;
   }
-  delete this->Quad; // its program belongs to the window's shader cache
-  this->Quad = nullptr;
+  for (auto& quad : this->Quads)
+  {
+    delete quad.second; // its program belongs to the window's shader cache
+  }
+  this->Quads.clear();
   this->Width = this->Height = 0;
 }
 

@@ -31,6 +31,13 @@
  *    reading its texture (the opacity 1 - exp(-sigma t) shared by the
  *    body's front fragments on the pixel).
  * Stages 1 and 2 cover the part of the area the body's bounds project to.
+ * A body cut by a vtkFXCutawayEffect (on the actor too) is measured as what
+ * the cutaway keeps: its cut fragments still bound the path but are not
+ * counted as drawn, and every distance along a ray counts only the share
+ * the cutaway keeps (vtkFXCutawayEffect::GetCutFractionCode, also in the
+ * resolve for the paths' open ends), so the thickness is the kept part's.
+ * Several cutaways on one body add their cut shares (exact when their
+ * regions do not overlap along a ray).
  * A frame without bodies is the delegate's alone. GL objects are made
  * lazily at the size of the renderer's area and freed in
  * ReleaseGraphicsResources: 24 bytes a pixel shared, 16 per body.
@@ -43,10 +50,13 @@
 #include "vtkFXTranslucentPass.h"
 #include "vtkfxEffectsModule.h" // for the export macro
 
+#include <map>    // the resolve programs
 #include <memory> // the targets
+#include <string> // ... by their source
 #include <vector> // the bodies' textures
 
 class vtkActor;
+class vtkFXCutawayEffect;
 class vtkFXTranslucentBodyEffect;
 class vtkFXTranslucentTargets;
 class vtkOpenGLFramebufferObject;
@@ -80,6 +90,7 @@ private:
   {
     vtkActor* Actor;
     vtkFXTranslucentBodyEffect* Effect;
+    std::vector<vtkFXCutawayEffect*> Cutaways; // active on the same actor
   };
   std::vector<Body> FindBodies(const vtkRenderState* s) const;
   /// The part of the area the body's bounds project to (x, y, width, height).
@@ -91,7 +102,7 @@ private:
   std::unique_ptr<vtkFXTranslucentTargets> Targets;
   std::vector<vtkTextureObject*> Measurements;       // one per body, owned
   vtkOpenGLFramebufferObject* Framebuffer = nullptr; // to draw a measurement
-  vtkOpenGLQuadHelper* Quad = nullptr;               // the resolve
+  std::map<std::string, vtkOpenGLQuadHelper*> Quads; // the resolve, by its cutters' code
   int Width = 0, Height = 0;
   int NumberOfMeasuredBodies = 0;
 };

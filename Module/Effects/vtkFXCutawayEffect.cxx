@@ -272,26 +272,24 @@ void vtkFXCutawayEffect::GetShaderCode(
   code.RequireSide = true;
   code.AddFunction("vtkfxCutaway", vtkFXCutawayFunctions);
 
-  std::ostringstream dec;
-  dec << "uniform int " << p << "active; // 0: a cutter is singular, draw uncut\n"
-      << "uniform int " << p << "culling;\n";
-  for (int i = 0; i < n; ++i)
+  const bool measured = context.PathMeasurement && n > 0;
+  std::string dec = "uniform int " + p + "culling;\n" + this->CutterDeclarations(p);
+  if (measured)
   {
-    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i
-        << "'s frame\n"
-        << "uniform vec4 " << p << "a" << i << ";\n";
-    if (this->Cutters[i].Shape == Box)
-    {
-      dec << "uniform vec4 " << p << "b" << i << ";\n";
-    }
+    dec += this->CutFractionFunction(p);
   }
 
-  // The discard, before VTK's depth-peeling and clipping code.
+  // The discard, before VTK's depth-peeling and clipping code; while a path
+  // through the actor is measured, a removed fragment is kept and marked
+  // instead (it still bounds the path)
+  const std::string removal = context.PathMeasurement
+    ? "      { if (vtkfxMeasuring != 0) vtkfxPathKept = false; else discard; }\n"
+    : "      discard;\n";
   std::ostringstream early;
   early << "  { // cutaway (book chapter 6)\n"
         << "    if ((" << p << "culling == 1 && !vtkfxFront) || (" << p
         << "culling == 2 && vtkfxFront))\n"
-        << "      discard;\n";
+        << removal;
   if (n > 0)
   {
     // distances in each cutter's frame, positive inside its region; with the
@@ -328,11 +326,20 @@ void vtkFXCutawayEffect::GetShaderCode(
     }
     early << "    float region = " << combined << "; // > 0: inside the cutters' region\n"
           << "    if (" << p << "active != 0 && "
-          << (this->Invert ? "region < 0.0" : "region > 0.0") << ")\n      discard;\n";
+          << (this->Invert ? "region < 0.0" : "region > 0.0") << ")\n"
+          << removal;
+  }
+  if (measured)
+  {
+    early << "    if (vtkfxMeasuring != 0)\n    { // the share of the ray from the eye to here cut "
+             "away\n"
+          << "      vec3 O = (cameraParallel == 1) ? vec3(cutP.xy, 0.0) : vec3(0.0);\n"
+          << "      vtkfxPathCut = min(1.0, vtkfxPathCut + " << p << "cutFraction(O, cutP - O));\n"
+          << "    }\n";
   }
   early << "  }\n";
   code.FragmentEarly += early.str();
-  code.FragmentDeclarations += dec.str();
+  code.FragmentDeclarations += dec;
 
   // Back faces in their own material.
   if (this->HasBackStyle)
@@ -359,28 +366,7 @@ void vtkFXCutawayEffect::GetShaderCode(
        << "    vec3 P = " << context.PositionVC << ";\n"
        << "    vec3 O = (cameraParallel == 1) ? vec3(P.xy, 0.0) : vec3(0.0); // the eye\n"
        << "    vec3 D = P - O; // the view ray O + t D reaches P at t = 1\n";
-  for (int i = 0; i < n; ++i)
-  {
-    const std::string k = std::to_string(i);
-    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
-    post << "    vec3 o" << k << " = (" << m << " * vec4(O, 1.0)).xyz, d" << k << " = (" << m
-         << " * vec4(D, 0.0)).xyz;\n";
-    switch (this->Cutters[i].Shape)
-    {
-      case Plane:
-        post << "    vec2 I" << k << " = vtkfxPlaneInterval(o" << k << ", d" << k << ", " << a
-             << ");\n";
-        break;
-      case Sphere:
-        post << "    vec2 I" << k << " = vtkfxSphereInterval(o" << k << ", d" << k << ", " << a
-             << ");\n";
-        break;
-      default:
-        post << "    vec2 I" << k << " = vtkfxBoxInterval(o" << k << ", d" << k << ", " << a
-             << ".xyz, " << b << ".xyz);\n";
-        break;
-    }
-  }
+  post << this->IntervalCode(p, "    ");
   // t: the last boundary of the cut region before P, from cutter k
   post << "    float t = -1e30;\n    int k = -1;\n";
   if (!this->Invert && this->Combination == Union)
@@ -477,8 +463,110 @@ void vtkFXCutawayEffect::GetShaderCode(
        << "capHatch) < min(1.0, 1.5 / " << p << "capHatch))\n"
        << "        c *= 0.35; // hatching\n"
        << "      gl_FragData[0] = vec4(c, opacity);\n"
+       << (context.PathMeasurement
+              ? "      vtkfxPathEntry = true; // the ray enters the kept part here\n"
+              : "")
        << "    }\n  }\n";
   code.FragmentPostLight += post.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXCutawayEffect::CutterDeclarations(const std::string& p) const
+{
+  std::ostringstream dec;
+  dec << "uniform int " << p << "active; // 0: a cutter is singular, draw uncut\n";
+  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
+  {
+    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i
+        << "'s frame\n"
+        << "uniform vec4 " << p << "a" << i << ";\n";
+    if (this->Cutters[i].Shape == Box)
+    {
+      dec << "uniform vec4 " << p << "b" << i << ";\n";
+    }
+  }
+  return dec.str();
+}
+
+std::string vtkFXCutawayEffect::IntervalCode(const std::string& p, const std::string& in) const
+{
+  std::ostringstream code;
+  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
+  {
+    const std::string k = std::to_string(i);
+    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
+    code << in << "vec3 o" << k << " = (" << m << " * vec4(O, 1.0)).xyz, d" << k << " = (" << m
+         << " * vec4(D, 0.0)).xyz;\n";
+    switch (this->Cutters[i].Shape)
+    {
+      case Plane:
+        code << in << "vec2 I" << k << " = vtkfxPlaneInterval(o" << k << ", d" << k << ", " << a
+             << ");\n";
+        break;
+      case Sphere:
+        code << in << "vec2 I" << k << " = vtkfxSphereInterval(o" << k << ", d" << k << ", " << a
+             << ");\n";
+        break;
+      default:
+        code << in << "vec2 I" << k << " = vtkfxBoxInterval(o" << k << ", d" << k << ", " << a
+             << ".xyz, " << b << ".xyz);\n";
+        break;
+    }
+  }
+  return code.str();
+}
+
+std::string vtkFXCutawayEffect::CutFractionFunction(const std::string& p) const
+{
+  const int n = this->GetNumberOfCutters();
+  std::ostringstream f;
+  f << "// the share of the segment O + t D, t in [0, 1], that the cutaway removes\n"
+    << "float " << p << "cutFraction(vec3 O, vec3 D)\n{\n";
+  if (n == 0)
+  {
+    f << "  return 0.0; // no cutter, nothing cut\n}\n";
+    return f.str();
+  }
+  f << "  if (" << p << "active == 0)\n  {\n    return 0.0;\n  }\n" << this->IntervalCode(p, "  ");
+  if (this->Combination == Union)
+  {
+    // the measure of the union of the intervals: sorted by their start, swept
+    f << "  vec2 J[" << n << "] = vec2[" << n << "](";
+    for (int i = 0; i < n; ++i)
+    {
+      f << (i ? ", " : "") << "clamp(I" << i << ", 0.0, 1.0)";
+    }
+    f << ");\n"
+      << "  for (int i = 0; i < " << n << "; ++i)\n  {\n"
+      << "    for (int j = i + 1; j < " << n << "; ++j)\n    {\n"
+      << "      if (J[j].x < J[i].x)\n      {\n"
+      << "        vec2 s = J[i];\n        J[i] = J[j];\n        J[j] = s;\n      }\n    }\n  }\n"
+      << "  float inside = 0.0, reach = 0.0;\n"
+      << "  for (int i = 0; i < " << n << "; ++i)\n  {\n"
+      << "    float from = max(J[i].x, reach);\n"
+      << "    if (J[i].y > from)\n    {\n"
+      << "      inside += J[i].y - from;\n      reach = J[i].y;\n    }\n  }\n";
+  }
+  else
+  {
+    // one convex region: [latest start, earliest end]
+    std::string in = "I0.x", out = "I0.y";
+    for (int i = 1; i < n; ++i)
+    {
+      in = "max(" + in + ", I" + std::to_string(i) + ".x)";
+      out = "min(" + out + ", I" + std::to_string(i) + ".y)";
+    }
+    f << "  vec2 J = clamp(vec2(" << in << ", " << out << "), 0.0, 1.0);\n"
+      << "  float inside = max(0.0, J.y - J.x);\n";
+  }
+  f << (this->Invert ? "  return 1.0 - inside; // the region is kept\n" : "  return inside;\n")
+    << "}\n";
+  return f.str();
+}
+
+std::string vtkFXCutawayEffect::GetCutFractionCode(const std::string& prefix) const
+{
+  return this->CutterDeclarations(prefix) + this->CutFractionFunction(prefix);
 }
 
 //------------------------------------------------------------------------------

@@ -219,6 +219,20 @@ public:
   /// Whether `mesh` is closed (watertight once coincident points are merged).
   static bool IsClosed(vtkPolyData* mesh);
 
+  /**
+   * GLSL for a stage that measures along view rays and cannot discard (the
+   * resolve of vtkFXBodyThicknessPass): the cutters' uniforms, their names
+   * starting with `prefix`, and `float <prefix>cutFraction(vec3 O, vec3 D)`,
+   * the fraction of the segment O + t D, t in [0, 1], in view coordinates,
+   * that the cutaway removes (0 while a cutter is singular). Its uniforms
+   * are set by SetUniforms and SetRendererUniforms with the same prefix. The
+   * effect's own shader has the function when an effect on the actor
+   * measures paths (vtkFXShaderCode::Context::PathMeasurement): then, while
+   * measured, it keeps the fragments it would discard, marked, and adds the
+   * fraction it removes of the ray to each fragment.
+   */
+  std::string GetCutFractionCode(const std::string& prefix) const;
+
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   ///@{
@@ -259,6 +273,13 @@ protected:
     CutsAll
   };
   int CutState(vtkActor* actor) const;
+  ///@{
+  /// Code stages: the cutters' uniforms; the ray's interval in each cutter's
+  /// region (vec2 I<k>, from O and D in view coordinates); the cut fraction.
+  std::string CutterDeclarations(const std::string& p) const;
+  std::string IntervalCode(const std::string& p, const std::string& indent) const;
+  std::string CutFractionFunction(const std::string& p) const;
+  ///@}
   /// The cutter's frame in world coordinates into `place`; false when it is singular.
   static bool PlaceCutter(
     const Cutter& c, vtkActor* actor, vtkMatrix4x4* place, double& determinant);

@@ -97,6 +97,11 @@ public:
   /// adds (see vtkFXShaderCode::Context::TriangleCopy). Default: no.
   virtual bool GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input);
 
+  /// Whether this effect measures path lengths along the view rays through
+  /// the actor, so that the effects that remove fragments tell it what they
+  /// remove (vtkFXShaderCode::Context::PathMeasurement). Default: no.
+  virtual bool MeasuresPaths() const { return false; }
+
   ///@{
   /**
    * What the effect does to `actor` now, judged from its parameters and the

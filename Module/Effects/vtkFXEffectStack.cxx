@@ -697,6 +697,10 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   {
     dec << "flat in int vtkfxCopyVSOutput; // 1 on the triangle copy\n";
   }
+  if (context.PathMeasurement)
+  {
+    dec << "uniform int vtkfxMeasuring; // a pass measures the paths through the actor\n";
+  }
   dec << plan.Functions << merged.FragmentDeclarations;
   if (merged.RequireNormal && !context.PointNormals)
   {
@@ -707,6 +711,13 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   if (merged.RequireSide)
   {
     early << "  bool vtkfxFront = gl_FrontFacing != (vtkfxMirrored != 0); // the mesh's front\n";
+  }
+  if (context.PathMeasurement)
+  {
+    early
+      << "  bool vtkfxPathKept = true; // not removed by an effect\n"
+         "  bool vtkfxPathEntry = false; // a cap: a back face where the ray enters what is kept\n"
+         "  float vtkfxPathCut = 0.0; // the share of the ray to here that effects remove\n";
   }
   early << merged.FragmentEarly;
   pre << "  // vtkfx: " << names << "\n";
@@ -834,6 +845,10 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
       RemoveAllTags(vs, gs, fs); // and the stack's own geometry shader, if any
       return;
     }
+  }
+  for (vtkFXEffect* effect : effects)
+  {
+    vtk.Context.PathMeasurement = vtk.Context.PathMeasurement || effect->MeasuresPaths();
   }
   const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
   const SharedValues plan = PlanSharedValues(merged, vtk);

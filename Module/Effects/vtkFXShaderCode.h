@@ -77,6 +77,18 @@ public:
     /// The mapper sends point tangents (a float Tangents array of three
     /// components: VTK 9.1 puts it in the VBO as tangentMC).
     bool PointTangents = false;
+    /// An effect on the actor measures path lengths along the view rays
+    /// (vtkFXEffect::MeasuresPaths: a translucent body). The fragment shader
+    /// then has `uniform int vtkfxMeasuring` (non-zero while a pass measures
+    /// the actor), and from the early code on `bool vtkfxPathKept` (true),
+    /// `float vtkfxPathCut` (0) and `bool vtkfxPathEntry` (false): an effect
+    /// that removes fragments, while measuring, sets vtkfxPathKept false
+    /// instead of discarding (the fragment still bounds the path), and adds
+    /// to vtkfxPathCut the fraction of the view ray from the eye to the
+    /// fragment that it removes; one that draws a back face as the surface
+    /// where the ray enters the kept part (a cutaway's cap) sets
+    /// vtkfxPathEntry, before the measuring effect's code.
+    bool PathMeasurement = false;
   };
 
   ///@{

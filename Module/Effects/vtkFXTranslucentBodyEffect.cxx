@@ -9,6 +9,7 @@
 #include "vtkOpenGLState.h"                // ... from the state
 #include "vtkProperty.h"                   // lighting
 #include "vtkRenderer.h"                   // camera, window
+#include "vtkShaderProgram.h"              // the stack's measuring flag
 #include "vtkTextureObject.h"              // the measurement's texture unit
 #include "vtk_glew.h"                      // GL_VIEWPORT
 
@@ -18,7 +19,6 @@ namespace
 {
 enum Uniform
 {
-  StageUniform,
   MeasuredUniform,
   MeasurementUniform,
   OriginUniform,
@@ -33,8 +33,8 @@ const char* const ModeNames[] = { "book", "depth", "exact" };
 //------------------------------------------------------------------------------
 vtkFXTranslucentBodyEffect::vtkFXTranslucentBodyEffect()
 {
-  this->Uniforms.SetSuffixes({ "stage", "measured", "measurement", "origin", "parallel", "sigma",
-    "waxiness", "translucent" });
+  this->Uniforms.SetSuffixes(
+    { "measured", "measurement", "origin", "parallel", "sigma", "waxiness", "translucent" });
 }
 
 vtkFXTranslucentBodyEffect::~vtkFXTranslucentBodyEffect() = default;
@@ -83,23 +83,27 @@ void vtkFXTranslucentBodyEffect::GetShaderCode(
   const std::string mode = std::to_string(this->Mode);
   code.RequireSeenNormal = true; // the side (entry or exit), N and V
   code.AddFunction("vtkfxBodyDistance", vtkFXTranslucentBodyFunctions);
-  code.FragmentDeclarations += "uniform int " + p + "stage; // 1: the body is being measured\n" +
-    "uniform int " + p + "measured;\nuniform sampler2D " + p + "measurement;\nuniform vec2 " + p +
-    "origin;\nuniform int " + p + "parallel;\nuniform float " + p + "sigma;\nuniform float " + p +
-    "waxiness;\nuniform vec3 " + p + "translucent;\n";
+  // the stack declares vtkfxMeasuring (1 while vtkFXBodyThicknessPass
+  // measures the body), vtkfxPathKept and vtkfxPathCut (what a cutaway keeps)
+  code.FragmentDeclarations += "uniform int " + p + "measured;\nuniform sampler2D " + p +
+    "measurement;\nuniform vec2 " + p + "origin;\nuniform int " + p + "parallel;\nuniform float " +
+    p + "sigma;\nuniform float " + p + "waxiness;\nuniform vec3 " + p + "translucent;\n";
 
   std::string post = "  { // translucent body\n    float d = vtkfxBodyDistance(" +
     context.PositionVC + ", " + p + "parallel);\n";
 
   // 1. measuring: this fragment's crossing (or the book's backlight through
-  // a back face), then nothing else
-  post += "    if (" + p + "stage == 1)\n    {\n";
+  // a back face), then nothing else. Distances count only what effects keep
+  // of the ray (a cutaway's cut is no path), and a fragment they remove is
+  // a crossing that is not drawn.
+  post += "    if (vtkfxMeasuring != 0)\n    {\n      d *= 1.0 - vtkfxPathCut;\n";
   if (this->Mode == Book)
   {
     post += "      vec3 b = vec3(0.0);\n";
     if (lit)
     {
-      post += "      if (!vtkfxFront)\n      { // lit from behind, through its outward normal\n"
+      post += "      if (!vtkfxFront && vtkfxPathKept)\n      { // lit from behind, through its "
+              "outward normal\n"
               "        vec3 outward = -vtkfxNSeen;\n" +
         vtkFXLightModel::ForEachLight(context, code, "outward", context.PositionVC,
           "        b += a * C * max(0.0, dot(outward, L));\n") +
@@ -112,8 +116,10 @@ void vtkFXTranslucentBodyEffect::GetShaderCode(
     post += "      gl_FragData[0] = vtkfxBodyCrossing(" + mode + ", vtkfxFront, d);\n";
   }
   // the fragments counted, front + 1024 back, for the opacity split below
-  post += "      gl_FragData[1] = vec4(vtkfxFront ? 1.0 : 1024.0, 0.0, 0.0, 0.0);\n"
-          "      return;\n    }\n";
+  post +=
+    "      float seen = vtkfxFront || vtkfxPathEntry ? 1.0 : 1024.0; // a cap counts as front\n"
+    "      gl_FragData[1] = vec4(vtkfxPathKept ? seen : 0.0, 0.0, 0.0, 0.0);\n"
+    "      return;\n    }\n";
 
   // 2. drawing: the waxy diffuse term
   if (lit)
@@ -125,7 +131,8 @@ void vtkFXTranslucentBodyEffect::GetShaderCode(
   }
   // 3. drawing, measured: the book's backlight on the front faces; or the
   // opacity 1 - exp(-sigma t) shared by the body's front fragments on the
-  // pixel (its back fragments where none is in front: the camera inside),
+  // pixel, and a cutaway's caps (its back fragments where none is in front:
+  // the camera inside),
   // each 1 - exp(-sigma t / n), so that together they let exp(-sigma t) through
   post += "    if (" + p + "measured != 0)\n    {\n      vec4 m = texelFetch(" + p +
     "measurement, ivec2(gl_FragCoord.xy - " + p + "origin), 0);\n";
@@ -137,7 +144,7 @@ void vtkFXTranslucentBodyEffect::GetShaderCode(
   }
   else
   {
-    post += "      float n = vtkfxFront ? m.g : (m.g > 0.5 ? 0.0 : m.b);\n"
+    post += "      float n = vtkfxFront || vtkfxPathEntry ? m.g : (m.g > 0.5 ? 0.0 : m.b);\n"
             "      if (n < 0.5)\n      {\n        discard;\n      }\n"
             "      gl_FragData[0].a = vtkfxBodyOpacity(" +
       p + "sigma, m.r / n);\n";
@@ -151,7 +158,10 @@ void vtkFXTranslucentBodyEffect::SetUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor)
 {
   this->Uniforms.Bind(program, prefix);
-  this->Uniforms.Set(StageUniform, actor && actor == this->Measuring ? 1 : 0);
+  if (program->IsUniformUsed("vtkfxMeasuring"))
+  {
+    program->SetUniformi("vtkfxMeasuring", actor && actor == this->Measuring ? 1 : 0);
+  }
   this->Uniforms.Set(SigmaUniform, this->Sigma);
   this->Uniforms.Set(WaxinessUniform, this->Waxiness);
   this->Uniforms.Set3(TranslucentUniform, this->TranslucentColor);

@@ -155,6 +155,8 @@ public:
     vtkRenderer* renderer) override;
   /// Idle in the book's mode on an unlit actor (no light, no backlight).
   bool IsIdle(vtkActor* actor) override;
+  /// Yes: a cutaway on the actor tells the measurement what it cuts.
+  bool MeasuresPaths() const override { return true; }
 
 protected:
   vtkFXTranslucentBodyEffect();

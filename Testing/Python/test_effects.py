@@ -135,6 +135,21 @@ class Effects(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"needs both faces, not --culling back"):
             vtkfx.add_effect(culled, "translucent-body")
 
+    def test_a_cut_translucent_body_is_as_thick_as_the_kept_part(self):
+        # the cutaway first: the plane z > 0 takes the near half, so the rays
+        # enter through the cut and cross half the chord, sqrt(1 - r^2) / 2
+        a = ts.actor(ts.sphere(), color=(0, 0, 0), lighting=False)
+        vtkfx.add_effect(a, "cutaway", plane=(0, 0, 1, 0))
+        vtkfx.add_effect(a, "translucent-body", sigma=1.5)
+        r = ts.scene(a)
+        r.SetBackground(1, 1, 1)
+        vtkfx.set_pass(r, "oit", method="lists")
+        rgba = ts.render(r, ts.window(r))
+        for px in (100, 150, 180):
+            t = math.sqrt(1 - centre_of(px) ** 2) / 2
+            self.assertAlmostEqual(rgba[100, px, 0], math.exp(-1.5 * t), delta=1e-3,
+                                   msg="x=%d" % px)
+
     def test_bad_parameters_raise_vtkfx_renders_messages(self):
         a = ts.actor(ts.sphere())
         with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "

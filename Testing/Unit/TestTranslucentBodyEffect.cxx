@@ -7,6 +7,7 @@
 // the camera inside, nested bodies; the book's waxiness and backlight; the
 // extremes and the errors.
 #include "vtkFXBodyThicknessPass.h"
+#include "vtkFXCutawayEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXOrderIndependentPass.h"
@@ -28,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 
 using namespace vtkfx::test;
@@ -105,13 +107,15 @@ std::vector<std::pair<double, bool>> Crossings(
   return unique;
 }
 
-// The path length inside the mesh along the ray from o up to distance `end`:
-// every entry/exit pair, a path open at o (o inside) starting there.
-double MeshPath(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d, double end = 1e300)
+// The stretches of the ray from o up to distance `end` inside the mesh:
+// every entry/exit pair, a path open at o (o inside) starting there, one
+// open at `end` (behind opaque geometry) ending there.
+std::vector<std::pair<double, double>> MeshIntervals(
+  const std::vector<std::pair<double, bool>>& hits, double end = 1e300)
 {
-  const auto hits = Crossings(mesh, o, d);
-  int inside = !hits.empty() && !hits[0].second ? 1 : 0; // the first crossing leaves: o is in
-  double t = 0, entered = 0;
+  std::vector<std::pair<double, double>> inside;
+  int depth = !hits.empty() && !hits[0].second ? 1 : 0; // the first crossing leaves: o is in
+  double entered = 0;
   for (const auto& h : hits)
   {
     if (h.first > end)
@@ -120,21 +124,154 @@ double MeshPath(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d, dou
     }
     if (h.second)
     {
-      if (inside++ == 0)
+      if (depth++ == 0)
       {
         entered = h.first;
       }
     }
-    else if (inside > 0 && --inside == 0)
+    else if (depth > 0 && --depth == 0)
     {
-      t += h.first - entered;
+      inside.emplace_back(entered, h.first);
     }
   }
-  if (inside > 0 && end < 1e300)
+  if (depth > 0 && end < 1e300)
   {
-    t += end - entered; // open at the end: behind opaque geometry
+    inside.emplace_back(entered, end);
+  }
+  return inside;
+}
+
+double MeshPath(vtkPolyData* mesh, const glm::dvec3& o, const glm::dvec3& d, double end = 1e300)
+{
+  double t = 0;
+  for (const auto& i : MeshIntervals(Crossings(mesh, o, d), end))
+  {
+    t += i.second - i.first;
   }
   return t;
+}
+
+// The CPU model of a world-space cutaway (planes N.x > D, spheres' and
+// boxes' insides; union or intersection; inverted): the stretches of a ray
+// inside the region it removes, from the ray-shape intersections in double.
+struct CutModel
+{
+  std::vector<std::function<std::pair<double, double>(const glm::dvec3&, const glm::dvec3&)>>
+    Shapes;
+  bool Intersection = false, Invert = false;
+
+  void Plane(const glm::dvec3& n, double w)
+  {
+    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+      const double f0 = glm::dot(n, o) - w, df = glm::dot(n, d);
+      const double s = -f0 / df; // rays parallel to the plane are not used
+      return df > 0 ? std::make_pair(s, 1e300) : std::make_pair(-1e300, s);
+    });
+  }
+  void Sphere(const glm::dvec3& c, double r)
+  {
+    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+      const double b = glm::dot(o - c, d), q = glm::dot(o - c, o - c) - r * r;
+      const double disc = b * b - q;
+      return disc < 0 ? std::make_pair(1.0, 0.0)
+                      : std::make_pair(-b - std::sqrt(disc), -b + std::sqrt(disc));
+    });
+  }
+  void Box(const glm::dvec3& lo, const glm::dvec3& hi)
+  {
+    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+      double from = -1e300, to = 1e300;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+        from = std::max(from, std::min(a, b));
+        to = std::min(to, std::max(a, b));
+      }
+      return std::make_pair(from, to);
+    });
+  }
+
+  // How much of [a, b] along the ray the cutaway removes.
+  double Removed(const glm::dvec3& o, const glm::dvec3& d, double a, double b) const
+  {
+    std::vector<std::pair<double, double>> parts;
+    for (const auto& shape : this->Shapes)
+    {
+      const auto i = shape(o, d);
+      parts.emplace_back(std::max(i.first, a), std::min(i.second, b));
+    }
+    double region = 0; // the measure of the region's part of [a, b]
+    if (this->Intersection)
+    {
+      double from = a, to = b;
+      for (const auto& i : parts)
+      {
+        from = std::max(from, i.first);
+        to = std::min(to, i.second);
+      }
+      region = std::max(0.0, to - from);
+    }
+    else
+    {
+      std::sort(parts.begin(), parts.end());
+      double reach = a;
+      for (const auto& i : parts)
+      {
+        const double from = std::max(i.first, reach);
+        if (i.second > from)
+        {
+          region += i.second - from;
+          reach = i.second;
+        }
+      }
+    }
+    return this->Invert ? (b - a) - region : region;
+  }
+  bool Removes(const glm::dvec3& o, const glm::dvec3& d, double s) const
+  {
+    return this->Removed(o, d, s - 1e-9, s + 1e-9) > 1e-9;
+  }
+};
+
+// The kept part's path along the ray (Kept), or -1 where nothing of the
+// body is drawn though some of it is kept (every crossing before `end` cut,
+// the kept stretch between them or behind them: nothing can carry its
+// opacity, see translucent-body.md) or where a crossing lies within 1e-3 of
+// the cut's boundary (the GPU's float and the cutaway's 1e-6 margin may
+// judge it either way); and the uncut path (Whole).
+struct KeptAndWhole
+{
+  double Kept, Whole;
+};
+KeptAndWhole KeptPath(vtkPolyData* mesh, const CutModel& cut, const glm::dvec3& o,
+  const glm::dvec3& d, double end = 1e300)
+{
+  const auto hits = Crossings(mesh, o, d);
+  KeptAndWhole path{ 0, 0 };
+  for (const auto& i : MeshIntervals(hits, end))
+  {
+    path.Whole += i.second - i.first;
+    path.Kept += (i.second - i.first) - cut.Removed(o, d, i.first, i.second);
+  }
+  int drawn = 0;
+  for (const auto& h : hits)
+  {
+    if (h.first > end)
+    {
+      break;
+    }
+    if (cut.Removes(o, d, h.first - 1e-3) != cut.Removes(o, d, h.first + 1e-3))
+    {
+      path.Kept = -1;
+      return path;
+    }
+    drawn += cut.Removes(o, d, h.first) ? 0 : 1;
+  }
+  if (drawn == 0 && path.Kept > 1e-6)
+  {
+    path.Kept = -1;
+  }
+  return path;
 }
 
 struct Scene : MeshScene
@@ -158,6 +295,17 @@ struct Scene : MeshScene
     camera->SetFocalPoint(0, 0, 0);
     camera->SetViewUp(0, 1, 0);
     camera->SetViewAngle(40);
+  }
+
+  // parallel rays along +y, the torus's axis z up on screen
+  void ViewTheTorusFromTheSide()
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0, -5, 0);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(0.75);
   }
 
   // t at pixel (x, y) from the picture: value = exp(-sigma t)
@@ -335,12 +483,8 @@ TEST(TranslucentBodyEffect, TheTorusSeenFromTheSideCountsBothCrossingsTheTwoDept
     Scene scene(mesh, 96, 48);
     scene.Body->SetMode(mode);
     scene.Body->SetSigma(0.5);
+    scene.ViewTheTorusFromTheSide();
     vtkCamera* camera = scene.Renderer->GetActiveCamera();
-    camera->SetPosition(0, -5, 0);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    camera->ParallelProjectionOn();
-    camera->SetParallelScale(0.75);
     scene.Render();
     int hole = 0, wrong = 0;
     const auto result = scene.Compare(
@@ -402,35 +546,46 @@ TEST(TranslucentBodyEffect, AlongTheTorusAxisEachRayCrossesTheTubeOnce)
   EXPECT_GT(result.second, 1000);
 }
 
+namespace
+{
+// An opaque white square, |x|, |y| < 0.6 at z = 0, facing the camera (white:
+// the picture is exp(-sigma t) there too), and where a ray meets it: the
+// distance, 1e300 for a ray past it, -1 near its edges.
+vtkSmartPointer<vtkActor> Wall()
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-0.6, -0.6, 0);
+  plane->SetPoint1(0.6, -0.6, 0);
+  plane->SetPoint2(-0.6, 0.6, 0);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  auto wall = vtkSmartPointer<vtkActor>::New();
+  wall->SetMapper(mapper);
+  wall->GetProperty()->LightingOff();
+  wall->GetProperty()->SetColor(1, 1, 1);
+  return wall;
+}
+double WallEnd(const glm::dvec3& o, const glm::dvec3& d)
+{
+  const double along = (0.0 - o.z) / d.z;
+  const glm::dvec3 p = o + along * d;
+  const double edge = std::max(std::abs(p.x), std::abs(p.y));
+  return std::abs(edge - 0.6) < 0.03 ? -1.0 : edge < 0.6 ? along : 1e300;
+}
+}
+
 TEST(TranslucentBodyEffect, OpaqueGeometryInsideEndsThePath)
 {
   // an opaque square through the sphere's centre, facing the camera: what is
   // seen of the body is its front half, up to the square (perspective)
   vtkSmartPointer<vtkPolyData> mesh = Sphere(1.0, 96);
   Scene scene(mesh);
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(-0.6, -0.6, 0);
-  plane->SetPoint1(0.6, -0.6, 0);
-  plane->SetPoint2(-0.6, 0.6, 0);
-  vtkNew<vtkPolyDataMapper> planeMapper;
-  planeMapper->SetInputConnection(plane->GetOutputPort());
-  vtkNew<vtkActor> wall;
-  wall->SetMapper(planeMapper);
-  wall->GetProperty()->LightingOff();
-  wall->GetProperty()->SetColor(1, 1, 1); // white: the picture is exp(-sigma t) there too
-  scene.Renderer->AddActor(wall);
+  scene.Renderer->AddActor(Wall());
   scene.Render();
   const auto result = scene.Compare(
     [&](const glm::dvec3& o, const glm::dvec3& d) {
-      // the wall at z = 0 where |x|, |y| < 0.6 (away from its edges)
-      const double along = (0.0 - o.z) / d.z;
-      const glm::dvec3 p = o + along * d;
-      const double edge = std::max(std::abs(p.x), std::abs(p.y));
-      if (std::abs(edge - 0.6) < 0.03)
-      {
-        return -1.0;
-      }
-      return MeshPath(mesh, o, d, edge < 0.6 ? along : 1e300);
+      const double end = WallEnd(o, d);
+      return end < 0 ? -1.0 : MeshPath(mesh, o, d, end);
     },
     2e-5);
   EXPECT_GT(result.second, 3500);
@@ -515,6 +670,213 @@ TEST(TranslucentBodyEffect, AHollowShellAndNestedBodiesOfTheirOwnSigma)
     }
   }
   std::cout << "worst transmittance difference, nested " << worst << "\n";
+}
+
+namespace
+{
+// A scene whose body is cut by `cutaway` (added before the body) and its CPU
+// model: the picture against the kept part's path at every pixel.
+struct CutScene : Scene
+{
+  vtkNew<vtkFXCutawayEffect> Cutaway;
+  CutModel Model;
+
+  explicit CutScene(vtkPolyData* mesh, int width = 64, int height = 64)
+    : Scene(mesh, width, height)
+  {
+    vtkFXEffectStack* stack = vtkFXEffectStack::For(this->Actor);
+    stack->RemoveAllEffects();
+    stack->AddEffect(this->Cutaway);
+    stack->AddEffect(this->Body);
+  }
+  void Plane(const glm::dvec3& n, double w)
+  {
+    this->Cutaway->AddPlane(n.x, n.y, n.z, w, vtkFXCutawayEffect::WorldSpace);
+    this->Model.Plane(n, w);
+  }
+  void Sphere(const glm::dvec3& c, double r)
+  {
+    this->Cutaway->AddSphere(c.x, c.y, c.z, r, vtkFXCutawayEffect::WorldSpace);
+    this->Model.Sphere(c, r);
+  }
+  void Box(const glm::dvec3& lo, const glm::dvec3& hi)
+  {
+    this->Cutaway->AddBox(lo.x, hi.x, lo.y, hi.y, lo.z, hi.z, vtkFXCutawayEffect::WorldSpace);
+    this->Model.Box(lo, hi);
+  }
+  // Compare against the kept path; also counts the pixels where the cut
+  // changes the path by more than 0.05 (so that ignoring it would fail).
+  std::pair<double, int> CompareKept(double tolerance, int& changed, double end = 1e300)
+  {
+    changed = 0;
+    return this->Compare(
+      [&](const glm::dvec3& o, const glm::dvec3& d) {
+        const KeptAndWhole path = KeptPath(this->Mesh, this->Model, o, d, end);
+        changed += path.Kept >= 0 && path.Whole - path.Kept > 0.05 ? 1 : 0;
+        return path.Kept;
+      },
+      tolerance);
+  }
+};
+}
+
+TEST(TranslucentBodyEffect, ACutBodysThicknessIsTheKeptPartsAtEveryPixel)
+{
+  // the sphere cut in the ways a cutaway cuts: the near side, the far side
+  // (rays enter, or leave, through the cut), a union of a sphere and a box
+  // that overlap, and an inverted intersection of two spheres (a lens kept);
+  // the two-depth mode too, where the kept part is convex. 1e-4: the GPU's
+  // share of each ray in the cut is a float ratio of distances of about 4
+  vtkSmartPointer<vtkPolyData> mesh = Sphere(1.0, 64);
+  struct Case
+  {
+    const char* Name;
+    int Mode;
+    std::function<void(CutScene&)> Cut;
+  };
+  auto nearSide = [](CutScene& s) { s.Plane({ 0.5, 0.3, 0.8 }, 0.2); };
+  auto lens = [](CutScene& s) {
+    s.Sphere({ 0.5, 0.0, 0.0 }, 1.2);
+    s.Sphere({ -0.5, 0.1, 0.0 }, 1.2);
+    s.Cutaway->SetCombination(vtkFXCutawayEffect::Intersection);
+    s.Cutaway->InvertOn();
+    s.Model.Intersection = s.Model.Invert = true;
+  };
+  const Case cases[] = {
+    { "the near side", vtkFXTranslucentBodyEffect::Exact, nearSide },
+    { "the far side", vtkFXTranslucentBodyEffect::Exact,
+      [](CutScene& s) {
+        s.Plane({ 0.5, 0.3, -0.8 }, 0.1);
+      } },
+    { "a sphere and a box", vtkFXTranslucentBodyEffect::Exact,
+      [](CutScene& s) {
+        s.Sphere({ 0.5, 0.3, 0.6 }, 0.6);
+        s.Box({ -0.2, -1.5, -0.2 }, { 0.6, -0.3, 1.5 });
+        s.Box({ -1.5, 0.0, -1.5 }, { -0.4, 0.5, 1.5 });
+      } },
+    { "a lens kept", vtkFXTranslucentBodyEffect::Exact, lens },
+    { "the near side, two depths", vtkFXTranslucentBodyEffect::Depth, nearSide },
+    { "a lens kept, two depths", vtkFXTranslucentBodyEffect::Depth, lens },
+  };
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.Name);
+    CutScene scene(mesh);
+    scene.Body->SetMode(c.Mode);
+    scene.Body->SetSigma(0.7);
+    c.Cut(scene);
+    scene.Render();
+    EXPECT_EQ(scene.Thickness->GetNumberOfMeasuredBodies(), 1);
+    int changed = 0;
+    const auto result = scene.CompareKept(1e-4, changed);
+    EXPECT_GT(result.second, 3000) << "pixels compared";
+    EXPECT_GT(changed, 300) << "pixels whose path the cut shortens";
+    std::cout << c.Name << ": worst " << result.first << " over " << result.second << " pixels, "
+              << changed << " of them cut\n";
+  }
+}
+
+TEST(TranslucentBodyEffect, ACutPathOpenAtTheOpaqueSceneOrTheNearPlane)
+{
+  // the ends the resolve adds count what the cutaway keeps too: the path
+  // behind an opaque wall through the centre ends at the wall, the path of
+  // a camera inside the sphere starts at the near plane
+  {
+    vtkSmartPointer<vtkPolyData> mesh = Sphere(1.0, 96);
+    CutScene scene(mesh);
+    scene.Plane({ 0.6, 0.0, -0.8 }, 0.1); // the far side, reaching in front of the wall
+    scene.Renderer->AddActor(Wall());
+    scene.Render();
+    int changed = 0, open = 0;
+    const auto result = scene.Compare(
+      [&](const glm::dvec3& o, const glm::dvec3& d) {
+        const double end = WallEnd(o, d);
+        if (end < 0)
+        {
+          return -1.0;
+        }
+        const KeptAndWhole path = KeptPath(mesh, scene.Model, o, d, end);
+        changed += path.Kept >= 0 && path.Whole - path.Kept > 0.05 ? 1 : 0;
+        // kept paths whose end at the wall lies in the cut: the resolve's end counts the cut too
+        open += path.Kept > 0.05 && end < 1e300 && scene.Model.Removes(o, d, end) ? 1 : 0;
+        return path.Kept;
+      },
+      1e-4);
+    EXPECT_GT(result.second, 3500);
+    EXPECT_GT(changed, 300);
+    EXPECT_GT(open, 150) << "kept paths that end at the wall";
+  }
+  {
+    vtkSmartPointer<vtkPolyData> mesh = Sphere(2.0, 96);
+    CutScene scene(mesh);
+    scene.Sphere({ 0.6, 0.2, -0.6 }, 0.5); // a cavity in front of the eye
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->SetPosition(0.3, 0.2, 0.5);
+    camera->SetFocalPoint(0.3, 0.2, -1);
+    camera->SetClippingRange(0.05, 10);
+    scene.Window->Render();
+    int changed = 0;
+    const auto result = scene.CompareKept(1e-4, changed);
+    EXPECT_EQ(result.second, 64 * 64);
+    EXPECT_GT(changed, 300) << "rays through the cavity";
+  }
+}
+
+TEST(TranslucentBodyEffect, TheTorusCutAcrossItsHole)
+{
+  // non-convex and cut: the torus from the side (parallel projection), a
+  // plane through the hole removing the near half of the tube on one side.
+  // 2e-4: near the tube's outline the rays graze facets (5e-5 uncut, above),
+  // and the cut's share adds the 1e-4 of the sphere's cases
+  vtkSmartPointer<vtkPolyData> mesh = Torus(1.0, 0.35, 160);
+  CutScene scene(mesh, 96, 48);
+  scene.Plane({ 1.0, -0.6, 0.0 }, 0.1);
+  scene.ViewTheTorusFromTheSide();
+  scene.Body->SetSigma(0.5);
+  scene.Render();
+  int changed = 0;
+  const auto result = scene.Compare(
+    [&](const glm::dvec3& o, const glm::dvec3& d) {
+      // away from where a ray grazes the tube's walls (the facets differ most there)
+      const double z = o.z, c = 0.35;
+      if (std::abs(std::abs(z) - c) < 0.05)
+      {
+        return -1.0;
+      }
+      const KeptAndWhole path = KeptPath(mesh, scene.Model, o, d);
+      changed += path.Kept >= 0 && path.Whole - path.Kept > 0.05 ? 1 : 0;
+      return path.Kept;
+    },
+    2e-4);
+  EXPECT_GT(result.second, 2500);
+  EXPECT_GT(changed, 300);
+}
+
+TEST(TranslucentBodyEffect, OnlyABodyWithACutawayCarriesTheCutsShare)
+{
+  // the cut's share of the ray is in the shader where a cutaway and a body
+  // share an actor, and in neither effect's shader alone
+  vtkSmartPointer<vtkPolyData> mesh = Sphere(1.0, 32);
+  CutScene scene(mesh);
+  scene.Plane({ 0.5, 0.3, 0.8 }, 0.2);
+  ShaderRecorder both(scene.Actor->GetMapper());
+  scene.Render();
+  bool measured = false;
+  for (const std::string& fs : both.Fragments)
+  {
+    measured = measured ||
+      (fs.find("cutFraction(") != std::string::npos &&
+        fs.find("vtkfxPathCut") != std::string::npos);
+  }
+  EXPECT_TRUE(measured);
+  vtkFXEffectStack::For(scene.Actor)->RemoveEffect(scene.Body);
+  scene.Actor->ForceTranslucentOff();
+  ShaderRecorder cutOnly(scene.Actor->GetMapper());
+  scene.Render();
+  ASSERT_FALSE(cutOnly.Fragments.empty());
+  EXPECT_EQ(cutOnly.CountInFS("cutFraction"), 0);
+  EXPECT_EQ(cutOnly.CountInFS("vtkfxPath"), 0);
+  EXPECT_EQ(cutOnly.CountInFS("vtkfxMeasuring"), 0);
 }
 
 TEST(TranslucentBodyEffect, Extremes)

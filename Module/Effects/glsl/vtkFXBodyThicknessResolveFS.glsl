@@ -11,12 +11,17 @@ uniform mat4 inverseProjection; // normalized device to view coordinates
 uniform int mode;               // 0 book, 1 two depths, 2 exact
 uniform int parallel;
 //VTK::Output::Dec
+// the share of the ray O + t D, t in [0, 1], that the body's cutaways remove
+//VTK::CutFraction::Dec
 
+// The distance along the ray, from the eye, to the point at a window depth
+// (as the body's fragments measure it: only what the cutaways keep).
 float RayDistance(vec2 ndc, float windowDepth)
 {
   vec4 p = inverseProjection * vec4(ndc, 2.0 * windowDepth - 1.0, 1.0);
   vec3 v = p.xyz / p.w;
-  return parallel != 0 ? -v.z : length(v);
+  vec3 eye = parallel != 0 ? vec3(v.xy, 0.0) : vec3(0.0);
+  return (parallel != 0 ? -v.z : length(v)) * (1.0 - CutFraction(eye, v - eye));
 }
 
 void main()

@@ -50,17 +50,26 @@ vec2 vtkfxPlaneInterval(vec3 q0, vec3 dq, vec4 plane)
   return df > 0.0 ? vec2(t, 1e30) : vec2(-1e30, t);
 }
 
+// From the ray's nearest point to the centre, not b^2 - ac: that difference
+// of two large numbers (a sphere far from the eye) loses the chord near the
+// sphere's outline in float.
 vec2 vtkfxSphereInterval(vec3 q0, vec3 dq, vec4 sphere)
 {
   vec3 o = q0 - sphere.xyz;
-  float a = dot(dq, dq), b = dot(o, dq), c = dot(o, o) - sphere.w * sphere.w;
-  float disc = b * b - a * c;
-  if (!(a > 0.0) || disc < 0.0)
+  float a = dot(dq, dq);
+  if (!(a > 0.0))
   {
     return vec2(1.0, 0.0);
   }
-  float r = sqrt(disc);
-  return vec2((-b - r) / a, (-b + r) / a);
+  float nearest = -dot(o, dq) / a;
+  vec3 off = o + nearest * dq; // from the centre to the ray's nearest point
+  float h = sphere.w * sphere.w - dot(off, off);
+  if (h < 0.0)
+  {
+    return vec2(1.0, 0.0);
+  }
+  float r = sqrt(h / a);
+  return vec2(nearest - r, nearest + r);
 }
 
 vec2 vtkfxBoxInterval(vec3 q0, vec3 dq, vec3 lo, vec3 hi)
