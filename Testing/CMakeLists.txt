@@ -40,6 +40,7 @@ set(vtkfx_window_tests
   Unit/TestOrderIndependentPass.cxx
   Unit/TestSilhouetteEffect.cxx
   Unit/TestSkylightEffect.cxx
+  Unit/TestSphereImpostorMapper.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestToonEffect.cxx
   Unit/TestTranslucentBodyEffect.cxx

@@ -16,6 +16,7 @@ set(classes
   vtkFXShaderCode
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
+  vtkFXSphereImpostorMapper
   vtkFXToonEffect
   vtkFXTranslucentBodyEffect
   vtkFXTranslucentPass
