@@ -21,7 +21,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 set(VTKFX_EXTRA_VTK_COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeometry FiltersSources FiltersModeling
   FiltersHybrid FiltersGeneral
-  ImagingCore ImagingHybrid IOGeometry IOLegacy IOPLY IOXML IOImage
+  ImagingCore ImagingHybrid IOChemistry IOGeometry IOLegacy IOPLY IOXML IOImage
   ChartsCore InteractionStyle RenderingContext2D RenderingContextOpenGL2 RenderingFreeType
   RenderingUI)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake

@@ -1,7 +1,7 @@
 # vtkfx-render (the command users and tests drive) and the example pipelines.
 set(vtkfx_example_vtk_modules
   VTK::CommonCore VTK::CommonDataModel VTK::CommonComputationalGeometry VTK::FiltersCore VTK::FiltersGeometry
-  VTK::FiltersSources VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage
+  VTK::FiltersSources VTK::IOChemistry VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2)
 
 

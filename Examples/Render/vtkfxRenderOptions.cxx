@@ -72,6 +72,10 @@ const std::map<std::string, std::vector<SourceKey>>& SourceKeys()
     { "mobius",
       { { "radius", 1e-15, 1e15, 1 }, { "width", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 } } },
     { "klein", { { "resolution", 3, 4096, 1 } } },
+    // points drawn as sphere impostors (vtkFXSphereImpostorMapper)
+    { "spheres",
+      { { "count", 1, 1e7, 1 }, { "seed", 0, 2147483647, 1 }, { "radius", 1e-15, 1e15, 1 },
+        { "size", 1e-15, 1e15, 1 } } },
   };
   return keys;
 }
@@ -104,7 +108,8 @@ void CheckSource(const NamedParameters& source)
       {
         ParseVector3(*value, what, key.Min, key.Max);
       }
-      else if (std::string(key.Key) == "resolution")
+      else if (std::string(key.Key) == "resolution" || std::string(key.Key) == "count" ||
+        std::string(key.Key) == "seed")
       {
         ParseInteger(*value, what, static_cast<int>(key.Min), static_cast<int>(key.Max));
       }
@@ -377,6 +382,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     else if (option == "--color")
     {
       lastActor(option).Color = ParseVector3(value(), option, 0.0, 1.0);
+      lastActor(option).ColorGiven = true;
     }
     else if (option == "--opacity")
     {
@@ -542,13 +548,16 @@ default, in VTK's X window with --window x, or interactively with --interactive
 the last --input/--source given.
 
 Actors (repeatable, one actor each):
-  --input FILE                .vtp .vtu .vtk .stl .ply .obj
+  --input FILE                .vtp .vtu .vtk .stl .ply .obj; .pdb (atoms as sphere
+                              impostors, van der Waals radii, element colours)
   --source NAME[:k=v,...]     sphere:radius=0.5,resolution=32,center=X,Y,Z
                               plane:size=1,resolution=1,center=X,Y,Z
                               cube:size=X,Y,Z,center=X,Y,Z
                               torus:ring-radius=1,cross-section-radius=0.5,resolution=64
                               mobius:radius=1,width=0.6,resolution=64
                               klein:resolution=64
+                              spheres:count=1000,seed=1,radius=0.05,size=2 (sphere
+                              impostors at random in a cube; radii 0.5 to 1.5 x radius)
   --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
   --ambient X   --diffuse X   --specular X   --specular-power X
   --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):

@@ -50,6 +50,7 @@ struct ActorOptions
   std::string Input;                      ///< a file, or empty for a source
   NamedParameters Source;                 ///< when Input is empty
   std::array<double, 3> Color{ 1, 1, 1 }; ///< vtkProperty default
+  bool ColorGiven = false;                ///< --color was given (a PDB's elements otherwise)
   double Opacity = 1.0;
   bool Lighting = true;
   double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 1.0;

@@ -15,10 +15,12 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCubeSource.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h> // .vtu/.vtk datasets to polydata
 #include <vtkDualDepthPeelingPass.h> // --pass depth-peeling
+#include <vtkFXSphereImpostorMapper.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericDataObjectReader.h> // .vtk
@@ -30,6 +32,7 @@
 #include <vtkOBJReader.h>
 #include <vtkOrderIndependentTranslucentPass.h> // VTK's default translucency
 #include <vtkOutputWindow.h>                    // counting VTK's errors
+#include <vtkPDBReader.h>
 #include <vtkPLYReader.h>
 #include <vtkParametricFunctionSource.h>
 #include <vtkParametricKlein.h>
@@ -37,6 +40,7 @@
 #include <vtkParametricTorus.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
@@ -56,11 +60,13 @@
 
 #include <OpenImageIO/imageio.h> // PNG and EXR output
 
-#include <cerrno>  // rename failures
-#include <cmath>   // the view angle
+#include <cerrno> // rename failures
+#include <cmath>  // the view angle
+#include <cstdint>
 #include <cstdio>  // std::rename
 #include <cstring> // std::strerror
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <sys/stat.h> // stat: outputs must be regular files
 #include <unistd.h>   // access, getpid
@@ -253,6 +259,12 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
     r->SetFileName(path.c_str());
     reader = r;
   }
+  else if (ext == ".pdb")
+  {
+    auto r = vtkSmartPointer<vtkPDBReader>::New(); // atoms as points, bonds as lines
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
   else if (ext == ".vtu")
   {
     auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
@@ -288,7 +300,7 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
   else
   {
     throw UsageError("--input " + path + ": unknown file type '" + ext +
-      "' (valid: .vtp .vtu .vtk .stl .ply .obj)");
+      "' (valid: .vtp .vtu .vtk .stl .ply .obj .pdb)");
   }
   vtkSmartPointer<vtkAlgorithm> last = reader;
   try
@@ -319,8 +331,56 @@ void ReadMesh(const std::string& path, vtkPolyData* output)
     throw UsageError("--input " + path + ": not a polygonal or unstructured dataset");
   }
   output->ShallowCopy(mesh);
+  if (ext == ".pdb" && output->GetNumberOfPoints() > 0)
+  {
+    // a cell per atom, as the spheres source has: a lone atom has no bond
+    vtkNew<vtkCellArray> atoms;
+    for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+    {
+      atoms->InsertNextCell(1, &i);
+    }
+    output->SetVerts(atoms);
+  }
   CheckNotEmpty(output, what);
   CheckMesh(output, what);
+}
+
+//------------------------------------------------------------------------------
+void MakeSpheres(const NamedParameters& p, vtkPolyData* output)
+{
+  // the same cloud for the same seed on every machine: the generator's raw
+  // 32-bit outputs, not a library's distributions
+  const auto count = static_cast<vtkIdType>(NumberOf(p, "count", 1000));
+  std::mt19937 random(static_cast<std::uint32_t>(NumberOf(p, "seed", 1)));
+  auto uniform = [&random]() { return random() / 4294967296.0; };
+  const double size = NumberOf(p, "size", 2.0), radius = NumberOf(p, "radius", 0.05);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(count);
+  vtkNew<vtkFloatArray> radii;
+  radii->SetName("radius");
+  radii->SetNumberOfValues(count);
+  vtkNew<vtkCellArray> vertices;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double x = (uniform() - 0.5) * size, y = (uniform() - 0.5) * size,
+                 z = (uniform() - 0.5) * size;
+    points->SetPoint(i, x, y, z);
+    radii->SetValue(i, static_cast<float>(radius * (0.5 + uniform())));
+    vertices->InsertNextCell(1, &i);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  output->GetPointData()->AddArray(radii);
+}
+
+//------------------------------------------------------------------------------
+bool DrawsImpostors(const ActorOptions& a)
+{
+  return a.Input.empty() ? a.Source.Name == "spheres"
+                         : vtksys::SystemTools::LowerCase(
+                             vtksys::SystemTools::GetFilenameLastExtension(a.Input)) == ".pdb";
 }
 
 //------------------------------------------------------------------------------
@@ -359,6 +419,11 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
     const auto c = VectorOf(p, "center", { 0, 0, 0 });
     s->SetCenter(c.data());
     source = s;
+  }
+  else if (p.Name == "spheres")
+  {
+    MakeSpheres(p, output);
+    return;
   }
   else
   {
@@ -629,9 +694,37 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     {
       throw UsageError(failure);
     }
-    vtkNew<vtkPolyDataMapper> mapper;
+    const bool impostors = DrawsImpostors(a);
+    vtkSmartPointer<vtkPolyDataMapper> mapper;
+    if (impostors)
+    {
+      // every point a sphere: the radius array's (a PDB's van der Waals radii)
+      auto spheres = vtkSmartPointer<vtkFXSphereImpostorMapper>::New();
+      spheres->SetRadiusArrayName("radius");
+      mapper = spheres;
+      if (!a.Effects.empty())
+      {
+        throw UsageError("--effect " + a.Effects[0].Name + ": " +
+          (a.Input.empty() ? "--source spheres" : "--input " + a.Input) +
+          " draws sphere impostors, which take no per-actor effects yet");
+      }
+    }
+    else
+    {
+      mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    }
     mapper->SetInputData(mesh);
-    mapper->ScalarVisibilityOff(); // --color decides; scalar colouring is for the examples
+    // --color decides; scalar colouring is for the examples (a PDB's atoms
+    // keep their element colours unless --color is given)
+    const bool elements = impostors && !a.Input.empty() && !a.ColorGiven &&
+      mesh->GetPointData()->GetArray("rgb_colors");
+    mapper->SetScalarVisibility(elements);
+    if (elements)
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->SelectColorArray("rgb_colors");
+      mapper->SetColorModeToDirectScalars();
+    }
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     vtkProperty* property = actor->GetProperty();

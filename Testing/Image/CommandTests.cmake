@@ -18,8 +18,8 @@ vtkfx_command_test(unknown_option 2 "^vtkfx-render: unknown option '--frobnicate
 vtkfx_command_test(missing_file 2 "^vtkfx-render: --input /nonexistent/mesh.vtp: no such file$" --input /nonexistent/mesh.vtp --output ${out})
 vtkfx_command_test(unreadable_file 2 "^vtkfx-render: --input .*garbage.vtp: cannot be read \\(Error parsing XML" --input ${vtkfx_test_output}/garbage.vtp --output ${out})
 vtkfx_command_test(empty_mesh 2 "^vtkfx-render: --input .*empty.stl is an empty mesh" --input ${vtkfx_test_output}/empty.stl --output ${out})
-vtkfx_command_test(unknown_type 2 "unknown file type '.txt' \\(valid: .vtp .vtu .vtk .stl .ply .obj\\)$" --input ${vtkfx_test_output}/mesh.txt --output ${out})
-vtkfx_command_test(unknown_source 2 "unknown source 'sphre' \\(valid: cube, klein, mobius, plane, sphere, torus\\)$" --source sphre --output ${out})
+vtkfx_command_test(unknown_type 2 "unknown file type '.txt' \\(valid: .vtp .vtu .vtk .stl .ply .obj .pdb\\)$" --input ${vtkfx_test_output}/mesh.txt --output ${out})
+vtkfx_command_test(unknown_source 2 "unknown source 'sphre' \\(valid: cube, klein, mobius, plane, sphere, spheres, torus\\)$" --source sphre --output ${out})
 vtkfx_command_test(out_of_range 2 "^vtkfx-render: --opacity: 7 is out of range \\[0, 1\\]$" --source sphere --opacity 7 --output ${out})
 vtkfx_command_test(unknown_effect 2 "^vtkfx-render: --effect: unknown effect 'glow'" --source sphere --effect glow --output ${out})
 vtkfx_command_test(unknown_pass_parameter 2 "unknown parameter 'layers' \\(valid: peels, occlusion\\)$" --source sphere --pass depth-peeling:layers=2 --output ${out})
@@ -33,6 +33,8 @@ vtkfx_command_test(translucent_surface_bad_colour 2 "^vtkfx-render: --effect tra
 vtkfx_command_test(brushed_metal_tcoords_without_tcoords 2 "^vtkfx-render: --effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates$" --source sphere --effect brushed-metal:tangent=tcoords --output ${out})
 vtkfx_command_test(translucent_body_culled 2 "^vtkfx-render: --effect translucent-body: the body's thickness needs both faces, not --culling back$" --source sphere --culling back --effect translucent-body --output ${out})
 vtkfx_command_test(brushed_metal_zero_axis 2 "^vtkfx-render: --effect brushed-metal:axis: 0,0,0 is not a direction$" --source sphere --effect brushed-metal:axis=0,0,0 --output ${out})
+vtkfx_command_test(impostors_take_no_effects 2 "^vtkfx-render: --effect toon: --source spheres draws sphere impostors, which take no per-actor effects yet$" --source spheres:count=10 --effect toon --output ${out})
+vtkfx_command_test(spheres_count_zero 2 "^vtkfx-render: --source spheres:count: 0 is out of range" --source spheres:count=0 --output ${out})
 vtkfx_command_test(cutaway_box_order 2 "^vtkfx-render: --effect cutaway:box: each minimum must not exceed its maximum$" --source sphere --effect cutaway:box=1,0,0,1,0,1 --output ${out})
 
 # GL that cannot be set up headless: one report naming the cause and the fix,

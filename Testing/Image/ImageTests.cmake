@@ -129,3 +129,9 @@ vtkfx_render_test(cutaway_box_world_back --size ${s} --input ${d}/trefoil_tube.v
 vtkfx_render_test(cutaway_spheres_cad --size ${s} --input ${d}/cad_part.vtp --color 0.7,0.7,0.75 --effect cutaway:sphere=0.4,0.4,0.4,0.55,-0.3,-0.3,0.5,0.3,cap=0.9,0.3,0.2 --camera-position 4,3,5 --focal-point 0,0,0)
 vtkfx_render_test(cutaway_depth_peeling --size ${s} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1 --opacity 0.35 --effect cutaway:plane=0,0,1,0,space=world --pass depth-peeling:peels=8 --camera-position 1,1.3,2.6 --focal-point 0,0,0 --background 0.1,0.1,0.12)
 vtkfx_example_test(example_cutaway_shells CutawayShells)
+
+# Sphere impostors (vtkFXSphereImpostorMapper): coverage, depth and lighting are checked against
+# analytic spheres per pixel in Unit/TestSphereImpostorMapper.cxx; these pin the pictures. A
+# random cloud intersecting itself, and a real molecule (pymol-data's peptide, element colours).
+vtkfx_render_test(impostor_spheres --size ${s} --source spheres:count=400,seed=3,radius=0.08 --color 0.3,0.6,0.9 --specular 0.5 --specular-power 30 --camera-position 2,1.5,3.5 --focal-point 0,0,0)
+vtkfx_render_test(impostor_pdb_peptide --size ${s} --input /usr/share/pymol/data/demo/pept.pdb --specular 0.4 --specular-power 30 --background 1,1,1)

@@ -85,7 +85,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
 {
   EXPECT_EQ(ErrorOf({ "--bogus" }), "unknown option '--bogus' (see --help)");
   EXPECT_EQ(ErrorOf({ "--source", "sphre", "--output", "x.png" }),
-    "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, torus)");
+    "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, spheres, torus)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radius=-1", "--output", "x.png" }),
     "--source sphere:radius: -1 is out of range [1e-15, 1e+15]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radus=1", "--output", "x.png" }),
