@@ -44,6 +44,7 @@ set(vtkfx_examples
   FresnelGlass
   HeadlessSphere
   OrderIndependentMethods
+  ProteinImpostors
   SilhouetteJellyfish
   SkylitTerrain
   ToonCreature

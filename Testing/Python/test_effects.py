@@ -150,6 +150,31 @@ class Effects(unittest.TestCase):
             self.assertAlmostEqual(rgba[100, px, 0], math.exp(-1.5 * t), delta=1e-3,
                                    msg="x=%d" % px)
 
+    def test_sphere_impostors_from_python(self):
+        # a point drawn as a sphere of radius 0.25 (50 px) along parallel rays:
+        # white inside its outline, black outside
+        from vtkmodules.vtkCommonCore import vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+        from vtkmodules.vtkRenderingCore import vtkActor
+        points = vtkPoints()
+        points.InsertNextPoint(0, 0, 0)
+        cloud = vtkPolyData()
+        cloud.SetPoints(points)
+        mapper = vtkfx.vtkFXSphereImpostorMapper()
+        mapper.SetInputData(cloud)
+        mapper.SetRadius(0.25)
+        a = vtkActor()
+        a.SetMapper(mapper)
+        a.GetProperty().LightingOff()
+        r = ts.scene(a)
+        rgba = ts.render(r, ts.window(r))
+        self.assertEqual(mapper.GetNumberOfSpheres(), 1)
+        for px in (20, 60, 100, 130, 147, 153, 190):
+            inside = abs(centre_of(px)) < 0.5  # centre_of: 1 is the window's half width
+            if abs(abs(centre_of(px)) - 0.5) < 0.02:
+                continue  # the outline's pixels
+            self.assertEqual(rgba[100, px, 0], 1.0 if inside else 0.0, msg="x=%d" % px)
+
     def test_bad_parameters_raise_vtkfx_renders_messages(self):
         a = ts.actor(ts.sphere())
         with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "
