@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(vtkfx-bench
   vtkfx-bench.cxx
   vtkfxBenchBodies.cxx
+  vtkfxBenchSpheres.cxx
   vtkfxBenchReport.cxx
   vtkfxBenchCutaway.cxx
   vtkfxBenchLighting.cxx

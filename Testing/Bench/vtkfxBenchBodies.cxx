@@ -163,13 +163,7 @@ void Bench::MeasureBodyError(Case& c)
   vtkNew<vtkRenderStepsPass> steps;
   vtkSmartPointer<vtkRenderPass> translucent = this->BodyPass(steps->GetTranslucentPass());
   steps->SetTranslucentPass(translucent);
-  vtkNew<vtkFXFloatCapturePass> capture;
-  capture->SetDelegatePass(steps);
-  renderer->SetPass(capture);
-  this->Window->GetRenderers()->RemoveAllItems();
-  this->Window->AddRenderer(renderer);
-  this->Window->SetSize(this->Width, this->Height);
-  this->Window->Render();
+  vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
   double sum = 0, worst = 0;
   int covered = 0;
   for (int y = 0; y < this->Height; ++y)

@@ -191,13 +191,7 @@ void Bench::MeasureLightingError(Case& c)
   vtkNew<vtkRenderer> renderer;
   this->AddLightingScene(c, renderer);
   vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkFXFloatCapturePass> capture;
-  capture->SetDelegatePass(steps);
-  renderer->SetPass(capture);
-  this->Window->GetRenderers()->RemoveAllItems();
-  this->Window->AddRenderer(renderer);
-  this->Window->SetSize(this->Width, this->Height);
-  this->Window->Render();
+  vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
 
   vtkCamera* camera = renderer->GetActiveCamera();
   const double* eye = camera->GetPosition();

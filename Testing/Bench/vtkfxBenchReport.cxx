@@ -134,8 +134,11 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CUSTOM);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CUSTOM);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
+  const bool spheres = !cases.empty() && !cases[0].Spheres.empty(); // x: their count
   chart->GetAxis(vtkAxis::BOTTOM)
-    ->SetTitle(error ? "frame time (ms per frame, 512x512)" : "mesh size (triangles)");
+    ->SetTitle(error ? "frame time (ms per frame, 512x512)"
+        : spheres    ? "spheres"
+                     : "mesh size (triangles)");
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
   // times span decades; so do errors (0 is drawn at the 0.001 floor)

@@ -54,7 +54,8 @@ std::string Count(int n)
 
 std::string Case::Name() const
 {
-  const std::string size = this->Resolution > 0
+  const std::string size = !this->Spheres.empty() ? "spheres" + Count(this->Triangles)
+    : this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
     : this->Layers > 0 ? std::to_string(this->Layers) + "layers"
                        : Count(this->Triangles);
@@ -297,6 +298,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     this->AddBodyScene(c, renderer);
   }
+  else if (!c.Spheres.empty())
+  {
+    this->AddSphereScene(c, renderer);
+  }
   else if (c.Resolution > 0)
   {
     this->AddSilhouetteScene(c, renderer);
@@ -429,6 +434,19 @@ vtkSmartPointer<vtkRenderPass> Bench::BodyPass(vtkRenderPass* geometry)
   return thickness;
 }
 
+vtkSmartPointer<vtkFXFloatCapturePass> Bench::RenderToFloat(
+  vtkRenderer* renderer, vtkRenderStepsPass* steps)
+{
+  auto capture = vtkSmartPointer<vtkFXFloatCapturePass>::New();
+  capture->SetDelegatePass(steps);
+  renderer->SetPass(capture);
+  this->Window->GetRenderers()->RemoveAllItems();
+  this->Window->AddRenderer(renderer);
+  this->Window->SetSize(this->Width, this->Height);
+  this->Window->Render();
+  return capture;
+}
+
 vtkPolyData* Bench::SphereMesh(int resolution)
 {
   std::vector<vtkSmartPointer<vtkPolyData>>& meshes = this->Meshes[-resolution];
@@ -517,13 +535,7 @@ void Bench::MeasureTwoSidedError(Case& c)
   vtkNew<vtkRenderer> renderer;
   this->AddTwoSidedScene(c, renderer);
   vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkFXFloatCapturePass> capture;
-  capture->SetDelegatePass(steps);
-  renderer->SetPass(capture);
-  this->Window->GetRenderers()->RemoveAllItems();
-  this->Window->AddRenderer(renderer);
-  this->Window->SetSize(this->Width, this->Height);
-  this->Window->Render();
+  vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
 
   // The model: the true half sphere (radius 0.5, y >= 0) under VTK's white
   // headlight, outside in the front material, inside in the back one.
@@ -730,6 +742,10 @@ void Bench::Run(Case& c, benchmark::State& state)
     c.ActualTriangles = static_cast<int>(this->CutawayMeshes[c.Triangles]->GetNumberOfPolys());
     this->TimeCutterMoves(c);
   }
+  if (!c.Spheres.empty())
+  {
+    c.ActualTriangles = c.Triangles; // the sphere count, the scene's x axis
+  }
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
   // earlier cases holding their (large) buffers, frame times of later cases
@@ -772,6 +788,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (!c.Body.empty())
     {
       this->MeasureBodyError(c);
+      continue;
+    }
+    if (!c.Spheres.empty())
+    {
+      this->MeasureSphereError(c);
       continue;
     }
     if (!c.Toon.empty())

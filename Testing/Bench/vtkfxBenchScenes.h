@@ -10,8 +10,10 @@
 #include <vector>
 
 class vtkClipClosedSurface;
+class vtkFXFloatCapturePass;
 class vtkPolyData;
 class vtkRenderPass;
+class vtkRenderStepsPass;
 class vtkRenderWindow;
 class vtkRenderer;
 namespace benchmark
@@ -49,6 +51,8 @@ struct Case
   std::string Lighting; ///< lighting scene: "skylight", "fresnel", "brushed metal" or
                         ///< "translucent surface" (Effect: the mode, or "on")
   std::string Body;     ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
+  std::string Spheres;  ///< sphere scene: "glyphs" (Resolution: facets), "vtk" or "vtkfx";
+                        ///< Triangles: the number of spheres
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -115,6 +119,13 @@ std::vector<Case> LightingCases();
 /// against exp(-sigma t) of the true shape.
 std::vector<Case> BodyCases();
 
+/// Spheres: random clouds of 1k to 1M spheres seen close up, drawn by
+/// vtkGlyph3D (8x8 to 32x32 facets, while a frame stays under about 1e7
+/// triangles), VTK 9.1's vtkOpenGLSphereMapper (the baseline) and
+/// vtkFXSphereImpostorMapper; errors against a CPU ray caster of the true
+/// spheres under VTK's headlight (to 100k spheres).
+std::vector<Case> SphereCases();
+
 /// The Effect of a harness check: a row that draws its baseline's scene
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
@@ -138,6 +149,10 @@ public:
 
 private:
   vtkRenderer* RendererFor(const Case& c);
+  /// Draws `renderer` alone in the window through `steps`, into a float
+  /// capture (for the errors against a CPU model); returns the capture.
+  vtkSmartPointer<vtkFXFloatCapturePass> RenderToFloat(
+    vtkRenderer* renderer, vtkRenderStepsPass* steps);
   /// A sphere of radius 0.5 at the origin, made once per resolution.
   vtkPolyData* SphereMesh(int resolution);
   std::vector<unsigned char> Capture(const Case& c);
@@ -158,6 +173,9 @@ private:
   void MeasureLightingError(Case& c);
   void AddBodyScene(const Case& c, vtkRenderer* renderer);
   void MeasureBodyError(Case& c);
+  void AddSphereScene(const Case& c, vtkRenderer* renderer);
+  void MeasureSphereError(Case& c);
+  std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around
   /// VTK's default translucency (`geometry` the steps' own translucent pass).
   vtkSmartPointer<vtkRenderPass> BodyPass(vtkRenderPass* geometry);
