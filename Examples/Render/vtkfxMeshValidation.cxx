@@ -168,7 +168,13 @@ std::vector<PlyElement> ReadPlyHeader(
       }
       continue;
     }
-    if (t.empty() || t[0] == "comment" || t[0] == "obj_info")
+    if (t.empty())
+    {
+      // VTK 9.1's reader ends the header at a line with no words and reads
+      // the rest as data, past the words its lines have (mesh-ply fuzz target)
+      refuse("a blank line (VTK's reader would end the header there)");
+    }
+    if (t[0] == "comment" || t[0] == "obj_info")
     {
       continue;
     }

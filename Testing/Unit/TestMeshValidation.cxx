@@ -127,6 +127,10 @@ TEST(MeshValidation, PlyHeaderGrammar)
               "ply\nformat ascii 1.0\nelement face 1\n"
               "property list \fchar int vertex_indices\nend_header\n"),
     "PLY header line 4: a control character (12)");
+  EXPECT_EQ(Refusal("blank-line.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n\n"
+              "property float y\nproperty float z\nend_header\n0 0 0\n"),
+    "PLY header line 5: a blank line (VTK's reader would end the header there)");
   EXPECT_EQ(Refusal("two-formats.ply", "ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n"),
     "PLY header line 3: a second format line");
   EXPECT_EQ(Refusal("end-more.ply", "ply\nformat ascii 1.0\nend_header\t0 0 0\n"),
