@@ -46,6 +46,14 @@ void vtkFXSphereImpostorMapper::SetRadiusArrayName(const std::string& name)
 //------------------------------------------------------------------------------
 void vtkFXSphereImpostorMapper::ComputeRadii(vtkPolyData* input)
 {
+  // once per change of the input or the parameters, not on every GetBounds
+  if (input && input == this->RadiiInput && this->RadiiTime > input->GetMTime() &&
+    this->RadiiTime > this->GetMTime())
+  {
+    return;
+  }
+  this->RadiiInput = input;
+  this->RadiiTime.Modified();
   const vtkIdType n = input && input->GetPoints() ? input->GetNumberOfPoints() : 0;
   vtkDataArray* values = nullptr;
   if (n > 0 && !this->RadiusArrayName.empty())
@@ -61,6 +69,8 @@ void vtkFXSphereImpostorMapper::ComputeRadii(vtkPolyData* input)
   this->Radii->SetNumberOfComponents(1);
   this->Radii->SetNumberOfTuples(n);
   this->NumberOfSpheres = 0;
+  double b[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
   for (vtkIdType i = 0; i < n; ++i)
   {
     double p[3];
@@ -73,8 +83,21 @@ void vtkFXSphereImpostorMapper::ComputeRadii(vtkPolyData* input)
     }
     this->NumberOfSpheres += r > 0.0 ? 1 : 0;
     this->Radii->SetValue(i, static_cast<float>(r));
+    for (int k = 0; r > 0.0 && k < 3; ++k)
+    {
+      b[2 * k] = std::min(b[2 * k], p[k] - r);
+      b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + r);
+    }
   }
   this->Radii->Modified();
+  if (b[0] <= b[1])
+  {
+    std::copy(b, b + 6, this->SphereBounds);
+  }
+  else
+  {
+    vtkMath::UninitializeBounds(this->SphereBounds);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -89,26 +112,7 @@ void vtkFXSphereImpostorMapper::ComputeBounds()
     return;
   }
   this->ComputeRadii(input);
-  double b[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX };
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    const double r = this->Radii->GetValue(i);
-    if (r > 0.0) // a sphere (finite, see ComputeRadii)
-    {
-      double p[3];
-      input->GetPoint(i, p);
-      for (int k = 0; k < 3; ++k)
-      {
-        b[2 * k] = std::min(b[2 * k], p[k] - r);
-        b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + r);
-      }
-    }
-  }
-  if (b[0] <= b[1])
-  {
-    std::copy(b, b + 6, this->Bounds);
-  }
+  std::copy(this->SphereBounds, this->SphereBounds + 6, this->Bounds);
 }
 
 //------------------------------------------------------------------------------

@@ -57,6 +57,7 @@
 
 #include "vtkNew.h"                  // the radii
 #include "vtkOpenGLPolyDataMapper.h" // the superclass
+#include "vtkTimeStamp.h"            // when the radii were computed
 #include "vtkfxEffectsModule.h"      // for the export macro
 
 #include <string> // the radius array's name
@@ -118,7 +119,8 @@ protected:
   /// The centres, the radii and the colours, one vertex per sphere.
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
-  /// Each point's radius in model units (0: no sphere), into Radii.
+  /// Each point's radius in model units (0: no sphere), into Radii, and the
+  /// spheres' bounds; again only when the input or a parameter changed.
   void ComputeRadii(vtkPolyData* input);
 
   double Radius = 1.0;
@@ -126,7 +128,10 @@ protected:
   double RadiusScale = 1.0;
   vtkNew<vtkFloatArray> Radii;
   vtkNew<vtkDoubleArray> Positions; // the input's, where some are not finite
-  std::string ReportedMissing;      // the missing array's name, reported once
+  double SphereBounds[6] = { 1, -1, 1, -1, 1, -1 };
+  vtkPolyData* RadiiInput = nullptr; // what Radii and SphereBounds were computed for, and when
+  vtkTimeStamp RadiiTime;
+  std::string ReportedMissing; // the missing array's name, reported once
   vtkIdType NumberOfSpheres = 0;
 
 private:
