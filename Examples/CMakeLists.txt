@@ -39,6 +39,7 @@ install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL
 set(vtkfx_examples
   BrushedMetalPart
   CadPartEdges
+  CadPartShadow
   CutawayShells
   FloatReadback
   FresnelGlass

@@ -42,6 +42,7 @@ set(vtkfx_window_tests
   Unit/TestSkylightEffect.cxx
   Unit/TestSphereImpostorMapper.cxx
   Unit/TestOutlinePass.cxx
+  Unit/TestPlanarShadowPass.cxx
   Unit/TestToonEffect.cxx
   Unit/TestTranslucentBodyEffect.cxx
   Unit/TestTranslucentSurfaceEffect.cxx

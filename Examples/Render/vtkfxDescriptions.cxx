@@ -484,6 +484,19 @@ const std::vector<Description>& PassDescriptions()
         Number("crease-angle", "40", "normal change in degrees that is a crease (180: none)", 0.0,
           180.0, 180) },
       nullptr },
+    { "planar-shadow",
+      "hard shadows of the opaque actors projected onto a plane, from the first --light "
+      "(book chapter 40, vtkFXPlanarShadowPass)",
+      { Numbers("plane", "0,1,0,0",
+          "the receiving plane NX,NY,NZ,D (NX x + NY y + NZ z + D = 0, normal to the lit side)", 4,
+          -1e30, 1e30),
+        Color("color", "0,0,0", "the shadow's colour R,G,B"),
+        Number(
+          "opacity", "0.5", "how much of the shadow's colour covers the receiver", 0.0, 1.0, 1),
+        Number("tolerance", "0.001",
+          "how near the plane a point is on it, relative to its distance from the camera", 0.0, 1.0,
+          0.1) },
+      nullptr },
   };
   return passes;
 }

@@ -319,7 +319,9 @@ std::vector<double> ParseNumbers(
   const size_t n = parts.size();
   if (count > 0 && n != static_cast<size_t>(count))
   {
+    const bool plane = what.size() >= 5 && what.compare(what.size() - 5, 5, "plane") == 0;
     const std::string expected = count == 3 ? "three numbers X,Y,Z"
+      : count == 4 && plane                 ? "four numbers NX,NY,NZ,D"
       : count == 4                          ? "four numbers R,G,B,A"
                                             : std::to_string(count) + " numbers";
     throw UsageError(what + ": expected " + expected + ", got '" + text + "'");
@@ -588,6 +590,8 @@ Scene:
                                   weight=0|7|8|9|10,peels=16]
                               outline[:width=2,color=R,G,B,opacity=1,depth-threshold=0.02,
                                   crease-angle=40]
+                              planar-shadow[:plane=NX,NY,NZ,D,color=R,G,B,opacity=0.5,
+                                  tolerance=0.001] (from the first --light)
   --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection

@@ -9,6 +9,7 @@
 #include "vtkFXFloatCapturePass.h"       // --output-float
 #include "vtkFXOrderIndependentPass.h"   // --pass oit
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
+#include "vtkFXPlanarShadowPass.h"       // --pass planar-shadow
 #include "vtkFXSilhouetteEffect.h"       // --effect silhouette
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
@@ -492,6 +493,40 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
   if (built.Renderer && built.Renderer->GetRenderWindow() && built.Outline)
   {
     built.Outline->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
+  }
+  // Planar shadows wrap the opaque step: unwrapped first (the viewer
+  // installs the passes again).
+  if (auto* shadow = vtkFXPlanarShadowPass::SafeDownCast(steps->GetOpaquePass()))
+  {
+    vtkSmartPointer<vtkRenderPass> opaque = shadow->GetOpaquePass();
+    if (built.Renderer && built.Renderer->GetRenderWindow())
+    {
+      shadow->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
+    }
+    steps->SetOpaquePass(opaque);
+  }
+  for (const NamedParameters& pass : passes)
+  {
+    if (pass.Name == "planar-shadow")
+    {
+      auto shadow = vtkSmartPointer<vtkFXPlanarShadowPass>::New();
+      if (const std::string* plane = pass.Find("plane"))
+      {
+        const std::vector<double> p =
+          ParseNumbers(*plane, "--pass planar-shadow:plane", 4, -1e30, 1e30);
+        if (!(p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0))
+        {
+          throw UsageError("--pass planar-shadow:plane: the normal NX,NY,NZ must not be 0,0,0");
+        }
+        shadow->SetPlane(p.data());
+      }
+      shadow->SetColor(VectorOf(pass, "color", { 0, 0, 0 }).data());
+      shadow->SetOpacity(NumberOf(pass, "opacity", 0.5));
+      shadow->SetTolerance(NumberOf(pass, "tolerance", 1e-3));
+      shadow->SetOpaquePass(steps->GetOpaquePass());
+      steps->SetOpaquePass(shadow);
+      break; // one plane
+    }
   }
   vtkSmartPointer<vtkRenderPass> translucent;
   built.OIT = nullptr;

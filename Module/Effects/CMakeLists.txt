@@ -12,6 +12,7 @@ set(classes
   vtkFXOutlinePass
   vtkFXPerPixelListPass
   vtkFXPerPixelListStatistics
+  vtkFXPlanarShadowPass
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXSilhouetteEffect

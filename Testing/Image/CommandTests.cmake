@@ -98,3 +98,5 @@ vtkfx_command_test(camera_far_away 2 "^vtkfx-render: --camera-position: 1e300 is
 vtkfx_command_test(tiny_sphere 2 "^vtkfx-render: --source sphere:radius: 1e-30 is out of range \\[1e-15, 1e\\+15\\]$" --source sphere:radius=1e-30 --output ${out})
 vtkfx_command_test(spot_light_at_its_focal_point 2 "^vtkfx-render: --light positional: pos and focal-point are the same point, so the spot light \\(cone-angle 30\\) has no direction to aim in$" --source sphere --light positional:pos=0,0,2,focal-point=0,0,2,cone-angle=30 --output ${out})
 vtkfx_command_test(view_up_along_the_view 0 "^vtkfx-render: warning: --view-up is parallel to the view direction; using 1,0,0 instead$" --source sphere --view-up 0,0,1 --output ${out})
+vtkfx_command_test(planar_shadow_zero_normal 2 "^vtkfx-render: --pass planar-shadow:plane: the normal NX,NY,NZ must not be 0,0,0$" --source sphere --pass planar-shadow:plane=0,0,0,1 --output ${out})
+vtkfx_command_test(planar_shadow_three_numbers 2 "^vtkfx-render: --pass planar-shadow:plane: expected four numbers NX,NY,NZ,D, got '0,0,1'$" --source sphere --pass planar-shadow:plane=0,0,1 --output ${out})

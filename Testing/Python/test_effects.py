@@ -14,7 +14,9 @@ the pixel centre at distance d px from the middle, r = d / 100:
   per-pixel lists and depth peeling give blue over red = (0.25, 0, 0.5);
 - translucent body: a black sphere over white shows exp(-sigma t), t = sqrt(1 - r^2);
 - outline pass: a 2 px line centred on the outermost pixel of the silhouette:
-  that pixel in the outline colour, the next one out half covered.
+  that pixel in the outline colour, the next one out half covered;
+- planar shadow: a ball of radius 0.2 at height 0.5 under a 45-degree sun
+  shades the white ground 0.5 around the point 0.5 away from under it.
 """
 import math
 import unittest
@@ -225,6 +227,29 @@ class Passes(unittest.TestCase):
         r = self.two_planes()
         vtkfx.set_pass(r, "depth-peeling", peels=8)
         self.check(ts.render(r, ts.window(r)), (0.25, 0, 0.5))
+
+    def test_planar_shadow_pass_darkens_the_ground_once(self):
+        from vtkmodules.vtkRenderingCore import vtkLight
+
+        ground = ts.actor(ts.plane(0.0), lighting=False)
+        ball = ts.actor(ts.sphere(48), color=(1, 0, 0), lighting=False)
+        ball.SetScale(0.4)  # radius 0.2
+        ball.SetPosition(0.3, 0, 0.5)
+        r = ts.scene(ground, ball)
+        light = vtkLight()  # directional, from +x and +z at 45 degrees
+        light.SetPosition(1, 0, 1)
+        light.SetFocalPoint(0, 0, 0)
+        r.AddLight(light)
+        steps = vtkfx.set_pass(r, "planar-shadow", plane=(0, 0, 1, 0), opacity=0.5)
+        self.assertEqual(steps.GetOpaquePass().GetClassName(), "vtkFXPlanarShadowPass")
+        rgba = ts.render(r, ts.window(r))
+        # the ball's centre casts to x = 0.3 - 0.5 = -0.2 (pixel 60); its
+        # shadow spans x -0.48 to 0.08 along the row, the ball x 0.1 to 0.5
+        for px in (30, 60, 95):
+            self.assertAlmostEqual(rgba[100, px, 0], 0.5, delta=1e-3, msg="x=%d" % px)
+        self.assertAlmostEqual(rgba[100, 0, 0], 1.0, delta=1e-3)  # x = -0.4975: past its end, lit
+        self.assertAlmostEqual(rgba[180, 60, 0], 1.0, delta=1e-3)  # y = 0.4: beside it
+        self.assertAlmostEqual(rgba[100, 160, 1], 0.0, delta=1e-3)  # the red ball
 
     def test_outline_pass_marks_the_silhouette(self):
         a = ts.actor(ts.sphere(), lighting=False)

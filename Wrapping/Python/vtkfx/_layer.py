@@ -51,7 +51,7 @@ def add_effect(actor, name, **params):
 
 def set_pass(renderer, name, **params):
     """Installs vtkfx-render's pass chain with one pass (depth-peeling, oit,
-    outline) on the renderer; returns the renderer's new pass."""
+    outline, planar-shadow) on the renderer; returns the renderer's new pass."""
     return _command.set_passes(renderer, [_spec(name, params)])
 
 
