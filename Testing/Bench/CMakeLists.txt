@@ -9,6 +9,7 @@ add_executable(vtkfx-bench
   vtkfxBenchCutaway.cxx
   vtkfxBenchLighting.cxx
   vtkfxBenchScenes.cxx
+  vtkfxBenchShadows.cxx
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE

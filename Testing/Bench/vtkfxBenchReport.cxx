@@ -240,7 +240,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
         << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
         << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
-        << Fixed(c.PercentOver, 1) << "," << Fixed(c.EdgeCoverage, 1) << ","
+        << Fixed(c.PercentOver, 2) << "," << Fixed(c.EdgeCoverage, 1) << ","
         << Fixed(c.EdgeSpurious, 1) << "," << Fixed(c.UpdateMilliseconds, 2) << ","
         << Fixed(c.EdgeOffset, 3) << "\n";
   }
@@ -263,7 +263,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
     md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
        << Fixed(c.MillisecondsPerFrame, 2) << " | " << Fixed(Ratio(c, cases), 2) << " | "
        << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " | "
-       << Fixed(c.PercentOver, 1) << " | " << Fixed(c.EdgeCoverage, 1) << " | "
+       << Fixed(c.PercentOver, 2) << " | " << Fixed(c.EdgeCoverage, 1) << " | "
        << Fixed(c.EdgeSpurious, 1) << " | " << Fixed(c.UpdateMilliseconds, 1) << " | "
        << Fixed(c.EdgeOffset, 2) << " |\n";
   }

@@ -55,6 +55,7 @@ std::string Count(int n)
 std::string Case::Name() const
 {
   const std::string size = !this->Spheres.empty() ? "spheres" + Count(this->Triangles)
+    : !this->Shadow.empty()                       ? "caster" + Count(this->Triangles)
     : this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
     : this->Layers > 0 ? std::to_string(this->Layers) + "layers"
@@ -302,6 +303,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   {
     this->AddSphereScene(c, renderer);
   }
+  else if (!c.Shadow.empty())
+  {
+    this->AddShadowScene(c, renderer);
+  }
   else if (c.Resolution > 0)
   {
     this->AddSilhouetteScene(c, renderer);
@@ -354,7 +359,14 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
   }
-  renderer->SetPass(this->ToonPass(c, steps)); // the steps alone but for screen outlines
+  if (!c.Shadow.empty())
+  {
+    renderer->SetPass(this->ShadowPass(c, steps));
+  }
+  else
+  {
+    renderer->SetPass(this->ToonPass(c, steps)); // the steps alone but for screen outlines
+  }
   this->Renderers[key] = renderer;
   return renderer;
 }
@@ -435,7 +447,7 @@ vtkSmartPointer<vtkRenderPass> Bench::BodyPass(vtkRenderPass* geometry)
 }
 
 vtkSmartPointer<vtkFXFloatCapturePass> Bench::RenderToFloat(
-  vtkRenderer* renderer, vtkRenderStepsPass* steps)
+  vtkRenderer* renderer, vtkRenderPass* steps)
 {
   auto capture = vtkSmartPointer<vtkFXFloatCapturePass>::New();
   capture->SetDelegatePass(steps);
@@ -746,6 +758,11 @@ void Bench::Run(Case& c, benchmark::State& state)
   {
     c.ActualTriangles = c.Triangles; // the sphere count, the scene's x axis
   }
+  if (!c.Shadow.empty())
+  {
+    c.ActualTriangles =
+      static_cast<int>(this->SphereMesh(ShadowCasterResolution(c.Triangles))->GetNumberOfPolys());
+  }
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
   // earlier cases holding their (large) buffers, frame times of later cases
@@ -793,6 +810,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (!c.Spheres.empty())
     {
       this->MeasureSphereError(c);
+      continue;
+    }
+    if (!c.Shadow.empty())
+    {
+      this->MeasureShadowError(c);
       continue;
     }
     if (!c.Toon.empty())

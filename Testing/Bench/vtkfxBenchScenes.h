@@ -48,11 +48,13 @@ struct Case
   int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
-  std::string Lighting; ///< lighting scene: "skylight", "fresnel", "brushed metal" or
-                        ///< "translucent surface" (Effect: the mode, or "on")
-  std::string Body;     ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
-  std::string Spheres;  ///< sphere scene: "glyphs" (Resolution: facets), "vtk" or "vtkfx";
-                        ///< Triangles: the number of spheres
+  std::string Lighting;  ///< lighting scene: "skylight", "fresnel", "brushed metal" or
+                         ///< "translucent surface" (Effect: the mode, or "on")
+  std::string Body;      ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
+  std::string Spheres;   ///< sphere scene: "glyphs" (Resolution: facets), "vtk" or "vtkfx";
+                         ///< Triangles: the number of spheres
+  std::string Shadow;    ///< ground-shadow scene: "none", "planar" or "map" (VTK's shadow map)
+  int ShadowMapSize = 0; ///< ground-shadow scene, map: the map's width and height
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -126,6 +128,15 @@ std::vector<Case> BodyCases();
 /// spheres under VTK's headlight (to 100k spheres).
 std::vector<Case> SphereCases();
 
+/// Shadows on a ground plane: a sphere of 10k to 1M triangles over a lit
+/// ground under a directional light, drawn by plain VTK (no shadow, the
+/// baseline), with vtkFXPlanarShadowPass and with VTK's vtkShadowMapPass at
+/// 512 to 4096 texels; the error: the share of ground pixels shadowed where
+/// the true sphere casts none, or lit where it does.
+std::vector<Case> ShadowCases();
+/// The ground-shadow scene's caster: the sphere resolution for about this
+/// many triangles.
+int ShadowCasterResolution(int triangles);
 /// The Effect of a harness check: a row that draws its baseline's scene
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
@@ -151,8 +162,7 @@ private:
   vtkRenderer* RendererFor(const Case& c);
   /// Draws `renderer` alone in the window through `steps`, into a float
   /// capture (for the errors against a CPU model); returns the capture.
-  vtkSmartPointer<vtkFXFloatCapturePass> RenderToFloat(
-    vtkRenderer* renderer, vtkRenderStepsPass* steps);
+  vtkSmartPointer<vtkFXFloatCapturePass> RenderToFloat(vtkRenderer* renderer, vtkRenderPass* steps);
   /// A sphere of radius 0.5 at the origin, made once per resolution.
   vtkPolyData* SphereMesh(int resolution);
   std::vector<unsigned char> Capture(const Case& c);
@@ -175,6 +185,10 @@ private:
   void MeasureBodyError(Case& c);
   void AddSphereScene(const Case& c, vtkRenderer* renderer);
   void MeasureSphereError(Case& c);
+  void AddShadowScene(const Case& c, vtkRenderer* renderer);
+  /// The pass a ground-shadow row draws with (the steps, wrapped or not).
+  vtkSmartPointer<vtkRenderPass> ShadowPass(const Case& c, vtkRenderStepsPass* steps);
+  void MeasureShadowError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around
   /// VTK's default translucency (`geometry` the steps' own translucent pass).
