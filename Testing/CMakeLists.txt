@@ -41,6 +41,7 @@ set(vtkfx_window_tests
   Unit/TestSilhouetteEffect.cxx
   Unit/TestSkylightEffect.cxx
   Unit/TestSphereImpostorMapper.cxx
+  Unit/TestSphereShadowEffect.cxx
   Unit/TestOutlinePass.cxx
   Unit/TestPlanarShadowPass.cxx
   Unit/TestToonEffect.cxx

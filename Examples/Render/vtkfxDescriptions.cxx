@@ -5,6 +5,7 @@
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
+#include "vtkFXSphereShadowEffect.h"
 #include "vtkFXToonEffect.h"
 #include "vtkFXTranslucentBodyEffect.h"
 #include "vtkFXTranslucentSurfaceEffect.h"
@@ -133,6 +134,13 @@ vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkPrope
   }
   metal->SetAxis(axis.data());
   return metal;
+}
+
+// The casters (the scene's sphere impostors) and the lights' radius are set
+// once the scene is built (BuildScene).
+vtkSmartPointer<vtkFXEffect> MakeSphereShadows(const NamedParameters&, vtkProperty*)
+{
+  return vtkSmartPointer<vtkFXSphereShadowEffect>::New();
 }
 
 vtkSmartPointer<vtkFXEffect> MakeTranslucentBody(const NamedParameters& p, vtkProperty*)
@@ -456,6 +464,10 @@ const std::vector<Description>& EffectDescriptions()
         Number("waxiness", "0", "the diffuse term w + (1 - w) max(0, N.L)", 0.0, 1.0, 1),
         Color("translucent", "1,0.8,0.6", "book: the backlight's colour R,G,B") },
       MakeTranslucentBody },
+    { "sphere-shadows",
+      "soft shadows of the scene's sphere impostors (--input FILE.pdb, --source spheres) on "
+      "this actor (book chapter 35), from every light, of the radius --light radius=R gives",
+      {}, MakeSphereShadows },
   };
   return effects;
 }

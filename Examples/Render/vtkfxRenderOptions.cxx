@@ -128,11 +128,11 @@ LightOptions ParseLight(const std::string& text)
   light.Kind = spec.Name;
   if (spec.Name == "headlight")
   {
-    spec.CheckKeys({ "color", "intensity" }, "--light headlight");
+    spec.CheckKeys({ "color", "intensity", "radius" }, "--light headlight");
   }
   else if (spec.Name == "directional")
   {
-    spec.CheckKeys({ "dir", "color", "intensity" }, "--light directional");
+    spec.CheckKeys({ "dir", "color", "intensity", "radius" }, "--light directional");
     if (!spec.Has("dir"))
     {
       throw UsageError("--light directional needs dir=X,Y,Z");
@@ -145,8 +145,8 @@ LightOptions ParseLight(const std::string& text)
   }
   else if (spec.Name == "positional")
   {
-    spec.CheckKeys(
-      { "pos", "focal-point", "color", "intensity", "cone-angle", "exponent", "attenuation" },
+    spec.CheckKeys({ "pos", "focal-point", "color", "intensity", "cone-angle", "exponent",
+                     "attenuation", "radius" },
       "--light positional");
     if (!spec.Has("pos"))
     {
@@ -191,6 +191,10 @@ LightOptions ParseLight(const std::string& text)
   if (const std::string* v = spec.Find("intensity"))
   {
     light.Intensity = ParseNumber(*v, "--light " + spec.Name + ":intensity", 0.0, 1e6);
+  }
+  if (const std::string* v = spec.Find("radius"))
+  {
+    light.Radius = ParseNumber(*v, "--light " + spec.Name + ":radius", 0.0, 1e30);
   }
   return light;
 }
@@ -584,6 +588,8 @@ Actors (repeatable, one actor each):
                                 tangent=axis|tangents|tcoords,axis=X,Y,Z]
                               translucent-body[:mode=book|depth|exact,sigma=1,waxiness=0,
                                 translucent=R,G,B]
+                              sphere-shadows (the impostors' soft shadows on this actor,
+                                from every light, of the radius --light radius=R gives)
 Scene:
   --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
                               oit[:method=additive|multiplicative|book|weighted|peeling|lists,
@@ -595,11 +601,12 @@ Scene:
   --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection
-  --light headlight[:color=R,G,B,intensity=I]
-  --light directional:dir=X,Y,Z[,color=R,G,B,intensity=I]
+  --light headlight[:color=R,G,B,intensity=I,radius=R]
+  --light directional:dir=X,Y,Z[,color=R,G,B,intensity=I,radius=R]
   --light positional:pos=X,Y,Z[,focal-point=X,Y,Z,cone-angle=DEG,exponent=E,
-                     attenuation=C,L,Q,color=R,G,B,intensity=I]
-                              repeatable; default: VTK's headlight
+                     attenuation=C,L,Q,color=R,G,B,intensity=I,radius=R]
+                              repeatable; default: VTK's headlight; radius: for
+                              sphere-shadows, radians (directional) or units
 Window:
   --window headless|x         headless (default) or VTK's X window on $DISPLAY
   --interactive               VTK's X window, trackball camera, keys switch effects;

@@ -69,6 +69,9 @@ struct LightOptions
   double ConeAngle = 180.0; ///< degrees; 180 or more is a point light
   double Exponent = 1.0;
   std::array<double, 3> Attenuation{ 1, 0, 0 };
+  /// The light's radius for soft shadows (--effect sphere-shadows): radians
+  /// for directional lights, world units for others; < 0: not given.
+  double Radius = -1.0;
 };
 
 struct RenderOptions

@@ -11,6 +11,7 @@
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXPlanarShadowPass.h"       // --pass planar-shadow
 #include "vtkFXSilhouetteEffect.h"       // --effect silhouette
+#include "vtkFXSphereShadowEffect.h"     // --effect sphere-shadows
 #include "vtkFXToonEffect.h"             // --effect toon
 #include "vtkFXTwoSidedLightingEffect.h" // --effect two-sided
 
@@ -689,6 +690,43 @@ void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor)
 }
 
 //------------------------------------------------------------------------------
+// --effect sphere-shadows: every sphere impostor of the scene casts.
+void ConnectSphereShadows(
+  const Scene& built, const std::vector<vtkSmartPointer<vtkFXEffect>>& effects)
+{
+  std::vector<vtkActor*> casters;
+  for (vtkActor* actor : built.Actors)
+  {
+    if (vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper()))
+    {
+      casters.push_back(actor);
+    }
+  }
+  for (const auto& effect : effects)
+  {
+    auto* shadows = vtkFXSphereShadowEffect::SafeDownCast(effect);
+    if (!shadows)
+    {
+      continue;
+    }
+    if (casters.empty())
+    {
+      throw UsageError("--effect sphere-shadows: no sphere impostors cast shadows (give "
+                       "--input FILE.pdb or --source spheres too)");
+    }
+    shadows->RemoveAllCasters();
+    for (vtkActor* caster : casters)
+    {
+      shadows->AddCaster(caster);
+    }
+    if (built.LightRadius >= 0)
+    {
+      shadows->SetLightRadius(built.LightRadius);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 Scene BuildScene(const RenderOptions& options, std::ostream& log)
 {
   CountedMessages counted(log);
@@ -737,11 +775,14 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       auto spheres = vtkSmartPointer<vtkFXSphereImpostorMapper>::New();
       spheres->SetRadiusArrayName("radius");
       mapper = spheres;
-      if (!a.Effects.empty())
+      for (const NamedParameters& effect : a.Effects)
       {
-        throw UsageError("--effect " + a.Effects[0].Name + ": " +
-          (a.Input.empty() ? "--source spheres" : "--input " + a.Input) +
-          " draws sphere impostors, which take no per-actor effects yet");
+        if (effect.Name != "sphere-shadows") // the one the impostors receive
+        {
+          throw UsageError("--effect " + effect.Name + ": " +
+            (a.Input.empty() ? "--source spheres" : "--input " + a.Input) +
+            " draws sphere impostors, which take no per-actor effects but sphere-shadows yet");
+        }
       }
     }
     else
@@ -779,7 +820,14 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       PrepareActorForEffect(effect, actor);
       vtkSmartPointer<vtkFXEffect> made =
         FindDescription("--effect", effect.Name).Make(effect, property);
-      vtkFXEffectStack::For(actor)->AddEffect(made);
+      if (auto* spheres = vtkFXSphereImpostorMapper::SafeDownCast(mapper))
+      {
+        spheres->SetShadows(vtkFXSphereShadowEffect::SafeDownCast(made)); // (the only one allowed)
+      }
+      else
+      {
+        vtkFXEffectStack::For(actor)->AddEffect(made);
+      }
       built.Effects.back().push_back(made);
       built.EffectNames.back().push_back(effect.Name);
     }
@@ -814,6 +862,22 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       light->SetAttenuationValues(l.Attenuation[0], l.Attenuation[1], l.Attenuation[2]);
     }
     renderer->AddLight(light);
+  }
+  // one radius for all lights (--effect sphere-shadows)
+  for (const LightOptions& l : options.Lights)
+  {
+    if (l.Radius >= 0 && built.LightRadius >= 0 && l.Radius != built.LightRadius)
+    {
+      std::ostringstream both;
+      both << built.LightRadius << ", " << l.Radius;
+      throw UsageError("--light radius: the lights give different radii (" + both.str() +
+        "); --effect sphere-shadows takes one for all lights");
+    }
+    built.LightRadius = l.Radius >= 0 ? l.Radius : built.LightRadius;
+  }
+  for (const auto& effects : built.Effects)
+  {
+    ConnectSphereShadows(built, effects);
   }
 
   // The camera: VTK's ResetCamera looking down -Z (with the view angle and

@@ -52,6 +52,7 @@ struct Scene
   vtkSmartPointer<vtkFXOutlinePass> Outline;          ///< --pass outline or toon screen outlines
   bool OutlineFromPass = false;                       ///< Outline came from --pass outline
   vtkSmartPointer<vtkFXFloatCapturePass> Capture;     ///< --output-float, else null
+  double LightRadius = -1.0; ///< the lights' radius= (one for all), < 0: not given
 };
 
 /// What an effect needs of its actor beyond the effect: translucent-body
@@ -61,6 +62,12 @@ struct Scene
 /// (vtkPolyDataTangents; UsageError without texture coordinates). Nothing
 /// for the others.
 void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor);
+
+/// --effect sphere-shadows: gives each of `effects` that is one every sphere
+/// impostor actor of the scene as a caster, and the lights' radius if given;
+/// UsageError when the scene has no impostors.
+void ConnectSphereShadows(
+  const Scene& scene, const std::vector<vtkSmartPointer<vtkFXEffect>>& effects);
 
 /// Builds the scene the options describe (no window). Throws UsageError on
 /// bad input; VTK's messages while reading go to `log` (as the first line of

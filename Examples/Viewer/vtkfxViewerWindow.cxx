@@ -479,6 +479,7 @@ std::string ViewerWindow::Apply()
         }
       }
     }
+    ConnectSphereShadows(this->Built, effects); // the scene's impostors cast
     vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
     stack->RemoveAllEffects();
     for (const auto& effect : effects)

@@ -17,6 +17,7 @@ set(classes
   vtkFXShaderCode
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
+  vtkFXSphereShadowEffect
   vtkFXSphereImpostorMapper
   vtkFXToonEffect
   vtkFXTranslucentBodyEffect

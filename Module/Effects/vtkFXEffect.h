@@ -102,6 +102,12 @@ public:
   /// remove (vtkFXShaderCode::Context::PathMeasurement). Default: no.
   virtual bool MeasuresPaths() const { return false; }
 
+  /// The name of the GLSL function this effect adds that gives the part of
+  /// each light a point sees (vtkFXShaderCode::Context::LightVisibility), or
+  /// null: it shadows nothing. The first active effect of an actor that has
+  /// one shadows the lights of every effect on it. Default: null.
+  virtual const char* GetLightVisibilityFunction() const { return nullptr; }
+
   ///@{
   /**
    * What the effect does to `actor` now, judged from its parameters and the

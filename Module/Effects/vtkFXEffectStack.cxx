@@ -849,6 +849,11 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   for (vtkFXEffect* effect : effects)
   {
     vtk.Context.PathMeasurement = vtk.Context.PathMeasurement || effect->MeasuresPaths();
+    const char* visibility = effect->GetLightVisibilityFunction();
+    if (visibility && vtk.Context.LightVisibility.empty() && vtk.Context.LightComplexity > 0)
+    {
+      vtk.Context.LightVisibility = visibility;
+    }
   }
   const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
   const SharedValues plan = PlanSharedValues(merged, vtk);

@@ -10,6 +10,18 @@ void AddFunctions(vtkFXShaderCode& code)
 {
   code.AddFunction("vtkfxLight", vtkFXLightFunctions);
 }
+
+// Light i's colour at the point of view-space position P: VTK's, times the
+// part of the light an effect says the point sees (Context::LightVisibility).
+std::string Color(const vtkFXShaderCode::Context& context, int i, const std::string& P)
+{
+  const std::string color = "lightColor" + std::to_string(i);
+  if (context.LightVisibility.empty())
+  {
+    return color;
+  }
+  return "(" + context.LightVisibility + "(" + std::to_string(i) + ", " + P + ") * " + color + ")";
+}
 }
 
 //------------------------------------------------------------------------------
@@ -61,8 +73,8 @@ std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& conte
     const std::string n = std::to_string(i);
     if (context.LightComplexity == 1 && !weighted)
     {
-      out << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
-          << diffuse << ", " << specular << ");\n";
+      out << "    vtkfxAddHeadlight(" << N << ", " << Color(context, i, P) << ", " << shininess
+          << ", " << diffuse << ", " << specular << ");\n";
       continue;
     }
     out << "    {\n";
@@ -83,12 +95,12 @@ std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& conte
     }
     if (context.LightComplexity == 1)
     {
-      out << "    vtkfxAddHeadlight(" << N << ", lightColor" << n << ", " << shininess << ", "
-          << diffuse << ", " << s << ");\n";
+      out << "    vtkfxAddHeadlight(" << N << ", " << Color(context, i, P) << ", " << shininess
+          << ", " << diffuse << ", " << s << ");\n";
     }
     else
     {
-      out << "    vtkfxAddLight(" << N << ", " << V << ", L, a, lightColor" << n << ", "
+      out << "    vtkfxAddLight(" << N << ", " << V << ", L, a, " << Color(context, i, P) << ", "
           << shininess << ", " << diffuse << ", " << s << ");\n";
     }
     if (weighted)
@@ -113,7 +125,7 @@ std::string vtkFXLightModel::ForEachLight(const vtkFXShaderCode::Context& contex
                ? std::string("    vec3 L = vec3(0.0, 0.0, 1.0); // VTK's headlight\n"
                              "    float a = 1.0;\n")
                : LightVector(context, code, i, N, P, "L", "a"))
-        << "    vec3 C = lightColor" << n << ";\n"
+        << "    vec3 C = " << Color(context, i, P) << ";\n"
         << statements << "    }\n";
   }
   return out.str();

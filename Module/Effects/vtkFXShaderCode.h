@@ -89,6 +89,11 @@ public:
     /// where the ray enters the kept part (a cutaway's cap) sets
     /// vtkfxPathEntry, before the measuring effect's code.
     bool PathMeasurement = false;
+    /// The GLSL function `float f(int i, vec3 positionVC)` giving the part of
+    /// light i a point sees (1 lit, 0 in the umbra), when an effect on the
+    /// actor shadows the lights (vtkFXEffect::GetLightVisibilityFunction);
+    /// vtkFXLightModel multiplies each light's colour by it. Empty: none.
+    std::string LightVisibility;
   };
 
   ///@{

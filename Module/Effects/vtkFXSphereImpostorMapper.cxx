@@ -5,6 +5,8 @@
 #include "vtkFXSphereImpostorFunctions.h"     // GLSL: the ray against the sphere
 #include "vtkFXSphereImpostorGS.h"            // GLSL: the quads
 #include "vtkFXSphereImpostorVS.h"            // GLSL: the centres
+#include "vtkFXSphereShadowEffect.h"          // shadows received
+#include "vtkFXSphereShadowFunctions.h"       // GLSL: their visibility
 #include "vtkFloatArray.h"                    // the radii
 #include "vtkMath.h"                          // determinant
 #include "vtkMatrix3x3.h"                     // ... of the actor's linear part
@@ -163,8 +165,48 @@ void vtkFXSphereImpostorMapper::ReplaceShaderValues(
   {
     vtkShaderProgram::Substitute(fs, tag, "");
   }
+  if (this->Shadows)
+  {
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+      std::string("//VTK::Light::Dec\n") + vtkFXSphereShadowFunctions, false);
+  }
   shaders[vtkShader::Fragment]->SetSource(fs);
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  if (this->Shadows)
+  {
+    // each of VTK's lights in its lighting code, times what the point sees of it
+    fs = shaders[vtkShader::Fragment]->GetSource();
+    const size_t main = fs.find("void main");
+    std::string body = main == std::string::npos ? std::string() : fs.substr(main);
+    for (int i = 0; i < 8; ++i)
+    {
+      const std::string color = "lightColor" + std::to_string(i);
+      vtkShaderProgram::Substitute(body, color,
+        "(vtkfxSphereShadowVisibility(" + std::to_string(i) + ", vertexVC.xyz) * " + color + ")",
+        true);
+    }
+    if (main != std::string::npos)
+    {
+      fs = fs.substr(0, main) + body;
+    }
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphereImpostorMapper::SetShadows(vtkFXSphereShadowEffect* shadows)
+{
+  if (this->Shadows != shadows)
+  {
+    this->Shadows = shadows;
+    this->Modified(); // another shader
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkFXSphereShadowEffect* vtkFXSphereImpostorMapper::GetShadows() const
+{
+  return this->Shadows;
 }
 
 //------------------------------------------------------------------------------
@@ -192,6 +234,10 @@ void vtkFXSphereImpostorMapper::SetCameraShaderParameters(
     scale = std::isfinite(scale) ? scale : 0.0;
   }
   program->SetUniformf("vtkfxRadiusScale", static_cast<float>(scale));
+  if (this->Shadows)
+  {
+    this->Shadows->SetRendererUniforms(program, std::string(), act, ren);
+  }
 }
 
 //------------------------------------------------------------------------------

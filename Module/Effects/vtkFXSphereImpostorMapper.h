@@ -60,10 +60,13 @@
 #include "vtkTimeStamp.h"            // when the radii were computed
 #include "vtkfxEffectsModule.h"      // for the export macro
 
+#include "vtkSmartPointer.h" // the shadows received
+
 #include <string> // the radius array's name
 
 class vtkDoubleArray;
 class vtkFloatArray;
+class vtkFXSphereShadowEffect;
 
 class VTKFXEFFECTS_EXPORT vtkFXSphereImpostorMapper : public vtkOpenGLPolyDataMapper
 {
@@ -96,6 +99,17 @@ public:
   /// The number of spheres the last draw sent (points with a radius above 0
   /// and a finite position are drawn).
   vtkIdType GetNumberOfSpheres() const { return this->NumberOfSpheres; }
+
+  ///@{
+  /**
+   * Soft shadows of spheres received by these impostors (the effect's
+   * casters, which may include this mapper's own actor: a sphere does not
+   * shadow its own lit side), every light's share times what each pixel's
+   * point sees of it. Default: none.
+   */
+  void SetShadows(vtkFXSphereShadowEffect* shadows);
+  vtkFXSphereShadowEffect* GetShadows() const;
+  ///@}
 
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
 
@@ -133,6 +147,7 @@ protected:
   vtkTimeStamp RadiiTime;
   std::string ReportedMissing; // the missing array's name, reported once
   vtkIdType NumberOfSpheres = 0;
+  vtkSmartPointer<vtkFXSphereShadowEffect> Shadows;
 
 private:
   vtkFXSphereImpostorMapper(const vtkFXSphereImpostorMapper&) = delete;

@@ -33,7 +33,7 @@ vtkfx_command_test(translucent_surface_bad_colour 2 "^vtkfx-render: --effect tra
 vtkfx_command_test(brushed_metal_tcoords_without_tcoords 2 "^vtkfx-render: --effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates$" --source sphere --effect brushed-metal:tangent=tcoords --output ${out})
 vtkfx_command_test(translucent_body_culled 2 "^vtkfx-render: --effect translucent-body: the body's thickness needs both faces, not --culling back$" --source sphere --culling back --effect translucent-body --output ${out})
 vtkfx_command_test(brushed_metal_zero_axis 2 "^vtkfx-render: --effect brushed-metal:axis: 0,0,0 is not a direction$" --source sphere --effect brushed-metal:axis=0,0,0 --output ${out})
-vtkfx_command_test(impostors_take_no_effects 2 "^vtkfx-render: --effect toon: --source spheres draws sphere impostors, which take no per-actor effects yet$" --source spheres:count=10 --effect toon --output ${out})
+vtkfx_command_test(impostors_take_no_effects 2 "^vtkfx-render: --effect toon: --source spheres draws sphere impostors, which take no per-actor effects but sphere-shadows yet$" --source spheres:count=10 --effect toon --output ${out})
 vtkfx_command_test(spheres_count_zero 2 "^vtkfx-render: --source spheres:count: 0 is out of range" --source spheres:count=0 --output ${out})
 vtkfx_command_test(cutaway_box_order 2 "^vtkfx-render: --effect cutaway:box: each minimum must not exceed its maximum$" --source sphere --effect cutaway:box=1,0,0,1,0,1 --output ${out})
 
@@ -100,3 +100,5 @@ vtkfx_command_test(spot_light_at_its_focal_point 2 "^vtkfx-render: --light posit
 vtkfx_command_test(view_up_along_the_view 0 "^vtkfx-render: warning: --view-up is parallel to the view direction; using 1,0,0 instead$" --source sphere --view-up 0,0,1 --output ${out})
 vtkfx_command_test(planar_shadow_zero_normal 2 "^vtkfx-render: --pass planar-shadow:plane: the normal NX,NY,NZ must not be 0,0,0$" --source sphere --pass planar-shadow:plane=0,0,0,1 --output ${out})
 vtkfx_command_test(planar_shadow_three_numbers 2 "^vtkfx-render: --pass planar-shadow:plane: expected four numbers NX,NY,NZ,D, got '0,0,1'$" --source sphere --pass planar-shadow:plane=0,0,1 --output ${out})
+vtkfx_command_test(sphere_shadows_without_spheres 2 "^vtkfx-render: --effect sphere-shadows: no sphere impostors cast shadows \\(give --input FILE.pdb or --source spheres too\\)$" --source plane --effect sphere-shadows --output ${out})
+vtkfx_command_test(light_radii_differ 2 "^vtkfx-render: --light radius: the lights give different radii \\(0.1, 0.2\\); --effect sphere-shadows takes one for all lights$" --source spheres:count=10 --light directional:dir=0,0,-1,radius=0.1 --light positional:pos=0,0,3,radius=0.2 --output ${out})

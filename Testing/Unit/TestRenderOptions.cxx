@@ -104,7 +104,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--color: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
     "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon, cutaway, skylight, "
-    "fresnel, translucent-surface, brushed-metal, translucent-body)");
+    "fresnel, translucent-surface, brushed-metal, translucent-body, sphere-shadows)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:plane=0,1,0" }),
     "--effect cutaway:plane: expected groups of 4 numbers separated by commas, got '0,1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:box=0,1,0,1,0" }),

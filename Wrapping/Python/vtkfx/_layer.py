@@ -42,8 +42,8 @@ def _spec(name, params):
 
 def add_effect(actor, name, **params):
     """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway, skylight,
-    fresnel, translucent-surface, brushed-metal, translucent-body) to the actor's effect stack,
-    after any it has; returns the effect. A vedo Mesh is a vtkActor and works as it is.
+    fresnel, translucent-surface, brushed-metal, translucent-body, sphere-shadows) to the actor's
+    effect stack, after any it has; returns the effect. A vedo Mesh is a vtkActor and works as it is.
     translucent-body makes the actor translucent and needs set_pass on its renderer (any
     pass: the chain measures the bodies)."""
     return _command.add_effect(actor, _spec(name, params))
