@@ -46,6 +46,7 @@ set(vtkfx_examples
   HeadlessSphere
   OrderIndependentMethods
   ProteinImpostors
+  ProteinShadows
   SilhouetteJellyfish
   SkylitTerrain
   ToonCreature

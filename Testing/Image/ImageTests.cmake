@@ -143,3 +143,11 @@ vtkfx_example_test(example_protein_impostors ProteinImpostors)
 vtkfx_render_test(planar_shadow_point_light --size ${s} --source plane:size=6 --color 0.8,0.8,0.8 --source torus:ring-radius=1,cross-section-radius=0.3 --color 1,0.5,0.2 --source sphere:radius=0.5,center=1.5,1.5,0.5 --light positional:pos=3,4,8 --pass planar-shadow:plane=0,0,1,0 --camera-position 0,-8,6 --focal-point 0,0,0 --view-up 0,0,1)
 vtkfx_render_test(planar_shadow_cad_directional --size ${s} --input ${d}/cad_part.vtp --color 0.55,0.62,0.75 --ambient 0.3 --specular 0.4 --specular-power 40 --source plane:size=6 --color 0.78,0.76,0.7 --ambient 0.3 --light directional:dir=3,1.2,-2.2 --pass planar-shadow:plane=0,0,1,0,color=0.1,0.1,0.25,opacity=0.6 --camera-position 3.5,-5,4 --focal-point 0,0,0.4 --view-up 0,0,1 --background 0.95,0.95,0.92)
 vtkfx_example_test(example_cad_part_shadow CadPartShadow --data ${d})
+
+# Soft shadows of spheres (vtkFXSphereShadowEffect): every receiver pixel is checked against the
+# book's model over all spheres, and the model against a Monte-Carlo penumbra, in
+# Unit/TestSphereShadowEffect.cxx; these pin the pictures: a random cloud over a floor under a
+# sun of radius 0.04 rad, the peptide's atoms shadowing each other under a point light.
+vtkfx_render_test(sphere_shadows_cloud --size ${s} --source plane:size=4,center=0,0,-0.8 --color 0.9,0.9,0.9 --effect sphere-shadows --source spheres:count=300,seed=2,radius=0.08,size=1.2 --color 0.3,0.6,0.9 --light directional:dir=-0.3,-0.2,-1,radius=0.04 --camera-position 0,-5,3 --focal-point 0,0,-0.3 --view-up 0,0,1)
+vtkfx_render_test(sphere_shadows_peptide --size ${s} --input /usr/share/pymol/data/demo/pept.pdb --ambient 0.25 --specular 0.3 --specular-power 30 --effect sphere-shadows --light positional:pos=10,10,30,radius=2 --background 1,1,1)
+vtkfx_example_test(example_protein_shadows ProteinShadows)

@@ -177,6 +177,36 @@ class Effects(unittest.TestCase):
                 continue  # the outline's pixels
             self.assertEqual(rgba[100, px, 0], 1.0 if inside else 0.0, msg="x=%d" % px)
 
+    def test_sphere_shadows_from_python(self):
+        # a sphere of radius 0.2 at height 0.5 straight under a light of
+        # radius 0.02 rad: the ground under it in its umbra, far from it lit
+        from vtkmodules.vtkCommonCore import vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+        from vtkmodules.vtkRenderingCore import vtkActor, vtkLight
+        points = vtkPoints()
+        points.InsertNextPoint(0, 0, 0.5)
+        cloud = vtkPolyData()
+        cloud.SetPoints(points)
+        mapper = vtkfx.vtkFXSphereImpostorMapper()
+        mapper.SetInputData(cloud)
+        mapper.SetRadius(0.2)
+        ball = vtkActor()
+        ball.SetMapper(mapper)
+        ground = ts.actor(ts.plane(0.0))
+        ground.GetProperty().SetAmbient(0)
+        shadows = vtkfx.add_effect(ground, "sphere-shadows")
+        shadows.AddCaster(ball)  # the ball itself is not drawn: the ground only
+        shadows.SetLightRadius(0.02)
+        r = ts.scene(ground)
+        light = vtkLight()  # directional, straight down
+        light.SetPosition(0, 0, 1)
+        light.SetFocalPoint(0, 0, 0)
+        r.AddLight(light)
+        rgba = ts.render(r, ts.window(r))
+        self.assertEqual(shadows.GetNumberOfSpheres(), 1)
+        self.assertLess(rgba[100, 100, 0], 1e-3)  # under it: the umbra
+        self.assertAlmostEqual(rgba[100, 195, 0], 1.0, delta=1e-3)  # x = 0.48: lit
+
     def test_bad_parameters_raise_vtkfx_renders_messages(self):
         a = ts.actor(ts.sphere())
         with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "
