@@ -129,6 +129,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  for (const vtkfx::bench::Case& c : vtkfx::bench::SphereShadowCases())
+  {
+    cases.push_back(c);
+  }
   for (vtkfx::bench::Case& c : cases)
   {
     for (const vtkfx::bench::Case& other : cases)

@@ -134,7 +134,8 @@ bool Plot(const std::vector<Case>& cases, const std::string& path, const std::st
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CUSTOM);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CUSTOM);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
-  const bool spheres = !cases.empty() && !cases[0].Spheres.empty(); // x: their count
+  const bool spheres =
+    !cases.empty() && (!cases[0].Spheres.empty() || cases[0].SphereShadows); // x: their count
   chart->GetAxis(vtkAxis::BOTTOM)
     ->SetTitle(error ? "frame time (ms per frame, 512x512)"
         : spheres    ? "spheres"

@@ -54,8 +54,9 @@ std::string Count(int n)
 
 std::string Case::Name() const
 {
-  const std::string size = !this->Spheres.empty() ? "spheres" + Count(this->Triangles)
-    : !this->Shadow.empty()                       ? "caster" + Count(this->Triangles)
+  const std::string size = !this->Spheres.empty() || this->SphereShadows
+    ? "spheres" + Count(this->Triangles)
+    : !this->Shadow.empty() ? "caster" + Count(this->Triangles)
     : this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
     : this->Layers > 0 ? std::to_string(this->Layers) + "layers"
@@ -302,6 +303,10 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   else if (!c.Spheres.empty())
   {
     this->AddSphereScene(c, renderer);
+  }
+  else if (c.SphereShadows)
+  {
+    this->AddSphereShadowScene(c, renderer);
   }
   else if (!c.Shadow.empty())
   {
@@ -758,7 +763,11 @@ void Bench::Run(Case& c, benchmark::State& state)
   {
     c.ActualTriangles = c.Triangles; // the sphere count, the scene's x axis
   }
-  if (!c.Shadow.empty())
+  if (c.SphereShadows)
+  {
+    c.ActualTriangles = c.Triangles; // the sphere count, the scene's x axis
+  }
+  else if (!c.Shadow.empty())
   {
     c.ActualTriangles =
       static_cast<int>(this->SphereMesh(ShadowCasterResolution(c.Triangles))->GetNumberOfPolys());
@@ -810,6 +819,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (!c.Spheres.empty())
     {
       this->MeasureSphereError(c);
+      continue;
+    }
+    if (c.SphereShadows)
+    {
+      this->MeasureSphereShadowError(c);
       continue;
     }
     if (!c.Shadow.empty())

@@ -48,13 +48,15 @@ struct Case
   int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
-  std::string Lighting;  ///< lighting scene: "skylight", "fresnel", "brushed metal" or
-                         ///< "translucent surface" (Effect: the mode, or "on")
-  std::string Body;      ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
-  std::string Spheres;   ///< sphere scene: "glyphs" (Resolution: facets), "vtk" or "vtkfx";
-                         ///< Triangles: the number of spheres
-  std::string Shadow;    ///< ground-shadow scene: "none", "planar" or "map" (VTK's shadow map)
-  int ShadowMapSize = 0; ///< ground-shadow scene, map: the map's width and height
+  std::string Lighting; ///< lighting scene: "skylight", "fresnel", "brushed metal" or
+                        ///< "translucent surface" (Effect: the mode, or "on")
+  std::string Body;     ///< translucent-body scene: "sphere" or "torus" (Effect: the mode)
+  std::string Spheres;  ///< sphere scene: "glyphs" (Resolution: facets), "vtk" or "vtkfx";
+                        ///< Triangles: the number of spheres
+  std::string Shadow;   ///< ground-shadow scene: "none", "planar" or "map" (VTK's shadow map);
+                        ///< sphere-shadow scene: "none", "spheres" or "map"
+  bool SphereShadows = false; ///< sphere-shadow scene (Triangles: the sphere count)
+  int ShadowMapSize = 0;      ///< ground-shadow scene, map: the map's width and height
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -134,6 +136,12 @@ std::vector<Case> SphereCases();
 /// 512 to 4096 texels; the error: the share of ground pixels shadowed where
 /// the true sphere casts none, or lit where it does.
 std::vector<Case> ShadowCases();
+/// Soft shadows of spheres: 10 to 100k sphere impostors over a floor under a
+/// sun of 0.03 rad, without shadows (the baseline), with
+/// vtkFXSphereShadowEffect and with VTK's vtkShadowMapPass at 1024 to 4096;
+/// the error on the floor against the true visible fraction of the sun (Monte
+/// Carlo), in levels of the floor's unshadowed brightness.
+std::vector<Case> SphereShadowCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
 int ShadowCasterResolution(int triangles);
@@ -189,6 +197,8 @@ private:
   /// The pass a ground-shadow row draws with (the steps, wrapped or not).
   vtkSmartPointer<vtkRenderPass> ShadowPass(const Case& c, vtkRenderStepsPass* steps);
   void MeasureShadowError(Case& c);
+  void AddSphereShadowScene(const Case& c, vtkRenderer* renderer);
+  void MeasureSphereShadowError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around
   /// VTK's default translucency (`geometry` the steps' own translucent pass).

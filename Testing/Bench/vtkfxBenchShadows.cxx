@@ -9,8 +9,11 @@
 // the unshadowed picture's.
 #include "vtkfxBenchScenes.h"
 
+#include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXPlanarShadowPass.h"
+#include "vtkFXSphereImpostorMapper.h"
+#include "vtkFXSphereShadowEffect.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -31,7 +34,14 @@
 #include <vtkShadowMapBakerPass.h>
 #include <vtkShadowMapPass.h>
 
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <array>
 #include <cmath>
+#include <random>
 
 namespace vtkfx
 {
@@ -232,6 +242,292 @@ void Bench::MeasureShadowError(Case& c)
     }
   }
   c.PercentOver = ground > 0 ? 100.0 * wrong / ground : -1;
+  for (vtkRenderer* r : { plain.Get(), renderer.Get() })
+  {
+    r->ReleaseGraphicsResources(this->Window);
+  }
+  this->Window->GetRenderers()->RemoveAllItems();
+}
+
+// The sphere-shadow rows (issue 17, book chapter 35): n sphere impostors over
+// a white floor (ambient 0, diffuse 1: it reads N.L times the part of the sun
+// it sees) under a sun of SunRadius radians.
+namespace
+{
+const double SunRadius = 0.03;
+const double ToSun[3] = { -0.3, 0.2, 1.0 };
+
+std::vector<std::array<double, 4>> Balls(int n)
+{
+  std::mt19937 random(11);
+  auto uniform = [&random]() { return random() / 4294967296.0; };
+  const double radius = 0.1 * std::cbrt(1000.0 / n);
+  std::vector<std::array<double, 4>> balls;
+  for (int i = 0; i < n; ++i)
+  {
+    balls.push_back(
+      { 2 * uniform() - 1, 2 * uniform() - 1, 0.3 + 1.2 * uniform(), radius * (0.5 + uniform()) });
+  }
+  return balls;
+}
+}
+
+std::vector<Case> SphereShadowCases()
+{
+  std::vector<Case> cases;
+  for (int n : { 10, 100, 1000, 10000, 100000 })
+  {
+    Case none;
+    none.Scene = "sphere shadows (x: sphere count)";
+    none.SphereShadows = true;
+    none.Shadow = "none";
+    none.Method = none.Baseline = "impostors, no shadow";
+    none.Triangles = n;
+    cases.push_back(none);
+    Case effect = none;
+    effect.Shadow = "spheres";
+    effect.Method = "vtkfx sphere shadows";
+    effect.Approximate = true;
+    cases.push_back(effect);
+    for (int size : { 1024, 2048, 4096 })
+    {
+      Case map = effect;
+      map.Shadow = "map";
+      map.ShadowMapSize = size;
+      map.Method = "VTK shadow map " + std::to_string(size);
+      cases.push_back(map);
+    }
+  }
+  return cases;
+}
+
+void Bench::AddSphereShadowScene(const Case& c, vtkRenderer* renderer)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-3, -3, 0);
+  plane->SetPoint1(3, -3, 0);
+  plane->SetPoint2(-3, 3, 0);
+  plane->Update();
+  vtkNew<vtkPolyDataMapper> floorMapper;
+  floorMapper->SetInputData(plane->GetOutput());
+  vtkNew<vtkActor> floor;
+  floor->SetMapper(floorMapper);
+  floor->GetProperty()->SetColor(1, 1, 1);
+  floor->GetProperty()->SetAmbient(0);
+  floor->GetProperty()->SetDiffuse(1);
+  floor->GetProperty()->SetSpecular(0);
+  renderer->AddActor(floor);
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> radii;
+  radii->SetName("radius");
+  vtkNew<vtkCellArray> verts;
+  for (const auto& b : Balls(c.Triangles))
+  {
+    const vtkIdType id = points->InsertNextPoint(b[0], b[1], b[2]);
+    radii->InsertNextValue(static_cast<float>(b[3]));
+    verts->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->SetVerts(verts);
+  cloud->GetPointData()->AddArray(radii);
+  vtkNew<vtkFXSphereImpostorMapper> spheres;
+  spheres->SetInputData(cloud);
+  spheres->SetRadiusArrayName("radius");
+  vtkNew<vtkActor> balls;
+  balls->SetMapper(spheres);
+  balls->GetProperty()->SetColor(0.3, 0.6, 0.9);
+  balls->GetProperty()->SetAmbient(0.2);
+  balls->GetProperty()->SetDiffuse(0.8);
+  renderer->AddActor(balls);
+  if (c.Shadow == "spheres")
+  {
+    vtkNew<vtkFXSphereShadowEffect> shadows;
+    shadows->SetLightRadius(SunRadius);
+    shadows->AddCaster(balls);
+    spheres->SetShadows(shadows);
+    vtkFXEffectStack::For(floor)->AddEffect(shadows);
+  }
+
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->SetPositional(false);
+  sun->SetPosition(ToSun[0], ToSun[1], ToSun[2]);
+  sun->SetFocalPoint(0, 0, 0);
+  renderer->AddLight(sun);
+  renderer->SetBackground(0, 0, 0);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, -6, 5);
+  camera->SetFocalPoint(0, 0, 0.3);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(3, 14);
+}
+
+void Bench::MeasureSphereShadowError(Case& c)
+{
+  Case none = c;
+  none.Shadow = "none";
+  vtkNew<vtkRenderer> plain;
+  this->AddSphereShadowScene(none, plain);
+  vtkNew<vtkRenderStepsPass> plainSteps;
+  vtkSmartPointer<vtkFXFloatCapturePass> unshadowed = this->RenderToFloat(plain, plainSteps);
+  vtkNew<vtkRenderer> renderer;
+  this->AddSphereShadowScene(c, renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkSmartPointer<vtkFXFloatCapturePass> shadowed =
+    this->RenderToFloat(renderer, this->ShadowPass(c, steps));
+
+  // The truth: the visible fraction of the sun's disc from each floor point,
+  // 8 x 8 stratified rays past the true spheres. The spheres are binned by
+  // their projection on the plane facing the sun, grown by how far a ray
+  // within the sun's disc drifts sideways across the scene.
+  const std::vector<std::array<double, 4>> balls = Balls(c.Triangles);
+  double L[3] = { ToSun[0], ToSun[1], ToSun[2] };
+  vtkMath::Normalize(L);
+  double u[3], v[3];
+  vtkMath::Perpendiculars(L, u, v, 0.0);
+  const double drift = 6.0 * std::tan(SunRadius);
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  double mean = 0;
+  for (const auto& b : balls)
+  {
+    const double p[2] = { vtkMath::Dot(b.data(), u), vtkMath::Dot(b.data(), v) };
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k] - b[3] - drift);
+      hi[k] = std::max(hi[k], p[k] + b[3] + drift);
+    }
+    mean += b[3] / balls.size();
+  }
+  const double bin = std::max(2.0 * mean + drift, 1e-3);
+  const int bx = std::max(1, std::min(1024, static_cast<int>(std::ceil((hi[0] - lo[0]) / bin))));
+  const int by = std::max(1, std::min(1024, static_cast<int>(std::ceil((hi[1] - lo[1]) / bin))));
+  const double sx = (hi[0] - lo[0]) / bx, sy = (hi[1] - lo[1]) / by;
+  std::vector<std::vector<int>> bins(static_cast<size_t>(bx) * by);
+  for (size_t i = 0; i < balls.size(); ++i)
+  {
+    const auto& b = balls[i];
+    const double p[2] = { vtkMath::Dot(b.data(), u), vtkMath::Dot(b.data(), v) };
+    const double grow = b[3] + drift;
+    const int x0 = std::max(0, static_cast<int>((p[0] - grow - lo[0]) / sx));
+    const int x1 = std::min(bx - 1, static_cast<int>((p[0] + grow - lo[0]) / sx));
+    const int y0 = std::max(0, static_cast<int>((p[1] - grow - lo[1]) / sy));
+    const int y1 = std::min(by - 1, static_cast<int>((p[1] + grow - lo[1]) / sy));
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        bins[static_cast<size_t>(y) * bx + x].push_back(static_cast<int>(i));
+      }
+    }
+  }
+  auto visible = [&](const double g[3]) {
+    const double p[2] = { vtkMath::Dot(g, u), vtkMath::Dot(g, v) };
+    const int x = static_cast<int>((p[0] - lo[0]) / sx), y = static_cast<int>((p[1] - lo[1]) / sy);
+    if (x < 0 || y < 0 || x >= bx || y >= by)
+    {
+      return 1.0;
+    }
+    const std::vector<int>& near = bins[static_cast<size_t>(y) * bx + x];
+    const int n = 8;
+    int seen = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        // the stratum's point of the unit disc (Shirley's concentric map)
+        const double a = 2 * (i + 0.5) / n - 1, b = 2 * (j + 0.5) / n - 1;
+        const double r = std::abs(a) > std::abs(b) ? a : b;
+        const double phi = std::abs(a) > std::abs(b)
+          ? vtkMath::Pi() / 4 * (b / a)
+          : vtkMath::Pi() / 2 - vtkMath::Pi() / 4 * (a / b);
+        double d[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          d[k] = L[k] + std::tan(SunRadius) * r * (std::cos(phi) * u[k] + std::sin(phi) * v[k]);
+        }
+        vtkMath::Normalize(d);
+        bool blocked = false;
+        for (int index : near)
+        {
+          const auto& s = balls[index];
+          const double oc[3] = { g[0] - s[0], g[1] - s[1], g[2] - s[2] };
+          const double along = -vtkMath::Dot(oc, d);
+          if (along > 0 && vtkMath::Dot(oc, oc) - along * along < s[3] * s[3])
+          {
+            blocked = true;
+            break;
+          }
+        }
+        seen += blocked ? 0 : 1;
+      }
+    }
+    return seen / static_cast<double>(n * n);
+  };
+
+  // the floor's pixels: the unshadowed picture's depth is the plane's
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double aspect = static_cast<double>(this->Width) / this->Height;
+  vtkNew<vtkMatrix4x4> toWorld;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetProjectionTransformMatrix(aspect, -1, 1), camera->GetViewTransformMatrix(), toWorld);
+  vtkNew<vtkMatrix4x4> toClip;
+  toClip->DeepCopy(toWorld);
+  toWorld->Invert();
+  double sum = 0, worst = 0;
+  int floor = 0, over = 0;
+  for (int y = 0; y < this->Height; y += 2)
+  {
+    for (int x = 0; x < this->Width; x += 2)
+    {
+      const double ndc[2] = { 2.0 * (x + 0.5) / this->Width - 1,
+        2.0 * (y + 0.5) / this->Height - 1 };
+      double nearPoint[4] = { ndc[0], ndc[1], -1, 1 }, farPoint[4] = { ndc[0], ndc[1], 1, 1 };
+      toWorld->MultiplyPoint(nearPoint, nearPoint);
+      toWorld->MultiplyPoint(farPoint, farPoint);
+      double o[3], d[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = nearPoint[k] / nearPoint[3];
+        d[k] = farPoint[k] / farPoint[3] - o[k];
+      }
+      if (!(d[2] < 0))
+      {
+        continue;
+      }
+      const double t = -o[2] / d[2];
+      double g[4] = { o[0] + t * d[0], o[1] + t * d[1], 0.0, 1.0 };
+      if (std::abs(g[0]) >= 2.95 || std::abs(g[1]) >= 2.95)
+      {
+        continue;
+      }
+      double clip[4];
+      toClip->MultiplyPoint(g, clip);
+      const double depth = 0.5 * clip[2] / clip[3] + 0.5;
+      if (std::abs(unshadowed->GetDepth(x, y) - depth) > 1e-4)
+      {
+        continue; // a sphere in front of the floor
+      }
+      float seen[4], base[4];
+      shadowed->GetPixel(x, y, seen);
+      unshadowed->GetPixel(x, y, base);
+      if (!(base[0] > 0.05))
+      {
+        continue;
+      }
+      const double error = std::abs(seen[0] / base[0] - visible(g));
+      sum += error * error;
+      worst = std::max(worst, error);
+      over += error * 255.0 > 1.0 ? 1 : 0;
+      ++floor;
+    }
+  }
+  c.ErrorRms = floor ? 255.0 * std::sqrt(sum / floor) : -1;
+  c.ErrorMax = floor ? 255.0 * worst : -1;
+  c.PercentOver = floor ? 100.0 * over / floor : -1;
   for (vtkRenderer* r : { plain.Get(), renderer.Get() })
   {
     r->ReleaseGraphicsResources(this->Window);

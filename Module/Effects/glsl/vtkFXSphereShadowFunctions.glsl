@@ -100,7 +100,11 @@ float vtkfxSphereShadowVisibility(int i, vec3 positionVC)
       vec3 S = sphere.xyz - P;
       float along = dot(S, L);
       // the first cell also takes what lies before the box (the grid's margin covers it)
-      if ((along >= t0 || k == 0) && along < t1)
+      // w is 0 unless the ray passes within r + |S| rl / |L| of the centre
+      // (sin(a + b) <= sin a + b): most spheres end here, before any asin
+      float reach2 = sphere.w + length(S) * rl / lightDistance;
+      if ((along >= t0 || k == 0) && along < t1 && along > 0.0 &&
+        dot(S, S) - along * along < 1.0001 * reach2 * reach2)
       {
         visible *= 1.0 - vtkfxSphereShadowLevel(S, sphere.w, L, lightDistance, rl, positional);
       }
