@@ -45,6 +45,7 @@ set(vtkfx_examples
   FresnelGlass
   HeadlessSphere
   OrderIndependentMethods
+  ParticleCloud
   ProteinImpostors
   ProteinShadows
   SilhouetteJellyfish
