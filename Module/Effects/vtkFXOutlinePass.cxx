@@ -80,7 +80,6 @@ void vtkFXOutlinePass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int
     this->RowTexture->Resize(width, height);
     return;
   }
-  vtkOpenGLState* state = window->GetState();
   // normal and nearness; edge marks; distances in pixels, or 1e30
   this->SurfaceTexture = vtkfx::NewFloatTexture(window, width, height, GL_RGBA32F, GL_RGBA, 4);
   this->EdgeTexture = vtkfx::NewFloatTexture(window, width, height, GL_R8, GL_RED, 1);
@@ -88,26 +87,10 @@ void vtkFXOutlinePass::MakeTargets(vtkOpenGLRenderWindow* window, int width, int
   this->DepthTexture = vtkTextureObject::New();
   this->DepthTexture->SetContext(window);
   vtkfx::AllocateDepthLikeReadFramebuffer(this->DepthTexture, width, height);
-  auto makeFramebuffer = [&](vtkTextureObject* color, vtkTextureObject* depth) {
-    vtkOpenGLFramebufferObject* framebuffer = vtkOpenGLFramebufferObject::New();
-    framebuffer->SetContext(window);
-    state->PushFramebufferBindings();
-    framebuffer->Bind();
-    if (color)
-    {
-      framebuffer->AddColorAttachment(0, color);
-    }
-    if (depth)
-    {
-      framebuffer->AddDepthAttachment(depth);
-    }
-    state->PopFramebufferBindings();
-    return framebuffer;
-  };
-  this->DepthFramebuffer = makeFramebuffer(nullptr, this->DepthTexture);
-  this->SurfaceFramebuffer = makeFramebuffer(this->SurfaceTexture, nullptr);
-  this->EdgeFramebuffer = makeFramebuffer(this->EdgeTexture, nullptr);
-  this->RowFramebuffer = makeFramebuffer(this->RowTexture, nullptr);
+  this->DepthFramebuffer = vtkfx::NewFramebuffer(window, nullptr, this->DepthTexture);
+  this->SurfaceFramebuffer = vtkfx::NewFramebuffer(window, this->SurfaceTexture, nullptr);
+  this->EdgeFramebuffer = vtkfx::NewFramebuffer(window, this->EdgeTexture, nullptr);
+  this->RowFramebuffer = vtkfx::NewFramebuffer(window, this->RowTexture, nullptr);
 }
 
 //------------------------------------------------------------------------------

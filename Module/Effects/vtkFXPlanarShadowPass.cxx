@@ -240,31 +240,14 @@ void vtkFXPlanarShadowPass::MakeTargets(vtkOpenGLRenderWindow* window, int width
     this->MaskTexture->Resize(width, height);
     return;
   }
-  vtkOpenGLState* state = window->GetState();
   this->MaskTexture = vtkTextureObject::New();
   this->MaskTexture->SetContext(window);
   this->MaskTexture->Allocate2D(width, height, 1, VTK_UNSIGNED_CHAR);
   this->DepthTexture = vtkTextureObject::New();
   this->DepthTexture->SetContext(window);
   vtkfx::AllocateDepthLikeReadFramebuffer(this->DepthTexture, width, height);
-  auto makeFramebuffer = [&](vtkTextureObject* color, vtkTextureObject* depth) {
-    vtkOpenGLFramebufferObject* framebuffer = vtkOpenGLFramebufferObject::New();
-    framebuffer->SetContext(window);
-    state->PushFramebufferBindings();
-    framebuffer->Bind();
-    if (color)
-    {
-      framebuffer->AddColorAttachment(0, color);
-    }
-    if (depth)
-    {
-      framebuffer->AddDepthAttachment(depth);
-    }
-    state->PopFramebufferBindings();
-    return framebuffer;
-  };
-  this->DepthFramebuffer = makeFramebuffer(nullptr, this->DepthTexture);
-  this->MaskFramebuffer = makeFramebuffer(this->MaskTexture, nullptr);
+  this->DepthFramebuffer = vtkfx::NewFramebuffer(window, nullptr, this->DepthTexture);
+  this->MaskFramebuffer = vtkfx::NewFramebuffer(window, this->MaskTexture, nullptr);
 }
 
 //------------------------------------------------------------------------------

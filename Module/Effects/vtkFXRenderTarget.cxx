@@ -2,6 +2,7 @@
 
 #include "vtkOpenGLFramebufferObject.h" // a framebuffer's size
 #include "vtkOpenGLRenderWindow.h"      // the textures' context
+#include "vtkOpenGLState.h"             // framebuffer bindings
 #include "vtkRenderState.h"             // the framebuffer drawn into
 #include "vtkRenderer.h"                // the renderer's tile
 #include "vtkTextureObject.h"           // AllocateDepth
@@ -62,5 +63,25 @@ void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int 
     texture->AllocateDepth(
       width, height, depthBits == 32 ? vtkTextureObject::Fixed32 : vtkTextureObject::Fixed24);
   }
+}
+
+vtkOpenGLFramebufferObject* NewFramebuffer(
+  vtkOpenGLRenderWindow* window, vtkTextureObject* color, vtkTextureObject* depth)
+{
+  vtkOpenGLFramebufferObject* framebuffer = vtkOpenGLFramebufferObject::New();
+  framebuffer->SetContext(window);
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  framebuffer->Bind();
+  if (color)
+  {
+    framebuffer->AddColorAttachment(0, color);
+  }
+  if (depth)
+  {
+    framebuffer->AddDepthAttachment(depth);
+  }
+  state->PopFramebufferBindings();
+  return framebuffer;
 }
 }

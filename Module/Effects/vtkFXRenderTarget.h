@@ -2,6 +2,7 @@
 #ifndef vtkFXRenderTarget_h
 #define vtkFXRenderTarget_h
 
+class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkRenderState;
 class vtkTextureObject;
@@ -23,6 +24,12 @@ vtkTextureObject* NewFloatTexture(vtkOpenGLRenderWindow* window, int width, int 
 /// render framebuffer, or a pass's float depth): a depth blit needs the same
 /// format on both sides and fails silently otherwise.
 void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int height);
+
+/// A new framebuffer object in `window`'s context with `color` as its first
+/// colour attachment and `depth` as its depth attachment (either may be
+/// null); the bindings are given back as they were. The caller deletes it.
+vtkOpenGLFramebufferObject* NewFramebuffer(
+  vtkOpenGLRenderWindow* window, vtkTextureObject* color, vtkTextureObject* depth);
 }
 
 #endif

@@ -268,27 +268,30 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
         std::max(1, std::min(512, static_cast<int>(std::ceil((hi[k] - lo[k] + 2 * m) / h))));
       cells *= g.Dims[k];
     }
-    auto range = [&](const std::array<double, 4>& s, int k, int& first, int& last) {
-      first = std::max(0, static_cast<int>(std::floor((s[k] - s[3] - m - g.Origin[k]) / h)));
-      last =
-        std::min(g.Dims[k] - 1, static_cast<int>(std::floor((s[k] + s[3] + m - g.Origin[k]) / h)));
+    // calls f(cell) for each cell within a sphere's radius plus m
+    auto forEachCell = [&](const std::array<double, 4>& s, auto&& f) {
+      int first[3], last[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        first[k] = std::max(0, static_cast<int>(std::floor((s[k] - s[3] - m - g.Origin[k]) / h)));
+        last[k] = std::min(
+          g.Dims[k] - 1, static_cast<int>(std::floor((s[k] + s[3] + m - g.Origin[k]) / h)));
+      }
+      for (int z = first[2]; z <= last[2]; ++z)
+        for (int y = first[1]; y <= last[1]; ++y)
+          for (int x = first[0]; x <= last[0]; ++x)
+          {
+            f(x + g.Dims[0] * (y + static_cast<vtkIdType>(g.Dims[1]) * z));
+          }
     };
     std::vector<vtkIdType> counts(static_cast<size_t>(cells) + 1, 0);
     vtkIdType entries = 0;
     for (const auto& s : spheres)
     {
-      int f[3], l[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        range(s, k, f[k], l[k]);
-      }
-      for (int z = f[2]; z <= l[2]; ++z)
-        for (int y = f[1]; y <= l[1]; ++y)
-          for (int x = f[0]; x <= l[0]; ++x)
-          {
-            ++counts[x + g.Dims[0] * (y + static_cast<vtkIdType>(g.Dims[1]) * z)];
-            ++entries;
-          }
+      forEachCell(s, [&](vtkIdType c) {
+        ++counts[c];
+        ++entries;
+      });
     }
     if (cells + entries >= MaximumTexels || cells > (vtkIdType(1) << 22))
     {
@@ -310,23 +313,14 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
     }
     for (const auto& s : spheres)
     {
-      int f[3], l[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        range(s, k, f[k], l[k]);
-      }
-      for (int z = f[2]; z <= l[2]; ++z)
-        for (int y = f[1]; y <= l[1]; ++y)
-          for (int x = f[0]; x <= l[0]; ++x)
-          {
-            const vtkIdType c = x + g.Dims[0] * (y + static_cast<vtkIdType>(g.Dims[1]) * z);
-            float* t = &g.Texels[static_cast<size_t>(4 * next[c]++)];
-            for (int k = 0; k < 3; ++k)
-            {
-              t[k] = static_cast<float>(s[k] - g.Origin[k]); // grid coordinates: small
-            }
-            t[3] = static_cast<float>(s[3]);
-          }
+      forEachCell(s, [&](vtkIdType c) {
+        float* t = &g.Texels[static_cast<size_t>(4 * next[c]++)];
+        for (int k = 0; k < 3; ++k)
+        {
+          t[k] = static_cast<float>(s[k] - g.Origin[k]); // grid coordinates: small
+        }
+        t[3] = static_cast<float>(s[3]);
+      });
     }
     break;
   }

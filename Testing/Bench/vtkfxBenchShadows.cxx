@@ -76,6 +76,45 @@ double HitSphere(const double o[3], const double d[3])
 }
 }
 
+namespace
+{
+// A square z = 0 of half-width `half` in `renderer`, lit: the receiving ground.
+vtkActor* AddGround(vtkRenderer* renderer, double half, double grey, double ambient, double diffuse)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-half, -half, 0);
+  plane->SetPoint1(half, -half, 0);
+  plane->SetPoint2(-half, half, 0);
+  plane->Update();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(plane->GetOutput());
+  vtkNew<vtkActor> ground;
+  ground->SetMapper(mapper);
+  ground->GetProperty()->SetColor(grey, grey, grey);
+  ground->GetProperty()->SetAmbient(ambient);
+  ground->GetProperty()->SetDiffuse(diffuse);
+  ground->GetProperty()->SetSpecular(0);
+  renderer->AddActor(ground);
+  return ground;
+}
+
+// The world-space ray (origin on the near plane, d not normalized) through
+// the centre of pixel (x, y) of a width x height view, from the inverse of
+// the camera's projection times its view.
+void PixelRay(vtkMatrix4x4* toWorld, int x, int y, int width, int height, double o[3], double d[3])
+{
+  const double ndc[2] = { 2.0 * (x + 0.5) / width - 1, 2.0 * (y + 0.5) / height - 1 };
+  double nearPoint[4] = { ndc[0], ndc[1], -1, 1 }, farPoint[4] = { ndc[0], ndc[1], 1, 1 };
+  toWorld->MultiplyPoint(nearPoint, nearPoint);
+  toWorld->MultiplyPoint(farPoint, farPoint);
+  for (int k = 0; k < 3; ++k)
+  {
+    o[k] = nearPoint[k] / nearPoint[3];
+    d[k] = farPoint[k] / farPoint[3] - o[k];
+  }
+}
+}
+
 int ShadowCasterResolution(int triangles)
 {
   // a theta x phi sphere has about 2 theta phi triangles
@@ -112,19 +151,7 @@ std::vector<Case> ShadowCases()
 
 void Bench::AddShadowScene(const Case& c, vtkRenderer* renderer)
 {
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(-Half, -Half, 0);
-  plane->SetPoint1(Half, -Half, 0);
-  plane->SetPoint2(-Half, Half, 0);
-  plane->Update();
-  vtkNew<vtkPolyDataMapper> groundMapper;
-  groundMapper->SetInputData(plane->GetOutput());
-  vtkNew<vtkActor> ground;
-  ground->SetMapper(groundMapper);
-  ground->GetProperty()->SetColor(0.8, 0.8, 0.8);
-  ground->GetProperty()->SetAmbient(0.3);
-  ground->GetProperty()->SetDiffuse(0.7);
-  renderer->AddActor(ground);
+  AddGround(renderer, Half, 0.8, 0.3, 0.7);
 
   vtkNew<vtkPolyDataMapper> casterMapper;
   casterMapper->SetInputData(this->SphereMesh(ShadowCasterResolution(c.Triangles)));
@@ -209,17 +236,8 @@ void Bench::MeasureShadowError(Case& c)
   {
     for (int x = 0; x < this->Width; ++x)
     {
-      const double ndc[2] = { 2.0 * (x + 0.5) / this->Width - 1,
-        2.0 * (y + 0.5) / this->Height - 1 };
-      double nearPoint[4] = { ndc[0], ndc[1], -1, 1 }, farPoint[4] = { ndc[0], ndc[1], 1, 1 };
-      toWorld->MultiplyPoint(nearPoint, nearPoint);
-      toWorld->MultiplyPoint(farPoint, farPoint);
       double o[3], d[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = nearPoint[k] / nearPoint[3];
-        d[k] = farPoint[k] / farPoint[3] - o[k];
-      }
+      PixelRay(toWorld, x, y, this->Width, this->Height, o, d);
       vtkMath::Normalize(d);
       if (!(d[2] < 0))
       {
@@ -303,20 +321,7 @@ std::vector<Case> SphereShadowCases()
 
 void Bench::AddSphereShadowScene(const Case& c, vtkRenderer* renderer)
 {
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(-3, -3, 0);
-  plane->SetPoint1(3, -3, 0);
-  plane->SetPoint2(-3, 3, 0);
-  plane->Update();
-  vtkNew<vtkPolyDataMapper> floorMapper;
-  floorMapper->SetInputData(plane->GetOutput());
-  vtkNew<vtkActor> floor;
-  floor->SetMapper(floorMapper);
-  floor->GetProperty()->SetColor(1, 1, 1);
-  floor->GetProperty()->SetAmbient(0);
-  floor->GetProperty()->SetDiffuse(1);
-  floor->GetProperty()->SetSpecular(0);
-  renderer->AddActor(floor);
+  vtkActor* floor = AddGround(renderer, 3.0, 1.0, 0.0, 1.0); // reads N.L times the sun seen
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -483,17 +488,8 @@ void Bench::MeasureSphereShadowError(Case& c)
   {
     for (int x = 0; x < this->Width; x += 2)
     {
-      const double ndc[2] = { 2.0 * (x + 0.5) / this->Width - 1,
-        2.0 * (y + 0.5) / this->Height - 1 };
-      double nearPoint[4] = { ndc[0], ndc[1], -1, 1 }, farPoint[4] = { ndc[0], ndc[1], 1, 1 };
-      toWorld->MultiplyPoint(nearPoint, nearPoint);
-      toWorld->MultiplyPoint(farPoint, farPoint);
       double o[3], d[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = nearPoint[k] / nearPoint[3];
-        d[k] = farPoint[k] / farPoint[3] - o[k];
-      }
+      PixelRay(toWorld, x, y, this->Width, this->Height, o, d);
       if (!(d[2] < 0))
       {
         continue;
