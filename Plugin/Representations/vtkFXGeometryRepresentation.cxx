@@ -1,0 +1,219 @@
+#include "vtkFXGeometryRepresentation.h"
+
+#include "vtkFXEffect.h"
+#include "vtkFXEffectStack.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVLODActor.h"
+#include "vtkPVView.h" // REQUEST_RENDER
+#include "vtkProperty.h"
+#include "vtkfxDescriptions.h"  // the command layer: parameters and factories
+#include "vtkfxParaViewNames.h" // the properties parameters are set by
+
+#include <algorithm> // std::find_if
+#include <cstdio>    // snprintf
+
+vtkStandardNewMacro(vtkFXGeometryRepresentation);
+
+namespace
+{
+std::string NumberText(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+}
+
+vtkFXGeometryRepresentation::vtkFXGeometryRepresentation() = default;
+
+vtkFXGeometryRepresentation::~vtkFXGeometryRepresentation()
+{
+  this->DetachEffects();
+}
+
+void vtkFXGeometryRepresentation::SetEffectName(const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value == this->EffectName)
+  {
+    return;
+  }
+  this->EffectName = value;
+  this->Parameters.clear();
+  this->EffectsDirty = true;
+  this->Modified();
+}
+
+void vtkFXGeometryRepresentation::SetParameter(const std::string& key, const std::string& value)
+{
+  auto given = std::find_if(this->Parameters.begin(), this->Parameters.end(),
+    [&key](const std::pair<std::string, std::string>& p) { return p.first == key; });
+  if (value.empty())
+  {
+    // not given: the description's default
+    if (given == this->Parameters.end())
+    {
+      return;
+    }
+    this->Parameters.erase(given);
+  }
+  else if (given == this->Parameters.end())
+  {
+    this->Parameters.emplace_back(key, value);
+  }
+  else if (given->second == value)
+  {
+    return;
+  }
+  else
+  {
+    given->second = value;
+  }
+  this->EffectsDirty = true;
+  this->Modified();
+}
+
+void vtkFXGeometryRepresentation::SetNumberParameter(const char* key, double value)
+{
+  this->SetParameter(key ? key : "", NumberText(value));
+}
+
+void vtkFXGeometryRepresentation::SetIntegerParameter(const char* key, int value)
+{
+  this->SetParameter(key ? key : "", std::to_string(value));
+}
+
+void vtkFXGeometryRepresentation::SetVectorParameter(const char* key, double x, double y, double z)
+{
+  this->SetParameter(key ? key : "", NumberText(x) + "," + NumberText(y) + "," + NumberText(z));
+}
+
+void vtkFXGeometryRepresentation::SetVector4Parameter(
+  const char* key, double x, double y, double z, double w)
+{
+  this->SetParameter(key ? key : "",
+    NumberText(x) + "," + NumberText(y) + "," + NumberText(z) + "," + NumberText(w));
+}
+
+void vtkFXGeometryRepresentation::SetTextParameter(const char* key, const char* value)
+{
+  this->SetParameter(key ? key : "", value ? value : "");
+}
+
+vtkFXEffect* vtkFXGeometryRepresentation::GetEffect() const
+{
+  return this->FrontEffect;
+}
+
+int vtkFXGeometryRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  // every rank renders its own piece: each makes its effects before drawing
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    this->UpdateEffects();
+  }
+  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+}
+
+void vtkFXGeometryRepresentation::DetachEffects()
+{
+  if (this->FrontEffect)
+  {
+    if (vtkFXEffectStack* stack = vtkFXEffectStack::Find(this->Actor))
+    {
+      stack->RemoveEffect(this->FrontEffect);
+    }
+  }
+  if (this->BackEffect)
+  {
+    if (vtkFXEffectStack* stack = vtkFXEffectStack::Find(this->BackfaceActor))
+    {
+      stack->RemoveEffect(this->BackEffect);
+    }
+  }
+  this->FrontEffect = nullptr;
+  this->BackEffect = nullptr;
+}
+
+void vtkFXGeometryRepresentation::UpdateEffects()
+{
+  if (!this->EffectsDirty)
+  {
+    return;
+  }
+  this->EffectsDirty = false;
+  this->DetachEffects();
+  if (this->EffectName.empty())
+  {
+    return;
+  }
+  vtkfx::NamedParameters given;
+  given.Name = this->EffectName;
+  given.Parameters = this->Parameters;
+  const std::string type = vtkfx::ParaViewRepresentationType(this->EffectName);
+  std::string what = type;
+  try
+  {
+    if (!vtkfx::ParaViewCarries(this->EffectName))
+    {
+      throw vtkfx::UsageError("the effect " + this->EffectName + " is not offered in ParaView");
+    }
+    const vtkfx::Description& description = vtkfx::FindDescription("--effect", this->EffectName);
+    // each parameter on its own first, so that the message names its property
+    for (const auto& parameter : this->Parameters)
+    {
+      what = type + ": property " + vtkfx::ParaViewPropertyName(this->EffectName, parameter.first) +
+        " (" + this->EffectName + ":" + parameter.first + ")";
+      vtkfx::NamedParameters one;
+      one.Name = this->EffectName;
+      one.Parameters.push_back(parameter);
+      vtkfx::CheckParameters(description, one, "--effect");
+      const vtkfx::ParameterDescription* p = description.Find(parameter.first);
+      if (p->Type == vtkfx::ParameterType::Choice)
+      {
+        const std::vector<std::string> offered = vtkfx::ParaViewChoices(this->EffectName, *p);
+        if (std::find(offered.begin(), offered.end(), parameter.second) == offered.end())
+        {
+          throw vtkfx::UsageError("'" + parameter.second +
+            "' needs a full-frame pass ParaView's render view does not install");
+        }
+      }
+    }
+    what = type;
+    // the front and the back-face actors each draw with their own effect
+    this->FrontEffect = description.Make(given, this->Actor->GetProperty());
+    this->BackEffect = description.Make(given, this->BackfaceActor->GetProperty());
+  }
+  catch (const vtkfx::UsageError& error)
+  {
+    ++this->Refusals;
+    vtkErrorMacro(<< what << ": " << error.what() << "; drawn without the effect");
+    this->DetachEffects();
+    return;
+  }
+  if (this->FrontEffect)
+  {
+    vtkFXEffectStack::For(this->Actor)->AddEffect(this->FrontEffect);
+  }
+  if (this->BackEffect)
+  {
+    vtkFXEffectStack::For(this->BackfaceActor)->AddEffect(this->BackEffect);
+  }
+}
+
+void vtkFXGeometryRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "EffectName: " << (this->EffectName.empty() ? "(none)" : this->EffectName)
+     << "\n";
+  os << indent << "Parameters:";
+  for (const auto& p : this->Parameters)
+  {
+    os << " " << p.first << "=" << p.second;
+  }
+  os << (this->Parameters.empty() ? " (none: the defaults)\n" : "\n");
+  os << indent << "Effect: " << (this->FrontEffect ? this->FrontEffect->GetClassName() : "(none)")
+     << "\n";
+  os << indent << "NumberOfRefusals: " << this->Refusals << "\n";
+}

@@ -1,0 +1,100 @@
+/**
+ * @class   vtkFXGeometryRepresentation
+ * @brief   A ParaView surface representation whose actors carry one vtkfx effect.
+ *
+ * ParaView's Surface representation (vtkGeometryRepresentationWithFaces) with a
+ * vtkfx effect attached to its actors through vtkFXEffectStack: the front
+ * actor and the back-face actor each get their own instance of the effect.
+ * Every MPI rank of pvserver or pvbatch holds its own representation, and the
+ * server manager sends every property to all of them, so each rank draws its
+ * piece with the same effect before IceT composites the image.
+ *
+ * The effect is named as vtkfx-render names it ("toon", "silhouette", ...) and
+ * its parameters are set by key, as text or numbers; the plugin's
+ * ServerManager XML is generated from the same parameter descriptions as
+ * vtkfx-render's --effect options (Examples/Render/vtkfxDescriptions.cxx), so
+ * a property's range, default and help are written once. The effect is made
+ * again from the parameters before the next render after any change; a value
+ * the descriptions refuse is reported with vtkErrorMacro, naming the effect
+ * and the parameter, and the actors are drawn without the effect until it is
+ * mended.
+ *
+ * @sa vtkFXEffectStack vtkGeometryRepresentationWithFaces
+ */
+#ifndef vtkFXGeometryRepresentation_h
+#define vtkFXGeometryRepresentation_h
+
+#include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkSmartPointer.h"                    // the effects
+#include "vtkfxParaViewRepresentationsModule.h" // for the export macro
+
+#include <string>  // names and values
+#include <utility> // parameter pairs
+#include <vector>  // parameters
+
+class vtkFXEffect;
+
+class VTKFXPARAVIEWREPRESENTATIONS_EXPORT vtkFXGeometryRepresentation
+  : public vtkGeometryRepresentationWithFaces
+{
+public:
+  static vtkFXGeometryRepresentation* New();
+  vtkTypeMacro(vtkFXGeometryRepresentation, vtkGeometryRepresentationWithFaces);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The effect, by its vtkfx-render name ("toon"). Default: none (the
+   * representation draws as ParaView's Surface). Changing it forgets the
+   * parameters given so far.
+   */
+  void SetEffectName(const char* name);
+  const char* GetEffectName() const { return this->EffectName.c_str(); }
+  ///@}
+
+  ///@{
+  /**
+   * One parameter of the effect, by its key ("threshold"); numbers are passed
+   * on as vtkfx-render would read them. Text: a choice, a list of numbers
+   * ("0,0,1,0,1,0,0,0.2"), or the empty string for "not given" (the
+   * description's default, which may be words: "the actor's colour").
+   */
+  void SetNumberParameter(const char* key, double value);
+  void SetIntegerParameter(const char* key, int value);
+  void SetVectorParameter(const char* key, double x, double y, double z);
+  void SetVector4Parameter(const char* key, double x, double y, double z, double w);
+  void SetTextParameter(const char* key, const char* value);
+  ///@}
+
+  /// The effect on the front actor, made at the last render (null when none
+  /// is named or the parameters are refused).
+  vtkFXEffect* GetEffect() const;
+
+  /// How many times the parameters were refused (each time also reported).
+  int GetNumberOfRefusals() const { return this->Refusals; }
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+protected:
+  vtkFXGeometryRepresentation();
+  ~vtkFXGeometryRepresentation() override;
+
+  /// Makes the effects again if a parameter changed since the last render.
+  void UpdateEffects();
+  void SetParameter(const std::string& key, const std::string& value);
+  void DetachEffects();
+
+  std::string EffectName;
+  std::vector<std::pair<std::string, std::string>> Parameters; ///< given, in order
+  bool EffectsDirty = false;
+  int Refusals = 0;
+  vtkSmartPointer<vtkFXEffect> FrontEffect;
+  vtkSmartPointer<vtkFXEffect> BackEffect;
+
+private:
+  vtkFXGeometryRepresentation(const vtkFXGeometryRepresentation&) = delete;
+  void operator=(const vtkFXGeometryRepresentation&) = delete;
+};
+
+#endif

@@ -1,0 +1,240 @@
+// vtkfx-paraview-xml OUTPUT.xml: the plugin's ServerManager XML, written from the
+// parameter descriptions vtkfx-render and the viewer read (Examples/Render/vtkfxDescriptions.cxx),
+// so that each property's type, range, default and help are written once.
+//
+// For each effect a ParaView surface can carry: a representation proxy (vtkFXGeometryRepresentation
+// named for the effect) and, in each of ParaView's composite representations, a representation
+// type "vtkfx NAME" with the effect's properties exposed in one group shown only for that type.
+#include "vtkfxDescriptions.h"
+#include "vtkfxParaViewNames.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+using vtkfx::Description;
+using vtkfx::ParameterDescription;
+using vtkfx::ParameterType;
+
+std::string Escape(const std::string& text)
+{
+  std::string out;
+  for (char c : text)
+  {
+    switch (c)
+    {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string Number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+
+// "1,0,0" -> "1 0 0" (XML default_values)
+std::string SpaceSeparated(const std::string& commas)
+{
+  std::string out = commas;
+  for (char& c : out)
+  {
+    c = c == ',' ? ' ' : c;
+  }
+  return out;
+}
+
+int DefaultComponents(const ParameterDescription& p)
+{
+  int n = 1;
+  for (char c : p.Default)
+  {
+    n += c == ',';
+  }
+  return n;
+}
+
+// One property of the representation proxy.
+void WriteProperty(std::ostream& os, const Description& effect, const ParameterDescription& p)
+{
+  const std::string name = vtkfx::ParaViewPropertyName(effect.Name, p.Key);
+  const std::string label = vtkfx::ParaViewPropertyLabel(p.Key);
+  std::string help = p.Help + " (vtkfx-render: --effect " + effect.Name + ":" + p.Key + "=...";
+  help += p.Default.empty() ? ")" : "; default " + p.Default + ")";
+  const std::string common = "name=\"" + name + "\" label=\"" + Escape(label) +
+    "\" initial_string=\"" + p.Key + "\" number_of_elements=\"";
+  const std::string documentation = "        <Documentation>" + Escape(help) + "</Documentation>\n";
+  switch (vtkfx::ParaViewKindOf(p))
+  {
+    case vtkfx::ParaViewKind::Number:
+      os << "      <DoubleVectorProperty command=\"SetNumberParameter\" " << common
+         << "1\" default_values=\"" << p.Default << "\">\n"
+         << "        <DoubleRangeDomain name=\"range\" min=\"" << Number(p.Min) << "\" max=\""
+         << Number(p.SliderMax) << "\"/>\n"
+         << documentation << "      </DoubleVectorProperty>\n";
+      break;
+    case vtkfx::ParaViewKind::Integer:
+      os << "      <IntVectorProperty command=\"SetIntegerParameter\" " << common
+         << "1\" default_values=\"" << p.Default << "\">\n"
+         << "        <IntRangeDomain name=\"range\" min=\"" << Number(p.Min) << "\" max=\""
+         << Number(p.SliderMax) << "\"/>\n"
+         << documentation << "      </IntVectorProperty>\n";
+      break;
+    case vtkfx::ParaViewKind::Flag:
+      os << "      <IntVectorProperty command=\"SetIntegerParameter\" " << common
+         << "1\" default_values=\"" << p.Default << "\">\n"
+         << "        <BooleanDomain name=\"bool\"/>\n"
+         << documentation << "      </IntVectorProperty>\n";
+      break;
+    case vtkfx::ParaViewKind::Choice:
+    {
+      const std::vector<std::string> offered = vtkfx::ParaViewChoices(effect.Name, p);
+      os << "      <StringVectorProperty command=\"SetTextParameter\" " << common
+         << "1\" default_values=\"" << vtkfx::ParaViewDefaultChoice(effect.Name, p) << "\">\n"
+         << "        <StringListDomain name=\"list\">\n";
+      for (const std::string& choice : offered)
+      {
+        os << "          <String value=\"" << choice << "\"/>\n";
+      }
+      os << "        </StringListDomain>\n" << documentation << "      </StringVectorProperty>\n";
+      break;
+    }
+    case vtkfx::ParaViewKind::Color:
+      os << "      <DoubleVectorProperty command=\"SetVectorParameter\" " << common
+         << "3\" default_values=\"" << SpaceSeparated(p.Default)
+         << "\" panel_widget=\"color_selector\">\n"
+         << "        <DoubleRangeDomain name=\"range\" min=\"0 0 0\" max=\"1 1 1\"/>\n"
+         << documentation << "      </DoubleVectorProperty>\n";
+      break;
+    case vtkfx::ParaViewKind::Vector:
+    {
+      const int n = DefaultComponents(p);
+      os << "      <DoubleVectorProperty command=\""
+         << (n == 3 ? "SetVectorParameter" : "SetVector4Parameter") << "\" " << common << n
+         << "\" default_values=\"" << SpaceSeparated(p.Default) << "\">\n"
+         << documentation << "      </DoubleVectorProperty>\n";
+      break;
+    }
+    case vtkfx::ParaViewKind::Text:
+      os << "      <StringVectorProperty command=\"SetTextParameter\" " << common
+         << "1\" default_values=\"\">\n"
+         << documentation << "      </StringVectorProperty>\n";
+      break;
+  }
+}
+
+void WriteRepresentation(std::ostream& os, const Description& effect)
+{
+  os << "    <RepresentationProxy name=\"" << vtkfx::ParaViewProxyName(effect.Name) << "\"\n"
+     << "      class=\"vtkFXGeometryRepresentation\"\n"
+     << "      processes=\"client|renderserver|dataserver\"\n"
+     << "      base_proxygroup=\"representations\" base_proxyname=\"SurfaceRepresentation\">\n"
+     << "      <Documentation>ParaView's Surface drawn with vtkfx's " << Escape(effect.Summary)
+     << "</Documentation>\n"
+     << "      <StringVectorProperty name=\"vtkfxEffectName\" command=\"SetEffectName\""
+     << " number_of_elements=\"1\" default_values=\"" << effect.Name
+     << "\" panel_visibility=\"never\"/>\n";
+  for (const ParameterDescription& p : effect.Parameters)
+  {
+    WriteProperty(os, effect, p);
+  }
+  os << "    </RepresentationProxy>\n";
+}
+
+void WriteExtension(std::ostream& os, const std::string& composite, const Description& effect)
+{
+  const std::string type = vtkfx::ParaViewRepresentationType(effect.Name);
+  const std::string sub = vtkfx::ParaViewSubProxyName(effect.Name);
+  os << "    <Extension name=\"" << composite << "\">\n"
+     << "      <RepresentationType subproxy=\"" << sub << "\" subtype=\"Surface\" text=\"" << type
+     << "\"/>\n"
+     << "      <SubProxy>\n"
+     << "        <Proxy name=\"" << sub << "\" proxygroup=\"representations\" proxyname=\""
+     << vtkfx::ParaViewProxyName(effect.Name) << "\"/>\n"
+     << "        <ShareProperties subproxy=\"SurfaceRepresentation\">\n"
+     << "          <Exception name=\"Input\"/>\n"
+     << "          <Exception name=\"Visibility\"/>\n"
+     << "          <Exception name=\"Representation\"/>\n"
+     << "        </ShareProperties>\n";
+  if (!effect.Parameters.empty())
+  {
+    os << "        <ExposedProperties>\n"
+       << "          <PropertyGroup label=\"" << type << "\">\n";
+    for (const ParameterDescription& p : effect.Parameters)
+    {
+      os << "            <Property name=\"" << vtkfx::ParaViewPropertyName(effect.Name, p.Key)
+         << "\"/>\n";
+    }
+    os << "            <Hints>\n"
+       << "              <PropertyWidgetDecorator type=\"GenericDecorator\" mode=\"visibility\""
+       << " property=\"Representation\" value=\"" << type << "\"/>\n"
+       << "            </Hints>\n"
+       << "          </PropertyGroup>\n"
+       << "        </ExposedProperties>\n";
+  }
+  os << "      </SubProxy>\n"
+     << "    </Extension>\n";
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 2)
+  {
+    std::cerr << "usage: vtkfx-paraview-xml OUTPUT.xml\n";
+    return 2;
+  }
+  std::ostringstream os;
+  os << "<!-- Written by vtkfx-paraview-xml from vtkfx's parameter descriptions: do not edit -->\n"
+     << "<ServerManagerConfiguration>\n"
+     << "  <ProxyGroup name=\"representations\">\n";
+  for (const Description& effect : vtkfx::EffectDescriptions())
+  {
+    if (vtkfx::ParaViewCarries(effect.Name))
+    {
+      WriteRepresentation(os, effect);
+      for (const std::string& composite : vtkfx::ParaViewCompositeRepresentations())
+      {
+        WriteExtension(os, composite, effect);
+      }
+    }
+  }
+  os << "  </ProxyGroup>\n"
+     << "</ServerManagerConfiguration>\n";
+  // written whole or not at all: a failed run leaves the earlier file
+  const std::string out = argv[1];
+  {
+    std::ofstream file(out + ".tmp");
+    file << os.str();
+    if (!file.good())
+    {
+      std::cerr << "vtkfx-paraview-xml: cannot write " << out << ".tmp\n";
+      return 2;
+    }
+  }
+  if (std::rename((out + ".tmp").c_str(), out.c_str()) != 0)
+  {
+    std::cerr << "vtkfx-paraview-xml: cannot write " << out << "\n";
+    return 2;
+  }
+  return 0;
+}
