@@ -144,6 +144,18 @@ if(VTKFX_BUILD_PYTHON)
   include(Python/PythonTests.cmake)
 endif()
 
+# ---- the ParaView plugin, in the ParaView environment (Plugin/) -----------
+# Not in the sanitizer build: the plugin is built with ParaView's own toolchain and VTK.
+set(vtkfx_test_paraview_default ON)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=")
+  set(vtkfx_test_paraview_default OFF)
+endif()
+option(VTKFX_TEST_PARAVIEW "Test the ParaView plugin (./vtkfx test builds it first)"
+  ${vtkfx_test_paraview_default})
+if(VTKFX_TEST_PARAVIEW)
+  include(ParaView/ParaViewTests.cmake)
+endif()
+
 # ---- vtkfx-render's exit status on bad input ----------------------------
 include(Image/CommandTests.cmake)
 

@@ -5,7 +5,7 @@ find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
 file(GLOB_RECURSE files LIST_DIRECTORIES false
   "${SOURCE}/Module/*.h" "${SOURCE}/Module/*.cxx" "${SOURCE}/Examples/*.h" "${SOURCE}/Examples/*.cxx"
   "${SOURCE}/Testing/*.h" "${SOURCE}/Testing/*.cxx" "${SOURCE}/Wrapping/*.h" "${SOURCE}/Wrapping/*.cxx"
-  "${SOURCE}/Data/*.h" "${SOURCE}/Data/*.cxx")
+  "${SOURCE}/Data/*.h" "${SOURCE}/Data/*.cxx" "${SOURCE}/Plugin/*.h" "${SOURCE}/Plugin/*.cxx")
 set(unformatted)
 foreach(file IN LISTS files)
   execute_process(COMMAND "${CLANG_FORMAT}" --dry-run --Werror "--style=file:${SOURCE}/.clang-format"

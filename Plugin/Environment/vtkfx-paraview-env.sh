@@ -15,9 +15,13 @@ build="${VTKFX_BUILD_DIR:-$here/build}"
 log="${VTKFX_PARAVIEW_LOG:-$build/paraview-setup.log}"
 
 # What the plugin builds and runs with. The ParaView components the plugin asks for need no
-# Qt development files; paraview (the GUI) is there for the documentation's screenshot.
+# Qt development files, but their VTK modules' own dependencies' (X11, GL, GLEW, double-conversion,
+# the image and compression libraries, ...): paraview-dev's CMake files look for them.
+# paraview (the GUI) is there for the documentation's screenshot.
 packages=(paraview paraview-dev python3-paraview openmpi-bin libopenmpi-dev cmake g++ make
-  xvfb xauth python3-numpy libglm-dev ccache)
+  xvfb xauth python3-numpy ccache libx11-dev libgl-dev libxt-dev libglew-dev
+  libdouble-conversion-dev liblz4-dev liblzma-dev zlib1g-dev libexpat1-dev libfreetype-dev
+  libpng-dev libjpeg-dev libtiff-dev libxml2-dev libeigen3-dev libutfcpp-dev libgl2ps-dev)
 # The stamp names what the root holds: a changed list makes a new root.
 stamp_text="vtkfx paraview root 1: ${packages[*]}"
 
@@ -51,8 +55,28 @@ host_packages() {
     { tail -n 20 "$log" >&2; fail "installing debootstrap failed (log: $log)"; }
 }
 
+# The expat workaround (vtkfx-expat-reparse.c says why), in every process of the root through
+# /etc/ld.so.preload; remade when its source changes, without remaking the root.
+shim_source="$here/Plugin/Environment/vtkfx-expat-reparse.c"
+shim_ready() {
+  [ -f "$root/usr/local/lib/vtkfx-expat-reparse.stamp" ] &&
+    [ "$(cat "$root/usr/local/lib/vtkfx-expat-reparse.stamp")" = "$(sha256sum <"$shim_source")" ]
+}
+
+make_shim() {
+  local r="$1"
+  inside "$r" gcc -shared -fPIC -O2 -Wall -o /usr/local/lib/vtkfx-expat-reparse.so.new \
+    "$shim_source" -ldl || fail "building the expat workaround failed"
+  mv "$r/usr/local/lib/vtkfx-expat-reparse.so.new" "$r/usr/local/lib/vtkfx-expat-reparse.so"
+  echo /usr/local/lib/vtkfx-expat-reparse.so >"$r/etc/ld.so.preload"
+  sha256sum <"$shim_source" >"$r/usr/local/lib/vtkfx-expat-reparse.stamp"
+}
+
 setup() {
-  ready && return 0
+  if ready; then
+    shim_ready || make_shim "$root"
+    return 0
+  fi
   [ "$(id -u)" -eq 0 ] || fail "making the ParaView root needs root (debootstrap and chroot)"
   mkdir -p "$(dirname "$log")" "$(dirname "$root")"
   : >"$log"
@@ -77,6 +101,7 @@ SOURCES
     "${packages[@]}" >>"$log" 2>&1 ||
     { tail -n 20 "$log" >&2; fail "installing ParaView inside the root failed (log: $log)"; }
   inside "$new" apt-get clean >>"$log" 2>&1
+  make_shim "$new"
   echo "$stamp_text" >"$new/etc/vtkfx-paraview-stamp"
   # the old root goes only once the new one is whole
   rm -rf "$root.old"
@@ -108,7 +133,7 @@ inside() {
 }
 
 run() {
-  ready || fail "the ParaView environment is not made: run ./vtkfx paraview setup"
+  ready && shim_ready || fail "the ParaView environment is not made: run ./vtkfx paraview setup"
   (($#)) || fail "run needs a command"
   # its own X server on a free display (Xvfb from the root's xvfb), the plugin on
   # PV_PLUGIN_PATH, mpirun allowed as root, the caller's working folder

@@ -59,8 +59,7 @@ std::string Spaced(const std::string& name)
 // choices that need a pass on the renderer, which ParaView's view does not install
 bool NeedsViewPass(const std::string& effect, const std::string& key, const std::string& choice)
 {
-  return (effect == "toon" && key == "outline-method" && choice == "screen") ||
-    (effect == "translucent-body" && key == "mode" && (choice == "depth" || choice == "exact"));
+  return effect == "toon" && key == "outline-method" && choice == "screen";
 }
 }
 
@@ -92,7 +91,7 @@ ParaViewKind ParaViewKindOf(const ParameterDescription& p)
 
 bool ParaViewCarries(const std::string& effect)
 {
-  return effect != "sphere-shadows";
+  return effect != "sphere-shadows" && effect != "translucent-body";
 }
 
 const std::vector<std::string>& ParaViewCompositeRepresentations()

@@ -25,8 +25,9 @@ enum class ParaViewKind
 
 ParaViewKind ParaViewKindOf(const ParameterDescription& p);
 
-/// False for the effects a ParaView surface cannot carry (sphere-shadows: its casters are
-/// vtkfx's sphere impostors, which ParaView does not draw).
+/// False for the effects a ParaView surface cannot carry: sphere-shadows (its casters are
+/// vtkfx's sphere impostors, which ParaView does not draw) and translucent-body (it needs
+/// vtkFXBodyThicknessPass on the renderer, which ParaView's render view does not install).
 bool ParaViewCarries(const std::string& effect);
 
 /// The composite representations (ParaView's "Representation" lists) that offer the effects.
@@ -43,8 +44,8 @@ std::string ParaViewPropertyName(const std::string& effect, const std::string& k
 std::string ParaViewPropertyLabel(const std::string& key);
 
 /// The choices ParaView offers, and the default among them. Choices that need a full-frame
-/// pass on the view (toon's screen outlines, the translucent body's depth and exact modes) are
-/// left out: ParaView's render view installs none.
+/// pass on the view (toon's screen outlines: vtkFXOutlinePass) are left out: ParaView's render
+/// view installs none.
 std::vector<std::string> ParaViewChoices(const std::string& effect, const ParameterDescription& p);
 std::string ParaViewDefaultChoice(const std::string& effect, const ParameterDescription& p);
 }

@@ -1,0 +1,109 @@
+# pvbatch/pvpython vtkfx_paraview_render.py --input WEDGE.vtp --representation "vtkfx Toon"
+#   [--set NAME=VALUE ...] --output OUT.png [--size W,H] [--export-scene PREFIX]
+#   [--connect HOST:PORT]
+#
+# The plugin's test scene: the open sphere of vtkfx_paraview_scene.py under ParaView's default
+# light kit, drawn with one of the plugin's representations and its
+# properties set from Python through the server manager (so that every rank gets them).
+# --export-scene writes PREFIX.vtp (the geometry as drawn) and PREFIX.json (camera, lights in
+# world coordinates, the actor's material) for the same scene drawn by vtkfx-render.
+import argparse
+import json
+import sys
+
+from paraview import servermanager
+from paraview.simple import *
+
+
+def value_of(text):
+    parts = text.split(",")
+    try:
+        numbers = [float(p) for p in parts]
+    except ValueError:
+        return text
+    return numbers[0] if len(numbers) == 1 else numbers
+
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--input", required=True)
+parser.add_argument("--representation", default="Surface")
+parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
+parser.add_argument("--output", required=True)
+parser.add_argument("--size", default="320,320")
+parser.add_argument("--export-scene")
+parser.add_argument("--connect")
+args = parser.parse_args()
+width, height = (int(v) for v in args.size.split(","))
+
+if args.connect:
+    host, port = args.connect.split(":")
+    Connect(host, int(port))
+
+sphere = XMLPolyDataReader(FileName=[args.input])
+view = CreateView("RenderView")
+view.ViewSize = [width, height]
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.12]
+display = Show(sphere, view)
+display.Specular = 0.4
+display.SpecularPower = 20
+display.SetRepresentationType(args.representation)
+for assignment in args.set:
+    name, value = assignment.split("=", 1)
+    if name not in display.ListProperties():
+        sys.exit("vtkfx_paraview_render: the display has no property %s" % name)
+    # text properties (choices, lists of numbers) take the text as it is
+    smproperty = display.GetProperty(name).SMProperty
+    if smproperty.IsA("vtkSMStringVectorProperty"):
+        setattr(display, name, value)
+    elif smproperty.IsA("vtkSMIntVectorProperty"):
+        setattr(display, name, int(value))
+    else:
+        setattr(display, name, value_of(value))
+
+# looking into the wedge's opening
+view.CameraPosition = [2.1, -1.3, 1.4]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 0, 1]
+view.CameraViewAngle = 30
+Render(view)
+SaveScreenshot(args.output, view, ImageResolution=[width, height])
+
+if args.export_scene:
+    # the geometry each rank drew, gathered, and what the renderer used
+    data = servermanager.Fetch(sphere)
+    from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
+
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(args.export_scene + ".vtp")
+    writer.SetInputData(data)
+    writer.Write()
+    renderer = view.GetRenderer()
+    lights = []
+    collection = renderer.GetLights()
+    collection.InitTraversal()
+    for _ in range(collection.GetNumberOfItems()):
+        light = collection.GetNextItem()
+        if not light.GetSwitch():
+            continue
+        p = light.GetTransformedPosition()
+        f = light.GetTransformedFocalPoint()
+        lights.append({
+            "positional": bool(light.GetPositional()),
+            "direction": [f[i] - p[i] for i in range(3)],
+            "color": list(light.GetDiffuseColor()),
+            "intensity": light.GetIntensity(),
+        })
+    scene = {
+        "camera": {"position": list(view.CameraPosition), "focal": list(view.CameraFocalPoint),
+                   "up": list(view.CameraViewUp), "angle": view.CameraViewAngle},
+        "lights": lights,
+        "background": list(view.Background),
+        "size": [width, height],
+        "specular": display.Specular, "specular_power": display.SpecularPower,
+        "ambient": display.Ambient, "diffuse": display.Diffuse,
+        "color": list(display.DiffuseColor),
+    }
+    with open(args.export_scene + ".json", "w") as f:
+        json.dump(scene, f, indent=1)
