@@ -13,6 +13,7 @@
 #include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
 #include "vtkMatrix4x4.h"                      // the actor's transform mirrors or not
 #include "vtkObjectFactory.h"                  // for vtkStandardNewMacro
+#include "vtkOpenGLPolyDataMapper.h"           // the polydata drawn now (CurrentInput)
 #include "vtkPointData.h"                      // does the input have point normals
 #include "vtkPolyData.h"                       // the mapper's input
 #include "vtkPolyDataMapper.h"                 // the mapper's input
@@ -41,6 +42,22 @@ bool MergedByMapper(vtkAbstractMapper* mapper)
 {
   vtkInformation* info = mapper ? mapper->GetInformation() : nullptr;
   return info && info->Has(vtkFXEffectStack::MapperMergesEffects());
+}
+
+// The polydata the mapper draws now: VTK's CurrentInput, which composite mappers' helpers
+// (vtkCompositePolyDataMapper2, ParaView's surfaces) set to each block while their own
+// GetInput() is empty; a plain mapper's input otherwise.
+vtkPolyData* DrawnPolyData(vtkAbstractMapper* mapper)
+{
+  if (auto* opengl = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    if (opengl->CurrentInput)
+    {
+      return opengl->CurrentInput;
+    }
+  }
+  auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
+  return polyMapper ? polyMapper->GetInput() : nullptr;
 }
 
 // The private tags, each inserted on a line of its own next to a VTK tag.
@@ -409,8 +426,7 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
   // for surfaces of polygons alone (VTK draws lines, vertices, wireframes and
   // edges with the same templates, or with its own geometry shader).
   auto* actor = vtkActor::SafeDownCast(prop);
-  auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
-  vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
+  vtkPolyData* input = DrawnPolyData(mapper);
   if (gs.empty() && actor && input)
   {
     bool copy = false;
@@ -508,8 +524,7 @@ bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::str
                                                    : "";
   context.Edges = Has(fs, "float emix =");
   context.TriangleCopy = Has(gs, GeometryCopyImpl);
-  auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
-  vtkPolyData* input = polyMapper ? polyMapper->GetInput() : nullptr;
+  vtkPolyData* input = DrawnPolyData(mapper);
   context.PointNormals = input && input->GetPointData()->GetNormals() &&
     !(actor && actor->GetProperty()->GetInterpolation() == VTK_FLAT);
   vtkDataArray* tangents = input ? input->GetPointData()->GetTangents() : nullptr;

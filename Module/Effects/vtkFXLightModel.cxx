@@ -2,6 +2,10 @@
 
 #include "vtkFXLightFunctions.h" // GLSL: vtkfxLightVector, vtkfxAddHeadlight, vtkfxAddLight
 
+#include "vtkLight.h"           // KeyLight
+#include "vtkLightCollection.h" // KeyLight
+#include "vtkRenderer.h"        // KeyLight
+
 #include <sstream> // generated code
 
 namespace
@@ -151,4 +155,34 @@ std::string vtkFXLightModel::VertexUniforms(const vtkFXShaderCode::Context& cont
     }
   }
   return out.str();
+}
+
+//------------------------------------------------------------------------------
+int vtkFXLightModel::KeyLight(vtkRenderer* renderer)
+{
+  vtkLightCollection* lights = renderer ? renderer->GetLights() : nullptr;
+  if (!lights)
+  {
+    return 0;
+  }
+  int key = 0, index = 0;
+  double brightest = -1.0;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() <= 0) // VTK numbers the switched-on lights only
+    {
+      continue;
+    }
+    const double* c = light->GetDiffuseColor();
+    const double brightness = light->GetIntensity() * (c[0] + c[1] + c[2]) / 3.0;
+    if (brightness > brightest)
+    {
+      brightest = brightness;
+      key = index;
+    }
+    ++index;
+  }
+  return key;
 }

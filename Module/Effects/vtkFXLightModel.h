@@ -29,6 +29,8 @@
 
 #include <string> // generated code
 
+class vtkRenderer;
+
 class VTKFXEFFECTS_EXPORT vtkFXLightModel
 {
 public:
@@ -78,6 +80,16 @@ public:
    * fragment shader only).
    */
   static std::string VertexUniforms(const vtkFXShaderCode::Context& context);
+
+  /**
+   * The key light of `renderer`: the index, in VTK's numbering of its light
+   * uniforms (lightColor0, lightColor1, ...: the switched-on lights in the
+   * renderer's order), of the brightest light, by intensity times the mean
+   * of its diffuse colour; the first of equals; 0 without lights. For effects
+   * that follow one light (toon's bands): under a light kit (ParaView's
+   * default) VTK lists a dim headlight first and the key light after it.
+   */
+  static int KeyLight(vtkRenderer* renderer);
 };
 
 #endif

@@ -30,15 +30,17 @@ enum Uniform
   SpecularUniform,
   ShininessUniform,
   HullWidthUniform,
-  HullWorldUniform
+  HullWorldUniform,
+  KeyLightUniform
 };
 }
 
 //------------------------------------------------------------------------------
 vtkFXToonEffect::vtkFXToonEffect()
 {
-  this->Uniforms.SetSuffixes({ "lit", "unlit", "threshold", "bands", "ramp", "outline",
-    "litThickness", "unlitThickness", "specular", "shininess", "hullWidth", "hullWorld" });
+  this->Uniforms.SetSuffixes(
+    { "lit", "unlit", "threshold", "bands", "ramp", "outline", "litThickness", "unlitThickness",
+      "specular", "shininess", "hullWidth", "hullWorld", "keyLight" });
 }
 
 vtkFXToonEffect::~vtkFXToonEffect() = default;
@@ -143,6 +145,11 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
   {
     dec << "uniform vec4 " << p << "specular;\nuniform float " << p << "shininess;\n";
   }
+  const int lights = lit ? context.NumberOfLights : 0;
+  if (lights > 1)
+  {
+    dec << "uniform int " << p << "keyLight; // the light that picks the band\n";
+  }
   code.FragmentDeclarations += dec.str();
 
   if (this->OutlineMethod == HullOutline && !context.TriangleCopy)
@@ -162,9 +169,22 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
        << "    vec3 N = vtkfxNSeen;\n    vec3 V = vtkfxV;\n";
   if (lit)
   {
-    post << vtkFXLightModel::LightVector(context, code, 0, "N", context.PositionVC, "L0", "a0")
-         << "    float nl = max(0.0, dot(N, L0));\n"
-         << "    float d = a0 * nl;\n    vec3 light0 = lightColor0;\n";
+    // every light's direction (the highlights), then the key light's for the band
+    for (int i = 0; i < lights; ++i)
+    {
+      const std::string n = std::to_string(i);
+      post << vtkFXLightModel::LightVector(
+        context, code, i, "N", context.PositionVC, "L" + n, "a" + n);
+    }
+    post << "    vec3 Lk = L0;\n    float ak = a0;\n    vec3 light0 = lightColor0;\n";
+    for (int i = 1; i < lights; ++i)
+    {
+      const std::string n = std::to_string(i);
+      post << "    if (" << p << "keyLight == " << n << ") { Lk = L" << n << "; ak = a" << n
+           << "; light0 = lightColor" << n << "; }\n";
+    }
+    post << "    float nl = max(0.0, dot(N, Lk));\n"
+         << "    float d = ak * nl;\n";
   }
   else
   {
@@ -194,14 +214,9 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
          << "      c = light0 * " << p << "outline;\n";
   }
   // highest priority: every light's highlight, blended by the specular alpha
-  for (int i = 0; lit && i < context.NumberOfLights; ++i)
+  for (int i = 0; i < lights; ++i)
   {
     const std::string n = std::to_string(i);
-    if (i > 0)
-    {
-      post << vtkFXLightModel::LightVector(
-        context, code, i, "N", context.PositionVC, "L" + n, "a" + n);
-    }
     post << "    if (vtkfxToonHighlight(N, V, L" << n << ", a" << n << ", " << p << "shininess))\n"
          << "      c = mix(c, lightColor" << n << " * " << p << "specular.rgb, " << p
          << "specular.a);\n";
@@ -294,6 +309,15 @@ void vtkFXToonEffect::SetUniforms(
   {
     u.Set3v(RampUniform, this->Ramp[0].data(), static_cast<int>(this->Ramp.size()));
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXToonEffect::SetRendererUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor*, vtkRenderer* renderer)
+{
+  vtkFXUniforms& u = this->Uniforms;
+  u.Bind(program, prefix);
+  u.Set(KeyLightUniform, vtkFXLightModel::KeyLight(renderer));
 }
 
 //------------------------------------------------------------------------------

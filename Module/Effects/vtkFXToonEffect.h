@@ -7,7 +7,7 @@
  * fragment, in the book's order of priority (each layer over the last):
  *
  * 1. Stylized diffuse: the diffuse term d = attenuation * max(0, N.L) of the
- *    first light picks a band. Band 0 (d below DiffuseThreshold) shows the
+ *    key light picks a band. Band 0 (d below DiffuseThreshold) shows the
  *    UnlitColor; with NumberOfBands = 2 (default) every other fragment shows
  *    LitColor times the light's colour, the book's two colours. More bands
  *    split [threshold, 1] evenly and blend from the unlit to the lit colour;
@@ -33,7 +33,11 @@
  * Lights are VTK's: the headlight (along the view axis), directional lights,
  * positional lights with VTK's attenuation 1/(a0 + a1 d + a2 d^2) and spot
  * cones with their exponent; code is generated for the lights of the scene
- * and nothing more. The first light is VTK's first switched-on light. With
+ * and nothing more. The key light is the brightest switched-on light
+ * (vtkFXLightModel::KeyLight: intensity times the mean of its colour, the
+ * first of equals), chosen on every draw: the book's one light when there is
+ * one, and the key light of a light kit (ParaView's default lights), not the
+ * dimmer headlight VTK lists before it. With
  * lighting off (or no light) every fragment counts as lit (d = 1), outlines
  * use the lit thickness and there are no highlights. The book leaves out
  * ambient light, and so does the effect.
@@ -80,7 +84,7 @@ public:
 
   ///@{
   /**
-   * The lit band's colour (the book's _Color), times the first light's
+   * The lit band's colour (the book's _Color), times the key light's
    * colour. Default: the actor's diffuse colour (UseActorColor on); setting a
    * colour turns UseActorColor off.
    */
@@ -127,14 +131,14 @@ public:
   ///@}
 
   ///@{
-  /** The outline colour, times the first light's colour. Default 0, 0, 0. */
+  /** The outline colour, times the key light's colour. Default 0, 0, 0. */
   vtkSetVector3Macro(OutlineColor, double);
   vtkGetVector3Macro(OutlineColor, double);
   ///@}
 
   ///@{
   /**
-   * Normal method: the outline's V.N threshold where the first light lights
+   * Normal method: the outline's V.N threshold where the key light lights
    * the surface fully (lit, default 0.1) and where it does not (unlit,
    * default 0.4), each in [0, 1] (the book's defaults).
    */
@@ -192,6 +196,8 @@ public:
   bool GetDrawsTriangleCopy(vtkActor* actor, vtkPolyData* input) override;
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+  void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,
+    vtkRenderer* renderer) override;
 
 protected:
   /// The inverted hull's code (OutlineMethod Hull, the triangle copy present).

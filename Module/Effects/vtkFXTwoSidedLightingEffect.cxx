@@ -242,7 +242,17 @@ void vtkFXTwoSidedLightingEffect::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
   os << indent << "BackColoring: " << GetBackColoringAsString(this->BackColoring) << "\n";
-  os << indent << "BackProperty: "
-     << (this->BackProperty ? "set" : "(none: the actor's BackfaceProperty, else its Property)")
-     << "\n";
+  os << indent << "BackProperty: ";
+  if (vtkProperty* back = this->BackProperty)
+  {
+    const double* d = back->GetDiffuseColor();
+    const double* sc = back->GetSpecularColor();
+    os << "diffuse " << d[0] << ", " << d[1] << ", " << d[2] << "; specular " << back->GetSpecular()
+       << " (colour " << sc[0] << ", " << sc[1] << ", " << sc[2] << ", power "
+       << back->GetSpecularPower() << "); ambient " << back->GetAmbient() << "\n";
+  }
+  else
+  {
+    os << "(none: the actor's BackfaceProperty, else its Property)\n";
+  }
 }

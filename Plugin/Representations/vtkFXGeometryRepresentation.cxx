@@ -73,19 +73,43 @@ void vtkFXGeometryRepresentation::SetParameter(const std::string& key, const std
   this->Modified();
 }
 
+bool vtkFXGeometryRepresentation::NotGiven(const std::string& key, double value) const
+{
+  // -1 stands for "not given" where the default is words and values are never negative
+  if (!(value < 0))
+  {
+    return false;
+  }
+  try
+  {
+    const vtkfx::ParameterDescription* p =
+      vtkfx::FindDescription("--effect", this->EffectName).Find(key);
+    return p && vtkfx::ParaViewUnsetByNegative(*p);
+  }
+  catch (const vtkfx::UsageError&)
+  {
+    return false; // no such effect: reported when the effects are made
+  }
+}
+
 void vtkFXGeometryRepresentation::SetNumberParameter(const char* key, double value)
 {
-  this->SetParameter(key ? key : "", NumberText(value));
+  const std::string k = key ? key : "";
+  this->SetParameter(k, this->NotGiven(k, value) ? std::string() : NumberText(value));
 }
 
 void vtkFXGeometryRepresentation::SetIntegerParameter(const char* key, int value)
 {
-  this->SetParameter(key ? key : "", std::to_string(value));
+  const std::string k = key ? key : "";
+  this->SetParameter(k, this->NotGiven(k, value) ? std::string() : std::to_string(value));
 }
 
 void vtkFXGeometryRepresentation::SetVectorParameter(const char* key, double x, double y, double z)
 {
-  this->SetParameter(key ? key : "", NumberText(x) + "," + NumberText(y) + "," + NumberText(z));
+  const std::string k = key ? key : "";
+  const bool unset = this->NotGiven(k, x) && this->NotGiven(k, y) && this->NotGiven(k, z);
+  this->SetParameter(
+    k, unset ? std::string() : NumberText(x) + "," + NumberText(y) + "," + NumberText(z));
 }
 
 void vtkFXGeometryRepresentation::SetVector4Parameter(
@@ -108,12 +132,14 @@ vtkFXEffect* vtkFXGeometryRepresentation::GetEffect() const
 int vtkFXGeometryRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
-  // every rank renders its own piece: each makes its effects before drawing
+  // ParaView's own render request first: it brings the actors' properties up to date
+  const int result = this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  // every rank renders its own piece: each makes its effects before the view draws
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->UpdateEffects();
   }
-  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  return result;
 }
 
 void vtkFXGeometryRepresentation::DetachEffects()
@@ -138,11 +164,16 @@ void vtkFXGeometryRepresentation::DetachEffects()
 
 void vtkFXGeometryRepresentation::UpdateEffects()
 {
-  if (!this->EffectsDirty)
+  // the effects are made from the actors' properties too (two-sided's back material starts as
+  // a copy of the front): made again when ParaView changed those
+  const vtkMTimeType properties = std::max(
+    this->Actor->GetProperty()->GetMTime(), this->BackfaceActor->GetProperty()->GetMTime());
+  if (!this->EffectsDirty && properties <= this->PropertiesTime)
   {
     return;
   }
   this->EffectsDirty = false;
+  this->PropertiesTime = properties;
   this->DetachEffects();
   if (this->EffectName.empty())
   {
@@ -215,5 +246,9 @@ void vtkFXGeometryRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << (this->Parameters.empty() ? " (none: the defaults)\n" : "\n");
   os << indent << "Effect: " << (this->FrontEffect ? this->FrontEffect->GetClassName() : "(none)")
      << "\n";
+  if (this->FrontEffect)
+  {
+    this->FrontEffect->PrintSelf(os, indent.GetNextIndent());
+  }
   os << indent << "NumberOfRefusals: " << this->Refusals << "\n";
 }

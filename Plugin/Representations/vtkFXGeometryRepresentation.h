@@ -57,7 +57,9 @@ public:
    * One parameter of the effect, by its key ("threshold"); numbers are passed
    * on as vtkfx-render would read them. Text: a choice, a list of numbers
    * ("0,0,1,0,1,0,0,0.2"), or the empty string for "not given" (the
-   * description's default, which may be words: "the actor's colour").
+   * description's default, which may be words: "the actor's colour"). A
+   * number or colour whose default is words and whose values are never
+   * negative takes -1 (all three components) for "not given".
    */
   void SetNumberParameter(const char* key, double value);
   void SetIntegerParameter(const char* key, int value);
@@ -80,14 +82,17 @@ protected:
   vtkFXGeometryRepresentation();
   ~vtkFXGeometryRepresentation() override;
 
-  /// Makes the effects again if a parameter changed since the last render.
+  /// Makes the effects again if a parameter or an actor's property changed since the last
+  /// render.
   void UpdateEffects();
   void SetParameter(const std::string& key, const std::string& value);
+  bool NotGiven(const std::string& key, double value) const;
   void DetachEffects();
 
   std::string EffectName;
   std::vector<std::pair<std::string, std::string>> Parameters; ///< given, in order
   bool EffectsDirty = false;
+  vtkMTimeType PropertiesTime = 0; ///< the actors' properties when the effects were made
   int Refusals = 0;
   vtkSmartPointer<vtkFXEffect> FrontEffect;
   vtkSmartPointer<vtkFXEffect> BackEffect;

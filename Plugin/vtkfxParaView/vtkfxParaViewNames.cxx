@@ -65,18 +65,19 @@ bool NeedsViewPass(const std::string& effect, const std::string& key, const std:
 
 ParaViewKind ParaViewKindOf(const ParameterDescription& p)
 {
+  const bool valued = p.HasValueDefault() || ParaViewUnsetByNegative(p);
   switch (p.Type)
   {
     case ParameterType::Number:
-      return p.HasValueDefault() ? ParaViewKind::Number : ParaViewKind::Text;
+      return valued ? ParaViewKind::Number : ParaViewKind::Text;
     case ParameterType::Integer:
-      return p.HasValueDefault() ? ParaViewKind::Integer : ParaViewKind::Text;
+      return valued ? ParaViewKind::Integer : ParaViewKind::Text;
     case ParameterType::Flag:
       return p.HasValueDefault() ? ParaViewKind::Flag : ParaViewKind::Text;
     case ParameterType::Choice:
       return ParaViewKind::Choice;
     case ParameterType::Color:
-      return p.HasValueDefault() ? ParaViewKind::Color : ParaViewKind::Text;
+      return valued ? ParaViewKind::Color : ParaViewKind::Text;
     case ParameterType::Numbers:
     {
       // a fixed count of 3 or 4 numbers with a default in numbers: a vector property
@@ -87,6 +88,13 @@ ParaViewKind ParaViewKindOf(const ParameterDescription& p)
     }
   }
   return ParaViewKind::Text;
+}
+
+bool ParaViewUnsetByNegative(const ParameterDescription& p)
+{
+  const bool numeric = p.Type == ParameterType::Number || p.Type == ParameterType::Integer ||
+    p.Type == ParameterType::Color;
+  return numeric && !p.HasValueDefault() && p.Min >= 0;
 }
 
 bool ParaViewCarries(const std::string& effect)

@@ -25,6 +25,11 @@ enum class ParaViewKind
 
 ParaViewKind ParaViewKindOf(const ParameterDescription& p);
 
+/// True for a number, integer or colour whose default is words ("the actor's colour") and whose
+/// values are never negative: its property takes -1 (every component, for a colour) for "not
+/// given", its default, so that Python and the GUI set it as a number or a colour.
+bool ParaViewUnsetByNegative(const ParameterDescription& p);
+
 /// False for the effects a ParaView surface cannot carry: sphere-shadows (its casters are
 /// vtkfx's sphere impostors, which ParaView does not draw) and translucent-body (it needs
 /// vtkFXBodyThicknessPass on the renderer, which ParaView's render view does not install).

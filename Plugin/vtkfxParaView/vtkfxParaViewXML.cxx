@@ -78,8 +78,16 @@ void WriteProperty(std::ostream& os, const Description& effect, const ParameterD
 {
   const std::string name = vtkfx::ParaViewPropertyName(effect.Name, p.Key);
   const std::string label = vtkfx::ParaViewPropertyLabel(p.Key);
+  const bool unset = vtkfx::ParaViewUnsetByNegative(p);
   std::string help = p.Help + " (vtkfx-render: --effect " + effect.Name + ":" + p.Key + "=...";
   help += p.Default.empty() ? ")" : "; default " + p.Default + ")";
+  if (unset)
+  {
+    help += ". -1 (the default here): not given, so " + p.Default;
+  }
+  // the default ParaView shows: the description's, or -1 for "not given"
+  const std::string one = unset ? "-1" : p.Default;
+  const std::string three = unset ? "-1 -1 -1" : SpaceSeparated(p.Default);
   const std::string common = "name=\"" + name + "\" label=\"" + Escape(label) +
     "\" initial_string=\"" + p.Key + "\" number_of_elements=\"";
   const std::string documentation = "        <Documentation>" + Escape(help) + "</Documentation>\n";
@@ -87,14 +95,14 @@ void WriteProperty(std::ostream& os, const Description& effect, const ParameterD
   {
     case vtkfx::ParaViewKind::Number:
       os << "      <DoubleVectorProperty command=\"SetNumberParameter\" " << common
-         << "1\" default_values=\"" << p.Default << "\">\n"
+         << "1\" default_values=\"" << one << "\">\n"
          << "        <DoubleRangeDomain name=\"range\" min=\"" << Number(p.Min) << "\" max=\""
          << Number(p.SliderMax) << "\"/>\n"
          << documentation << "      </DoubleVectorProperty>\n";
       break;
     case vtkfx::ParaViewKind::Integer:
       os << "      <IntVectorProperty command=\"SetIntegerParameter\" " << common
-         << "1\" default_values=\"" << p.Default << "\">\n"
+         << "1\" default_values=\"" << one << "\">\n"
          << "        <IntRangeDomain name=\"range\" min=\"" << Number(p.Min) << "\" max=\""
          << Number(p.SliderMax) << "\"/>\n"
          << documentation << "      </IntVectorProperty>\n";
@@ -120,8 +128,7 @@ void WriteProperty(std::ostream& os, const Description& effect, const ParameterD
     }
     case vtkfx::ParaViewKind::Color:
       os << "      <DoubleVectorProperty command=\"SetVectorParameter\" " << common
-         << "3\" default_values=\"" << SpaceSeparated(p.Default)
-         << "\" panel_widget=\"color_selector\">\n"
+         << "3\" default_values=\"" << three << "\" panel_widget=\"color_selector\">\n"
          << "        <DoubleRangeDomain name=\"range\" min=\"0 0 0\" max=\"1 1 1\"/>\n"
          << documentation << "      </DoubleVectorProperty>\n";
       break;

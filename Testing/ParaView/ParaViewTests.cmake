@@ -2,7 +2,7 @@
 # test builds the plugin there first). Each effect drawn by pvbatch on one rank against its
 # baseline, on two MPI ranks against the one-rank picture, and from a pvpython client of a
 # two-rank pvserver; the properties set from Python; the effects under ParaView's light kit
-# against vtkfx-render drawing the same geometry under the same lights.
+# against vtkfx-render drawing the same geometry under the same lights (within 2 levels).
 set(pv_env "${PROJECT_SOURCE_DIR}/Plugin/Environment/vtkfx-paraview-env.sh")
 set(pv_run ${CMAKE_COMMAND} -E env "VTKFX_BUILD_DIR=${CMAKE_BINARY_DIR}" "${pv_env}" run)
 set(pv_render "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_render.py")
@@ -18,22 +18,26 @@ add_test(NAME paraview.scene
   COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_scene.py" "${pv_wedge}")
 set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_scene)
 
-# name|representation|properties (NAME=VALUE;...)|-np 2 against -np 1: thresholds and reason.
+# name|representation|properties (NAME=VALUE&...)|-np 2 against -np 1: thresholds and reason
+#   |vtkfx-render's --effect for the same|vtkfx-render's options for ParaView's own settings
 # Each rank's mapper shifts its piece by the piece's own centre (VTK's vertex-buffer shift),
 # so positions round a little differently than in one piece: ParaView's own Surface differs
-# by 1 level at 1 pixel in this scene. Thresholds (toon's highlights, two-sided's front/back
-# test at grazing angles) turn that into a few whole pixels. Translucent pictures are blended
-# per rank, then in visibility order by IceT: not in one pass as on one rank.
+# by 1 level at 1 pixel in this scene. Thresholds (toon's highlights, the front/back test at
+# grazing angles) turn that into a few whole pixels. Translucent pictures are blended per rank,
+# then in visibility order by IceT: not in one pass as on one rank.
 set(pv_flip_reason "thresholds flip where the two ranks' pieces round positions differently")
+# ParaView draws translucent geometry with depth peeling, 4 peels (its default)
+set(pv_peeling "--pass&depth-peeling:peels=4")
 set(pv_cases
-  "toon|vtkfx Toon|ToonBands=3&ToonLit=1,0.6,0.2|MAX_BAD_PIXELS&20&REASON&${pv_flip_reason}"
-  "silhouette|vtkfx Silhouette|Opacity=0.5&SilhouetteExponent=1.5|PIXEL_TOLERANCE&12&REASON&IceT blends the two ranks' translucent images in visibility order, one rank blends every layer in one pass (measured 11 levels at most)"
-  "cutaway|vtkfx Cutaway|CutawayPlane=0,1,0,0.1&CutawayBackColor=0.9,0.3,0.2|MAX_BAD_PIXELS&60&REASON&${pv_flip_reason}"
-  "two_sided|vtkfx Two Sided|TwoSidedBackDiffuse=0.2,0.5,1|MAX_BAD_PIXELS&120&REASON&${pv_flip_reason}"
-  "skylight|vtkfx Skylight|SkylightUpper=0.6,0.8,1&SkylightLower=0.4,0.25,0.1|"
-  "fresnel|vtkfx Fresnel|FresnelIndex=1.8&FresnelMode=exact|"
-  "translucent_surface|vtkfx Translucent Surface|TranslucentSurfaceSharpness=4|"
-  "brushed_metal|vtkfx Brushed Metal|BrushedMetalRoughnessX=0.05&BrushedMetalAxis=0,1,0|")
+  "toon|vtkfx Toon|ToonBands=3&ToonLit=1,0.6,0.2|MAX_BAD_PIXELS&20&REASON&${pv_flip_reason}|toon:bands=3,lit=1,0.6,0.2|"
+  "silhouette|vtkfx Silhouette|Opacity=0.5&SilhouetteExponent=1.5|PIXEL_TOLERANCE&12&REASON&IceT blends the two ranks' translucent images in visibility order, one rank blends every layer in one pass (measured 11 levels at most)|silhouette:exponent=1.5|${pv_peeling}"
+  "cutaway|vtkfx Cutaway|CutawayPlane=0,1,0,0.1&CutawayBackColor=0.9,0.3,0.2|MAX_BAD_PIXELS&60&REASON&${pv_flip_reason}|cutaway:plane=0,1,0,0.1,back-color=0.9,0.3,0.2|"
+  "two_sided|vtkfx Two Sided|TwoSidedBackDiffuse=0.2,0.5,1|MAX_BAD_PIXELS&120&REASON&${pv_flip_reason}|two-sided:back-diffuse=0.2,0.5,1|"
+  "skylight|vtkfx Skylight|SkylightUpper=0.6,0.8,1&SkylightLower=0.4,0.25,0.1||skylight:upper=0.6,0.8,1,lower=0.4,0.25,0.1|"
+  "fresnel|vtkfx Fresnel|FresnelIndex=1.8&FresnelMode=exact||fresnel:index=1.8,mode=exact|"
+  "translucent_surface|vtkfx Translucent Surface|TranslucentSurfaceSharpness=4||translucent-surface:sharpness=4|"
+  "brushed_metal|vtkfx Brushed Metal|BrushedMetalRoughnessX=0.05&BrushedMetalAxis=0,1,0||brushed-metal:roughness-x=0.05,axis=0,1,0|")
+set(pv_vs_render "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_vs_render.py")
 foreach(case IN LISTS pv_cases)
   # fields between |, items of a field between &
   string(REPLACE "|" ";" fields "${case}")
@@ -41,8 +45,11 @@ foreach(case IN LISTS pv_cases)
   list(GET fields 1 representation)
   list(GET fields 2 properties)
   list(GET fields 3 np2)
+  list(GET fields 4 render_effect)
+  list(GET fields 5 render_args)
   string(REPLACE "&" ";" properties "${properties}")
   string(REPLACE "&" ";" np2 "${np2}")
+  string(REPLACE "&" ";" render_args "${render_args}")
   set(sets)
   foreach(p IN LISTS properties)
     list(APPEND sets --set "${p}")
@@ -61,4 +68,43 @@ foreach(case IN LISTS pv_cases)
     LABELS "image;paraview" FIXTURES_SETUP paraview_${name} FIXTURES_REQUIRED paraview_scene)
   set_tests_properties(image.paraview_${name}_np2 PROPERTIES
     LABELS "image;paraview" FIXTURES_REQUIRED "paraview_${name};paraview_scene")
+  # under ParaView's light kit (FXAA off), what vtkfx-render draws under the same lights
+  set(render_options)
+  foreach(a IN LISTS render_args)
+    list(APPEND render_options --render-arg "${a}")
+  endforeach()
+  add_test(NAME paraview.lights.${name}
+    COMMAND ${CMAKE_COMMAND} -E env "VTKFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "VTKFX_BUILD_DIR=${CMAKE_BINARY_DIR}" /usr/bin/python3 "${pv_vs_render}" ${name} "${pv_wedge}"
+      --representation "${representation}" ${sets} --effect "${render_effect}" ${render_options}
+      --pixel-tolerance 2)
+  set_tests_properties(paraview.lights.${name} PROPERTIES
+    LABELS "paraview" FIXTURES_REQUIRED paraview_scene TIMEOUT 300)
 endforeach()
+
+# A pvpython client of a two-rank pvserver (loopback), both loading the plugin: the same
+# pictures as -np 2 pvbatch draws.
+set(pv_client_server "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_client_server.sh")
+vtkfx_add_image_test(paraview_toon_client_server
+  COMMAND ${pv_run} "${pv_client_server}" "${pv_render}" --input "${pv_wedge}"
+    --representation "vtkfx Toon" --set ToonBands=3 --set ToonLit=1,0.6,0.2
+  BASELINE "${pv_images}/paraview_toon.png"
+  MAX_BAD_PIXELS 20 REASON "${pv_flip_reason}")
+vtkfx_add_image_test(paraview_silhouette_client_server
+  COMMAND ${pv_run} "${pv_client_server}" "${pv_render}" --input "${pv_wedge}"
+    --representation "vtkfx Silhouette" --set Opacity=0.5 --set SilhouetteExponent=1.5
+  BASELINE "${pv_images}/paraview_silhouette.png"
+  PIXEL_TOLERANCE 12 REASON "IceT blends the two ranks' translucent images in visibility order")
+set_tests_properties(image.paraview_toon_client_server PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_toon;paraview_scene")
+set_tests_properties(image.paraview_silhouette_client_server PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_silhouette;paraview_scene")
+
+# The properties from Python: what reaches the effect, refusals named by property, mending.
+add_test(NAME paraview.properties_from_python
+  COMMAND ${pv_run} timeout 240 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_properties.py"
+    "${pv_wedge}")
+# the refusal's one line names the representation type, the property and the parameter
+set_tests_properties(paraview.properties_from_python PROPERTIES
+  LABELS "paraview" FIXTURES_REQUIRED paraview_scene
+  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")

@@ -1,6 +1,6 @@
 # pvbatch/pvpython vtkfx_paraview_render.py --input WEDGE.vtp --representation "vtkfx Toon"
 #   [--set NAME=VALUE ...] --output OUT.png [--size W,H] [--export-scene PREFIX]
-#   [--connect HOST:PORT]
+#   [--connect HOST:PORT] [--no-fxaa]
 #
 # The plugin's test scene: the open sphere of vtkfx_paraview_scene.py under ParaView's default
 # light kit, drawn with one of the plugin's representations and its
@@ -32,6 +32,8 @@ parser.add_argument("--output", required=True)
 parser.add_argument("--size", default="320,320")
 parser.add_argument("--export-scene")
 parser.add_argument("--connect")
+parser.add_argument("--no-fxaa", action="store_true",
+                    help="ParaView's FXAA off (on by default in its settings)")
 args = parser.parse_args()
 width, height = (int(v) for v in args.size.split(","))
 
@@ -45,6 +47,8 @@ view.ViewSize = [width, height]
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [0.1, 0.1, 0.12]
+if args.no_fxaa:
+    view.UseFXAA = 0
 display = Show(sphere, view)
 display.Specular = 0.4
 display.SpecularPower = 20
@@ -71,14 +75,8 @@ Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[width, height])
 
 if args.export_scene:
-    # the geometry each rank drew, gathered, and what the renderer used
-    data = servermanager.Fetch(sphere)
-    from paraview.vtk.vtkIOXML import vtkXMLPolyDataWriter
-
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(args.export_scene + ".vtp")
-    writer.SetInputData(data)
-    writer.Write()
+    # what the renderer drew with: camera, lights in world coordinates (ParaView's light kit is
+    # made of camera lights), background and the actor's material
     renderer = view.GetRenderer()
     lights = []
     collection = renderer.GetLights()
@@ -90,6 +88,7 @@ if args.export_scene:
         p = light.GetTransformedPosition()
         f = light.GetTransformedFocalPoint()
         lights.append({
+            "headlight": bool(light.LightTypeIsHeadlight()),
             "positional": bool(light.GetPositional()),
             "direction": [f[i] - p[i] for i in range(3)],
             "color": list(light.GetDiffuseColor()),
@@ -101,9 +100,9 @@ if args.export_scene:
         "lights": lights,
         "background": list(view.Background),
         "size": [width, height],
-        "specular": display.Specular, "specular_power": display.SpecularPower,
+        "color": list(display.DiffuseColor), "opacity": display.Opacity,
         "ambient": display.Ambient, "diffuse": display.Diffuse,
-        "color": list(display.DiffuseColor),
+        "specular": display.Specular, "specular_power": display.SpecularPower,
     }
     with open(args.export_scene + ".json", "w") as f:
         json.dump(scene, f, indent=1)

@@ -7,6 +7,7 @@
 // width in pixels and in world units against the projected geometry.
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXLightModel.h"
 #include "vtkFXToonEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
@@ -14,6 +15,8 @@
 #include <vtkCallbackCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkLightKit.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
@@ -85,10 +88,18 @@ struct ToonModel
     glm::dvec3 light0(1.0);
     if (!lights.empty())
     {
-      a0 = lights[0].Towards(P, L0);
+      // the key light: the brightest (mean of colour times intensity), the first of equals
+      size_t key = 0;
+      for (size_t i = 1; i < lights.size(); ++i)
+      {
+        const glm::dvec3& c = lights[i].Color;
+        const glm::dvec3& k = lights[key].Color;
+        key = c.x + c.y + c.z > k.x + k.y + k.z ? i : key;
+      }
+      a0 = lights[key].Towards(P, L0);
       nl = std::max(0.0, glm::dot(N, L0));
       d = a0 * nl;
-      light0 = lights[0].Color;
+      light0 = lights[key].Color;
     }
     const int bands = this->Ramp.empty() ? this->Bands : static_cast<int>(this->Ramp.size());
     int band = 0;
@@ -299,6 +310,22 @@ TEST(ToonEffect, BandsOutlinesAndOneHighlightPerLight)
   EXPECT_GT(stats.Lit, 50);
   EXPECT_GT(stats.Outline, 150);
   std::cout << "directional + spot + point, 4 bands: worst " << stats.Worst << "\n";
+}
+
+// ParaView's default lights: VTK's light kit lists a headlight at a third of the key light's
+// intensity first. The key light picks the bands, as with one light: the lit band is lit by it.
+TEST(ToonEffect, TheKeyLightOfALightKitPicksTheBands)
+{
+  Scene scene(Sphere(48));
+  vtkNew<vtkLightKit> kit;
+  kit->AddLightsToRenderer(scene.Renderer);
+  ASSERT_GT(scene.Renderer->GetLights()->GetNumberOfItems(), 1);
+  EXPECT_EQ(vtkFXLightModel::KeyLight(scene.Renderer), 1) << "the key light, after the headlight";
+  scene.Render();
+  const Scene::Stats stats = scene.Compare();
+  EXPECT_GT(stats.Lit, 1000);
+  EXPECT_GT(stats.Unlit, 100) << "band 0 where the key light (from above, aside) does not reach";
+  std::cout << "light kit: worst " << stats.Worst << " over " << stats.Covered << " pixels\n";
 }
 
 TEST(ToonEffect, RampGivesEachBandItsColour)

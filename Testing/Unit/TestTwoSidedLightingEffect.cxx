@@ -547,9 +547,15 @@ TEST(TwoSidedLightingEffect, PrintSelfReportsEveryParameter)
   EXPECT_NE(text.str().find("BackProperty: (none"), std::string::npos);
   EXPECT_NE(text.str().find("Enabled: On"), std::string::npos);
   vtkNew<vtkProperty> back;
+  back->SetDiffuseColor(0.25, 0.5, 1);
+  back->SetSpecular(0.75);
+  back->SetSpecularPower(12);
   effect->SetBackProperty(back);
   text.str("");
   effect->Print(text);
-  EXPECT_NE(text.str().find("BackProperty: set"), std::string::npos);
+  EXPECT_NE(text.str().find("BackProperty: diffuse 0.25, 0.5, 1; specular 0.75 (colour 1, 1, 1, "
+                            "power 12); ambient 0"),
+    std::string::npos)
+    << text.str();
   EXPECT_STREQ(effect->GetEffectName(), "two-sided");
 }

@@ -1,0 +1,80 @@
+# pvpython vtkfx_paraview_properties.py WEDGE.vtp: the plugin's representations and properties
+# from Python, through the server manager: which effects ParaView offers, that each property
+# reaches the effect on the actor, that a refused value is reported naming its property and the
+# actor drawn without the effect until it is mended, and that the effect follows ParaView's own
+# material properties. Prints "vtkfx: properties: all checks passed" at the end, and only then.
+import sys
+
+from paraview.simple import *
+
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+        print("FAILED: " + what)
+
+
+def representation_text(display):
+    # the active representation (the vtkfx one selected), as its PrintSelf tells it
+    return str(display.GetClientSideObject().GetActiveRepresentation())
+
+
+reader = XMLPolyDataReader(FileName=[sys.argv[1]])
+view = CreateView("RenderView")
+view.ViewSize = [96, 96]
+display = Show(reader, view)
+offered = display.Representation.Available
+for effect in ["Toon", "Silhouette", "Cutaway", "Two Sided", "Skylight", "Fresnel",
+               "Translucent Surface", "Brushed Metal"]:
+    check("vtkfx " + effect in offered, "vtkfx %s in the Representation list" % effect)
+# their casters (impostors) or their pass (body thickness) are not in ParaView
+for effect in ["Sphere Shadows", "Translucent Body"]:
+    check("vtkfx " + effect not in offered, "vtkfx %s not offered" % effect)
+
+display.SetRepresentationType("vtkfx Toon")
+# the screen-space outline needs a pass ParaView's view does not install
+check(display.GetProperty("ToonOutlineMethod").Available == ["normal", "hull", "none"],
+      "toon's outline methods without screen: %s" % display.GetProperty("ToonOutlineMethod").Available)
+check(abs(display.ToonThreshold - 0.1) < 1e-12 and display.ToonBands == 2,
+      "toon's defaults are vtkfx-render's (threshold 0.1, bands 2)")
+display.ToonBands = 5
+display.ToonThreshold = 0.3
+display.ToonSpecular = [1, 0.5, 0.25, 0.75]
+Render(view)
+text = representation_text(display)
+check("EffectName: toon" in text, "the representation names its effect")
+for line in ["NumberOfBands: 5", "DiffuseThreshold: 0.3", "SpecularColor: 1, 0.5, 0.25, 0.75"]:
+    check(line in text, "the effect got " + line)
+
+# a value the descriptions refuse: reported (stderr), drawn without the effect, then mended
+display.ToonBands = 100
+Render(view)
+text = representation_text(display)
+check("Effect: (none)" in text and "NumberOfRefusals: 1" in text,
+      "bands=100 refused, the actor drawn without the effect")
+display.ToonBands = 4
+Render(view)
+text = representation_text(display)
+check("NumberOfBands: 4" in text and "NumberOfRefusals: 1" in text, "mended: bands 4")
+
+# ParaView's own material: two-sided's back starts as a copy of the front, made again when the
+# front changes
+display.SetRepresentationType("vtkfx Two Sided")
+display.TwoSidedBackDiffuse = [0.2, 0.5, 1]
+display.Specular = 0.0
+Render(view)
+display.Specular = 0.7
+Render(view)
+text = representation_text(display)
+check("BackProperty: diffuse 0.2, 0.5, 1; specular 0.7" in text,
+      "two-sided's back: its diffuse colour, and the front's specular 0.7 set after the first render")
+
+# switching back to Surface leaves VTK's own shaders: no effect on the actor
+display.SetRepresentationType("Surface")
+Render(view)
+
+if failures:
+    sys.exit("vtkfx: properties: %d checks failed" % len(failures))
+print("vtkfx: properties: all checks passed")

@@ -1,0 +1,82 @@
+# /usr/bin/python3 vtkfx_paraview_vs_render.py NAME WEDGE.vtp --representation TYPE
+#   [--set NAME=VALUE ...] --effect SPEC [--render-arg ARG ...] [vtkfx-compare thresholds...]
+# The plugin's effect under ParaView's light kit against vtkfx-render drawing the same geometry
+# with the same effect under the same lights (read back from ParaView's renderer, in world
+# coordinates), the same camera and material. vtkfx-render's effects are checked against their
+# CPU models under arbitrary lights by the unit tests; this checks that the plugin and ParaView's
+# lights and mapper change nothing in them. ParaView's FXAA is off here (vtkfx-render has none);
+# the baseline tests draw with ParaView's default settings, FXAA on.
+# Environment: VTKFX_SOURCE_DIR, VTKFX_BUILD_DIR (the host build: vtkfx-render, vtkfx-compare).
+import json
+import os
+import subprocess
+import sys
+
+source = os.environ["VTKFX_SOURCE_DIR"]
+build = os.environ["VTKFX_BUILD_DIR"]
+args = sys.argv[1:]
+name = args.pop(0)
+wedge = args.pop(0)
+effect = None
+sets = []
+compare = []
+render_args = []
+representation = "Surface"
+while args:
+    a = args.pop(0)
+    if a == "--effect":
+        effect = args.pop(0)
+    elif a == "--set":
+        sets += ["--set", args.pop(0)]
+    elif a == "--representation":
+        representation = args.pop(0)
+    elif a == "--render-arg":  # more for vtkfx-render (ParaView's own settings' equivalents)
+        render_args.append(args.pop(0))
+    else:
+        compare.append(a)
+out = os.path.join(build, "Testing", "Images")
+os.makedirs(out, exist_ok=True)
+paraview_png = os.path.join(out, "paraview_lights_%s.paraview.png" % name)
+render_png = os.path.join(out, "paraview_lights_%s.vtkfx-render.png" % name)
+scene_prefix = os.path.join(out, "paraview_lights_%s" % name)
+
+subprocess.run([os.path.join(source, "Plugin", "Environment", "vtkfx-paraview-env.sh"), "run",
+                "timeout", "240", "pvbatch",
+                os.path.join(source, "Testing", "ParaView", "vtkfx_paraview_render.py"),
+                "--input", wedge, "--representation", representation, *sets,
+                "--output", paraview_png, "--export-scene", scene_prefix, "--no-fxaa"], check=True)
+with open(scene_prefix + ".json") as f:
+    scene = json.load(f)
+
+
+def vector(v):
+    return ",".join("%.17g" % x for x in v)
+
+
+command = [os.path.join(build, "bin", "vtkfx-render"), "--input", wedge,
+           "--color", vector(scene["color"]), "--opacity", "%.17g" % scene["opacity"],
+           "--ambient", "%.17g" % scene["ambient"], "--diffuse", "%.17g" % scene["diffuse"],
+           "--specular", "%.17g" % scene["specular"],
+           "--specular-power", "%.17g" % scene["specular_power"],
+           "--size", "%d,%d" % tuple(scene["size"]),
+           "--background", vector(scene["background"]),
+           "--camera-position", vector(scene["camera"]["position"]),
+           "--focal-point", vector(scene["camera"]["focal"]),
+           "--view-up", vector(scene["camera"]["up"]),
+           "--view-angle", "%.17g" % scene["camera"]["angle"],
+           "--output", render_png]
+if effect:
+    command += ["--effect", effect]
+command += render_args
+for light in scene["lights"]:
+    if light["positional"]:
+        sys.exit("vtkfx_paraview_vs_render: a positional light in ParaView's scene (not expected)")
+    common = "color=%s,intensity=%.17g" % (vector(light["color"]), light["intensity"])
+    if light["headlight"]:
+        command += ["--light", "headlight:" + common]
+    else:
+        command += ["--light", "directional:dir=%s,%s" % (vector(light["direction"]), common)]
+subprocess.run(command, check=True)
+result = subprocess.run([os.path.join(build, "bin", "vtkfx-compare"), paraview_png, render_png,
+                         *compare])
+sys.exit(result.returncode)
