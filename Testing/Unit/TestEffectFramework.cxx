@@ -18,8 +18,10 @@
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCompositePolyDataMapper2.h>
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkLight.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkOrderIndependentTranslucentPass.h>
 #include <vtkPlaneSource.h>
 #include <vtkRenderStepsPass.h>
@@ -497,6 +499,35 @@ TEST(EffectFramework, SilhouetteThroughTheVtkfxMapperEqualsTheStockMapper)
   const std::vector<float> stock = render(false), fx = render(true);
   ASSERT_EQ(stock.size(), fx.size());
   EXPECT_EQ(stock, fx);
+}
+
+// Composite mappers (multiblock data, ParaView's surfaces) draw each block through a helper
+// mapper: the effects see the block's point normals as with a plain mapper. (VTK 9.2's
+// helpers, in ParaView, have an empty GetInput(); the ParaView tests check that case.)
+TEST(EffectFramework, ACompositeMappersBlocksDrawAsThePlainMapperDraws)
+{
+  auto render = [](bool composite) {
+    vtkNew<vtkCompositePolyDataMapper2> blocks;
+    Scene scene(composite ? blocks.Get() : nullptr, true);
+    if (composite)
+    {
+      vtkNew<vtkSphereSource> source;
+      source->SetThetaResolution(24);
+      source->SetPhiResolution(24);
+      source->Update();
+      vtkNew<vtkMultiBlockDataSet> data;
+      data->SetBlock(0, source->GetOutput());
+      blocks->SetInputDataObject(data);
+    }
+    vtkNew<vtkFXToonEffect> toon;
+    toon->SetNumberOfBands(4);
+    vtkFXEffectStack::For(scene.Actor)->AddEffect(toon);
+    scene.Window->Render();
+    return scene.Capture->GetRGBA();
+  };
+  const std::vector<float> plain = render(false), blocks = render(true);
+  ASSERT_EQ(plain.size(), blocks.size());
+  EXPECT_EQ(plain, blocks) << "the blocks drawn with face normals, or without the effect";
 }
 
 TEST(EffectFramework, SilhouetteWorksLitWithEdgesAndInVTKsTranslucentPasses)
