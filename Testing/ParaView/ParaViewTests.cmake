@@ -20,19 +20,18 @@ set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP 
 
 # name|representation|properties (NAME=VALUE&...)|-np 2 against -np 1: thresholds and reason
 #   |vtkfx-render's --effect for the same|vtkfx-render's options for ParaView's own settings
-# Each rank's mapper shifts its piece by the piece's own centre (VTK's vertex-buffer shift),
-# so positions round a little differently than in one piece: ParaView's own Surface differs
-# by 1 level at 1 pixel in this scene. Thresholds (toon's highlights, the front/back test at
-# grazing angles) turn that into a few whole pixels. Translucent pictures are blended per rank,
-# then in visibility order by IceT: not in one pass as on one rank.
-set(pv_flip_reason "thresholds flip where the two ranks' pieces round positions differently")
+# Opaque pictures: the defaults (2 levels). Each rank's mapper shifts its piece by the piece's
+# own centre (VTK's vertex-buffer shift), so positions round a little differently than in one
+# piece: measured 0-1 level at 0-1 pixel (ParaView's own Surface too). Translucent pictures are
+# blended per rank, then in visibility order by IceT: not in one pass as on one rank.
+set(pv_translucent_reason "IceT blends the two ranks' translucent images in visibility order, one rank blends every layer in one pass (measured 5 levels at most)")
 # ParaView draws translucent geometry with depth peeling, 4 peels (its default)
 set(pv_peeling "--pass&depth-peeling:peels=4")
 set(pv_cases
-  "toon|vtkfx Toon|ToonBands=3&ToonLit=1,0.6,0.2|MAX_BAD_PIXELS&20&REASON&${pv_flip_reason}|toon:bands=3,lit=1,0.6,0.2|"
-  "silhouette|vtkfx Silhouette|Opacity=0.5&SilhouetteExponent=1.5|PIXEL_TOLERANCE&12&REASON&IceT blends the two ranks' translucent images in visibility order, one rank blends every layer in one pass (measured 11 levels at most)|silhouette:exponent=1.5|${pv_peeling}"
-  "cutaway|vtkfx Cutaway|CutawayPlane=0,1,0,0.1&CutawayBackColor=0.9,0.3,0.2|MAX_BAD_PIXELS&60&REASON&${pv_flip_reason}|cutaway:plane=0,1,0,0.1,back-color=0.9,0.3,0.2|"
-  "two_sided|vtkfx Two Sided|TwoSidedBackDiffuse=0.2,0.5,1|MAX_BAD_PIXELS&120&REASON&${pv_flip_reason}|two-sided:back-diffuse=0.2,0.5,1|"
+  "toon|vtkfx Toon|ToonBands=3&ToonLit=1,0.6,0.2||toon:bands=3,lit=1,0.6,0.2|"
+  "silhouette|vtkfx Silhouette|Opacity=0.5&SilhouetteExponent=1.5|PIXEL_TOLERANCE&6&REASON&${pv_translucent_reason}|silhouette:exponent=1.5|${pv_peeling}"
+  "cutaway|vtkfx Cutaway|CutawayPlane=0,1,0,0.1&CutawayBackColor=0.9,0.3,0.2||cutaway:plane=0,1,0,0.1,back-color=0.9,0.3,0.2|"
+  "two_sided|vtkfx Two Sided|TwoSidedBackDiffuse=0.2,0.5,1||two-sided:back-diffuse=0.2,0.5,1|"
   "skylight|vtkfx Skylight|SkylightUpper=0.6,0.8,1&SkylightLower=0.4,0.25,0.1||skylight:upper=0.6,0.8,1,lower=0.4,0.25,0.1|"
   "fresnel|vtkfx Fresnel|FresnelIndex=1.8&FresnelMode=exact||fresnel:index=1.8,mode=exact|"
   "translucent_surface|vtkfx Translucent Surface|TranslucentSurfaceSharpness=4||translucent-surface:sharpness=4|"
@@ -88,13 +87,12 @@ set(pv_client_server "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_client_server.sh"
 vtkfx_add_image_test(paraview_toon_client_server
   COMMAND ${pv_run} "${pv_client_server}" "${pv_render}" --input "${pv_wedge}"
     --representation "vtkfx Toon" --set ToonBands=3 --set ToonLit=1,0.6,0.2
-  BASELINE "${pv_images}/paraview_toon.png"
-  MAX_BAD_PIXELS 20 REASON "${pv_flip_reason}")
+  BASELINE "${pv_images}/paraview_toon.png")
 vtkfx_add_image_test(paraview_silhouette_client_server
   COMMAND ${pv_run} "${pv_client_server}" "${pv_render}" --input "${pv_wedge}"
     --representation "vtkfx Silhouette" --set Opacity=0.5 --set SilhouetteExponent=1.5
   BASELINE "${pv_images}/paraview_silhouette.png"
-  PIXEL_TOLERANCE 12 REASON "IceT blends the two ranks' translucent images in visibility order")
+  PIXEL_TOLERANCE 6 REASON "${pv_translucent_reason}")
 set_tests_properties(image.paraview_toon_client_server PROPERTIES
   LABELS "image;paraview" FIXTURES_REQUIRED "paraview_toon;paraview_scene")
 set_tests_properties(image.paraview_silhouette_client_server PROPERTIES
@@ -108,3 +106,10 @@ add_test(NAME paraview.properties_from_python
 set_tests_properties(paraview.properties_from_python PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
   PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
+
+# The example pipeline (Examples/ParaView, in the gallery), on two ranks as the gallery draws it.
+vtkfx_add_image_test(paraview_example_effects
+  COMMAND ${pv_run} ${pv_mpi} "${PROJECT_SOURCE_DIR}/Examples/ParaView/ParaViewEffects.py"
+    --data "${PROJECT_SOURCE_DIR}/Data"
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+set_tests_properties(image.paraview_example_effects PROPERTIES LABELS "image;paraview")

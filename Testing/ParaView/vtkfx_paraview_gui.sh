@@ -29,10 +29,10 @@ open("$work/ready", "w").close()
 PY
 # a fixed window on the screen's corner; the settings of a fresh user (no saved layout) who
 # has closed the welcome dialog for good (it is modal, and the script waits behind it)
-mkdir -p "$work/ParaView"
-echo '{"settings": {"GeneralSettings": {"ShowWelcomeDialog": 0}}}' \
-  >"$work/ParaView/ParaView-UserSettings.json"
-HOME="$work" XDG_CONFIG_HOME="$work" paraview --script="$work/gui.py" -geometry 1280x800+0+0 \
+# (ParaView 5.11 keeps it as GeneralSettings.ShowWelcomeDialog in ParaView5.11.0.ini)
+mkdir -p "$work/.config/ParaView"
+printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n' >"$work/.config/ParaView/ParaView5.11.0.ini"
+HOME="$work" XDG_CONFIG_HOME="$work/.config" paraview --script="$work/gui.py" -geometry 1280x800+0+0 \
   >"$work/gui.log" 2>&1 &
 gui=$!
 for _ in $(seq 1 600); do
