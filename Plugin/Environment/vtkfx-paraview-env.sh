@@ -9,6 +9,10 @@
 # VTKFX_PARAVIEW_ROOT (default /var/cache/vtkfx/paraview-bookworm). A failed setup leaves an
 # earlier root as it was: the new one is made beside it and moved into place when complete.
 set -euo pipefail
+# debootstrap, unshare and chroot need root: through sudo for another user
+if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1; then
+  exec sudo --preserve-env "$0" "$@"
+fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 root="${VTKFX_PARAVIEW_ROOT:-/var/cache/vtkfx/paraview-bookworm}"
 build="${VTKFX_BUILD_DIR:-$here/build}"
@@ -47,10 +51,8 @@ ready() {
 host_packages() {
   # debootstrap is the host's only need
   command -v debootstrap >/dev/null 2>&1 && return 0
-  local sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  env DEBIAN_FRONTEND=noninteractive $sudo apt-get -o DPkg::Lock::Timeout=300 update >>"$log" 2>&1 &&
-    env DEBIAN_FRONTEND=noninteractive $sudo apt-get -o DPkg::Lock::Timeout=300 install -y \
+  env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 update >>"$log" 2>&1 &&
+    env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 install -y \
       --no-install-recommends debootstrap >>"$log" 2>&1 ||
     { tail -n 20 "$log" >&2; fail "installing debootstrap failed (log: $log)"; }
 }
@@ -77,7 +79,7 @@ setup() {
     shim_ready || make_shim "$root"
     return 0
   fi
-  [ "$(id -u)" -eq 0 ] || fail "making the ParaView root needs root (debootstrap and chroot)"
+  [ "$(id -u)" -eq 0 ] || fail "making the ParaView root needs root or sudo (debootstrap and chroot)"
   mkdir -p "$(dirname "$log")" "$(dirname "$root")"
   : >"$log"
   host_packages
