@@ -147,6 +147,22 @@ TEST(SilhouetteEffect, FragmentModeMatchesTheModelUnderPerspective)
             << "\n";
 }
 
+// Off-axis (VTK's window centre shears the frustum), unlit: V from the interpolated view-space
+// position still matches the model.
+TEST(SilhouetteEffect, OffAxisProjectionMatchesTheModel)
+{
+  Scene scene(Sphere(48), 0.3);
+  scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+  scene.Camera()->SetWindowCenter(0.3, -0.2);
+  scene.Render();
+  const auto stats =
+    scene.Compare([](const Hit&, const glm::dvec3& n,
+                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+      Tolerance);
+  EXPECT_GT(stats.Covered, 1000);
+  std::cout << "off-axis: worst " << stats.Worst << " over " << stats.Covered << " pixels\n";
+}
+
 TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
 {
   // Lit, the framebuffer's alpha is alpha' (background alpha 0; blending

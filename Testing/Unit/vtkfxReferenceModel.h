@@ -55,6 +55,11 @@ struct CameraModel
       this->Projection =
         glm::perspective(glm::radians(camera->GetViewAngle()), aspect, range[0], range[1]);
     }
+    // VTK's window centre moves the frustum's window (vtkCamera: xmin = (wc - 1) width, ...):
+    // the picture shifts by -wc in normalized device coordinates (off-axis)
+    const double* wc = camera->GetWindowCenter();
+    this->Projection =
+      glm::translate(glm::dmat4(1.0), glm::dvec3(-wc[0], -wc[1], 0.0)) * this->Projection;
     this->Viewport = glm::dvec4(0, 0, width, height);
   }
 
