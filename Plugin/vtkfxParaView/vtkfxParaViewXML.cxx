@@ -201,6 +201,36 @@ void WriteExtension(std::ostream& os, const std::string& composite, const Descri
   os << "      </SubProxy>\n"
      << "    </Extension>\n";
 }
+// The vtkfx Render View: ParaView's render view with the oit pass's methods (vtkFXRenderView).
+void WriteRenderView(std::ostream& os)
+{
+  const Description& oit = vtkfx::FindDescription("--pass", "oit");
+  const ParameterDescription* method = oit.Find("method");
+  os << "  <ProxyGroup name=\"views\">\n"
+     << "    <RenderViewProxy name=\"vtkfxRenderView\" class=\"vtkFXRenderView\"\n"
+     << "      label=\"vtkfx Render View\" processes=\"client|renderserver|dataserver\"\n"
+     << "      base_proxygroup=\"views\" base_proxyname=\"RenderView\">\n"
+     << "      <Documentation>ParaView's render view with " << Escape(oit.Summary)
+     << "</Documentation>\n"
+     << "      <StringVectorProperty name=\"OrderIndependentMethod\""
+     << " command=\"SetOrderIndependentMethod\" number_of_elements=\"1\""
+     << " default_values=\"paraview\">\n"
+     << "        <StringListDomain name=\"list\">\n"
+     << "          <String value=\"paraview\"/>\n";
+  for (const std::string& choice : method->Choices)
+  {
+    if (choice != "exact") // the former name of lists
+    {
+      os << "          <String value=\"" << choice << "\"/>\n";
+    }
+  }
+  os << "        </StringListDomain>\n"
+     << "        <Documentation>paraview: ParaView's own translucency; otherwise "
+     << Escape(method->Help) << " (vtkfx-render: --pass oit:method=...)</Documentation>\n"
+     << "      </StringVectorProperty>\n"
+     << "    </RenderViewProxy>\n"
+     << "  </ProxyGroup>\n";
+}
 }
 
 int main(int argc, char* argv[])
@@ -225,8 +255,9 @@ int main(int argc, char* argv[])
       }
     }
   }
-  os << "  </ProxyGroup>\n"
-     << "</ServerManagerConfiguration>\n";
+  os << "  </ProxyGroup>\n";
+  WriteRenderView(os);
+  os << "</ServerManagerConfiguration>\n";
   // written whole or not at all: a failed run leaves the earlier file
   const std::string out = argv[1];
   {

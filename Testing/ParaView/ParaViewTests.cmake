@@ -105,7 +105,7 @@ add_test(NAME paraview.properties_from_python
 # the refusal's one line names the representation type, the property and the parameter
 set_tests_properties(paraview.properties_from_python PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
-  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
+  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx: properties: all checks passed")
 
 # The example pipeline (Examples/ParaView, in the gallery), on two ranks as the gallery draws it.
 vtkfx_add_image_test(paraview_example_effects
@@ -113,3 +113,38 @@ vtkfx_add_image_test(paraview_example_effects
     --data "${PROJECT_SOURCE_DIR}/Data"
   BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
 set_tests_properties(image.paraview_example_effects PROPERTIES LABELS "image;paraview")
+
+# The vtkfx Render View's translucency (vtkFXRenderView: vtkFXOrderIndependentPass on every
+# rank, IceT composites): three overlapping translucent spheres, one rank against baselines,
+# two ranks against one. Triangles that cross the boundary between the ranks' regions are
+# redistributed whole, so near that boundary IceT's visibility order between the two pictures
+# is wrong for some pixels: measured 1644 pixels over 2 levels (RMS 0.95) for the per-pixel
+# lists, ParaView's own translucency 1688; weighted blending adds a seam there (its sums per
+# rank are not one sum over all layers): 2145 pixels, RMS 2.3.
+set(pv_spheres "${CMAKE_BINARY_DIR}/Testing/ParaView/spheres.vtp")
+add_test(NAME paraview.scene_spheres
+  COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_spheres.py"
+    "${pv_spheres}")
+set_tests_properties(paraview.scene_spheres PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_spheres)
+set(pv_oit "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_oit.py")
+foreach(method IN ITEMS lists weighted)
+  vtkfx_add_image_test(paraview_oit_${method}
+    COMMAND ${pv_run} ${pv_batch} "${pv_oit}" --input "${pv_spheres}" --method ${method}
+    BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+  set_tests_properties(image.paraview_oit_${method} PROPERTIES
+    LABELS "image;paraview" FIXTURES_SETUP paraview_oit_${method} FIXTURES_REQUIRED paraview_spheres)
+endforeach()
+vtkfx_add_image_test(paraview_oit_lists_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_oit}" --input "${pv_spheres}" --method lists
+  BASELINE "${pv_images}/paraview_oit_lists.png"
+  MAX_BAD_PIXELS 2500 MAX_RMS 1.5
+  REASON "triangles crossing the ranks' boundary: IceT's visibility order is wrong near it (measured 1644 pixels, RMS 0.95)")
+vtkfx_add_image_test(paraview_oit_weighted_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_oit}" --input "${pv_spheres}" --method weighted
+  BASELINE "${pv_images}/paraview_oit_weighted.png"
+  MAX_BAD_PIXELS 3000 MAX_RMS 3
+  REASON "the ranks' boundary as for lists, and weighted sums per rank: a seam (measured 2145 pixels, RMS 2.3)")
+foreach(method IN ITEMS lists weighted)
+  set_tests_properties(image.paraview_oit_${method}_np2 PROPERTIES
+    LABELS "image;paraview" FIXTURES_REQUIRED "paraview_oit_${method};paraview_spheres")
+endforeach()

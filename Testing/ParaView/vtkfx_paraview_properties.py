@@ -75,6 +75,19 @@ check("BackProperty: diffuse 0.2, 0.5, 1; specular 0.7" in text,
 display.SetRepresentationType("Surface")
 Render(view)
 
+# the vtkfx Render View: its translucency method, and a name it refuses
+fx_view = CreateView("vtkfxRenderView")
+fx_view.ViewSize = [64, 64]
+Show(reader, fx_view)
+fx_view.OrderIndependentMethod = "lists"
+Render(fx_view)
+check("OrderIndependentMethod: lists" in str(fx_view.GetClientSideObject()),
+      "the view's method reaches vtkFXRenderView")
+fx_view.OrderIndependentMethod = "bogus"
+Render(fx_view)
+check("OrderIndependentMethod: lists" in str(fx_view.GetClientSideObject()),
+      "a refused method leaves the method as it was")
+
 if failures:
     sys.exit("vtkfx: properties: %d checks failed" % len(failures))
 print("vtkfx: properties: all checks passed")
