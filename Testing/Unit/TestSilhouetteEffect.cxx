@@ -133,34 +133,24 @@ vtkSmartPointer<vtkPolyData> QuadWithNormals(double nx, double ny, double nz)
 const double Tolerance = 1e-4; // float32 interpolation; the target is 1e-3
 }
 
+// Perspective from off the axis, then off-axis projection too (VTK's window centre shears the
+// frustum): V from the interpolated view-space position matches the model.
 TEST(SilhouetteEffect, FragmentModeMatchesTheModelUnderPerspective)
 {
-  Scene scene(Sphere(48), 0.3);
-  scene.Camera()->SetPosition(0.3, 0.4, 2.2); // off-axis: V varies across the sphere
-  scene.Render();
-  const auto stats =
-    scene.Compare([](const Hit&, const glm::dvec3& n,
-                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
-      Tolerance);
-  EXPECT_GT(stats.Covered, 1500);
-  std::cout << "fragment mode, perspective: " << stats.Covered << " pixels, worst " << stats.Worst
-            << "\n";
-}
-
-// Off-axis (VTK's window centre shears the frustum), unlit: V from the interpolated view-space
-// position still matches the model.
-TEST(SilhouetteEffect, OffAxisProjectionMatchesTheModel)
-{
-  Scene scene(Sphere(48), 0.3);
-  scene.Camera()->SetPosition(0.3, 0.4, 2.2);
-  scene.Camera()->SetWindowCenter(0.3, -0.2);
-  scene.Render();
-  const auto stats =
-    scene.Compare([](const Hit&, const glm::dvec3& n,
-                    const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
-      Tolerance);
-  EXPECT_GT(stats.Covered, 1000);
-  std::cout << "off-axis: worst " << stats.Worst << " over " << stats.Covered << " pixels\n";
+  for (double shear : { 0.0, 1.0 })
+  {
+    Scene scene(Sphere(48), 0.3);
+    scene.Camera()->SetPosition(0.3, 0.4, 2.2); // off the axis: V varies across the sphere
+    scene.Camera()->SetWindowCenter(0.3 * shear, -0.2 * shear);
+    scene.Render();
+    const auto stats =
+      scene.Compare([](const Hit&, const glm::dvec3& n,
+                      const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+        Tolerance);
+    EXPECT_GT(stats.Covered, shear > 0 ? 1000 : 1500);
+    std::cout << "fragment mode, perspective" << (shear > 0 ? ", off-axis" : "") << ": "
+              << stats.Covered << " pixels, worst " << stats.Worst << "\n";
+  }
 }
 
 TEST(SilhouetteEffect, LitShadersReuseVTKsNormalAndPosition)
