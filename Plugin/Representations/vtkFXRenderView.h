@@ -1,6 +1,7 @@
 /**
  * @class   vtkFXRenderView
- * @brief   ParaView's render view with vtkfx's order-independent translucency.
+ * @brief   ParaView's render view with vtkfx's order-independent translucency
+ *          and screen-space outlines drawn after compositing.
  *
  * vtkPVRenderView whose renderer draws with a vtkRenderStepsPass whose
  * translucent step is vtkFXOrderIndependentPass (the book's blending, weighted
@@ -12,7 +13,17 @@
  * The method is named as vtkfx-render names it (--pass oit:method=...); the
  * view's ServerManager XML lists the names from the same description.
  *
- * @sa vtkFXOrderIndependentPass vtkPVRenderView vtkPVSynchronizedRenderer
+ * Outlines (OutlineWidth > 0) are vtkFXOutlinePass as the synchronized
+ * renderers' image processing pass: on several ranks it runs after IceT has
+ * composited colour and depth (vtkPVSynchronizedRenderer::SetUseDepthBuffer),
+ * on the composited picture, so the edges where the ranks' pieces meet are
+ * not edges and show no seam; on one rank it runs on the rank's picture.
+ * While ParaView composites in visibility order (translucent geometry or
+ * volumes on several ranks) IceT composites no depth: the view then draws
+ * without outlines and says so once with vtkWarningMacro.
+ *
+ * @sa vtkFXOrderIndependentPass vtkFXOutlinePass vtkPVRenderView
+ *     vtkPVSynchronizedRenderer
  */
 #ifndef vtkFXRenderView_h
 #define vtkFXRenderView_h
@@ -24,6 +35,7 @@
 #include <string> // the method's name
 
 class vtkFXOrderIndependentPass;
+class vtkFXOutlinePass;
 class vtkRenderStepsPass;
 
 class VTKFXPARAVIEWREPRESENTATIONS_EXPORT vtkFXRenderView : public vtkPVRenderView
@@ -44,13 +56,34 @@ public:
   const char* GetOrderIndependentMethod() const { return this->Method.c_str(); }
   ///@}
 
+  ///@{
+  /**
+   * The outlines, as vtkFXOutlinePass's parameters of the same names: Width in
+   * pixels, in [0, 256], default 0 (no outlines, nothing done); Color, default
+   * 0, 0, 0; Opacity, default 1; DepthThreshold, default 0.02; CreaseAngle in
+   * degrees, default 40. Values out of range are clamped as the pass clamps
+   * them.
+   */
+  void SetOutlineWidth(double width);
+  double GetOutlineWidth() const;
+  void SetOutlineColor(double r, double g, double b);
+  void SetOutlineOpacity(double opacity);
+  void SetOutlineDepthThreshold(double threshold);
+  void SetOutlineCreaseAngle(double degrees);
+  ///@}
+
 protected:
   vtkFXRenderView();
   ~vtkFXRenderView() override;
 
+  /** Installs the outline pass, or not, for the frame about to be drawn. */
+  void AboutToRenderOnLocalProcess(bool interactive) override;
+
   std::string Method = "paraview";
   vtkSmartPointer<vtkRenderStepsPass> Steps;
   vtkSmartPointer<vtkFXOrderIndependentPass> Translucent;
+  vtkSmartPointer<vtkFXOutlinePass> Outline;
+  bool WarnedNoDepth = false; ///< the warning about outlines and visibility order, said once
 
 private:
   vtkFXRenderView(const vtkFXRenderView&) = delete;

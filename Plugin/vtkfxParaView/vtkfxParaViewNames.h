@@ -49,8 +49,8 @@ std::string ParaViewPropertyName(const std::string& effect, const std::string& k
 std::string ParaViewPropertyLabel(const std::string& key);
 
 /// The choices ParaView offers, and the default among them. Choices that need a full-frame
-/// pass on the view (toon's screen outlines: vtkFXOutlinePass) are left out: ParaView's render
-/// view installs none.
+/// pass on the view (toon's screen outlines: vtkFXOutlinePass) are left out: in ParaView they
+/// are the vtkfx Render View's (OutlineWidth), drawn after compositing.
 std::vector<std::string> ParaViewChoices(const std::string& effect, const ParameterDescription& p);
 std::string ParaViewDefaultChoice(const std::string& effect, const ParameterDescription& p);
 }

@@ -9,6 +9,7 @@
 #include "vtkfxParaViewNames.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -201,6 +202,50 @@ void WriteExtension(std::ostream& os, const std::string& composite, const Descri
   os << "      </SubProxy>\n"
      << "    </Extension>\n";
 }
+// The vtkfx Render View's outline properties, one per parameter of the outline pass
+// (vtkFXRenderView::SetOutlineWidth ...); the width's default here is 0, no outlines.
+void WriteOutlineProperties(std::ostream& os)
+{
+  const Description& outline = vtkfx::FindDescription("--pass", "outline");
+  for (const ParameterDescription& p : outline.Parameters)
+  {
+    const std::string name = vtkfx::ParaViewPropertyName(outline.Name, p.Key);
+    const bool width = p.Key == "width";
+    std::string help =
+      p.Help + " (vtkfx-render: --pass outline:" + p.Key + "=...; default " + p.Default + ")";
+    if (width)
+    {
+      help = "outlines drawn after compositing: " + help + ". 0 (the default here): none";
+    }
+    const std::string common = "name=\"" + name + "\" command=\"Set" + name + "\"";
+    const std::string documentation =
+      "        <Documentation>" + Escape(help) + "</Documentation>\n";
+    switch (vtkfx::ParaViewKindOf(p))
+    {
+      case vtkfx::ParaViewKind::Number:
+        os << "      <DoubleVectorProperty " << common << " number_of_elements=\"1\""
+           << " default_values=\"" << (width ? "0" : p.Default) << "\""
+           << (width ? "" : " panel_visibility=\"advanced\"") << ">\n"
+           << "        <DoubleRangeDomain name=\"range\" min=\"" << Number(p.Min) << "\" max=\""
+           << Number(p.SliderMax) << "\"/>\n"
+           << documentation << "      </DoubleVectorProperty>\n";
+        break;
+      case vtkfx::ParaViewKind::Color:
+        os << "      <DoubleVectorProperty " << common << " number_of_elements=\"3\""
+           << " default_values=\"" << SpaceSeparated(p.Default)
+           << "\" panel_widget=\"color_selector\">\n"
+           << "        <DoubleRangeDomain name=\"range\" min=\"0 0 0\" max=\"1 1 1\"/>\n"
+           << documentation << "      </DoubleVectorProperty>\n";
+        break;
+      default:
+        // a kind of parameter the view has no setter for: the build stops here
+        std::cerr << "vtkfx-paraview-xml: the outline pass's parameter " << p.Key
+                  << " is neither a number nor a colour; vtkFXRenderView has no setter for it\n";
+        std::exit(2);
+    }
+  }
+}
+
 // The vtkfx Render View: ParaView's render view with the oit pass's methods (vtkFXRenderView).
 void WriteRenderView(std::ostream& os)
 {
@@ -227,8 +272,9 @@ void WriteRenderView(std::ostream& os)
   os << "        </StringListDomain>\n"
      << "        <Documentation>paraview: ParaView's own translucency; otherwise "
      << Escape(method->Help) << " (vtkfx-render: --pass oit:method=...)</Documentation>\n"
-     << "      </StringVectorProperty>\n"
-     << "    </RenderViewProxy>\n"
+     << "      </StringVectorProperty>\n";
+  WriteOutlineProperties(os);
+  os << "    </RenderViewProxy>\n"
      << "  </ProxyGroup>\n";
 }
 }

@@ -1,7 +1,7 @@
 # pvbatch vtkfx_paraview_bench.py OUT_PREFIX [RESOLUTION] [FRAMES]: the plugin's scale rows.
 # A sphere of about 2 x RESOLUTION^2 triangles (default 1000: 2M), split across the ranks, drawn
 # in two views of one window size: ParaView's plain Surface and the same surface with a vtkfx
-# effect; frames of the two views interleaved (plain, effect, plain, ...) so that the ratio
+# effect, or in the vtkfx Render View with its outlines or translucency; frames of the two views interleaved (plain, effect, plain, ...) so that the ratio
 # comes from the same seconds. Writes OUT_PREFIX.json (median frame times, ranks, triangles)
 # and OUT_PREFIX.<effect>.png (each effect's last frame, for the -np 2 against -np 1 difference).
 import json
@@ -18,20 +18,26 @@ frames = int(sys.argv[3]) if len(sys.argv) > 3 else 8
 size = [640, 640]
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 
-# effect: (representation, properties, the plain surface's properties)
+# effect: (representation, properties, the plain surface's properties, the effect's view and
+# its properties; the plain view is ParaView's RenderView)
 cases = {
-    "toon": ("vtkfx Toon", {"ToonBands": 3}, {}),
-    "silhouette": ("vtkfx Silhouette", {"Opacity": 0.5}, {"Opacity": 0.5}),
+    "toon": ("vtkfx Toon", {"ToonBands": 3}, {}, "RenderView", {}),
+    "silhouette": ("vtkfx Silhouette", {"Opacity": 0.5}, {"Opacity": 0.5}, "RenderView", {}),
     "cutaway": ("vtkfx Cutaway", {"CutawayPlane": "0,1,0,0.1", "CutawayBackColor": [0.9, 0.3, 0.2]},
-                {}),
+                {}, "RenderView", {}),
+    "outline (view)": ("Surface", {}, {}, "vtkfxRenderView", {"OutlineWidth": 2}),
+    "lists (view, opacity 0.5)": ("Surface", {"Opacity": 0.5}, {"Opacity": 0.5}, "vtkfxRenderView",
+                                  {"OrderIndependentMethod": "lists"}),
 }
 sphere = Sphere(ThetaResolution=resolution, PhiResolution=resolution, Radius=0.5)
 sphere.UpdatePipeline()
 triangles = sphere.GetDataInformation().GetNumberOfCells()
 
 
-def make_view(representation, properties):
-    view = CreateView("RenderView")
+def make_view(representation, properties, view_type="RenderView", view_properties={}):
+    view = CreateView(view_type)
+    for name, value in view_properties.items():
+        setattr(view, name, value)
     view.ViewSize = size
     view.OrientationAxesVisibility = 0
     view.CameraPosition = [1.2, 0.9, 2.6]
@@ -45,9 +51,10 @@ def make_view(representation, properties):
 
 
 results = {"ranks": ranks, "triangles": triangles, "size": size, "frames": frames, "rows": []}
-for effect, (representation, properties, plain_properties) in cases.items():
+for effect, (representation, properties, plain_properties, view_type, view_properties) in \
+        cases.items():
     plain = make_view("Surface", plain_properties)
-    fx = make_view(representation, properties)
+    fx = make_view(representation, properties, view_type, view_properties)
     for view in (plain, fx):  # first frames: data to the ranks, shaders compiled
         Render(view)
         Render(view)
@@ -57,7 +64,7 @@ for effect, (representation, properties, plain_properties) in cases.items():
             start = time.perf_counter()
             view.StillRender()
             times[name].append(time.perf_counter() - start)
-    SaveScreenshot("%s.%s.png" % (prefix, effect), fx, ImageResolution=size)
+    SaveScreenshot("%s.%s.png" % (prefix, effect.split()[0]), fx, ImageResolution=size)
     row = {"effect": effect, "plain_ms": 1e3 * statistics.median(times["plain"]),
            "effect_ms": 1e3 * statistics.median(times["effect"])}
     row["ratio"] = row["effect_ms"] / row["plain_ms"]

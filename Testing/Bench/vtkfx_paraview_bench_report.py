@@ -41,8 +41,8 @@ for resolution in resolutions:
     one, two = runs[(resolution, 1)], runs[(resolution, 2)]
     for r1, r2 in zip(one["rows"], two["rows"]):
         effect = r1["effect"]
-        prefix1 = os.path.join(out, "paraview_%d_np1.%s.png" % (resolution, effect))
-        prefix2 = os.path.join(out, "paraview_%d_np2.%s.png" % (resolution, effect))
+        prefix1 = os.path.join(out, "paraview_%d_np1.%s.png" % (resolution, effect.split()[0]))
+        prefix2 = os.path.join(out, "paraview_%d_np2.%s.png" % (resolution, effect.split()[0]))
         err, rms, bad = difference(prefix1, prefix2)
         rows.append({"effect": effect, "triangles": one["triangles"],
                      "np1_plain_ms": r1["plain_ms"], "np1_effect_ms": r1["effect_ms"],

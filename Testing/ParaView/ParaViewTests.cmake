@@ -13,9 +13,11 @@ set(pv_mpi timeout 240 mpirun -np 2 pvbatch)
 
 # the scenes' geometry: one file in two pieces (vtkfx_paraview_scene.py says why)
 set(pv_wedge "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge.vtp")
+set(pv_wedge_piece0 "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge_piece0.vtp")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/ParaView")
 add_test(NAME paraview.scene
-  COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_scene.py" "${pv_wedge}")
+  COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_scene.py"
+    "${pv_wedge}" "${pv_wedge_piece0}")
 set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_scene)
 
 # name|representation|properties (NAME=VALUE&...)|-np 2 against -np 1: thresholds and reason
@@ -113,6 +115,11 @@ vtkfx_add_image_test(paraview_example_effects
     --data "${PROJECT_SOURCE_DIR}/Data"
   BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
 set_tests_properties(image.paraview_example_effects PROPERTIES LABELS "image;paraview")
+vtkfx_add_image_test(paraview_example_outlines
+  COMMAND ${pv_run} ${pv_mpi} "${PROJECT_SOURCE_DIR}/Examples/ParaView/ParaViewOutlines.py"
+    --data "${PROJECT_SOURCE_DIR}/Data"
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+set_tests_properties(image.paraview_example_outlines PROPERTIES LABELS "image;paraview")
 
 # The vtkfx Render View's translucency (vtkFXRenderView: vtkFXOrderIndependentPass on every
 # rank, IceT composites): three overlapping translucent spheres, one rank against baselines,
@@ -148,3 +155,47 @@ foreach(method IN ITEMS lists weighted)
   set_tests_properties(image.paraview_oit_${method}_np2 PROPERTIES
     LABELS "image;paraview" FIXTURES_REQUIRED "paraview_oit_${method};paraview_spheres")
 endforeach()
+
+# The vtkfx Render View's outlines (vtkFXOutlinePass after IceT's compositing): the wedge on one
+# rank against a baseline, on two against one, and a look for seams where the two ranks' pieces
+# meet (vtkfx_paraview_seams.py: no outline pixel on two ranks that one rank has not, while rank
+# 0's piece alone has its own edges at the cut). With translucent geometry on two ranks ParaView
+# composites without depth: the view says so and draws without outlines.
+set(pv_outline "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_outline.py")
+vtkfx_add_image_test(paraview_outline
+  COMMAND ${pv_run} ${pv_batch} "${pv_outline}" --input "${pv_wedge}"
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+vtkfx_add_image_test(paraview_outline_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_outline}" --input "${pv_wedge}"
+  BASELINE "${pv_images}/paraview_outline.png"
+  PIXEL_TOLERANCE 6
+  REASON "each rank's vertex-buffer shift moves depths by a rounding step, and the outline's antialiased edge with them (measured 5 levels at 2 pixels)")
+# a pvpython client of a two-rank pvserver that renders remotely: the outline on the server
+vtkfx_add_image_test(paraview_outline_client_server
+  COMMAND ${pv_run} "${pv_client_server}" "${pv_outline}" --input "${pv_wedge}"
+  BASELINE "${pv_images}/paraview_outline.png"
+  PIXEL_TOLERANCE 6 REASON "two ranks, as paraview_outline_np2 (measured 5 levels at 2 pixels)")
+add_test(NAME paraview.outline_piece0
+  COMMAND ${pv_run} ${pv_batch} "${pv_outline}" --input "${pv_wedge_piece0}"
+    --output "${pv_images}/paraview_outline_piece0.png")
+add_test(NAME paraview.outline_seams
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_seams.py"
+    "${pv_images}/paraview_outline.png" "${pv_images}/paraview_outline_np2.png"
+    "${pv_images}/paraview_outline_piece0.png")
+add_test(NAME paraview.outline_translucent_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_outline}" --input "${pv_wedge}" --opacity 0.5
+    --output "${pv_images}/paraview_outline_translucent_np2.png")
+set_tests_properties(image.paraview_outline PROPERTIES
+  LABELS "image;paraview" FIXTURES_SETUP paraview_outline FIXTURES_REQUIRED paraview_scene)
+set_tests_properties(image.paraview_outline_np2 PROPERTIES
+  LABELS "image;paraview" FIXTURES_SETUP paraview_outline_np2
+  FIXTURES_REQUIRED "paraview_outline;paraview_scene")
+set_tests_properties(image.paraview_outline_client_server PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_outline;paraview_scene")
+set_tests_properties(paraview.outline_piece0 PROPERTIES
+  LABELS "paraview" FIXTURES_SETUP paraview_outline_piece0 FIXTURES_REQUIRED paraview_scene)
+set_tests_properties(paraview.outline_seams PROPERTIES LABELS "paraview"
+  FIXTURES_REQUIRED "paraview_outline;paraview_outline_np2;paraview_outline_piece0")
+set_tests_properties(paraview.outline_translucent_np2 PROPERTIES
+  LABELS "paraview" FIXTURES_REQUIRED paraview_scene
+  PASS_REGULAR_EXPRESSION "vtkfx Render View: property OutlineWidth: outlines need the composited depth[^\n]*drawn without outlines")

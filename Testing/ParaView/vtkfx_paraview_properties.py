@@ -88,6 +88,23 @@ Render(fx_view)
 check("OrderIndependentMethod: lists" in str(fx_view.GetClientSideObject()),
       "a refused method leaves the method as it was")
 
+# its outlines: off by default, every property reaches the outline pass, the width is clamped
+check(fx_view.OutlineWidth == 0, "the view's outlines are off by default")
+fx_view.OutlineWidth = 3
+fx_view.OutlineColor = [1, 0.5, 0]
+fx_view.OutlineOpacity = 0.75
+fx_view.OutlineDepthThreshold = 0.05
+fx_view.OutlineCreaseAngle = 60
+Render(fx_view)
+text = str(fx_view.GetClientSideObject())
+for line in ("Width: 3", "Color: 1, 0.5, 0", "Opacity: 0.75", "DepthThreshold: 0.05",
+             "CreaseAngle: 60"):
+    check("  " + line + "\n" in text, "the view's outline property reaches the pass: " + line)
+fx_view.OutlineWidth = 1000
+Render(fx_view)
+check("  Width: 256\n" in str(fx_view.GetClientSideObject()),
+      "an outline width beyond 256 is clamped to 256, as the pass clamps it")
+
 if failures:
     sys.exit("vtkfx: properties: %d checks failed" % len(failures))
 print("vtkfx: properties: all checks passed")

@@ -1,8 +1,9 @@
-# pvpython vtkfx_paraview_scene.py OUT.vtp: the plugin tests' geometry, an open sphere (a
-# 300-degree wedge, so that its inside shows) written in two pieces. One rank reads both, each of
-# two ranks reads one: the same triangles with the same normals either way (a sphere source
-# asked for pieces triangulates its seams otherwise, and thresholds such as toon's bands show
-# the difference).
+# pvpython vtkfx_paraview_scene.py OUT.vtp [PIECE0.vtp]: the plugin tests' geometry, an open
+# sphere (a 300-degree wedge, so that its inside shows) written in two pieces. One rank reads
+# both, each of two ranks reads one: the same triangles with the same normals either way (a
+# sphere source asked for pieces triangulates its seams otherwise, and thresholds such as toon's
+# bands show the difference). PIECE0.vtp: the first piece alone (theta 0 to 150 degrees), what
+# rank 0 of two draws, for the outline seam test.
 import sys
 
 from paraview.vtk.vtkFiltersSources import vtkSphereSource
@@ -23,3 +24,11 @@ if not writer.Write():
 import os
 
 os.replace(sys.argv[1] + ".tmp.vtp", sys.argv[1])
+if len(sys.argv) > 2:
+    sphere.UpdatePiece(0, 2, 0)  # the request the two-piece writer makes for its first piece
+    writer.SetInputData(sphere.GetOutput())
+    writer.SetNumberOfPieces(1)
+    writer.SetFileName(sys.argv[2] + ".tmp.vtp")
+    if not writer.Write():
+        sys.exit("vtkfx_paraview_scene: cannot write " + sys.argv[2])
+    os.replace(sys.argv[2] + ".tmp.vtp", sys.argv[2])
