@@ -2,6 +2,8 @@
 
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
+#include "vtkFXRenderView.h" // measures bodies
+#include "vtkInformation.h"  // the view of a request
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
 #include "vtkPVView.h" // REQUEST_RENDER
@@ -137,9 +139,49 @@ int vtkFXGeometryRepresentation::ProcessViewRequest(
   // every rank renders its own piece: each makes its effects before the view draws
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
+    // a body's thickness is measured by the vtkfx Render View's pass, on one rank
+    auto* view = vtkFXRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+    std::string refusal;
+    if (this->MeasuresBody() && !view)
+    {
+      refusal = "needs the vtkfx Render View (CreateView(\"vtkfxRenderView\")), whose thickness "
+                "pass measures the body";
+    }
+    else if (this->MeasuresBody() && view->RendersOnSeveralRanks())
+    {
+      refusal = "a body's thickness is the path through the whole body, and on several ranks "
+                "each rank's piece of it is open where ParaView splits the data";
+    }
+    if (!refusal.empty() && refusal != this->Refusal)
+    {
+      ++this->Refusals;
+      vtkErrorMacro(<< vtkfx::ParaViewRepresentationType(this->EffectName) << ": " << refusal
+                    << "; drawn without the effect");
+    }
+    this->Refusal = refusal;
+    const bool translucent = this->MeasuresBody() && refusal.empty();
+    this->Actor->SetForceTranslucent(translucent);
+    this->BackfaceActor->SetForceTranslucent(translucent);
+    if (!refusal.empty())
+    {
+      this->DetachEffects();
+      this->EffectsDirty = true; // made when the view can measure it
+      return result;
+    }
     this->UpdateEffects();
   }
   return result;
+}
+
+bool vtkFXGeometryRepresentation::MeasuresBody() const
+{
+  // every mode reads the pass: the path length (depth, exact) or the summed backlight (book)
+  return this->EffectName == "translucent-body";
+}
+
+bool vtkFXGeometryRepresentation::NeedsOrderedCompositing()
+{
+  return this->MeasuresBody() || this->Superclass::NeedsOrderedCompositing();
 }
 
 void vtkFXGeometryRepresentation::DetachEffects()

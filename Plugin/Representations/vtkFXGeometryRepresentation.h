@@ -19,7 +19,13 @@
  * and the parameter, and the actors are drawn without the effect until it is
  * mended.
  *
- * @sa vtkFXEffectStack vtkGeometryRepresentationWithFaces
+ * A translucent body (translucent-body) is drawn
+ * in the translucent step (its actors forced translucent, and ordered
+ * compositing asked for) and needs its thickness measured by the vtkfx Render
+ * View (vtkFXRenderView) on one rank; in another view, or on several ranks,
+ * it is refused with one error and drawn as ParaView's Surface.
+ *
+ * @sa vtkFXEffectStack vtkGeometryRepresentationWithFaces vtkFXRenderView
  */
 #ifndef vtkFXGeometryRepresentation_h
 #define vtkFXGeometryRepresentation_h
@@ -85,6 +91,10 @@ protected:
   /// Makes the effects again if a parameter or an actor's property changed since the last
   /// render.
   void UpdateEffects();
+  /// True for an effect that needs its body measured (translucent-body).
+  bool MeasuresBody() const;
+  /// A measured body is translucent: ParaView composites it in visibility order.
+  bool NeedsOrderedCompositing() override;
   void SetParameter(const std::string& key, const std::string& value);
   bool NotGiven(const std::string& key, double value) const;
   void DetachEffects();
@@ -94,6 +104,7 @@ protected:
   bool EffectsDirty = false;
   vtkMTimeType PropertiesTime = 0; ///< the actors' properties when the effects were made
   int Refusals = 0;
+  std::string Refusal; ///< why a body cannot be measured in its view, reported once
   vtkSmartPointer<vtkFXEffect> FrontEffect;
   vtkSmartPointer<vtkFXEffect> BackEffect;
 

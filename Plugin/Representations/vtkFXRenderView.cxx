@@ -1,10 +1,17 @@
 #include "vtkFXRenderView.h"
 
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkDualDepthPeelingPass.h"
+#include "vtkFXBodyThicknessPass.h"
+#include "vtkFXEffectStack.h"
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXOutlinePass.h"
+#include "vtkFXTranslucentBodyEffect.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVSynchronizedRenderer.h" // SetRenderPass: each rank's renderer
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
 #include "vtkSynchronizedRenderers.h" // is IceT compositing: the parallel synchronizer
 
 vtkStandardNewMacro(vtkFXRenderView);
@@ -26,8 +33,8 @@ void vtkFXRenderView::SetOrderIndependentMethod(const char* name)
   }
   if (method == "paraview")
   {
-    this->SynchronizedRenderers->SetRenderPass(nullptr);
     this->Method = method;
+    this->MethodIndex = -1;
     this->Modified();
     return;
   }
@@ -38,17 +45,8 @@ void vtkFXRenderView::SetOrderIndependentMethod(const char* name)
     valid += std::string(", ") + vtkFXOrderIndependentPass::GetMethodAsString(m);
     if (method == vtkFXOrderIndependentPass::GetMethodAsString(m))
     {
-      if (!this->Steps)
-      {
-        // VTK's steps, with the translucent step handed to the vtkfx pass
-        this->Steps = vtkSmartPointer<vtkRenderStepsPass>::New();
-        this->Translucent = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
-        this->Translucent->SetTranslucentPass(this->Steps->GetTranslucentPass());
-        this->Steps->SetTranslucentPass(this->Translucent);
-      }
-      this->Translucent->SetMethod(m);
-      this->SynchronizedRenderers->SetRenderPass(this->Steps);
       this->Method = method;
+      this->MethodIndex = m;
       this->Modified();
       return;
     }
@@ -96,11 +94,104 @@ void vtkFXRenderView::SetOutlineCreaseAngle(double degrees)
 //------------------------------------------------------------------------------
 void vtkFXRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
-  // Several ranks composite through IceT; in visibility order (translucent geometry, volumes)
-  // IceT composites colour only, and the depth left in each rank's buffer is its own piece's.
-  vtkSynchronizedRenderers* parallel = this->SynchronizedRenderers->GetParallelSynchronizer();
-  const bool iceT = parallel && parallel->IsA("vtkIceTSynchronizedRenderers");
-  const bool noDepth = iceT && this->GetUseOrderedCompositing();
+  const bool several = this->RendersOnSeveralRanks();
+  this->SynchronizedRenderers->SetRenderPass(this->ChooseRenderPass(several));
+  this->InstallOutlinePass(several);
+  this->Superclass::AboutToRenderOnLocalProcess(interactive);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXRenderView::RendersOnSeveralRanks()
+{
+  // a parallel synchronizer exists with more than one rank; it is used when ParaView renders
+  // distributed (always in parallel pvbatch, on pvserver unless the client renders locally)
+  return this->SynchronizedRenderers->GetParallelSynchronizer() &&
+    this->GetUseDistributedRenderingForRender();
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXRenderView::HasTranslucentBodies()
+{
+  vtkActorCollection* actors = this->GetRenderer()->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    vtkFXEffectStack* stack = actor->GetVisibility() ? vtkFXEffectStack::Find(actor) : nullptr;
+    for (int i = 0; stack && i < stack->GetNumberOfEffects(); ++i)
+    {
+      vtkFXEffect* effect = stack->GetEffect(i);
+      if (effect->GetEnabled() && vtkFXTranslucentBodyEffect::SafeDownCast(effect))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+vtkRenderPass* vtkFXRenderView::ChooseRenderPass(bool several)
+{
+  bool bodies = this->HasTranslucentBodies();
+  if (bodies && several && !this->WarnedBodies)
+  {
+    vtkWarningMacro(<< "vtkfx Render View: translucent bodies on several ranks: a body's "
+                       "thickness is the path through the whole body, and one rank's piece of "
+                       "it is open where ParaView splits the data; drawn with their own opacity");
+  }
+  this->WarnedBodies = bodies && several;
+  bodies = bodies && !several;
+  this->ActiveThickness = nullptr;
+  if (this->MethodIndex >= 0)
+  {
+    if (!this->Steps)
+    {
+      // VTK's steps, the translucent step handed to the oit pass (after the thickness pass)
+      this->Steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+      this->Translucent = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
+      this->Translucent->SetTranslucentPass(this->Steps->GetTranslucentPass());
+      this->Thickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
+      this->Thickness->SetTranslucentPass(this->Translucent);
+    }
+    this->Translucent->SetMethod(this->MethodIndex);
+    this->Steps->SetTranslucentPass(
+      bodies ? static_cast<vtkRenderPass*>(this->Thickness) : this->Translucent);
+    this->ActiveThickness = bodies ? this->Thickness.Get() : nullptr;
+    return this->Steps;
+  }
+  if (!bodies)
+  {
+    return nullptr; // ParaView's own passes
+  }
+  if (!this->PeelingSteps)
+  {
+    this->PeelingSteps = vtkSmartPointer<vtkRenderStepsPass>::New();
+    this->PlainTranslucent = this->PeelingSteps->GetTranslucentPass();
+    this->Peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+    this->Peeling->SetTranslucentPass(this->PlainTranslucent);
+    this->PeelingThickness = vtkSmartPointer<vtkFXBodyThicknessPass>::New();
+    this->PeelingSteps->SetTranslucentPass(this->PeelingThickness);
+  }
+  // ParaView's translucency as its renderer would draw it: peeling with its settings, or not
+  vtkRenderer* renderer = this->GetRenderer();
+  this->Peeling->SetMaximumNumberOfPeels(renderer->GetMaximumNumberOfPeels());
+  this->Peeling->SetOcclusionRatio(renderer->GetOcclusionRatio());
+  this->PeelingThickness->SetTranslucentPass(renderer->GetUseDepthPeeling()
+      ? static_cast<vtkRenderPass*>(this->Peeling)
+      : this->PlainTranslucent.Get());
+  this->ActiveThickness = this->PeelingThickness;
+  return this->PeelingSteps;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXRenderView::InstallOutlinePass(bool several)
+{
+  // in visibility order (translucent geometry, volumes) IceT composites colour only, and the
+  // depth left in each rank's buffer is its own piece's
+  const bool noDepth = several &&
+    this->SynchronizedRenderers->GetParallelSynchronizer()->IsA("vtkIceTSynchronizedRenderers") &&
+    this->GetUseOrderedCompositing();
   const bool wanted = this->Outline->GetWidth() > 0.0;
   if (wanted && noDepth && !this->WarnedNoDepth)
   {
@@ -113,7 +204,6 @@ void vtkFXRenderView::AboutToRenderOnLocalProcess(bool interactive)
   // the pass after compositing, on the composited colour and depth (pasted back by IceT)
   this->SynchronizedRenderers->SetImageProcessingPass(on ? this->Outline.Get() : nullptr);
   this->SynchronizedRenderers->SetUseDepthBuffer(on);
-  this->Superclass::AboutToRenderOnLocalProcess(interactive);
 }
 
 //------------------------------------------------------------------------------
@@ -121,6 +211,8 @@ void vtkFXRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OrderIndependentMethod: " << this->Method << "\n";
+  os << indent << "MeasuredBodies: "
+     << (this->ActiveThickness ? this->ActiveThickness->GetNumberOfMeasuredBodies() : 0) << "\n";
   os << indent << "Outline:\n";
   this->Outline->PrintSelf(os, indent.GetNextIndent());
 }

@@ -22,8 +22,18 @@
  * volumes on several ranks) IceT composites no depth: the view then draws
  * without outlines and says so once with vtkWarningMacro.
  *
- * @sa vtkFXOrderIndependentPass vtkFXOutlinePass vtkPVRenderView
- *     vtkPVSynchronizedRenderer
+ * Translucent bodies (the vtkfx Translucent Body representation,
+ * vtkFXTranslucentBodyEffect) are measured by vtkFXBodyThicknessPass as the
+ * translucent step's first stage, before the translucent technique draws them:
+ * vtkfx's method, or for "paraview" VTK's dual depth peeling with the
+ * renderer's peels and occlusion ratio (ParaView's own translucency), installed
+ * only for frames that hold a body. A body's thickness is the path length
+ * inside the whole body, which one rank's piece does not close: with several
+ * ranks rendering, the view measures no body and says so once with
+ * vtkWarningMacro; the bodies are then drawn with their own opacity.
+ *
+ * @sa vtkFXOrderIndependentPass vtkFXOutlinePass vtkFXBodyThicknessPass
+ *     vtkPVRenderView vtkPVSynchronizedRenderer
  */
 #ifndef vtkFXRenderView_h
 #define vtkFXRenderView_h
@@ -34,8 +44,11 @@
 
 #include <string> // the method's name
 
+class vtkDualDepthPeelingPass;
+class vtkFXBodyThicknessPass;
 class vtkFXOrderIndependentPass;
 class vtkFXOutlinePass;
+class vtkRenderPass;
 class vtkRenderStepsPass;
 
 class VTKFXPARAVIEWREPRESENTATIONS_EXPORT vtkFXRenderView : public vtkPVRenderView
@@ -72,18 +85,42 @@ public:
   void SetOutlineCreaseAngle(double degrees);
   ///@}
 
+  /**
+   * True when several ranks render the frames and IceT composites them
+   * (pvbatch or pvserver on several MPI ranks); the bodies are then not
+   * measured. Valid from the view's update on.
+   */
+  bool RendersOnSeveralRanks();
+
 protected:
   vtkFXRenderView();
   ~vtkFXRenderView() override;
 
-  /** Installs the outline pass, or not, for the frame about to be drawn. */
+  /** Installs the passes the frame about to be drawn needs. */
   void AboutToRenderOnLocalProcess(bool interactive) override;
 
+  ///@{
+  /** Stages of AboutToRenderOnLocalProcess. */
+  bool HasTranslucentBodies();
+  vtkRenderPass* ChooseRenderPass(bool several);
+  void InstallOutlinePass(bool several);
+  ///@}
+
   std::string Method = "paraview";
+  int MethodIndex = -1; ///< vtkFXOrderIndependentPass's method; -1 for "paraview"
+  /// vtkfx's translucency: VTK's steps, translucent step thickness -> oit -> VTK's
   vtkSmartPointer<vtkRenderStepsPass> Steps;
+  vtkSmartPointer<vtkFXBodyThicknessPass> Thickness;
   vtkSmartPointer<vtkFXOrderIndependentPass> Translucent;
+  /// "paraview" with bodies: translucent step thickness -> dual depth peeling -> VTK's
+  vtkSmartPointer<vtkRenderStepsPass> PeelingSteps;
+  vtkSmartPointer<vtkFXBodyThicknessPass> PeelingThickness;
+  vtkSmartPointer<vtkDualDepthPeelingPass> Peeling;
+  vtkSmartPointer<vtkRenderPass> PlainTranslucent;   ///< PeelingSteps' own translucent pass
+  vtkFXBodyThicknessPass* ActiveThickness = nullptr; ///< the last frame's, if it measured
   vtkSmartPointer<vtkFXOutlinePass> Outline;
   bool WarnedNoDepth = false; ///< the warning about outlines and visibility order, said once
+  bool WarnedBodies = false;  ///< the warning about bodies on several ranks, said once
 
 private:
   vtkFXRenderView(const vtkFXRenderView&) = delete;

@@ -99,7 +99,7 @@ bool ParaViewUnsetByNegative(const ParameterDescription& p)
 
 bool ParaViewCarries(const std::string& effect)
 {
-  return effect != "sphere-shadows" && effect != "translucent-body";
+  return effect != "sphere-shadows";
 }
 
 const std::vector<std::string>& ParaViewCompositeRepresentations()

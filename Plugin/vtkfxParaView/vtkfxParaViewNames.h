@@ -31,8 +31,8 @@ ParaViewKind ParaViewKindOf(const ParameterDescription& p);
 bool ParaViewUnsetByNegative(const ParameterDescription& p);
 
 /// False for the effects a ParaView surface cannot carry: sphere-shadows (its casters are
-/// vtkfx's sphere impostors, which ParaView does not draw) and translucent-body (it needs
-/// vtkFXBodyThicknessPass on the renderer, which ParaView's render view does not install).
+/// vtkfx's sphere impostors, which ParaView does not draw). translucent-body is carried; its
+/// measurement (vtkFXBodyThicknessPass) is the vtkfx Render View's.
 bool ParaViewCarries(const std::string& effect);
 
 /// The composite representations (ParaView's "Representation" lists) that offer the effects.

@@ -14,10 +14,11 @@ set(pv_mpi timeout 240 mpirun -np 2 pvbatch)
 # the scenes' geometry: one file in two pieces (vtkfx_paraview_scene.py says why)
 set(pv_wedge "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge.vtp")
 set(pv_wedge_piece0 "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge_piece0.vtp")
+set(pv_body "${CMAKE_BINARY_DIR}/Testing/ParaView/body.vtp")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/ParaView")
 add_test(NAME paraview.scene
   COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_scene.py"
-    "${pv_wedge}" "${pv_wedge_piece0}")
+    "${pv_wedge}" "${pv_wedge_piece0}" "${pv_body}")
 set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_scene)
 
 # name|representation|properties (NAME=VALUE&...)|-np 2 against -np 1: thresholds and reason
@@ -107,7 +108,7 @@ add_test(NAME paraview.properties_from_python
 # the refusal's one line names the representation type, the property and the parameter
 set_tests_properties(paraview.properties_from_python PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
-  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx: properties: all checks passed")
+  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx Translucent Body: needs the vtkfx Render View[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
 
 # The example pipeline (Examples/ParaView, in the gallery), on two ranks as the gallery draws it.
 vtkfx_add_image_test(paraview_example_effects
@@ -199,3 +200,36 @@ set_tests_properties(paraview.outline_seams PROPERTIES LABELS "paraview"
 set_tests_properties(paraview.outline_translucent_np2 PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
   PASS_REGULAR_EXPRESSION "vtkfx Render View: property OutlineWidth: outlines need the composited depth[^\n]*drawn without outlines")
+
+# The vtkfx Translucent Body in the vtkfx Render View (vtkFXBodyThicknessPass before the
+# translucent technique): the closed sphere on one rank against a baseline, and against
+# vtkfx-render drawing it under ParaView's lights, with ParaView's depth peeling and with the
+# per-pixel lists. On two ranks each rank's piece is open: refused with one error.
+set(pv_body_sets --representation "vtkfx Translucent Body" --set TranslucentBodySigma=2
+  --view vtkfxRenderView)
+vtkfx_add_image_test(paraview_translucent_body
+  COMMAND ${pv_run} ${pv_batch} "${pv_render}" --input "${pv_body}" ${pv_body_sets}
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+set_tests_properties(image.paraview_translucent_body PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED paraview_scene)
+foreach(method IN ITEMS paraview lists)
+  if(method STREQUAL "paraview")
+    set(render_pass --render-arg --pass --render-arg depth-peeling:peels=4)
+  else()
+    set(render_pass --render-arg --pass --render-arg oit:method=lists)
+  endif()
+  add_test(NAME paraview.lights.translucent_body_${method}
+    COMMAND ${CMAKE_COMMAND} -E env "VTKFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "VTKFX_BUILD_DIR=${CMAKE_BINARY_DIR}" /usr/bin/python3 "${pv_vs_render}"
+      translucent_body_${method} "${pv_body}" ${pv_body_sets}
+      --view-set OrderIndependentMethod=${method} --effect translucent-body:sigma=2
+      ${render_pass} --pixel-tolerance 2)
+  set_tests_properties(paraview.lights.translucent_body_${method} PROPERTIES
+    LABELS "paraview" FIXTURES_REQUIRED paraview_scene TIMEOUT 300)
+endforeach()
+add_test(NAME paraview.translucent_body_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_render}" --input "${pv_body}" ${pv_body_sets}
+    --output "${pv_images}/paraview_translucent_body_np2.png")
+set_tests_properties(paraview.translucent_body_np2 PROPERTIES
+  LABELS "paraview" FIXTURES_REQUIRED paraview_scene
+  PASS_REGULAR_EXPRESSION "vtkfx Translucent Body: a body's thickness is the path through the whole body, and on several ranks[^\n]*drawn without the effect")

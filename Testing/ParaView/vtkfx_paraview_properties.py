@@ -27,11 +27,10 @@ view.ViewSize = [96, 96]
 display = Show(reader, view)
 offered = display.Representation.Available
 for effect in ["Toon", "Silhouette", "Cutaway", "Two Sided", "Skylight", "Fresnel",
-               "Translucent Surface", "Brushed Metal"]:
+               "Translucent Surface", "Brushed Metal", "Translucent Body"]:
     check("vtkfx " + effect in offered, "vtkfx %s in the Representation list" % effect)
-# their casters (impostors) or their pass (body thickness) are not in ParaView
-for effect in ["Sphere Shadows", "Translucent Body"]:
-    check("vtkfx " + effect not in offered, "vtkfx %s not offered" % effect)
+# its casters (impostors) are not in ParaView
+check("vtkfx Sphere Shadows" not in offered, "vtkfx Sphere Shadows not offered")
 
 display.SetRepresentationType("vtkfx Toon")
 # the screen-space outline needs a pass ParaView's view does not install
@@ -87,6 +86,33 @@ fx_view.OrderIndependentMethod = "bogus"
 Render(fx_view)
 check("OrderIndependentMethod: lists" in str(fx_view.GetClientSideObject()),
       "a refused method leaves the method as it was")
+
+# a translucent body: refused in ParaView's own view (its thickness pass is the vtkfx Render
+# View's), measured in the vtkfx Render View
+display.SetRepresentationType("vtkfx Translucent Body")
+Render(view)
+text = representation_text(display)
+check("Effect: (none)" in text and "NumberOfRefusals: 1" in text,
+      "a translucent body refused in ParaView's render view")
+body_view = CreateView("vtkfxRenderView")
+body_view.ViewSize = [64, 64]
+body = Show(reader, body_view)
+body.SetRepresentationType("vtkfx Translucent Body")
+body.TranslucentBodySigma = 3
+Render(body_view)
+text = representation_text(body)
+check("Effect: vtkFXTranslucentBodyEffect" in text and "NumberOfRefusals: 0" in text,
+      "a translucent body drawn with its effect in the vtkfx Render View")
+check("MeasuredBodies: 1\n" in str(body_view.GetClientSideObject()),
+      "the vtkfx Render View measured the body")
+body.Visibility = 0
+Render(body_view)
+check("MeasuredBodies: 0\n" in str(body_view.GetClientSideObject()),
+      "a hidden body is not measured")
+Delete(body)
+Delete(body_view)
+display.SetRepresentationType("Surface")
+Render(view)
 
 # its outlines: off by default, every property reaches the outline pass, the width is clamped
 check(fx_view.OutlineWidth == 0, "the view's outlines are off by default")

@@ -1,6 +1,6 @@
 # pvbatch/pvpython vtkfx_paraview_render.py --input WEDGE.vtp --representation "vtkfx Toon"
 #   [--set NAME=VALUE ...] --output OUT.png [--size W,H] [--export-scene PREFIX]
-#   [--connect HOST:PORT] [--no-fxaa]
+#   [--connect HOST:PORT] [--no-fxaa] [--view vtkfxRenderView] [--view-set NAME=VALUE ...]
 #
 # The plugin's test scene: the open sphere of vtkfx_paraview_scene.py under ParaView's default
 # light kit, drawn with one of the plugin's representations and its
@@ -32,6 +32,9 @@ parser.add_argument("--output", required=True)
 parser.add_argument("--size", default="320,320")
 parser.add_argument("--export-scene")
 parser.add_argument("--connect")
+parser.add_argument("--view", default="RenderView", help="the view: RenderView or vtkfxRenderView")
+parser.add_argument("--view-set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a property of the view (text as it is)")
 parser.add_argument("--no-fxaa", action="store_true",
                     help="ParaView's FXAA off (on by default in its settings)")
 args = parser.parse_args()
@@ -42,13 +45,16 @@ if args.connect:
     Connect(host, int(port))
 
 sphere = XMLPolyDataReader(FileName=[args.input])
-view = CreateView("RenderView")
+view = CreateView(args.view)
 view.ViewSize = [width, height]
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [0.1, 0.1, 0.12]
 if args.no_fxaa:
     view.UseFXAA = 0
+for assignment in args.view_set:
+    name, value = assignment.split("=", 1)
+    setattr(view, name, value)
 display = Show(sphere, view)
 display.Specular = 0.4
 display.SpecularPower = 20

@@ -1,9 +1,10 @@
-# pvpython vtkfx_paraview_scene.py OUT.vtp [PIECE0.vtp]: the plugin tests' geometry, an open
+# pvpython vtkfx_paraview_scene.py OUT.vtp [PIECE0.vtp [BODY.vtp]]: the plugin tests' geometry, an open
 # sphere (a 300-degree wedge, so that its inside shows) written in two pieces. One rank reads
 # both, each of two ranks reads one: the same triangles with the same normals either way (a
 # sphere source asked for pieces triangulates its seams otherwise, and thresholds such as toon's
 # bands show the difference). PIECE0.vtp: the first piece alone (theta 0 to 150 degrees), what
-# rank 0 of two draws, for the outline seam test.
+# rank 0 of two draws, for the outline seam test. BODY.vtp: the whole sphere, closed, for the
+# translucent body.
 import sys
 
 from paraview.vtk.vtkFiltersSources import vtkSphereSource
@@ -32,3 +33,11 @@ if len(sys.argv) > 2:
     if not writer.Write():
         sys.exit("vtkfx_paraview_scene: cannot write " + sys.argv[2])
     os.replace(sys.argv[2] + ".tmp.vtp", sys.argv[2])
+if len(sys.argv) > 3:
+    sphere.SetEndTheta(360)  # closed: the thickness of a body needs its whole surface
+    sphere.UpdatePiece(0, 1, 0)
+    writer.SetInputData(sphere.GetOutput())
+    writer.SetFileName(sys.argv[3] + ".tmp.vtp")
+    if not writer.Write():
+        sys.exit("vtkfx_paraview_scene: cannot write " + sys.argv[3])
+    os.replace(sys.argv[3] + ".tmp.vtp", sys.argv[3])

@@ -1,5 +1,6 @@
 # /usr/bin/python3 vtkfx_paraview_vs_render.py NAME WEDGE.vtp --representation TYPE
-#   [--set NAME=VALUE ...] --effect SPEC [--render-arg ARG ...] [vtkfx-compare thresholds...]
+#   [--set NAME=VALUE ...] [--view VIEW] [--view-set NAME=VALUE ...] --effect SPEC [--render-arg ARG ...]
+#   [vtkfx-compare thresholds...]
 # The plugin's effect under ParaView's light kit against vtkfx-render drawing the same geometry
 # with the same effect under the same lights (read back from ParaView's renderer, in world
 # coordinates), the same camera and material. vtkfx-render's effects are checked against their
@@ -22,6 +23,7 @@ sets = []
 compare = []
 render_args = []
 representation = "Surface"
+view = []
 while args:
     a = args.pop(0)
     if a == "--effect":
@@ -30,6 +32,10 @@ while args:
         sets += ["--set", args.pop(0)]
     elif a == "--representation":
         representation = args.pop(0)
+    elif a == "--view":  # ParaView's view type (vtkfxRenderView)
+        view += ["--view", args.pop(0)]
+    elif a == "--view-set":
+        view += ["--view-set", args.pop(0)]
     elif a == "--render-arg":  # more for vtkfx-render (ParaView's own settings' equivalents)
         render_args.append(args.pop(0))
     else:
@@ -43,7 +49,7 @@ scene_prefix = os.path.join(out, "paraview_lights_%s" % name)
 subprocess.run([os.path.join(source, "Plugin", "Environment", "vtkfx-paraview-env.sh"), "run",
                 "timeout", "240", "pvbatch",
                 os.path.join(source, "Testing", "ParaView", "vtkfx_paraview_render.py"),
-                "--input", wedge, "--representation", representation, *sets,
+                "--input", wedge, "--representation", representation, *sets, *view,
                 "--output", paraview_png, "--export-scene", scene_prefix, "--no-fxaa"], check=True)
 with open(scene_prefix + ".json") as f:
     scene = json.load(f)
