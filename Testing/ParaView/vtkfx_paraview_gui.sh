@@ -1,8 +1,19 @@
 #!/bin/bash
-# vtkfx_paraview_gui.sh OUT.png [MESH]: in the ParaView environment, ParaView's GUI (its own
-# window on this run's Xvfb, the plugin from PV_PLUGIN_PATH) showing MESH (default: the CAD part
-# of Data/) with the vtkfx Toon representation selected, photographed for Documentation/paraview.md.
+# vtkfx_paraview_gui.sh [--render-view] OUT.png [MESH]: in the ParaView environment, ParaView's
+# GUI (its own window on this run's Xvfb, the plugin from PV_PLUGIN_PATH) showing MESH (default:
+# the CAD part of Data/) with the vtkfx Toon representation selected, photographed for
+# Documentation/paraview.md. --render-view: in the vtkfx Render View, with its screen-space
+# outlines instead of toon's own (the view's properties shown in the panel).
 set -eu
+view_type=RenderView
+outline_method=hull
+view_setup=""
+if [ "${1:-}" = "--render-view" ]; then
+  shift
+  view_type=vtkfxRenderView
+  outline_method=none
+  view_setup="view.OutlineWidth = 2.5; view.OutlineCreaseAngle = 40"
+fi
 out="$1"
 mesh="${2:-$VTKFX_SOURCE_DIR/Data/cad_part.vtp}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -11,12 +22,23 @@ trap 'kill "$gui" 2>/dev/null || true; rm -rf "$work"' EXIT
 cat >"$work/gui.py" <<PY
 from paraview.simple import *
 part = XMLPolyDataReader(registrationName="cad_part.vtp", FileName=["$mesh"])
-view = GetActiveViewOrCreate("RenderView")
+if "$view_type" == "RenderView":
+    view = GetActiveViewOrCreate("RenderView")
+else:
+    # the vtkfx Render View in place of the GUI's first view
+    layout = GetLayout()
+    first = GetActiveView()
+    layout.RemoveView(first)
+    Delete(first)
+    view = CreateView("$view_type")
+    AssignViewToLayout(view=view, layout=layout, hint=0)
+    SetActiveView(view)
+$view_setup
 display = Show(part, view)
 display.SetRepresentationType("vtkfx Toon")
 display.ToonBands = 3
 display.ToonLit = [1.0, 0.62, 0.25]
-display.ToonOutlineMethod = "hull"
+display.ToonOutlineMethod = "$outline_method"
 view.OrientationAxesVisibility = 0
 SetActiveSource(part)
 view.ResetCamera()
