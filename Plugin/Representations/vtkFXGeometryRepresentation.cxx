@@ -1,13 +1,17 @@
 #include "vtkFXGeometryRepresentation.h"
 
+#include "vtkActorCollection.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXRenderView.h" // measures bodies
-#include "vtkInformation.h"  // the view of a request
+#include "vtkFXSphereShadowEffect.h"
+#include "vtkInformation.h" // the view of a request
+#include "vtkMapper.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
-#include "vtkPVView.h" // REQUEST_RENDER
+#include "vtkPVRenderView.h" // REQUEST_RENDER, the renderer
 #include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkfxDescriptions.h"  // the command layer: parameters and factories
 #include "vtkfxParaViewNames.h" // the properties parameters are set by
 
@@ -139,18 +143,25 @@ int vtkFXGeometryRepresentation::ProcessViewRequest(
   // every rank renders its own piece: each makes its effects before the view draws
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
-    // a body's thickness is measured by the vtkfx Render View's pass, on one rank
-    auto* view = vtkFXRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+    // a body's thickness is measured by the vtkfx Render View's pass, on one rank; the spheres'
+    // shadows come from the spheres of the rank's own piece of the scene
+    auto* view = vtkPVRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+    const bool several = vtkFXRenderView::RendersOnSeveralRanks(view);
     std::string refusal;
-    if (this->MeasuresBody() && !view)
+    if (this->MeasuresBody() && !vtkFXRenderView::SafeDownCast(view))
     {
       refusal = "needs the vtkfx Render View (CreateView(\"vtkfxRenderView\")), whose thickness "
                 "pass measures the body";
     }
-    else if (this->MeasuresBody() && view->RendersOnSeveralRanks())
+    else if (this->MeasuresBody() && several)
     {
       refusal = "a body's thickness is the path through the whole body, and on several ranks "
                 "each rank's piece of it is open where ParaView splits the data";
+    }
+    else if (this->EffectName == "sphere-shadows" && several)
+    {
+      refusal = "on several ranks each rank holds its own share of the spheres, and the shadows "
+                "of the other ranks' spheres would be missing";
     }
     if (!refusal.empty() && refusal != this->Refusal)
     {
@@ -169,8 +180,40 @@ int vtkFXGeometryRepresentation::ProcessViewRequest(
       return result;
     }
     this->UpdateEffects();
+    this->UpdateCasters(view);
   }
   return result;
+}
+
+void vtkFXGeometryRepresentation::UpdateCasters(vtkPVRenderView* view)
+{
+  // the shadows' casters: the view's visible sphere impostors (vtkfx Sphere Impostors)
+  std::vector<vtkActor*> casters;
+  if (view && this->EffectName == "sphere-shadows")
+  {
+    vtkActorCollection* actors = view->GetRenderer()->GetActors();
+    vtkCollectionSimpleIterator it;
+    actors->InitTraversal(it);
+    while (vtkActor* actor = actors->GetNextActor(it))
+    {
+      if (actor->GetVisibility() && actor->GetMapper() &&
+        actor->GetMapper()->IsA("vtkFXSphereImpostorMapper"))
+      {
+        casters.push_back(actor);
+      }
+    }
+  }
+  for (vtkFXEffect* effect : { this->FrontEffect.Get(), this->BackEffect.Get() })
+  {
+    if (auto* shadows = vtkFXSphereShadowEffect::SafeDownCast(effect))
+    {
+      shadows->RemoveAllCasters();
+      for (vtkActor* caster : casters)
+      {
+        shadows->AddCaster(caster);
+      }
+    }
+  }
 }
 
 bool vtkFXGeometryRepresentation::MeasuresBody() const

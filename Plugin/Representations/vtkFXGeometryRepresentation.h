@@ -23,7 +23,10 @@
  * in the translucent step (its actors forced translucent, and ordered
  * compositing asked for) and needs its thickness measured by the vtkfx Render
  * View (vtkFXRenderView) on one rank; in another view, or on several ranks,
- * it is refused with one error and drawn as ParaView's Surface.
+ * it is refused with one error and drawn as ParaView's Surface. Sphere shadows
+ * (sphere-shadows) fall from the view's vtkfx Sphere Impostors
+ * (vtkFXSphereImpostorRepresentation), on one rank; on several ranks, where
+ * each rank holds its own share of the spheres, they are refused the same way.
  *
  * @sa vtkFXEffectStack vtkGeometryRepresentationWithFaces vtkFXRenderView
  */
@@ -39,6 +42,7 @@
 #include <vector>  // parameters
 
 class vtkFXEffect;
+class vtkPVRenderView;
 
 class VTKFXPARAVIEWREPRESENTATIONS_EXPORT vtkFXGeometryRepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -91,6 +95,8 @@ protected:
   /// Makes the effects again if a parameter or an actor's property changed since the last
   /// render.
   void UpdateEffects();
+  /// The sphere-shadows effects' casters: the view's visible sphere impostors.
+  void UpdateCasters(vtkPVRenderView* view);
   /// True for an effect that needs its body measured (translucent-body).
   bool MeasuresBody() const;
   /// A measured body is translucent: ParaView composites it in visibility order.

@@ -8,6 +8,7 @@
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXOutlinePass.h"
 #include "vtkFXTranslucentBodyEffect.h"
+#include "vtkMultiProcessController.h" // how many ranks
 #include "vtkObjectFactory.h"
 #include "vtkPVSynchronizedRenderer.h" // SetRenderPass: each rank's renderer
 #include "vtkRenderStepsPass.h"
@@ -94,19 +95,20 @@ void vtkFXRenderView::SetOutlineCreaseAngle(double degrees)
 //------------------------------------------------------------------------------
 void vtkFXRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
-  const bool several = this->RendersOnSeveralRanks();
+  const bool several = vtkFXRenderView::RendersOnSeveralRanks(this);
   this->SynchronizedRenderers->SetRenderPass(this->ChooseRenderPass(several));
   this->InstallOutlinePass(several);
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXRenderView::RendersOnSeveralRanks()
+bool vtkFXRenderView::RendersOnSeveralRanks(vtkPVRenderView* view)
 {
-  // a parallel synchronizer exists with more than one rank; it is used when ParaView renders
-  // distributed (always in parallel pvbatch, on pvserver unless the client renders locally)
-  return this->SynchronizedRenderers->GetParallelSynchronizer() &&
-    this->GetUseDistributedRenderingForRender();
+  // on the client (built-in or connected) the global controller has one process; on the
+  // server's ranks the frame is distributed unless the client renders it locally
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return view && controller && controller->GetNumberOfProcesses() > 1 &&
+    view->GetUseDistributedRenderingForRender();
 }
 
 //------------------------------------------------------------------------------

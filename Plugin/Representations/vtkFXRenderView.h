@@ -86,11 +86,12 @@ public:
   ///@}
 
   /**
-   * True when several ranks render the frames and IceT composites them
-   * (pvbatch or pvserver on several MPI ranks); the bodies are then not
-   * measured. Valid from the view's update on.
+   * True when several ranks render VIEW's frames and IceT composites them
+   * (pvbatch or pvserver on several MPI ranks, rendering remotely); each rank
+   * then holds its own piece of the scene, and the bodies are not measured.
+   * Valid from the view's update on.
    */
-  bool RendersOnSeveralRanks();
+  static bool RendersOnSeveralRanks(vtkPVRenderView* view);
 
 protected:
   vtkFXRenderView();

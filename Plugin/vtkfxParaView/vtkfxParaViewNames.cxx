@@ -99,7 +99,7 @@ bool ParaViewUnsetByNegative(const ParameterDescription& p)
 
 bool ParaViewCarries(const std::string& effect)
 {
-  return effect != "sphere-shadows";
+  return !effect.empty();
 }
 
 const std::vector<std::string>& ParaViewCompositeRepresentations()

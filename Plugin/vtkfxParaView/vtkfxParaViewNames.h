@@ -30,9 +30,9 @@ ParaViewKind ParaViewKindOf(const ParameterDescription& p);
 /// given", its default, so that Python and the GUI set it as a number or a colour.
 bool ParaViewUnsetByNegative(const ParameterDescription& p);
 
-/// False for the effects a ParaView surface cannot carry: sphere-shadows (its casters are
-/// vtkfx's sphere impostors, which ParaView does not draw). translucent-body is carried; its
-/// measurement (vtkFXBodyThicknessPass) is the vtkfx Render View's.
+/// Whether a ParaView surface can carry the effect: every effect can. translucent-body's
+/// measurement (vtkFXBodyThicknessPass) is the vtkfx Render View's; sphere-shadows' casters are
+/// the view's vtkfx Sphere Impostors (vtkFXSphereImpostorRepresentation).
 bool ParaViewCarries(const std::string& effect);
 
 /// The composite representations (ParaView's "Representation" lists) that offer the effects.

@@ -168,29 +168,31 @@ void WriteRepresentation(std::ostream& os, const Description& effect)
   os << "    </RepresentationProxy>\n";
 }
 
-void WriteExtension(std::ostream& os, const std::string& composite, const Description& effect)
+// In one of ParaView's composite representations, the type NAME ("vtkfx Toon") with the
+// representation's properties in one group shown only for that type.
+void WriteExtension(std::ostream& os, const std::string& composite, const std::string& name,
+  const std::vector<std::string>& properties)
 {
-  const std::string type = vtkfx::ParaViewRepresentationType(effect.Name);
-  const std::string sub = vtkfx::ParaViewSubProxyName(effect.Name);
+  const std::string type = vtkfx::ParaViewRepresentationType(name);
+  const std::string sub = vtkfx::ParaViewSubProxyName(name);
   os << "    <Extension name=\"" << composite << "\">\n"
      << "      <RepresentationType subproxy=\"" << sub << "\" subtype=\"Surface\" text=\"" << type
      << "\"/>\n"
      << "      <SubProxy>\n"
      << "        <Proxy name=\"" << sub << "\" proxygroup=\"representations\" proxyname=\""
-     << vtkfx::ParaViewProxyName(effect.Name) << "\"/>\n"
+     << vtkfx::ParaViewProxyName(name) << "\"/>\n"
      << "        <ShareProperties subproxy=\"SurfaceRepresentation\">\n"
      << "          <Exception name=\"Input\"/>\n"
      << "          <Exception name=\"Visibility\"/>\n"
      << "          <Exception name=\"Representation\"/>\n"
      << "        </ShareProperties>\n";
-  if (!effect.Parameters.empty())
+  if (!properties.empty())
   {
     os << "        <ExposedProperties>\n"
        << "          <PropertyGroup label=\"" << type << "\">\n";
-    for (const ParameterDescription& p : effect.Parameters)
+    for (const std::string& property : properties)
     {
-      os << "            <Property name=\"" << vtkfx::ParaViewPropertyName(effect.Name, p.Key)
-         << "\"/>\n";
+      os << "            <Property name=\"" << property << "\"/>\n";
     }
     os << "            <Hints>\n"
        << "              <PropertyWidgetDecorator type=\"GenericDecorator\" mode=\"visibility\""
@@ -202,6 +204,45 @@ void WriteExtension(std::ostream& os, const std::string& composite, const Descri
   os << "      </SubProxy>\n"
      << "    </Extension>\n";
 }
+// Points as sphere impostors (vtkFXSphereImpostorRepresentation): the mapper's radius settings.
+// A mapper rather than an effect, so not in the effects' descriptions: written here, once.
+const char* const SphereImpostors = "sphere-impostors";
+
+void WriteSphereImpostors(std::ostream& os)
+{
+  const std::string radius = vtkfx::ParaViewPropertyName(SphereImpostors, "radius");
+  const std::string array = vtkfx::ParaViewPropertyName(SphereImpostors, "radius-array");
+  const std::string scale = vtkfx::ParaViewPropertyName(SphereImpostors, "radius-scale");
+  os << "    <RepresentationProxy name=\"" << vtkfx::ParaViewProxyName(SphereImpostors) << "\"\n"
+     << "      class=\"vtkFXSphereImpostorRepresentation\"\n"
+     << "      processes=\"client|renderserver|dataserver\"\n"
+     << "      base_proxygroup=\"representations\" base_proxyname=\"SurfaceRepresentation\">\n"
+     << "      <Documentation>Every point drawn as an exact sphere (vtkfx's sphere impostors, "
+        "vtkFXSphereImpostorMapper): the casters of vtkfx Sphere Shadows</Documentation>\n"
+     << "      <DoubleVectorProperty name=\"" << radius
+     << "\" label=\"Radius\" command=\"SetRadius\""
+     << " number_of_elements=\"1\" default_values=\"0.1\">\n"
+     << "        <DoubleRangeDomain name=\"range\" min=\"0\" max=\"1\"/>\n"
+     << "        <Documentation>every sphere's radius in world units, when Radius Array is not "
+        "given or the data lack it</Documentation>\n"
+     << "      </DoubleVectorProperty>\n"
+     << "      <StringVectorProperty name=\"" << array << "\" label=\"Radius Array\""
+     << " command=\"SetRadiusArray\" number_of_elements=\"1\" default_values=\"\">\n"
+     << "        <Documentation>a point array of radii (its first component; radius for "
+        "ParaView's PDB reader); empty: Radius for every sphere</Documentation>\n"
+     << "      </StringVectorProperty>\n"
+     << "      <DoubleVectorProperty name=\"" << scale << "\" label=\"Radius Scale\""
+     << " command=\"SetRadiusScale\" number_of_elements=\"1\" default_values=\"1\">\n"
+     << "        <DoubleRangeDomain name=\"range\" min=\"0\" max=\"4\"/>\n"
+     << "        <Documentation>the radius array's values times this</Documentation>\n"
+     << "      </DoubleVectorProperty>\n"
+     << "    </RepresentationProxy>\n";
+  for (const std::string& composite : vtkfx::ParaViewCompositeRepresentations())
+  {
+    WriteExtension(os, composite, SphereImpostors, { radius, array, scale });
+  }
+}
+
 // The vtkfx Render View's outline properties, one per parameter of the outline pass
 // (vtkFXRenderView::SetOutlineWidth ...); the width's default here is 0, no outlines.
 void WriteOutlineProperties(std::ostream& os)
@@ -297,10 +338,16 @@ int main(int argc, char* argv[])
       WriteRepresentation(os, effect);
       for (const std::string& composite : vtkfx::ParaViewCompositeRepresentations())
       {
-        WriteExtension(os, composite, effect);
+        std::vector<std::string> properties;
+        for (const ParameterDescription& p : effect.Parameters)
+        {
+          properties.push_back(vtkfx::ParaViewPropertyName(effect.Name, p.Key));
+        }
+        WriteExtension(os, composite, effect.Name, properties);
       }
     }
   }
+  WriteSphereImpostors(os);
   os << "  </ProxyGroup>\n";
   WriteRenderView(os);
   os << "</ServerManagerConfiguration>\n";

@@ -15,10 +15,11 @@ set(pv_mpi timeout 240 mpirun -np 2 pvbatch)
 set(pv_wedge "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge.vtp")
 set(pv_wedge_piece0 "${CMAKE_BINARY_DIR}/Testing/ParaView/wedge_piece0.vtp")
 set(pv_body "${CMAKE_BINARY_DIR}/Testing/ParaView/body.vtp")
+set(pv_atoms "${CMAKE_BINARY_DIR}/Testing/ParaView/atoms.pdb")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/ParaView")
 add_test(NAME paraview.scene
   COMMAND ${pv_run} timeout 120 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_scene.py"
-    "${pv_wedge}" "${pv_wedge_piece0}" "${pv_body}")
+    "${pv_wedge}" "${pv_wedge_piece0}" "${pv_body}" "${pv_atoms}")
 set_tests_properties(paraview.scene PROPERTIES LABELS "paraview" FIXTURES_SETUP paraview_scene)
 
 # name|representation|properties (NAME=VALUE&...)|-np 2 against -np 1: thresholds and reason
@@ -233,3 +234,37 @@ add_test(NAME paraview.translucent_body_np2
 set_tests_properties(paraview.translucent_body_np2 PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
   PASS_REGULAR_EXPRESSION "vtkfx Translucent Body: a body's thickness is the path through the whole body, and on several ranks[^\n]*drawn without the effect")
+
+# vtkfx Sphere Impostors (vtkFXSphereImpostorRepresentation) and vtkfx Sphere Shadows on a plane
+# under them: 16 atoms of a PDB file over a plane, on one rank against a baseline and against
+# vtkfx-render drawing the same file under ParaView's lights; the impostors alone on two ranks
+# against one (each sphere writes its depth: IceT composites them by depth); the shadows refused
+# on two ranks (each rank holds its own share of the spheres).
+set(pv_spheres_script "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_sphere_shadows.py")
+vtkfx_add_image_test(paraview_sphere_shadows
+  COMMAND ${pv_run} ${pv_batch} "${pv_spheres_script}" --input "${pv_atoms}"
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+add_test(NAME paraview.lights.sphere_shadows
+  COMMAND ${CMAKE_COMMAND} -E env "VTKFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "VTKFX_BUILD_DIR=${CMAKE_BINARY_DIR}" /usr/bin/python3
+    "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_sphere_shadows_check.py" "${pv_atoms}"
+    --pixel-tolerance 2)
+vtkfx_add_image_test(paraview_sphere_impostors
+  COMMAND ${pv_run} ${pv_batch} "${pv_spheres_script}" --input "${pv_atoms}" --ground Surface
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+vtkfx_add_image_test(paraview_sphere_impostors_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_spheres_script}" --input "${pv_atoms}" --ground Surface
+  BASELINE "${pv_images}/paraview_sphere_impostors.png")
+add_test(NAME paraview.sphere_shadows_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_spheres_script}" --input "${pv_atoms}"
+    --output "${pv_images}/paraview_sphere_shadows_np2.png")
+set_tests_properties(image.paraview_sphere_shadows paraview.lights.sphere_shadows
+  paraview.sphere_shadows_np2 PROPERTIES
+  LABELS "paraview" FIXTURES_REQUIRED paraview_scene TIMEOUT 300)
+set_tests_properties(image.paraview_sphere_shadows PROPERTIES LABELS "image;paraview")
+set_tests_properties(image.paraview_sphere_impostors PROPERTIES
+  LABELS "image;paraview" FIXTURES_SETUP paraview_sphere_impostors FIXTURES_REQUIRED paraview_scene)
+set_tests_properties(image.paraview_sphere_impostors_np2 PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_sphere_impostors;paraview_scene")
+set_tests_properties(paraview.sphere_shadows_np2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "vtkfx Sphere Shadows: on several ranks each rank holds its own share of the spheres[^\n]*drawn without the effect")

@@ -27,10 +27,9 @@ view.ViewSize = [96, 96]
 display = Show(reader, view)
 offered = display.Representation.Available
 for effect in ["Toon", "Silhouette", "Cutaway", "Two Sided", "Skylight", "Fresnel",
-               "Translucent Surface", "Brushed Metal", "Translucent Body"]:
+               "Translucent Surface", "Brushed Metal", "Translucent Body", "Sphere Shadows",
+               "Sphere Impostors"]:
     check("vtkfx " + effect in offered, "vtkfx %s in the Representation list" % effect)
-# its casters (impostors) are not in ParaView
-check("vtkfx Sphere Shadows" not in offered, "vtkfx Sphere Shadows not offered")
 
 display.SetRepresentationType("vtkfx Toon")
 # the screen-space outline needs a pass ParaView's view does not install

@@ -1,0 +1,72 @@
+# pvbatch vtkfx_paraview_sphere_shadows.py --input ATOMS.pdb --output OUT.png
+#   [--export-scene PREFIX] [--ground REPRESENTATION]
+#
+# vtkfx's sphere impostors and their soft shadows in ParaView: the atoms of ATOMS.pdb (ParaView's
+# PDB reader: van der Waals radii, element colours) drawn with the vtkfx Sphere Impostors
+# representation, over a plane at z = 0 drawn with vtkfx Sphere Shadows, under ParaView's light
+# kit. --export-scene writes PREFIX.json (camera, lights in world coordinates, materials) for
+# the same scene drawn by vtkfx-render (vtkfx_paraview_sphere_shadows_check.py). --ground: the
+# plane's representation instead (Surface: the impostors alone, for two ranks against one).
+import argparse
+import json
+
+from paraview.simple import *
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--input", required=True)
+parser.add_argument("--output", required=True)
+parser.add_argument("--export-scene")
+parser.add_argument("--ground", default="vtkfx Sphere Shadows")
+args = parser.parse_args()
+
+size = [320, 320]
+view = CreateView("RenderView")
+view.ViewSize = size
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.12]
+view.UseFXAA = 0  # vtkfx-render has none
+
+atoms = PDBReader(FileName=args.input)
+spheres = Show(atoms, view)
+spheres.SetRepresentationType("vtkfx Sphere Impostors")
+spheres.SphereImpostorsRadiusArray = "radius"
+ColorBy(spheres, ("POINTS", "rgb_colors"))
+spheres.MapScalars = 0  # the element colours as they are
+
+floor = Plane(Origin=[-9, -9, 0], Point1=[9, -9, 0], Point2=[-9, 9, 0])
+ground = Show(floor, view)
+ground.SetRepresentationType(args.ground)
+ground.DiffuseColor = [0.9, 0.9, 0.9]
+
+view.CameraPosition = [4, -20, 16]
+view.CameraFocalPoint = [0, 0, 1]
+view.CameraViewUp = [0, 0, 1]
+view.CameraViewAngle = 30
+Render(view)
+SaveScreenshot(args.output, view, ImageResolution=size)
+
+if args.export_scene:
+    lights = []
+    collection = view.GetRenderer().GetLights()
+    collection.InitTraversal()
+    for _ in range(collection.GetNumberOfItems()):
+        light = collection.GetNextItem()
+        if not light.GetSwitch():
+            continue
+        p = light.GetTransformedPosition()
+        f = light.GetTransformedFocalPoint()
+        lights.append({"headlight": bool(light.LightTypeIsHeadlight()),
+                       "positional": bool(light.GetPositional()),
+                       "direction": [f[i] - p[i] for i in range(3)],
+                       "color": list(light.GetDiffuseColor()), "intensity": light.GetIntensity()})
+    scene = {"camera": {"position": list(view.CameraPosition), "focal": list(view.CameraFocalPoint),
+                        "up": list(view.CameraViewUp), "angle": view.CameraViewAngle},
+             "lights": lights, "background": list(view.Background), "size": size,
+             "spheres": {"ambient": spheres.Ambient, "diffuse": spheres.Diffuse,
+                         "specular": spheres.Specular, "specular_power": spheres.SpecularPower},
+             "ground": {"color": list(ground.DiffuseColor), "ambient": ground.Ambient,
+                        "diffuse": ground.Diffuse, "specular": ground.Specular,
+                        "specular_power": ground.SpecularPower}}
+    with open(args.export_scene + ".json", "w") as f:
+        json.dump(scene, f, indent=1)
