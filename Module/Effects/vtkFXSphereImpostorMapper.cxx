@@ -241,6 +241,12 @@ void vtkFXSphereImpostorMapper::SetCameraShaderParameters(
 }
 
 //------------------------------------------------------------------------------
+int vtkFXSphereImpostorMapper::CanUseTextureMapForColoring(vtkDataObject*)
+{
+  return 0;
+}
+
+//------------------------------------------------------------------------------
 void vtkFXSphereImpostorMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* input = this->CurrentInput;

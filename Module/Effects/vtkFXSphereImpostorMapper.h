@@ -33,6 +33,9 @@
  * planes (the crossings are, per pixel). The bounds include the radii, so
  * ResetCamera and the clipping range see whole spheres.
  *
+ * InterpolateScalarsBeforeMapping is ignored: each sphere has one colour,
+ * its point's, mapped per point.
+ *
  * Not supported (left out, said here): the mapper's clipping planes (use
  * vtkFXCutawayEffect on a mesh), edge visibility, hardware selection of
  * cells, and vtkFXEffectStack effects on the impostors themselves.
@@ -132,6 +135,9 @@ protected:
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /// The centres, the radii and the colours, one vertex per sphere.
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// Never: one colour a sphere, mapped per point (InterpolateScalarsBeforeMapping, which
+  /// colours through a texture VTK's shaders read per fragment, is ignored).
+  int CanUseTextureMapForColoring(vtkDataObject* input) override;
 
   /// Each point's radius in model units (0: no sphere), into Radii, and the
   /// spheres' bounds; again only when the input or a parameter changed.

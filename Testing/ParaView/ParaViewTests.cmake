@@ -122,6 +122,10 @@ vtkfx_add_image_test(paraview_example_outlines
     --data "${PROJECT_SOURCE_DIR}/Data"
   BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
 set_tests_properties(image.paraview_example_outlines PROPERTIES LABELS "image;paraview")
+vtkfx_add_image_test(paraview_example_spheres
+  COMMAND ${pv_run} ${pv_batch} "${PROJECT_SOURCE_DIR}/Examples/ParaView/ParaViewSpheres.py"
+  BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baselines")
+set_tests_properties(image.paraview_example_spheres PROPERTIES LABELS "image;paraview")
 
 # The vtkfx Render View's translucency (vtkFXRenderView: vtkFXOrderIndependentPass on every
 # rank, IceT composites): three overlapping translucent spheres, one rank against baselines,

@@ -12,6 +12,8 @@
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
+#include <vtkLookupTable.h>
+#include <vtkPolyData.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -446,4 +448,47 @@ TEST(SphereImpostorMapper, BoundsHoldTheSpheres)
   mapper->Print(printed);
   EXPECT_NE(printed.str().find("RadiusArrayName: radius"), std::string::npos);
   EXPECT_NE(printed.str().find("RadiusScale: 1"), std::string::npos);
+}
+
+TEST(SphereImpostorMapper, ScalarsThroughALookupTableEvenWithInterpolationBeforeMapping)
+{
+  // Each sphere its point's colour from the lookup table, with VTK's texture
+  // colouring asked for (ParaView asks for it by default): it used to crash.
+  ImpostorScene scene({ { { -0.8, 0, 0 }, 0.6 }, { { 0.8, 0, 0 }, 0.6 } });
+  scene.Look({ 0, 0, 5 }, { 0, 0, 0 }, 45);
+  vtkPolyData* points = vtkPolyData::SafeDownCast(scene.Mapper->GetInputDataObject(0, 0));
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("value");
+  values->InsertNextValue(0.2);
+  values->InsertNextValue(0.9);
+  points->GetPointData()->SetScalars(values);
+  vtkNew<vtkLookupTable> table;
+  table->SetTableRange(0, 1);
+  table->Build();
+  scene.Mapper->SetLookupTable(table);
+  scene.Mapper->SetScalarRange(0, 1);
+  scene.Mapper->ScalarVisibilityOn();
+  scene.Mapper->InterpolateScalarsBeforeMappingOn();
+  scene.Renderer->ResetCameraClippingRange();
+  scene.Window->Render();
+  int compared = 0;
+  scene.ForEachRay(1e300, 2e-2,
+    [&](int x, int y, const glm::dvec3&, const glm::dvec3&, const std::optional<Seen>& seen,
+      bool edge) {
+      if (edge || !seen)
+      {
+        return;
+      }
+      double want[3];
+      table->GetColor(values->GetValue(seen->Index), want);
+      float rgba[4];
+      scene.Capture->GetPixel(x, y, rgba);
+      for (int k = 0; k < 3; ++k)
+      {
+        // the table's 8-bit colours
+        EXPECT_NEAR(rgba[k], want[k], 1.0 / 255 + 1e-4) << "pixel " << x << "," << y;
+      }
+      ++compared;
+    });
+  EXPECT_GT(compared, 600); // both spheres: about 410 pixels each
 }
