@@ -13,10 +13,10 @@
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
 #include <vtkLookupTable.h>
-#include <vtkPolyData.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkRenderStepsPass.h>
 
 #include <gtest/gtest.h>
