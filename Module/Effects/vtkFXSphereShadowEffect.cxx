@@ -149,6 +149,36 @@ vtkIdType vtkFXSphereShadowEffect::GetNumberOfEntries() const
 }
 
 //------------------------------------------------------------------------------
+void vtkFXSphereShadowEffect::AppendWorldSpheres(vtkActor* actor, std::vector<double>& spheres)
+{
+  auto* mapper = actor ? vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
+  if (!input || !input->GetPoints())
+  {
+    return;
+  }
+  vtkNew<vtkMatrix4x4> matrix;
+  actor->GetMatrix(matrix);
+  const double scale = std::cbrt(std::abs(matrix->Determinant()));
+  vtkDataArray* radii = mapper->GetRadiusArrayName().empty()
+    ? nullptr
+    : input->GetPointData()->GetArray(mapper->GetRadiusArrayName().c_str());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 }, w[4];
+    input->GetPoint(i, p);
+    const double r = scale *
+      (radii ? radii->GetComponent(i, 0) * mapper->GetRadiusScale() : mapper->GetRadius());
+    matrix->MultiplyPoint(p, w);
+    if (r > 0.0 && vtkMath::IsFinite(r) && vtkMath::IsFinite(w[0]) && vtkMath::IsFinite(w[1]) &&
+      vtkMath::IsFinite(w[2]))
+    {
+      spheres.insert(spheres.end(), { w[0], w[1], w[2], r });
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
 {
   Grid& g = *this->Cells;
@@ -191,33 +221,14 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
   }
   g.Directional = directional;
   g.PositionalMargin = margin;
+  std::vector<double> numbers;
   for (vtkActor* actor : casters)
   {
-    auto* mapper = vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper());
-    vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
-    if (!input || !input->GetPoints())
-    {
-      continue;
-    }
-    vtkNew<vtkMatrix4x4> matrix;
-    actor->GetMatrix(matrix);
-    const double scale = std::cbrt(std::abs(matrix->Determinant()));
-    vtkDataArray* radii = mapper->GetRadiusArrayName().empty()
-      ? nullptr
-      : input->GetPointData()->GetArray(mapper->GetRadiusArrayName().c_str());
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      double p[4] = { 0, 0, 0, 1 }, w[4];
-      input->GetPoint(i, p);
-      const double r = scale *
-        (radii ? radii->GetComponent(i, 0) * mapper->GetRadiusScale() : mapper->GetRadius());
-      matrix->MultiplyPoint(p, w);
-      if (r > 0.0 && vtkMath::IsFinite(r) && vtkMath::IsFinite(w[0]) && vtkMath::IsFinite(w[1]) &&
-        vtkMath::IsFinite(w[2]))
-      {
-        spheres.push_back({ w[0], w[1], w[2], r });
-      }
-    }
+    AppendWorldSpheres(actor, numbers);
+  }
+  for (size_t i = 0; i + 3 < numbers.size(); i += 4)
+  {
+    spheres.push_back({ numbers[i], numbers[i + 1], numbers[i + 2], numbers[i + 3] });
   }
   g.CasterTime = casterTime;
   g.BuiltFrom = casters;

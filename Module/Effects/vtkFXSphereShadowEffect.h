@@ -83,6 +83,14 @@ public:
   int GetNumberOfCasters() const;
   ///@}
 
+  /**
+   * Appends the spheres a caster draws, in world coordinates, as X, Y, Z and
+   * radius (four numbers each; spheres with no radius or no finite position
+   * are left out), as the grid takes them: for an application that gathers
+   * the spheres of several processes into one caster (ParaView's ranks).
+   */
+  static void AppendWorldSpheres(vtkActor* caster, std::vector<double>& spheres);
+
   ///@{
   /// The grid of the last draw: spheres, cells and the cells' sphere entries.
   vtkIdType GetNumberOfSpheres() const;

@@ -1,15 +1,22 @@
 #include "vtkFXGeometryRepresentation.h"
 
 #include "vtkActorCollection.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXRenderView.h" // measures bodies
+#include "vtkFXSphereImpostorMapper.h"
 #include "vtkFXSphereShadowEffect.h"
 #include "vtkInformation.h" // the view of a request
 #include "vtkMapper.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
 #include "vtkPVRenderView.h" // REQUEST_RENDER, the renderer
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkfxDescriptions.h"  // the command layer: parameters and factories
@@ -30,10 +37,19 @@ std::string NumberText(double value)
 }
 }
 
-vtkFXGeometryRepresentation::vtkFXGeometryRepresentation() = default;
+vtkFXGeometryRepresentation::vtkFXGeometryRepresentation()
+{
+  // every rank's spheres, in world coordinates, for the shadows on several ranks (never drawn)
+  this->GatheredMapper->SetRadiusArrayName("radius");
+  this->GatheredCaster->SetMapper(this->GatheredMapper);
+}
 
 vtkFXGeometryRepresentation::~vtkFXGeometryRepresentation()
 {
+  if (this->GatherRenderer)
+  {
+    this->GatherRenderer->RemoveObserver(this->GatherObserver);
+  }
   this->DetachEffects();
 }
 
@@ -158,11 +174,7 @@ int vtkFXGeometryRepresentation::ProcessViewRequest(
       refusal = "a body's thickness is the path through the whole body, and on several ranks "
                 "each rank's piece of it is open where ParaView splits the data";
     }
-    else if (this->EffectName == "sphere-shadows" && several)
-    {
-      refusal = "on several ranks each rank holds its own share of the spheres, and the shadows "
-                "of the other ranks' spheres would be missing";
-    }
+
     if (!refusal.empty() && refusal != this->Refusal)
     {
       ++this->Refusals;
@@ -189,7 +201,8 @@ void vtkFXGeometryRepresentation::UpdateCasters(vtkPVRenderView* view)
 {
   // the shadows' casters: the view's visible sphere impostors (vtkfx Sphere Impostors)
   std::vector<vtkActor*> casters;
-  if (view && this->EffectName == "sphere-shadows")
+  const bool shadows = view && this->EffectName == "sphere-shadows";
+  if (shadows)
   {
     vtkActorCollection* actors = view->GetRenderer()->GetActors();
     vtkCollectionSimpleIterator it;
@@ -203,17 +216,83 @@ void vtkFXGeometryRepresentation::UpdateCasters(vtkPVRenderView* view)
       }
     }
   }
+  // On several ranks each holds its own share of the spheres: every rank's, gathered when the
+  // frame starts (after every representation has its data), cast through one hidden caster.
+  const bool gather = shadows && vtkFXRenderView::RendersOnSeveralRanks(view);
+  vtkRenderer* renderer = gather ? view->GetRenderer() : nullptr;
+  if (renderer != this->GatherRenderer)
+  {
+    if (this->GatherRenderer)
+    {
+      this->GatherRenderer->RemoveObserver(this->GatherObserver);
+    }
+    this->GatherRenderer = renderer;
+    if (renderer)
+    {
+      this->GatherObserver = renderer->AddObserver(
+        vtkCommand::StartEvent, this, &vtkFXGeometryRepresentation::GatherSpheres);
+    }
+  }
+  this->GatherFrom.assign(casters.begin(), casters.end());
+  if (gather)
+  {
+    casters.assign(1, this->GatheredCaster.Get());
+  }
   for (vtkFXEffect* effect : { this->FrontEffect.Get(), this->BackEffect.Get() })
   {
-    if (auto* shadows = vtkFXSphereShadowEffect::SafeDownCast(effect))
+    if (auto* shadow = vtkFXSphereShadowEffect::SafeDownCast(effect))
     {
-      shadows->RemoveAllCasters();
+      shadow->RemoveAllCasters();
       for (vtkActor* caster : casters)
       {
-        shadows->AddCaster(caster);
+        shadow->AddCaster(caster);
       }
     }
   }
+}
+
+void vtkFXGeometryRepresentation::GatherSpheres()
+{
+  // collective: every rank renders the frame, so every rank's observer runs
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  std::vector<double> local;
+  for (const vtkWeakPointer<vtkActor>& caster : this->GatherFrom)
+  {
+    if (caster)
+    {
+      vtkFXSphereShadowEffect::AppendWorldSpheres(caster, local);
+    }
+  }
+  const int ranks = controller->GetNumberOfProcesses();
+  vtkIdType count = static_cast<vtkIdType>(local.size());
+  std::vector<vtkIdType> counts(ranks), offsets(ranks);
+  controller->AllGather(&count, counts.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(static_cast<size_t>(total));
+  controller->AllGatherV(local.data(), all.data(), count, counts.data(), offsets.data());
+  if (all == this->Gathered)
+  {
+    return; // the same spheres: the grid stays
+  }
+  this->Gathered = all;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("radius");
+  for (size_t i = 0; i + 3 < all.size(); i += 4)
+  {
+    points->InsertNextPoint(all[i], all[i + 1], all[i + 2]);
+    radii->InsertNextValue(all[i + 3]);
+  }
+  vtkNew<vtkPolyData> spheres;
+  spheres->SetPoints(points);
+  spheres->GetPointData()->AddArray(radii);
+  this->GatheredMapper->SetInputDataObject(spheres);
 }
 
 bool vtkFXGeometryRepresentation::MeasuresBody() const

@@ -25,8 +25,9 @@
  * View (vtkFXRenderView) on one rank; in another view, or on several ranks,
  * it is refused with one error and drawn as ParaView's Surface. Sphere shadows
  * (sphere-shadows) fall from the view's vtkfx Sphere Impostors
- * (vtkFXSphereImpostorRepresentation), on one rank; on several ranks, where
- * each rank holds its own share of the spheres, they are refused the same way.
+ * (vtkFXSphereImpostorRepresentation); on several ranks, where each rank
+ * holds its own share of the spheres, every rank's spheres are gathered (an
+ * MPI all-gather at the start of each frame) into one hidden caster.
  *
  * @sa vtkFXEffectStack vtkGeometryRepresentationWithFaces vtkFXRenderView
  */
@@ -34,15 +35,20 @@
 #define vtkFXGeometryRepresentation_h
 
 #include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkNew.h"                             // the gathered caster
 #include "vtkSmartPointer.h"                    // the effects
+#include "vtkWeakPointer.h"                     // the casters gathered from
 #include "vtkfxParaViewRepresentationsModule.h" // for the export macro
 
 #include <string>  // names and values
 #include <utility> // parameter pairs
 #include <vector>  // parameters
 
+class vtkActor;
 class vtkFXEffect;
+class vtkFXSphereImpostorMapper;
 class vtkPVRenderView;
+class vtkRenderer;
 
 class VTKFXPARAVIEWREPRESENTATIONS_EXPORT vtkFXGeometryRepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -95,8 +101,10 @@ protected:
   /// Makes the effects again if a parameter or an actor's property changed since the last
   /// render.
   void UpdateEffects();
-  /// The sphere-shadows effects' casters: the view's visible sphere impostors.
+  /// The sphere-shadows effects' casters: the view's visible sphere impostors, or on several
+  /// ranks the one caster of every rank's spheres (GatherSpheres at each frame's start).
   void UpdateCasters(vtkPVRenderView* view);
+  void GatherSpheres();
   /// True for an effect that needs its body measured (translucent-body).
   bool MeasuresBody() const;
   /// A measured body is translucent: ParaView composites it in visibility order.
@@ -111,6 +119,12 @@ protected:
   vtkMTimeType PropertiesTime = 0; ///< the actors' properties when the effects were made
   int Refusals = 0;
   std::string Refusal; ///< why a body cannot be measured in its view, reported once
+  std::vector<vtkWeakPointer<vtkActor>> GatherFrom; ///< this rank's casters
+  std::vector<double> Gathered;                     ///< every rank's spheres: X, Y, Z, radius
+  vtkNew<vtkFXSphereImpostorMapper> GatheredMapper;
+  vtkNew<vtkActor> GatheredCaster;
+  vtkRenderer* GatherRenderer = nullptr; ///< observed at each frame's start
+  unsigned long GatherObserver = 0;
   vtkSmartPointer<vtkFXEffect> FrontEffect;
   vtkSmartPointer<vtkFXEffect> BackEffect;
 

@@ -242,8 +242,10 @@ set_tests_properties(paraview.translucent_body_np2 PROPERTIES
 # vtkfx Sphere Impostors (vtkFXSphereImpostorRepresentation) and vtkfx Sphere Shadows on a plane
 # under them: 16 atoms of a PDB file over a plane, on one rank against a baseline and against
 # vtkfx-render drawing the same file under ParaView's lights; the impostors alone on two ranks
-# against one (each sphere writes its depth: IceT composites them by depth); the shadows refused
-# on two ranks (each rank holds its own share of the spheres).
+# against one (each sphere writes its depth: IceT composites them by depth); the atoms and the
+# plane split in space across two ranks (--split) against the same split on one rank: every
+# rank's spheres gathered into each rank's shadows. Measured with each rank's own spheres only
+# (a probe, not kept): 153 pixels up to 195 levels off, the shadows of the other rank's spheres.
 set(pv_spheres_script "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_sphere_shadows.py")
 vtkfx_add_image_test(paraview_sphere_shadows
   COMMAND ${pv_run} ${pv_batch} "${pv_spheres_script}" --input "${pv_atoms}"
@@ -259,16 +261,20 @@ vtkfx_add_image_test(paraview_sphere_impostors
 vtkfx_add_image_test(paraview_sphere_impostors_np2
   COMMAND ${pv_run} ${pv_mpi} "${pv_spheres_script}" --input "${pv_atoms}" --ground Surface
   BASELINE "${pv_images}/paraview_sphere_impostors.png")
-add_test(NAME paraview.sphere_shadows_np2
-  COMMAND ${pv_run} ${pv_mpi} "${pv_spheres_script}" --input "${pv_atoms}"
-    --output "${pv_images}/paraview_sphere_shadows_np2.png")
+add_test(NAME paraview.sphere_shadows_split
+  COMMAND ${pv_run} ${pv_batch} "${pv_spheres_script}" --input "${pv_atoms}" --split
+    --output "${pv_images}/paraview_sphere_shadows_split.png")
+vtkfx_add_image_test(paraview_sphere_shadows_split_np2
+  COMMAND ${pv_run} ${pv_mpi} "${pv_spheres_script}" --input "${pv_atoms}" --split
+  BASELINE "${pv_images}/paraview_sphere_shadows_split.png")
 set_tests_properties(image.paraview_sphere_shadows paraview.lights.sphere_shadows
-  paraview.sphere_shadows_np2 PROPERTIES
-  LABELS "paraview" FIXTURES_REQUIRED paraview_scene TIMEOUT 300)
+  PROPERTIES LABELS "paraview" FIXTURES_REQUIRED paraview_scene TIMEOUT 300)
 set_tests_properties(image.paraview_sphere_shadows PROPERTIES LABELS "image;paraview")
 set_tests_properties(image.paraview_sphere_impostors PROPERTIES
   LABELS "image;paraview" FIXTURES_SETUP paraview_sphere_impostors FIXTURES_REQUIRED paraview_scene)
 set_tests_properties(image.paraview_sphere_impostors_np2 PROPERTIES
   LABELS "image;paraview" FIXTURES_REQUIRED "paraview_sphere_impostors;paraview_scene")
-set_tests_properties(paraview.sphere_shadows_np2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "vtkfx Sphere Shadows: on several ranks each rank holds its own share of the spheres[^\n]*drawn without the effect")
+set_tests_properties(paraview.sphere_shadows_split PROPERTIES
+  LABELS "paraview" FIXTURES_SETUP paraview_sphere_shadows_split FIXTURES_REQUIRED paraview_scene)
+set_tests_properties(image.paraview_sphere_shadows_split_np2 PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_sphere_shadows_split;paraview_scene")
