@@ -167,8 +167,8 @@ void vtkFXSphereShadowEffect::AppendWorldSpheres(vtkActor* actor, std::vector<do
   {
     double p[4] = { 0, 0, 0, 1 }, w[4];
     input->GetPoint(i, p);
-    const double r = scale *
-      (radii ? radii->GetComponent(i, 0) * mapper->GetRadiusScale() : mapper->GetRadius());
+    const double r =
+      scale * (radii ? radii->GetComponent(i, 0) * mapper->GetRadiusScale() : mapper->GetRadius());
     matrix->MultiplyPoint(p, w);
     if (r > 0.0 && vtkMath::IsFinite(r) && vtkMath::IsFinite(w[0]) && vtkMath::IsFinite(w[1]) &&
       vtkMath::IsFinite(w[2]))
