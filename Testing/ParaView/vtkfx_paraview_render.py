@@ -13,6 +13,7 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import *
+from vtkfx_paraview_scene_export import CameraOf, LightsOf
 
 
 def value_of(text):
@@ -83,27 +84,9 @@ SaveScreenshot(args.output, view, ImageResolution=[width, height])
 if args.export_scene:
     # what the renderer drew with: camera, lights in world coordinates (ParaView's light kit is
     # made of camera lights), background and the actor's material
-    renderer = view.GetRenderer()
-    lights = []
-    collection = renderer.GetLights()
-    collection.InitTraversal()
-    for _ in range(collection.GetNumberOfItems()):
-        light = collection.GetNextItem()
-        if not light.GetSwitch():
-            continue
-        p = light.GetTransformedPosition()
-        f = light.GetTransformedFocalPoint()
-        lights.append({
-            "headlight": bool(light.LightTypeIsHeadlight()),
-            "positional": bool(light.GetPositional()),
-            "direction": [f[i] - p[i] for i in range(3)],
-            "color": list(light.GetDiffuseColor()),
-            "intensity": light.GetIntensity(),
-        })
     scene = {
-        "camera": {"position": list(view.CameraPosition), "focal": list(view.CameraFocalPoint),
-                   "up": list(view.CameraViewUp), "angle": view.CameraViewAngle},
-        "lights": lights,
+        "camera": CameraOf(view),
+        "lights": LightsOf(view.GetRenderer()),
         "background": list(view.Background),
         "size": [width, height],
         "color": list(display.DiffuseColor), "opacity": display.Opacity,

@@ -13,6 +13,7 @@ import argparse
 import json
 
 from paraview.simple import *
+from vtkfx_paraview_scene_export import CameraOf, LightsOf
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--input", required=True)
@@ -58,22 +59,8 @@ Render(view)
 SaveScreenshot(args.output, view, ImageResolution=size)
 
 if args.export_scene:
-    lights = []
-    collection = view.GetRenderer().GetLights()
-    collection.InitTraversal()
-    for _ in range(collection.GetNumberOfItems()):
-        light = collection.GetNextItem()
-        if not light.GetSwitch():
-            continue
-        p = light.GetTransformedPosition()
-        f = light.GetTransformedFocalPoint()
-        lights.append({"headlight": bool(light.LightTypeIsHeadlight()),
-                       "positional": bool(light.GetPositional()),
-                       "direction": [f[i] - p[i] for i in range(3)],
-                       "color": list(light.GetDiffuseColor()), "intensity": light.GetIntensity()})
-    scene = {"camera": {"position": list(view.CameraPosition), "focal": list(view.CameraFocalPoint),
-                        "up": list(view.CameraViewUp), "angle": view.CameraViewAngle},
-             "lights": lights, "background": list(view.Background), "size": size,
+    scene = {"camera": CameraOf(view), "lights": LightsOf(view.GetRenderer()),
+             "background": list(view.Background), "size": size,
              "spheres": {"ambient": spheres.Ambient, "diffuse": spheres.Diffuse,
                          "specular": spheres.Specular, "specular_power": spheres.SpecularPower},
              "ground": {"color": list(ground.DiffuseColor), "ambient": ground.Ambient,

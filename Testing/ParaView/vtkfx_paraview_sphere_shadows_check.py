@@ -10,6 +10,8 @@ import os
 import subprocess
 import sys
 
+from vtkfx_paraview_scene_export import RenderArgs, Vector
+
 source = os.environ["VTKFX_SOURCE_DIR"]
 build = os.environ["VTKFX_BUILD_DIR"]
 atoms = sys.argv[1]
@@ -27,10 +29,6 @@ with open(prefix + ".json") as f:
     scene = json.load(f)
 
 
-def vector(v):
-    return ",".join("%.17g" % x for x in v)
-
-
 def material(m):
     return ["--ambient", "%.17g" % m["ambient"], "--diffuse", "%.17g" % m["diffuse"],
             "--specular", "%.17g" % m["specular"], "--specular-power", "%.17g" % m["specular_power"]]
@@ -38,24 +36,10 @@ def material(m):
 
 ground = scene["ground"]
 command = [os.path.join(build, "bin", "vtkfx-render"),
-           "--source", "plane:size=18,center=0,0,0", "--color", vector(ground["color"]),
+           "--source", "plane:size=18,center=0,0,0", "--color", Vector(ground["color"]),
            *material(ground), "--effect", "sphere-shadows",
-           "--input", atoms, *material(scene["spheres"]),
-           "--size", "%d,%d" % tuple(scene["size"]),
-           "--background", vector(scene["background"]),
-           "--camera-position", vector(scene["camera"]["position"]),
-           "--focal-point", vector(scene["camera"]["focal"]),
-           "--view-up", vector(scene["camera"]["up"]),
-           "--view-angle", "%.17g" % scene["camera"]["angle"],
+           "--input", atoms, *material(scene["spheres"]), *RenderArgs(scene),
            "--output", render_png]
-for light in scene["lights"]:
-    if light["positional"]:
-        sys.exit("vtkfx_paraview_sphere_shadows_check: a positional light (not expected)")
-    common = "color=%s,intensity=%.17g" % (vector(light["color"]), light["intensity"])
-    if light["headlight"]:
-        command += ["--light", "headlight:" + common]
-    else:
-        command += ["--light", "directional:dir=%s,%s" % (vector(light["direction"]), common)]
 subprocess.run(command, check=True)
 result = subprocess.run([os.path.join(build, "bin", "vtkfx-compare"), paraview_png, render_png,
                          *compare])

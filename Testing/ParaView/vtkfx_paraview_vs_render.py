@@ -13,6 +13,8 @@ import os
 import subprocess
 import sys
 
+from vtkfx_paraview_scene_export import RenderArgs, Vector
+
 source = os.environ["VTKFX_SOURCE_DIR"]
 build = os.environ["VTKFX_BUILD_DIR"]
 args = sys.argv[1:]
@@ -55,33 +57,15 @@ with open(scene_prefix + ".json") as f:
     scene = json.load(f)
 
 
-def vector(v):
-    return ",".join("%.17g" % x for x in v)
-
-
 command = [os.path.join(build, "bin", "vtkfx-render"), "--input", wedge,
-           "--color", vector(scene["color"]), "--opacity", "%.17g" % scene["opacity"],
+           "--color", Vector(scene["color"]), "--opacity", "%.17g" % scene["opacity"],
            "--ambient", "%.17g" % scene["ambient"], "--diffuse", "%.17g" % scene["diffuse"],
            "--specular", "%.17g" % scene["specular"],
            "--specular-power", "%.17g" % scene["specular_power"],
-           "--size", "%d,%d" % tuple(scene["size"]),
-           "--background", vector(scene["background"]),
-           "--camera-position", vector(scene["camera"]["position"]),
-           "--focal-point", vector(scene["camera"]["focal"]),
-           "--view-up", vector(scene["camera"]["up"]),
-           "--view-angle", "%.17g" % scene["camera"]["angle"],
-           "--output", render_png]
+           *RenderArgs(scene), "--output", render_png]
 if effect:
     command += ["--effect", effect]
 command += render_args
-for light in scene["lights"]:
-    if light["positional"]:
-        sys.exit("vtkfx_paraview_vs_render: a positional light in ParaView's scene (not expected)")
-    common = "color=%s,intensity=%.17g" % (vector(light["color"]), light["intensity"])
-    if light["headlight"]:
-        command += ["--light", "headlight:" + common]
-    else:
-        command += ["--light", "directional:dir=%s,%s" % (vector(light["direction"]), common)]
 subprocess.run(command, check=True)
 result = subprocess.run([os.path.join(build, "bin", "vtkfx-compare"), paraview_png, render_png,
                          *compare])
