@@ -135,15 +135,8 @@ bool vtkFXRenderView::HasTranslucentBodies()
 //------------------------------------------------------------------------------
 vtkRenderPass* vtkFXRenderView::ChooseRenderPass(bool several)
 {
-  bool bodies = this->HasTranslucentBodies();
-  if (bodies && several && !this->WarnedBodies)
-  {
-    vtkWarningMacro(<< "vtkfx Render View: translucent bodies on several ranks: a body's "
-                       "thickness is the path through the whole body, and one rank's piece of "
-                       "it is open where ParaView splits the data; drawn with their own opacity");
-  }
-  this->WarnedBodies = bodies && several;
-  bodies = bodies && !several;
+  // several ranks measure no body (vtkFXGeometryRepresentation refuses those and says why)
+  const bool bodies = !several && this->HasTranslucentBodies();
   this->ActiveThickness = nullptr;
   if (this->MethodIndex >= 0)
   {

@@ -29,8 +29,9 @@
  * renderer's peels and occlusion ratio (ParaView's own translucency), installed
  * only for frames that hold a body. A body's thickness is the path length
  * inside the whole body, which one rank's piece does not close: with several
- * ranks rendering, the view measures no body and says so once with
- * vtkWarningMacro; the bodies are then drawn with their own opacity.
+ * ranks rendering, the view measures no body (the vtkfx Translucent Body
+ * representation is then refused with one error, and drawn as ParaView's
+ * Surface).
  *
  * @sa vtkFXOrderIndependentPass vtkFXOutlinePass vtkFXBodyThicknessPass
  *     vtkPVRenderView vtkPVSynchronizedRenderer
@@ -121,7 +122,6 @@ protected:
   vtkFXBodyThicknessPass* ActiveThickness = nullptr; ///< the last frame's, if it measured
   vtkSmartPointer<vtkFXOutlinePass> Outline;
   bool WarnedNoDepth = false; ///< the warning about outlines and visibility order, said once
-  bool WarnedBodies = false;  ///< the warning about bodies on several ranks, said once
 
 private:
   vtkFXRenderView(const vtkFXRenderView&) = delete;
