@@ -683,12 +683,24 @@ void Bench::MeasureSilhouetteError(Case& c)
 
 void Bench::Run(Case& c, benchmark::State& state)
 {
-  vtkRenderer* renderer = this->RendererFor(c);
   // the baseline's frames interleaved with this row's, in one window: both
   // ratios' terms come from the same seconds of a shared machine
   const Case* base = c.BaselineCase && c.BaselineCase != &c && c.BaselineCase->Size == c.Size
     ? c.BaselineCase
     : nullptr;
+  // A case's renderer lives through all of the case's runs (Google Benchmark
+  // calls Run for its iteration estimate, then once per repetition), as the
+  // baseline's does. Made anew for each run, a renderer drew the very frames
+  // of a renderer kept from an earlier run 1.05-1.16x slower (the harness
+  // row at 720 to 20k triangles; 1.00 once kept), more than warm-up frames
+  // explain (100 changed nothing).
+  if (!this->KeptCase.empty() && this->KeptCase != c.Name() &&
+    !(base && this->KeptCase == base->Name()))
+  {
+    this->Renderers.erase(this->KeptCase); // its GL resources were released after its runs
+  }
+  this->KeptCase = c.Name();
+  vtkRenderer* renderer = this->RendererFor(c);
   vtkRenderer* baseRenderer = base ? this->RendererFor(*base) : nullptr;
   this->Window->SetSize(c.Size, c.Size);
   // one renderer in the window at a time (two in it, one drawing, gave the
@@ -775,10 +787,10 @@ void Bench::Run(Case& c, benchmark::State& state)
   state.counters["triangles"] = c.ActualTriangles;
   // Free this case's buffers before the next case: with the renderers of
   // earlier cases holding their (large) buffers, frame times of later cases
-  // swung by 3x on the 2-core machine.
+  // swung by 3x on the 2-core machine (the renderer itself is dropped when
+  // the next case starts).
   renderer->ReleaseGraphicsResources(this->Window);
   this->Window->GetRenderers()->RemoveAllItems();
-  this->Renderers.erase(c.Name());
 }
 
 std::vector<unsigned char> Bench::Capture(const Case& c)

@@ -149,9 +149,8 @@ int ShadowCasterResolution(int triangles);
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
 
-/// A row that draws plain VTK again, interleaved with plain VTK: its ratio is
-/// the harness's own error (two identical renderers drawn in turn do not
-/// take the same time: 1.1-1.2x at 720 to 20k triangles, about 1.0 beyond).
+/// A row that draws plain VTK again, in a renderer of its own, interleaved
+/// with plain VTK: its ratio is the harness's own error, and should be 1.
 Case HarnessCheck(const Case& plain);
 
 /// Renders the cases in one headless window; caches meshes and renderers.
@@ -210,6 +209,7 @@ private:
   vtkSmartPointer<vtkRenderWindow> Window;
   std::map<int, std::vector<vtkSmartPointer<vtkPolyData>>> Meshes; // by triangle count
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;   // by case name
+  std::string KeptCase; // the case whose renderer is kept between its runs
   int Width, Height;
 };
 }
