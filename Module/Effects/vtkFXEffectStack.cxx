@@ -5,14 +5,20 @@
 #include "vtkCommand.h"         // DeleteEvent
 
 #include "vtkActor.h"                          // the actor given to the effects
+#include "vtkCamera.h"                         // the projection, for V from the pixel
+#include "vtkCellArray.h"                      // the triangles in strips
 #include "vtkFXCommonFunctions.h"              // GLSL: vtkfxSafeNormalize
 #include "vtkFXEffect.h"                       // the effects
 #include "vtkFXTriangleCopyGS.h"               // GLSL: the geometry shader for triangle copies
 #include "vtkInformation.h"                    // the actor's property keys
 #include "vtkInformationIntegerKey.h"          // MapperMergesEffects
 #include "vtkInformationObjectBaseVectorKey.h" // RenderPasses()
+#include "vtkMath.h"                           // AreBoundsInitialized
+#include "vtkMatrix3x3.h"                      // GetKeyMatrices
 #include "vtkMatrix4x4.h"                      // the actor's transform mirrors or not
+#include "vtkNew.h"                            // matrices
 #include "vtkObjectFactory.h"                  // for vtkStandardNewMacro
+#include "vtkOpenGLCamera.h"                   // the projection VTK draws with
 #include "vtkOpenGLPolyDataMapper.h"           // the polydata drawn now (CurrentInput)
 #include "vtkPointData.h"                      // does the input have point normals
 #include "vtkPolyData.h"                       // the mapper's input
@@ -58,6 +64,167 @@ vtkPolyData* DrawnPolyData(vtkAbstractMapper* mapper)
   }
   auto* polyMapper = vtkPolyDataMapper::SafeDownCast(mapper);
   return polyMapper ? polyMapper->GetInput() : nullptr;
+}
+
+// The renderer drawing `holder` now. VTK's render-pass hook does not pass it,
+// but a renderer is a consumer of the props it holds (vtkViewport::
+// AddViewProp). A prop in several renderers: one of the window whose context
+// is current, whose viewport is GL's now (by size alone inside a framebuffer
+// pass, which draws at its own origin).
+vtkRenderer* RendererDrawing(vtkProp* holder)
+{
+  std::vector<vtkRenderer*> renderers, all;
+  for (int c = 0; holder && c < holder->GetNumberOfConsumers(); ++c)
+  {
+    if (auto* r = vtkRenderer::SafeDownCast(holder->GetConsumer(c)))
+    {
+      all.push_back(r);
+      if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
+      {
+        renderers.push_back(r);
+      }
+    }
+  }
+  if (renderers.empty())
+  {
+    renderers = all;
+  }
+  if (renderers.size() <= 1)
+  {
+    return renderers.empty() ? nullptr : renderers[0];
+  }
+  GLint viewport[4] = { 0, 0, 0, 0 };
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  int bySize = -1;
+  for (size_t k = 0; k < renderers.size(); ++k)
+  {
+    int w, h, x, y;
+    renderers[k]->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+    if (w == viewport[2] && h == viewport[3])
+    {
+      if (x == viewport[0] && y == viewport[1])
+      {
+        return renderers[k];
+      }
+      bySize = bySize == -1 ? static_cast<int>(k) : bySize;
+    }
+  }
+  return renderers[bySize >= 0 ? bySize : 0];
+}
+
+// The projection VTK draws `renderer`'s props with (view to clip, VTK's row
+// order), or null.
+vtkMatrix4x4* DrawnProjection(vtkRenderer* renderer, vtkMatrix4x4* projection)
+{
+  auto* camera = renderer ? vtkOpenGLCamera::SafeDownCast(renderer->GetActiveCamera()) : nullptr;
+  if (!camera)
+  {
+    return nullptr;
+  }
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* normals;
+  camera->GetKeyMatrices(renderer, wcvc, normals, vcdc, wcdc); // transposed, for GL
+  vtkMatrix4x4::Transpose(vcdc, projection);
+  return projection;
+}
+
+// V from the pixel: under a projection whose view rays all pass through the
+// eye at the view-space origin (VTK's perspective camera, window centre and
+// off-axis frustum included) or are all parallel to z, the direction to the
+// viewer at window pixel (x, y) is (a x + b, c y + d, 1), or (0, 0, 1). False
+// for other projections (view shear, stereo, an explicit matrix that mixes x
+// and y): there V needs the position.
+bool PixelRay(const vtkMatrix4x4* p, const GLint viewport[4], float ray[4])
+{
+  auto e = [p](int i, int j) { return p->GetElement(i, j); };
+  if (e(0, 1) != 0.0 || e(1, 0) != 0.0 || e(3, 0) != 0.0 || e(3, 1) != 0.0)
+  {
+    return false;
+  }
+  if (e(3, 2) == 0.0 && e(3, 3) != 0.0)
+  {
+    ray[0] = ray[1] = ray[2] = ray[3] = 0.0f; // parallel: the view direction
+    return true;
+  }
+  if (e(3, 2) >= 0.0 || e(3, 3) != 0.0 || e(0, 3) != 0.0 || e(1, 3) != 0.0 || e(0, 0) == 0.0 ||
+    e(1, 1) == 0.0 || viewport[2] <= 0 || viewport[3] <= 0)
+  {
+    return false;
+  }
+  // clip w = -w z (VTK: w = 1), so x_ndc = -(p00 x / z + p02) with p = P / w, and
+  // V ~ -(x, y, z) ~ (x / z, y / z, 1) = (-(x_ndc + p02) / p00, -(y_ndc + p12) / p11, 1)
+  const double w = -e(3, 2);
+  const double p00 = e(0, 0) / w, p02 = e(0, 2) / w, p11 = e(1, 1) / w, p12 = e(1, 2) / w;
+  // xn = 2 (x - x0) / width - 1
+  ray[0] = static_cast<float>(-2.0 / (viewport[2] * p00));
+  ray[1] = static_cast<float>((2.0 * viewport[0] / viewport[2] + 1.0 - p02) / p00);
+  ray[2] = static_cast<float>(-2.0 / (viewport[3] * p11));
+  ray[3] = static_cast<float>((2.0 * viewport[1] / viewport[3] + 1.0 - p12) / p11);
+  return true;
+}
+
+// Whether the stack should compute V from the pixel for `actor` now (when
+// the effects need no position: PlanSharedValues decides); `always`: if the
+// projection allows it. On llvmpipe that costs more per fragment than
+// interpolating the view-space position, and saves the position's three
+// varyings a triangle: it pays where triangles are smaller than pixels (bench
+// rows "silhouette sphere", issue 14). The density is the actor's triangles
+// over the pixels its bounds cover; `now`, the current choice, gives a band
+// (2 to 4 triangles a pixel) in which a mesh near the threshold keeps its
+// shader.
+bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
+{
+  vtkRenderer* renderer = RendererDrawing(actor);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
+  vtkNew<vtkMatrix4x4> projection;
+  GLint viewport[4] = { 0, 0, 0, 0 };
+  float ray[4];
+  if (!renderer || !input || !DrawnProjection(renderer, projection))
+  {
+    return false;
+  }
+  renderer->GetTiledSizeAndOrigin(&viewport[2], &viewport[3], &viewport[0], &viewport[1]);
+  if (!PixelRay(projection, viewport, ray))
+  {
+    return false;
+  }
+  if (always)
+  {
+    return true;
+  }
+  vtkCellArray* strips = input->GetStrips();
+  const double triangles = static_cast<double>(input->GetNumberOfPolys()) +
+    static_cast<double>(strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells());
+  const double* b = actor->GetBounds();
+  if (triangles <= 0 || !b || !vtkMath::AreBoundsInitialized(b))
+  {
+    return false;
+  }
+  // the bounds' corners in pixels; a corner behind the eye: not bounded
+  vtkNew<vtkMatrix4x4> worldToClip;
+  vtkMatrix4x4::Multiply4x4(
+    projection, renderer->GetActiveCamera()->GetViewTransformMatrix(), worldToClip);
+  double lo[2] = { static_cast<double>(viewport[2]), static_cast<double>(viewport[3]) };
+  double hi[2] = { 0.0, 0.0 };
+  for (int k = 0; k < 8; ++k)
+  {
+    const double corner[4] = { b[k & 1], b[2 + ((k >> 1) & 1)], b[4 + ((k >> 2) & 1)], 1.0 };
+    double clip[4];
+    worldToClip->MultiplyPoint(corner, clip);
+    if (!(clip[3] > 0.0))
+    {
+      return false;
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      const double pixel = (clip[i] / clip[3] + 1.0) * 0.5 * viewport[2 + i];
+      lo[i] = std::min(lo[i], std::max(pixel, 0.0));
+      hi[i] = std::max(hi[i], std::min(pixel, static_cast<double>(viewport[2 + i])));
+    }
+  }
+  const double pixels = std::max(1.0, (hi[0] - lo[0]) * (hi[1] - lo[1]));
+  return triangles / pixels >= (now ? 2.0 : 4.0);
 }
 
 // The private tags, each inserted on a line of its own next to a VTK tag.
@@ -362,12 +529,15 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
       hides = hides || (actor && effect->HidesActor(actor));
     }
   }
-  if (active != this->LastActive || hides != this->LastHides)
+  const bool pixel = actor && !active.empty() && this->ViewVectorSource != InterpolatedViewVector &&
+    ViewFromPixelPays(actor, this->ViewFromPixel, this->ViewVectorSource == PixelViewVector);
+  if (active != this->LastActive || hides != this->LastHides || pixel != this->ViewFromPixel)
   {
     // the code changes with the set: the mapper rebuilds (or finds the
     // shader in its cache) once, not every frame
     this->LastActive = active;
     this->LastHides = hides;
+    this->ViewFromPixel = pixel;
     this->ActiveTime.Modified();
   }
   return active;
@@ -482,8 +652,9 @@ namespace
 struct VTKShaders
 {
   vtkFXShaderCode::Context Context;
-  bool Position = false; // VTK interpolates vertexVCVSOutput (lit shaders)
-  bool Normal = false;   // VTK interpolates normalVCVSOutput (lit, point normals)
+  bool Position = false;      // VTK interpolates vertexVCVSOutput (lit shaders)
+  bool Normal = false;        // VTK interpolates normalVCVSOutput (lit, point normals)
+  bool ViewFromPixel = false; // V from the pixel pays (ActiveEffects), if the effects allow
 };
 
 // Stage 1, the one place that reads the text VTK generated. Written for the
@@ -564,6 +735,7 @@ vtkFXShaderCode CollectCode(
 struct SharedValues
 {
   bool NormalVarying;   // the normal is interpolated (point normals)
+  bool ViewFromPixel;   // V from gl_FragCoord (vtkfxPixelRay), not from the position
   bool PositionVarying; // the view-space position is needed in the fragment shader
   bool VertexPosition;  // the vertex shader computes vtkfxPosVC
   std::string PositionName, NormalName;
@@ -576,7 +748,22 @@ SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& v
   SharedValues plan;
   const bool pointNormals = vtk.Context.PointNormals;
   plan.NormalVarying = merged.RequireNormal && pointNormals;
-  plan.PositionVarying = merged.RequireView || (merged.RequireNormal && !pointNormals);
+  // V alone, and no effect reads the position (Context::PositionVC names the
+  // stack's varying where VTK has none): V can come from the pixel
+  auto readsPosition = [&merged](const std::string& code) {
+    return code.find("vtkfxPositionVC") != std::string::npos;
+  };
+  bool positionRead = readsPosition(merged.FragmentDeclarations) ||
+    readsPosition(merged.FragmentEarly) || readsPosition(merged.FragmentPreLight) ||
+    readsPosition(merged.FragmentPostLight) || readsPosition(merged.GeometryCopyImpl);
+  for (const auto& function : merged.Functions)
+  {
+    positionRead = positionRead || readsPosition(function.second);
+  }
+  plan.ViewFromPixel = vtk.ViewFromPixel && merged.RequireView && !merged.RequireVertexValues &&
+    !vtk.Position && pointNormals && !positionRead;
+  plan.PositionVarying =
+    (merged.RequireView && !plan.ViewFromPixel) || (merged.RequireNormal && !pointNormals);
   plan.VertexPosition =
     (plan.PositionVarying && !vtk.Position) || (merged.RequireView && merged.RequireVertexValues);
   plan.PositionName = vtk.Position ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
@@ -692,7 +879,11 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   const vtkFXShaderCode::Context& context = vtk.Context;
   std::ostringstream dec, flow, early, pre;
   dec << "// vtkfx: " << names << "\n";
-  if (merged.RequireView)
+  if (plan.ViewFromPixel)
+  {
+    dec << "uniform vec4 vtkfxPixelRay; // V = (x a + b, y c + d, 1) at pixel (x, y)\n";
+  }
+  else if (merged.RequireView)
   {
     dec << Declare(fs, "uniform int cameraParallel;");
   }
@@ -744,11 +935,18 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
         << "  vec3 vtkfxN = vtkfxNRaw;\n"
            "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n";
   }
-  if (merged.RequireView)
+  if (plan.ViewFromPixel)
+  {
+    pre << "  vec3 vtkfxVRaw = vec3(gl_FragCoord.xy * vtkfxPixelRay.xz + vtkfxPixelRay.yw, 1.0);\n";
+  }
+  else if (merged.RequireView)
   {
     pre << "  vec3 vtkfxVRaw = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -" << plan.PositionName
-        << ".xyz;\n"
-           "  vec3 vtkfxV = vtkfxVRaw;\n"
+        << ".xyz;\n";
+  }
+  if (merged.RequireView)
+  {
+    pre << "  vec3 vtkfxV = vtkfxVRaw;\n"
            "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
   }
   if (merged.RequireSeenNormal)
@@ -870,6 +1068,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
       vtk.Context.LightVisibility = visibility;
     }
   }
+  vtk.ViewFromPixel = this->ViewFromPixel;
   const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
   const SharedValues plan = PlanSharedValues(merged, vtk);
   TagCode tags;
@@ -985,55 +1184,20 @@ void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
   {
     effects[i]->SetUniforms(program, Prefix(i), actor);
   }
-  // The renderer drawing the prop, for effects that need its camera: VTK's
-  // render-pass hook does not pass it, but a renderer is a consumer of the
-  // props it holds (vtkViewport::AddViewProp). A prop in several renderers:
-  // one of the window whose context is current, whose viewport is GL's now
-  // (by size alone inside a framebuffer pass, which draws at its own origin).
-  if (!renderer && holder)
+  // the renderer drawing the prop, for effects that need its camera
+  renderer = renderer ? renderer : RendererDrawing(holder);
+  if (program->IsUniformUsed("vtkfxPixelRay"))
   {
-    std::vector<vtkRenderer*> renderers, all;
-    for (int c = 0; c < holder->GetNumberOfConsumers(); ++c)
+    GLint viewport[4] = { 0, 0, 1, 1 };
+    glGetIntegerv(GL_VIEWPORT, viewport); // the pixels gl_FragCoord counts
+    vtkNew<vtkMatrix4x4> projection;
+    float ray[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    if (!DrawnProjection(renderer, projection) || !PixelRay(projection, viewport, ray))
     {
-      if (auto* r = vtkRenderer::SafeDownCast(holder->GetConsumer(c)))
-      {
-        all.push_back(r);
-        if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
-        {
-          renderers.push_back(r);
-        }
-      }
+      // ActiveEffects checked this projection before the draw
+      vtkGenericWarningMacro(<< "vtkfx: V from the pixel under a projection it does not fit");
     }
-    if (renderers.empty())
-    {
-      renderers = all;
-    }
-    renderer = renderers.empty() ? nullptr : renderers[0];
-    if (renderers.size() > 1)
-    {
-      GLint viewport[4] = { 0, 0, 0, 0 };
-      glGetIntegerv(GL_VIEWPORT, viewport);
-      int bySize = -1;
-      for (size_t k = 0; k < renderers.size(); ++k)
-      {
-        int w, h, x, y;
-        renderers[k]->GetTiledSizeAndOrigin(&w, &h, &x, &y);
-        if (w == viewport[2] && h == viewport[3])
-        {
-          if (x == viewport[0] && y == viewport[1])
-          {
-            renderer = renderers[k];
-            bySize = -2;
-            break;
-          }
-          bySize = bySize == -1 ? static_cast<int>(k) : bySize;
-        }
-      }
-      if (bySize >= 0)
-      {
-        renderer = renderers[bySize];
-      }
-    }
+    program->SetUniform4f("vtkfxPixelRay", ray);
   }
   for (size_t i = 0; renderer && i < effects.size(); ++i)
   {
@@ -1042,9 +1206,32 @@ void vtkFXEffectStack::SetUniforms(const std::vector<vtkFXEffect*>& effects,
 }
 
 //------------------------------------------------------------------------------
+void vtkFXEffectStack::SetViewVectorSource(int source)
+{
+  source = std::min(
+    std::max(source, static_cast<int>(AutomaticViewVector)), static_cast<int>(PixelViewVector));
+  if (source != this->ViewVectorSource)
+  {
+    this->ViewVectorSource = source;
+    this->ActiveTime.Modified(); // decided again before the next draw
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkFXEffectStack::GetViewVectorSourceAsString(int source)
+{
+  return source == InterpolatedViewVector ? "interpolated"
+    : source == PixelViewVector           ? "pixel"
+                                          : "automatic";
+}
+
+//------------------------------------------------------------------------------
 void vtkFXEffectStack::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ViewVectorSource: " << GetViewVectorSourceAsString(this->ViewVectorSource)
+     << (this->ViewFromPixel ? " (from the pixel now)" : "") << "\n";
   os << indent << "Effects (" << this->Effects.size() << ", in composition order):\n";
   for (vtkFXEffect* effect : this->Effects)
   {

@@ -110,6 +110,38 @@ public:
   void GetEnabledEffects(vtkCollection* effects) const;
   ///@}
 
+  enum ViewVectorSources
+  {
+    AutomaticViewVector = 0,
+    InterpolatedViewVector = 1,
+    PixelViewVector = 2
+  };
+  ///@{
+  /**
+   * How the fragment shader has vtkfxV, the direction to the viewer, where
+   * the effects need V and not the view-space position (the silhouette on an
+   * unlit actor with point normals; lit shaders interpolate the position
+   * anyway). Both are exact at the pixel centre:
+   * - InterpolatedViewVector: from the interpolated view-space position (three
+   *   varyings a vertex);
+   * - PixelViewVector: from gl_FragCoord and the projection (no varying, one
+   *   multiply-add a fragment). Only under projections whose view rays meet
+   *   at the eye or are parallel (VTK's cameras, off-axis window centres
+   *   included; not VTK's view shear or stereo shear): otherwise interpolated.
+   * - AutomaticViewVector (the default): from the pixel where the actor has
+   *   at least 4 triangles for each pixel its bounds cover on screen (back
+   *   to interpolated below 2), decided before each draw. On llvmpipe the
+   *   interpolated position is cheaper on larger triangles and the pixel
+   *   cheaper on smaller ones (bench rows "silhouette sphere").
+   */
+  void SetViewVectorSource(int source);
+  int GetViewVectorSource() const { return this->ViewVectorSource; }
+  void SetViewVectorSourceToAutomatic() { this->SetViewVectorSource(AutomaticViewVector); }
+  void SetViewVectorSourceToInterpolated() { this->SetViewVectorSource(InterpolatedViewVector); }
+  void SetViewVectorSourceToPixel() { this->SetViewVectorSource(PixelViewVector); }
+  static const char* GetViewVectorSourceAsString(int source);
+  ///@}
+
   /**
    * How many times a merged configuration failed to compile (each is
    * reported once).
@@ -169,6 +201,8 @@ private:
   std::set<size_t> Failed;              // ... and of those that did not
   std::vector<vtkFXEffect*> LastActive; // ActiveEffects' last answer
   bool LastHides = false;
+  bool ViewFromPixel = false; // ... and whether V comes from the pixel for the actor now
+  int ViewVectorSource = AutomaticViewVector;
   vtkTimeStamp ActiveTime;         // ... changed
   bool ReportedUnreadable = false; // VTK's shaders were not as ReadVTKShaders expects
   // The actor For() made this stack for. VTK may draw it through another

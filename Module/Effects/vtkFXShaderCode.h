@@ -12,7 +12,11 @@
  *   `vtkfxHasN` false where the normal is zero, infinite or NaN), and
  *   `vtkfxNRaw` before normalization;
  * - RequireView: `vec3 vtkfxV`, the unit direction to the viewer in view
- *   space (`vtkfxHasV`, `vtkfxVRaw`), and Context::PositionVC;
+ *   space (`vtkfxHasV`, `vtkfxVRaw`), and Context::PositionVC. Where no
+ *   effect's code names Context::PositionVC, the stack may compute V from
+ *   the pixel instead of interpolating the position (vtkFXEffectStack::
+ *   SetViewVectorSource): an effect that reads the position must write it
+ *   as Context::PositionVC gives it;
  * - RequireSide: `bool vtkfxFront`, true on the mesh's front faces whatever
  *   the actor's transform (a mirroring transform reverses the winding on
  *   screen; the stack sets `uniform int vtkfxMirrored`), from the early code

@@ -120,6 +120,18 @@ std::vector<Case> SilhouetteCases()
       fragment.Method = "silhouette fragment";
       fragment.Effect = "silhouette-fragment";
       cases.push_back(fragment);
+      if (!lit) // lit, VTK interpolates the position anyway
+      {
+        // the two ways the automatic row chooses between, side by side
+        Case interpolated = fragment;
+        interpolated.Method = "silhouette fragment, V interpolated";
+        interpolated.Effect = "silhouette-fragment-interpolated";
+        cases.push_back(interpolated);
+        Case pixel = fragment;
+        pixel.Method = "silhouette fragment, V from the pixel";
+        pixel.Effect = "silhouette-fragment-pixel";
+        cases.push_back(pixel);
+      }
       Case vertex = plain;
       vertex.Method = "silhouette vertex";
       vertex.Effect = "silhouette-vertex";
@@ -496,7 +508,12 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
     silhouette->SetMode(c.Effect == "silhouette-vertex" ? vtkFXSilhouetteEffect::Vertex
                                                         : vtkFXSilhouetteEffect::Fragment);
     silhouette->SetExponent(c.Effect == "silhouette-idle" ? 0.0 : 1.0);
-    vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+    vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
+    stack->AddEffect(silhouette);
+    stack->SetViewVectorSource(c.Effect == "silhouette-fragment-interpolated"
+        ? vtkFXEffectStack::InterpolatedViewVector
+        : c.Effect == "silhouette-fragment-pixel" ? vtkFXEffectStack::PixelViewVector
+                                                  : vtkFXEffectStack::AutomaticViewVector);
   }
   renderer->AddActor(actor);
   renderer->SetBackground(0, 0, 0);

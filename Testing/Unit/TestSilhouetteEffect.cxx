@@ -21,6 +21,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 using namespace vtkfx::test;
 
@@ -415,6 +416,130 @@ TEST(SilhouetteEffect, TinyAndHugeCoordinates)
         Tolerance);
     EXPECT_GT(stats.Covered, 1000) << "radius " << radius;
   }
+}
+
+// Where triangles are smaller than pixels (here about 15 a pixel) the stack
+// takes V from the pixel (gl_FragCoord and the projection) instead of
+// interpolating the view-space position: the same alpha' within the same
+// tolerance, off the axis, off-centre and under parallel projection. A mesh
+// of large triangles keeps the position varying.
+TEST(SilhouetteEffect, DenseMeshesTakeTheViewVectorFromThePixel)
+{
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    Scene scene(Sphere(120), 0.3, 48, 40);
+    ShaderRecorder shaders(scene.Mapper);
+    scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+    if (variant == 1)
+    {
+      scene.Camera()->SetWindowCenter(0.3, -0.2);
+    }
+    if (variant == 2)
+    {
+      scene.Camera()->ParallelProjectionOn();
+      scene.Renderer->ResetCamera();
+    }
+    scene.Render();
+    EXPECT_NE(shaders.FS.find("vtkfxPixelRay"), std::string::npos) << "variant " << variant;
+    EXPECT_EQ(shaders.FS.find("vtkfxPositionVC"), std::string::npos) << "variant " << variant;
+    EXPECT_EQ(shaders.VS.find("vtkfxPositionVC"), std::string::npos) << "variant " << variant;
+    const auto stats =
+      scene.Compare([](const Hit&, const glm::dvec3& n,
+                      const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+        Tolerance);
+    EXPECT_GT(stats.Covered, 400) << "variant " << variant;
+    std::cout << "V from the pixel, variant " << variant << ": " << stats.Covered
+              << " pixels, worst " << stats.Worst << "\n";
+  }
+  Scene coarse(Sphere(16), 0.3, 48, 40); // about half a triangle a pixel
+  ShaderRecorder shaders(coarse.Mapper);
+  coarse.Render();
+  EXPECT_EQ(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  EXPECT_NE(shaders.FS.find("vtkfxPositionVCVSOutput"), std::string::npos);
+}
+
+// The application may choose: interpolated on a dense mesh, the pixel on a
+// coarse one (same alpha'), and back to automatic on the live actor.
+TEST(SilhouetteEffect, ViewVectorSourceCanBeChosen)
+{
+  Scene dense(Sphere(120), 0.3, 48, 40);
+  vtkFXEffectStack::For(dense.Actor)->SetViewVectorSourceToInterpolated();
+  ShaderRecorder denseShaders(dense.Mapper);
+  dense.Render();
+  EXPECT_EQ(denseShaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  EXPECT_NE(denseShaders.FS.find("vtkfxPositionVCVSOutput"), std::string::npos);
+
+  Scene coarse(Sphere(16), 0.3, 48, 40);
+  vtkFXEffectStack* stack = vtkFXEffectStack::For(coarse.Actor);
+  stack->SetViewVectorSourceToPixel();
+  ShaderRecorder coarseShaders(coarse.Mapper);
+  coarse.Camera()->SetPosition(0.3, 0.4, 2.2);
+  coarse.Render();
+  EXPECT_NE(coarseShaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  const auto stats =
+    coarse.Compare([](const Hit&, const glm::dvec3& n,
+                     const glm::dvec3& v) { return ModelAlpha(0.3, glm::dot(v, n), 1.0); },
+      Tolerance);
+  EXPECT_GT(stats.Covered, 400);
+  std::ostringstream printed;
+  stack->Print(printed);
+  EXPECT_NE(printed.str().find("ViewVectorSource: pixel (from the pixel now)"), std::string::npos)
+    << printed.str();
+
+  stack->SetViewVectorSourceToAutomatic();
+  coarse.Render();
+  EXPECT_EQ(coarseShaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  EXPECT_NE(coarseShaders.FS.find("vtkfxPositionVCVSOutput"), std::string::npos);
+  EXPECT_STREQ(
+    vtkFXEffectStack::GetViewVectorSourceAsString(stack->GetViewVectorSource()), "automatic");
+}
+
+// A projection whose rays do not all meet at the eye (VTK's view shear)
+// keeps the position varying, and alpha' stays right.
+TEST(SilhouetteEffect, ViewShearKeepsThePositionVarying)
+{
+  Scene scene(Sphere(120), 0.3, 48, 40);
+  ShaderRecorder shaders(scene.Mapper);
+  scene.Camera()->SetViewShear(0.2, 0.1, 1.0);
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  EXPECT_NE(shaders.FS.find("vtkfxPositionVCVSOutput"), std::string::npos);
+}
+
+// The pixel's ray in a renderer that does not start at the window's corner
+// (gl_FragCoord counts from the window's): drawn straight into the window
+// (the capture pass would draw at its own origin), the same picture as the
+// renderer alone in a window of its size, within the 8-bit window's rounding.
+TEST(SilhouetteEffect, ViewVectorFromThePixelInAViewport)
+{
+  auto draw = [](Scene& scene, int x0, int y0) {
+    scene.Renderer->SetPass(scene.Steps); // VTK's own translucent step: no framebuffer of its own
+    scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+    scene.Render();
+    vtkNew<vtkFloatArray> rgba;
+    scene.Window->GetRGBAPixelData(x0, y0, x0 + 47, y0 + 39, 0, rgba);
+    return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+  };
+  Scene alone(Sphere(120), 0.3, 48, 40);
+  const std::vector<float> a = draw(alone, 0, 0);
+  Scene shifted(Sphere(120), 0.3, 96, 60);
+  ShaderRecorder shaders(shifted.Mapper);
+  shifted.Renderer->SetViewport(0.5, 1.0 / 3.0, 1.0, 1.0); // 48x40 at (48, 20)
+  const std::vector<float> b = draw(shifted, 48, 20);
+  EXPECT_NE(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  ASSERT_EQ(a.size(), b.size());
+  int compared = 0;
+  double worst = 0;
+  for (size_t k = 0; k < a.size(); k += 4)
+  {
+    if (a[k] > 0.0f || b[k] > 0.0f)
+    {
+      worst = std::max(worst, static_cast<double>(std::abs(a[k] - b[k])));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 400);
+  EXPECT_LE(worst, 1.5 / 255.0) << "8-bit window";
 }
 
 TEST(SilhouetteEffect, PrintSelfReportsEveryParameter)
