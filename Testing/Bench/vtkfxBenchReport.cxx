@@ -238,7 +238,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
          "cut_update_ms,cut_edge_offset_px\n";
   for (const Case& c : cases)
   {
-    csv << c.Scene << ",\"" << c.Method << "\"," << c.ActualTriangles << ","
+    csv << "\"" << c.Scene << "\",\"" << c.Method << "\"," << c.ActualTriangles << ","
         << Fixed(c.MillisecondsPerFrame, 3) << "," << Fixed(Ratio(c, cases), 3) << ",\""
         << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
         << Fixed(c.PercentOver, 2) << "," << Fixed(c.EdgeCoverage, 1) << ","

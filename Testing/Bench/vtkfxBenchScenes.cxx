@@ -90,6 +90,18 @@ std::vector<Case> BaselineCases()
   return cases;
 }
 
+namespace
+{
+// A row of `base`'s scene: another method, drawn with `effect`.
+Case Variant(const Case& base, const std::string& method, const std::string& effect)
+{
+  Case c = base;
+  c.Method = method;
+  c.Effect = effect;
+  return c;
+}
+}
+
 Case HarnessCheck(const Case& plain)
 {
   Case twin = plain;
@@ -116,26 +128,17 @@ std::vector<Case> SilhouetteCases()
       plain.Opacity = 0.3;
       plain.Approximate = true; // the error of leaving the effect out
       cases.push_back(plain);
-      Case fragment = plain;
-      fragment.Method = "silhouette fragment";
-      fragment.Effect = "silhouette-fragment";
+      const Case fragment = Variant(plain, "silhouette fragment", "silhouette-fragment");
       cases.push_back(fragment);
       if (!lit) // lit, VTK interpolates the position anyway
       {
         // the two ways the automatic row chooses between, side by side
-        Case interpolated = fragment;
-        interpolated.Method = "silhouette fragment, V interpolated";
-        interpolated.Effect = "silhouette-fragment-interpolated";
-        cases.push_back(interpolated);
-        Case pixel = fragment;
-        pixel.Method = "silhouette fragment, V from the pixel";
-        pixel.Effect = "silhouette-fragment-pixel";
-        cases.push_back(pixel);
+        cases.push_back(Variant(
+          fragment, "silhouette fragment, V interpolated", "silhouette-fragment-interpolated"));
+        cases.push_back(
+          Variant(fragment, "silhouette fragment, V from the pixel", "silhouette-fragment-pixel"));
       }
-      Case vertex = plain;
-      vertex.Method = "silhouette vertex";
-      vertex.Effect = "silhouette-vertex";
-      cases.push_back(vertex);
+      cases.push_back(Variant(plain, "silhouette vertex", "silhouette-vertex"));
       Case idle = plain;
       idle.Method = "silhouette exponent 0 (idle)";
       idle.Effect = "silhouette-idle";
@@ -160,14 +163,8 @@ std::vector<Case> TwoSidedCases()
     plain.Triangles = resolution * (resolution - 2);
     plain.Approximate = true; // the error of leaving the effect out: the back in the front material
     cases.push_back(plain);
-    Case pixel = plain;
-    pixel.Method = "two-sided pixel";
-    pixel.Effect = "two-sided-pixel";
-    cases.push_back(pixel);
-    Case vertex = plain;
-    vertex.Method = "two-sided vertex";
-    vertex.Effect = "two-sided-vertex";
-    cases.push_back(vertex);
+    cases.push_back(Variant(plain, "two-sided pixel", "two-sided-pixel"));
+    cases.push_back(Variant(plain, "two-sided vertex", "two-sided-vertex"));
   }
   return cases;
 }
