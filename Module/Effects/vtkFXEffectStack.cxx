@@ -529,7 +529,8 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
       hides = hides || (actor && effect->HidesActor(actor));
     }
   }
-  const bool pixel = actor && !active.empty() && this->ViewVectorSource != InterpolatedViewVector &&
+  const bool pixel = actor && !active.empty() && this->ViewFromPixelPossible &&
+    this->ViewVectorSource != InterpolatedViewVector &&
     ViewFromPixelPays(actor, this->ViewFromPixel, this->ViewVectorSource == PixelViewVector);
   if (active != this->LastActive || hides != this->LastHides || pixel != this->ViewFromPixel)
   {
@@ -734,10 +735,11 @@ vtkFXShaderCode CollectCode(
 // Stage 3: how the shared values are had, from VTK's values or the stack's.
 struct SharedValues
 {
-  bool NormalVarying;   // the normal is interpolated (point normals)
-  bool ViewFromPixel;   // V from gl_FragCoord (vtkfxPixelRay), not from the position
-  bool PositionVarying; // the view-space position is needed in the fragment shader
-  bool VertexPosition;  // the vertex shader computes vtkfxPosVC
+  bool NormalVarying;         // the normal is interpolated (point normals)
+  bool ViewFromPixelPossible; // the effects need V alone: V could come from the pixel
+  bool ViewFromPixel;         // V from gl_FragCoord (vtkfxPixelRay), not from the position
+  bool PositionVarying;       // the view-space position is needed in the fragment shader
+  bool VertexPosition;        // the vertex shader computes vtkfxPosVC
   std::string PositionName, NormalName;
   std::vector<vtkFXShaderCode::Varying> Varyings; // the effects' and the stack's own
   std::string Functions;
@@ -760,8 +762,9 @@ SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& v
   {
     positionRead = positionRead || readsPosition(function.second);
   }
-  plan.ViewFromPixel = vtk.ViewFromPixel && merged.RequireView && !merged.RequireVertexValues &&
-    !vtk.Position && pointNormals && !positionRead;
+  plan.ViewFromPixelPossible = merged.RequireView && !merged.RequireVertexValues && !vtk.Position &&
+    pointNormals && !positionRead;
+  plan.ViewFromPixel = vtk.ViewFromPixel && plan.ViewFromPixelPossible;
   plan.PositionVarying =
     (merged.RequireView && !plan.ViewFromPixel) || (merged.RequireNormal && !pointNormals);
   plan.VertexPosition =
@@ -1071,6 +1074,8 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   vtk.ViewFromPixel = this->ViewFromPixel;
   const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
   const SharedValues plan = PlanSharedValues(merged, vtk);
+  // ActiveEffects weighs V from the pixel before each draw only where it could be taken
+  this->ViewFromPixelPossible = plan.ViewFromPixelPossible;
   TagCode tags;
   EmitVertex(vs, merged, vtk, plan, names, tags);
   EmitFragment(fs, merged, vtk, plan, names, tags);

@@ -201,9 +201,10 @@ private:
   std::set<size_t> Failed;              // ... and of those that did not
   std::vector<vtkFXEffect*> LastActive; // ActiveEffects' last answer
   bool LastHides = false;
-  bool ViewFromPixel = false; // ... and whether V comes from the pixel for the actor now
+  vtkTimeStamp ActiveTime;           // ... changed
+  bool ViewFromPixel = false;        // whether V comes from the pixel for the actor now
+  bool ViewFromPixelPossible = true; // the last merge needed V alone (true before the first)
   int ViewVectorSource = AutomaticViewVector;
-  vtkTimeStamp ActiveTime;         // ... changed
   bool ReportedUnreadable = false; // VTK's shaders were not as ReadVTKShaders expects
   // The actor For() made this stack for. VTK may draw it through another
   // actor: vtkFollower (vedo's Mesh is one) renders a device actor that
