@@ -752,7 +752,7 @@ SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& v
   plan.NormalVarying = merged.RequireNormal && pointNormals;
   // V alone, and no effect reads the position (Context::PositionVC names the
   // stack's varying where VTK has none): V can come from the pixel
-  auto readsPosition = [&merged](const std::string& code) {
+  auto readsPosition = [](const std::string& code) {
     return code.find("vtkfxPositionVC") != std::string::npos;
   };
   bool positionRead = readsPosition(merged.FragmentDeclarations) ||
