@@ -79,6 +79,7 @@ vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkPropert
   silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex"
       ? vtkFXSilhouetteEffect::Vertex
       : vtkFXSilhouetteEffect::Fragment);
+  silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", 9e-4));
   return silhouette;
 }
 
@@ -354,7 +355,11 @@ const std::vector<Description>& EffectDescriptions()
       "silhouette enhancement (book chapter 9): opacity' = min(1, opacity / |V.N|^exponent)",
       { Number("exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off",
           0.0, 1e4, 8),
-        Choice("mode", "fragment", "where opacity' is computed", { "fragment", "vertex" }) },
+        Choice("mode", "fragment", "where opacity' is computed", { "fragment", "vertex" }),
+        Number("cosine-tolerance", "9e-4",
+          "fragment mode: the largest change in opacity' allowed from interpolating V.N per "
+          "vertex on meshes of about a triangle a pixel; 0: always per fragment",
+          0.0, 1.0, 0.01) },
       MakeSilhouette },
     { "two-sided",
       "two-sided lighting (book chapters 12 and 14): the back faces in their own material",

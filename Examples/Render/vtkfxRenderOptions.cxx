@@ -567,7 +567,8 @@ Actors (repeatable, one actor each):
   --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
   --ambient X   --diffuse X   --specular X   --specular-power X
   --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):
-                              silhouette[:exponent=1,mode=fragment|vertex]
+                              silhouette[:exponent=1,mode=fragment|vertex,
+                                cosine-tolerance=9e-4]
                               two-sided[:mode=pixel|vertex,back-diffuse=R,G,B,
                                 back-specular=R,G,B,back-shininess=S,back-ambient=K,
                                 back-coloring=scalars|material|tinted]

@@ -50,6 +50,12 @@ bool vtkFXEffect::HidesActor(vtkActor*)
 }
 
 //------------------------------------------------------------------------------
+bool vtkFXEffect::InterpolatesPerVertex(vtkActor*, const vtkFXShaderCode::DrawScale&, bool)
+{
+  return false;
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXEffect::SetColorParameter(
   const char* parameter, double colour[3], double r, double g, double b)
 {

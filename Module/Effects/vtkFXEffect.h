@@ -122,6 +122,21 @@ public:
   virtual bool HidesActor(vtkActor* actor);
   ///@}
 
+  ///@{
+  /**
+   * For an effect whose per-fragment values may, on fine meshes, be computed
+   * per vertex and interpolated within its accuracy: UsesDrawScale says the
+   * stack should measure the actor's DrawScale before each draw (default:
+   * no), and InterpolatesPerVertex whether the effect's code interpolates now
+   * (Context::PerVertex), `now` being the current choice (for a band in which
+   * the choice stays). The choice must hold whatever the uniforms the effect
+   * reads are. Default: no.
+   */
+  virtual bool UsesDrawScale() const { return false; }
+  virtual bool InterpolatesPerVertex(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now);
+  ///@}
+
   /// The last time the generated code changed (a mode, Enabled).
   vtkMTimeType GetCodeMTime() const { return this->CodeTime.GetMTime(); }
 

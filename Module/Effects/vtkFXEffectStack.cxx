@@ -9,6 +9,7 @@
 #include "vtkCellArray.h"                      // the triangles in strips
 #include "vtkFXCommonFunctions.h"              // GLSL: vtkfxSafeNormalize
 #include "vtkFXEffect.h"                       // the effects
+#include "vtkFXMeshTurns.h"                    // DrawScale: the mesh's spans
 #include "vtkFXTriangleCopyGS.h"               // GLSL: the geometry shader for triangle copies
 #include "vtkInformation.h"                    // the actor's property keys
 #include "vtkInformationIntegerKey.h"          // MapperMergesEffects
@@ -32,6 +33,7 @@
 #include "vtk_glew.h"                          // the viewport
 
 #include <algorithm>  // std::find
+#include <cmath>      // std::asin
 #include <functional> // std::hash
 #include <sstream>    // code and messages
 
@@ -163,35 +165,29 @@ bool PixelRay(const vtkMatrix4x4* p, const GLint viewport[4], float ray[4])
   return true;
 }
 
-// Whether the stack should compute V from the pixel for `actor` now (when
-// the effects need no position: PlanSharedValues decides); `always`: if the
-// projection allows it. On llvmpipe that costs more per fragment than
-// interpolating the view-space position, and saves the position's three
-// varyings a triangle: it pays where triangles are smaller than pixels (bench
-// rows "silhouette sphere", issue 14). The density is the actor's triangles
-// over the pixels its bounds cover; `now`, the current choice, gives a band
-// (2 to 4 triangles a pixel) in which a mesh near the threshold keeps its
-// shader.
-bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
+// The renderer drawing `actor`, the projection it draws with and its
+// viewport (x, y, width, height), or null.
+vtkRenderer* DrawnView(vtkActor* actor, vtkMatrix4x4* projection, GLint viewport[4])
 {
   vtkRenderer* renderer = RendererDrawing(actor);
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-  vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
-  vtkNew<vtkMatrix4x4> projection;
-  GLint viewport[4] = { 0, 0, 0, 0 };
-  float ray[4];
-  if (!renderer || !input || !DrawnProjection(renderer, projection))
+  if (!renderer || !DrawnProjection(renderer, projection))
   {
-    return false;
+    return nullptr;
   }
   renderer->GetTiledSizeAndOrigin(&viewport[2], &viewport[3], &viewport[0], &viewport[1]);
-  if (!PixelRay(projection, viewport, ray))
+  return renderer;
+}
+
+// The actor's triangles over the pixels its bounds cover on screen, or 0
+// (no triangles, no bounds, a corner behind the eye).
+double TrianglesPerPixel(
+  vtkActor* actor, vtkRenderer* renderer, vtkMatrix4x4* projection, const GLint viewport[4])
+{
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
+  if (!input)
   {
-    return false;
-  }
-  if (always)
-  {
-    return true;
+    return 0.0;
   }
   vtkCellArray* strips = input->GetStrips();
   const double triangles = static_cast<double>(input->GetNumberOfPolys()) +
@@ -199,9 +195,8 @@ bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
   const double* b = actor->GetBounds();
   if (triangles <= 0 || !b || !vtkMath::AreBoundsInitialized(b))
   {
-    return false;
+    return 0.0;
   }
-  // the bounds' corners in pixels; a corner behind the eye: not bounded
   vtkNew<vtkMatrix4x4> worldToClip;
   vtkMatrix4x4::Multiply4x4(
     projection, renderer->GetActiveCamera()->GetViewTransformMatrix(), worldToClip);
@@ -214,7 +209,7 @@ bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
     worldToClip->MultiplyPoint(corner, clip);
     if (!(clip[3] > 0.0))
     {
-      return false;
+      return 0.0;
     }
     for (int i = 0; i < 2; ++i)
     {
@@ -223,8 +218,106 @@ bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
       hi[i] = std::max(hi[i], std::min(pixel, static_cast<double>(viewport[2 + i])));
     }
   }
-  const double pixels = std::max(1.0, (hi[0] - lo[0]) * (hi[1] - lo[1]));
-  return triangles / pixels >= (now ? 2.0 : 4.0);
+  return triangles / std::max(1.0, (hi[0] - lo[0]) * (hi[1] - lo[1]));
+}
+
+// Whether the stack should compute V from the pixel for `actor` now (when
+// the effects need no position: PlanSharedValues decides); `always`: if the
+// projection allows it. On llvmpipe that costs more per fragment than
+// interpolating the view-space position, and saves the position's three
+// varyings a triangle: it pays where triangles are smaller than pixels (bench
+// rows "silhouette sphere", issue 14). The density is the actor's triangles
+// over the pixels its bounds cover; `now`, the current choice, gives a band
+// (2 to 4 triangles a pixel) in which a mesh near the threshold keeps its
+// shader.
+bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
+{
+  vtkNew<vtkMatrix4x4> projection;
+  GLint viewport[4] = { 0, 0, 0, 0 };
+  float ray[4];
+  vtkRenderer* renderer = DrawnView(actor, projection, viewport);
+  if (!renderer || !PixelRay(projection, viewport, ray))
+  {
+    return false;
+  }
+  return always || TrianglesPerPixel(actor, renderer, projection, viewport) >= (now ? 2.0 : 4.0);
+}
+
+// The actor's transform as a similarity (rotation, mirror, uniform scale):
+// its scale, or 0 if it is none (angles between normals then change).
+double SimilarityScale(vtkActor* actor)
+{
+  vtkMatrix4x4* m = actor->GetMatrix();
+  double c[3][3];
+  for (int j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      c[j][i] = m->GetElement(i, j);
+    }
+  }
+  const double s2 = vtkMath::Dot(c[0], c[0]);
+  const double tolerance = 1e-9 * s2;
+  for (int j = 0; j < 3; ++j)
+  {
+    for (int k = j; k < 3; ++k)
+    {
+      const double expected = j == k ? s2 : 0.0;
+      if (!(std::abs(vtkMath::Dot(c[j], c[k]) - expected) <= tolerance))
+      {
+        return 0.0;
+      }
+    }
+  }
+  return std::sqrt(s2);
+}
+
+// vtkFXShaderCode::DrawScale of `actor` now. The normals' and the edges'
+// spans are measured (once per mesh) only where the mesh is fine enough on
+// screen for an effect to interpolate: at least half a triangle a pixel.
+vtkFXShaderCode::DrawScale MeasureDrawScale(vtkActor* actor, vtkfx::MeshTurnsCache& cache)
+{
+  vtkFXShaderCode::DrawScale scale;
+  vtkNew<vtkMatrix4x4> projection;
+  GLint viewport[4] = { 0, 0, 0, 0 };
+  vtkRenderer* renderer = DrawnView(actor, projection, viewport);
+  if (!renderer)
+  {
+    return scale;
+  }
+  scale.TrianglesPerPixel = TrianglesPerPixel(actor, renderer, projection, viewport);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  const double similarity = SimilarityScale(actor);
+  if (scale.TrianglesPerPixel < 0.5 || !mapper || similarity <= 0.0)
+  {
+    return scale;
+  }
+  const vtkfx::MeshTurns& turns = cache.Get(mapper->GetInput());
+  if (actor->GetProperty()->GetInterpolation() != VTK_FLAT)
+  {
+    scale.NormalTurn = turns.NormalTurn;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    scale.ViewTurn = 0.0;
+    return scale;
+  }
+  // the eye's distance to the bounds bounds its distance to every triangle
+  const double* b = actor->GetBounds();
+  const double* eye = camera->GetPosition();
+  double distance2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double outside = std::max({ b[2 * i] - eye[i], 0.0, eye[i] - b[2 * i + 1] });
+    distance2 += outside * outside;
+  }
+  const double chord = turns.LongestEdge * similarity / (2.0 * std::sqrt(distance2));
+  if (chord < 1.0) // else the eye is in the bounds or next to a triangle: pi
+  {
+    scale.ViewTurn = 2.0 * std::asin(chord);
+  }
+  return scale;
 }
 
 // The private tags, each inserted on a line of its own next to a VTK tag.
@@ -357,6 +450,7 @@ std::string Declare(const std::string& source, const std::string& declaration)
 
 //------------------------------------------------------------------------------
 vtkFXEffectStack::vtkFXEffectStack()
+  : MeshTurns(new vtkfx::MeshTurnsCache)
 {
   this->ListTime.Modified();
 }
@@ -532,16 +626,43 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
   const bool pixel = actor && !active.empty() && this->ViewFromPixelPossible &&
     this->ViewVectorSource != InterpolatedViewVector &&
     ViewFromPixelPays(actor, this->ViewFromPixel, this->ViewVectorSource == PixelViewVector);
-  if (active != this->LastActive || hides != this->LastHides || pixel != this->ViewFromPixel)
+  // the effects that may interpolate their values on fine meshes weigh the
+  // actor's scale on screen; the scale is measured only for them
+  std::vector<bool> perVertex(active.size(), false);
+  bool measured = false;
+  vtkFXShaderCode::DrawScale scale;
+  for (size_t i = 0; actor && i < active.size(); ++i)
+  {
+    if (active[i]->UsesDrawScale())
+    {
+      if (!measured)
+      {
+        scale = MeasureDrawScale(actor, *this->MeshTurns);
+        measured = true;
+      }
+      perVertex[i] = active[i]->InterpolatesPerVertex(actor, scale, this->PerVertex(active[i]));
+    }
+  }
+  if (active != this->LastActive || hides != this->LastHides || pixel != this->ViewFromPixel ||
+    perVertex != this->LastPerVertex)
   {
     // the code changes with the set: the mapper rebuilds (or finds the
     // shader in its cache) once, not every frame
     this->LastActive = active;
     this->LastHides = hides;
     this->ViewFromPixel = pixel;
+    this->LastPerVertex = perVertex;
     this->ActiveTime.Modified();
   }
   return active;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::PerVertex(vtkFXEffect* effect) const
+{
+  auto at = std::find(this->LastActive.begin(), this->LastActive.end(), effect);
+  return at != this->LastActive.end() &&
+    this->LastPerVertex[static_cast<size_t>(at - this->LastActive.begin())];
 }
 
 //------------------------------------------------------------------------------
@@ -713,15 +834,29 @@ bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::str
 }
 
 // Stage 2: every effect's code, in order, and what the merged code asks for.
-vtkFXShaderCode CollectCode(
-  const std::vector<vtkFXEffect*>& effects, vtkFXShaderCode::Context context, std::string& names)
+// The fragment shader needs N (V) where an effect asks for it other than in
+// the vertex shader alone (vtkFXShaderCode::VertexValuesOnly).
+struct FragmentNeeds
+{
+  bool Normal = false, View = false;
+};
+
+vtkFXShaderCode CollectCode(const std::vector<vtkFXEffect*>& effects,
+  const std::vector<bool>& perVertex, vtkFXShaderCode::Context context, std::string& names,
+  FragmentNeeds& fragment)
 {
   vtkFXShaderCode merged;
   for (size_t i = 0; i < effects.size(); ++i)
   {
     context.Prefix = Prefix(i);
+    context.PerVertex = perVertex[i];
     vtkFXShaderCode code;
     effects[i]->GetShaderCode(context, code);
+    if (!(code.VertexValuesOnly && code.RequireVertexValues))
+    {
+      fragment.Normal = fragment.Normal || code.RequireNormal || code.RequireSeenNormal;
+      fragment.View = fragment.View || code.RequireView || code.RequireSeenNormal;
+    }
     merged.Append(code);
     names += (i ? ", " : "") + std::string(effects[i]->GetEffectName());
   }
@@ -735,7 +870,10 @@ vtkFXShaderCode CollectCode(
 // Stage 3: how the shared values are had, from VTK's values or the stack's.
 struct SharedValues
 {
+  bool FragmentNormal;        // the fragment shader has vtkfxN
+  bool FragmentView;          // ... and vtkfxV
   bool NormalVarying;         // the normal is interpolated (point normals)
+  bool VertexNormal;          // the vertex shader reads the point normal
   bool ViewFromPixelPossible; // the effects need V alone: V could come from the pixel
   bool ViewFromPixel;         // V from gl_FragCoord (vtkfxPixelRay), not from the position
   bool PositionVarying;       // the view-space position is needed in the fragment shader
@@ -745,11 +883,16 @@ struct SharedValues
   std::string Functions;
 };
 
-SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& vtk)
+SharedValues PlanSharedValues(
+  const vtkFXShaderCode& merged, const FragmentNeeds& fragment, const VTKShaders& vtk)
 {
   SharedValues plan;
   const bool pointNormals = vtk.Context.PointNormals;
-  plan.NormalVarying = merged.RequireNormal && pointNormals;
+  plan.FragmentNormal = fragment.Normal;
+  plan.FragmentView = fragment.View;
+  plan.NormalVarying = fragment.Normal && pointNormals;
+  plan.VertexNormal =
+    pointNormals && (plan.NormalVarying || (merged.RequireNormal && merged.RequireVertexValues));
   // V alone, and no effect reads the position (Context::PositionVC names the
   // stack's varying where VTK has none): V can come from the pixel
   auto readsPosition = [](const std::string& code) {
@@ -762,11 +905,11 @@ SharedValues PlanSharedValues(const vtkFXShaderCode& merged, const VTKShaders& v
   {
     positionRead = positionRead || readsPosition(function.second);
   }
-  plan.ViewFromPixelPossible = merged.RequireView && !merged.RequireVertexValues && !vtk.Position &&
-    pointNormals && !positionRead;
+  plan.ViewFromPixelPossible =
+    fragment.View && !merged.RequireVertexValues && !vtk.Position && pointNormals && !positionRead;
   plan.ViewFromPixel = vtk.ViewFromPixel && plan.ViewFromPixelPossible;
   plan.PositionVarying =
-    (merged.RequireView && !plan.ViewFromPixel) || (merged.RequireNormal && !pointNormals);
+    (fragment.View && !plan.ViewFromPixel) || (fragment.Normal && !pointNormals);
   plan.VertexPosition =
     (plan.PositionVarying && !vtk.Position) || (merged.RequireView && merged.RequireVertexValues);
   plan.PositionName = vtk.Position ? "vertexVCVSOutput" : "vtkfxPositionVCVSOutput";
@@ -814,7 +957,7 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   {
     dec << Declare(vs, "uniform int cameraParallel;");
   }
-  if (plan.NormalVarying && !vtk.Normal)
+  if (plan.VertexNormal && !vtk.Normal)
   {
     dec << Declare(vs, "in vec3 normalMC;") << Declare(vs, "uniform mat3 normalMatrix;");
   }
@@ -822,7 +965,7 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   if (tangents)
   {
     dec << Declare(vs, "in vec3 tangentMC;")
-        << (plan.NormalVarying && !vtk.Normal ? "" : Declare(vs, "uniform mat3 normalMatrix;"));
+        << (plan.VertexNormal && !vtk.Normal ? "" : Declare(vs, "uniform mat3 normalMatrix;"));
   }
   if (merged.RequireViewport && merged.RequireVertexValues)
   {
@@ -853,11 +996,13 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   }
   if (merged.RequireNormal && merged.RequireVertexValues)
   {
-    impl << (plan.NormalVarying ? "  vec3 vtkfxN = " + plan.NormalName +
+    const std::string normal =
+      plan.NormalVarying || vtk.Normal ? plan.NormalName : "(normalMatrix * normalMC)";
+    impl << (plan.VertexNormal ? "  vec3 vtkfxN = " + normal +
           ";\n"
           "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
-                                : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
-                                  "  bool vtkfxHasN = false; // no point normals\n");
+                               : "  vec3 vtkfxN = vec3(0.0, 0.0, 1.0);\n"
+                                 "  bool vtkfxHasN = false; // no point normals\n");
   }
   if (merged.RequireView && merged.RequireVertexValues)
   {
@@ -886,7 +1031,7 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   {
     dec << "uniform vec4 vtkfxPixelRay; // V = (x a + b, y c + d, 1) at pixel (x, y)\n";
   }
-  else if (merged.RequireView)
+  else if (plan.FragmentView)
   {
     dec << Declare(fs, "uniform int cameraParallel;");
   }
@@ -911,7 +1056,7 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
     dec << "uniform int vtkfxMeasuring; // a pass measures the paths through the actor\n";
   }
   dec << plan.Functions << merged.FragmentDeclarations;
-  if (merged.RequireNormal && !context.PointNormals)
+  if (plan.FragmentNormal && !context.PointNormals)
   {
     // derivatives only in uniform control flow, before any discard
     flow << "  vec3 vtkfxFdx = dFdx(" << plan.PositionName << ".xyz);\n"
@@ -930,7 +1075,7 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   }
   early << merged.FragmentEarly;
   pre << "  // vtkfx: " << names << "\n";
-  if (merged.RequireNormal)
+  if (plan.FragmentNormal)
   {
     pre << (plan.NormalVarying
                ? "  vec3 vtkfxNRaw = " + plan.NormalName + ";\n"
@@ -942,12 +1087,12 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   {
     pre << "  vec3 vtkfxVRaw = vec3(gl_FragCoord.xy * vtkfxPixelRay.xz + vtkfxPixelRay.yw, 1.0);\n";
   }
-  else if (merged.RequireView)
+  else if (plan.FragmentView)
   {
     pre << "  vec3 vtkfxVRaw = (cameraParallel == 1) ? vec3(0.0, 0.0, 1.0) : -" << plan.PositionName
         << ".xyz;\n";
   }
-  if (merged.RequireView)
+  if (plan.FragmentView)
   {
     pre << "  vec3 vtkfxV = vtkfxVRaw;\n"
            "  bool vtkfxHasV = vtkfxSafeNormalize(vtkfxV);\n";
@@ -1072,8 +1217,14 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
     }
   }
   vtk.ViewFromPixel = this->ViewFromPixel;
-  const vtkFXShaderCode merged = CollectCode(effects, vtk.Context, names);
-  const SharedValues plan = PlanSharedValues(merged, vtk);
+  std::vector<bool> perVertex;
+  for (vtkFXEffect* effect : effects)
+  {
+    perVertex.push_back(this->PerVertex(effect));
+  }
+  FragmentNeeds fragment;
+  const vtkFXShaderCode merged = CollectCode(effects, perVertex, vtk.Context, names, fragment);
+  const SharedValues plan = PlanSharedValues(merged, fragment, vtk);
   // ActiveEffects weighs V from the pixel before each draw only where it could be taken
   this->ViewFromPixelPossible = plan.ViewFromPixelPossible;
   TagCode tags;

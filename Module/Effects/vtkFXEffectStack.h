@@ -57,6 +57,7 @@
 #include "vtkWeakPointer.h"     // the actor the stack was made for
 #include "vtkfxEffectsModule.h" // for the export macro
 
+#include <memory> // the mesh measure, private
 #include <set>    // the configurations already compiled
 #include <string> // shader sources
 #include <vector> // the effects
@@ -67,6 +68,10 @@ class vtkFXEffect;
 class vtkInformationIntegerKey;
 class vtkProp;
 class vtkRenderer;
+namespace vtkfx
+{
+class MeshTurnsCache;
+}
 
 class VTKFXEFFECTS_EXPORT vtkFXEffectStack : public vtkOpenGLRenderPass
 {
@@ -201,7 +206,10 @@ private:
   std::set<size_t> Failed;              // ... and of those that did not
   std::vector<vtkFXEffect*> LastActive; // ActiveEffects' last answer
   bool LastHides = false;
-  vtkTimeStamp ActiveTime;           // ... changed
+  vtkTimeStamp ActiveTime;         // ... changed
+  std::vector<bool> LastPerVertex; // ... and which of them interpolate (InterpolatesPerVertex)
+  bool PerVertex(vtkFXEffect* effect) const;
+  std::unique_ptr<vtkfx::MeshTurnsCache> MeshTurns; // the actor's mesh, for DrawScale
   bool ViewFromPixel = false;        // whether V comes from the pixel for the actor now
   bool ViewFromPixelPossible = true; // the last merge needed V alone (true before the first)
   int ViewVectorSource = AutomaticViewVector;

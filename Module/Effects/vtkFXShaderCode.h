@@ -98,6 +98,27 @@ public:
     /// actor shadows the lights (vtkFXEffect::GetLightVisibilityFunction);
     /// vtkFXLightModel multiplies each light's colour by it. Empty: none.
     std::string LightVisibility;
+    /// The effect said, before this draw, that its values may be computed
+    /// per vertex and interpolated at its accuracy (vtkFXEffect::
+    /// InterpolatesPerVertex); false for effects that never ask.
+    bool PerVertex = false;
+  };
+
+  /// How finely the actor is tessellated on screen now, measured by the stack
+  /// before each draw for the effects that weigh it (vtkFXEffect::
+  /// UsesDrawScale): what interpolating a value per vertex costs in accuracy.
+  struct DrawScale
+  {
+    /// The actor's triangles over the pixels its bounds cover; 0 where not
+    /// known (bounds behind the eye, no renderer).
+    double TrianglesPerPixel = 0.0;
+    /// The largest angle, in radians, between two point normals of one
+    /// triangle after the actor's transform; pi where not known (no point
+    /// normals, a zero normal, a transform that is not a similarity).
+    double NormalTurn = 3.14159265358979323846;
+    /// The largest angle, in radians, one triangle subtends at the eye: 0
+    /// under parallel projection; pi where not known (the eye in the bounds).
+    double ViewTurn = 3.14159265358979323846;
   };
 
   ///@{
@@ -134,6 +155,9 @@ public:
   bool RequireViewport = false;
   /// The vertex shader needs them too (not only as interpolated varyings).
   bool RequireVertexValues = false;
+  /// With RequireVertexValues: this effect reads N and V in the vertex
+  /// shader alone, so they are interpolated for it to no fragment.
+  bool VertexValuesOnly = false;
   bool RequireModelFromView = false;
   /// `vec3 vtkfxT` in the fragment shader: the interpolated point tangent in
   /// view space (VTK's normal matrix, as VTK transforms tangents), not

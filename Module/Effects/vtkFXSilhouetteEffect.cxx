@@ -1,7 +1,16 @@
 #include "vtkFXSilhouetteEffect.h"
 
+#include "vtkActor.h"                 // the opacity the bound needs
+#include "vtkCellData.h"              // scalars
+#include "vtkDataSet.h"               // scalars
 #include "vtkFXSilhouetteFunctions.h" // GLSL: vtkfxSilhouetteOpacity
+#include "vtkMapper.h"                // scalar colours
 #include "vtkObjectFactory.h"         // for vtkStandardNewMacro
+#include "vtkPointData.h"             // scalars
+#include "vtkProperty.h"              // the opacity
+
+#include <algorithm> // std::min
+#include <cmath>     // the bound
 
 vtkStandardNewMacro(vtkFXSilhouetteEffect);
 
@@ -11,6 +20,15 @@ enum Uniform
 {
   ExponentUniform
 };
+
+// Whether the mapper colours the actor by scalars (whose alpha varies).
+bool HasScalars(vtkMapper* mapper)
+{
+  vtkDataSet* input = mapper->GetInput();
+  return input &&
+    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
+      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -59,7 +77,7 @@ void vtkFXSilhouetteEffect::GetShaderCode(
   const std::string vDotN = "(vtkfxHasN && vtkfxHasV ? dot(vtkfxV, vtkfxN) : 1.0)";
   if (this->Mode == Vertex && context.PointNormals)
   {
-    code.RequireVertexValues = true;
+    code.RequireVertexValues = code.VertexValuesOnly = true;
     code.VertexDeclarations +=
       "uniform float " + p + "exponent;\n" + "uniform float opacityUniform;\n";
     code.AddVarying("float", p + "alpha");
@@ -68,13 +86,63 @@ void vtkFXSilhouetteEffect::GetShaderCode(
     code.FragmentPreLight += "  opacity = " + p + "alphaVSOutput; // silhouette, per vertex\n";
     return;
   }
+  const std::string exponent = this->Exponent == 1.0 ? "" : ", " + p + "exponent";
+  if (context.PerVertex && context.PointNormals)
+  {
+    // a fine mesh: V.N interpolated (one varying), the opacity per fragment
+    code.RequireVertexValues = code.VertexValuesOnly = true;
+    code.AddVarying("float", p + "cosine");
+    code.VertexImpl += "  " + p + "cosineVSOutput = " + vDotN + ";\n";
+    code.FragmentPreLight += "  opacity = vtkfxSilhouetteOpacity(opacity, " + p + "cosineVSOutput" +
+      exponent + "); // V.N interpolated\n";
+    return;
+  }
   // Per fragment only the angle matters: one inverse square root for both vectors.
   // p = 1 (the default) without pow: llvmpipe evaluates both sides of a
   // choice made by a uniform, so the shader for p = 1 has its own call
-  const std::string exponent = this->Exponent == 1.0 ? "" : ", " + p + "exponent";
   code.FragmentPreLight += "  {\n    float c = vtkfxAbsCosine(vtkfxVRaw, vtkfxNRaw);\n"
                            "    opacity = vtkfxSilhouetteOpacity(opacity, c < 0.0 ? 1.0 : c" +
     exponent + ");\n  }\n";
+}
+
+//------------------------------------------------------------------------------
+double vtkFXSilhouetteEffect::CosineInterpolationError(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const
+{
+  const double tN = scale.NormalTurn, tV = scale.ViewTurn, p = this->Exponent;
+  auto* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper || !(tN < 1.0 && tV < 1.0) || (mapper->GetScalarVisibility() && HasScalars(mapper)))
+  {
+    return HUGE_VAL;
+  }
+  const double a = std::min(1.0, actor->GetProperty()->GetOpacity());
+  if (p == 0.0 || !(a > 0.0))
+  {
+    return 0.0; // alpha' = alpha, or 0, whatever V.N is
+  }
+  // With weights w, unit vertex normals N_i and directions V_i: V.N
+  // interpolated = sum w_i N_i.V_i = |N'| |V'| n.v + c, n, v the unit
+  // directions of N' = sum w_i N_i and V' = sum w_i V_i (|N'|^2 >= cos tN),
+  // |c| <= tN tV / 3 (the weights' cross terms, sum_i!=j w_i w_j <= 2/3); v is
+  // within tV^2 of the fragment's true direction to the eye (the weights
+  // differ by the ratio of the vertices' distances, within tV of 1). alpha'
+  // changes by at most p / |V.N| per unit of V.N, and is 1 where
+  // |V.N| <= a^(1/p).
+  return p * (1.0 - std::sqrt(std::cos(tN) * std::cos(tV))) +
+    p * (tN * tV / 3.0 + tV * tV) / std::pow(a, 1.0 / p);
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXSilhouetteEffect::InterpolatesPerVertex(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now)
+{
+  // about one triangle a pixel: coarser, per fragment costs little; finer,
+  // the stack's V from the pixel is cheaper (bench rows "silhouette sphere").
+  // Lit, VTK interpolates N and the position anyway: V.N would add a varying.
+  const double density = scale.TrianglesPerPixel;
+  return this->Mode == Fragment && density >= (now ? 0.75 : 1.0) && density < (now ? 5.0 : 4.0) &&
+    !(actor && actor->GetProperty()->GetLighting()) &&
+    this->CosineInterpolationError(actor, scale) <= this->CosineTolerance;
 }
 
 //------------------------------------------------------------------------------
@@ -97,4 +165,5 @@ void vtkFXSilhouetteEffect::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Exponent: " << this->Exponent << "\n";
   os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
+  os << indent << "CosineTolerance: " << this->CosineTolerance << "\n";
 }

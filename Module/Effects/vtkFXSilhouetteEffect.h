@@ -19,6 +19,20 @@
  *   fragment, as the book does. Vertex: alpha' is computed per vertex from
  *   the actor's opacity and interpolated: cheaper, coarser on coarse meshes,
  *   and it ignores per-vertex alpha from scalars.
+ * - In Fragment mode, on meshes of about one triangle a pixel (1 to 4 over
+ *   the pixels the actor's bounds cover), V.N is computed per vertex and
+ *   interpolated, and only min(1, alpha / |V.N|^p) per fragment, where a
+ *   bound on what that changes in alpha' is at most CosineTolerance: there
+ *   the normals turn little across a triangle and its interpolated V.N
+ *   differs from the renormalised vectors' by a second-order term. The bound,
+ *   for normals turning by at most tN within a triangle that subtends at most
+ *   tV at the eye (vtkFXShaderCode::DrawScale), opacity a and exponent p:
+ *       p (1 - sqrt(cos tN cos tV)) + p (tN tV / 3 + tV^2) / a^(1/p).
+ *   The choice is made before each draw (a band keeps it near the
+ *   thresholds); not with scalar colours, whose alpha the bound cannot know,
+ *   nor on lit actors, whose shaders interpolate N and the position anyway.
+ *   Where V could come from the pixel the stack takes it on finer meshes
+ *   (vtkFXEffectStack::SetViewVectorSource).
  * - N is the view-space normal: VTK's normal matrix, the inverse transpose of
  *   the model-view matrix, so non-uniform scaling is handled. Without point
  *   normals (or with flat interpolation) the face normal is used, and vertex
@@ -79,7 +93,27 @@ public:
   static const char* GetModeAsString(int mode);
   ///@}
 
+  ///@{
+  /**
+   * In Fragment mode, the largest change in alpha' allowed from computing
+   * V.N per vertex on fine meshes (see the class description), in [0, 1]; 0:
+   * always per fragment. Default: 9e-4, the accuracy the effect is held to
+   * (1e-3 of the CPU model at every pixel) less a margin for float rounding.
+   */
+  vtkSetClampMacro(CosineTolerance, double, 0.0, 1.0);
+  vtkGetMacro(CosineTolerance, double);
+  ///@}
+
+  /// The bound on what interpolating V.N per vertex changes in alpha' for
+  /// `actor` at `scale` (see the class description); infinite where unknown.
+  double CosineInterpolationError(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const;
+
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
+  /// In Fragment mode: the stack measures the actor's scale on screen.
+  bool UsesDrawScale() const override { return this->Mode == Fragment; }
+  /// V.N per vertex where the mesh is fine and the bound within CosineTolerance.
+  bool InterpolatesPerVertex(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   /// Idle (no code) at exponent 0, where alpha' = alpha.
   bool IsIdle(vtkActor* actor) override;
@@ -90,6 +124,7 @@ protected:
 
   double Exponent = 1.0;
   int Mode = Fragment;
+  double CosineTolerance = 9e-4;
 
 private:
   vtkFXSilhouetteEffect(const vtkFXSilhouetteEffect&) = delete;

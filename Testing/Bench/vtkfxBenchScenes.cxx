@@ -507,10 +507,15 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
     silhouette->SetExponent(c.Effect == "silhouette-idle" ? 0.0 : 1.0);
     vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
     stack->AddEffect(silhouette);
-    stack->SetViewVectorSource(c.Effect == "silhouette-fragment-interpolated"
-        ? vtkFXEffectStack::InterpolatedViewVector
-        : c.Effect == "silhouette-fragment-pixel" ? vtkFXEffectStack::PixelViewVector
-                                                  : vtkFXEffectStack::AutomaticViewVector);
+    const bool interpolated = c.Effect == "silhouette-fragment-interpolated";
+    const bool pixel = c.Effect == "silhouette-fragment-pixel";
+    stack->SetViewVectorSource(interpolated ? vtkFXEffectStack::InterpolatedViewVector
+        : pixel                             ? vtkFXEffectStack::PixelViewVector
+                                            : vtkFXEffectStack::AutomaticViewVector);
+    if (interpolated || pixel)
+    {
+      silhouette->SetCosineTolerance(0.0); // N and V per fragment at every density
+    }
   }
   renderer->AddActor(actor);
   renderer->SetBackground(0, 0, 0);

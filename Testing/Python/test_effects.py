@@ -34,8 +34,9 @@ class Effects(unittest.TestCase):
     def test_silhouette_follows_its_formula(self):
         a = ts.actor(ts.sphere(), opacity=0.2, lighting=False)
         a.GetProperty().BackfaceCullingOn()
-        effect = vtkfx.add_effect(a, "silhouette", exponent=2)
+        effect = vtkfx.add_effect(a, "silhouette", exponent=2, cosine_tolerance=2e-4)
         self.assertEqual(effect.GetExponent(), 2)
+        self.assertEqual(effect.GetCosineTolerance(), 2e-4)
         r = ts.scene(a)
         rgba = ts.render(r, ts.window(r))
         for px in (100, 150, 180, 186):

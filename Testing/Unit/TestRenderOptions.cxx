@@ -173,7 +173,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:exponent=-1" }),
     "--effect silhouette:exponent: -1 is out of range [0, 10000]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:power=2" }),
-    "--effect silhouette: unknown parameter 'power' (valid: exponent, mode)");
+    "--effect silhouette: unknown parameter 'power' (valid: exponent, mode, cosine-tolerance)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "depth-peeling:layers=3" }),
     "--pass depth-peeling: unknown parameter 'layers' (valid: peels, occlusion)");
   EXPECT_EQ(ErrorOf({ "--light", "spot:pos=1,2,3" }),

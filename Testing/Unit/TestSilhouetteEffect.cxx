@@ -21,6 +21,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <sstream>
 
 using namespace vtkfx::test;
@@ -542,15 +543,176 @@ TEST(SilhouetteEffect, ViewVectorFromThePixelInAViewport)
   EXPECT_LE(worst, 1.5 / 255.0) << "8-bit window";
 }
 
+// The bound CosineInterpolationError gives, against the exact alpha' on the
+// CPU: random small triangles near the eye, normals turning up to 0.3 rad,
+// opacities and exponents that put V.N near the opaque rim. Interpolating V.N
+// never changes alpha' by more than the bound says.
+TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
+{
+  vtkNew<vtkFXSilhouetteEffect> effect;
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(Sphere(8));
+  actor->SetMapper(mapper);
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  auto randomUnit = [&]() {
+    glm::dvec3 v;
+    do
+    {
+      v = glm::dvec3(unit(random), unit(random), unit(random));
+    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
+    return glm::normalize(v);
+  };
+  int tight = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const double p = std::vector<double>{ 1.0, 2.0, 10.0 }[trial % 3];
+    const double a = std::vector<double>{ 0.05, 0.3, 0.9 }[(trial / 3) % 3];
+    effect->SetExponent(p);
+    actor->GetProperty()->SetOpacity(a);
+    // a triangle of size up to 0.2 at distance 1 to 3 from the eye at the origin
+    const glm::dvec3 centre = randomUnit() * (1.0 + 2.0 * fraction(random));
+    const double size = 0.2 * fraction(random);
+    glm::dvec3 P[3], N[3];
+    const glm::dvec3 base = randomUnit();
+    const double spread = 0.15 * fraction(random);
+    for (int i = 0; i < 3; ++i)
+    {
+      P[i] = centre + size * randomUnit();
+      N[i] = glm::normalize(base + spread * randomUnit());
+    }
+    double minCos = 1.0, longest = 0.0;
+    glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]), hi = glm::max(glm::max(P[0], P[1]), P[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = i + 1; j < 3; ++j)
+      {
+        minCos = std::min(minCos, glm::dot(N[i], N[j]));
+        longest = std::max(longest, glm::distance(P[i], P[j]));
+      }
+    }
+    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
+    vtkFXShaderCode::DrawScale scale;
+    scale.NormalTurn = std::acos(std::min(1.0, minCos));
+    scale.ViewTurn = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const double bound = effect->CosineInterpolationError(actor, scale);
+    // V.N at the vertices, interpolated; the exact V.N of the renormalised
+    // normal and the direction to the eye at the same point
+    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
+    w /= w.x + w.y + w.z;
+    double interpolated = 0.0;
+    glm::dvec3 n(0.0), position(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      interpolated += w[i] * glm::dot(N[i], glm::normalize(-P[i]));
+      n += w[i] * N[i];
+      position += w[i] * P[i];
+    }
+    const double exact = glm::dot(glm::normalize(n), glm::normalize(-position));
+    const double change = std::abs(ModelAlpha(a, interpolated, p) - ModelAlpha(a, exact, p));
+    ASSERT_LE(change, bound + 1e-12) << "trial " << trial << ": p " << p << ", a " << a;
+    tight += change > 0.1 * bound ? 1 : 0;
+  }
+  EXPECT_GT(tight, 100) << "the bound is not far above what happens";
+  // where nothing is known, or nothing can change
+  vtkFXShaderCode::DrawScale unknown;
+  EXPECT_EQ(effect->CosineInterpolationError(actor, unknown), HUGE_VAL);
+  vtkFXShaderCode::DrawScale fine;
+  fine.NormalTurn = fine.ViewTurn = 0.01;
+  effect->SetExponent(0.0);
+  EXPECT_EQ(effect->CosineInterpolationError(actor, fine), 0.0);
+  effect->SetExponent(1.0);
+  actor->GetProperty()->SetOpacity(0.0);
+  EXPECT_EQ(effect->CosineInterpolationError(actor, fine), 0.0);
+}
+
+// A mesh of about one triangle a pixel with normals turning little within
+// each (a sphere of 300 x 300, 179k triangles, in 400 x 400 pixels): V.N is
+// interpolated (one varying, no normal or position per fragment), and alpha'
+// stays within the target of the CPU model at sampled pixels. An exponent
+// whose bound exceeds the tolerance, a tolerance of 0, a transform that is
+// not a similarity, lighting and scalar colours keep N and V per fragment.
+TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
+{
+  Scene scene(Sphere(300), 0.3, 400, 400);
+  ShaderRecorder shaders(scene.Mapper);
+  scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+  scene.Render();
+  EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("vtkfxNormalVC"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("vtkfxPositionVC"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
+  // sampled pixels (the model intersects all 179k triangles for each)
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dmat4 model = scene.Model();
+  double worst = 0.0;
+  int checked = 0;
+  for (int y = 3; y < scene.Height; y += 13)
+  {
+    for (int x = 5; x < scene.Width; x += 13)
+    {
+      glm::dvec3 o, d;
+      camera.Ray(x, y, o, d);
+      const std::optional<Hit> hit = Intersect(scene.Mesh, o, d, model);
+      if (hit)
+      {
+        float rgba[4];
+        scene.Capture->GetPixel(x, y, rgba);
+        const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
+        const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
+        EXPECT_NEAR(rgba[0], want, 1e-3) << "the issue's target, pixel " << x << "," << y;
+        worst = std::max(worst, std::abs(rgba[0] - want));
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+  std::cout << "V.N interpolated: " << checked << " pixels, worst " << worst << "\n";
+
+  scene.Silhouette->SetExponent(4.0); // the bound grows with p: past the tolerance
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  EXPECT_NE(shaders.FS.find("vtkfxNormalVC"), std::string::npos);
+
+  scene.Silhouette->SetExponent(1.0);
+  scene.Render();
+  EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos) << "back once p allows it";
+  scene.Silhouette->SetCosineTolerance(0.0);
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+
+  scene.Silhouette->SetCosineTolerance(1.0);
+  scene.Actor->SetScale(1.0, 1.0, 1.5); // angles between normals change: no bound
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  scene.Actor->SetScale(1.2); // a similarity: the bound holds again
+  scene.Render();
+  EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  scene.Actor->GetProperty()->LightingOn(); // VTK interpolates N and the position anyway
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  scene.Actor->GetProperty()->LightingOff();
+  vtkNew<vtkFloatArray> scalars; // their alpha is not the actor's opacity: no bound
+  scalars->SetNumberOfTuples(scene.Mesh->GetNumberOfPoints());
+  scalars->Fill(0.5);
+  scene.Mesh->GetPointData()->SetScalars(scalars);
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+}
+
 TEST(SilhouetteEffect, PrintSelfReportsEveryParameter)
 {
   vtkNew<vtkFXSilhouetteEffect> effect;
   effect->SetExponent(2.5);
   effect->SetModeToVertex();
+  effect->SetCosineTolerance(2e-4);
   std::ostringstream out;
   effect->Print(out);
   EXPECT_NE(out.str().find("Exponent: 2.5"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("Mode: vertex"), std::string::npos);
+  EXPECT_NE(out.str().find("CosineTolerance: 0.0002"), std::string::npos);
   EXPECT_NE(out.str().find("Enabled: On"), std::string::npos);
   effect->SetExponent(-3); // clamped to [0, 10000]
   EXPECT_EQ(effect->GetExponent(), 0.0);
