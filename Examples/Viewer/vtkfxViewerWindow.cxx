@@ -406,8 +406,18 @@ QWidget* ViewerWindow::BuildControl(
   else
   {
     auto* box = new QDoubleSpinBox;
-    box->setDecimals(p.Max - p.Min <= 1 ? 3 : 2);
     const double step = (high - low) / 100;
+    // enough decimals to show the value given (a tolerance of 9e-4 is not 0.001)
+    int decimals = p.Max - p.Min <= 1 ? 3 : 2;
+    auto shows = [value](int d) {
+      const double scale = std::pow(10.0, d);
+      return std::abs(std::round(value * scale) / scale - value) <= 1e-12 * std::abs(value);
+    };
+    while (decimals < 6 && !shows(decimals))
+    {
+      ++decimals;
+    }
+    box->setDecimals(decimals);
     // A default in words ("the actor's") is the value below the minimum,
     // shown as "default" (Qt's special value): choosing it unsets the parameter.
     const bool wordDefault = initial.empty();

@@ -67,7 +67,8 @@ vtkfx::MeshTurns Measure(vtkPolyData* input)
   }
   vtkDataArray* normals = input->GetPointData()->GetNormals();
   double minCosine = 1.0, longest2 = 0.0;
-  bool usable = normals != nullptr;
+  // lines and vertices draw the same effects with normals no triangle bounds
+  bool usable = normals && input->GetNumberOfLines() == 0 && input->GetNumberOfVerts() == 0;
   vtkIdType n;
   const vtkIdType* ids;
   vtkCellArray* polys = input->GetPolys();

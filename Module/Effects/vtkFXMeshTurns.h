@@ -13,8 +13,9 @@ namespace vtkfx
 struct MeshTurns
 {
   /// The largest angle (radians) between two point normals of one triangle,
-  /// or pi: no point normals, a zero or non-finite normal, or a polygon of
-  /// more than 64 points.
+  /// or pi: no point normals, a zero or non-finite normal, a polygon of more
+  /// than 64 points, or lines or vertices in the mesh (drawn with the same
+  /// effects, their normals bounded by no triangle).
   double NormalTurn = 3.14159265358979323846;
   /// The longest edge of a triangle (the largest distance between two points
   /// of a polygon, which bounds every triangle VTK cuts it into); infinite for a polygon of more

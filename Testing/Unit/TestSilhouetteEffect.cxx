@@ -10,6 +10,7 @@
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
+#include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkPlaneSource.h>
 #include <vtkRenderStepsPass.h>
@@ -632,7 +633,8 @@ TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
 // interpolated (one varying, no normal or position per fragment), and alpha'
 // stays within the target of the CPU model at sampled pixels. An exponent
 // whose bound exceeds the tolerance, a tolerance of 0, a transform that is
-// not a similarity, lighting and scalar colours keep N and V per fragment.
+// not a similarity, lighting, scalar colours and lines keep N and V per
+// fragment.
 TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
 {
   Scene scene(Sphere(300), 0.3, 400, 400);
@@ -698,6 +700,16 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
   scalars->SetNumberOfTuples(scene.Mesh->GetNumberOfPoints());
   scalars->Fill(0.5);
   scene.Mesh->GetPointData()->SetScalars(scalars);
+  scene.Render();
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  scene.Mesh->GetPointData()->SetScalars(nullptr);
+  scene.Render();
+  EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  vtkNew<vtkCellArray> lines; // drawn with the effect, normals bounded by no triangle
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  scene.Mesh->SetLines(lines);
+  scene.Mesh->Modified();
   scene.Render();
   EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
 }
