@@ -134,6 +134,85 @@ vtkSmartPointer<vtkPolyData> QuadWithNormals(double nx, double ny, double nz)
 }
 
 const double Tolerance = 1e-4; // float32 interpolation; the target is 1e-3
+
+// The model's nearest hit on a fine tessellated sphere of radius r at the
+// origin, untransformed, from the triangles near the ray's hit on the true
+// sphere (the mesh lies inside it, within 1e-4 for 300 x 300): every triangle
+// of a 179k mesh for every ray is too slow under the sanitizers.
+class NearSphereHits
+{
+public:
+  NearSphereHits(vtkPolyData* mesh, double r)
+    : Mesh(mesh)
+    , Radius(r)
+    , Cells(Cell(r) + 1)
+  {
+    this->Buckets.resize(static_cast<size_t>(this->Cells * this->Cells * this->Cells));
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+    {
+      mesh->GetCellPoints(cell, npts, ids);
+      double x[3];
+      mesh->GetPoint(ids[0], x);
+      this->Buckets[this->Bucket(Cell(x[0]), Cell(x[1]), Cell(x[2]))].push_back(cell);
+    }
+  }
+
+  std::optional<Hit> Intersect(const glm::dvec3& o, const glm::dvec3& d) const
+  {
+    // |o + t d| = r, the nearest t > 0
+    const double a = glm::dot(d, d), b = glm::dot(o, d),
+                 c = glm::dot(o, o) - this->Radius * this->Radius;
+    const double disc = b * b - a * c;
+    if (disc < 0)
+    {
+      return std::nullopt; // the mesh is inside the sphere: missed too
+    }
+    const glm::dvec3 p = o + ((-b - std::sqrt(disc)) / a) * d;
+    vtkNew<vtkCellArray> near;
+    for (int i = -2; i <= 2; ++i)
+    {
+      for (int j = -2; j <= 2; ++j)
+      {
+        for (int k = -2; k <= 2; ++k)
+        {
+          const int x = Cell(p.x) + i, y = Cell(p.y) + j, z = Cell(p.z) + k;
+          if (x < 0 || y < 0 || z < 0 || x >= this->Cells || y >= this->Cells || z >= this->Cells)
+          {
+            continue;
+          }
+          for (vtkIdType cell : this->Buckets[this->Bucket(x, y, z)])
+          {
+            vtkIdType npts;
+            const vtkIdType* ids;
+            this->Mesh->GetCellPoints(cell, npts, ids);
+            near->InsertNextCell(npts, ids);
+          }
+        }
+      }
+    }
+    vtkNew<vtkPolyData> part; // the same points and normals, the triangles near p
+    part->SetPoints(this->Mesh->GetPoints());
+    part->GetPointData()->ShallowCopy(this->Mesh->GetPointData());
+    part->SetPolys(near);
+    return vtkfx::test::Intersect(part, o, d);
+  }
+
+private:
+  // cells of 0.01 (edges of the 300 x 300 sphere are up to 0.012; +-2 cells
+  // cover every triangle within 0.02 of p, a ray's hit on the mesh near the
+  // rim included)
+  static int Cell(double x) { return static_cast<int>(std::floor((x + 0.6) / 0.01)); }
+  size_t Bucket(int x, int y, int z) const
+  {
+    return static_cast<size_t>((x * this->Cells + y) * this->Cells + z);
+  }
+  vtkPolyData* Mesh;
+  double Radius;
+  int Cells;
+  std::vector<std::vector<vtkIdType>> Buckets;
+};
 }
 
 // Perspective from off the axis, then off-axis projection too (VTK's window centre shears the
@@ -645,18 +724,19 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
   EXPECT_EQ(shaders.FS.find("vtkfxNormalVC"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxPositionVC"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
-  // sampled pixels (the model intersects all 179k triangles for each)
+  // sampled pixels
   const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
   const glm::dmat4 model = scene.Model();
+  const NearSphereHits sphere(scene.Mesh, 0.5);
   double worst = 0.0;
   int checked = 0;
-  for (int y = 3; y < scene.Height; y += 13)
+  for (int y = 3; y < scene.Height; y += 7)
   {
-    for (int x = 5; x < scene.Width; x += 13)
+    for (int x = 4; x < scene.Width; x += 7)
     {
       glm::dvec3 o, d;
       camera.Ray(x, y, o, d);
-      const std::optional<Hit> hit = Intersect(scene.Mesh, o, d, model);
+      const std::optional<Hit> hit = sphere.Intersect(o, d);
       if (hit)
       {
         float rgba[4];
@@ -664,6 +744,11 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
         const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
         const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
         EXPECT_NEAR(rgba[0], want, 1e-3) << "the issue's target, pixel " << x << "," << y;
+        if (x == 200 && y % 4 == 0)
+        {
+          // the fast search finds what the search of every triangle finds
+          EXPECT_EQ(Intersect(scene.Mesh, o, d, model)->Position, hit->Position);
+        }
         worst = std::max(worst, std::abs(rgba[0] - want));
         ++checked;
       }
