@@ -186,4 +186,9 @@ add_test(NAME bench.report_is_written
   COMMAND ${CMAKE_COMMAND} "-DBENCH=$<TARGET_FILE:vtkfx-bench>"
     "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckReport.cmake")
 set_tests_properties(bench.report_is_written PROPERTIES LABELS "bench" TIMEOUT 300)
+# every case of the bench built and drawn once (no timing asserted)
+add_test(NAME bench.every_case_runs
+  COMMAND ${CMAKE_COMMAND} "-DBENCH=$<TARGET_FILE:vtkfx-bench>"
+    "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckEveryCase.cmake")
+set_tests_properties(bench.every_case_runs PROPERTIES LABELS "bench" TIMEOUT 1500)
 endif()

@@ -2,7 +2,12 @@
 // plain VTK rendering of the same scene measured in the same run, and the
 // error of each approximate method against an exact reference.
 //
-//   vtkfx-bench --output-dir DIR [Google Benchmark flags]
+//   vtkfx-bench --output-dir DIR [--quick | --smoke] [Google Benchmark flags]
+//
+// --quick: one size a scene (the middle one by cost), 0.1 s a case, one
+// repetition: a look at every scene in minutes. --smoke: every case built and
+// drawn in two runs of one frame, untimed, then its error measured (the
+// suite's check that the bench still runs).
 //
 // Writes DIR/results.csv, DIR/results.md and a chart per scene and measure
 // (DIR/<scene>_ratio.png, <scene>_speed_accuracy.png, <scene>_outline_quality.png).
@@ -14,9 +19,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib> // setenv
 #include <iostream>
 #include <malloc.h> // mallopt
+#include <map>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +57,82 @@ public:
   std::map<std::string, double> Times;     // ms per frame, by benchmark name
   std::map<std::string, double> Baselines; // the baseline's, interleaved with it
 };
+
+// The overall progress line: case i of N, the time so far and an estimate of
+// what is left (Google Benchmark calls a case several times: counted once).
+class Progress
+{
+public:
+  explicit Progress(size_t total)
+    : Total(total)
+  {
+  }
+  void Starting(const std::string& name)
+  {
+    if (!this->Seen.insert(name).second)
+    {
+      return;
+    }
+    const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+    const size_t done = this->Seen.size() - 1;
+    std::cerr << "vtkfx-bench: case " << done + 1 << " of " << this->Total << " (" << name << "), "
+              << Clock(elapsed) << " elapsed";
+    if (done > 0)
+    {
+      std::cerr << ", about " << Clock(elapsed / done * (this->Total - done)) << " left";
+    }
+    std::cerr << std::endl;
+  }
+  static std::string Clock(double seconds)
+  {
+    const long s = static_cast<long>(seconds + 0.5);
+    const std::string ss = std::to_string(s % 60);
+    return std::to_string(s / 60) + ":" + (ss.size() < 2 ? "0" : "") + ss;
+  }
+
+private:
+  size_t Total;
+  std::set<std::string> Seen;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+// A scene's family: its name with the numbers taken out (the OIT scenes are
+// one scene a layer count and window size).
+std::string Family(const std::string& scene)
+{
+  return std::regex_replace(scene, std::regex("[0-9]+"), "#");
+}
+
+// --quick: of each family, the rows of one size, the middle one by the cost of
+// a frame (triangles or layers times pixels).
+std::vector<vtkfx::bench::Case> QuickCases(const std::vector<vtkfx::bench::Case>& cases)
+{
+  using Variant = std::pair<double, std::string>; // cost, scene and size
+  std::map<std::string, std::set<Variant>> variants;
+  auto variantOf = [](const vtkfx::bench::Case& c) {
+    const std::string name = c.Name();
+    const std::string size = name.substr(name.rfind('/') + 1);
+    const double cost = static_cast<double>(std::max(c.Triangles, c.Resolution)) * c.Size * c.Size;
+    return Variant(cost, c.Scene + "/" + size);
+  };
+  for (const vtkfx::bench::Case& c : cases)
+  {
+    variants[Family(c.Scene)].insert(variantOf(c));
+  }
+  std::vector<vtkfx::bench::Case> kept;
+  for (const vtkfx::bench::Case& c : cases)
+  {
+    const std::set<Variant>& sizes = variants[Family(c.Scene)];
+    auto middle = sizes.begin();
+    std::advance(middle, (sizes.size() - 1) / 2);
+    if (variantOf(c) == *middle)
+    {
+      kept.push_back(c);
+    }
+  }
+  return kept;
+}
 }
 
 int main(int argc, char* argv[])
@@ -66,12 +152,21 @@ int main(int argc, char* argv[])
   // LP_NUM_THREADS yourself to measure otherwise.
   setenv("LP_NUM_THREADS", "1", 0);
   std::string outputDir = ".";
+  bool quick = false, smoke = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i)
   {
     if (std::string(argv[i]) == "--output-dir" && i + 1 < argc)
     {
       outputDir = argv[++i];
+    }
+    else if (std::string(argv[i]) == "--quick")
+    {
+      quick = true;
+    }
+    else if (std::string(argv[i]) == "--smoke")
+    {
+      smoke = true;
     }
     else
     {
@@ -84,6 +179,13 @@ int main(int argc, char* argv[])
   static char defaultRepetitions[] = "--benchmark_repetitions=3";
   static char defaultAggregates[] = "--benchmark_report_aggregates_only=true";
   args.insert(args.begin() + 1, { defaultMinTime, defaultRepetitions, defaultAggregates });
+  // --quick: a tenth of a second a case, once (given flags still come later and win)
+  static char quickMinTime[] = "--benchmark_min_time=0.1";
+  static char quickRepetitions[] = "--benchmark_repetitions=1";
+  if (quick)
+  {
+    args.insert(args.begin() + 4, { quickMinTime, quickRepetitions });
+  }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data()))
@@ -133,6 +235,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  if (quick)
+  {
+    cases = QuickCases(cases);
+  }
   for (vtkfx::bench::Case& c : cases)
   {
     for (const vtkfx::bench::Case& other : cases)
@@ -143,12 +249,44 @@ int main(int argc, char* argv[])
       }
     }
   }
+  // the cases --benchmark_filter leaves, as Google Benchmark 1.7 reads it (an
+  // extended regular expression; a leading '-' negates it)
+  std::string filter = benchmark::GetBenchmarkFilter();
+  const bool negated = !filter.empty() && filter[0] == '-';
+  filter = negated ? filter.substr(1) : filter;
+  const std::regex selects(filter.empty() || filter == "all" ? "." : filter, std::regex::extended);
+  const size_t selected = std::count_if(cases.begin(), cases.end(),
+    [&](const vtkfx::bench::Case& c) { return std::regex_search(c.Name(), selects) != negated; });
+  Progress progress(selected);
+  if (smoke)
+  {
+    bench.SetWarmupFrames(0);
+    std::cerr << "vtkfx-bench: " << selected << " cases, each built and drawn in two runs\n";
+  }
+  else
+  {
+    // measured at the defaults on the 2-core machine with llvmpipe: about 7
+    // cases a minute (--quick: about 30)
+    std::cerr << "vtkfx-bench: " << selected << " cases, expected to take about "
+              << Progress::Clock(selected * (quick ? 2.0 : 8.6)) << " (min:s) at "
+              << (quick ? "--quick's" : "the default")
+              << " settings, then the error measurements\n";
+  }
   for (vtkfx::bench::Case& c : cases)
   {
-    benchmark::RegisterBenchmark(
-      c.Name().c_str(), [&bench, &c](benchmark::State& state) { bench.Run(c, state); })
-      ->Unit(benchmark::kMillisecond)
+    benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(
+      c.Name().c_str(), [&bench, &c, &progress](benchmark::State& state) {
+        progress.Starting(c.Name());
+        bench.Run(c, state);
+      });
+    b->Unit(benchmark::kMillisecond)
       ->UseManualTime(); // wall time of the case's own frames (llvmpipe's threads do the work)
+    if (smoke)
+    {
+      // twice, as Google Benchmark runs every case more than once: a renderer
+      // kept between runs must draw again after its resources were freed
+      b->Iterations(1)->Repetitions(2);
+    }
   }
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

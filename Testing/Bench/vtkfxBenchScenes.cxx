@@ -13,6 +13,7 @@
 #include <vtkCamera.h>
 #include <vtkClipClosedSurface.h> // the cutaway rows' filters, held by the bench
 #include <vtkDualDepthPeelingPass.h>
+#include <vtkLightCollection.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -700,6 +701,21 @@ void Bench::MeasureSilhouetteError(Case& c)
   this->Window->GetRenderers()->RemoveAllItems();
 }
 
+namespace
+{
+// Frees a renderer's GL resources between the runs of its case, for it to
+// draw again in the next run. VTK 9.1's vtkShadowMapBakerPass frees its maps
+// there but bakes again only when a light or prop changed, and
+// vtkShadowMapPass then reads the freed maps (a null read: the ground-shadow
+// rows crashed on their second run). A light collection marked modified makes
+// the baker bake.
+void ReleaseKeptRenderer(vtkRenderer* renderer, vtkRenderWindow* window)
+{
+  renderer->ReleaseGraphicsResources(window);
+  renderer->GetLights()->Modified();
+}
+}
+
 void Bench::Run(Case& c, benchmark::State& state)
 {
   // the baseline's frames interleaved with this row's, in one window: both
@@ -735,7 +751,7 @@ void Bench::Run(Case& c, benchmark::State& state)
   };
   // Outside the timing: build the shaders and buffers, and let llvmpipe touch
   // every page of them (the first frames of a large mesh are slower).
-  for (int warmup = 0; warmup < 5; ++warmup)
+  for (int warmup = 0; warmup < this->WarmupFrames; ++warmup)
   {
     frame(renderer);
     if (baseRenderer)
@@ -771,7 +787,7 @@ void Bench::Run(Case& c, benchmark::State& state)
   if (baseRenderer)
   {
     state.counters["baseline_ms"] = 1000.0 * baseSeconds / std::max(baseFrames, 1);
-    baseRenderer->ReleaseGraphicsResources(this->Window);
+    ReleaseKeptRenderer(baseRenderer, this->Window);
   }
   c.ActualTriangles = c.Layers > 0 ? c.Triangles : 0;
   const int meshKey = c.TwoSided ? -c.Resolution - 1000000
@@ -808,7 +824,7 @@ void Bench::Run(Case& c, benchmark::State& state)
   // earlier cases holding their (large) buffers, frame times of later cases
   // swung by 3x on the 2-core machine (the renderer itself is dropped when
   // the next case starts).
-  renderer->ReleaseGraphicsResources(this->Window);
+  ReleaseKeptRenderer(renderer, this->Window);
   this->Window->GetRenderers()->RemoveAllItems();
 }
 

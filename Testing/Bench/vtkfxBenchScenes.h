@@ -164,6 +164,8 @@ public:
   void MeasureErrors(std::vector<Case>& cases);
   /// Where the toon rows' pictures go (each technique and the true edges).
   void SetPictureDirectory(const std::string& dir) { this->PictureDirectory = dir; }
+  /// Untimed frames of each case and its baseline before the timed ones (5).
+  void SetWarmupFrames(int frames) { this->WarmupFrames = frames; }
 
 private:
   vtkRenderer* RendererFor(const Case& c);
@@ -211,6 +213,7 @@ private:
   std::map<std::string, vtkSmartPointer<vtkRenderer>> Renderers;   // by case name
   std::string KeptCase; // the case whose renderer is kept between its runs
   int Width, Height;
+  int WarmupFrames = 5;
 };
 }
 }
