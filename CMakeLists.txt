@@ -43,13 +43,16 @@ if(VTKFX_BUILD_VIEWER)
   find_package(VTK REQUIRED COMPONENTS GUISupportQt)
 endif()
 
-# Two modules: vtkfx::Effects (every effect and pass, for any OpenGL window) and
-# vtkfx::Headless (the OSMesa window; only programs that link it get its GL
-# redirection). Documentation/using-vtkfx.md says which to link.
+# Three modules: vtkfx::Parameters (the NAME:k=v parser and the description
+# types the front ends read), vtkfx::Effects (every effect and pass, for any
+# OpenGL window, each with its description) and vtkfx::Headless (the OSMesa
+# window; only programs that link it get its GL redirection).
+# Documentation/using-vtkfx.md says which to link.
 vtk_module_scan(
-  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/Effects/vtk.module"
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Module/Parameters/vtk.module"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/Module/Effects/vtk.module"
                    "${CMAKE_CURRENT_SOURCE_DIR}/Module/Headless/vtk.module"
-  REQUEST_MODULES  vtkfx::Effects vtkfx::Headless
+  REQUEST_MODULES  vtkfx::Parameters vtkfx::Effects vtkfx::Headless
   PROVIDES_MODULES vtkfx_modules
   ENABLE_TESTS     OFF) # tests are GoogleTest/ctest, not VTK's harness (see Documentation/testing.md)
 

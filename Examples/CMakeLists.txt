@@ -9,7 +9,6 @@ set(vtkfx_example_vtk_modules
 # The command layer, a library so that the unit tests can drive its parser.
 # It links vtkfx::Effects only: the window comes from the program.
 add_library(vtkfxRenderCommand STATIC
-  Render/vtkfxDescriptions.cxx
   Render/vtkfxMeshValidation.cxx
   Render/vtkfxRenderInteractive.cxx
   Render/vtkfxRenderOptions.cxx

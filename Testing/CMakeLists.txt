@@ -79,6 +79,9 @@ set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${v
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS x TIMEOUT ${vtkfx_unit_timeout} FIXTURES_REQUIRED xvfb) # one label: the list would split
 
+# ---- the modules' own tests, beside them (Module/NAME/Testing) ------------
+add_subdirectory("${PROJECT_SOURCE_DIR}/Module/Effects/Testing" "${CMAKE_BINARY_DIR}/Module/Effects/Testing")
+
 # ---- a long run: memory bounded, the last picture right (Soak/vtkfx-soak.cxx) ----
 add_executable(vtkfx-soak Soak/vtkfx-soak.cxx)
 target_link_libraries(vtkfx-soak PRIVATE vtkfx::Headless vtkfxRenderCommand VTK::RenderingCore VTK::IOImage)

@@ -2,7 +2,8 @@
 # unit, as VTK's wrappers and a user who includes it first need: one generated
 # source per header, compiled as part of the build.
 file(GLOB vtkfx_public_headers CONFIGURE_DEPENDS
-  "${PROJECT_SOURCE_DIR}/Module/Effects/vtkFX*.h" "${PROJECT_SOURCE_DIR}/Module/Headless/vtkFX*.h")
+  "${PROJECT_SOURCE_DIR}/Module/Effects/vtkFX*.h" "${PROJECT_SOURCE_DIR}/Module/Effects/vtkfx*.h"
+  "${PROJECT_SOURCE_DIR}/Module/Parameters/vtkfx*.h" "${PROJECT_SOURCE_DIR}/Module/Headless/vtkFX*.h")
 list(FILTER vtkfx_public_headers EXCLUDE REGEX "vtkFX(RenderTarget|TranslucentTargets)\\.h$") # private
 set(vtkfx_header_sources)
 foreach(header IN LISTS vtkfx_public_headers)

@@ -1,50 +1,19 @@
 // The command line of vtkfx-render, parsed into plain values.
 //
-// Parsing and validation live here, in the command layer: VTK classes never
+// Parsing and validation live here and in vtkfx::Parameters: VTK classes never
 // parse strings. A bad value throws vtkfx::UsageError with one line that names
 // the option and, where there is a choice, the valid values.
 #ifndef vtkfxRenderOptions_h
 #define vtkfxRenderOptions_h
 
-#include <array>     // vectors
-#include <map>       // NAME:k=v parameters
-#include <stdexcept> // UsageError
+#include "vtkfxParameters.h" // NamedParameters, UsageError (vtkfx::Parameters)
+
+#include <array> // vectors
 #include <string>
 #include <vector>
 
 namespace vtkfx
 {
-/// Bad input: vtkfx-render prints the message and exits 2.
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-/// "NAME:k=v,k=v,..." -- a token without '=' continues the previous value,
-/// so "cutaway:plane=0,1,0,0,back-color=1,0,0" gives plane="0,1,0,0" and
-/// back-color="1,0,0". Keys keep their order of appearance.
-struct NamedParameters
-{
-  std::string Name;
-  std::vector<std::pair<std::string, std::string>> Parameters;
-
-  static NamedParameters Parse(const std::string& text, const std::string& option);
-  bool Has(const std::string& key) const;
-  const std::string* Find(const std::string& key) const;
-  /// Throws naming the option and the valid keys if a key is not in `valid`.
-  void CheckKeys(const std::vector<std::string>& valid, const std::string& option) const;
-};
-
-/// Number parsing with range checks; `what` names the option in errors.
-double ParseNumber(const std::string& text, const std::string& what, double min, double max);
-int ParseInteger(const std::string& text, const std::string& what, int min, int max);
-std::array<double, 3> ParseVector3(
-  const std::string& text, const std::string& what, double min = -1e300, double max = 1e300);
-/// `count` numbers separated by commas, or with `count` < 0 any positive
-/// multiple of -count of them (a list of triples: -3).
-std::vector<double> ParseNumbers(
-  const std::string& text, const std::string& what, int count, double min, double max);
-
 struct ActorOptions
 {
   std::string Input;                      ///< a file, or empty for a source

@@ -23,10 +23,8 @@
 #include <vtkDataSetSurfaceFilter.h> // .vtu/.vtk datasets to polydata
 #include <vtkDualDepthPeelingPass.h> // --pass depth-peeling
 #include <vtkFXSphereImpostorMapper.h>
-#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericDataObjectReader.h> // .vtk
-#include <vtkIntArray.h>
 #include <vtkLight.h>
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
 #include <vtkMath.h>   // degenerate cameras, the view angle
@@ -45,8 +43,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
-#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
@@ -54,7 +50,6 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
-#include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -624,69 +619,13 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
 }
 
 //------------------------------------------------------------------------------
-void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor)
+void PrepareActorForEffect(const NamedParameters& given, vtkFXEffect* effect, vtkActor* actor)
 {
-  if (effect.Name == "translucent-body")
+  const std::string why = effect->PrepareActor(actor);
+  if (!why.empty())
   {
-    vtkProperty* property = actor->GetProperty();
-    if (property->GetBackfaceCulling() || property->GetFrontfaceCulling())
-    {
-      throw UsageError(std::string("--effect translucent-body: the body's thickness needs both "
-                                   "faces, not --culling ") +
-        (property->GetBackfaceCulling() ? "back" : "front"));
-    }
-    actor->ForceTranslucentOn(); // measured and drawn in the translucent step
-    return;
+    throw UsageError("--effect " + given.Name + ": " + why);
   }
-  const std::string* tangent = effect.Find("tangent");
-  if (effect.Name != "brushed-metal" || !tangent || *tangent != "tcoords")
-  {
-    return;
-  }
-  // The brush along the first texture coordinate: point tangents dP/du from
-  // vtkPolyDataTangents (triangles and normals first), once per mesh.
-  const char* const marker = "vtkfx tangents from texture coordinates";
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-  if (!mapper)
-  {
-    throw UsageError("--effect brushed-metal:tangent=tcoords: the actor has no polydata mapper");
-  }
-  mapper->Update();
-  vtkPolyData* input = mapper->GetInput();
-  if (input && input->GetFieldData()->GetAbstractArray(marker))
-  {
-    return; // done before (the viewer switches effects on and off)
-  }
-  if (!input || !input->GetPointData()->GetTCoords())
-  {
-    throw UsageError("--effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates");
-  }
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(input);
-  vtkNew<vtkPolyDataNormals> normals; // vtkPolyDataTangents needs them
-  normals->SetInputConnection(triangles->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  vtkNew<vtkPolyDataTangents> tangents;
-  tangents->SetInputConnection(
-    input->GetPointData()->GetNormals() ? triangles->GetOutputPort() : normals->GetOutputPort());
-  tangents->Update();
-  vtkDataArray* computed = tangents->GetOutput()->GetPointData()->GetTangents();
-  if (!computed)
-  {
-    throw UsageError("--effect brushed-metal:tangent=tcoords: no tangents from the texture "
-                     "coordinates (vtkPolyDataTangents)");
-  }
-  auto withTangents = vtkSmartPointer<vtkPolyData>::New();
-  withTangents->ShallowCopy(tangents->GetOutput());
-  vtkNew<vtkFloatArray> floats; // what VTK 9.1's mapper sends as tangentMC
-  floats->DeepCopy(computed);
-  floats->SetName("Tangents");
-  withTangents->GetPointData()->SetTangents(floats);
-  vtkNew<vtkIntArray> done;
-  done->SetName(marker);
-  withTangents->GetFieldData()->AddArray(done);
-  mapper->SetInputData(withTangents);
 }
 
 //------------------------------------------------------------------------------
@@ -817,9 +756,9 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)
     {
-      PrepareActorForEffect(effect, actor);
       vtkSmartPointer<vtkFXEffect> made =
         FindDescription("--effect", effect.Name).Make(effect, property);
+      PrepareActorForEffect(effect, made, actor);
       if (auto* spheres = vtkFXSphereImpostorMapper::SafeDownCast(mapper))
       {
         spheres->SetShadows(vtkFXSphereShadowEffect::SafeDownCast(made)); // (the only one allowed)

@@ -55,13 +55,11 @@ struct Scene
   double LightRadius = -1.0; ///< the lights' radius= (one for all), < 0: not given
 };
 
-/// What an effect needs of its actor beyond the effect: translucent-body
-/// makes it translucent (drawn, and measured, in the translucent step) and
-/// refuses a culling property; brushed-metal:tangent=tcoords gives the
-/// mapper's mesh point tangents along its first texture coordinate
-/// (vtkPolyDataTangents; UsageError without texture coordinates). Nothing
-/// for the others.
-void PrepareActorForEffect(const NamedParameters& effect, vtkActor* actor);
+/// What the effect `given` made needs of its actor beyond the effect
+/// (vtkFXEffect::PrepareActor: translucent-body forces it translucent,
+/// brushed-metal:tangent=tcoords puts point tangents into its mesh); throws
+/// UsageError "--effect NAME: why" where the actor cannot take it.
+void PrepareActorForEffect(const NamedParameters& given, vtkFXEffect* effect, vtkActor* actor);
 
 /// --effect sphere-shadows: gives each of `effects` that is one every sphere
 /// impostor actor of the scene as a caster, and the lights' radius if given;

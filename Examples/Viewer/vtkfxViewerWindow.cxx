@@ -484,8 +484,8 @@ std::string ViewerWindow::Apply()
         allEffects.push_back(given);
         if (static_cast<int>(a) == this->Actor)
         {
-          PrepareActorForEffect(given, actor); // translucent-body: a translucent actor, ...
           effects.push_back(FindDescription("--effect", name).Make(given, actor->GetProperty()));
+          PrepareActorForEffect(given, effects.back(), actor); // translucent-body: translucent, ...
         }
       }
     }

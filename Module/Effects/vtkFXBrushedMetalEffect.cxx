@@ -1,13 +1,25 @@
 #include "vtkFXBrushedMetalEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                   // its property and matrix
 #include "vtkCamera.h"                  // the view transform
 #include "vtkFXBrushedMetalFunctions.h" // GLSL: vtkfxBrushDirection, vtkfxAddWard
 #include "vtkFXLightModel.h"            // every light
-#include "vtkMatrix4x4.h"               // transforms
-#include "vtkObjectFactory.h"           // for vtkStandardNewMacro
-#include "vtkProperty.h"                // lighting
-#include "vtkRenderer.h"                // the camera
+#include "vtkFieldData.h"               // PrepareActor's mark on the mesh
+#include "vtkFloatArray.h"              // ... its tangents
+#include "vtkIntArray.h"
+#include "vtkMatrix4x4.h" // transforms
+#include "vtkNew.h"
+#include "vtkObjectFactory.h" // for vtkStandardNewMacro
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkPolyDataTangents.h"
+#include "vtkProperty.h" // lighting
+#include "vtkRenderer.h" // the camera
+#include "vtkTriangleFilter.h"
 
 #include <cmath> // std::isfinite
 
@@ -34,7 +46,9 @@ vtkFXBrushedMetalEffect::~vtkFXBrushedMetalEffect() = default;
 //------------------------------------------------------------------------------
 const char* vtkFXBrushedMetalEffect::GetTangentSourceAsString(int source)
 {
-  return source == FromPointTangents ? "tangents" : "axis";
+  return source == FromPointTangents   ? "tangents"
+    : source == FromTextureCoordinates ? "tcoords"
+                                       : "axis";
 }
 
 //------------------------------------------------------------------------------
@@ -66,7 +80,7 @@ void vtkFXBrushedMetalEffect::GetShaderCode(
     return;
   }
   const std::string& p = context.Prefix;
-  bool tangents = this->TangentSource == FromPointTangents;
+  bool tangents = this->TangentSource != FromAxis; // tcoords: tangents PrepareActor made
   if (tangents && !context.PointTangents)
   {
     if (!this->ReportedNoTangents)
@@ -125,6 +139,59 @@ void vtkFXBrushedMetalEffect::SetRendererUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXBrushedMetalEffect::PrepareActor(vtkActor* actor)
+{
+  if (this->TangentSource != FromTextureCoordinates)
+  {
+    return std::string();
+  }
+  // The brush along the first texture coordinate: point tangents dP/du from
+  // vtkPolyDataTangents (triangles and normals first), once per mesh.
+  const char* const marker = "vtkfx tangents from texture coordinates";
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
+  if (!mapper)
+  {
+    return "tangent=tcoords: the actor has no polydata mapper";
+  }
+  mapper->Update();
+  vtkPolyData* input = mapper->GetInput();
+  if (input && input->GetFieldData()->GetAbstractArray(marker))
+  {
+    return std::string(); // done before (the viewer switches effects on and off)
+  }
+  if (!input || !input->GetPointData()->GetTCoords())
+  {
+    return "tangent=tcoords: the mesh has no texture coordinates";
+  }
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  vtkNew<vtkPolyDataNormals> normals; // vtkPolyDataTangents needs them
+  normals->SetInputConnection(triangles->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputConnection(
+    input->GetPointData()->GetNormals() ? triangles->GetOutputPort() : normals->GetOutputPort());
+  tangents->Update();
+  vtkDataArray* computed = tangents->GetOutput()->GetPointData()->GetTangents();
+  if (!computed)
+  {
+    return "tangent=tcoords: no tangents from the texture coordinates (vtkPolyDataTangents)";
+  }
+  auto withTangents = vtkSmartPointer<vtkPolyData>::New();
+  withTangents->ShallowCopy(tangents->GetOutput());
+  vtkNew<vtkFloatArray> floats; // what VTK 9.1's mapper sends as tangentMC
+  floats->DeepCopy(computed);
+  floats->SetName("Tangents");
+  withTangents->GetPointData()->SetTangents(floats);
+  vtkNew<vtkIntArray> done;
+  done->SetName(marker);
+  withTangents->GetFieldData()->AddArray(done);
+  mapper->SetInputData(withTangents);
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXBrushedMetalEffect::IsIdle(vtkActor* actor)
 {
   return actor && !actor->GetProperty()->GetLighting();
@@ -139,4 +206,47 @@ void vtkFXBrushedMetalEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TangentSource: " << GetTangentSourceAsString(this->TangentSource) << "\n";
   os << indent << "Axis: " << this->Axis[0] << ", " << this->Axis[1] << ", " << this->Axis[2]
      << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkProperty*)
+{
+  auto metal = vtkSmartPointer<vtkFXBrushedMetalEffect>::New();
+  metal->SetRoughnessX(NumberOf(p, "roughness-x", 0.1));
+  metal->SetRoughnessY(NumberOf(p, "roughness-y", 0.5));
+  const std::string tangent = ChoiceOf(p, "tangent", "axis");
+  // tcoords: point tangents PrepareActor makes from the texture coordinates
+  metal->SetTangentSource(tangent == "tangents" ? vtkFXBrushedMetalEffect::FromPointTangents
+      : tangent == "tcoords"                    ? vtkFXBrushedMetalEffect::FromTextureCoordinates
+                                                : vtkFXBrushedMetalEffect::FromAxis);
+  const std::array<double, 3> axis = VectorOf(p, "axis", { 1, 0, 0 });
+  if (!(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2] > 0))
+  {
+    throw UsageError("--effect brushed-metal:axis: " + *p.Find("axis") + " is not a direction");
+  }
+  metal->SetAxis(axis.data());
+  return metal;
+}
+}
+
+Description BrushedMetalDescription()
+{
+  return { "brushed-metal",
+    "brushed metal (book chapter 30): Ward's anisotropic highlights, stretched across the "
+    "brush direction",
+    { Number("roughness-x", "0.1", "the roughness along the brush direction", 0.001, 10.0, 1),
+      Number("roughness-y", "0.5", "the roughness across it", 0.001, 10.0, 1),
+      Choice("tangent", "axis",
+        "the brush direction: the axis, the mesh's point tangents, or the direction its first "
+        "texture coordinate grows in",
+        { "axis", "tangents", "tcoords" }),
+      Numbers("axis", "1,0,0", "the brush direction X,Y,Z in model coordinates", 3, -1e6, 1e6) },
+    MakeBrushedMetal };
+}
 }

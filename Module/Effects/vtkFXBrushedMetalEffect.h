@@ -26,6 +26,9 @@
  * - FromPointTangents: the mesh's point tangents (a float Tangents array of three
  *   components, e.g. from vtkPolyDataTangents), interpolated and projected.
  *   Without such an array the effect reports it once and uses Axis.
+ * - FromTextureCoordinates: the direction the first texture coordinate grows
+ *   in, drawn as FromPointTangents from tangents PrepareActor computes into
+ *   the actor's mesh (vtkPolyDataTangents, once per mesh).
  * Where the direction has no part in the tangent plane (within a thousandth
  * of its length: along the normal, or a zero tangent) the highlight is isotropic with RoughnessX RoughnessY as
  * the squared roughness. With RoughnessX = RoughnessY the model is isotropic
@@ -68,16 +71,18 @@ public:
 
   enum TangentSources
   {
-    FromAxis = 0,         ///< the Axis direction, in model coordinates
-    FromPointTangents = 1 ///< the mesh's point tangents
+    FromAxis = 0,              ///< the Axis direction, in model coordinates
+    FromPointTangents = 1,     ///< the mesh's point tangents
+    FromTextureCoordinates = 2 ///< tangents PrepareActor makes from the texture coordinates
   };
 
   ///@{
   /// Where the brush direction comes from. Default: FromAxis. Changing it rebuilds the shader once.
-  vtkFXSetCodeClampMacro(TangentSource, int, FromAxis, FromPointTangents);
+  vtkFXSetCodeClampMacro(TangentSource, int, FromAxis, FromTextureCoordinates);
   vtkGetMacro(TangentSource, int);
   void SetTangentSourceToAxis() { this->SetTangentSource(FromAxis); }
   void SetTangentSourceToPointTangents() { this->SetTangentSource(FromPointTangents); }
+  void SetTangentSourceToTextureCoordinates() { this->SetTangentSource(FromTextureCoordinates); }
   static const char* GetTangentSourceAsString(int source);
   ///@}
 
@@ -96,6 +101,10 @@ public:
     vtkRenderer* renderer) override;
   /// Idle for an unlit actor.
   bool IsIdle(vtkActor* actor) override;
+  /// FromTextureCoordinates: point tangents dP/du from vtkPolyDataTangents put
+  /// into the mesh of the actor's polydata mapper (its input replaced by a
+  /// shallow copy with them), once per mesh; fails without texture coordinates.
+  std::string PrepareActor(vtkActor* actor) override;
 
 protected:
   vtkFXBrushedMetalEffect();

@@ -1,5 +1,7 @@
 #include "vtkFXCutawayEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"              // the transform, the material, the input
 #include "vtkCamera.h"             // view and projection
 #include "vtkCellArray.h"          // closedness
@@ -829,4 +831,114 @@ void vtkFXCutawayEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CapColor: " << this->CapColor[0] << ", " << this->CapColor[1] << ", "
      << this->CapColor[2] << "\n";
   os << indent << "CapHatching: " << this->CapHatching << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+// Cutters: each one costs every fragment of the actor (measured: 50 planes 9 s, 200 planes
+// 55 s a frame at 512x512 on llvmpipe); past this many a cutaway stops being interactive.
+constexpr int MaximumCutters = 16;
+
+vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* front)
+{
+  auto cutaway = vtkSmartPointer<vtkFXCutawayEffect>::New();
+  const int where = ChoiceOf(p, "space", "object") == "world" ? vtkFXCutawayEffect::WorldSpace
+                                                              : vtkFXCutawayEffect::ObjectSpace;
+  auto numbers = [&](const char* key, int group) {
+    const std::string* v = p.Find(key);
+    return v ? ParseNumbers(*v, key, -group, -1e30, 1e30) : std::vector<double>();
+  };
+  const std::vector<double> planes = numbers("plane", 4), spheres = numbers("sphere", 4),
+                            boxes = numbers("box", 6);
+  const size_t cutters = planes.size() / 4 + spheres.size() / 4 + boxes.size() / 6;
+  if (cutters > static_cast<size_t>(MaximumCutters))
+  {
+    throw UsageError("--effect cutaway: " + std::to_string(cutters) + " cutters, at most " +
+      std::to_string(MaximumCutters) + " (each costs every fragment)");
+  }
+  for (size_t i = 0; i + 3 < planes.size(); i += 4)
+  {
+    if (planes[i] == 0 && planes[i + 1] == 0 && planes[i + 2] == 0)
+    {
+      throw UsageError("--effect cutaway:plane: the normal must not be 0,0,0");
+    }
+    cutaway->AddPlane(planes[i], planes[i + 1], planes[i + 2], planes[i + 3], where);
+  }
+  for (size_t i = 0; i + 3 < spheres.size(); i += 4)
+  {
+    if (spheres[i + 3] < 0)
+    {
+      throw UsageError("--effect cutaway:sphere: the radius must be 0 or more");
+    }
+    cutaway->AddSphere(spheres[i], spheres[i + 1], spheres[i + 2], spheres[i + 3], where);
+  }
+  for (size_t i = 0; i + 5 < boxes.size(); i += 6)
+  {
+    if (boxes[i] > boxes[i + 1] || boxes[i + 2] > boxes[i + 3] || boxes[i + 4] > boxes[i + 5])
+    {
+      throw UsageError("--effect cutaway:box: each minimum must not exceed its maximum");
+    }
+    cutaway->AddBox(
+      boxes[i], boxes[i + 1], boxes[i + 2], boxes[i + 3], boxes[i + 4], boxes[i + 5], where);
+  }
+  cutaway->SetCombination(ChoiceOf(p, "combine", "union") == "intersection"
+      ? vtkFXCutawayEffect::Intersection
+      : vtkFXCutawayEffect::Union);
+  cutaway->SetInvert(NumberOf(p, "invert", 0) == 1);
+  if (p.Has("back-color"))
+  {
+    auto back = vtkSmartPointer<vtkProperty>::New();
+    back->DeepCopy(front);
+    back->SetColor(VectorOf(p, "back-color", { 1, 1, 1 }).data());
+    cutaway->SetBackProperty(back);
+  }
+  if (p.Has("back-coloring"))
+  {
+    cutaway->SetBackColoring(
+      vtkFXTwoSidedLightingEffect::GetBackColoringFromString(*p.Find("back-coloring")));
+  }
+  if (p.Has("cap"))
+  {
+    cutaway->CappingOn();
+    cutaway->SetCapColor(VectorOf(p, "cap", { 1, 1, 1 }).data());
+  }
+  cutaway->SetCapHatching(NumberOf(p, "hatch", 0));
+  const std::string culling = ChoiceOf(p, "culling", "none");
+  cutaway->SetCulling(culling == "none" ? vtkFXCutawayEffect::NoCulling
+      : culling == "back"               ? vtkFXCutawayEffect::BackCulling
+                                        : vtkFXCutawayEffect::FrontCulling);
+  return cutaway;
+}
+}
+
+Description CutawayDescription()
+{
+  return { "cutaway",
+    "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
+    { Numbers("plane", "none",
+        "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each; 16 cutters in all at most)", -4, -1e30,
+        1e30, MaximumCutters),
+      Numbers("sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -4, -1e30,
+        1e30, MaximumCutters),
+      Numbers("box", "none", "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)", -6,
+        -1e30, 1e30, MaximumCutters),
+      Choice("space", "object", "where the cutters live", { "object", "world" }),
+      Choice("combine", "union", "what several cutters cut", { "union", "intersection" }),
+      Flag("invert", "0", "1: keep what the cutters hold, cut the rest"),
+      Color("back-color", "as VTK draws them", "the back faces' diffuse colour R,G,B"),
+      Choice("back-coloring", "material",
+        "with back-color, what the back of a scalar-coloured actor shows",
+        { "material", "scalars", "tinted" }),
+      Color("cap", "none", "caps on cut closed surfaces, in this colour R,G,B"),
+      Number(
+        "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0, 32),
+      Choice("culling", "none", "which faces to discard (the mesh's front and back)",
+        { "none", "back", "front" }) },
+    MakeCutaway };
+}
 }

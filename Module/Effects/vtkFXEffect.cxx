@@ -38,6 +38,12 @@ void vtkFXEffect::SetRendererUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXEffect::PrepareActor(vtkActor*)
+{
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXEffect::IsIdle(vtkActor*)
 {
   return false;

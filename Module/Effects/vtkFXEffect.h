@@ -108,6 +108,16 @@ public:
   /// one shadows the lights of every effect on it. Default: null.
   virtual const char* GetLightVisibilityFunction() const { return nullptr; }
 
+  /**
+   * Makes `actor` ready for this effect before it joins the actor's stack,
+   * as every front end does (vtkfx-render, Python, vtkfx-viewer): a
+   * translucent body forces its actor translucent, brushed metal brushed
+   * along the texture coordinates puts point tangents into the mesh. Returns
+   * an empty string, or why the actor cannot take the effect (the actor is
+   * then unchanged). Calling it again is harmless. Default: nothing to do.
+   */
+  virtual std::string PrepareActor(vtkActor* actor);
+
   ///@{
   /**
    * What the effect does to `actor` now, judged from its parameters and the

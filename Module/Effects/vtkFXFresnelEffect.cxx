@@ -1,5 +1,7 @@
 #include "vtkFXFresnelEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"              // its property
 #include "vtkFXFresnelFunctions.h" // GLSL: vtkfxFresnelSchlick, vtkfxFresnelExact
 #include "vtkFXLightModel.h"       // the lights, each highlight weighted
@@ -101,4 +103,35 @@ void vtkFXFresnelEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
   os << indent << "RefractiveIndex: " << this->RefractiveIndex << "\n";
   os << indent << "AffectsOpacity: " << (this->AffectsOpacity ? "On" : "Off") << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeFresnel(const NamedParameters& p, vtkProperty*)
+{
+  auto fresnel = vtkSmartPointer<vtkFXFresnelEffect>::New();
+  fresnel->SetMode(ChoiceOf(p, "mode", "schlick") == "exact" ? vtkFXFresnelEffect::Exact
+                                                             : vtkFXFresnelEffect::Schlick);
+  fresnel->SetRefractiveIndex(NumberOf(p, "index", 1.5));
+  fresnel->SetAffectsOpacity(NumberOf(p, "opacity", 0) != 0);
+  return fresnel;
+}
+}
+
+Description FresnelDescription()
+{
+  return { "fresnel",
+    "specular highlights at silhouettes (book chapter 31): each light's highlight times the "
+    "Fresnel reflectance F(V.H) of a dielectric",
+    { Choice("mode", "schlick", "Schlick's approximation (the book) or the Fresnel equations",
+        { "schlick", "exact" }),
+      Number("index", "1.5", "the refractive index n (1: no interface)", 1.0, 100.0, 3),
+      Flag("opacity", "0", "the opacity grows with F(N.V): 1 - (1 - opacity)(1 - F)") },
+    MakeFresnel };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXOrderIndependentPass.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkDualDepthPeelingPass.h"     // the Peeling method
 #include "vtkFXBlendingPass.h"           // Additive, Multiplicative, Book
 #include "vtkFXPerPixelListPass.h"       // PerPixelLists
@@ -190,4 +192,22 @@ void vtkFXOrderIndependentPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfOverflows: " << this->GetNumberOfOverflows() << "\n";
   os << indent << "LastFrameStatistics:\n";
   this->GetLastFrameStatistics()->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+Description OrderIndependentDescription()
+{
+  return { "oit", "vtkfx's order-independent translucency (vtkFXOrderIndependentPass)",
+    { Choice("method", "weighted",
+        "how translucent layers combine (lists: per-pixel lists, sorted; exact: its former name)",
+        { "additive", "multiplicative", "book", "weighted", "peeling", "lists", "exact" }),
+      Choice("weight", "7", "weighted: McGuire and Bavoil 2013's weight equation, 0 for w = 1",
+        { "0", "7", "8", "9", "10" }),
+      Integer("peels", "16", "peeling: maximum number of peels", 1, 10000, 64) },
+    nullptr };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXOutlinePass.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkCamera.h"                  // the projection, to rebuild positions
 #include "vtkFXOutlineCompositeFS.h"    // GLSL: step 4
 #include "vtkFXOutlineEdgesFS.h"        // GLSL: step 2
@@ -264,4 +266,22 @@ void vtkFXOutlinePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Opacity: " << this->Opacity << "\n";
   os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+Description OutlineDescription()
+{
+  return { "outline", "screen-space outlines from the depth buffer (vtkFXOutlinePass)",
+    { Number("width", "2", "outline width in pixels", 0.0, 256.0, 20),
+      Color("color", "0,0,0", "outline colour R,G,B"),
+      Number("opacity", "1", "outline opacity", 0.0, 1.0, 1),
+      Number("depth-threshold", "0.02", "relative depth jump that is an edge", 1e-6, 1e6, 0.2),
+      Number("crease-angle", "40", "normal change in degrees that is a crease (180: none)", 0.0,
+        180.0, 180) },
+    nullptr };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXPlanarShadowPass.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                     // casters
 #include "vtkCamera.h"                    // view and projection
 #include "vtkFXPlanarShadowCompositeFS.h" // GLSL: stage 3
@@ -498,4 +500,26 @@ void vtkFXPlanarShadowPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "Light: " << this->Light << "\n";
   os << indent << "NumberOfCasters: " << this->NumberOfCasters << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+Description PlanarShadowDescription()
+{
+  return { "planar-shadow",
+    "hard shadows of the opaque actors projected onto a plane, from the first --light "
+    "(book chapter 40, vtkFXPlanarShadowPass)",
+    { Numbers("plane", "0,1,0,0",
+        "the receiving plane NX,NY,NZ,D (NX x + NY y + NZ z + D = 0, normal to the lit side)", 4,
+        -1e30, 1e30),
+      Color("color", "0,0,0", "the shadow's colour R,G,B"),
+      Number("opacity", "0.5", "how much of the shadow's colour covers the receiver", 0.0, 1.0, 1),
+      Number("tolerance", "0.001",
+        "how near the plane a point is on it, relative to its distance from the camera", 0.0, 1.0,
+        0.1) },
+    nullptr };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXSilhouetteEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                 // the opacity the bound needs
 #include "vtkCellData.h"              // scalars
 #include "vtkDataSet.h"               // scalars
@@ -166,4 +168,38 @@ void vtkFXSilhouetteEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exponent: " << this->Exponent << "\n";
   os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
   os << indent << "CosineTolerance: " << this->CosineTolerance << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkProperty*)
+{
+  auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
+  silhouette->SetExponent(NumberOf(p, "exponent", 1.0));
+  silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex"
+      ? vtkFXSilhouetteEffect::Vertex
+      : vtkFXSilhouetteEffect::Fragment);
+  silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", 9e-4));
+  return silhouette;
+}
+}
+
+Description SilhouetteDescription()
+{
+  return { "silhouette",
+    "silhouette enhancement (book chapter 9): opacity' = min(1, opacity / |V.N|^exponent)",
+    { Number("exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off",
+        0.0, 1e4, 8),
+      Choice("mode", "fragment", "where opacity' is computed", { "fragment", "vertex" }),
+      Number("cosine-tolerance", "9e-4",
+        "fragment mode: the largest change in opacity' allowed from interpolating V.N per "
+        "vertex on meshes of about a triangle a pixel; 0: always per fragment",
+        0.0, 1.0, 0.01) },
+    MakeSilhouette };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXSkylightEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkCamera.h"              // the view transform
 #include "vtkFXLightModel.h"        // IsLit
 #include "vtkFXSkylightFunctions.h" // GLSL: vtkfxSkyFraction, vtkfxSkylight
@@ -146,4 +148,42 @@ void vtkFXSkylightEffect::PrintSelf(ostream& os, vtkIndent indent)
      << this->LowerColor[2] << "\n";
   os << indent << "Up: " << this->Up[0] << ", " << this->Up[1] << ", " << this->Up[2] << "\n";
   os << indent << "Mode: " << GetModeAsString(this->Mode) << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeSkylight(const NamedParameters& p, vtkProperty*)
+{
+  auto skylight = vtkSmartPointer<vtkFXSkylightEffect>::New();
+  skylight->SetUpperColor(VectorOf(p, "upper", { 1, 1, 1 }).data());
+  skylight->SetLowerColor(VectorOf(p, "lower", { 0, 0, 0 }).data());
+  const std::array<double, 3> up = VectorOf(p, "up", { 0, 1, 0 });
+  if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0))
+  {
+    throw UsageError("--effect skylight:up: " + *p.Find("up") + " is not a direction");
+  }
+  skylight->SetUp(up.data());
+  skylight->SetMode(ChoiceOf(p, "mode", "pixel") == "vertex" ? vtkFXSkylightEffect::Vertex
+                                                             : vtkFXSkylightEffect::Pixel);
+  return skylight;
+}
+}
+
+Description SkylightDescription()
+{
+  return { "skylight",
+    "diffuse reflection of skylight (book chapter 32): hemisphere lighting, "
+    "(w upper + (1 - w) lower) x diffuse colour with w = (1 + up.N) / 2",
+    { Color("upper", "1,1,1", "the sky's colour R,G,B (the upper hemisphere)"),
+      Color("lower", "0,0,0", "the ground's colour R,G,B (the lower hemisphere)"),
+      Numbers("up", "0,1,0", "the up direction X,Y,Z in world coordinates", 3, -1e6, 1e6),
+      Choice("mode", "pixel", "where w is computed (vertex: the book's shader)",
+        { "pixel", "vertex" }) },
+    MakeSkylight };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXSphereShadowEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                   // casters, receivers
 #include "vtkCamera.h"                  // view coordinates
 #include "vtkDataArray.h"               // radii
@@ -120,7 +122,7 @@ void vtkFXSphereShadowEffect::AddCaster(vtkActor* actor)
   {
     return;
   }
-  this->Casters.push_back(actor);
+  this->Casters.emplace_back(actor);
   this->Modified();
 }
 
@@ -260,7 +262,7 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
     diagonal += e * e;
   }
   diagonal = std::sqrt(diagonal);
-  double h = std::max(std::cbrt(volume / spheres.size()), 0.5 * g.MaxRadius);
+  double h = std::max(std::cbrt(volume / static_cast<double>(spheres.size())), 0.5 * g.MaxRadius);
   if (directional)
   {
     margin = std::max(margin, this->LightRadius * diagonal);
@@ -499,4 +501,28 @@ void vtkFXSphereShadowEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Casters: " << this->GetNumberOfCasters() << "\n";
   os << indent << "Spheres: " << this->Cells->Spheres << ", cells: " << this->Cells->Cells
      << ", entries: " << this->Cells->Entries << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+// The casters (the scene's sphere impostors) and the lights' radius are set
+// once the scene is built (BuildScene).
+vtkSmartPointer<vtkFXEffect> MakeSphereShadows(const NamedParameters&, vtkProperty*)
+{
+  return vtkSmartPointer<vtkFXSphereShadowEffect>::New();
+}
+}
+
+Description SphereShadowsDescription()
+{
+  return { "sphere-shadows",
+    "soft shadows of the scene's sphere impostors (--input FILE.pdb, --source spheres) on "
+    "this actor (book chapter 35), from every light, of the radius --light radius=R gives",
+    {}, MakeSphereShadows };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXToonEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"           // the diffuse colour, the transform
 #include "vtkFXLightModel.h"    // VTK's lights
 #include "vtkFXToonFunctions.h" // GLSL: vtkfxToonBand, vtkfxToonHighlight
@@ -347,4 +349,90 @@ void vtkFXToonEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlineWidth: " << this->OutlineWidth << "\n";
   os << indent << "OutlineWidthInWorldUnits: " << (this->OutlineWidthInWorldUnits ? "On" : "Off")
      << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
+{
+  auto toon = vtkSmartPointer<vtkFXToonEffect>::New();
+  toon->SetDiffuseThreshold(NumberOf(p, "threshold", 0.1));
+  toon->SetNumberOfBands(static_cast<int>(NumberOf(p, "bands", 2)));
+  if (p.Has("lit"))
+  {
+    toon->SetLitColor(VectorOf(p, "lit", { 1, 1, 1 }).data());
+  }
+  toon->SetUnlitColor(VectorOf(p, "unlit", { 0.5, 0.5, 0.5 }).data());
+  if (const std::string* ramp = p.Find("ramp"))
+  {
+    const std::vector<double> c = ParseNumbers(*ramp, "ramp", -3, 0.0, 1.0);
+    for (size_t i = 0; i + 2 < c.size(); i += 3)
+    {
+      toon->AddRampColor(c[i], c[i + 1], c[i + 2]);
+    }
+  }
+  toon->SetOutlineColor(VectorOf(p, "outline", { 0, 0, 0 }).data());
+  toon->SetLitOutlineThickness(NumberOf(p, "lit-thickness", 0.1));
+  toon->SetUnlitOutlineThickness(NumberOf(p, "unlit-thickness", 0.4));
+  if (const std::string* specular = p.Find("specular"))
+  {
+    toon->SetSpecularColor(ParseNumbers(*specular, "specular", 4, 0.0, 1.0).data());
+  }
+  toon->SetShininess(NumberOf(p, "shininess", 10));
+  const std::string method = ChoiceOf(p, "outline-method", "normal");
+  const bool world = ChoiceOf(p, "outline-units", "pixels") == "world";
+  if (!world && NumberOf(p, "outline-width", 2) > 256)
+  {
+    // the outline pass and the hull in pixels both stop at 256
+    throw UsageError("--effect toon:outline-width: " + *p.Find("outline-width") +
+      " pixels, at most 256 (or outline-units=world)");
+  }
+  // "screen": the outline pass on the renderer draws them (the scene installs it)
+  toon->SetOutlineMethod(method == "normal" ? vtkFXToonEffect::NormalOutline
+      : method == "hull"                    ? vtkFXToonEffect::HullOutline
+                                            : vtkFXToonEffect::NoOutline);
+  toon->SetOutlineWidth(NumberOf(p, "outline-width", 2));
+  toon->SetOutlineWidthInWorldUnits(ChoiceOf(p, "outline-units", "pixels") == "world");
+  return toon;
+}
+}
+
+Description ToonDescription()
+{
+  return { "toon",
+    "toon shading with outlines (book chapter 36): cel bands, stylized highlights, outlines",
+    { Number(
+        "threshold", "0.1", "the diffuse term below which the unlit colour shows", 0.0, 1.0, 1),
+      Integer("bands", "2", "cel bands (2 is the book's lit and unlit colours)", 2, 64, 16),
+      Color("lit", "the actor's colour", "the lit colour R,G,B"),
+      Color("unlit", "0.5,0.5,0.5", "the unlit colour R,G,B"),
+      Numbers("ramp", "none",
+        "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, lit, unlit; at most "
+        "64 colours, vtkFXToonEffect's limit)",
+        -3, 0.0, 1.0, 64),
+      Color("outline", "0,0,0", "the outline colour R,G,B"),
+      Number(
+        "lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0, 1.0, 1),
+      Number(
+        "unlit-thickness", "0.4", "normal outlines: the V.N threshold where unlit", 0.0, 1.0, 1),
+      Numbers("specular", "1,1,1,1", "the highlights' colour R,G,B and coverage A (0: none)", 4,
+        0.0, 1.0),
+      Number("shininess", "10", "the highlight test's Phong exponent", 0.0, 1e6, 100),
+      Choice("outline-method", "normal",
+        "normal: V.N per fragment (the book's); hull: the inverted hull; screen: the outline "
+        "pass on the renderer; none",
+        { "normal", "hull", "screen", "none" }),
+      Number("outline-width", "2",
+        "hull and screen outlines: the width in pixels, at most 256 (hull: in world units with "
+        "outline-units=world)",
+        0.0, 1e30, 20),
+      Choice("outline-units", "pixels", "what outline-width counts for the hull",
+        { "pixels", "world" }) },
+    MakeToon };
+}
 }

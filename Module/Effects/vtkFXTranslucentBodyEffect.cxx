@@ -1,5 +1,7 @@
 #include "vtkFXTranslucentBodyEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                      // its property
 #include "vtkCamera.h"                     // parallel projection
 #include "vtkFXLightModel.h"               // every light
@@ -204,6 +206,23 @@ void vtkFXTranslucentBodyEffect::SetRendererUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXTranslucentBodyEffect::PrepareActor(vtkActor* actor)
+{
+  if (!actor)
+  {
+    return "no actor";
+  }
+  vtkProperty* property = actor->GetProperty();
+  if (property->GetBackfaceCulling() || property->GetFrontfaceCulling())
+  {
+    return std::string("the body's thickness needs both faces, not ") +
+      (property->GetBackfaceCulling() ? "back" : "front") + "-face culling";
+  }
+  actor->ForceTranslucentOn(); // measured and drawn in the translucent step
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXTranslucentBodyEffect::IsIdle(vtkActor* actor)
 {
   return this->Mode == Book && actor && !actor->GetProperty()->GetLighting();
@@ -218,4 +237,42 @@ void vtkFXTranslucentBodyEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Waxiness: " << this->Waxiness << "\n";
   os << indent << "TranslucentColor: " << this->TranslucentColor[0] << ", "
      << this->TranslucentColor[1] << ", " << this->TranslucentColor[2] << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeTranslucentBody(const NamedParameters& p, vtkProperty*)
+{
+  auto body = vtkSmartPointer<vtkFXTranslucentBodyEffect>::New();
+  const std::string mode = ChoiceOf(p, "mode", "exact");
+  body->SetMode(mode == "book" ? vtkFXTranslucentBodyEffect::Book
+      : mode == "depth"        ? vtkFXTranslucentBodyEffect::Depth
+                               : vtkFXTranslucentBodyEffect::Exact);
+  body->SetSigma(NumberOf(p, "sigma", 1));
+  body->SetWaxiness(NumberOf(p, "waxiness", 0));
+  body->SetTranslucentColor(VectorOf(p, "translucent", { 1, 0.8, 0.6 }).data());
+  return body;
+}
+}
+
+Description TranslucentBodyDescription()
+{
+  return { "translucent-body",
+    "translucent bodies (book chapter 34): the book's waxiness and backlight, or the opacity "
+    "1 - exp(-sigma t) of the path length t through the body along each pixel's ray",
+    { Choice("mode", "exact",
+        "book: the book's fakes; depth: nearest entry to farthest exit; exact: every "
+        "entry/exit pair",
+        { "book", "depth", "exact" }),
+      Number(
+        "sigma", "1", "the extinction coefficient per world unit (depth, exact)", 0.0, 1e30, 10),
+      Number("waxiness", "0", "the diffuse term w + (1 - w) max(0, N.L)", 0.0, 1.0, 1),
+      Color("translucent", "1,0.8,0.6", "book: the backlight's colour R,G,B") },
+    MakeTranslucentBody };
+}
 }

@@ -155,6 +155,9 @@ public:
     vtkRenderer* renderer) override;
   /// Idle in the book's mode on an unlit actor (no light, no backlight).
   bool IsIdle(vtkActor* actor) override;
+  /// Forces the actor translucent (the body is measured and drawn in the
+  /// translucent step); fails on an actor that culls faces.
+  std::string PrepareActor(vtkActor* actor) override;
   /// Yes: a cutaway on the actor tells the measurement what it cuts.
   bool MeasuresPaths() const override { return true; }
 

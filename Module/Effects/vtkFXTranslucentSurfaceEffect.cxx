@@ -1,5 +1,7 @@
 #include "vtkFXTranslucentSurfaceEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"                         // its property
 #include "vtkFXLightModel.h"                  // every light
 #include "vtkFXTranslucentSurfaceFunctions.h" // GLSL: vtkfxAddTranslucency
@@ -83,4 +85,33 @@ void vtkFXTranslucentSurfaceEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ForwardTranslucentColor: " << this->ForwardTranslucentColor[0] << ", "
      << this->ForwardTranslucentColor[1] << ", " << this->ForwardTranslucentColor[2] << "\n";
   os << indent << "Sharpness: " << this->Sharpness << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeTranslucentSurface(const NamedParameters& p, vtkProperty*)
+{
+  auto translucent = vtkSmartPointer<vtkFXTranslucentSurfaceEffect>::New();
+  translucent->SetDiffuseTranslucentColor(VectorOf(p, "diffuse", { 1, 1, 1 }).data());
+  translucent->SetForwardTranslucentColor(VectorOf(p, "forward", { 1, 1, 1 }).data());
+  translucent->SetSharpness(NumberOf(p, "sharpness", 10));
+  return translucent;
+}
+}
+
+Description TranslucentSurfaceDescription()
+{
+  return { "translucent-surface",
+    "translucent surfaces (book chapter 33): thin surfaces show the light from behind, "
+    "diffusely and forward-scattered",
+    { Color("diffuse", "1,1,1", "the diffusely transmitted light's colour R,G,B"),
+      Color("forward", "1,1,1", "the forward-scattered light's colour R,G,B"),
+      Number("sharpness", "10", "the forward scattering's exponent", 0.0, 1e4, 100) },
+    MakeTranslucentSurface };
+}
 }

@@ -1,5 +1,7 @@
 #include "vtkFXTwoSidedLightingEffect.h"
 
+#include "vtkfxParameterDescription.h" // the description
+
 #include "vtkActor.h"         // the front material
 #include "vtkFXLightModel.h"  // VTK's lights
 #include "vtkObjectFactory.h" // for vtkStandardNewMacro
@@ -63,6 +65,13 @@ const char* vtkFXTwoSidedLightingEffect::GetBackColoringAsString(int coloring)
     default:
       return "scalars";
   }
+}
+
+int vtkFXTwoSidedLightingEffect::GetBackColoringFromString(const std::string& name)
+{
+  return name == "material" ? MaterialColors
+    : name == "tinted"      ? ScalarsTimesMaterial
+                            : ScalarColors;
 }
 
 //------------------------------------------------------------------------------
@@ -255,4 +264,57 @@ void vtkFXTwoSidedLightingEffect::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << "(none: the actor's BackfaceProperty, else its Property)\n";
   }
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeTwoSided(const NamedParameters& p, vtkProperty* front)
+{
+  auto twoSided = vtkSmartPointer<vtkFXTwoSidedLightingEffect>::New();
+  twoSided->SetMode(ChoiceOf(p, "mode", "pixel") == "vertex" ? vtkFXTwoSidedLightingEffect::Vertex
+                                                             : vtkFXTwoSidedLightingEffect::Pixel);
+  twoSided->SetBackColoring(vtkFXTwoSidedLightingEffect::GetBackColoringFromString(
+    ChoiceOf(p, "back-coloring", "scalars")));
+  if (p.Has("back-diffuse") || p.Has("back-specular") || p.Has("back-shininess") ||
+    p.Has("back-ambient"))
+  {
+    // the back starts as a copy of the front and takes what is given
+    auto back = vtkSmartPointer<vtkProperty>::New();
+    back->DeepCopy(front);
+    if (p.Has("back-diffuse"))
+    {
+      back->SetDiffuseColor(VectorOf(p, "back-diffuse", { 1, 1, 1 }).data());
+      back->SetAmbientColor(back->GetDiffuseColor());
+    }
+    if (p.Has("back-specular"))
+    {
+      back->SetSpecularColor(VectorOf(p, "back-specular", { 1, 1, 1 }).data());
+    }
+    back->SetSpecularPower(NumberOf(p, "back-shininess", front->GetSpecularPower()));
+    back->SetAmbient(NumberOf(p, "back-ambient", front->GetAmbient()));
+    twoSided->SetBackProperty(back);
+  }
+  return twoSided;
+}
+}
+
+Description TwoSidedDescription()
+{
+  return { "two-sided",
+    "two-sided lighting (book chapters 12 and 14): the back faces in their own material",
+    { Choice("mode", "pixel", "where the lighting is computed", { "pixel", "vertex" }),
+      Color("back-diffuse", "the actor's colour", "the back's diffuse colour R,G,B"),
+      Color("back-specular", "the actor's", "the back's specular colour R,G,B"),
+      Number("back-shininess", "the actor's",
+        "the back's specular power (at most 128, as vtkProperty keeps it)", 0.0, 128.0, 100),
+      Number("back-ambient", "the actor's", "the back's ambient coefficient", 0.0, 1.0, 1),
+      Choice("back-coloring", "scalars", "what the back of a scalar-coloured actor shows",
+        { "scalars", "material", "tinted" }) },
+    MakeTwoSided };
+}
 }

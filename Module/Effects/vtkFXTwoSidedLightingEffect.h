@@ -117,6 +117,9 @@ public:
   vtkFXSetCodeClampMacro(BackColoring, int, ScalarColors, ScalarsTimesMaterial);
   vtkGetMacro(BackColoring, int);
   static const char* GetBackColoringAsString(int coloring);
+  /// The BackColoring GetBackColoringAsString names "scalars", "material" or
+  /// "tinted" (anything else: ScalarColors).
+  static int GetBackColoringFromString(const std::string& name);
   ///@}
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;

@@ -13,7 +13,9 @@ endif()
 if(VTKFX_BUILD_FUZZERS)
   # coverage for libFuzzer in the code under fuzz only: in the tests' CPU
   # models it would slow the sanitizer run of the unit tests tenfold
+  # (the parser and the parameters' checks are vtkfx::Parameters' target, Parameters)
   target_compile_options(vtkfxRenderCommand PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(Parameters PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 foreach(name IN LISTS vtkfx_fuzz_targets)
   if(name STREQUAL "options")

@@ -135,7 +135,7 @@ class Effects(unittest.TestCase):
                                    msg="x=%d" % px)
         culled = ts.actor(ts.sphere())
         culled.GetProperty().BackfaceCullingOn()
-        with self.assertRaisesRegex(ValueError, r"needs both faces, not --culling back"):
+        with self.assertRaisesRegex(ValueError, r"needs both faces, not back-face culling"):
             vtkfx.add_effect(culled, "translucent-body")
 
     def test_a_cut_translucent_body_is_as_thick_as_the_kept_part(self):

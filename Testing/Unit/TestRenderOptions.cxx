@@ -167,7 +167,11 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-coloring=none" }),
     "--effect two-sided:back-coloring: 'none' (valid: scalars, material, tinted)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-shininess=-1" }),
-    "--effect two-sided:back-shininess: -1 is out of range [0, 10000]");
+    "--effect two-sided:back-shininess: -1 is out of range [0, 128]");
+  // vtkProperty keeps a specular power of at most 128: more was taken and
+  // silently drawn as 128 until EffectDescriptions found it
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-shininess=500" }),
+    "--effect two-sided:back-shininess: 500 is out of range [0, 128]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:mode=pixel" }),
     "--effect silhouette:mode: 'pixel' (valid: fragment, vertex)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:exponent=-1" }),
@@ -392,6 +396,6 @@ TEST(RenderScene, BrushedMetalAlongTheFirstTextureCoordinate)
   catch (const UsageError& error)
   {
     EXPECT_STREQ(
-      error.what(), "--effect brushed-metal:tangent=tcoords: the mesh has no texture coordinates");
+      error.what(), "--effect brushed-metal: tangent=tcoords: the mesh has no texture coordinates");
   }
 }

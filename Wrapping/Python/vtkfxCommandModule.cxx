@@ -2,7 +2,7 @@
 // functions (vtkfx.add_effect, vtkfx.set_pass) hand their keyword arguments
 // here as vtkfx-render's NAME:k=v strings, so they are checked against the
 // same descriptions with the same messages, and the effects are made by the
-// same factories (Examples/Render/vtkfxDescriptions.cxx).
+// same factories (each effect's description, beside its class; vtkfxDescriptions.h).
 #include "vtkfxDescriptions.h"
 #include "vtkfxRenderScene.h"
 
@@ -54,8 +54,8 @@ PyObject* AddEffect(PyObject*, PyObject* args)
     const vtkfx::NamedParameters given = vtkfx::NamedParameters::Parse(text, "--effect");
     const vtkfx::Description& description = vtkfx::FindDescription("--effect", given.Name);
     vtkfx::CheckParameters(description, given, "--effect");
-    vtkfx::PrepareActorForEffect(given, actor);
     vtkSmartPointer<vtkFXEffect> effect = description.Make(given, actor->GetProperty());
+    vtkfx::PrepareActorForEffect(given, effect, actor);
     vtkFXEffectStack::For(actor)->AddEffect(effect);
     return vtkPythonUtil::GetObjectFromPointer(effect);
   }

@@ -1,6 +1,9 @@
 // Renders a sphere with vtkfx's toon effect (two bands, the book's outline)
 // and checks three pixels: exit 0 when the picture is right, 1 when not.
 // Built headless (vtkfx::Headless's window) and on screen (VTK's own window).
+// Headless, the effect comes from its installed description (vtkfx::Parameters'
+// parser, vtkfx::Effects' factory), as vtkfx-render makes it; on screen from
+// the class.
 #include <vtkActor.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXToonEffect.h>
@@ -14,6 +17,7 @@
 #include <vtkUnsignedCharArray.h>
 #ifdef DOWNSTREAM_HEADLESS
 #include <vtkFXOffscreenRenderWindow.h>
+#include <vtkfxDescriptions.h>
 #endif
 
 #include <cstdlib>
@@ -45,10 +49,29 @@ int main()
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(1, 0, 0);
-  vtkNew<vtkFXToonEffect> toon; // lit red, the book's black outline where V.N is small
+  // lit red, the book's black outline where V.N is small, no stylized
+  // highlight (the centre stays lit red)
+#ifdef DOWNSTREAM_HEADLESS
+  vtkSmartPointer<vtkFXEffect> toon;
+  try
+  {
+    const auto given =
+      vtkfx::NamedParameters::Parse("toon:lit=1,0,0,specular=1,1,1,0,threshold=0.5", "--effect");
+    const vtkfx::Description& description = vtkfx::FindDescription("--effect", given.Name);
+    vtkfx::CheckParameters(description, given, "--effect");
+    toon = description.Make(given, actor->GetProperty());
+  }
+  catch (const vtkfx::UsageError& error)
+  {
+    std::cerr << error.what() << "\n";
+    return 1;
+  }
+#else
+  vtkNew<vtkFXToonEffect> toon;
   toon->SetLitColor(1, 0, 0);
-  toon->SetSpecularColor(1, 1, 1, 0); // no stylized highlight: the centre stays lit red
+  toon->SetSpecularColor(1, 1, 1, 0);
   toon->SetDiffuseThreshold(0.5);
+#endif
   vtkFXEffectStack::For(actor)->AddEffect(toon);
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);

@@ -1,0 +1,204 @@
+#include "vtkfxParameterDescription.h"
+
+#include <algorithm> // std::find
+#include <sstream>
+
+namespace vtkfx
+{
+ParameterDescription Number(
+  const char* key, const char* def, const char* help, double min, double max, double slider)
+{
+  return { key, ParameterType::Number, def, help, min, max, slider, {}, 1 };
+}
+ParameterDescription Integer(
+  const char* key, const char* def, const char* help, double min, double max, double slider)
+{
+  return { key, ParameterType::Integer, def, help, min, max, slider, {}, 1 };
+}
+ParameterDescription Flag(const char* key, const char* def, const char* help)
+{
+  return { key, ParameterType::Flag, def, help, 0, 1, 1, {}, 1 };
+}
+ParameterDescription Choice(
+  const char* key, const char* def, const char* help, std::vector<std::string> choices)
+{
+  return { key, ParameterType::Choice, def, help, 0, 0, 0, std::move(choices), 1 };
+}
+ParameterDescription Color(const char* key, const char* def, const char* help)
+{
+  return { key, ParameterType::Color, def, help, 0, 1, 1, {}, 3 };
+}
+ParameterDescription Numbers(const char* key, const char* def, const char* help, int components,
+  double min, double max, int maxGroups)
+{
+  return { key, ParameterType::Numbers, def, help, min, max, max, {}, components, maxGroups };
+}
+
+//------------------------------------------------------------------------------
+bool ParameterDescription::HasValueDefault() const
+{
+  if (this->Type == ParameterType::Choice)
+  {
+    return true;
+  }
+  if (this->Type == ParameterType::Numbers || this->Default.empty())
+  {
+    return false;
+  }
+  try
+  {
+    if (this->Type == ParameterType::Color)
+    {
+      ParseVector3(this->Default, this->Key);
+    }
+    else
+    {
+      ParseNumber(this->Default, this->Key, -1e300, 1e300);
+    }
+    return true;
+  }
+  catch (const UsageError&)
+  {
+    return false; // words, such as "the actor's colour"
+  }
+}
+
+const ParameterDescription* Description::Find(const std::string& key) const
+{
+  for (const ParameterDescription& p : this->Parameters)
+  {
+    if (p.Key == key)
+    {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
+void CheckParameters(
+  const Description& description, const NamedParameters& given, const std::string& option)
+{
+  std::vector<std::string> keys;
+  for (const ParameterDescription& p : description.Parameters)
+  {
+    keys.push_back(p.Key);
+  }
+  given.CheckKeys(keys, option + " " + description.Name);
+  for (const ParameterDescription& p : description.Parameters)
+  {
+    const std::string* value = given.Find(p.Key);
+    if (!value)
+    {
+      continue;
+    }
+    const std::string what = option + " " + description.Name + ":" + p.Key;
+    switch (p.Type)
+    {
+      case ParameterType::Number:
+        ParseNumber(*value, what, p.Min, p.Max);
+        break;
+      case ParameterType::Integer:
+        ParseInteger(*value, what, static_cast<int>(p.Min), static_cast<int>(p.Max));
+        break;
+      case ParameterType::Flag:
+        if (*value != "0" && *value != "1")
+        {
+          throw UsageError(what + ": '" + *value + "' (valid: 0, 1)");
+        }
+        break;
+      case ParameterType::Choice:
+        if (std::find(p.Choices.begin(), p.Choices.end(), *value) == p.Choices.end())
+        {
+          throw UsageError(what + ": '" + *value + "' (valid: " + Join(p.Choices) + ")");
+        }
+        break;
+      case ParameterType::Color:
+        ParseVector3(*value, what, 0.0, 1.0);
+        break;
+      case ParameterType::Numbers:
+      {
+        const std::vector<double> numbers = ParseNumbers(*value, what, p.Components, p.Min, p.Max);
+        const size_t groups = p.Components < 0 ? numbers.size() / -p.Components : 1;
+        if (p.MaxGroups > 0 && groups > static_cast<size_t>(p.MaxGroups))
+        {
+          throw UsageError(what + ": " + std::to_string(groups) + " given, at most " +
+            std::to_string(p.MaxGroups));
+        }
+        break;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string ListDescriptions(
+  const std::vector<Description>& effects, const std::vector<Description>& passes)
+{
+  std::ostringstream out;
+  auto list = [&out](const std::vector<Description>& all) {
+    for (const Description& d : all)
+    {
+      out << "  " << d.Name << "    " << d.Summary << "\n";
+      for (const ParameterDescription& p : d.Parameters)
+      {
+        out << "    " << p.Key << "=";
+        switch (p.Type)
+        {
+          case ParameterType::Number:
+            out << "X in [" << p.Min << ", " << p.Max << "]";
+            break;
+          case ParameterType::Integer:
+            out << "N in [" << p.Min << ", " << p.Max << "]";
+            break;
+          case ParameterType::Flag:
+            out << "0|1";
+            break;
+          case ParameterType::Choice:
+            out << Join(p.Choices, "|");
+            break;
+          case ParameterType::Color:
+            out << "R,G,B in [0, 1]";
+            break;
+          case ParameterType::Numbers:
+            out << (p.Components < 0 ? "a multiple of " + std::to_string(-p.Components)
+                                     : std::to_string(p.Components))
+                << " numbers in [" << p.Min << ", " << p.Max << "]";
+            if (p.MaxGroups > 0)
+            {
+              out << ", at most " << p.MaxGroups << " groups";
+            }
+            break;
+        }
+        out << " (default " << p.Default << "): " << p.Help << "\n";
+      }
+    }
+  };
+  out << "Effects (--effect NAME[:k=v,...], repeatable; applied in the order given):\n";
+  list(effects);
+  out << "Passes (--pass NAME[:k=v,...]):\n";
+  list(passes);
+  out << "  (without --pass, translucent geometry goes through VTK's default\n"
+         "   vtkOrderIndependentTranslucentPass)\n";
+  return out.str();
+}
+
+//------------------------------------------------------------------------------
+double NumberOf(const NamedParameters& p, const std::string& key, double fallback)
+{
+  const std::string* v = p.Find(key);
+  return v ? ParseNumber(*v, key, -1e300, 1e300) : fallback;
+}
+
+std::array<double, 3> VectorOf(
+  const NamedParameters& p, const std::string& key, std::array<double, 3> fallback)
+{
+  const std::string* v = p.Find(key);
+  return v ? ParseVector3(*v, key) : fallback;
+}
+
+std::string ChoiceOf(const NamedParameters& p, const std::string& key, const std::string& fallback)
+{
+  const std::string* v = p.Find(key);
+  return v ? *v : fallback;
+}
+}
