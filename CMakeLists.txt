@@ -5,6 +5,7 @@ project(vtkfx VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON) # build.tidy reads compile_commands.json
 include(GNUInstallDirs) # vtk_module_build wants relative destinations
 set(BUILD_SHARED_LIBS ON) # libvtkfxHeadless.so's glXGetProcAddressARB must be seen by executables
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}") # installed tools find vtkfx's libraries

@@ -182,6 +182,16 @@ add_test(NAME build.format COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_D
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake")
 set_tests_properties(build.format PROPERTIES LABELS "build")
 
+# ---- the checks of .clang-tidy, on every C++ file built here --------------
+# (not Plugin/: it builds against ParaView's headers in the ParaView environment; not
+# Testing/Downstream and Testing/Host: separate projects, built at test time)
+find_program(VTKFX_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
+if(VTKFX_RUN_CLANG_TIDY)
+  add_test(NAME build.tidy COMMAND "${VTKFX_RUN_CLANG_TIDY}" -quiet -p "${CMAKE_BINARY_DIR}" -j 2
+    "^${PROJECT_SOURCE_DIR}/(Module|Examples|Testing/(Bench|Fuzz|Soak|Support|Unit|Viewer)|Wrapping|Data)/.*[.]cxx$")
+  set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900)
+endif()
+
 # ---- the benchmark harness still runs and writes its report --------------
 # (no timing is asserted: only that the table, CSV and plots are written)
 if(TARGET vtkfx-bench)

@@ -62,6 +62,7 @@ void CheckSource(const NamedParameters& source)
   if (it == table.end())
   {
     std::vector<std::string> names;
+    names.reserve(table.size());
     for (const auto& entry : table)
     {
       names.push_back(entry.first);
@@ -71,7 +72,7 @@ void CheckSource(const NamedParameters& source)
   std::vector<std::string> valid;
   for (const SourceKey& key : it->second)
   {
-    valid.push_back(key.Key);
+    valid.emplace_back(key.Key);
   }
   source.CheckKeys(valid, "--source " + source.Name);
   for (const SourceKey& key : it->second)

@@ -183,10 +183,10 @@ struct WriteError : std::runtime_error
 };
 
 std::string WriteTemporary(const std::string& path, int width, int height, int channels,
-  OIIO::TypeDesc type, const void* bottomUpPixels)
+  const OIIO::TypeDesc& type, const void* bottomUpPixels)
 {
   const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
-  const std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
+  std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
     vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".vtkfx-" +
     std::to_string(getpid()) + vtksys::SystemTools::GetFilenameLastExtension(path);
   auto fail = [&](std::string why) {
@@ -771,7 +771,7 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       built.EffectNames.back().push_back(effect.Name);
     }
     renderer->AddActor(actor);
-    built.Actors.push_back(actor.Get());
+    built.Actors.emplace_back(actor.Get());
   }
 
   for (const LightOptions& l : options.Lights)

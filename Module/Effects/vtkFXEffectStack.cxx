@@ -1218,6 +1218,7 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   }
   vtk.ViewFromPixel = this->ViewFromPixel;
   std::vector<bool> perVertex;
+  perVertex.reserve(effects.size());
   for (vtkFXEffect* effect : effects)
   {
     perVertex.push_back(this->PerVertex(effect));

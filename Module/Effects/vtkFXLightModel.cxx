@@ -19,7 +19,7 @@ void AddFunctions(vtkFXShaderCode& code)
 // part of the light an effect says the point sees (Context::LightVisibility).
 std::string Color(const vtkFXShaderCode::Context& context, int i, const std::string& P)
 {
-  const std::string color = "lightColor" + std::to_string(i);
+  std::string color = "lightColor" + std::to_string(i);
   if (context.LightVisibility.empty())
   {
     return color;

@@ -291,7 +291,7 @@ void vtkFXOffscreenRenderWindow::Render()
   this->MakeCurrent();
   // vtkGenericOpenGLRenderWindow::Render saves and restores an embedding
   // application's GL state; this window owns its context, so skip to VTK's.
-  this->vtkOpenGLRenderWindow::Render();
+  this->vtkOpenGLRenderWindow::Render(); // NOLINT(bugprone-parent-virtual-call): on purpose
 }
 
 //------------------------------------------------------------------------------

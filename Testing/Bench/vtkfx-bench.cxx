@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>   // std::lround
 #include <cstdlib> // setenv
 #include <iostream>
 #include <malloc.h> // mallopt
@@ -86,7 +87,7 @@ public:
   }
   static std::string Clock(double seconds)
   {
-    const long s = static_cast<long>(seconds + 0.5);
+    const long s = std::lround(seconds);
     const std::string ss = std::to_string(s % 60);
     return std::to_string(s / 60) + ":" + (ss.size() < 2 ? "0" : "") + ss;
   }

@@ -406,7 +406,7 @@ void Bench::AddNestedSpheres(const Case& c, vtkRenderer* renderer)
       sphere->SetThetaResolution(resolution);
       sphere->SetPhiResolution(resolution);
       sphere->Update();
-      meshes.push_back(sphere->GetOutput());
+      meshes.emplace_back(sphere->GetOutput());
     }
   }
   for (size_t i = 0; i < meshes.size(); ++i)
@@ -484,7 +484,7 @@ vtkPolyData* Bench::SphereMesh(int resolution)
     sphere->SetThetaResolution(resolution);
     sphere->SetPhiResolution(resolution);
     sphere->Update();
-    meshes.push_back(sphere->GetOutput());
+    meshes.emplace_back(sphere->GetOutput());
   }
   return meshes[0];
 }
@@ -534,7 +534,7 @@ void Bench::AddTwoSidedScene(const Case& c, vtkRenderer* renderer)
     sphere->SetPhiResolution(c.Resolution);
     sphere->SetEndTheta(180); // the half with y >= 0, open towards -y
     sphere->Update();
-    meshes.push_back(sphere->GetOutput());
+    meshes.emplace_back(sphere->GetOutput());
   }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(meshes[0]);

@@ -281,6 +281,7 @@ std::vector<std::array<double, 4>> Balls(int n)
   auto uniform = [&random]() { return random() / 4294967296.0; };
   const double radius = 0.1 * std::cbrt(1000.0 / n);
   std::vector<std::array<double, 4>> balls;
+  balls.reserve(n);
   for (int i = 0; i < n; ++i)
   {
     balls.push_back(

@@ -41,7 +41,7 @@ std::string WriteImage(const std::string& name, int width, int height, int chang
   OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1); // write the values as given
   OIIO::ImageBuf buffer(spec, pixels.data());
-  const std::string path = TempPath(name);
+  std::string path = TempPath(name);
   EXPECT_TRUE(buffer.write(path)) << buffer.geterror();
   return path;
 }

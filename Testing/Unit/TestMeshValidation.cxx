@@ -20,7 +20,7 @@ namespace
 {
 std::string Write(const std::string& name, const std::string& bytes)
 {
-  const std::string path = std::string(VTKFX_TEST_OUTPUT_DIR) + "/hostile-" + name;
+  std::string path = std::string(VTKFX_TEST_OUTPUT_DIR) + "/hostile-" + name;
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }

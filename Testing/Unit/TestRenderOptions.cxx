@@ -217,7 +217,7 @@ TEST(ReadMesh, EveryInputFormatGivesTheSameTriangles)
   vtkPolyData* mesh = sphere->GetOutput();
   const std::string dir = VTKFX_TEST_OUTPUT_DIR;
   auto write = [&](auto&& writer, const std::string& name, vtkDataObject* data) {
-    const std::string path = dir + "/readmesh." + name;
+    std::string path = dir + "/readmesh." + name;
     writer->SetInputData(data);
     writer->SetFileName(path.c_str());
     EXPECT_EQ(writer->Write(), 1) << path;

@@ -147,7 +147,7 @@ public:
     , Radius(r)
     , Cells(Cell(r) + 1)
   {
-    this->Buckets.resize(static_cast<size_t>(this->Cells * this->Cells * this->Cells));
+    this->Buckets.resize(static_cast<size_t>(this->Cells) * this->Cells * this->Cells);
     vtkIdType npts;
     const vtkIdType* ids;
     for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
@@ -206,7 +206,7 @@ private:
   static int Cell(double x) { return static_cast<int>(std::floor((x + 0.6) / 0.01)); }
   size_t Bucket(int x, int y, int z) const
   {
-    return static_cast<size_t>((x * this->Cells + y) * this->Cells + z);
+    return (static_cast<size_t>(x) * this->Cells + y) * this->Cells + z;
   }
   vtkPolyData* Mesh;
   double Radius;

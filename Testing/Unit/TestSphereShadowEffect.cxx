@@ -348,6 +348,7 @@ std::vector<Ball> RandomBalls(int n, unsigned seed, double radius)
   std::mt19937 random(seed);
   auto uniform = [&random]() { return random() / 4294967296.0; };
   std::vector<Ball> balls;
+  balls.reserve(n);
   for (int i = 0; i < n; ++i)
   {
     balls.push_back({ { 1.6 * uniform() - 0.8, 1.6 * uniform() - 0.8, 0.3 + uniform() },

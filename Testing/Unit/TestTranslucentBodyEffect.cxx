@@ -162,7 +162,7 @@ struct CutModel
 
   void Plane(const glm::dvec3& n, double w)
   {
-    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+    this->Shapes.emplace_back([=](const glm::dvec3& o, const glm::dvec3& d) {
       const double f0 = glm::dot(n, o) - w, df = glm::dot(n, d);
       const double s = -f0 / df; // rays parallel to the plane are not used
       return df > 0 ? std::make_pair(s, 1e300) : std::make_pair(-1e300, s);
@@ -170,7 +170,7 @@ struct CutModel
   }
   void Sphere(const glm::dvec3& c, double r)
   {
-    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+    this->Shapes.emplace_back([=](const glm::dvec3& o, const glm::dvec3& d) {
       const double b = glm::dot(o - c, d), q = glm::dot(o - c, o - c) - r * r;
       const double disc = b * b - q;
       return disc < 0 ? std::make_pair(1.0, 0.0)
@@ -179,7 +179,7 @@ struct CutModel
   }
   void Box(const glm::dvec3& lo, const glm::dvec3& hi)
   {
-    this->Shapes.push_back([=](const glm::dvec3& o, const glm::dvec3& d) {
+    this->Shapes.emplace_back([=](const glm::dvec3& o, const glm::dvec3& d) {
       double from = -1e300, to = 1e300;
       for (int k = 0; k < 3; ++k)
       {

@@ -131,7 +131,7 @@ PyModuleDef Module = { PyModuleDef_HEAD_INIT, "_command",
   nullptr, nullptr };
 }
 
-PyMODINIT_FUNC PyInit__command()
+PyMODINIT_FUNC PyInit__command() // NOLINT(bugprone-reserved-identifier): Python's name for it
 {
   return PyModule_Create(&Module);
 }
