@@ -218,14 +218,14 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkProperty*)
 {
   auto metal = vtkSmartPointer<vtkFXBrushedMetalEffect>::New();
-  metal->SetRoughnessX(NumberOf(p, "roughness-x", 0.1));
-  metal->SetRoughnessY(NumberOf(p, "roughness-y", 0.5));
+  metal->SetRoughnessX(NumberOf(p, "roughness-x", metal->GetRoughnessX()));
+  metal->SetRoughnessY(NumberOf(p, "roughness-y", metal->GetRoughnessY()));
   const std::string tangent = ChoiceOf(p, "tangent", "axis");
   // tcoords: point tangents PrepareActor makes from the texture coordinates
   metal->SetTangentSource(tangent == "tangents" ? vtkFXBrushedMetalEffect::FromPointTangents
       : tangent == "tcoords"                    ? vtkFXBrushedMetalEffect::FromTextureCoordinates
                                                 : vtkFXBrushedMetalEffect::FromAxis);
-  const std::array<double, 3> axis = VectorOf(p, "axis", { 1, 0, 0 });
+  const std::array<double, 3> axis = VectorOf(p, "axis", metal->GetAxis());
   if (!(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2] > 0))
   {
     throw UsageError("--effect brushed-metal:axis: " + *p.Find("axis") + " is not a direction");

@@ -889,7 +889,7 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
   cutaway->SetCombination(ChoiceOf(p, "combine", "union") == "intersection"
       ? vtkFXCutawayEffect::Intersection
       : vtkFXCutawayEffect::Union);
-  cutaway->SetInvert(NumberOf(p, "invert", 0) == 1);
+  cutaway->SetInvert(NumberOf(p, "invert", cutaway->GetInvert()) == 1);
   if (p.Has("back-color"))
   {
     auto back = vtkSmartPointer<vtkProperty>::New();
@@ -907,7 +907,7 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
     cutaway->CappingOn();
     cutaway->SetCapColor(VectorOf(p, "cap", { 1, 1, 1 }).data());
   }
-  cutaway->SetCapHatching(NumberOf(p, "hatch", 0));
+  cutaway->SetCapHatching(NumberOf(p, "hatch", cutaway->GetCapHatching()));
   const std::string culling = ChoiceOf(p, "culling", "none");
   cutaway->SetCulling(culling == "none" ? vtkFXCutawayEffect::NoCulling
       : culling == "back"               ? vtkFXCutawayEffect::BackCulling

@@ -117,8 +117,8 @@ vtkSmartPointer<vtkFXEffect> MakeFresnel(const NamedParameters& p, vtkProperty*)
   auto fresnel = vtkSmartPointer<vtkFXFresnelEffect>::New();
   fresnel->SetMode(ChoiceOf(p, "mode", "schlick") == "exact" ? vtkFXFresnelEffect::Exact
                                                              : vtkFXFresnelEffect::Schlick);
-  fresnel->SetRefractiveIndex(NumberOf(p, "index", 1.5));
-  fresnel->SetAffectsOpacity(NumberOf(p, "opacity", 0) != 0);
+  fresnel->SetRefractiveIndex(NumberOf(p, "index", fresnel->GetRefractiveIndex()));
+  fresnel->SetAffectsOpacity(NumberOf(p, "opacity", fresnel->GetAffectsOpacity()) != 0);
   return fresnel;
 }
 }

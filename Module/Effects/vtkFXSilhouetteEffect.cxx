@@ -180,11 +180,11 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkProperty*)
 {
   auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
-  silhouette->SetExponent(NumberOf(p, "exponent", 1.0));
+  silhouette->SetExponent(NumberOf(p, "exponent", silhouette->GetExponent()));
   silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex"
       ? vtkFXSilhouetteEffect::Vertex
       : vtkFXSilhouetteEffect::Fragment);
-  silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", 9e-4));
+  silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", silhouette->GetCosineTolerance()));
   return silhouette;
 }
 }

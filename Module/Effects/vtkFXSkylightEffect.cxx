@@ -160,9 +160,9 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeSkylight(const NamedParameters& p, vtkProperty*)
 {
   auto skylight = vtkSmartPointer<vtkFXSkylightEffect>::New();
-  skylight->SetUpperColor(VectorOf(p, "upper", { 1, 1, 1 }).data());
-  skylight->SetLowerColor(VectorOf(p, "lower", { 0, 0, 0 }).data());
-  const std::array<double, 3> up = VectorOf(p, "up", { 0, 1, 0 });
+  skylight->SetUpperColor(VectorOf(p, "upper", skylight->GetUpperColor()).data());
+  skylight->SetLowerColor(VectorOf(p, "lower", skylight->GetLowerColor()).data());
+  const std::array<double, 3> up = VectorOf(p, "up", skylight->GetUp());
   if (!(up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0))
   {
     throw UsageError("--effect skylight:up: " + *p.Find("up") + " is not a direction");

@@ -361,13 +361,13 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
 {
   auto toon = vtkSmartPointer<vtkFXToonEffect>::New();
-  toon->SetDiffuseThreshold(NumberOf(p, "threshold", 0.1));
-  toon->SetNumberOfBands(static_cast<int>(NumberOf(p, "bands", 2)));
+  toon->SetDiffuseThreshold(NumberOf(p, "threshold", toon->GetDiffuseThreshold()));
+  toon->SetNumberOfBands(static_cast<int>(NumberOf(p, "bands", toon->GetNumberOfBands())));
   if (p.Has("lit"))
   {
     toon->SetLitColor(VectorOf(p, "lit", { 1, 1, 1 }).data());
   }
-  toon->SetUnlitColor(VectorOf(p, "unlit", { 0.5, 0.5, 0.5 }).data());
+  toon->SetUnlitColor(VectorOf(p, "unlit", toon->GetUnlitColor()).data());
   if (const std::string* ramp = p.Find("ramp"))
   {
     const std::vector<double> c = ParseNumbers(*ramp, "ramp", -3, 0.0, 1.0);
@@ -376,17 +376,17 @@ vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
       toon->AddRampColor(c[i], c[i + 1], c[i + 2]);
     }
   }
-  toon->SetOutlineColor(VectorOf(p, "outline", { 0, 0, 0 }).data());
-  toon->SetLitOutlineThickness(NumberOf(p, "lit-thickness", 0.1));
-  toon->SetUnlitOutlineThickness(NumberOf(p, "unlit-thickness", 0.4));
+  toon->SetOutlineColor(VectorOf(p, "outline", toon->GetOutlineColor()).data());
+  toon->SetLitOutlineThickness(NumberOf(p, "lit-thickness", toon->GetLitOutlineThickness()));
+  toon->SetUnlitOutlineThickness(NumberOf(p, "unlit-thickness", toon->GetUnlitOutlineThickness()));
   if (const std::string* specular = p.Find("specular"))
   {
     toon->SetSpecularColor(ParseNumbers(*specular, "specular", 4, 0.0, 1.0).data());
   }
-  toon->SetShininess(NumberOf(p, "shininess", 10));
+  toon->SetShininess(NumberOf(p, "shininess", toon->GetShininess()));
   const std::string method = ChoiceOf(p, "outline-method", "normal");
   const bool world = ChoiceOf(p, "outline-units", "pixels") == "world";
-  if (!world && NumberOf(p, "outline-width", 2) > 256)
+  if (!world && NumberOf(p, "outline-width", toon->GetOutlineWidth()) > 256)
   {
     // the outline pass and the hull in pixels both stop at 256
     throw UsageError("--effect toon:outline-width: " + *p.Find("outline-width") +
@@ -396,7 +396,7 @@ vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
   toon->SetOutlineMethod(method == "normal" ? vtkFXToonEffect::NormalOutline
       : method == "hull"                    ? vtkFXToonEffect::HullOutline
                                             : vtkFXToonEffect::NoOutline);
-  toon->SetOutlineWidth(NumberOf(p, "outline-width", 2));
+  toon->SetOutlineWidth(NumberOf(p, "outline-width", toon->GetOutlineWidth()));
   toon->SetOutlineWidthInWorldUnits(ChoiceOf(p, "outline-units", "pixels") == "world");
   return toon;
 }

@@ -253,9 +253,9 @@ vtkSmartPointer<vtkFXEffect> MakeTranslucentBody(const NamedParameters& p, vtkPr
   body->SetMode(mode == "book" ? vtkFXTranslucentBodyEffect::Book
       : mode == "depth"        ? vtkFXTranslucentBodyEffect::Depth
                                : vtkFXTranslucentBodyEffect::Exact);
-  body->SetSigma(NumberOf(p, "sigma", 1));
-  body->SetWaxiness(NumberOf(p, "waxiness", 0));
-  body->SetTranslucentColor(VectorOf(p, "translucent", { 1, 0.8, 0.6 }).data());
+  body->SetSigma(NumberOf(p, "sigma", body->GetSigma()));
+  body->SetWaxiness(NumberOf(p, "waxiness", body->GetWaxiness()));
+  body->SetTranslucentColor(VectorOf(p, "translucent", body->GetTranslucentColor()).data());
   return body;
 }
 }

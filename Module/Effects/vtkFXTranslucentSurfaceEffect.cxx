@@ -97,9 +97,11 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeTranslucentSurface(const NamedParameters& p, vtkProperty*)
 {
   auto translucent = vtkSmartPointer<vtkFXTranslucentSurfaceEffect>::New();
-  translucent->SetDiffuseTranslucentColor(VectorOf(p, "diffuse", { 1, 1, 1 }).data());
-  translucent->SetForwardTranslucentColor(VectorOf(p, "forward", { 1, 1, 1 }).data());
-  translucent->SetSharpness(NumberOf(p, "sharpness", 10));
+  translucent->SetDiffuseTranslucentColor(
+    VectorOf(p, "diffuse", translucent->GetDiffuseTranslucentColor()).data());
+  translucent->SetForwardTranslucentColor(
+    VectorOf(p, "forward", translucent->GetForwardTranslucentColor()).data());
+  translucent->SetSharpness(NumberOf(p, "sharpness", translucent->GetSharpness()));
   return translucent;
 }
 }

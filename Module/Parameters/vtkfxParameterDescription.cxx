@@ -196,6 +196,12 @@ std::array<double, 3> VectorOf(
   return v ? ParseVector3(*v, key) : fallback;
 }
 
+std::array<double, 3> VectorOf(
+  const NamedParameters& p, const std::string& key, const double fallback[3])
+{
+  return VectorOf(p, key, std::array<double, 3>{ fallback[0], fallback[1], fallback[2] });
+}
+
 std::string ChoiceOf(const NamedParameters& p, const std::string& key, const std::string& fallback)
 {
   const std::string* v = p.Find(key);

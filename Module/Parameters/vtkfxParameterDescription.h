@@ -84,11 +84,14 @@ VTKFXPARAMETERS_EXPORT void CheckParameters(
 VTKFXPARAMETERS_EXPORT std::string ListDescriptions(
   const std::vector<Description>& effects, const std::vector<Description>& passes);
 
-/// Typed reads of checked parameters, with the fallback when not given.
+/// Typed reads of checked parameters, with the fallback when not given (a
+/// factory passes the effect's own value: the class keeps the only default).
 VTKFXPARAMETERS_EXPORT double NumberOf(
   const NamedParameters& p, const std::string& key, double fallback);
 VTKFXPARAMETERS_EXPORT std::array<double, 3> VectorOf(
   const NamedParameters& p, const std::string& key, std::array<double, 3> fallback);
+VTKFXPARAMETERS_EXPORT std::array<double, 3> VectorOf(
+  const NamedParameters& p, const std::string& key, const double fallback[3]);
 VTKFXPARAMETERS_EXPORT std::string ChoiceOf(
   const NamedParameters& p, const std::string& key, const std::string& fallback);
 }
