@@ -267,9 +267,9 @@ int main(int argc, char* argv[])
   else
   {
     // measured at the defaults on the 2-core machine with llvmpipe: about 7
-    // cases a minute (--quick: about 30)
+    // cases a minute (--quick: 88 cases in 82 s, 2026-12-23)
     std::cerr << "vtkfx-bench: " << selected << " cases, expected to take about "
-              << Progress::Clock(selected * (quick ? 2.0 : 8.6)) << " (min:s) at "
+              << Progress::Clock(selected * (quick ? 1.0 : 8.6)) << " (min:s) at "
               << (quick ? "--quick's" : "the default")
               << " settings, then the error measurements\n";
   }
