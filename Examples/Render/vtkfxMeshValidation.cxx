@@ -779,6 +779,28 @@ void CheckLegacyVtk(std::ifstream& in, std::streamoff size, const std::string& w
       ": not a legacy VTK file (its first lines: '# vtk DataFile "
       "Version X.Y', a title, ASCII or BINARY)");
   }
+  if (f[0] == "ASCII")
+  {
+    // VTK's ASCII reader reads C strings: a NUL byte ends a token early and
+    // derails it (a null read in vtkDataReader::ReadString, found by the
+    // mesh-vtk fuzz target)
+    const std::streampos start = in.tellg();
+    char chunk[65536];
+    std::streamoff offset = start;
+    while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0)
+    {
+      const std::streamsize n = in.gcount();
+      const char* nul = static_cast<const char*>(std::memchr(chunk, '\0', static_cast<size_t>(n)));
+      if (nul)
+      {
+        throw UsageError(what + ": a NUL byte at offset " + std::to_string(offset + (nul - chunk)) +
+          " (an ASCII legacy VTK file holds text)");
+      }
+      offset += n;
+    }
+    in.clear();
+    in.seekg(start);
+  }
   LegacyReader reader(in, f[0] == "BINARY", size, what);
   std::vector<std::string> t;
   if (!reader.Line(t) || t[0] == "FIELD")
