@@ -2,11 +2,8 @@
 
 #include "vtkfxDescriptions.h" // what --effect and --pass accept
 
-#include <algorithm> // std::find
+#include <algorithm> // std::min
 #include <cctype>    // std::tolower
-#include <cerrno>    // strtod range errors
-#include <cmath>     // std::isfinite
-#include <cstdlib>   // std::strtod
 #include <map>       // the sources' keys
 #include <sstream>   // messages
 
