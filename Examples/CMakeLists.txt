@@ -35,26 +35,10 @@ install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL
 
 # Example pipelines: short programs a VTK user would copy from. Each takes
 # --output FILE.png (and --data DIR where it reads Data/ files).
-set(vtkfx_examples
-  BrushedMetalPart
-  CadPartEdges
-  CadPartShadow
-  CutawayShells
-  FloatReadback
-  FresnelGlass
-  HeadlessSphere
-  OrderIndependentMethods
-  ParticleCloud
-  ProteinImpostors
-  ProteinShadows
-  SilhouetteJellyfish
-  SkylitTerrain
-  ToonCreature
-  ToonMachinePart
-  TranslucentIsosurfaces
-  TranslucentLeaf
-  TranslucentOrgan
-  TwoSidedMobius)
+# Every Examples/*.cxx is one (a new effect's example joins by its file alone).
+file(GLOB vtkfx_examples RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
+list(TRANSFORM vtkfx_examples REPLACE "\\.cxx$" "")
 if(NOT VTKFX_BUILD_EXAMPLES)
   set(vtkfx_examples)
 endif()

@@ -31,37 +31,27 @@ include(HeaderTests.cmake)
 # The same tests twice: through vtkfx's headless window (vtkfx-unit-tests,
 # which links vtkfx::Headless) and through VTK's own X window on the suite's
 # Xvfb (vtkfx-unit-tests-x, vtkfx::Effects alone, as a desktop program links).
-set(vtkfx_window_tests
-  Unit/TestBrushedMetalEffect.cxx
-  Unit/TestCutawayEffect.cxx
-  Unit/TestEffectFramework.cxx
-  Unit/TestFloatReadback.cxx
-  Unit/TestFresnelEffect.cxx
-  Unit/TestOrderIndependentPass.cxx
-  Unit/TestSilhouetteEffect.cxx
-  Unit/TestSkylightEffect.cxx
-  Unit/TestSphereImpostorMapper.cxx
-  Unit/TestSphereShadowEffect.cxx
-  Unit/TestOutlinePass.cxx
-  Unit/TestPlanarShadowPass.cxx
-  Unit/TestToonEffect.cxx
-  Unit/TestTranslucentBodyEffect.cxx
-  Unit/TestTranslucentSurfaceEffect.cxx
-  Unit/TestTwoSidedLightingEffect.cxx
-  Unit/TestWindowChanges.cxx)
+# Every Unit/Test*.cxx is a window test but those that need one kind of
+# window (the headless-only and X-only lists below): a new effect's test joins
+# by its file name alone.
+set(vtkfx_headless_only_tests
+  Unit/TestImageCompare.cxx
+  Unit/TestMeshValidation.cxx
+  Unit/TestOffscreenRenderWindow.cxx
+  Unit/TestRenderOptions.cxx)
+set(vtkfx_x_only_tests
+  Unit/TestInteractive.cxx) # the interactive window needs an X display
+file(GLOB vtkfx_window_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/Unit/Test*.cxx")
+list(REMOVE_ITEM vtkfx_window_tests ${vtkfx_headless_only_tests} ${vtkfx_x_only_tests})
 set(vtkfx_unit_links
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
   VTK::CommonTransforms VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2)
-add_executable(vtkfx-unit-tests ${vtkfx_window_tests}
-  Unit/TestImageCompare.cxx
-  Unit/TestMeshValidation.cxx
-  Unit/TestOffscreenRenderWindow.cxx
-  Unit/TestRenderOptions.cxx)
+add_executable(vtkfx-unit-tests ${vtkfx_window_tests} ${vtkfx_headless_only_tests})
 target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})
-add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests}
-  Unit/TestInteractive.cxx) # the interactive window needs an X display
+add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests} ${vtkfx_x_only_tests})
 target_compile_definitions(vtkfx-unit-tests-x PRIVATE VTKFX_TEST_WINDOW_X)
 target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI
   VTK::InteractionStyle VTK::RenderingFreeType)
@@ -111,6 +101,13 @@ function(vtkfx_render_test name)
   vtkfx_add_image_test(x.${name} BASELINE "${vtkfx_baselines}/${name}.png" ${thresholds}
     COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-render-x>" --window x ${arg_UNPARSED_ARGUMENTS})
   set_tests_properties(image.x.${name} PROPERTIES FIXTURES_REQUIRED xvfb LABELS "image;x")
+endfunction()
+# vtkfx_snake_case(<out> <name>): SilhouetteJellyfish -> silhouette_jellyfish, the
+# name of an example's baseline.
+function(vtkfx_snake_case out name)
+  string(REGEX REPLACE "([a-z0-9])([A-Z])" "\\1_\\2" snake "${name}")
+  string(TOLOWER "${snake}" snake)
+  set(${out} "${snake}" PARENT_SCOPE)
 endfunction()
 # Example pipelines (Examples/*.cxx) take --output too.
 function(vtkfx_example_test name example)

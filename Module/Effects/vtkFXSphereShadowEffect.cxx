@@ -397,8 +397,9 @@ void vtkFXSphereShadowEffect::SetRendererUniforms(
   }
   if (g.Window != window)
   {
-    g.Release();
+    g.Release(); // in the window that made them: it becomes current
     g.Window = window;
+    window->MakeCurrent(); // drawing goes on in this one
   }
   if (!g.Uploaded)
   {
@@ -523,6 +524,10 @@ Description SphereShadowsDescription()
   return { "sphere-shadows",
     "soft shadows of the scene's sphere impostors (--input FILE.pdb, --source spheres) on "
     "this actor (book chapter 35), from every light, of the radius --light radius=R gives",
-    {}, MakeSphereShadows };
+    {}, MakeSphereShadows,
+    // the spheres cast shadows on a floor
+    { "--source", "plane:size=4,center=0,0,-0.8", "--effect", "sphere-shadows", "--source",
+      "spheres:count=30,seed=2,radius=0.15,size=1.2", "--light", "directional:dir=-0.3,-0.2,-1",
+      "--camera-position", "0,-5,3", "--focal-point", "0,0,-0.3", "--view-up", "0,0,1" } };
 }
 }

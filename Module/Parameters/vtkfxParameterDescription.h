@@ -57,6 +57,10 @@ struct VTKFXPARAMETERS_EXPORT Description
   /// Effects: the configured effect; `front` is the actor's property (the
   /// back materials start as its copy). Null for passes.
   std::function<vtkSmartPointer<vtkFXEffect>(const NamedParameters&, vtkProperty* front)> Make;
+  /// vtkfx-render arguments of a small scene that shows it with its defaults, its own
+  /// --effect or --pass included, for the tests that iterate the descriptions (window
+  /// changes). Empty: a lit sphere with the effect or pass.
+  std::vector<std::string> Scene;
 
   const ParameterDescription* Find(const std::string& key) const;
 };

@@ -22,18 +22,15 @@ set_tests_properties(python.x.effects_and_passes_match_their_models
 
 # The Python examples draw the C++ examples' pictures: the same baselines.
 set(examples "${PROJECT_SOURCE_DIR}/Examples/Python")
-foreach(pair IN ITEMS "HeadlessSphere|example_headless_sphere"
-    "TranslucentIsosurfaces|example_translucent_isosurfaces" "CadPartEdges|example_cad_part_edges"
-    "FloatReadback|example_float_readback" "SilhouetteJellyfish|example_silhouette_jellyfish"
-    "OrderIndependentMethods|example_order_independent_methods"
-    "TwoSidedMobius|example_two_sided_mobius" "ToonCreature|example_toon_creature"
-    "ToonMachinePart|example_toon_machine_part" "CutawayShells|example_cutaway_shells"
-    "SkylitTerrain|example_skylit_terrain" "FresnelGlass|example_fresnel_glass"
-    "TranslucentLeaf|example_translucent_leaf" "BrushedMetalPart|example_brushed_metal_part"
-    "TranslucentOrgan|example_translucent_organ")
-  string(REPLACE "|" ";" pair "${pair}")
-  list(GET pair 0 script)
-  list(GET pair 1 baseline)
+# Every Examples/Python/NAME.py with a C++ twin Examples/NAME.cxx.
+file(GLOB scripts CONFIGURE_DEPENDS "${examples}/*.py")
+foreach(path IN LISTS scripts)
+  get_filename_component(script "${path}" NAME_WE)
+  if(NOT EXISTS "${PROJECT_SOURCE_DIR}/Examples/${script}.cxx")
+    continue() # vedo's example (below) and the support module
+  endif()
+  vtkfx_snake_case(baseline "${script}")
+  set(baseline example_${baseline})
   vtkfx_add_image_test(python_${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
     COMMAND ${headless} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data")
   set(x_thresholds)

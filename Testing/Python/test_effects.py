@@ -219,6 +219,20 @@ class Effects(unittest.TestCase):
             vtkfx.add_effect(a, "silhouette", exponent=-1)
         self.assertEqual(vtkfx.effects(a), [])
 
+    def test_every_described_effect_is_added_by_its_name(self):
+        # the names come from the descriptions: a new effect joins without an edit here
+        names = vtkfx.effect_names()
+        self.assertGreaterEqual(len(names), 10)
+        self.assertEqual(names[:3], ["silhouette", "two-sided", "toon"])
+        for name in names:
+            self.assertIn(name, vtkfx.add_effect.__doc__)
+            a = ts.actor(ts.sphere())
+            effect = vtkfx.add_effect(a, name)
+            self.assertEqual(effect.GetEffectName(), name)
+            self.assertEqual(vtkfx.effects(a), [effect])
+        for name in vtkfx.pass_names():
+            self.assertIn(name, vtkfx.set_pass.__doc__)
+
 
 class Passes(unittest.TestCase):
     def two_planes(self):

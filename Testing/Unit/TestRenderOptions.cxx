@@ -1,6 +1,7 @@
 // vtkfx-render's command layer: NAME:k=v parsing and validation messages.
 #include "vtkfxRenderOptions.h"
 
+#include "vtkfxDescriptions.h" // the effects' names
 #include "vtkfxReferenceModel.h"
 
 #include <vtkCamera.h>
@@ -102,9 +103,22 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--size width: 0 is out of range [1, 16384]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--color", "1,0" }),
     "--color: expected three numbers X,Y,Z, got '1,0'");
-  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "glow" }),
-    "--effect: unknown effect 'glow' (valid: silhouette, two-sided, toon, cutaway, skylight, "
-    "fresnel, translucent-surface, brushed-metal, translucent-body, sphere-shadows)");
+  {
+    // every effect's name in the descriptions' order (vtkfxDescriptions.cxx): a new effect
+    // joins the message without an edit here
+    const std::string unknown = ErrorOf({ "--source", "sphere", "--effect", "glow" });
+    EXPECT_EQ(unknown.rfind("--effect: unknown effect 'glow' (valid: silhouette, two-sided, "
+                            "toon, cutaway, skylight, fresnel, translucent-surface, ",
+                0),
+      0U)
+      << unknown;
+    std::string names;
+    for (const vtkfx::Description& effect : vtkfx::EffectDescriptions())
+    {
+      names += (names.empty() ? "" : ", ") + effect.Name;
+    }
+    EXPECT_EQ(unknown, "--effect: unknown effect 'glow' (valid: " + names + ")");
+  }
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:plane=0,1,0" }),
     "--effect cutaway:plane: expected groups of 4 numbers separated by commas, got '0,1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "cutaway:box=0,1,0,1,0" }),

@@ -6,6 +6,7 @@
 // multisampling changes only pixels on edges of the first picture; VTK reports
 // no error at any step.
 #include "vtkFXBodyThicknessPass.h"
+#include "vtkfxDescriptions.h"
 #include "vtkfxRenderOptions.h"
 #include "vtkfxRenderScene.h"
 #include "vtkfxTestUtilities.h"
@@ -18,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,7 +32,7 @@ using Picture = std::vector<unsigned char>;
 
 struct Case
 {
-  const char* Name;
+  std::string Name;
   std::vector<std::string> Arguments;
   /// Levels a pixel may differ after resources are made again: 1 where
   /// translucent geometry goes through VTK 9.1's default
@@ -42,6 +44,45 @@ struct Case
   /// return to the first picture is checked.
   bool VtkDepthPeeling = false;
 };
+
+/// Whether a case's arguments give `option` (--effect, --pass) the effect or pass `name`.
+bool Names(const Case& c, const std::string& option, const std::string& name)
+{
+  for (size_t i = 0; i + 1 < c.Arguments.size(); ++i)
+  {
+    const std::string& value = c.Arguments[i + 1];
+    if (c.Arguments[i] == option && value.compare(0, value.find(':'), name) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The cases above, and for every effect and pass of the descriptions that none of them
+/// names, one with its defaults in the description's scene (vtkfx::Description::Scene; a
+/// sphere where it has none): a new effect joins without an edit here.
+std::vector<Case> WithEveryDescription(std::vector<Case> cases)
+{
+  for (const auto& [option, descriptions] :
+    { std::make_pair(std::string("--effect"), &vtkfx::EffectDescriptions()),
+      std::make_pair(std::string("--pass"), &vtkfx::PassDescriptions()) })
+  {
+    for (const vtkfx::Description& d : *descriptions)
+    {
+      const bool named = std::any_of(
+        cases.begin(), cases.end(), [&](const Case& c) { return Names(c, option, d.Name); });
+      if (!named)
+      {
+        cases.push_back({ d.Name + "-defaults",
+          d.Scene.empty() ? std::vector<std::string>{ "--source", "sphere:resolution=32",
+                              "--camera-position", "1,1,2", option, d.Name }
+                          : d.Scene });
+      }
+    }
+  }
+  return cases;
+}
 
 const std::vector<Case>& Cases()
 {
@@ -112,7 +153,8 @@ const std::vector<Case>& Cases()
       { "--source", "cube:size=1,1,1", "--camera-position", "1,1.5,2", "--pass",
         "outline:width=2,color=1,0,0" } },
   };
-  return cases;
+  static const std::vector<Case> all = WithEveryDescription(cases);
+  return all;
 }
 
 /// The window's RGBA8 pixels, bottom row first.

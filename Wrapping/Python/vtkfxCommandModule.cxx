@@ -115,6 +115,29 @@ PyObject* ListEffects(PyObject*, PyObject*)
   return PyUnicode_FromString(vtkfx::ListDescriptions().c_str());
 }
 
+// The names of the effects (or passes) in the descriptions' order: a list of str.
+PyObject* Names(const std::vector<vtkfx::Description>& descriptions)
+{
+  PyObject* names = PyList_New(0);
+  for (const vtkfx::Description& d : descriptions)
+  {
+    PyObject* name = PyUnicode_FromString(d.Name.c_str());
+    PyList_Append(names, name);
+    Py_DECREF(name);
+  }
+  return names;
+}
+
+PyObject* EffectNames(PyObject*, PyObject*)
+{
+  return Names(vtkfx::EffectDescriptions());
+}
+
+PyObject* PassNames(PyObject*, PyObject*)
+{
+  return Names(vtkfx::PassDescriptions());
+}
+
 PyMethodDef Methods[] = {
   { "add_effect", AddEffect, METH_VARARGS,
     "add_effect(actor, 'NAME:k=v,...'): checks as vtkfx-render does, makes the effect, adds it "
@@ -123,6 +146,8 @@ PyMethodDef Methods[] = {
     "set_passes(renderer, ['NAME:k=v,...', ...]): installs vtkfx-render's pass chain on the "
     "renderer and returns the renderer's pass" },
   { "list_effects", ListEffects, METH_NOARGS, "the text of vtkfx-render --list-effects" },
+  { "effect_names", EffectNames, METH_NOARGS, "the effects' names, as vtkfx-render takes them" },
+  { "pass_names", PassNames, METH_NOARGS, "the passes' names, as vtkfx-render takes them" },
   { nullptr, nullptr, 0, nullptr },
 };
 

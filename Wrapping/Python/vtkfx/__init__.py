@@ -31,10 +31,12 @@ if _HEADLESS_WANTED:
 from .vtkfxEffects import *  # noqa: E402,F401,F403  the effects, passes, float capture
 from ._layer import (  # noqa: E402,F401
     add_effect,
+    effect_names,
     effects,
     float_capture,
     headless_window,
     list_effects,
+    pass_names,
     read_float,
     set_pass,
     set_passes,

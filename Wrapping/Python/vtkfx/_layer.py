@@ -41,8 +41,7 @@ def _spec(name, params):
 
 
 def add_effect(actor, name, **params):
-    """Adds the effect ``name`` (silhouette, two-sided, toon, cutaway, skylight,
-    fresnel, translucent-surface, brushed-metal, translucent-body, sphere-shadows) to the actor's
+    """Adds the effect ``name`` (%s) to the actor's
     effect stack, after any it has; returns the effect. A vedo Mesh is a vtkActor and works as it is.
     translucent-body makes the actor translucent and needs set_pass on its renderer (any
     pass: the chain measures the bodies)."""
@@ -50,14 +49,29 @@ def add_effect(actor, name, **params):
 
 
 def set_pass(renderer, name, **params):
-    """Installs vtkfx-render's pass chain with one pass (depth-peeling, oit,
-    outline, planar-shadow) on the renderer; returns the renderer's new pass."""
+    """Installs vtkfx-render's pass chain with one pass (%s) on the renderer; returns the
+    renderer's new pass."""
     return _command.set_passes(renderer, [_spec(name, params)])
 
 
 def set_passes(renderer, passes):
     """Several passes at once: ``[("oit", {"method": "lists"}), ("outline", {})]``."""
     return _command.set_passes(renderer, [_spec(name, dict(params)) for name, params in passes])
+
+
+# The names in the docstrings come from the descriptions (vtkfxDescriptions.h).
+add_effect.__doc__ %= ", ".join(_command.effect_names())
+set_pass.__doc__ %= ", ".join(_command.pass_names())
+
+
+def effect_names():
+    """The effects' names, as add_effect and vtkfx-render --effect take them."""
+    return _command.effect_names()
+
+
+def pass_names():
+    """The passes' names, as set_pass and vtkfx-render --pass take them."""
+    return _command.pass_names()
 
 
 def effects(actor, enabled_only=False):

@@ -1,0 +1,6 @@
+# Silhouette enhancement (Module/Effects/vtkFXSilhouetteEffect.h), both modes, lit and unlit,
+# with VTK's default translucency and with depth peeling.
+vtkfx_render_test(silhouette_fragment --size ${s} --input ${d}/jellyfish.vtp --color 0.55,0.75,1 --opacity 0.15 --lighting off --effect silhouette --camera-position 0,-4,1.2 --focal-point 0,0,-0.5 --view-up 0,0,1 --background 0.02,0.05,0.15)
+vtkfx_render_test(silhouette_vertex --size ${s} --source sphere:resolution=10 --color 1,0.6,0.2 --opacity 0.2 --lighting off --effect silhouette:mode=vertex --culling back --background 0.05,0.05,0.1)
+vtkfx_render_test(silhouette_lit_depth_peeling --size ${s} --input ${d}/trefoil_tube.vtp --color 0.3,0.8,0.6 --opacity 0.2 --specular 0.4 --specular-power 30 --effect silhouette:exponent=2 --pass depth-peeling:peels=8)
+vtkfx_render_test(silhouette_exponents --size 384,160 --source sphere:resolution=64,center=-1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=0.25 --culling back --source sphere:resolution=64 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=1 --culling back --source sphere:resolution=64,center=1.1,0,0 --color 0.3,0.8,0.6 --opacity 0.12 --lighting off --effect silhouette:exponent=4 --culling back --background 0.05,0.05,0.1)

@@ -1,0 +1,5 @@
+# Planar shadows (vtkFXPlanarShadowPass): which ground pixels are shadowed, overlaps darkened
+# once, is checked against a CPU ray caster in Unit/TestPlanarShadowPass.cxx; these pin the
+# pictures: a point light over a torus half sunk in the ground, a low sun over the CAD part.
+vtkfx_render_test(planar_shadow_point_light --size ${s} --source plane:size=6 --color 0.8,0.8,0.8 --source torus:ring-radius=1,cross-section-radius=0.3 --color 1,0.5,0.2 --source sphere:radius=0.5,center=1.5,1.5,0.5 --light positional:pos=3,4,8 --pass planar-shadow:plane=0,0,1,0 --camera-position 0,-8,6 --focal-point 0,0,0 --view-up 0,0,1)
+vtkfx_render_test(planar_shadow_cad_directional --size ${s} --input ${d}/cad_part.vtp --color 0.55,0.62,0.75 --ambient 0.3 --specular 0.4 --specular-power 40 --source plane:size=6 --color 0.78,0.76,0.7 --ambient 0.3 --light directional:dir=3,1.2,-2.2 --pass planar-shadow:plane=0,0,1,0,color=0.1,0.1,0.25,opacity=0.6 --camera-position 3.5,-5,4 --focal-point 0,0,0.4 --view-up 0,0,1 --background 0.95,0.95,0.92)
