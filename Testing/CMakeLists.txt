@@ -174,6 +174,12 @@ add_test(NAME build.option_combinations
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckOptions.cmake")
 set_tests_properties(build.option_combinations PROPERTIES LABELS "build" TIMEOUT 600)
 
+# ---- the pages generated from the program (./vtkfx docs writes them) -----
+add_test(NAME docs.render_usage_is_the_programs COMMAND ${CMAKE_COMMAND}
+  "-DRENDER=$<TARGET_FILE:vtkfx-render>" "-DDOC=${PROJECT_SOURCE_DIR}/Documentation/vtkfx-render.md"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckUsageDoc.cmake")
+set_tests_properties(docs.render_usage_is_the_programs PROPERTIES LABELS "build")
+
 # ---- the layout of every C++ file (.clang-format) ------------------------
 add_test(NAME build.format COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_DIR}"
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake")

@@ -376,6 +376,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
 //------------------------------------------------------------------------------
 std::string RenderUsage()
 {
+  // the effects' and passes' lines come from their descriptions (UsageList)
   return R"(usage: vtkfx-render [options] --output FILE.png [--output-float FILE.exr]
 
 Renders polydata to PNG, and to linear float RGBA (EXR): headless (OSMesa) by
@@ -397,39 +398,11 @@ Actors (repeatable, one actor each):
   --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
   --ambient X   --diffuse X   --specular X   --specular-power X
   --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):
-                              silhouette[:exponent=1,mode=fragment|vertex,
-                                cosine-tolerance=9e-4]
-                              two-sided[:mode=pixel|vertex,back-diffuse=R,G,B,
-                                back-specular=R,G,B,back-shininess=S,back-ambient=K,
-                                back-coloring=scalars|material|tinted]
-                              toon[:threshold=0.1,bands=2,lit=R,G,B,unlit=R,G,B,
-                                ramp=R,G,B,...,outline=R,G,B,lit-thickness=0.1,
-                                unlit-thickness=0.4,specular=R,G,B,A,shininess=10,
-                                outline-method=normal|hull|screen|none,outline-width=2,
-                                outline-units=pixels|world]
-                              cutaway[:plane=NX,NY,NZ,D,sphere=X,Y,Z,R,
-                                box=XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX,space=object|world,
-                                combine=union|intersection,invert=0|1,back-color=R,G,B,
-                                back-coloring=material|scalars|tinted,cap=R,G,B,hatch=PX,
-                                culling=none|back|front]
-                              skylight[:upper=R,G,B,lower=R,G,B,up=X,Y,Z,mode=pixel|vertex]
-                              fresnel[:mode=schlick|exact,index=1.5,opacity=0|1]
-                              translucent-surface[:diffuse=R,G,B,forward=R,G,B,sharpness=10]
-                              brushed-metal[:roughness-x=0.1,roughness-y=0.5,
-                                tangent=axis|tangents|tcoords,axis=X,Y,Z]
-                              translucent-body[:mode=book|depth|exact,sigma=1,waxiness=0,
-                                translucent=R,G,B]
-                              sphere-shadows (the impostors' soft shadows on this actor,
-                                from every light, of the radius --light radius=R gives)
-Scene:
-  --pass NAME[:k=v,...]       depth-peeling[:peels=4,occlusion=0]
-                              oit[:method=additive|multiplicative|book|weighted|peeling|lists,
-                                  weight=0|7|8|9|10,peels=16]
-                              outline[:width=2,color=R,G,B,opacity=1,depth-threshold=0.02,
-                                  crease-angle=40]
-                              planar-shadow[:plane=NX,NY,NZ,D,color=R,G,B,opacity=0.5,
-                                  tolerance=0.001] (from the first --light)
-  --size W,H (512,512)   --background R,G,B (0,0,0)
+)" + UsageList(EffectDescriptions(), std::string(30, ' '), 94) +
+    R"(Scene:
+  --pass NAME[:k=v,...]       repeatable (--list-effects):
+)" + UsageList(PassDescriptions(), std::string(30, ' '), 94) +
+    R"(  --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection
   --light headlight[:color=R,G,B,intensity=I,radius=R]

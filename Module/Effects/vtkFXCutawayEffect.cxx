@@ -922,11 +922,14 @@ Description CutawayDescription()
     "cutaways (book chapter 6): planes, spheres and boxes discard what they cut; caps",
     { Numbers("plane", "none",
         "NX,NY,NZ,D: cuts N.x > D (several: 4 numbers each; 16 cutters in all at most)", -4, -1e30,
-        1e30, MaximumCutters),
+        1e30, MaximumCutters)
+        .Writes("NX,NY,NZ,D"),
       Numbers("sphere", "none", "X,Y,Z,R: cuts the inside (several: 4 numbers each)", -4, -1e30,
-        1e30, MaximumCutters),
+        1e30, MaximumCutters)
+        .Writes("X,Y,Z,R"),
       Numbers("box", "none", "XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX: cuts the inside (several: 6 each)", -6,
-        -1e30, 1e30, MaximumCutters),
+        -1e30, 1e30, MaximumCutters)
+        .Writes("XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX"),
       Choice("space", "object", "where the cutters live", { "object", "world" }),
       Choice("combine", "union", "what several cutters cut", { "union", "intersection" }),
       Flag("invert", "0", "1: keep what the cutters hold, cut the rest"),

@@ -328,6 +328,7 @@ const char* const FragmentUniformFlow = "//VTKFX::UniformFlow::Impl";
 const char* const FragmentEarly = "//VTKFX::Early::Impl";
 const char* const FragmentPreLight = "//VTKFX::PreLight::Impl";
 const char* const FragmentPostLight = "//VTKFX::PostLight::Impl";
+const char* const FragmentFinal = "//VTKFX::Final::Impl";
 const char* const GeometryDec = "//VTKFX::Dec";
 const char* const GeometryImpl = "//VTKFX::Impl";
 const char* const GeometryCopyImpl = "//VTKFX::CopyImpl";
@@ -364,8 +365,8 @@ void RemoveAllTags(std::string& vs, std::string& gs, std::string& fs)
   {
     FillTag(vs, tag, "");
   }
-  for (const char* tag :
-    { FragmentDec, FragmentUniformFlow, FragmentEarly, FragmentPreLight, FragmentPostLight })
+  for (const char* tag : { FragmentDec, FragmentUniformFlow, FragmentEarly, FragmentPreLight,
+         FragmentPostLight, FragmentFinal })
   {
     FillTag(fs, tag, "");
   }
@@ -741,7 +742,10 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
     InsertTag(fs, "//VTK::UniformFlow::Impl", FragmentUniformFlow, true) &&
     InsertTag(fs, FragmentUniformFlow, FragmentEarly, true) &&
     InsertTag(fs, "//VTK::Light::Impl", FragmentPreLight, false) &&
-    InsertTag(fs, "//VTK::Light::Impl", FragmentPostLight, true);
+    InsertTag(fs, "//VTK::Light::Impl", FragmentPostLight, true) &&
+    // after VTK applies its texture (TCoord::Impl comes after Light::Impl in VTK 9.1 to 9.3)
+    (InsertTag(fs, "//VTK::TCoord::Impl", FragmentFinal, true) ||
+      InsertTag(fs, FragmentPostLight, FragmentFinal, true));
   if (ok && !gs.empty())
   {
     ok = InsertTag(gs, "//VTK::Output::Dec", GeometryDec, true) &&
@@ -900,7 +904,8 @@ SharedValues PlanSharedValues(
   };
   bool positionRead = readsPosition(merged.FragmentDeclarations) ||
     readsPosition(merged.FragmentEarly) || readsPosition(merged.FragmentPreLight) ||
-    readsPosition(merged.FragmentPostLight) || readsPosition(merged.GeometryCopyImpl);
+    readsPosition(merged.FragmentPostLight) || readsPosition(merged.FragmentFinal) ||
+    readsPosition(merged.GeometryCopyImpl);
   for (const auto& function : merged.Functions)
   {
     positionRead = positionRead || readsPosition(function.second);
@@ -939,7 +944,8 @@ SharedValues PlanSharedValues(
 struct TagCode
 {
   std::string VertexDec, VertexImpl;
-  std::string FragmentDec, FragmentFlow, FragmentEarly, FragmentPreLight, FragmentPostLight;
+  std::string FragmentDec, FragmentFlow, FragmentEarly, FragmentPreLight, FragmentPostLight,
+    FragmentFinal;
   std::string GeometryDec, GeometryImpl, GeometryCopyImpl;
 };
 
@@ -1126,6 +1132,7 @@ void EmitFragment(const std::string& fs, const vtkFXShaderCode& merged, const VT
   tags.FragmentEarly = early.str();
   tags.FragmentPreLight = pre.str();
   tags.FragmentPostLight = merged.FragmentPostLight;
+  tags.FragmentFinal = merged.FragmentFinal;
 }
 
 // Stage 6: the geometry shader (edges shown, or the triangle copy): every
@@ -1163,6 +1170,7 @@ void FillTags(const TagCode& tags, std::string& vs, std::string& gs, std::string
   FillTag(fs, FragmentEarly, tags.FragmentEarly);
   FillTag(fs, FragmentPreLight, tags.FragmentPreLight);
   FillTag(fs, FragmentPostLight, tags.FragmentPostLight);
+  FillTag(fs, FragmentFinal, tags.FragmentFinal);
   FillTag(gs, GeometryDec, tags.GeometryDec);
   FillTag(gs, GeometryImpl, tags.GeometryImpl);
   FillTag(gs, GeometryCopyImpl, tags.GeometryCopyImpl);

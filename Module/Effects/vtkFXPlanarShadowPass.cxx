@@ -514,7 +514,8 @@ Description PlanarShadowDescription()
     "(book chapter 40, vtkFXPlanarShadowPass)",
     { Numbers("plane", "0,1,0,0",
         "the receiving plane NX,NY,NZ,D (NX x + NY y + NZ z + D = 0, normal to the lit side)", 4,
-        -1e30, 1e30),
+        -1e30, 1e30)
+        .Writes("NX,NY,NZ,D"),
       Color("color", "0,0,0", "the shadow's colour R,G,B"),
       Number("opacity", "0.5", "how much of the shadow's colour covers the receiver", 0.0, 1.0, 1),
       Number("tolerance", "0.001",

@@ -21,6 +21,7 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->FragmentEarly += other.FragmentEarly;
   this->FragmentPreLight += other.FragmentPreLight;
   this->FragmentPostLight += other.FragmentPostLight;
+  this->FragmentFinal += other.FragmentFinal;
   this->GeometryDeclarations += other.GeometryDeclarations;
   this->GeometryCopyImpl += other.GeometryCopyImpl;
   this->RequireNormal = this->RequireNormal || other.RequireNormal;

@@ -137,6 +137,12 @@ public:
   std::string FragmentEarly;
   std::string FragmentPreLight;
   std::string FragmentPostLight;
+  /// Fragment code once VTK's colour is complete: after it multiplies in the
+  /// actor's texture (which VTK does after lighting), before its depth-peeling
+  /// and picking output. For an effect that decides the final colour whatever
+  /// VTK made of it (a debugging view); lighting effects belong in
+  /// FragmentPostLight, so that a texture modulates them as it does VTK's.
+  std::string FragmentFinal;
   /// With Context::TriangleCopy: geometry-shader declarations (uniforms),
   /// and code run for each vertex of the copy (j = 3, 4, 5; the input vertex
   /// is `i`), after the original's values are set: it sets gl_Position, e.g.

@@ -414,7 +414,8 @@ Description ToonDescription()
       Numbers("ramp", "none",
         "one colour a band R,G,B,R,G,B,... (band 0 first; replaces bands, lit, unlit; at most "
         "64 colours, vtkFXToonEffect's limit)",
-        -3, 0.0, 1.0, 64),
+        -3, 0.0, 1.0, 64)
+        .Writes("R,G,B,..."),
       Color("outline", "0,0,0", "the outline colour R,G,B"),
       Number(
         "lit-thickness", "0.1", "normal outlines: the V.N threshold where fully lit", 0.0, 1.0, 1),

@@ -1,7 +1,8 @@
 #include "vtkfxParameterDescription.h"
 
 #include <algorithm> // std::find
-#include <sstream>
+#include <cctype>    // std::isdigit
+#include <sstream>   // ListDescriptions
 
 namespace vtkfx
 {
@@ -180,6 +181,71 @@ std::string ListDescriptions(
   out << "  (without --pass, translucent geometry goes through VTK's default\n"
          "   vtkOrderIndependentTranslucentPass)\n";
   return out.str();
+}
+
+//------------------------------------------------------------------------------
+ParameterDescription ParameterDescription::Writes(const char* form) const
+{
+  ParameterDescription p = *this;
+  p.Form = form;
+  return p;
+}
+
+std::string UsageForm(const ParameterDescription& p)
+{
+  if (!p.Form.empty())
+  {
+    return p.Key + "=" + p.Form;
+  }
+  const bool numeric = !p.Default.empty() &&
+    (std::isdigit(static_cast<unsigned char>(p.Default[0])) || p.Default[0] == '-');
+  switch (p.Type)
+  {
+    case ParameterType::Number:
+    case ParameterType::Integer:
+      return p.Key + "=" + (numeric ? p.Default : "X");
+    case ParameterType::Flag:
+      return p.Key + "=0|1";
+    case ParameterType::Choice:
+      return p.Key + "=" + Join(p.Choices, "|");
+    case ParameterType::Color:
+      return p.Key + "=R,G,B";
+    case ParameterType::Numbers:
+      break;
+  }
+  return p.Key + "=" + (numeric ? p.Default : "X,...");
+}
+
+std::string UsageList(const std::vector<Description>& all, const std::string& indent, size_t width)
+{
+  std::string out;
+  for (const Description& d : all)
+  {
+    std::vector<std::string> pieces; // what may not be broken
+    for (size_t i = 0; i < d.Parameters.size(); ++i)
+    {
+      const std::string form = UsageForm(d.Parameters[i]);
+      const bool last = i + 1 == d.Parameters.size();
+      std::string piece = (i == 0 ? d.Name + "[:" : std::string()) + form + (last ? "]" : ",");
+      pieces.push_back(piece);
+    }
+    if (pieces.empty())
+    {
+      pieces.push_back(d.Name);
+    }
+    std::string line = indent;
+    for (const std::string& piece : pieces)
+    {
+      if (line.size() > indent.size() + 2 && line.size() + piece.size() > width)
+      {
+        out += line + "\n";
+        line = indent + "  ";
+      }
+      line += piece;
+    }
+    out += line + "\n";
+  }
+  return out;
 }
 
 //------------------------------------------------------------------------------

@@ -44,6 +44,12 @@ struct VTKFXPARAMETERS_EXPORT ParameterDescription
   std::vector<std::string> Choices;
   int Components = 1; ///< Numbers: how many, or -k for any positive multiple of k
   int MaxGroups = 0;  ///< Numbers with -k: at most this many groups of k (0: no limit)
+  /// How the value is written in vtkfx-render's --help (`NX,NY,NZ,D`), where the
+  /// type and the default do not say it; empty: from them (UsageForm).
+  std::string Form;
+
+  /// This parameter with Form set, for description tables: `Numbers(...).Writes("X,Y,Z,R")`.
+  ParameterDescription Writes(const char* form) const;
 
   /// True when Default is a value a control can show (not words).
   bool HasValueDefault() const;
@@ -85,6 +91,16 @@ VTKFXPARAMETERS_EXPORT void CheckParameters(
   const Description& description, const NamedParameters& given, const std::string& option);
 
 /// The --list-effects text of these effects and passes.
+/// How vtkfx-render's --help writes a parameter: `exponent=1`, `mode=fragment|vertex`,
+/// `lit=R,G,B`, `opacity=0|1`, `up=0,1,0`, or `key=Form`.
+VTKFXPARAMETERS_EXPORT std::string UsageForm(const ParameterDescription& p);
+
+/// The effects or passes as vtkfx-render's --help lists them, one a line,
+/// `name[:key=form,...]`, each line starting with `indent` and broken after
+/// a comma before `width` characters (continued two spaces further in).
+VTKFXPARAMETERS_EXPORT std::string UsageList(
+  const std::vector<Description>& all, const std::string& indent, size_t width);
+
 VTKFXPARAMETERS_EXPORT std::string ListDescriptions(
   const std::vector<Description>& effects, const std::vector<Description>& passes);
 

@@ -413,3 +413,24 @@ TEST(RenderScene, BrushedMetalAlongTheFirstTextureCoordinate)
       error.what(), "--effect brushed-metal: tangent=tcoords: the mesh has no texture coordinates");
   }
 }
+
+// --help names every effect and pass with every parameter, from the descriptions: a new
+// effect is in the usage without an edit of it.
+TEST(RenderOptions, TheUsageNamesEveryDescriptionAndParameter)
+{
+  const std::string usage = vtkfx::RenderUsage();
+  for (const auto* all : { &vtkfx::EffectDescriptions(), &vtkfx::PassDescriptions() })
+  {
+    for (const vtkfx::Description& d : *all)
+    {
+      const std::string line = "\n" + std::string(30, ' ') + d.Name;
+      const size_t at = usage.find(line + (d.Parameters.empty() ? "\n" : "[:"));
+      ASSERT_NE(at, std::string::npos) << d.Name << " in\n" << usage;
+      for (const vtkfx::ParameterDescription& p : d.Parameters)
+      {
+        EXPECT_NE(usage.find(p.Key + "=", at), std::string::npos) << d.Name << ":" << p.Key;
+      }
+    }
+  }
+  EXPECT_NE(usage.find("cutaway[:plane=NX,NY,NZ,D,sphere=X,Y,Z,R,"), std::string::npos) << usage;
+}

@@ -196,3 +196,34 @@ TEST(EffectDescriptions, EveryChoiceIsADifferentEffect)
     }
   }
 }
+
+// vtkfx-render --help writes each parameter from its type and default, or its Form.
+TEST(EffectDescriptions, UsageWritesEachParameterByItsType)
+{
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Number("exponent", "1", "", 0, 10, 1)), "exponent=1");
+  EXPECT_EQ(
+    vtkfx::UsageForm(vtkfx::Number("shininess", "the actor's", "", 0, 128, 128)), "shininess=X");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Integer("bands", "2", "", 2, 64, 8)), "bands=2");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Flag("opacity", "0", "")), "opacity=0|1");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Choice("mode", "pixel", "", { "pixel", "vertex" })),
+    "mode=pixel|vertex");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Color("lit", "the actor's colour", "")), "lit=R,G,B");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Numbers("up", "0,1,0", "", 3, -1, 1)), "up=0,1,0");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Numbers("plane", "none", "", -4, -1, 1)), "plane=X,...");
+  EXPECT_EQ(vtkfx::UsageForm(vtkfx::Numbers("plane", "none", "", -4, -1, 1).Writes("NX,NY,NZ,D")),
+    "plane=NX,NY,NZ,D");
+  // one line a description, broken after a comma before the width
+  Description d{ "glow", "",
+    { vtkfx::Number("radius", "2", "", 0, 9, 9),
+      vtkfx::Choice("mode", "soft", "", { "soft", "hard" }), vtkfx::Color("color", "1,1,1", "") } };
+  EXPECT_EQ(vtkfx::UsageList({ d }, "  ", 80), "  glow[:radius=2,mode=soft|hard,color=R,G,B]\n");
+  // "  glow[:radius=2,mode=soft|hard," is 32 characters: broken before mode at 31
+  EXPECT_EQ(
+    vtkfx::UsageList({ d }, "  ", 31), "  glow[:radius=2,\n    mode=soft|hard,color=R,G,B]\n");
+  // and "    mode=soft|hard,color=R,G,B]" 31: broken before color at 30
+  EXPECT_EQ(vtkfx::UsageList({ d }, "  ", 30),
+    "  glow[:radius=2,\n    mode=soft|hard,\n    color=R,G,B]\n");
+  Description bare{ "plain", "", {} };
+  EXPECT_EQ(
+    vtkfx::UsageList({ bare, d }, "", 200), "plain\nglow[:radius=2,mode=soft|hard,color=R,G,B]\n");
+}
