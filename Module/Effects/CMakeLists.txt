@@ -15,6 +15,7 @@ set(classes
   vtkFXPlanarShadowPass
   vtkFXPolyDataMapper
   vtkFXShaderCode
+  vtkFXShaderDebugEffect
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
   vtkFXSphereShadowEffect

@@ -13,6 +13,7 @@ Description TranslucentSurfaceDescription();
 Description BrushedMetalDescription();
 Description TranslucentBodyDescription();
 Description SphereShadowsDescription();
+Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
 Description PlanarShadowDescription();
@@ -37,7 +38,7 @@ const std::vector<Description>& EffectDescriptions()
   static const std::vector<Description> effects = { SilhouetteDescription(), TwoSidedDescription(),
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
-    SphereShadowsDescription() };
+    SphereShadowsDescription(), ShaderDebugDescription() };
   return effects;
 }
 
