@@ -179,6 +179,10 @@ add_test(NAME docs.render_usage_is_the_programs COMMAND ${CMAKE_COMMAND}
   "-DRENDER=$<TARGET_FILE:vtkfx-render>" "-DDOC=${PROJECT_SOURCE_DIR}/Documentation/vtkfx-render.md"
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckUsageDoc.cmake")
 set_tests_properties(docs.render_usage_is_the_programs PROPERTIES LABELS "build")
+add_test(NAME docs.effects_index_is_the_pages COMMAND ${CMAKE_COMMAND}
+  "-DRENDER=$<TARGET_FILE:vtkfx-render>" "-DDIR=${PROJECT_SOURCE_DIR}/Documentation/effects"
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckEffectsIndex.cmake")
+set_tests_properties(docs.effects_index_is_the_pages PROPERTIES LABELS "build")
 
 # ---- the layout of every C++ file (.clang-format) ------------------------
 add_test(NAME build.format COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_DIR}"
