@@ -24,6 +24,7 @@
 
 #include <algorithm> // std::find_if
 #include <cstdio>    // snprintf
+#include <map>       // which effects measure bodies
 
 vtkStandardNewMacro(vtkFXGeometryRepresentation);
 
@@ -297,8 +298,37 @@ void vtkFXGeometryRepresentation::GatherSpheres()
 
 bool vtkFXGeometryRepresentation::MeasuresBody() const
 {
-  // every mode reads the pass: the path length (depth, exact) or the summed backlight (book)
-  return this->EffectName == "translucent-body";
+  // the effect says so (vtkFXEffect::MeasuresPaths: a translucent body, whose every mode reads
+  // the view's pass); before it is made, an effect of the same name with its defaults, once a name
+  if (this->FrontEffect)
+  {
+    return this->FrontEffect->MeasuresPaths();
+  }
+  if (this->EffectName.empty())
+  {
+    return false;
+  }
+  static std::map<std::string, bool> measures;
+  auto found = measures.find(this->EffectName);
+  if (found == measures.end())
+  {
+    bool paths = false;
+    try
+    {
+      vtkfx::NamedParameters defaults;
+      defaults.Name = this->EffectName;
+      vtkNew<vtkProperty> property;
+      vtkSmartPointer<vtkFXEffect> effect =
+        vtkfx::FindDescription("--effect", this->EffectName).Make(defaults, property);
+      paths = effect && effect->MeasuresPaths();
+    }
+    catch (const vtkfx::UsageError&)
+    {
+      paths = false; // refused where the effects are made, with the message
+    }
+    found = measures.emplace(this->EffectName, paths).first;
+  }
+  return found->second;
 }
 
 bool vtkFXGeometryRepresentation::NeedsOrderedCompositing()
@@ -376,9 +406,20 @@ void vtkFXGeometryRepresentation::UpdateEffects()
       }
     }
     what = type;
-    // the front and the back-face actors each draw with their own effect
+    // the front and the back-face actors each draw with their own effect, each actor made
+    // ready for it as every front end does (vtkFXEffect::PrepareActor)
     this->FrontEffect = description.Make(given, this->Actor->GetProperty());
     this->BackEffect = description.Make(given, this->BackfaceActor->GetProperty());
+    using Pair = std::pair<vtkFXEffect*, vtkActor*>;
+    for (const Pair& pair :
+      { Pair(this->FrontEffect, this->Actor), Pair(this->BackEffect, this->BackfaceActor) })
+    {
+      const std::string refused = pair.first ? pair.first->PrepareActor(pair.second) : "";
+      if (!refused.empty())
+      {
+        throw vtkfx::UsageError(refused);
+      }
+    }
   }
   catch (const vtkfx::UsageError& error)
   {

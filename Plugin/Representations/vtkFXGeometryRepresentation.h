@@ -12,7 +12,7 @@
  * The effect is named as vtkfx-render names it ("toon", "silhouette", ...) and
  * its parameters are set by key, as text or numbers; the plugin's
  * ServerManager XML is generated from the same parameter descriptions as
- * vtkfx-render's --effect options (Examples/Render/vtkfxDescriptions.cxx), so
+ * vtkfx-render's --effect options (Module/Effects/vtkfxDescriptions.cxx), so
  * a property's range, default and help are written once. The effect is made
  * again from the parameters before the next render after any change; a value
  * the descriptions refuse is reported with vtkErrorMacro, naming the effect
@@ -105,7 +105,7 @@ protected:
   /// ranks the one caster of every rank's spheres (GatherSpheres at each frame's start).
   void UpdateCasters(vtkPVRenderView* view);
   void GatherSpheres();
-  /// True for an effect that needs its body measured (translucent-body).
+  /// True for an effect that needs its body measured (vtkFXEffect::MeasuresPaths).
   bool MeasuresBody() const;
   /// A measured body is translucent: ParaView composites it in visibility order.
   bool NeedsOrderedCompositing() override;

@@ -1,5 +1,5 @@
 // vtkfx-paraview-xml OUTPUT.xml: the plugin's ServerManager XML, written from the
-// parameter descriptions vtkfx-render and the viewer read (Examples/Render/vtkfxDescriptions.cxx),
+// parameter descriptions vtkfx-render and the viewer read (Module/Effects/vtkfxDescriptions.cxx),
 // so that each property's type, range, default and help are written once.
 //
 // For each effect a ParaView surface can carry: a representation proxy (vtkFXGeometryRepresentation

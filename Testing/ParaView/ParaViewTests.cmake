@@ -105,11 +105,11 @@ set_tests_properties(image.paraview_silhouette_client_server PROPERTIES
 # The properties from Python: what reaches the effect, refusals named by property, mending.
 add_test(NAME paraview.properties_from_python
   COMMAND ${pv_run} timeout 240 pvpython "${CMAKE_CURRENT_LIST_DIR}/vtkfx_paraview_properties.py"
-    "${pv_wedge}")
+    "${pv_wedge}" "${CMAKE_BINARY_DIR}/paraview/vtkfxParaView/vtkfxParaView.xml")
 # the refusal's one line names the representation type, the property and the parameter
 set_tests_properties(paraview.properties_from_python PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
-  PASS_REGULAR_EXPRESSION "vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx Translucent Body: needs the vtkfx Render View[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
+  PASS_REGULAR_EXPRESSION "vtkfx Shader Debug: show=texcoord: the mesh has no point texture coordinates; drawn without the effect.*vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx Translucent Body: needs the vtkfx Render View[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
 
 # The example pipeline (Examples/ParaView, in the gallery), on two ranks as the gallery draws it.
 vtkfx_add_image_test(paraview_example_effects

@@ -1,8 +1,9 @@
-# pvpython vtkfx_paraview_properties.py WEDGE.vtp: the plugin's representations and properties
+# pvpython vtkfx_paraview_properties.py WEDGE.vtp PLUGIN.xml: the plugin's representations and properties
 # from Python, through the server manager: which effects ParaView offers, that each property
 # reaches the effect on the actor, that a refused value is reported naming its property and the
 # actor drawn without the effect until it is mended, and that the effect follows ParaView's own
 # material properties. Prints "vtkfx: properties: all checks passed" at the end, and only then.
+import re
 import sys
 
 from paraview.simple import *
@@ -26,10 +27,25 @@ view = CreateView("RenderView")
 view.ViewSize = [96, 96]
 display = Show(reader, view)
 offered = display.Representation.Available
-for effect in ["Toon", "Silhouette", "Cutaway", "Two Sided", "Skylight", "Fresnel",
-               "Translucent Surface", "Brushed Metal", "Translucent Body", "Sphere Shadows",
-               "Sphere Impostors"]:
-    check("vtkfx " + effect in offered, "vtkfx %s in the Representation list" % effect)
+# every representation the plugin's XML declares (generated from the descriptions: a new effect
+# is checked without an edit here), at least the eleven there were when this was written
+declared = sorted(set(re.findall(r'text="(vtkfx [A-Za-z ]+)"', open(sys.argv[2]).read())))
+check(len(declared) >= 11, "the plugin declares its representations: %s" % declared)
+for representation in declared:
+    check(representation in offered, "%s in the Representation list" % representation)
+
+# an actor the effect cannot take is refused where the effect is made (vtkFXEffect::PrepareActor,
+# as in every front end), drawn without it, and mended by a value it can take
+display.SetRepresentationType("vtkfx Shader Debug")
+display.ShaderDebugShow = "texcoord"  # ParaView's surface has no point texture coordinates here
+Render(view)
+text = representation_text(display)
+check("Effect: (none)" in text and "NumberOfRefusals: 1" in text,
+      "show=texcoord without texture coordinates is refused: " + text)
+display.ShaderDebugShow = "side"
+Render(view)
+check("Effect: vtkFXShaderDebugEffect" in representation_text(display),
+      "show=side is drawn: " + representation_text(display))
 
 display.SetRepresentationType("vtkfx Toon")
 # the screen-space outline needs a pass ParaView's view does not install
