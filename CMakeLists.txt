@@ -38,7 +38,7 @@ if(VTKFX_BUILD_PYTHON)
   find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python)
 endif()
 if(VTKFX_BUILD_VIEWER)
-  # Here, not in Examples/Viewer: VTK::GUISupportQt links Qt5::OpenGL, and
+  # Here, not in Applications/Viewer: VTK::GUISupportQt links Qt5::OpenGL, and
   # imported targets are seen only below the folder that found them.
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
   find_package(VTK REQUIRED COMPONENTS GUISupportQt)
@@ -97,7 +97,8 @@ if(VTKFX_BUILD_TESTING)
 endif()
 add_subdirectory(Testing/Support) # image comparison library and vtkfx-compare
 add_subdirectory(Data)            # the datasets' generator
-add_subdirectory(Examples)        # vtkfx-render always, the example pipelines if asked
+add_subdirectory(Applications)    # vtkfx-render and its command layer, vtkfx-viewer
+add_subdirectory(Examples)        # the example pipelines, if asked
 if(VTKFX_BUILD_PYTHON)
   add_subdirectory(Wrapping/Python) # the vtkfx package and vtkfx-python
 endif()

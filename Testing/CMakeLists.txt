@@ -130,11 +130,19 @@ if(TARGET vtkfx-viewer)
     COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-viewer-tests>")
   set_tests_properties(viewer.controls_change_the_pixels_as_the_model_says PROPERTIES
     FIXTURES_REQUIRED xvfb LABELS "viewer;x" TIMEOUT 300)
-  # vtkfx_viewer_test(<name> <vtkfx-viewer args>...): the whole window after the first frame
+  # vtkfx_viewer_test(<name> <vtkfx-viewer args>...): the render view after the first frame;
+  # vtkfx_viewer_panel_test(<name> <args>...): the open panel's controls. A new effect's panel
+  # changes neither kind of picture of another effect.
   function(vtkfx_viewer_test name)
     vtkfx_add_image_test(viewer_${name} BASELINE_DIR "${vtkfx_baselines}" OUTPUT_OPTION --screenshot
       COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-viewer>" ${ARGN})
     set_tests_properties(image.viewer_${name} PROPERTIES FIXTURES_REQUIRED xvfb LABELS "image;viewer;x")
+  endfunction()
+  function(vtkfx_viewer_panel_test name)
+    vtkfx_add_image_test(viewer_panel_${name} BASELINE_DIR "${vtkfx_baselines}"
+      OUTPUT_OPTION --screenshot-panel COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-viewer>" ${ARGN})
+    set_tests_properties(image.viewer_panel_${name} PROPERTIES FIXTURES_REQUIRED xvfb
+      LABELS "image;viewer;x")
   endfunction()
   include(Viewer/ViewerTests.cmake)
 endif()
@@ -195,7 +203,7 @@ set_tests_properties(build.format PROPERTIES LABELS "build")
 find_program(VTKFX_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
 if(VTKFX_RUN_CLANG_TIDY)
   add_test(NAME build.tidy COMMAND "${VTKFX_RUN_CLANG_TIDY}" -quiet -p "${CMAKE_BINARY_DIR}" -j 2
-    "^${PROJECT_SOURCE_DIR}/(Module|Examples|Testing/(Bench|Fuzz|Soak|Support|Unit|Viewer)|Wrapping|Data)/.*[.]cxx$")
+    "^${PROJECT_SOURCE_DIR}/(Module|Applications|Examples|Testing/(Bench|Fuzz|Soak|Support|Unit|Viewer)|Wrapping|Data)/.*[.]cxx$")
   set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900)
 endif()
 

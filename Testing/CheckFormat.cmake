@@ -3,7 +3,8 @@ cmake_minimum_required(VERSION 3.16)
 # from Debian, which ./vtkfx setup installs). Fails naming the files to format.
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
 file(GLOB_RECURSE files LIST_DIRECTORIES false
-  "${SOURCE}/Module/*.h" "${SOURCE}/Module/*.cxx" "${SOURCE}/Examples/*.h" "${SOURCE}/Examples/*.cxx"
+  "${SOURCE}/Module/*.h" "${SOURCE}/Module/*.cxx" "${SOURCE}/Applications/*.h"
+  "${SOURCE}/Applications/*.cxx" "${SOURCE}/Examples/*.h" "${SOURCE}/Examples/*.cxx"
   "${SOURCE}/Testing/*.h" "${SOURCE}/Testing/*.cxx" "${SOURCE}/Wrapping/*.h" "${SOURCE}/Wrapping/*.cxx"
   "${SOURCE}/Data/*.h" "${SOURCE}/Data/*.cxx" "${SOURCE}/Plugin/*.h" "${SOURCE}/Plugin/*.cxx")
 set(unformatted)

@@ -1,6 +1,6 @@
 // Fuzz target: one mesh file type (VTKFX_FUZZ_EXTENSION, ".ply" and so on)
 // read as vtkfx-render reads --input: vtkfx's checks before and after VTK's
-// reader (Examples/Render/vtkfxMeshValidation.h), the reader between them.
+// reader (Applications/Render/vtkfxMeshValidation.h), the reader between them.
 //
 // The input is the file's bytes. vtkfx::ReadMesh may refuse it (UsageError:
 // vtkfx-render's exit 2); a signal, a sanitizer report, any other exception,

@@ -1,5 +1,6 @@
-# vtkfx-viewer screenshots, one a panel: the view and the open panel with its
-# controls set from the command line. Values are checked in TestViewer.cxx.
+# vtkfx-viewer screenshots: the render view with one effect or pass set from the command line
+# and its panel open, one a panel; and the controls of one panel (toon's, the richest: a slider,
+# spin boxes, colour buttons, choice lists, numbers). Values are checked in TestViewer.cxx.
 set(d "${PROJECT_SOURCE_DIR}/Data")
 set(v --size 300,300)
 vtkfx_viewer_test(silhouette ${v} --input ${d}/jellyfish.vtp --color 0.55,0.75,1 --opacity 0.15 --lighting off --effect silhouette:exponent=2 --camera-position 0,-4,1.2 --focal-point 0,0,-0.5 --view-up 0,0,1 --background 0.02,0.05,0.15 --panel silhouette)
@@ -14,3 +15,4 @@ vtkfx_viewer_test(oit ${v} --input ${d}/nested_isosurfaces.vtp --color 0.3,0.6,1
 vtkfx_viewer_test(outline ${v} --input ${d}/cad_part.vtp --color 0.8,0.8,0.8 --lighting off --camera-position 3,4,6 --focal-point 0,0,0 --pass outline:width=2,color=0.1,0.1,0.4 --background 1,1,1 --panel outline)
 vtkfx_viewer_test(depth_peeling ${v} --source torus --color 1,0.3,0.2 --opacity 0.5 --source sphere:radius=0.9,resolution=48 --color 0.2,0.5,1 --opacity 0.5 --camera-position 0,-4,5 --focal-point 0,0,0 --pass depth-peeling:peels=16 --panel depth-peeling)
 vtkfx_viewer_test(translucent_body ${v} --source torus:ring-radius=1,cross-section-radius=0.4,resolution=96 --color 0.85,0.35,0.25 --light directional:dir=-0.5,1,-0.6 --camera-position 0,-5,0.8 --focal-point 0,0,0 --view-up 0,0,1 --background 0.9,0.9,0.95 --effect translucent-body:sigma=2 --panel translucent-body)
+vtkfx_viewer_panel_test(toon ${v} --input ${d}/trefoil_tube.vtp --effect toon:unlit=0.35,0.2,0.15,outline-method=hull,outline-width=3 --panel toon)

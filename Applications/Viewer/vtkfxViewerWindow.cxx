@@ -21,6 +21,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPixmap>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
@@ -80,6 +81,9 @@ void Paint(QPushButton* button, const std::array<double, 3>& rgb, bool isDefault
   button->setStyleSheet(QString("background-color: %1; color: %2")
                           .arg(c.name(), c.lightnessF() > 0.5 ? "black" : "white"));
 }
+
+// A panel's width: the controls are laid out for it.
+const int PanelWidth = 336;
 
 // A panel page in its own scroll area, named as the page (SelectPanel finds it).
 QWidget* Scrolled(QWidget* page)
@@ -153,7 +157,7 @@ ViewerWindow::ViewerWindow(const RenderOptions& options)
   // Tall enough for the longest panel (cutaway's eleven parameters) to show
   // whole; each page scrolls on its own if the window is made smaller.
   this->Panels = new QToolBox;
-  this->Panels->setFixedWidth(360);
+  this->Panels->setFixedWidth(PanelWidth + 24); // the panel, the tool box's frame, a scroll bar
   this->Panels->setMinimumHeight(640);
   this->BuildPanels();
 
@@ -199,6 +203,22 @@ bool ViewerWindow::SelectPanel(const std::string& name)
     }
   }
   return false;
+}
+
+//------------------------------------------------------------------------------
+QPixmap ViewerWindow::GrabOpenPanel() const
+{
+  auto* scroll = qobject_cast<QScrollArea*>(this->Panels->currentWidget());
+  QWidget* panel = scroll ? scroll->widget() : this->Panels->currentWidget();
+  if (!panel)
+  {
+    return QPixmap();
+  }
+  // laid out at a fixed width and its contents' height, whatever space the tool box leaves it
+  panel->resize(PanelWidth,
+    panel->heightForWidth(PanelWidth) > 0 ? panel->heightForWidth(PanelWidth)
+                                          : panel->sizeHint().height());
+  return panel->grab();
 }
 
 //------------------------------------------------------------------------------

@@ -15,6 +15,7 @@
 #include <vector>
 
 class QLabel;
+class QPixmap;
 class QToolBox;
 class QVTKOpenGLNativeWidget;
 class QWidget;
@@ -41,6 +42,10 @@ public:
 
   /// Opens the panel of an effect or pass by name; false if there is none.
   bool SelectPanel(const std::string& name);
+
+  /// The open panel's controls, at the panel's own width and the height its
+  /// contents take: the same picture however many panels the window has.
+  QPixmap GrabOpenPanel() const;
 
   /// Shows a fixed text instead of the live frame time (screenshots stay
   /// comparable with a baseline).
