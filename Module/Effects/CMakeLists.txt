@@ -44,9 +44,9 @@ endforeach()
 
 vtk_module_add_module(vtkfx::Effects
   CLASSES ${classes}
-  SOURCES vtkFXMeshTurns.cxx vtkFXRenderTarget.cxx vtkFXTranslucentTargets.cxx vtkfxDescriptions.cxx
+  SOURCES vtkFXDrawScale.cxx vtkFXMeshTurns.cxx vtkFXRenderTarget.cxx vtkFXShaderComposer.cxx vtkFXTranslucentTargets.cxx vtkfxDescriptions.cxx
     ${glsl_sources}
   HEADERS vtkfxDescriptions.h
-  PRIVATE_HEADERS vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXTranslucentTargets.h ${glsl_headers})
+  PRIVATE_HEADERS vtkFXDrawScale.h vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXShaderComposer.h vtkFXTranslucentTargets.h ${glsl_headers})
 # Nothing here knows OSMesa: the effects draw in whatever context the window
 # made current (X, Qt, or vtkfx::Headless's OSMesa window).

@@ -35,14 +35,17 @@
  *   GLSL log through vtkErrorMacro and the actor is drawn without effects
  *   (until the configuration changes).
  * - VTK's generated shader text is read in one function (ReadVTKShaders in
- *   the .cxx), written for VTK 9.1; if a VTK's shaders lack what it relies
+ *   vtkFXShaderComposer.cxx), written for VTK 9.1; if a VTK's shaders lack what it relies
  *   on, one error names the VTK version and what is missing, and the actor is
  *   drawn without effects.
  *
- * The merge after VTK's replacements (Post) runs in named stages, as
- * vtkOpenGLPolyDataMapper::ReplaceShaderValues does: ReadVTKShaders,
- * CollectCode, PlanSharedValues, EmitVertex, EmitFragment, EmitGeometry,
- * FillTags, UseIfItCompiles.
+ * The merge is the shader composer's (vtkfx::ShaderComposer, private:
+ * vtkFXShaderComposer.h), in named stages as vtkOpenGLPolyDataMapper::
+ * ReplaceShaderValues runs its own: InsertTags before VTK's replacements;
+ * after them ReadVTKShaders, CollectCode, PlanSharedValues, EmitVertex,
+ * EmitFragment, EmitGeometry, FillTags, then the stack's UseIfItCompiles
+ * (the trial compile, once per configuration). How the actor is drawn now
+ * (its renderer, projection, draw scale) is read by vtkFXDrawScale.h.
  *
  * vtkFXPolyDataMapper embeds a stack of its own for pipelines built around a
  * vtkfx mapper; on an actor drawn by one, the mapper's effects come first and
@@ -197,8 +200,6 @@ private:
   vtkActor* ActorFor(vtkProp* prop) const;
   bool UseIfItCompiles(const std::string& vs, const std::string& gs, const std::string& fs,
     const std::string& names, vtkProp* prop);
-  bool TestCompile(const std::string& vs, const std::string& gs, const std::string& fs,
-    std::string& stage, std::string& log) const;
 
   std::vector<vtkFXEffect*> Effects;    // registered references
   vtkTimeStamp ListTime;                // the list or the order changed
