@@ -3,12 +3,10 @@
 #include "vtkActor.h"                    // the bodies
 #include "vtkCamera.h"                   // the projection to undo
 #include "vtkFXBodyThicknessResolveFS.h" // GLSL: the resolve
-#include "vtkFXCutawayEffect.h"          // what a cut keeps
-#include "vtkFXCutawayFunctions.h"       // GLSL: ... its intervals
+#include "vtkFXEffect.h"                 // what a body is, what a cut keeps
 #include "vtkFXEffectStack.h"            // the bodies' effects
 #include "vtkFXPolyDataMapper.h"         // ... on a vtkfx mapper too
 #include "vtkFXRenderTarget.h"           // the area, float textures
-#include "vtkFXTranslucentBodyEffect.h"  // what a body is
 #include "vtkFXTranslucentTargets.h"     // the measuring targets
 #include "vtkInformation.h"              // the depth mask key
 #include "vtkMatrix4x4.h"                // the projection
@@ -68,7 +66,7 @@ std::vector<vtkFXBodyThicknessPass::Body> vtkFXBodyThicknessPass::FindBodies(
     }
     std::vector<vtkFXEffectStack*> stacks;
     const size_t first = bodies.size();
-    std::vector<vtkFXCutawayEffect*> cutaways;
+    std::vector<vtkFXEffect*> cutters;
     if (auto* mapper = vtkFXPolyDataMapper::SafeDownCast(actor->GetMapper()))
     {
       stacks.push_back(mapper->GetEffects());
@@ -81,19 +79,20 @@ std::vector<vtkFXBodyThicknessPass::Body> vtkFXBodyThicknessPass::FindBodies(
     {
       for (vtkFXEffect* effect : stack->ActiveEffects(actor))
       {
-        if (auto* body = vtkFXTranslucentBodyEffect::SafeDownCast(effect))
+        // the effects say what they are: bodies measure paths, cutters remove parts of them
+        if (effect->MeasuresPaths())
         {
-          bodies.push_back({ actor, body, {} });
+          bodies.push_back({ actor, effect, {} });
         }
-        else if (auto* cutaway = vtkFXCutawayEffect::SafeDownCast(effect))
+        else if (!effect->GetCutFractionCode("vtkfxCut_").empty())
         {
-          cutaways.push_back(cutaway);
+          cutters.push_back(effect);
         }
       }
     }
     for (size_t i = first; i < bodies.size(); ++i)
     {
-      bodies[i].Cutaways = cutaways;
+      bodies[i].Cutters = cutters;
     }
   }
   return bodies;
@@ -222,7 +221,7 @@ void vtkFXBodyThicknessPass::MeasureBody(
   // the depth copy and the resolve cost what the body covers
   this->Targets->BeginAccumulation(window, x0, y0, rect); // the opaque depth copied in
   // crossings start at nothing: 0 to add to, -3e38 to take the maximum of
-  const bool maximum = body.Effect->GetMode() == vtkFXTranslucentBodyEffect::Depth;
+  const bool maximum = body.Effect->GetPathMeasurement() == vtkFXEffect::TwoDepths;
   const float nothing = -3.0e38f;
   const float crossings[4] = { maximum ? nothing : 0.0f, maximum ? nothing : 0.0f, 0.0f, 0.0f };
   const float none[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
@@ -263,13 +262,13 @@ void vtkFXBodyThicknessPass::ResolveBody(
   vtkRenderer* renderer = s->GetRenderer();
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkOpenGLState* state = window->GetState();
-  // the cutaways' share of a ray, for the paths' open ends
-  std::string cut = body.Cutaways.empty() ? "" : vtkFXCutawayFunctions;
+  // the cutters' share of a ray, for the paths' open ends
+  std::string cut;
   std::vector<std::string> prefixes;
-  for (size_t j = 0; j < body.Cutaways.size(); ++j)
+  for (size_t j = 0; j < body.Cutters.size(); ++j)
   {
     prefixes.push_back("vtkfxCut" + std::to_string(j) + "_");
-    cut += body.Cutaways[j]->GetCutFractionCode(prefixes.back());
+    cut += body.Cutters[j]->GetCutFractionCode(prefixes.back());
   }
   cut += "float CutFraction(vec3 O, vec3 D)\n{\n  return min(1.0, 0.0";
   for (const std::string& prefix : prefixes)
@@ -342,12 +341,12 @@ void vtkFXBodyThicknessPass::ResolveBody(
     program->SetUniformi("counts", counts->GetTextureUnit());
     program->SetUniformi("opaqueDepth", opaque->GetTextureUnit());
     program->SetUniformMatrix("inverseProjection", inverse);
-    program->SetUniformi("mode", body.Effect->GetMode());
+    program->SetUniformi("mode", body.Effect->GetPathMeasurement());
     program->SetUniformi("parallel", camera->GetParallelProjection() ? 1 : 0);
-    for (size_t j = 0; j < body.Cutaways.size(); ++j)
+    for (size_t j = 0; j < body.Cutters.size(); ++j)
     {
-      body.Cutaways[j]->SetUniforms(program, prefixes[j], body.Actor);
-      body.Cutaways[j]->SetRendererUniforms(program, prefixes[j], body.Actor, renderer);
+      body.Cutters[j]->SetUniforms(program, prefixes[j], body.Actor);
+      body.Cutters[j]->SetRendererUniforms(program, prefixes[j], body.Actor, renderer);
     }
     quad->Render();
     opaque->Deactivate();

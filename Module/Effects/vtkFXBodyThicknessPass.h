@@ -14,9 +14,10 @@
  * steps->SetTranslucentPass(thickness);
  * @endcode
  *
- * Each frame, for every translucent actor with an active
- * vtkFXTranslucentBodyEffect (on the actor or on its vtkFXPolyDataMapper),
- * in numbered stages:
+ * Each frame, for every translucent actor with an active effect that
+ * measures paths (vtkFXEffect::MeasuresPaths: vtkFXTranslucentBodyEffect;
+ * on the actor or on its vtkFXPolyDataMapper), through vtkFXEffect's
+ * path-measurement interface (the pass names no effect), in numbered stages:
  * 1. MeasureBody: the actor is drawn once more, both faces, depth-tested
  *    against the opaque scene without writing depth, into 32-bit float
  *    targets: its fragments blend their crossings (the effect's GLSL,
@@ -31,11 +32,12 @@
  *    reading its texture (the opacity 1 - exp(-sigma t) shared by the
  *    body's front fragments on the pixel).
  * Stages 1 and 2 cover the part of the area the body's bounds project to.
- * A body cut by a vtkFXCutawayEffect (on the actor too) is measured as what
- * the cutaway keeps: its cut fragments still bound the path but are not
- * counted as drawn, and every distance along a ray counts only the share
- * the cutaway keeps (vtkFXCutawayEffect::GetCutFractionCode, also in the
- * resolve for the paths' open ends), so the thickness is the kept part's.
+ * A body cut by an effect that removes parts of it (vtkFXEffect::
+ * GetCutFractionCode not empty: vtkFXCutawayEffect; on the actor too) is
+ * measured as what the cut keeps: its cut fragments still bound the path
+ * but are not counted as drawn, and every distance along a ray counts only
+ * the share the cut keeps (the same code in the resolve for the paths' open
+ * ends), so the thickness is the kept part's.
  * Several cutaways on one body add their cut shares (exact when their
  * regions do not overlap along a ray).
  * A frame without bodies is the delegate's alone. GL objects are made
@@ -56,8 +58,7 @@
 #include <vector> // the bodies' textures
 
 class vtkActor;
-class vtkFXCutawayEffect;
-class vtkFXTranslucentBodyEffect;
+class vtkFXEffect;
 class vtkFXTranslucentTargets;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
@@ -89,8 +90,8 @@ private:
   struct Body
   {
     vtkActor* Actor;
-    vtkFXTranslucentBodyEffect* Effect;
-    std::vector<vtkFXCutawayEffect*> Cutaways; // active on the same actor
+    vtkFXEffect* Effect;               // measures paths (vtkFXEffect::MeasuresPaths)
+    std::vector<vtkFXEffect*> Cutters; // active on the same actor, removing parts of rays
   };
   std::vector<Body> FindBodies(const vtkRenderState* s) const;
   /// The part of the area the body's bounds project to (x, y, width, height).

@@ -568,7 +568,10 @@ std::string vtkFXCutawayEffect::CutFractionFunction(const std::string& p) const
 
 std::string vtkFXCutawayEffect::GetCutFractionCode(const std::string& prefix) const
 {
-  return this->CutterDeclarations(prefix) + this->CutFractionFunction(prefix);
+  // the cutters' functions once however many cutaways' code follow each other
+  return std::string("#ifndef VTKFX_CUTAWAY_FUNCTIONS\n#define VTKFX_CUTAWAY_FUNCTIONS\n") +
+    vtkFXCutawayFunctions + "\n#endif\n" + this->CutterDeclarations(prefix) +
+    this->CutFractionFunction(prefix);
 }
 
 //------------------------------------------------------------------------------

@@ -231,7 +231,7 @@ public:
    * measured, it keeps the fragments it would discard, marked, and adds the
    * fraction it removes of the ray to each fragment.
    */
-  std::string GetCutFractionCode(const std::string& prefix) const;
+  std::string GetCutFractionCode(const std::string& prefix) const override;
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;

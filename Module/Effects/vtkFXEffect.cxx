@@ -84,3 +84,13 @@ bool vtkFXEffect::SetColorParameter(
   }
   return true;
 }
+
+//------------------------------------------------------------------------------
+void vtkFXEffect::BeginMeasurement(vtkActor*) {}
+
+void vtkFXEffect::SetMeasurement(vtkActor*, vtkTextureObject*) {}
+
+std::string vtkFXEffect::GetCutFractionCode(const std::string&) const
+{
+  return std::string();
+}

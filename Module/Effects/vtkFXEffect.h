@@ -60,6 +60,7 @@ class vtkActor;
 class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
+class vtkTextureObject;
 
 class VTKFXEFFECTS_EXPORT vtkFXEffect : public vtkObject
 {
@@ -101,6 +102,41 @@ public:
   /// the actor, so that the effects that remove fragments tell it what they
   /// remove (vtkFXShaderCode::Context::PathMeasurement). Default: no.
   virtual bool MeasuresPaths() const { return false; }
+
+  ///@{
+  /**
+   * For an effect that MeasuresPaths, what vtkFXBodyThicknessPass asks of it
+   * (the pass knows no effect by name): how the crossings of a ray are
+   * combined (its resolve reads them so), Begin/EndMeasurement around the
+   * draw that measures `actor` (its fragments then write their crossings to
+   * output 0 and their count, front 1 and back 1024, to output 1),
+   * SetMeasurement handing the resolved measurement to the draws that follow
+   * (nullptr takes it back). Defaults: every crossing, nothing to do.
+   */
+  enum PathMeasurements
+  {
+    SummedBacklight = 0, ///< the light through the body, summed (the book's translucent body)
+    TwoDepths = 1,       ///< the nearest entry and the farthest exit, kept by maximum
+    EveryCrossing = 2    ///< every crossing's signed depth added: exact for any body
+  };
+  virtual int GetPathMeasurement() const { return EveryCrossing; }
+  virtual void BeginMeasurement(vtkActor* actor);
+  virtual void EndMeasurement() {}
+  virtual void SetMeasurement(vtkActor* actor, vtkTextureObject* measurement);
+  ///@}
+
+  /**
+   * For an effect that removes parts of the actor (a cutaway): GLSL for a
+   * stage that measures along view rays and cannot discard (the resolve of
+   * vtkFXBodyThicknessPass), with its uniforms' names starting with `prefix`
+   * and `float <prefix>cutFraction(vec3 O, vec3 D)`, the fraction of the
+   * segment O + t D, t in [0, 1], in view coordinates, that the effect
+   * removes; any functions it needs guarded so that several effects' code
+   * can follow each other. Its uniforms are set by SetUniforms and
+   * SetRendererUniforms with the same prefix. Default: empty (removes
+   * nothing of a ray).
+   */
+  virtual std::string GetCutFractionCode(const std::string& prefix) const;
 
   /// The name of the GLSL function this effect adds that gives the part of
   /// each light a point sees (vtkFXShaderCode::Context::LightVisibility), or

@@ -54,6 +54,12 @@ void vtkFXTranslucentBodyEffect::SetTranslucentColor(double r, double g, double 
 }
 
 //------------------------------------------------------------------------------
+int vtkFXTranslucentBodyEffect::GetPathMeasurement() const
+{
+  return this->Mode == Book ? SummedBacklight : this->Mode == Depth ? TwoDepths : EveryCrossing;
+}
+
+//------------------------------------------------------------------------------
 void vtkFXTranslucentBodyEffect::BeginMeasurement(vtkActor* actor)
 {
   this->Measuring = actor;

@@ -137,16 +137,19 @@ public:
 
   ///@{
   /**
-   * For vtkFXBodyThicknessPass. Begin/EndMeasurement bracket the draw of
-   * `actor` that measures it: its fragments then write their crossings
-   * (vtkfxBodyCrossing) to output 0 and their count (front 1, back 1024,
-   * blended additively) to output 1, nothing else. SetMeasurement hands the resolved measurement of `actor`
+   * For vtkFXBodyThicknessPass (vtkFXEffect's path-measurement interface).
+   * Begin/EndMeasurement bracket the draw of `actor` that measures it: its
+   * fragments then write their crossings (vtkfxBodyCrossing) to output 0 and
+   * their count (front 1, back 1024, blended additively) to output 1,
+   * nothing else. SetMeasurement hands the resolved measurement of `actor`
    * (a texture of the renderer's area, active on a texture unit) to the
-   * draws that follow; nullptr takes it back.
+   * draws that follow; nullptr takes it back. GetPathMeasurement: the book's
+   * mode sums the backlight, depth keeps two depths, exact every crossing.
    */
-  void BeginMeasurement(vtkActor* actor);
-  void EndMeasurement();
-  void SetMeasurement(vtkActor* actor, vtkTextureObject* measurement);
+  void BeginMeasurement(vtkActor* actor) override;
+  void EndMeasurement() override;
+  void SetMeasurement(vtkActor* actor, vtkTextureObject* measurement) override;
+  int GetPathMeasurement() const override;
   ///@}
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
