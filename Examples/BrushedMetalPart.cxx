@@ -9,12 +9,10 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXBrushedMetalEffect.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFloatArray.h>
-#include <vtkLight.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -98,23 +96,12 @@ int main(int argc, char* argv[])
     const double intensities[2] = { 1.4, 0.7 };
     for (int k = 0; k < 2; ++k)
     {
-      vtkNew<vtkLight> light;
-      light->SetLightTypeToSceneLight();
-      light->SetPosition(positions[k][0], positions[k][1], positions[k][2]);
-      light->SetFocalPoint(0, 0, 0.7);
-      light->SetIntensity(intensities[k]);
-      renderer->AddLight(light);
+      AddSceneLight(renderer, { positions[k][0], positions[k][1], positions[k][2] }, { 0, 0, 0.7 },
+        { 1, 1, 1 }, intensities[k]);
     }
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(2.5, -3.5, 2.5);
-    camera->SetFocalPoint(0, 0, 0.6);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-    camera->Zoom(1.3);
+    FrameCamera(renderer, { 2.5, -3.5, 2.5 }, { 0, 0, 0.6 }, { 0, 0, 1 }, 1.3);
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

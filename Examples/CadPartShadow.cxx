@@ -10,7 +10,6 @@
 #include <vtkCameraPass.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXPlanarShadowPass.h>
-#include <vtkLight.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -55,11 +54,7 @@ vtkSmartPointer<vtkRenderer> MakeScene(vtkAlgorithmOutput* part, const double vi
   groundActor->GetProperty()->SetAmbient(0.25);
   renderer->AddActor(groundActor);
 
-  vtkNew<vtkLight> sun; // directional, low from the left
-  sun->SetLightTypeToSceneLight();
-  sun->SetPosition(-3, -1.2, 2.2);
-  sun->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(sun);
+  AddSceneLight(renderer, { -3, -1.2, 2.2 }, { 0, 0, 0 }); // directional, low from the left
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(3.5, -5, 4);

@@ -8,11 +8,9 @@
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
-#include <vtkCamera.h>
 #include <vtkFXCutawayEffect.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
-#include <vtkLight.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -110,27 +108,13 @@ int main(int argc, char* argv[])
   {
     renderer->AddActor(actor);
   }
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(2, 3, 4);
-  key->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(key);
-  vtkNew<vtkLight> fill;
-  fill->SetLightTypeToSceneLight();
-  fill->SetPosition(-3, 1, 2);
-  fill->SetFocalPoint(0, 0, 0);
-  fill->SetIntensity(0.4);
-  renderer->AddLight(fill);
+  AddSceneLight(renderer, { 2, 3, 4 }, { 0, 0, 0 });
+  AddSceneLight(renderer, { -3, 1, 2 }, { 0, 0, 0 }, { 1, 1, 1 }, 0.4);
 
   auto window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
   window->SetSize(480, 480);
   window->AddRenderer(renderer);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(2.6, 1.6, 3.0);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  renderer->ResetCamera();
-  camera->Zoom(1.3);
+  FrameCamera(renderer, { 2.6, 1.6, 3.0 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.3);
   window->Render();
   WritePNG(window, args.Output);
   return 0;

@@ -11,12 +11,10 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXFresnelEffect.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXOrderIndependentPass.h>
-#include <vtkLight.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
@@ -78,23 +76,12 @@ int main(int argc, char* argv[])
     const double intensities[3] = { 1.6, 1.2, 0.7 }; // the last a fill light from the front
     for (int k = 0; k < 3; ++k)
     {
-      vtkNew<vtkLight> light;
-      light->SetLightTypeToSceneLight();
-      light->SetPosition(positions[k][0], positions[k][1], positions[k][2]);
-      light->SetFocalPoint(0, 0, 0);
-      light->SetIntensity(intensities[k]);
-      renderer->AddLight(light);
+      AddSceneLight(renderer, { positions[k][0], positions[k][1], positions[k][2] }, { 0, 0, 0 },
+        { 1, 1, 1 }, intensities[k]);
     }
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.3, -4, 0.8);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-    camera->Zoom(1.2);
+    FrameCamera(renderer, { 0.3, -4, 0.8 }, { 0, 0, 0 }, { 0, 0, 1 }, 1.2);
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -6,7 +6,6 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXOrderIndependentPass.h>
 #include <vtkLookupTable.h>
@@ -66,8 +65,6 @@ int main(int argc, char* argv[])
     renderer->ResetCamera();
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -12,7 +12,6 @@
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXSphereImpostorMapper.h>
 #include <vtkFloatArray.h>
-#include <vtkLight.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>

@@ -14,7 +14,6 @@
 #include <vtkFXSphereImpostorMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3D.h>
-#include <vtkLight.h>
 #include <vtkOpenGLSphereMapper.h>
 #include <vtkPDBReader.h>
 #include <vtkPointData.h>
@@ -112,8 +111,6 @@ int main(int argc, char* argv[])
     renderer->ResetCameraClippingRange();
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -12,7 +12,6 @@
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXSphereImpostorMapper.h>
 #include <vtkFXSphereShadowEffect.h>
-#include <vtkLight.h>
 #include <vtkPDBReader.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
@@ -63,11 +62,7 @@ vtkSmartPointer<vtkRenderer> MakeScene(
   floor->GetProperty()->SetDiffuse(0.7);
   renderer->AddActor(floor);
 
-  vtkNew<vtkLight> sun; // directional, high and from the side
-  sun->SetLightTypeToSceneLight();
-  sun->SetPosition(-0.6, 0.5, 1.0);
-  sun->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(sun);
+  AddSceneLight(renderer, { -0.6, 0.5, 1.0 }, { 0, 0, 0 }); // directional, high and from the side
 
   if (shadows)
   {

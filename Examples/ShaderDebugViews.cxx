@@ -9,7 +9,6 @@
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
-#include <vtkCamera.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXShaderDebugEffect.h>
@@ -97,16 +96,10 @@ int main(int argc, char* argv[])
     renderer->SetViewport(i / 4.0, 0, (i + 1) / 4.0, 1);
     renderer->AddActor(actor);
     renderer->SetBackground(0.12, 0.12, 0.14);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.6, -2.2, 1.0); // the reversed slice in view
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-    camera->Zoom(1.3);
+    FrameCamera(
+      renderer, { 0.6, -2.2, 1.0 }, { 0, 0, 0 }, { 0, 0, 1 }, 1.3); // the reversed slice in view
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

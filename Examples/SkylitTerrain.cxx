@@ -7,12 +7,10 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkElevationFilter.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXSkylightEffect.h>
-#include <vtkLight.h>
 #include <vtkLookupTable.h>
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
@@ -104,24 +102,12 @@ int main(int argc, char* argv[])
     renderer->SetBackground(0.75, 0.82, 0.95);
     if (i == 2)
     {
-      vtkNew<vtkLight> sun; // low, from the left
-      sun->SetLightTypeToSceneLight();
-      sun->SetPosition(-3, -1, 1);
-      sun->SetFocalPoint(0, 0, 0);
-      sun->SetColor(1.0, 0.9, 0.7);
-      sun->SetIntensity(0.6);
-      renderer->AddLight(sun);
+      AddSceneLight(
+        renderer, { -3, -1, 1 }, { 0, 0, 0 }, { 1.0, 0.9, 0.7 }, 0.6); // low, from the left
     }
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(1.2, -4.5, 3.2);
-    camera->SetFocalPoint(0, 0, 0.1);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-    camera->Zoom(1.6);
+    FrameCamera(renderer, { 1.2, -4.5, 3.2 }, { 0, 0, 0.1 }, { 0, 0, 1 }, 1.6);
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -11,7 +11,6 @@
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXToonEffect.h>
-#include <vtkLight.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -85,18 +84,9 @@ int main(int argc, char* argv[])
       vtkFXEffectStack::For(actor)->AddEffect(toon);
       renderer->AddActor(actor);
     }
-    vtkNew<vtkLight> key; // the first light: bands, outlines and a highlight
-    key->SetLightTypeToSceneLight();
-    key->SetPosition(2, 3, 4);
-    key->SetFocalPoint(0, 0, 0);
-    key->SetColor(1, 0.97, 0.9);
-    renderer->AddLight(key);
-    vtkNew<vtkLight> fill; // a second highlight only
-    fill->SetLightTypeToSceneLight();
-    fill->SetPosition(4, 1, -2);
-    fill->SetFocalPoint(0, 0, 0);
-    fill->SetColor(0.8, 0.85, 1);
-    renderer->AddLight(fill);
+    AddSceneLight(renderer, { 2, 3, 4 }, { 0, 0, 0 },
+      { 1, 0.97, 0.9 }); // the first light: bands, outlines and a highlight
+    AddSceneLight(renderer, { 4, 1, -2 }, { 0, 0, 0 }, { 0.8, 0.85, 1 }); // a second highlight only
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->SetPosition(2.5, 1.5, 5);
     camera->SetFocalPoint(0.3, 0, 0);

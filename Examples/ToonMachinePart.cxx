@@ -12,7 +12,6 @@
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXOutlinePass.h>
 #include <vtkFXToonEffect.h>
-#include <vtkLight.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
@@ -47,11 +46,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(part);
   renderer->SetBackground(0.96, 0.96, 0.94);
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(-1, 2, 3);
-  key->SetFocalPoint(0, 0, 0);
-  renderer->AddLight(key);
+  AddSceneLight(renderer, { -1, 2, 3 }, { 0, 0, 0 });
 
   // vtkfx: the outlines, around the passes that draw the scene
   vtkNew<vtkRenderStepsPass> steps;

@@ -3,7 +3,6 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkLookupTable.h>
 #include <vtkPolyDataMapper.h>

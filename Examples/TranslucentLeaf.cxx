@@ -7,7 +7,6 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
@@ -103,16 +102,10 @@ int main(int argc, char* argv[])
     sun->SetFocalPoint(0, 0, 0);
     sun->SetColor(1.0, 0.95, 0.85);
     renderer->AddLight(sun);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.9, -1.5, -2.5); // from below: the side away from the sun
-    camera->SetFocalPoint(0, 0, 0.1);
-    camera->SetViewUp(0, 1, 0);
-    renderer->ResetCamera();
-    camera->Zoom(1.1);
+    FrameCamera(renderer, { 0.9, -1.5, -2.5 }, { 0, 0, 0.1 }, { 0, 1, 0 },
+      1.1); // from below: the side away from the sun
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -11,14 +11,12 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXBodyThicknessPass.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXOrderIndependentPass.h>
 #include <vtkFXTranslucentBodyEffect.h>
 #include <vtkGeometryFilter.h>
-#include <vtkLight.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
@@ -112,28 +110,12 @@ int main(int argc, char* argv[])
       }
       renderer->AddActor(body);
     }
-    vtkNew<vtkLight> key;
-    key->SetLightTypeToSceneLight();
-    key->SetPosition(1, 2, 3);
-    key->SetFocalPoint(0, 0, 0);
-    key->SetIntensity(panel == 2 ? 0.6 : 1.0);
-    renderer->AddLight(key);
-    vtkNew<vtkLight> back; // behind the body, for the book's backlight
-    back->SetLightTypeToSceneLight();
-    back->SetPosition(-0.5, 0.6, -3);
-    back->SetFocalPoint(0, 0, 0);
-    back->SetIntensity(panel == 2 ? 1.0 : 0.0);
-    renderer->AddLight(back);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.2, -1.0, 3.5);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    renderer->ResetCamera();
-    camera->Zoom(1.3);
+    AddSceneLight(renderer, { 1, 2, 3 }, { 0, 0, 0 }, { 1, 1, 1 }, panel == 2 ? 0.6 : 1.0);
+    AddSceneLight(renderer, { -0.5, 0.6, -3 }, { 0, 0, 0 }, { 1, 1, 1 },
+      panel == 2 ? 1.0 : 0.0); // behind the body, for the book's backlight
+    FrameCamera(renderer, { 0.2, -1.0, 3.5 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.3);
     window->AddRenderer(renderer);
   }
-  window->Render();
-  WritePNG(window, args.Output);
-  window->Finalize();
+  RenderAndWrite(window, args.Output);
   return 0;
 }

@@ -7,7 +7,6 @@
 #include "ExampleSupport.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFXEffectStack.h>
 #include <vtkFXOffscreenRenderWindow.h>
 #include <vtkFXTwoSidedLightingEffect.h>
@@ -78,11 +77,7 @@ int main(int argc, char* argv[])
     renderer->SetViewport(i / 3.0, 0, (i + 1) / 3.0, 1);
     renderer->AddActor(strip);
     renderer->SetBackground(0.06, 0.06, 0.1);
-    vtkNew<vtkLight> key;
-    key->SetLightTypeToSceneLight();
-    key->SetPosition(1, -2, 3);
-    key->SetFocalPoint(0, 0, 0);
-    renderer->AddLight(key);
+    AddSceneLight(renderer, { 1, -2, 3 }, { 0, 0, 0 });
     vtkNew<vtkLight> fill;
     fill->SetLightTypeToSceneLight();
     fill->SetPositional(1);
@@ -91,12 +86,7 @@ int main(int argc, char* argv[])
     fill->SetConeAngle(60);
     fill->SetColor(0.5, 0.6, 1.0);
     renderer->AddLight(fill);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.5, -2.8, -1.3);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-    camera->Zoom(1.25);
+    FrameCamera(renderer, { 0.5, -2.8, -1.3 }, { 0, 0, 0 }, { 0, 0, 1 }, 1.25);
     window->AddRenderer(renderer);
   }
   window->Render();

@@ -11,7 +11,7 @@ import vtkfx
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
 args = support.arguments(__doc__.splitlines()[0])
@@ -53,22 +53,10 @@ for i in range(3):
     renderer.AddActor(actor)
     renderer.SetBackground(0.15, 0.16, 0.18)
     for position, intensity in (((3, -2, 4), 1.4), ((-3, -1, 1), 0.7)):
-        light = vtkLight()
-        light.SetLightTypeToSceneLight()
-        light.SetPosition(*position)
-        light.SetFocalPoint(0, 0, 0.7)
-        light.SetIntensity(intensity)
-        renderer.AddLight(light)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(2.5, -3.5, 2.5)
-    camera.SetFocalPoint(0, 0, 0.6)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Zoom(1.3)
+        support.add_scene_light(renderer, position, (0, 0, 0.7), intensity=intensity)
+    support.frame_camera(renderer, (2.5, -3.5, 2.5), (0, 0, 0.6), (0, 0, 1), 1.3)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 256)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 256)
 window.Render()
 support.write_png(window, args.output)

@@ -8,7 +8,7 @@ import vtkfx
 
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkReverseSense
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper, vtkProperty,
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkProperty,
                                          vtkRenderer)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
@@ -82,24 +82,10 @@ vtkfx.vtkFXEffectStack.For(core).AddEffect(core_cut)
 
 for actor in (outer, middle, core):
     renderer.AddActor(actor)
-key = vtkLight()
-key.SetLightTypeToSceneLight()
-key.SetPosition(2, 3, 4)
-key.SetFocalPoint(0, 0, 0)
-renderer.AddLight(key)
-fill = vtkLight()
-fill.SetLightTypeToSceneLight()
-fill.SetPosition(-3, 1, 2)
-fill.SetFocalPoint(0, 0, 0)
-fill.SetIntensity(0.4)
-renderer.AddLight(fill)
+support.add_scene_light(renderer, (2, 3, 4), (0, 0, 0))
+support.add_scene_light(renderer, (-3, 1, 2), (0, 0, 0), intensity=0.4)
 
 window = support.window(args, renderer, 480, 480)
-camera = renderer.GetActiveCamera()
-camera.SetPosition(2.6, 1.6, 3.0)
-camera.SetFocalPoint(0, 0, 0)
-camera.SetViewUp(0, 1, 0)
-renderer.ResetCamera()
-camera.Zoom(1.3)
+support.frame_camera(renderer, (2.6, 1.6, 3.0), (0, 0, 0), (0, 1, 0), 1.3)
 window.Render()
 support.write_png(window, args.output)

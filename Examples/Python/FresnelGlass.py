@@ -9,7 +9,7 @@ import example_support as support  # imports vtkfx first
 import vtkfx
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
 args = support.arguments(__doc__.splitlines()[0])
@@ -44,22 +44,10 @@ for i in range(3):
     renderer.SetBackground(0.03, 0.03, 0.05)
     # backlights: behind the body, above and to either side; a fill light from the front
     for position, intensity in (((2, 4, 3), 1.6), ((-3, 4, -1), 1.2), ((0.5, -4, 1), 0.7)):
-        light = vtkLight()
-        light.SetLightTypeToSceneLight()
-        light.SetPosition(*position)
-        light.SetFocalPoint(0, 0, 0)
-        light.SetIntensity(intensity)
-        renderer.AddLight(light)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.3, -4, 0.8)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Zoom(1.2)
+        support.add_scene_light(renderer, position, (0, 0, 0), intensity=intensity)
+    support.frame_camera(renderer, (0.3, -4, 0.8), (0, 0, 0), (0, 0, 1), 1.2)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 256)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 256)
 window.Render()
 support.write_png(window, args.output)

@@ -50,9 +50,7 @@ for i, (method, weight) in enumerate(methods):
     renderer.ResetCamera()
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 640, 128)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 640, 128)
 window.Render()
 support.write_png(window, args.output)
 window.Finalize()  # release the passes' framebuffers while the context exists

@@ -59,16 +59,10 @@ for i, show in enumerate(("normal", "side", "texcoord", "position")):
     renderer.SetViewport(i / 4.0, 0, (i + 1) / 4.0, 1)
     renderer.AddActor(actor)
     renderer.SetBackground(0.12, 0.12, 0.14)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.6, -2.2, 1.0)  # the reversed slice in view
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Zoom(1.3)
+    # the reversed slice in view
+    support.frame_camera(renderer, (0.6, -2.2, 1.0), (0, 0, 0), (0, 0, 1), 1.3)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 192)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 192)
 window.Render()
 support.write_png(window, args.output)

@@ -11,7 +11,7 @@ from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkElevationFilter, vtkPolyDataNormals
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
 
@@ -66,23 +66,11 @@ for i in range(3):
     renderer.AddActor(actor)
     renderer.SetBackground(0.75, 0.82, 0.95)
     if i == 2:
-        sun = vtkLight()  # low, from the left
-        sun.SetLightTypeToSceneLight()
-        sun.SetPosition(-3, -1, 1)
-        sun.SetFocalPoint(0, 0, 0)
-        sun.SetColor(1.0, 0.9, 0.7)
-        sun.SetIntensity(0.6)
-        renderer.AddLight(sun)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(1.2, -4.5, 3.2)
-    camera.SetFocalPoint(0, 0, 0.1)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCamera()
-    camera.Zoom(1.6)
+        # low, from the left
+        support.add_scene_light(renderer, (-3, -1, 1), (0, 0, 0), (1.0, 0.9, 0.7), 0.6)
+    support.frame_camera(renderer, (1.2, -4.5, 3.2), (0, 0, 0.1), (0, 0, 1), 1.6)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 256)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 256)
 window.Render()
 support.write_png(window, args.output)

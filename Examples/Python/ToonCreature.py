@@ -5,7 +5,7 @@ import example_support as support  # imports vtkfx first
 import vtkfx
 
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
 # Body, head, snout, ears, legs and eyes: each an actor with vtkFXToonEffect.
@@ -57,18 +57,10 @@ for side in range(2):
             toon.SetOutlineWidth(3)  # pixels
         vtkfx.vtkFXEffectStack.For(actor).AddEffect(toon)
         renderer.AddActor(actor)
-    key = vtkLight()  # the first light: bands, outlines and a highlight
-    key.SetLightTypeToSceneLight()
-    key.SetPosition(2, 3, 4)
-    key.SetFocalPoint(0, 0, 0)
-    key.SetColor(1, 0.97, 0.9)
-    renderer.AddLight(key)
-    fill = vtkLight()  # a second highlight only
-    fill.SetLightTypeToSceneLight()
-    fill.SetPosition(4, 1, -2)
-    fill.SetFocalPoint(0, 0, 0)
-    fill.SetColor(0.8, 0.85, 1)
-    renderer.AddLight(fill)
+    # the first light: bands, outlines and a highlight
+    support.add_scene_light(renderer, (2, 3, 4), (0, 0, 0), (1, 0.97, 0.9))
+    # a second highlight only
+    support.add_scene_light(renderer, (4, 1, -2), (0, 0, 0), (0.8, 0.85, 1))
     camera = renderer.GetActiveCamera()
     camera.SetPosition(2.5, 1.5, 5)
     camera.SetFocalPoint(0.3, 0, 0)

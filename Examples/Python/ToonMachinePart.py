@@ -9,7 +9,7 @@ import example_support as support  # imports vtkfx first
 import vtkfx
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import vtkRenderStepsPass  # and VTK's OpenGL classes
 
 args = support.arguments(__doc__.splitlines()[0])
@@ -33,11 +33,7 @@ vtkfx.vtkFXEffectStack.For(part).AddEffect(toon)
 renderer = vtkRenderer()
 renderer.AddActor(part)
 renderer.SetBackground(0.96, 0.96, 0.94)
-key = vtkLight()
-key.SetLightTypeToSceneLight()
-key.SetPosition(-1, 2, 3)
-key.SetFocalPoint(0, 0, 0)
-renderer.AddLight(key)
+support.add_scene_light(renderer, (-1, 2, 3), (0, 0, 0))
 
 # vtkfx: the outlines, around the passes that draw the scene
 steps = vtkRenderStepsPass()

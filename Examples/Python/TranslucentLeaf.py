@@ -62,16 +62,10 @@ for i in range(3):
     sun.SetFocalPoint(0, 0, 0)
     sun.SetColor(1.0, 0.95, 0.85)
     renderer.AddLight(sun)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.9, -1.5, -2.5)  # from below: the side away from the sun
-    camera.SetFocalPoint(0, 0, 0.1)
-    camera.SetViewUp(0, 1, 0)
-    renderer.ResetCamera()
-    camera.Zoom(1.1)
+    # from below: the side away from the sun
+    support.frame_camera(renderer, (0.9, -1.5, -2.5), (0, 0, 0.1), (0, 1, 0), 1.1)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 256)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 256)
 window.Render()
 support.write_png(window, args.output)

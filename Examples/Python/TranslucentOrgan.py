@@ -12,7 +12,7 @@ from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkFiltersCore import vtkThreshold
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.vtkRenderingCore import vtkActor, vtkLight, vtkPolyDataMapper, vtkRenderer
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  VTK's OpenGL classes
 
 # (density level, colour, sigma per unit length, VTK's one opacity)
@@ -62,22 +62,11 @@ for panel in range(3):
         renderer.AddActor(body)
     for position, intensity in (((1, 2, 3), 0.6 if panel == 2 else 1.0),
                                 ((-0.5, 0.6, -3), 1.0 if panel == 2 else 0.0)):
-        light = vtkLight()  # a key light; for the book's mode one behind the body
-        light.SetLightTypeToSceneLight()
-        light.SetPosition(*position)
-        light.SetFocalPoint(0, 0, 0)
-        light.SetIntensity(intensity)
-        renderer.AddLight(light)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.2, -1.0, 3.5)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 1, 0)
-    renderer.ResetCamera()
-    camera.Zoom(1.3)
+        # a key light; for the book's mode one behind the body
+        support.add_scene_light(renderer, position, (0, 0, 0), intensity=intensity)
+    support.frame_camera(renderer, (0.2, -1.0, 3.5), (0, 0, 0), (0, 1, 0), 1.3)
     renderers.append(renderer)
 
-window = support.window(args, renderers[0], 768, 256)
-for renderer in renderers[1:]:
-    window.AddRenderer(renderer)
+window = support.window(args, renderers, 768, 256)
 window.Render()
 support.write_png(window, args.output)
