@@ -220,7 +220,8 @@ vtkSmartPointer<vtkFXEffect> MakeBrushedMetal(const NamedParameters& p, vtkPrope
   auto metal = vtkSmartPointer<vtkFXBrushedMetalEffect>::New();
   metal->SetRoughnessX(NumberOf(p, "roughness-x", metal->GetRoughnessX()));
   metal->SetRoughnessY(NumberOf(p, "roughness-y", metal->GetRoughnessY()));
-  const std::string tangent = ChoiceOf(p, "tangent", "axis");
+  const std::string tangent = ChoiceOf(
+    p, "tangent", vtkFXBrushedMetalEffect::GetTangentSourceAsString(metal->GetTangentSource()));
   // tcoords: point tangents PrepareActor makes from the texture coordinates
   metal->SetTangentSource(tangent == "tangents" ? vtkFXBrushedMetalEffect::FromPointTangents
       : tangent == "tcoords"                    ? vtkFXBrushedMetalEffect::FromTextureCoordinates

@@ -889,7 +889,9 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
     cutaway->AddBox(
       boxes[i], boxes[i + 1], boxes[i + 2], boxes[i + 3], boxes[i + 4], boxes[i + 5], where);
   }
-  cutaway->SetCombination(ChoiceOf(p, "combine", "union") == "intersection"
+  cutaway->SetCombination(
+    ChoiceOf(p, "combine", vtkFXCutawayEffect::GetCombinationAsString(cutaway->GetCombination())) ==
+        "intersection"
       ? vtkFXCutawayEffect::Intersection
       : vtkFXCutawayEffect::Union);
   cutaway->SetInvert(NumberOf(p, "invert", cutaway->GetInvert()) == 1);
@@ -911,7 +913,8 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
     cutaway->SetCapColor(VectorOf(p, "cap", { 1, 1, 1 }).data());
   }
   cutaway->SetCapHatching(NumberOf(p, "hatch", cutaway->GetCapHatching()));
-  const std::string culling = ChoiceOf(p, "culling", "none");
+  const std::string culling =
+    ChoiceOf(p, "culling", vtkFXCutawayEffect::GetCullingAsString(cutaway->GetCulling()));
   cutaway->SetCulling(culling == "none" ? vtkFXCutawayEffect::NoCulling
       : culling == "back"               ? vtkFXCutawayEffect::BackCulling
                                         : vtkFXCutawayEffect::FrontCulling);

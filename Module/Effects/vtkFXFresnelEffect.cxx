@@ -115,8 +115,10 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeFresnel(const NamedParameters& p, vtkProperty*)
 {
   auto fresnel = vtkSmartPointer<vtkFXFresnelEffect>::New();
-  fresnel->SetMode(ChoiceOf(p, "mode", "schlick") == "exact" ? vtkFXFresnelEffect::Exact
-                                                             : vtkFXFresnelEffect::Schlick);
+  fresnel->SetMode(
+    ChoiceOf(p, "mode", vtkFXFresnelEffect::GetModeAsString(fresnel->GetMode())) == "exact"
+      ? vtkFXFresnelEffect::Exact
+      : vtkFXFresnelEffect::Schlick);
   fresnel->SetRefractiveIndex(NumberOf(p, "index", fresnel->GetRefractiveIndex()));
   fresnel->SetAffectsOpacity(NumberOf(p, "opacity", fresnel->GetAffectsOpacity()) != 0);
   return fresnel;

@@ -181,7 +181,8 @@ vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkPropert
 {
   auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
   silhouette->SetExponent(NumberOf(p, "exponent", silhouette->GetExponent()));
-  silhouette->SetMode(ChoiceOf(p, "mode", "fragment") == "vertex"
+  silhouette->SetMode(
+    ChoiceOf(p, "mode", vtkFXSilhouetteEffect::GetModeAsString(silhouette->GetMode())) == "vertex"
       ? vtkFXSilhouetteEffect::Vertex
       : vtkFXSilhouetteEffect::Fragment);
   silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", silhouette->GetCosineTolerance()));

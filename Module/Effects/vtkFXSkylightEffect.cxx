@@ -168,8 +168,10 @@ vtkSmartPointer<vtkFXEffect> MakeSkylight(const NamedParameters& p, vtkProperty*
     throw UsageError("--effect skylight:up: " + *p.Find("up") + " is not a direction");
   }
   skylight->SetUp(up.data());
-  skylight->SetMode(ChoiceOf(p, "mode", "pixel") == "vertex" ? vtkFXSkylightEffect::Vertex
-                                                             : vtkFXSkylightEffect::Pixel);
+  skylight->SetMode(
+    ChoiceOf(p, "mode", vtkFXSkylightEffect::GetModeAsString(skylight->GetMode())) == "vertex"
+      ? vtkFXSkylightEffect::Vertex
+      : vtkFXSkylightEffect::Pixel);
   return skylight;
 }
 }

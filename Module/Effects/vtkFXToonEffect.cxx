@@ -384,8 +384,10 @@ vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
     toon->SetSpecularColor(ParseNumbers(*specular, "specular", 4, 0.0, 1.0).data());
   }
   toon->SetShininess(NumberOf(p, "shininess", toon->GetShininess()));
-  const std::string method = ChoiceOf(p, "outline-method", "normal");
-  const bool world = ChoiceOf(p, "outline-units", "pixels") == "world";
+  const std::string method = ChoiceOf(
+    p, "outline-method", vtkFXToonEffect::GetOutlineMethodAsString(toon->GetOutlineMethod()));
+  const bool world = ChoiceOf(p, "outline-units",
+                       toon->GetOutlineWidthInWorldUnits() ? "world" : "pixels") == "world";
   if (!world && NumberOf(p, "outline-width", toon->GetOutlineWidth()) > 256)
   {
     // the outline pass and the hull in pixels both stop at 256
@@ -397,7 +399,7 @@ vtkSmartPointer<vtkFXEffect> MakeToon(const NamedParameters& p, vtkProperty*)
       : method == "hull"                    ? vtkFXToonEffect::HullOutline
                                             : vtkFXToonEffect::NoOutline);
   toon->SetOutlineWidth(NumberOf(p, "outline-width", toon->GetOutlineWidth()));
-  toon->SetOutlineWidthInWorldUnits(ChoiceOf(p, "outline-units", "pixels") == "world");
+  toon->SetOutlineWidthInWorldUnits(world);
   return toon;
 }
 }

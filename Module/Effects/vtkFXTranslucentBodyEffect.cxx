@@ -255,7 +255,8 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeTranslucentBody(const NamedParameters& p, vtkProperty*)
 {
   auto body = vtkSmartPointer<vtkFXTranslucentBodyEffect>::New();
-  const std::string mode = ChoiceOf(p, "mode", "exact");
+  const std::string mode =
+    ChoiceOf(p, "mode", vtkFXTranslucentBodyEffect::GetModeAsString(body->GetMode()));
   body->SetMode(mode == "book" ? vtkFXTranslucentBodyEffect::Book
       : mode == "depth"        ? vtkFXTranslucentBodyEffect::Depth
                                : vtkFXTranslucentBodyEffect::Exact);

@@ -276,10 +276,13 @@ namespace
 vtkSmartPointer<vtkFXEffect> MakeTwoSided(const NamedParameters& p, vtkProperty* front)
 {
   auto twoSided = vtkSmartPointer<vtkFXTwoSidedLightingEffect>::New();
-  twoSided->SetMode(ChoiceOf(p, "mode", "pixel") == "vertex" ? vtkFXTwoSidedLightingEffect::Vertex
-                                                             : vtkFXTwoSidedLightingEffect::Pixel);
-  twoSided->SetBackColoring(vtkFXTwoSidedLightingEffect::GetBackColoringFromString(
-    ChoiceOf(p, "back-coloring", "scalars")));
+  twoSided->SetMode(ChoiceOf(p, "mode",
+                      vtkFXTwoSidedLightingEffect::GetModeAsString(twoSided->GetMode())) == "vertex"
+      ? vtkFXTwoSidedLightingEffect::Vertex
+      : vtkFXTwoSidedLightingEffect::Pixel);
+  twoSided->SetBackColoring(
+    vtkFXTwoSidedLightingEffect::GetBackColoringFromString(ChoiceOf(p, "back-coloring",
+      vtkFXTwoSidedLightingEffect::GetBackColoringAsString(twoSided->GetBackColoring()))));
   if (p.Has("back-diffuse") || p.Has("back-specular") || p.Has("back-shininess") ||
     p.Has("back-ambient"))
   {
