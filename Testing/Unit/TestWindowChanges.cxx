@@ -64,11 +64,11 @@ bool Names(const Case& c, const std::string& option, const std::string& name)
 /// sphere where it has none): a new effect joins without an edit here.
 std::vector<Case> WithEveryDescription(std::vector<Case> cases)
 {
-  for (const auto& [option, descriptions] :
-    { std::make_pair(std::string("--effect"), &vtkfx::EffectDescriptions()),
-      std::make_pair(std::string("--pass"), &vtkfx::PassDescriptions()) })
+  for (const auto& kind : { std::make_pair(std::string("--effect"), &vtkfx::EffectDescriptions()),
+         std::make_pair(std::string("--pass"), &vtkfx::PassDescriptions()) })
   {
-    for (const vtkfx::Description& d : *descriptions)
+    const std::string& option = kind.first; // not a structured binding: lambdas capture it
+    for (const vtkfx::Description& d : *kind.second)
     {
       const bool named = std::any_of(
         cases.begin(), cases.end(), [&](const Case& c) { return Names(c, option, d.Name); });
