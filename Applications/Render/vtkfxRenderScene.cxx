@@ -761,7 +761,7 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       PrepareActorForEffect(effect, made, actor);
       if (auto* spheres = vtkFXSphereImpostorMapper::SafeDownCast(mapper))
       {
-        spheres->SetShadows(vtkFXSphereShadowEffect::SafeDownCast(made)); // (the only one allowed)
+        spheres->SetShadows(made); // (sphere-shadows, the only one the options allow)
       }
       else
       {

@@ -18,6 +18,7 @@ set(classes
   vtkFXShaderDebugEffect
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
+  vtkFXSphereCaster
   vtkFXSphereShadowEffect
   vtkFXSphereImpostorMapper
   vtkFXToonEffect

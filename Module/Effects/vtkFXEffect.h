@@ -144,6 +144,13 @@ public:
   /// one shadows the lights of every effect on it. Default: null.
   virtual const char* GetLightVisibilityFunction() const { return nullptr; }
 
+  /// The GLSL (functions and the uniforms they read) that defines
+  /// GetLightVisibilityFunction, for a fragment shader the stack does not
+  /// compose (vtkFXSphereImpostorMapper's, whose lights it shadows), with
+  /// its uniforms set by SetRendererUniforms with an empty prefix. Default:
+  /// null.
+  virtual const char* GetLightVisibilityCode() const { return nullptr; }
+
   /**
    * Makes `actor` ready for this effect before it joins the actor's stack,
    * as every front end does (vtkfx-render, Python, vtkfx-viewer): a

@@ -2,11 +2,10 @@
 
 #include "vtkActor.h"                         // its matrix and property
 #include "vtkDoubleArray.h"                   // positions, cleaned
+#include "vtkFXEffect.h"                      // shadows received
 #include "vtkFXSphereImpostorFunctions.h"     // GLSL: the ray against the sphere
 #include "vtkFXSphereImpostorGS.h"            // GLSL: the quads
 #include "vtkFXSphereImpostorVS.h"            // GLSL: the centres
-#include "vtkFXSphereShadowEffect.h"          // shadows received
-#include "vtkFXSphereShadowFunctions.h"       // GLSL: their visibility
 #include "vtkFloatArray.h"                    // the radii
 #include "vtkMath.h"                          // determinant
 #include "vtkMatrix3x3.h"                     // ... of the actor's linear part
@@ -168,7 +167,7 @@ void vtkFXSphereImpostorMapper::ReplaceShaderValues(
   if (this->Shadows)
   {
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-      std::string("//VTK::Light::Dec\n") + vtkFXSphereShadowFunctions, false);
+      std::string("//VTK::Light::Dec\n") + this->Shadows->GetLightVisibilityCode(), false);
   }
   shaders[vtkShader::Fragment]->SetSource(fs);
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
@@ -176,14 +175,14 @@ void vtkFXSphereImpostorMapper::ReplaceShaderValues(
   {
     // each of VTK's lights in its lighting code, times what the point sees of it
     fs = shaders[vtkShader::Fragment]->GetSource();
+    const std::string visibility = this->Shadows->GetLightVisibilityFunction();
     const size_t main = fs.find("void main");
     std::string body = main == std::string::npos ? std::string() : fs.substr(main);
     for (int i = 0; i < 8; ++i)
     {
       const std::string color = "lightColor" + std::to_string(i);
       vtkShaderProgram::Substitute(body, color,
-        "(vtkfxSphereShadowVisibility(" + std::to_string(i) + ", vertexVC.xyz) * " + color + ")",
-        true);
+        "(" + visibility + "(" + std::to_string(i) + ", vertexVC.xyz) * " + color + ")", true);
     }
     if (main != std::string::npos)
     {
@@ -194,8 +193,15 @@ void vtkFXSphereImpostorMapper::ReplaceShaderValues(
 }
 
 //------------------------------------------------------------------------------
-void vtkFXSphereImpostorMapper::SetShadows(vtkFXSphereShadowEffect* shadows)
+void vtkFXSphereImpostorMapper::SetShadows(vtkFXEffect* shadows)
 {
+  if (shadows && (!shadows->GetLightVisibilityFunction() || !shadows->GetLightVisibilityCode()))
+  {
+    vtkErrorMacro(<< "SetShadows: the effect " << shadows->GetEffectName()
+                  << " shadows no lights (it has no light visibility function); the spheres "
+                     "stay unshadowed");
+    shadows = nullptr;
+  }
   if (this->Shadows != shadows)
   {
     this->Shadows = shadows;
@@ -204,9 +210,45 @@ void vtkFXSphereImpostorMapper::SetShadows(vtkFXSphereShadowEffect* shadows)
 }
 
 //------------------------------------------------------------------------------
-vtkFXSphereShadowEffect* vtkFXSphereImpostorMapper::GetShadows() const
+vtkFXEffect* vtkFXSphereImpostorMapper::GetShadows() const
 {
   return this->Shadows;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkFXSphereImpostorMapper::UpdateSpheres()
+{
+  this->Update();
+  vtkPolyData* input = this->GetInput();
+  return std::max(this->GetMTime(), input ? input->GetMTime() : vtkMTimeType(0));
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphereImpostorMapper::AppendWorldSpheres(vtkActor* actor, std::vector<double>& spheres)
+{
+  vtkPolyData* input = this->GetInput();
+  if (!actor || !input || !input->GetPoints())
+  {
+    return;
+  }
+  vtkNew<vtkMatrix4x4> matrix;
+  actor->GetMatrix(matrix);
+  const double scale = std::cbrt(std::abs(matrix->Determinant()));
+  vtkDataArray* radii = this->RadiusArrayName.empty()
+    ? nullptr
+    : input->GetPointData()->GetArray(this->RadiusArrayName.c_str());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[4] = { 0, 0, 0, 1 }, w[4];
+    input->GetPoint(i, p);
+    const double r = scale * (radii ? radii->GetComponent(i, 0) * this->RadiusScale : this->Radius);
+    matrix->MultiplyPoint(p, w);
+    if (r > 0.0 && vtkMath::IsFinite(r) && vtkMath::IsFinite(w[0]) && vtkMath::IsFinite(w[1]) &&
+      vtkMath::IsFinite(w[2]))
+    {
+      spheres.insert(spheres.end(), { w[0], w[1], w[2], r });
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -350,4 +392,6 @@ void vtkFXSphereImpostorMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "RadiusScale: " << this->RadiusScale << "\n";
   os << indent << "NumberOfSpheres: " << this->NumberOfSpheres << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? this->Shadows->GetEffectName() : "(none)")
+     << "\n";
 }

@@ -58,6 +58,7 @@
 #ifndef vtkFXSphereImpostorMapper_h
 #define vtkFXSphereImpostorMapper_h
 
+#include "vtkFXSphereCaster.h"       // the spheres it gives shadows
 #include "vtkNew.h"                  // the radii
 #include "vtkOpenGLPolyDataMapper.h" // the superclass
 #include "vtkTimeStamp.h"            // when the radii were computed
@@ -69,9 +70,11 @@
 
 class vtkDoubleArray;
 class vtkFloatArray;
-class vtkFXSphereShadowEffect;
+class vtkFXEffect;
 
-class VTKFXEFFECTS_EXPORT vtkFXSphereImpostorMapper : public vtkOpenGLPolyDataMapper
+class VTKFXEFFECTS_EXPORT vtkFXSphereImpostorMapper
+  : public vtkOpenGLPolyDataMapper
+  , public vtkFXSphereCaster
 {
 public:
   static vtkFXSphereImpostorMapper* New();
@@ -108,10 +111,19 @@ public:
    * Soft shadows of spheres received by these impostors (the effect's
    * casters, which may include this mapper's own actor: a sphere does not
    * shadow its own lit side), every light's share times what each pixel's
-   * point sees of it. Default: none.
+   * point sees of it. Default: none. Any effect that shadows lights
+   * (vtkFXEffect::GetLightVisibilityFunction, vtkFXSphereShadowEffect);
+   * another one is an error and the impostors stay unshadowed.
    */
-  void SetShadows(vtkFXSphereShadowEffect* shadows);
-  vtkFXSphereShadowEffect* GetShadows() const;
+  void SetShadows(vtkFXEffect* shadows);
+  vtkFXEffect* GetShadows() const;
+  ///@}
+
+  ///@{
+  /// vtkFXSphereCaster: the spheres this mapper draws, for the effects that
+  /// shadow with them.
+  vtkMTimeType UpdateSpheres() override;
+  void AppendWorldSpheres(vtkActor* actor, std::vector<double>& spheres) override;
   ///@}
 
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
@@ -153,7 +165,7 @@ protected:
   vtkTimeStamp RadiiTime;
   std::string ReportedMissing; // the missing array's name, reported once
   vtkIdType NumberOfSpheres = 0;
-  vtkSmartPointer<vtkFXSphereShadowEffect> Shadows;
+  vtkSmartPointer<vtkFXEffect> Shadows;
 
 private:
   vtkFXSphereImpostorMapper(const vtkFXSphereImpostorMapper&) = delete;

@@ -4,19 +4,17 @@
 
 #include "vtkActor.h"                   // casters, receivers
 #include "vtkCamera.h"                  // view coordinates
-#include "vtkDataArray.h"               // radii
 #include "vtkFXLightModel.h"            // the lighting drawn again
-#include "vtkFXSphereImpostorMapper.h"  // the casters' spheres
+#include "vtkFXSphereCaster.h"          // the casters' spheres
 #include "vtkFXSphereShadowFunctions.h" // GLSL: the grid walk and the book's w
 #include "vtkLight.h"                   // the lights
 #include "vtkLightCollection.h"         // the renderer's lights
+#include "vtkMapper.h"                  // a caster's class, named in errors
 #include "vtkMath.h"                    // finite checks
 #include "vtkMatrix4x4.h"               // transforms
 #include "vtkObjectFactory.h"           // for vtkStandardNewMacro
 #include "vtkOpenGLBufferObject.h"      // the grid's buffer
 #include "vtkOpenGLRenderWindow.h"      // the buffer's context
-#include "vtkPointData.h"               // radius arrays
-#include "vtkPolyData.h"                // the casters' points
 #include "vtkProperty.h"                // lit or not
 #include "vtkRenderer.h"                // camera, lights
 #include "vtkShaderProgram.h"           // uniforms
@@ -110,7 +108,7 @@ void vtkFXSphereShadowEffect::AddCaster(vtkActor* actor)
   {
     return;
   }
-  if (!vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper()))
+  if (!vtkFXSphereCaster::Of(actor))
   {
     vtkErrorMacro(<< "sphere-shadows: the caster " << actor->GetClassName() << " (" << actor
                   << ") is not drawn by a vtkFXSphereImpostorMapper (its mapper: "
@@ -153,30 +151,9 @@ vtkIdType vtkFXSphereShadowEffect::GetNumberOfEntries() const
 //------------------------------------------------------------------------------
 void vtkFXSphereShadowEffect::AppendWorldSpheres(vtkActor* actor, std::vector<double>& spheres)
 {
-  auto* mapper = actor ? vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper()) : nullptr;
-  vtkPolyData* input = mapper ? mapper->GetInput() : nullptr;
-  if (!input || !input->GetPoints())
+  if (vtkFXSphereCaster* caster = vtkFXSphereCaster::Of(actor))
   {
-    return;
-  }
-  vtkNew<vtkMatrix4x4> matrix;
-  actor->GetMatrix(matrix);
-  const double scale = std::cbrt(std::abs(matrix->Determinant()));
-  vtkDataArray* radii = mapper->GetRadiusArrayName().empty()
-    ? nullptr
-    : input->GetPointData()->GetArray(mapper->GetRadiusArrayName().c_str());
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    double p[4] = { 0, 0, 0, 1 }, w[4];
-    input->GetPoint(i, p);
-    const double r =
-      scale * (radii ? radii->GetComponent(i, 0) * mapper->GetRadiusScale() : mapper->GetRadius());
-    matrix->MultiplyPoint(p, w);
-    if (r > 0.0 && vtkMath::IsFinite(r) && vtkMath::IsFinite(w[0]) && vtkMath::IsFinite(w[1]) &&
-      vtkMath::IsFinite(w[2]))
-    {
-      spheres.insert(spheres.end(), { w[0], w[1], w[2], r });
-    }
+    caster->AppendWorldSpheres(actor, spheres);
   }
 }
 
@@ -190,15 +167,10 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
   const std::vector<vtkActor*> casters = Live(this->Casters);
   for (vtkActor* actor : casters)
   {
-    auto* mapper = vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper());
-    if (!mapper)
+    if (vtkFXSphereCaster* caster = vtkFXSphereCaster::Of(actor))
     {
-      continue;
+      casterTime = std::max({ casterTime, actor->GetMTime(), caster->UpdateSpheres() });
     }
-    mapper->Update();
-    vtkPolyData* input = mapper->GetInput();
-    casterTime = std::max({ casterTime, actor->GetMTime(), mapper->GetMTime(),
-      input ? input->GetMTime() : vtkMTimeType(0) });
   }
   // the margin: how far from a sphere's outline a point's penumbra reaches
   double margin = 0.0;
@@ -344,6 +316,11 @@ vtkIdType vtkFXSphereShadowEffect::UpdateGrid(vtkRenderer* renderer)
 const char* vtkFXSphereShadowEffect::GetLightVisibilityFunction() const
 {
   return "vtkfxSphereShadowVisibility";
+}
+
+const char* vtkFXSphereShadowEffect::GetLightVisibilityCode() const
+{
+  return vtkFXSphereShadowFunctions;
 }
 
 //------------------------------------------------------------------------------

@@ -107,6 +107,7 @@ public:
   void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,
     vtkRenderer* renderer) override;
   const char* GetLightVisibilityFunction() const override;
+  const char* GetLightVisibilityCode() const override;
   /// Idle without casters or spheres, or on an unlit actor.
   bool IsIdle(vtkActor* actor) override;
 

@@ -9,17 +9,21 @@
 //   VTK's.
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXSphereCaster.h"
 #include "vtkFXSphereImpostorMapper.h"
 #include "vtkFXSphereShadowEffect.h"
+#include "vtkFXToonEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
+#include <vtkObjectFactory.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderStepsPass.h>
 
 #include <gtest/gtest.h>
@@ -521,6 +525,77 @@ TEST(SphereShadowEffect, CastersMustBeImpostors)
   EXPECT_NE(messages.Text().find("vtkFXSphereImpostorMapper"), std::string::npos);
   EXPECT_EQ(shadows->GetNumberOfCasters(), 0);
   EXPECT_TRUE(shadows->IsIdle(mesh));
+}
+
+namespace
+{
+// A caster that is not an impostor mapper: a mapper of VTK's that lists its
+// spheres through the interface alone (as another sphere mapper would).
+class ListedSpheres
+  : public vtkPolyDataMapper
+  , public vtkFXSphereCaster
+{
+public:
+  static ListedSpheres* New();
+  vtkTypeMacro(ListedSpheres, vtkPolyDataMapper);
+  std::vector<Ball> Balls;
+  int Updates = 0;
+  vtkMTimeType UpdateSpheres() override
+  {
+    ++this->Updates;
+    return this->GetMTime();
+  }
+  void AppendWorldSpheres(vtkActor*, std::vector<double>& spheres) override
+  {
+    for (const Ball& b : this->Balls)
+    {
+      spheres.insert(spheres.end(), { b.C.x, b.C.y, b.C.z, b.R });
+    }
+  }
+};
+vtkStandardNewMacro(ListedSpheres);
+}
+
+TEST(SphereShadowEffect, AnySphereCasterCasts)
+{
+  // The effect knows casters only through vtkFXSphereCaster: the same balls
+  // listed by another mapper shadow the ground as the book says, and a
+  // change of the list (its mapper's time) rebuilds the grid.
+  ShadowScene scene(160, 160);
+  vtkNew<ListedSpheres> listed;
+  listed->Balls = RandomBalls(40, 7, 0.3 / std::cbrt(40.0));
+  scene.Balls = listed->Balls;
+  scene.Caster->SetMapper(listed);
+  scene.Directional({ 0.3, -0.2, 1.0 });
+  scene.Shadows->SetLightRadius(0.03);
+  scene.Render();
+  EXPECT_GT(listed->Updates, 0);
+  EXPECT_EQ(scene.Shadows->GetNumberOfSpheres(), 40);
+  auto e = scene.Compare([&](const glm::dvec3& g) { return scene.Book(g); });
+  EXPECT_GT(e.Shadowed, 2000);
+  EXPECT_EQ(e.NotFinite, 0);
+  EXPECT_LT(e.Max, 2e-3);
+  listed->Balls.resize(20); // (the spheres' extent stays: a directional penumbra is complete)
+  scene.Balls = listed->Balls;
+  listed->Modified();
+  scene.Render();
+  EXPECT_EQ(scene.Shadows->GetNumberOfSpheres(), 20);
+  e = scene.Compare([&](const glm::dvec3& g) { return scene.Book(g); });
+  EXPECT_LT(e.Max, 2e-3);
+}
+
+TEST(SphereShadowEffect, ImpostorsTakeOnlyEffectsThatShadowLights)
+{
+  vtkNew<vtkFXSphereImpostorMapper> mapper;
+  vtkNew<vtkFXSphereShadowEffect> shadows;
+  mapper->SetShadows(shadows);
+  EXPECT_EQ(mapper->GetShadows(), shadows.Get());
+  vtkNew<vtkFXToonEffect> toon;
+  CapturedMessages messages;
+  mapper->SetShadows(toon);
+  EXPECT_EQ(messages.Errors(), 1);
+  EXPECT_NE(messages.Text().find("toon shadows no lights"), std::string::npos);
+  EXPECT_EQ(mapper->GetShadows(), nullptr);
 }
 
 TEST(SphereShadowEffect, ImpostorsReceiveFromEachOther)
