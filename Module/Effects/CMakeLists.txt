@@ -16,6 +16,7 @@ set(classes
   vtkFXPolyDataMapper
   vtkFXShaderCode
   vtkFXShaderDebugEffect
+  vtkFXSideMaterials
   vtkFXSilhouetteEffect
   vtkFXSkylightEffect
   vtkFXSphereCaster

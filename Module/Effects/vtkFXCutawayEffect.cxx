@@ -54,7 +54,6 @@ int CutterUniform(int i, int k)
 //------------------------------------------------------------------------------
 vtkFXCutawayEffect::vtkFXCutawayEffect()
 {
-  this->BackStyle->SetBackColoring(vtkFXTwoSidedLightingEffect::MaterialColors);
   this->CuttersChanged();
 }
 vtkFXCutawayEffect::~vtkFXCutawayEffect() = default;
@@ -208,12 +207,12 @@ const char* vtkFXCutawayEffect::GetCullingAsString(int culling)
 
 void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
 {
-  if (property != this->BackStyle->GetBackProperty())
+  if (property != this->BackProperty)
   {
-    this->BackStyle->SetBackProperty(property);
-    if ((property != nullptr) != this->HasBackStyle)
+    const bool styled = this->BackProperty != nullptr;
+    this->BackProperty = property;
+    if ((property != nullptr) != styled)
     {
-      this->HasBackStyle = property != nullptr;
       this->CodeModified();
     }
     this->Modified();
@@ -222,21 +221,23 @@ void vtkFXCutawayEffect::SetBackProperty(vtkProperty* property)
 
 vtkProperty* vtkFXCutawayEffect::GetBackProperty() const
 {
-  return this->BackStyle->GetBackProperty();
+  return this->BackProperty;
 }
 
 void vtkFXCutawayEffect::SetBackColoring(int coloring)
 {
-  if (coloring != this->BackStyle->GetBackColoring())
+  coloring = std::min(std::max(coloring, static_cast<int>(vtkFXSideMaterials::ScalarColors)),
+    static_cast<int>(vtkFXSideMaterials::ScalarsTimesMaterial));
+  if (coloring != this->BackColoring)
   {
-    this->BackStyle->SetBackColoring(coloring);
+    this->BackColoring = coloring;
     this->CodeModified();
   }
 }
 
 int vtkFXCutawayEffect::GetBackColoring() const
 {
-  return this->BackStyle->GetBackColoring();
+  return this->BackColoring;
 }
 
 //------------------------------------------------------------------------------
@@ -344,11 +345,11 @@ void vtkFXCutawayEffect::GetShaderCode(
   code.FragmentDeclarations += dec;
 
   // Back faces in their own material.
-  if (this->HasBackStyle)
+  if (this->BackProperty)
   {
     vtkFXShaderCode::Context back = context;
     back.Prefix = p + "b"; // as in SetUniforms
-    this->BackStyle->GetShaderCode(back, code);
+    this->BackStyle.GetShaderCode(back, code, false, this->BackColoring);
   }
   if (!caps)
   {
@@ -611,14 +612,14 @@ void vtkFXCutawayEffect::SetUniforms(
     u.Set(KaUniform, actor->GetProperty()->GetAmbient());
     u.Set(KdUniform, actor->GetProperty()->GetDiffuse());
   }
-  if (this->HasBackStyle)
+  if (this->BackProperty)
   {
     if (prefix != this->Prefix) // the back style's prefix, made once
     {
       this->Prefix = prefix;
       this->BackPrefix = prefix + "b";
     }
-    this->BackStyle->SetUniforms(program, this->BackPrefix, actor);
+    this->BackStyle.SetUniforms(program, this->BackPrefix, actor, this->BackProperty);
   }
 }
 
@@ -795,7 +796,7 @@ bool vtkFXCutawayEffect::IsIdle(vtkActor* actor)
 {
   // culling, a back material and caps change pixels whatever the cutters do
   // (caps paint the back faces seen through a region in front of the actor)
-  return this->Culling == NoCulling && !this->HasBackStyle && !this->Capping &&
+  return this->Culling == NoCulling && !this->BackProperty && !this->Capping &&
     this->CutState(actor) == CutsNothing;
 }
 
@@ -827,9 +828,10 @@ void vtkFXCutawayEffect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Combination: " << GetCombinationAsString(this->Combination) << "\n";
   os << indent << "Invert: " << (this->Invert ? "On" : "Off") << "\n";
   os << indent << "Culling: " << GetCullingAsString(this->Culling) << "\n";
-  os << indent << "BackProperty: " << (this->HasBackStyle ? "set" : "(none)") << "\n";
-  os << indent << "BackColoring: "
-     << vtkFXTwoSidedLightingEffect::GetBackColoringAsString(this->GetBackColoring()) << "\n";
+  os << indent << "BackProperty: " << (this->BackProperty ? "set" : "(none)") << "\n";
+  os << indent
+     << "BackColoring: " << vtkFXSideMaterials::GetColoringAsString(this->GetBackColoring())
+     << "\n";
   os << indent << "Capping: " << (this->Capping ? "On" : "Off") << "\n";
   os << indent << "CapColor: " << this->CapColor[0] << ", " << this->CapColor[1] << ", "
      << this->CapColor[2] << "\n";
@@ -904,8 +906,7 @@ vtkSmartPointer<vtkFXEffect> MakeCutaway(const NamedParameters& p, vtkProperty* 
   }
   if (p.Has("back-coloring"))
   {
-    cutaway->SetBackColoring(
-      vtkFXTwoSidedLightingEffect::GetBackColoringFromString(*p.Find("back-coloring")));
+    cutaway->SetBackColoring(vtkFXSideMaterials::GetColoringFromString(*p.Find("back-coloring")));
   }
   if (p.Has("cap"))
   {

@@ -24,9 +24,10 @@
  * - Front and back (section 6.0.38): front is the side the mesh's winding
  *   (and so its outward normals) makes front, whatever the actor's
  *   transform (a mirroring one included). BackProperty gives the back faces
- *   seen through the cut their own material, through
- *   vtkFXTwoSidedLightingEffect; a scalar-coloured actor keeps its scalars
- *   on the front, and on the back if BackColoring says so.
+ *   seen through the cut their own material, lit as two-sided lighting
+ *   lights them (vtkFXSideMaterials, which vtkFXTwoSidedLightingEffect
+ *   shares); a scalar-coloured actor keeps its scalars on the front, and on
+ *   the back if BackColoring says so.
  * - Culling (section 6.0.39): NoCulling (default), BackCulling or
  *   FrontCulling, by that same front, in the shader (VTK's property culling
  *   goes by the winding on screen, which a mirroring transform turns over).
@@ -57,17 +58,18 @@
  * vtkFXEffectStack::For(actor)->AddEffect(cutaway);
  * @endcode
  *
- * @sa vtkFXEffect vtkFXTwoSidedLightingEffect vtkMapper::AddClippingPlane vtkClipClosedSurface
+ * @sa vtkFXEffect vtkFXTwoSidedLightingEffect vtkFXSideMaterials vtkMapper::AddClippingPlane vtkClipClosedSurface
  */
 #ifndef vtkFXCutawayEffect_h
 #define vtkFXCutawayEffect_h
 
 #include "vtkFXEffect.h"
-#include "vtkFXTwoSidedLightingEffect.h" // the back faces' style
-#include "vtkNew.h"                      // the back faces' style
-#include "vtkSmartPointer.h"             // cutter matrices
-#include "vtkWeakPointer.h"              // cutter props
-#include "vtkfxEffectsModule.h"          // for the export macro
+#include "vtkFXSideMaterials.h" // the back faces' style
+#include "vtkNew.h"             // the back faces' style
+#include "vtkSmartPointer.h"    // ... its material
+#include "vtkSmartPointer.h"    // cutter matrices
+#include "vtkWeakPointer.h"     // cutter props
+#include "vtkfxEffectsModule.h" // for the export macro
 
 #include <string> // the uniform prefixes
 #include <vector> // the cutters
@@ -171,7 +173,7 @@ public:
   ///@{
   /**
    * What the back faces of a scalar-coloured actor show, with a
-   * BackProperty: its colours (vtkFXTwoSidedLightingEffect::MaterialColors,
+   * BackProperty: its colours (vtkFXSideMaterials::MaterialColors,
    * default: the inside in its own colour, the outside keeps the scalars),
    * the scalars too (ScalarColors) or the scalars tinted by it
    * (ScalarsTimesMaterial). One rebuild.
@@ -291,8 +293,9 @@ protected:
   bool Capping = false;
   double CapColor[3] = { 0.9, 0.75, 0.3 };
   double CapHatching = 0.0;
-  vtkNew<vtkFXTwoSidedLightingEffect> BackStyle;
-  bool HasBackStyle = false;
+  vtkFXSideMaterials BackStyle;
+  vtkSmartPointer<vtkProperty> BackProperty;
+  int BackColoring = vtkFXSideMaterials::MaterialColors;
   std::string Prefix, BackPrefix; // the back style's uniform prefix, made once per prefix
 
   // the closedness of the last input, by pointer and modification time

@@ -44,9 +44,10 @@
 
 #include "vtkfxEffectsModule.h" // for the export macro
 
-#include <map>    // functions by name
-#include <string> // code
-#include <vector> // varyings
+#include <map>     // functions by name
+#include <string>  // code
+#include <utility> // template values
+#include <vector>  // varyings
 
 class VTKFXEFFECTS_EXPORT vtkFXShaderCode
 {
@@ -189,6 +190,22 @@ public:
 
   /// Appends another effect's code after this one's.
   void Append(const vtkFXShaderCode& other);
+
+  ///@{
+  /**
+   * GLSL templates (glsl/vtkFX<Effect>Template.glsl): the fixed code of an
+   * effect written as GLSL, in sections that each start with a line
+   * `//VTKFX::Section NAME`, holding tags `@NAME@` that the effect fills
+   * with what depends on the scene (its prefix, a line per light or per
+   * cutter). Section returns section `name` of `glsl` (empty where there is
+   * none: a programming error, reported as a warning). Fill returns `glsl` with
+   * each `@NAME@` of `values` replaced; a tag left unfilled is a
+   * programming error, reported as a warning and removed.
+   */
+  static std::string Section(const char* glsl, const std::string& name);
+  static std::string Fill(
+    const std::string& glsl, const std::vector<std::pair<std::string, std::string>>& values);
+  ///@}
 };
 
 #endif

@@ -52,12 +52,16 @@
  * vtkFXEffectStack::For(actor)->AddEffect(twoSided);
  * @endcode
  *
- * @sa vtkFXEffect vtkFXEffectStack vtkActor::SetBackfaceProperty
+ * The shader code and uniforms are vtkFXSideMaterials's, which the
+ * cutaway's back style (vtkFXCutawayEffect::SetBackProperty) shares.
+ *
+ * @sa vtkFXEffect vtkFXEffectStack vtkFXSideMaterials vtkActor::SetBackfaceProperty
  */
 #ifndef vtkFXTwoSidedLightingEffect_h
 #define vtkFXTwoSidedLightingEffect_h
 
 #include "vtkFXEffect.h"
+#include "vtkFXSideMaterials.h" // the sides' code and uniforms
 #include "vtkSmartPointer.h"    // the back material
 #include "vtkfxEffectsModule.h" // for the export macro
 
@@ -102,9 +106,10 @@ public:
 
   enum BackColorings
   {
-    ScalarColors = 0,        ///< the back shows the scalar colours too
-    MaterialColors = 1,      ///< the back shows its material's colours
-    ScalarsTimesMaterial = 2 ///< the scalar colours tinted by the back material's
+    ScalarColors = vtkFXSideMaterials::ScalarColors,     ///< the back shows the scalar colours too
+    MaterialColors = vtkFXSideMaterials::MaterialColors, ///< the back shows its material's colours
+    /// the scalar colours tinted by the back material's
+    ScalarsTimesMaterial = vtkFXSideMaterials::ScalarsTimesMaterial
   };
 
   ///@{
@@ -132,6 +137,7 @@ protected:
   int Mode = Pixel;
   int BackColoring = ScalarColors;
   vtkSmartPointer<vtkProperty> BackProperty;
+  vtkFXSideMaterials Sides;
 
 private:
   vtkFXTwoSidedLightingEffect(const vtkFXTwoSidedLightingEffect&) = delete;

@@ -463,7 +463,7 @@ TEST(CutawayEffect, ScalarColouredActorKeepsItsScalarsOutsideTheInsideItsOwn)
   model.Cut = PlaneCut({ 0, 1, 0 }, 0.1);
   Scene::Stats stats = scene.Compare(model);
   EXPECT_GT(stats.Count[Shows::Back], 500) << "the inside in the back material (red)";
-  EXPECT_EQ(scene.Cutaway->GetBackColoring(), vtkFXTwoSidedLightingEffect::MaterialColors);
+  EXPECT_EQ(scene.Cutaway->GetBackColoring(), vtkFXSideMaterials::MaterialColors);
 }
 
 TEST(CutawayEffect, OneActorInTwoRenderersIsCutForEachCamera)

@@ -9,6 +9,7 @@
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXPolyDataMapper.h"
+#include "vtkFXShaderCode.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXToonEffect.h"
@@ -280,6 +281,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     const std::string all = shaders.VS + shaders.GS + shaders.FS;
     ASSERT_NE(all.find("vtkfx: " + std::string(c.Effect->GetEffectName())), std::string::npos)
       << c.Name;
+    EXPECT_EQ(all.find('@'), std::string::npos) << c.Name << ": a GLSL template's tag unfilled";
     for (const auto& [owner, names] : owners)
     {
       for (const std::string& name : names)
@@ -290,6 +292,25 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     }
     window->Finalize();
   }
+}
+
+TEST(EffectFramework, TemplateSectionsAndTags)
+{
+  const char* glsl = "//VTKFX::Section First\nuniform vec3 @P@lit;\n"
+                     "//VTKFX::Section Second\n  c = @P@lit * @Light@;\n  @Light@;\n"
+                     "//VTKFX::Section Last\n  end;\n";
+  EXPECT_EQ(vtkFXShaderCode::Section(glsl, "First"), "uniform vec3 @P@lit;\n");
+  EXPECT_EQ(vtkFXShaderCode::Section(glsl, "Last"), "  end;\n");
+  const std::string second = vtkFXShaderCode::Section(glsl, "Second");
+  EXPECT_EQ(second, "  c = @P@lit * @Light@;\n  @Light@;\n");
+  EXPECT_EQ(vtkFXShaderCode::Fill(second, { { "P", "vtkfx3_" }, { "Light", "lightColor0" } }),
+    "  c = vtkfx3_lit * lightColor0;\n  lightColor0;\n");
+  CapturedMessages messages;
+  EXPECT_EQ(vtkFXShaderCode::Section(glsl, "Firs"), ""); // a name is matched whole
+  EXPECT_EQ(vtkFXShaderCode::Fill(second, { { "P", "p" } }), "  c = plit * ;\n  ;\n");
+  EXPECT_EQ(messages.Warnings(), 3);
+  EXPECT_NE(messages.Text().find("tag @Light@ is not filled"), std::string::npos);
+  EXPECT_NE(messages.Text().find("no section Firs"), std::string::npos);
 }
 
 TEST(EffectFramework, IdleEffectsAddNoCodeAndAFullyCutActorIsNotDrawn)

@@ -124,11 +124,16 @@ public:
     {
       ++this->Errors;
     }
+    if (this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_WARNING ||
+      this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_GENERIC_WARNING)
+    {
+      ++this->Warnings;
+    }
     this->Text += text ? text : "";
     this->Text += "\n";
   }
   std::string Text;
-  int Errors = 0;
+  int Errors = 0, Warnings = 0;
 };
 inline MessageCapture* MessageCapture::New()
 {
@@ -153,6 +158,7 @@ struct CapturedMessages
   }
   const std::string& Text() const { return this->Capture->Text; }
   int Errors() const { return this->Capture->Errors; }
+  int Warnings() const { return this->Capture->Warnings; }
 };
 
 /// Records the shaders a mapper draws with (its UpdateShaderEvent) while it
