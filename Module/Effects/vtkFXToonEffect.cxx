@@ -5,13 +5,13 @@
 #include "vtkActor.h"           // the diffuse colour, the transform
 #include "vtkFXLightModel.h"    // VTK's lights
 #include "vtkFXToonFunctions.h" // GLSL: vtkfxToonBand, vtkfxToonHighlight
+#include "vtkFXToonTemplate.h"  // GLSL: the fixed code, in sections
 #include "vtkObjectFactory.h"   // for vtkStandardNewMacro
 #include "vtkPointData.h"       // the hull needs point normals
 #include "vtkPolyData.h"        // the hull needs point normals
 #include "vtkProperty.h"        // the diffuse colour
 
 #include <algorithm> // std::min
-#include <sstream>   // generated code
 
 vtkStandardNewMacro(vtkFXToonEffect);
 
@@ -126,33 +126,20 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
   const int rampColors = this->GetNumberOfRampColors();
   code.AddFunction("vtkfxToon", vtkFXToonFunctions);
   code.RequireSeenNormal = true;
+  const std::string colors = std::to_string(rampColors);
+  auto section = [&p, &colors](const char* name, const std::string& light = std::string()) {
+    return vtkFXShaderCode::Fill(vtkFXShaderCode::Section(vtkFXToonTemplate, name),
+      { { "P", p }, { "Colors", colors }, { "I", light } });
+  };
 
-  std::ostringstream dec;
-  dec << "uniform vec3 " << p << "lit;\nuniform vec3 " << p << "unlit;\n"
-      << "uniform float " << p << "threshold;\n";
-  if (rampColors > 0)
-  {
-    dec << "uniform vec3 " << p << "ramp[" << rampColors << "];\n";
-  }
-  else
-  {
-    dec << "uniform int " << p << "bands;\n";
-  }
-  dec << "uniform vec3 " << p << "outline;\n";
-  if (this->OutlineMethod == NormalOutline)
-  {
-    dec << "uniform float " << p << "litThickness;\nuniform float " << p << "unlitThickness;\n";
-  }
-  if (lit)
-  {
-    dec << "uniform vec4 " << p << "specular;\nuniform float " << p << "shininess;\n";
-  }
+  // 1. the uniforms this configuration reads
   const int lights = lit ? context.NumberOfLights : 0;
-  if (lights > 1)
-  {
-    dec << "uniform int " << p << "keyLight; // the light that picks the band\n";
-  }
-  code.FragmentDeclarations += dec.str();
+  std::string dec = section("Declarations");
+  dec += section(rampColors > 0 ? "RampDeclarations" : "BandDeclarations");
+  dec += this->OutlineMethod == NormalOutline ? section("NormalOutlineDeclarations") : "";
+  dec += lit ? section("LitDeclarations") : "";
+  dec += lights > 1 ? section("KeyLightDeclarations") : "";
+  code.FragmentDeclarations += dec;
 
   if (this->OutlineMethod == HullOutline && !context.TriangleCopy)
   {
@@ -166,127 +153,60 @@ void vtkFXToonEffect::GetShaderCode(const vtkFXShaderCode::Context& context, vtk
     this->AddHullCode(context, code);
   }
 
-  std::ostringstream post;
-  post << "  { // toon shading (book chapter 36)\n"
-       << "    vec3 N = vtkfxNSeen;\n    vec3 V = vtkfxV;\n";
+  // 2. the key light (every light's direction for the highlights), the band,
+  // then the outline and the highlights over it, by priority
+  std::string post = section("Begin");
   if (lit)
   {
-    // every light's direction (the highlights), then the key light's for the band
+    std::string vectors, choices;
     for (int i = 0; i < lights; ++i)
     {
       const std::string n = std::to_string(i);
-      post << vtkFXLightModel::LightVector(
-        context, code, i, "N", context.PositionVC, "L" + n, "a" + n);
+      vectors +=
+        vtkFXLightModel::LightVector(context, code, i, "N", context.PositionVC, "L" + n, "a" + n);
+      choices += i > 0 ? section("KeyLightChoice", n) : "";
     }
-    post << "    vec3 Lk = L0;\n    float ak = a0;\n    vec3 light0 = lightColor0;\n";
-    for (int i = 1; i < lights; ++i)
-    {
-      const std::string n = std::to_string(i);
-      post << "    if (" << p << "keyLight == " << n << ") { Lk = L" << n << "; ak = a" << n
-           << "; light0 = lightColor" << n << "; }\n";
-    }
-    post << "    float nl = max(0.0, dot(N, Lk));\n"
-         << "    float d = ak * nl;\n";
+    post += vtkFXShaderCode::Fill(vtkFXShaderCode::Section(vtkFXToonTemplate, "KeyLight"),
+      { { "Lights", vectors }, { "KeyLights", choices } });
   }
   else
   {
-    post << "    float nl = 1.0, d = 1.0; // no light: everything lit\n"
-         << "    vec3 light0 = vec3(1.0);\n";
+    post += section("NoLight");
   }
-  // low priority: the diffuse band
-  if (rampColors > 0)
-  {
-    post << "    vec3 c = " << p << "ramp[vtkfxToonBand(d, " << p << "threshold, " << rampColors
-         << ")];\n";
-  }
-  else
-  {
-    post << "    int band = vtkfxToonBand(d, " << p << "threshold, " << p << "bands);\n"
-         << "    vec3 c = mix(" << p << "unlit, light0 * " << p << "lit, float(band) / float(" << p
-         << "bands - 1));\n";
-  }
+  post += section(rampColors > 0 ? "RampBand" : "Band");
   if (!context.ScalarColor.empty())
   {
-    post << "    c *= " << context.ScalarColor << ".rgb; // scalar colours kept\n";
+    post += vtkFXShaderCode::Fill(vtkFXShaderCode::Section(vtkFXToonTemplate, "Scalars"),
+      { { "Scalars", context.ScalarColor } });
   }
-  // higher priority: the outline
-  if (this->OutlineMethod == NormalOutline)
-  {
-    post << "    if (dot(V, N) < mix(" << p << "unlitThickness, " << p << "litThickness, nl))\n"
-         << "      c = light0 * " << p << "outline;\n";
-  }
-  // highest priority: every light's highlight, blended by the specular alpha
+  post += this->OutlineMethod == NormalOutline ? section("NormalOutline") : "";
   for (int i = 0; i < lights; ++i)
   {
-    const std::string n = std::to_string(i);
-    post << "    if (vtkfxToonHighlight(N, V, L" << n << ", a" << n << ", " << p << "shininess))\n"
-         << "      c = mix(c, lightColor" << n << " * " << p << "specular.rgb, " << p
-         << "specular.a);\n";
+    post += section("Highlight", std::to_string(i));
   }
-  if (hull)
-  {
-    post << "    if (vtkfxCopyVSOutput != 0) c = light0 * " << p << "outline; // the hull\n";
-  }
-  if (context.Edges)
-  {
-    post << "    c = mix(c, edgeColor, emix); // VTK's edges on top\n";
-  }
-  post << "    gl_FragData[0] = vec4(c, opacity);\n  }\n";
-  code.FragmentPostLight += post.str();
+  post += hull ? section("Hull") : "";
+  post += context.Edges ? section("Edges") : "";
+  code.FragmentPostLight += post + section("End");
 }
 
 //------------------------------------------------------------------------------
 void vtkFXToonEffect::AddHullCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
 {
-  // The copy of each triangle is the hull: each vertex pushed out along its
-  // normal, by pixels on screen or by world units (VC is world units: VTK's
-  // view transform is rigid).
+  // The copy of each triangle is the hull (vtkFXToonTemplate.glsl's Hull sections).
   const std::string& p = context.Prefix;
+  auto section = [&p](const char* name) {
+    return vtkFXShaderCode::Fill(vtkFXShaderCode::Section(vtkFXToonTemplate, name), { { "P", p } });
+  };
   code.RequireVertexValues = true;
   code.RequireViewport = true;
   code.RequireModelFromView = true;
   code.AddVarying("vec4", p + "hull");
-  code.VertexDeclarations += "uniform float " + p + "hullWidth;\nuniform int " + p + "hullWorld;\n";
-  std::ostringstream vimpl;
-  vimpl << "  { // toon: the inverted hull's vertex\n"
-        << "    vec4 c = gl_Position;\n"
-        << "    vec3 dMC = vtkfxMCFromVC * vtkfxN; // the unit normal as a model displacement\n"
-        << "    vec4 e = MCDCMatrix * vec4(dMC, 0.0);\n"
-        << "    vec4 h = c;\n"
-        << "    if (" << p << "hullWorld != 0)\n"
-        << "      h = c + " << p << "hullWidth * e;\n"
-        << "    else\n    {\n"
-        << "      // the normal's direction on screen, in pixels\n"
-        << "      vec2 s = (e.xy * c.w - c.xy * e.w) * vtkfxViewport;\n"
-        << "      float l = length(s);\n"
-        << "      if (l > 0.0 && !isinf(l) && c.w > 0.0)\n"
-        << "        h.xy += s / l * (2.0 * " << p << "hullWidth / vtkfxViewport) * c.w;\n"
-        << "    }\n"
-        << "    bool finite = !any(isnan(h)) && !any(isinf(h));\n"
-        << "    " << p << "hullVSOutput = (vtkfxHasN && finite) ? h : c;\n"
-        << "  }\n";
-  code.VertexImpl += vimpl.str();
-  // Only the copies whose faces are back faces (by the mesh's winding) show:
-  // the others are not emitted at all, which spares their rasterisation.
-  code.GeometryDeclarations += "uniform float " + p + "hullWidth;\n";
-  code.GeometryCopyImpl += "      if (j == 3)\n      {\n"
-                           "        vec4 h0 = " +
-    p + "hullVSOutput[0], h1 = " + p + "hullVSOutput[1], h2 = " + p +
-    "hullVSOutput[2];\n"
-    "        bool ahead = h0.w > 0.0 && h1.w > 0.0 && h2.w > 0.0; // else: let GL clip it\n"
-    "        vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;\n"
-    "        bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;\n"
-    "        if (!(" +
-    p +
-    "hullWidth > 0.0) || (ahead && ccw != (vtkfxMirrored != 0)))\n"
-    "          break; // a front face of the hull: hidden, never drawn\n"
-    "      }\n"
-    "      gl_Position = " +
-    p + "hullVSOutput[i];\n";
-  code.FragmentDeclarations += "uniform float " + p + "hullWidth;\n";
-  // only the hull's back faces, and none at width 0 (it would fight the mesh)
-  code.FragmentPreLight += "  if (vtkfxCopyVSOutput != 0 && (vtkfxFront || !(" + p +
-    "hullWidth > 0.0))) discard; // toon: hull back faces only\n";
+  code.VertexDeclarations += section("HullVertexDeclarations");
+  code.VertexImpl += section("HullVertex");
+  code.GeometryDeclarations += section("HullGeometryDeclarations");
+  code.GeometryCopyImpl += section("HullGeometry");
+  code.FragmentDeclarations += section("HullFragmentDeclarations");
+  code.FragmentPreLight += section("HullFragment");
 }
 
 //------------------------------------------------------------------------------
