@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"          // closedness
 #include "vtkCleanPolyData.h"      // closedness: coincident points merged
 #include "vtkFXCutawayFunctions.h" // GLSL: the cutters' distances and intervals
+#include "vtkFXCutawayTemplate.h"  // GLSL: the fixed code, in sections
 #include "vtkFXLightModel.h"       // the caps' lighting
 #include "vtkFeatureEdges.h"       // closedness: boundary and non-manifold edges
 #include "vtkMapper.h"             // the input
@@ -21,7 +22,6 @@
 #include <algorithm> // std::min
 #include <array>     // corners
 #include <cmath>     // std::abs, std::isfinite
-#include <sstream>   // generated code
 
 vtkStandardNewMacro(vtkFXCutawayEffect);
 
@@ -275,76 +275,42 @@ void vtkFXCutawayEffect::GetShaderCode(
   code.RequireSide = true;
   code.AddFunction("vtkfxCutaway", vtkFXCutawayFunctions);
 
+  // 1. the uniforms (and, while paths are measured, the cut fraction)
   const bool measured = context.PathMeasurement && n > 0;
-  std::string dec = "uniform int " + p + "culling;\n" + this->CutterDeclarations(p);
-  if (measured)
-  {
-    dec += this->CutFractionFunction(p);
-  }
+  code.FragmentDeclarations += this->Section("Declarations", p) + this->CutterDeclarations(p) +
+    (measured ? this->CutFractionFunction(p) : std::string());
 
-  // The discard, before VTK's depth-peeling and clipping code; while a path
+  // 2. the discard, before VTK's depth-peeling and clipping code; while a path
   // through the actor is measured, a removed fragment is kept and marked
   // instead (it still bounds the path)
-  const std::string removal = context.PathMeasurement
-    ? "      { if (vtkfxMeasuring != 0) vtkfxPathKept = false; else discard; }\n"
-    : "      discard;\n";
-  std::ostringstream early;
-  early << "  { // cutaway (book chapter 6)\n"
-        << "    if ((" << p << "culling == 1 && !vtkfxFront) || (" << p
-        << "culling == 2 && vtkfxFront))\n"
-        << removal;
+  const std::string remove = context.PathMeasurement
+    ? "{ if (vtkfxMeasuring != 0) vtkfxPathKept = false; else discard; }"
+    : "discard;";
+  std::string early = this->Section("Begin", p, { { "Remove", remove } });
   if (n > 0)
   {
-    // distances in each cutter's frame, positive inside its region; with the
-    // margin, a point on the boundary is kept whether or not the region is inverted
-    const char* margin = this->Invert ? " + " : " - ";
-    early << "    vec3 cutP = " << context.PositionVC << ";\n";
+    early += this->Section("Position", p, { { "Position", context.PositionVC } });
+    std::string region = "s0";
     for (int i = 0; i < n; ++i)
     {
-      const std::string k = std::to_string(i);
-      const std::string a = p + "a" + k, b = p + "b" + k;
-      early << "    vec3 q" << k << " = (" << p << "m" << k << " * vec4(cutP, 1.0)).xyz;\n";
-      switch (this->Cutters[i].Shape)
+      const char* shape = this->Cutters[i].Shape == Plane ? "PlaneDistance"
+        : this->Cutters[i].Shape == Sphere                ? "SphereDistance"
+                                                          : "BoxDistance";
+      early += this->Section(
+        shape, p, { { "K", std::to_string(i) }, { "Margin", this->Invert ? " + " : " - " } });
+      if (i > 0)
       {
-        case Plane:
-          early << "    float s" << k << " = vtkfxCutPlane(q" << k << ", " << a << ")" << margin
-                << "vtkfxCutTolerance(q" << k << ", vtkfxCutPlaneSize(" << a << "));\n";
-          break;
-        case Sphere:
-          early << "    float s" << k << " = vtkfxCutSphere(q" << k << ", " << a << ")" << margin
-                << "vtkfxCutTolerance(q" << k << ", " << a << ".w);\n";
-          break;
-        default:
-          early << "    float s" << k << " = vtkfxCutBox(q" << k << ", " << a << ".xyz, " << b
-                << ".xyz)" << margin << "vtkfxCutTolerance(q" << k << ", length(" << b << ".xyz - "
-                << a << ".xyz));\n";
-          break;
+        region = std::string(this->Combination == Intersection ? "min(" : "max(") + region + ", s" +
+          std::to_string(i) + ")";
       }
     }
-    std::string combined = "s0";
-    for (int i = 1; i < n; ++i)
-    {
-      combined = std::string(this->Combination == Intersection ? "min(" : "max(") + combined +
-        ", s" + std::to_string(i) + ")";
-    }
-    early << "    float region = " << combined << "; // > 0: inside the cutters' region\n"
-          << "    if (" << p << "active != 0 && "
-          << (this->Invert ? "region < 0.0" : "region > 0.0") << ")\n"
-          << removal;
+    early += this->Section("Region", p,
+      { { "Region", region }, { "Cut", this->Invert ? "<" : ">" }, { "Remove", remove } });
   }
-  if (measured)
-  {
-    early << "    if (vtkfxMeasuring != 0)\n    { // the share of the ray from the eye to here cut "
-             "away\n"
-          << "      vec3 O = (cameraParallel == 1) ? vec3(cutP.xy, 0.0) : vec3(0.0);\n"
-          << "      vtkfxPathCut = min(1.0, vtkfxPathCut + " << p << "cutFraction(O, cutP - O));\n"
-          << "    }\n";
-  }
-  early << "  }\n";
-  code.FragmentEarly += early.str();
-  code.FragmentDeclarations += dec;
+  early += measured ? this->Section("Measured", p) : std::string();
+  code.FragmentEarly += early + this->Section("End", p);
 
-  // Back faces in their own material.
+  // 3. back faces in their own material
   if (this->BackProperty)
   {
     vtkFXShaderCode::Context back = context;
@@ -356,215 +322,135 @@ void vtkFXCutawayEffect::GetShaderCode(
     return;
   }
 
-  // Caps: a back face of a closed surface, seen through the cut, becomes the
-  // point where the view ray last crossed into the kept part.
-  std::ostringstream cdec;
-  cdec << "uniform int " << p << "capping; // the mesh is closed\n"
-       << "uniform vec3 " << p << "capColor;\nuniform float " << p << "capHatch;\n"
-       << "uniform float " << p << "ka;\nuniform float " << p << "kd;\n";
-  code.FragmentDeclarations += cdec.str();
-  std::ostringstream post;
-  post << "  if (" << p << "active != 0 && " << p << "capping != 0 && !vtkfxFront)\n"
-       << "  { // cutaway cap\n"
-       << "    vec3 P = " << context.PositionVC << ";\n"
-       << "    vec3 O = (cameraParallel == 1) ? vec3(P.xy, 0.0) : vec3(0.0); // the eye\n"
-       << "    vec3 D = P - O; // the view ray O + t D reaches P at t = 1\n";
-  post << this->IntervalCode(p, "    ");
-  // t: the last boundary of the cut region before P, from cutter k
-  post << "    float t = -1e30;\n    int k = -1;\n";
-  if (!this->Invert && this->Combination == Union)
-  {
+  // 4. caps: the last boundary of the cut region before the back face's
+  // point, by the combination; its cutter's normal; lit by VTK's lights
+  code.FragmentDeclarations += this->Section("CapDeclarations", p);
+  std::string last, normals, color;
+  auto each = [&](const char* section) {
+    std::string lines;
     for (int i = 0; i < n; ++i)
     {
-      const std::string I = "I" + std::to_string(i);
-      post << "    if (" << I << ".x <= " << I << ".y && " << I << ".y <= 1.0 && " << I
-           << ".y > t) { t = " << I << ".y; k = " << i << "; }\n";
+      lines += this->Section(section, p, { { "K", std::to_string(i) } });
     }
+    return lines;
+  };
+  if (!this->Invert && this->Combination == Union)
+  {
+    last = each("UnionBoundary");
   }
   else if (!this->Invert)
   {
-    // one convex region: [max in, min out]
-    post << "    float tin = -1e30;\n";
-    for (int i = 0; i < n; ++i)
+    last = this->Section("IntersectionBegin", p) + each("IntersectionBoundary") +
+      this->Section("IntersectionEnd", p);
+  }
+  else if (this->Combination == Union)
+  {
+    last = this->Section("InvertedBegin", p);
+    for (int r = 0; r < n; ++r) // a stretch may begin in each cutter in turn
     {
-      const std::string I = "I" + std::to_string(i);
-      post << "    tin = max(tin, " << I << ".x);\n    if (" << I << ".y < t || k < 0) { t = " << I
-           << ".y; k = " << i << "; }\n";
+      last += each("InvertedUnionBoundary");
     }
-    post << "    if (tin > t || t > 1.0) k = -1;\n";
   }
   else
   {
-    // P is inside the kept region: t is where its stretch of the ray begins
-    post << "    t = 1.0;\n";
-    const int rounds = this->Combination == Union ? n : 1;
-    for (int r = 0; r < rounds; ++r)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const std::string I = "I" + std::to_string(i);
-        if (this->Combination == Union)
-        {
-          post << "    if (" << I << ".x < t && " << I << ".y >= t) { t = " << I << ".x; k = " << i
-               << "; }\n";
-        }
-        else
-        {
-          post << "    if (k < 0 || " << I << ".x > t) { t = " << I << ".x; k = " << i << "; }\n";
-        }
-      }
-    }
-    if (this->Combination == Intersection)
-    {
-      post << "    if (t >= 1.0) k = -1;\n";
-    }
+    last = this->Section("InvertedBegin", p) + each("InvertedIntersectionBoundary") +
+      this->Section("InvertedIntersectionEnd", p);
   }
-  post << "    if (k >= 0 && t > 0.0 && t < 1.0)\n    {\n"
-       << "      vec3 Q = O + t * D;\n      vec3 n = vec3(0.0, 0.0, 1.0);\n";
   for (int i = 0; i < n; ++i)
   {
     const std::string k = std::to_string(i);
-    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
-    post << "      if (k == " << i << ")\n      {\n        vec3 q = (" << m
-         << " * vec4(Q, 1.0)).xyz;\n";
-    switch (this->Cutters[i].Shape)
-    {
-      case Plane:
-        post << "        vec3 g = " << a << ".xyz;\n";
-        break;
-      case Sphere:
-        post << "        vec3 g = q - " << a << ".xyz;\n";
-        break;
-      default:
-        post << "        vec3 g = vtkfxBoxNormal(q, " << a << ".xyz, " << b << ".xyz);\n";
-        break;
-    }
-    // a normal of the cutter's frame to view coordinates: the transpose of
-    // the view-to-frame map
-    post << "        n = transpose(mat3(" << m << ")) * g;\n      }\n";
+    const char* gradient = this->Cutters[i].Shape == Plane ? "PlaneGradient"
+      : this->Cutters[i].Shape == Sphere                   ? "SphereGradient"
+                                                           : "BoxGradient";
+    normals += this->Section(
+      "Normal", p, { { "K", k }, { "Gradient", this->Section(gradient, p, { { "K", k } }) } });
   }
-  post << "      if (!vtkfxSafeNormalize(n)) n = vec3(0.0, 0.0, 1.0);\n"
-       << "      if (dot(n, vtkfxV) < 0.0) n = -n; // facing the viewer\n";
   if (lit)
   {
-    post << "      vec3 light = vec3(" << p << "ka);\n";
+    std::string lights;
     for (int i = 0; i < context.NumberOfLights; ++i)
     {
-      const std::string li = std::to_string(i);
-      post << "    {\n"
-           << vtkFXLightModel::LightVector(context, code, i, "n", "Q", "L", "a")
-           << "      light += " << p << "kd * a * max(0.0, dot(n, L)) * lightColor" << li << ";\n"
-           << "    }\n";
+      lights += this->Section("CapLight", p,
+        { { "I", std::to_string(i) },
+          { "Vector", vtkFXLightModel::LightVector(context, code, i, "n", "Q", "L", "a") } });
     }
-    post << "      vec3 c = " << p << "capColor * light;\n";
+    color = this->Section("CapLit", p, { { "Lights", lights } });
   }
   else
   {
-    post << "      vec3 c = " << p << "capColor;\n";
+    color = this->Section("CapUnlit", p);
   }
-  post << "      if (" << p << "capHatch > 0.0 && fract((gl_FragCoord.x + gl_FragCoord.y) / " << p
-       << "capHatch) < min(1.0, 1.5 / " << p << "capHatch))\n"
-       << "        c *= 0.35; // hatching\n"
-       << "      gl_FragData[0] = vec4(c, opacity);\n"
-       << (context.PathMeasurement
-              ? "      vtkfxPathEntry = true; // the ray enters the kept part here\n"
-              : "")
-       << "    }\n  }\n";
-  code.FragmentPostLight += post.str();
+  code.FragmentPostLight += this->Section("Cap", p,
+    { { "Position", context.PositionVC }, { "Intervals", this->IntervalCode(p) },
+      { "LastBoundary", last }, { "Normals", normals }, { "Color", color },
+      { "Entry", context.PathMeasurement ? this->Section("PathEntry", p) : std::string() } });
 }
 
 //------------------------------------------------------------------------------
-std::string vtkFXCutawayEffect::CutterDeclarations(const std::string& p) const
+std::string vtkFXCutawayEffect::Section(const char* name, const std::string& p,
+  std::vector<std::pair<std::string, std::string>> values) const
 {
-  std::ostringstream dec;
-  dec << "uniform int " << p << "active; // 0: a cutter is singular, draw uncut\n";
-  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
-  {
-    dec << "uniform mat4 " << p << "m" << i << "; // view coordinates to cutter " << i
-        << "'s frame\n"
-        << "uniform vec4 " << p << "a" << i << ";\n";
-    if (this->Cutters[i].Shape == Box)
-    {
-      dec << "uniform vec4 " << p << "b" << i << ";\n";
-    }
-  }
-  return dec.str();
+  values.emplace_back("P", p);
+  return vtkFXShaderCode::Fill(vtkFXShaderCode::Section(vtkFXCutawayTemplate, name), values);
 }
 
-std::string vtkFXCutawayEffect::IntervalCode(const std::string& p, const std::string& in) const
+std::string vtkFXCutawayEffect::CutterDeclarations(const std::string& p) const
 {
-  std::ostringstream code;
+  std::string dec = this->Section("CutterDeclarations", p);
   for (int i = 0; i < this->GetNumberOfCutters(); ++i)
   {
     const std::string k = std::to_string(i);
-    const std::string m = p + "m" + k, a = p + "a" + k, b = p + "b" + k;
-    code << in << "vec3 o" << k << " = (" << m << " * vec4(O, 1.0)).xyz, d" << k << " = (" << m
-         << " * vec4(D, 0.0)).xyz;\n";
-    switch (this->Cutters[i].Shape)
-    {
-      case Plane:
-        code << in << "vec2 I" << k << " = vtkfxPlaneInterval(o" << k << ", d" << k << ", " << a
-             << ");\n";
-        break;
-      case Sphere:
-        code << in << "vec2 I" << k << " = vtkfxSphereInterval(o" << k << ", d" << k << ", " << a
-             << ");\n";
-        break;
-      default:
-        code << in << "vec2 I" << k << " = vtkfxBoxInterval(o" << k << ", d" << k << ", " << a
-             << ".xyz, " << b << ".xyz);\n";
-        break;
-    }
+    dec += this->Section("CutterFrame", p, { { "K", k } });
+    dec += this->Cutters[i].Shape == Box ? this->Section("BoxCorner", p, { { "K", k } }) : "";
   }
-  return code.str();
+  return dec;
+}
+
+std::string vtkFXCutawayEffect::IntervalCode(const std::string& p) const
+{
+  std::string code;
+  for (int i = 0; i < this->GetNumberOfCutters(); ++i)
+  {
+    const char* shape = this->Cutters[i].Shape == Plane ? "PlaneInterval"
+      : this->Cutters[i].Shape == Sphere                ? "SphereInterval"
+                                                        : "BoxInterval";
+    code += this->Section(shape, p, { { "K", std::to_string(i) } });
+  }
+  return code;
 }
 
 std::string vtkFXCutawayEffect::CutFractionFunction(const std::string& p) const
 {
   const int n = this->GetNumberOfCutters();
-  std::ostringstream f;
-  f << "// the share of the segment O + t D, t in [0, 1], that the cutaway removes\n"
-    << "float " << p << "cutFraction(vec3 O, vec3 D)\n{\n";
   if (n == 0)
   {
-    f << "  return 0.0; // no cutter, nothing cut\n}\n";
-    return f.str();
+    return this->Section("NoCutFraction", p);
   }
-  f << "  if (" << p << "active == 0)\n  {\n    return 0.0;\n  }\n" << this->IntervalCode(p, "  ");
+  std::string inside;
   if (this->Combination == Union)
   {
-    // the measure of the union of the intervals: sorted by their start, swept
-    f << "  vec2 J[" << n << "] = vec2[" << n << "](";
+    std::string clamped;
     for (int i = 0; i < n; ++i)
     {
-      f << (i ? ", " : "") << "clamp(I" << i << ", 0.0, 1.0)";
+      clamped += (i ? ", clamp(I" : "clamp(I") + std::to_string(i) + ", 0.0, 1.0)";
     }
-    f << ");\n"
-      << "  for (int i = 0; i < " << n << "; ++i)\n  {\n"
-      << "    for (int j = i + 1; j < " << n << "; ++j)\n    {\n"
-      << "      if (J[j].x < J[i].x)\n      {\n"
-      << "        vec2 s = J[i];\n        J[i] = J[j];\n        J[j] = s;\n      }\n    }\n  }\n"
-      << "  float inside = 0.0, reach = 0.0;\n"
-      << "  for (int i = 0; i < " << n << "; ++i)\n  {\n"
-      << "    float from = max(J[i].x, reach);\n"
-      << "    if (J[i].y > from)\n    {\n"
-      << "      inside += J[i].y - from;\n      reach = J[i].y;\n    }\n  }\n";
+    inside =
+      this->Section("UnionInside", p, { { "N", std::to_string(n) }, { "Clamped", clamped } });
   }
   else
   {
-    // one convex region: [latest start, earliest end]
-    std::string in = "I0.x", out = "I0.y";
+    std::string start = "I0.x", stop = "I0.y";
     for (int i = 1; i < n; ++i)
     {
-      in = "max(" + in + ", I" + std::to_string(i) + ".x)";
-      out = "min(" + out + ", I" + std::to_string(i) + ".y)";
+      start = "max(" + start + ", I" + std::to_string(i) + ".x)";
+      stop = "min(" + stop + ", I" + std::to_string(i) + ".y)";
     }
-    f << "  vec2 J = clamp(vec2(" << in << ", " << out << "), 0.0, 1.0);\n"
-      << "  float inside = max(0.0, J.y - J.x);\n";
+    inside = this->Section("IntersectionInside", p, { { "Start", start }, { "Stop", stop } });
   }
-  f << (this->Invert ? "  return 1.0 - inside; // the region is kept\n" : "  return inside;\n")
-    << "}\n";
-  return f.str();
+  // inverted: the region is kept, the rest cut
+  return this->Section("CutFraction", p,
+    { { "Intervals", this->IntervalCode(p) }, { "Inside", inside },
+      { "Kept", this->Invert ? "1.0 - inside" : "inside" } });
 }
 
 std::string vtkFXCutawayEffect::GetCutFractionCode(const std::string& prefix) const

@@ -71,8 +71,9 @@
 #include "vtkWeakPointer.h"     // cutter props
 #include "vtkfxEffectsModule.h" // for the export macro
 
-#include <string> // the uniform prefixes
-#include <vector> // the cutters
+#include <string>  // the uniform prefixes
+#include <utility> // template values
+#include <vector>  // the cutters
 
 class vtkMatrix4x4;
 class vtkPolyData;
@@ -278,8 +279,11 @@ protected:
   ///@{
   /// Code stages: the cutters' uniforms; the ray's interval in each cutter's
   /// region (vec2 I<k>, from O and D in view coordinates); the cut fraction.
+  /// Section `name` of vtkFXCutawayTemplate.glsl, filled with `values` and the prefix `p`.
+  std::string Section(const char* name, const std::string& p,
+    std::vector<std::pair<std::string, std::string>> values = {}) const;
   std::string CutterDeclarations(const std::string& p) const;
-  std::string IntervalCode(const std::string& p, const std::string& indent) const;
+  std::string IntervalCode(const std::string& p) const;
   std::string CutFractionFunction(const std::string& p) const;
   ///@}
   /// The cutter's frame in world coordinates into `place`; false when it is singular.
