@@ -10,7 +10,8 @@ vtkfx_add_image_test: one baseline-image test in one line.
     [MAX_BAD_PIXELS <n>]             # default 0
     [MAX_ERROR <levels>]             # default 255 (bounded by MAX_BAD_PIXELS)
     [MAX_RMS <levels>]               # default 1
-    [REASON <text>])                 # required when a threshold is loosened
+    [REASON <text>]                  # required when a threshold is loosened
+    [ENVIRONMENT <VAR=value>...])    # the program's environment (VTKFX_HEADLESS=egl)
 
 The test is named image.<name>. It writes the rendered image and, on failure,
 a difference image (x10) to <build>/Testing/Images/ and prints their paths. A
@@ -22,7 +23,8 @@ set(_vtkfx_image_test_script "${CMAKE_CURRENT_LIST_DIR}/vtkfxRunImageTest.cmake"
 
 function(vtkfx_add_image_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg ""
-    "BASELINE_DIR;BASELINE;OUTPUT_OPTION;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON" "COMMAND")
+    "BASELINE_DIR;BASELINE;OUTPUT_OPTION;PIXEL_TOLERANCE;MAX_BAD_PIXELS;MAX_ERROR;MAX_RMS;REASON"
+    "COMMAND;ENVIRONMENT")
   if(NOT arg_OUTPUT_OPTION)
     set(arg_OUTPUT_OPTION --output)
   endif()
@@ -63,4 +65,7 @@ function(vtkfx_add_image_test name)
       "-DTOLERANCES=--pixel-tolerance^^${arg_PIXEL_TOLERANCE}^^--max-bad-pixels^^${arg_MAX_BAD_PIXELS}^^--max-error^^${arg_MAX_ERROR}^^--max-rms^^${arg_MAX_RMS}"
       -P "${_vtkfx_image_test_script}")
   set_tests_properties(image.${name} PROPERTIES LABELS "image" TIMEOUT 300)
+  if(arg_ENVIRONMENT)
+    set_tests_properties(image.${name} PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+  endif()
 endfunction()

@@ -61,8 +61,12 @@ foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
   vtk_module_autoinit(TARGETS ${target} MODULES VTK::InteractionStyle VTK::RenderingFreeType
     VTK::RenderingOpenGL2 VTK::RenderingUI)
 endforeach()
+# The headless unit tests twice: under the default backend (auto: EGL where a
+# context can be made, as here) and under OSMesa (Documentation/headless-rendering.md).
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT ${vtkfx_unit_timeout})
+gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit-osmesa." DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS "osmesa" TIMEOUT ${vtkfx_unit_timeout} ENVIRONMENT "VTKFX_HEADLESS=osmesa")
 # gtest_discover_tests runs the tests (and their listing) through the target's
 # CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
@@ -84,6 +88,27 @@ set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABEL
 
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+# vtkfx_headless_image_test(<name> <vtkfx_add_image_test args>... [EGL <looser thresholds, REASON>]):
+# a headless picture through both backends against one baseline: image.<name> through OSMesa
+# (the baselines' backend) and image.egl.<name> through EGL, with the same thresholds unless
+# EGL names looser ones (Documentation/headless-rendering.md).
+function(vtkfx_headless_image_test name)
+  set(args ${ARGN})
+  set(egl)
+  list(FIND args EGL at)
+  if(at GREATER_EQUAL 0)
+    list(SUBLIST args ${at} -1 egl)
+    list(SUBLIST args 0 ${at} args)
+    list(POP_FRONT egl)
+  endif()
+  vtkfx_add_image_test(${name} ${args} ENVIRONMENT VTKFX_HEADLESS=osmesa)
+  if(NOT args MATCHES "BASELINE;")
+    list(APPEND args BASELINE "${vtkfx_baselines}/${name}.png") # the OSMesa test's
+  endif()
+  vtkfx_add_image_test(egl.${name} ${args} ${egl} ENVIRONMENT VTKFX_HEADLESS=egl)
+  get_test_property(image.${name} LABELS labels)
+  set_tests_properties(image.egl.${name} PROPERTIES LABELS "${labels};egl")
+endfunction()
 # vtkfx_render_test(<name> <vtkfx-render args>... [PIXEL_TOLERANCE n] [MAX_BAD_PIXELS n]
 #                   [MAX_ERROR n] [MAX_RMS n] [REASON text])
 function(vtkfx_render_test name)
@@ -95,7 +120,7 @@ function(vtkfx_render_test name)
       list(APPEND thresholds ${key} "${arg_${key}}")
     endif()
   endforeach()
-  vtkfx_add_image_test(${name} BASELINE_DIR "${vtkfx_baselines}" ${thresholds}
+  vtkfx_headless_image_test(${name} BASELINE_DIR "${vtkfx_baselines}" ${thresholds}
     COMMAND "$<TARGET_FILE:vtkfx-render>" ${arg_UNPARSED_ARGUMENTS})
   # The same scene in VTK's X window, against the same baseline and thresholds.
   vtkfx_add_image_test(x.${name} BASELINE "${vtkfx_baselines}/${name}.png" ${thresholds}
@@ -114,7 +139,7 @@ function(vtkfx_example_test name example)
   if(NOT TARGET ${example})
     return() # -DVTKFX_BUILD_EXAMPLES=OFF
   endif()
-  vtkfx_add_image_test(${name} BASELINE_DIR "${vtkfx_baselines}"
+  vtkfx_headless_image_test(${name} BASELINE_DIR "${vtkfx_baselines}"
     COMMAND "$<TARGET_FILE:${example}>" ${ARGN})
 endfunction()
 include(Image/ImageTests.cmake)

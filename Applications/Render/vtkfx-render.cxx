@@ -2,7 +2,7 @@
 //
 // One source, two programs, because the headless window's GL redirection
 // (vtkfx::Headless) takes GLX over for the whole process: vtkfx-render links
-// vtkfx::Headless and draws through OSMesa; vtkfx-render-x links
+// vtkfx::Headless and draws through EGL or OSMesa; vtkfx-render-x links
 // vtkfx::Effects alone and draws in VTK's X window (--window x,
 // --interactive). Each hands a run meant for the other to its twin in the
 // same folder, so users call either with the same options.
@@ -54,11 +54,19 @@ std::string ExecTwin(char* argv[])
   return "cannot start " + path + " (" + std::strerror(errno) + ")";
 }
 
-vtkSmartPointer<vtkRenderWindow> NewWindow()
+// Whether this program draws `window` ("headless", "egl" and "osmesa" are vtkfx-render's).
+bool Draws(const std::string& window)
+{
+  return (window == "x") == (std::string(OwnWindow) == "x");
+}
+
+vtkSmartPointer<vtkRenderWindow> NewWindow(const vtkfx::RenderOptions& options)
 {
 #ifdef VTKFX_RENDER_HEADLESS
-  return vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
+  return vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless(
+    vtkFXOffscreenRenderWindow::GetBackendFromString(options.Window)));
 #else
+  (void)options;
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
@@ -74,6 +82,20 @@ vtkSmartPointer<vtkRenderWindow> NewWindow()
   window->SetMultiSamples(0); // as the headless window: the same pictures, and peeling needs it
   return window;
 #endif
+}
+
+// --verbose: the window, its backend and the GL that drew.
+void SayWhatDrew(vtkRenderWindow* window, std::ostream& out)
+{
+#ifdef VTKFX_RENDER_HEADLESS
+  if (auto* headless = vtkFXOffscreenRenderWindow::SafeDownCast(window))
+  {
+    out << "vtkfx-render: drew headless through " << headless->GetDisplayDescription() << ": "
+        << headless->GetGLVersionString() << "\n";
+    return;
+  }
+#endif
+  out << "vtkfx-render: drew in " << window->GetClassName() << "\n";
 }
 }
 
@@ -93,12 +115,17 @@ int main(int argc, char* argv[])
       std::cout << vtkfx::ListEffects();
       return 0;
     }
-    if (options.Window != OwnWindow)
+    if (!Draws(options.Window))
     {
       throw vtkfx::UsageError(ExecTwin(argv));
     }
-    vtkSmartPointer<vtkRenderWindow> window = NewWindow();
-    return vtkfx::RenderScene(options, std::cerr, window);
+    vtkSmartPointer<vtkRenderWindow> window = NewWindow(options);
+    const int status = vtkfx::RenderScene(options, std::cerr, window);
+    if (options.Verbose)
+    {
+      SayWhatDrew(window, std::cerr);
+    }
+    return status;
   }
   catch (const vtkfx::UsageError& error)
   {

@@ -198,6 +198,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     {
       options.Help = true;
     }
+    else if (option == "--verbose")
+    {
+      options.Verbose = true;
+    }
     else if (option == "--list-effects")
     {
       options.ListEffects = true;
@@ -334,9 +338,9 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     else if (option == "--window")
     {
       const std::string& v = value();
-      if (v != "headless" && v != "x")
+      if (v != "headless" && v != "egl" && v != "osmesa" && v != "x")
       {
-        throw UsageError("--window: '" + v + "' (valid: headless, x)");
+        throw UsageError("--window: '" + v + "' (valid: headless, egl, osmesa, x)");
       }
       options.Window = v;
     }
@@ -360,7 +364,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
   }
   if (options.Interactive && options.Window != "x")
   {
-    throw UsageError("--interactive draws in VTK's X window: --window headless contradicts it");
+    throw UsageError(
+      "--interactive draws in VTK's X window: --window " + options.Window + " contradicts it");
   }
   if (options.Output.empty() && options.OutputFloat.empty() && !options.Interactive && needOutput)
   {
@@ -412,7 +417,11 @@ Actors (repeatable, one actor each):
                               repeatable; default: VTK's headlight; radius: for
                               sphere-shadows, radians (directional) or units
 Window:
-  --window headless|x         headless (default) or VTK's X window on $DISPLAY
+  --window headless|egl|osmesa|x
+                              headless (default: EGL where a context can be made,
+                              else OSMesa; VTKFX_HEADLESS=egl|osmesa picks), EGL,
+                              OSMesa, or VTK's X window on $DISPLAY
+  --verbose                   say on stderr which window and GL drew the picture
   --interactive               VTK's X window, trackball camera, keys switch effects;
                               --output files are written when the window closes
   --list-effects   --help

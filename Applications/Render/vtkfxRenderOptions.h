@@ -55,8 +55,11 @@ struct RenderOptions
   double ViewAngle = 30.0;    ///< vtkCamera default
   double ParallelScale = 0.0; ///< > 0: parallel projection
   std::string Output, OutputFloat;
-  /// "headless" (OSMesa, vtkfx-render) or "x" (VTK's X window, vtkfx-render-x).
+  /// "headless" (EGL where it works, else OSMesa), "egl" or "osmesa" (vtkfx-render), or
+  /// "x" (VTK's X window, vtkfx-render-x).
   std::string Window = "headless";
+  /// Say on stderr which window, backend and GL drew the picture.
+  bool Verbose = false;
   /// Draw in VTK's X window with a trackball camera and effect keys (implies Window "x").
   bool Interactive = false;
   bool ListEffects = false;

@@ -3,7 +3,10 @@
 # Only programs that link this library get that redirection.
 vtk_module_add_module(vtkfx::Headless
   CLASSES vtkFXOffscreenRenderWindow
-  SOURCES vtkFXGLXProcAddress.cxx)
+  SOURCES vtkFXGLXProcAddress.cxx vtkFXHeadlessBackend.cxx
+  PRIVATE_HEADERS vtkFXHeadlessBackend.h)
+# EGL: libEGL.so.1 is loaded at run time (vtkFXHeadlessBackend.cxx); only its headers here.
+vtk_module_definitions(vtkfx::Headless PRIVATE VTKFX_HEADLESS_HAS_OSMESA)
 
 vtk_module_link(vtkfx::Headless PRIVATE vtkfx::OSMesa ${CMAKE_DL_LIBS})
 # VTK calls GL 1.x entry points (glClear, glEnable, ...) directly; they reach

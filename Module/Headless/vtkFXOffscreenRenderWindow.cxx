@@ -7,10 +7,14 @@
 #include "vtkUnsignedCharArray.h"        // readback without a context
 #include "vtk_glew.h"                    // GLEW before GL/osmesa.h, or gl.h errors
 
+#include "vtkFXHeadlessBackend.h" // the process's backend, EGL's entry points
+
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
 #ifndef GLAPI
 #define GLAPI extern // glew.h undefines it; osmesa.h needs it
 #endif
 #include <GL/osmesa.h> // the context
+#endif
 
 #include <dlfcn.h> // dladdr/dlsym for the symbol-order check
 
@@ -55,7 +59,7 @@ vtkFXOffscreenRenderWindow::vtkFXOffscreenRenderWindow()
 {
   this->SetMultiSamples(0); // dual depth peeling on llvmpipe needs it off
   this->OffScreenRenderingOn();
-  this->SetWindowName("vtkfx (OSMesa)");
+  this->SetWindowName("vtkfx (headless)");
   // the window reports its own context state; no observers are needed
   this->SetIsDirect(1);
   this->SetSupportsOpenGL(1);
@@ -68,16 +72,68 @@ vtkFXOffscreenRenderWindow::~vtkFXOffscreenRenderWindow()
 }
 
 //------------------------------------------------------------------------------
-vtkRenderWindow* vtkFXOffscreenRenderWindow::NewHeadless()
+vtkRenderWindow* vtkFXOffscreenRenderWindow::NewHeadless(int backend)
 {
 #if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
+  (void)backend; // VTK's own window has its own backend
   vtkRenderWindow* window = vtkRenderWindow::New();
   window->SetMultiSamples(0);
   window->OffScreenRenderingOn();
   return window;
 #else
-  return vtkFXOffscreenRenderWindow::New();
+  auto* window = vtkFXOffscreenRenderWindow::New();
+  window->SetBackend(backend);
+  return window;
 #endif
+}
+
+//------------------------------------------------------------------------------
+const char* vtkFXOffscreenRenderWindow::GetBackendAsString(int backend)
+{
+  return vtkfx::headless::BackendName(backend);
+}
+
+int vtkFXOffscreenRenderWindow::GetBackendFromString(const std::string& name)
+{
+  return vtkfx::headless::BackendFromName(name);
+}
+
+bool vtkFXOffscreenRenderWindow::HasOSMesa()
+{
+  return vtkfx::headless::HasOSMesa();
+}
+
+int vtkFXOffscreenRenderWindow::GetProcessBackend()
+{
+  return vtkfx::headless::Chosen();
+}
+
+void vtkFXOffscreenRenderWindow::SetBackend(int backend)
+{
+  backend = backend == EGL || backend == OSMesa ? backend : Auto;
+  if (backend != this->Backend)
+  {
+    if (this->Context)
+    {
+      vtkErrorMacro(<< "SetBackend(" << GetBackendAsString(backend)
+                    << "): the window already draws through "
+                    << GetBackendAsString(this->BackendInUse) << "; Finalize it first");
+      return;
+    }
+    this->Backend = backend;
+    this->Modified();
+  }
+}
+
+std::string vtkFXOffscreenRenderWindow::GetDisplayDescription()
+{
+  if (this->BackendInUse == EGL)
+  {
+    std::string why;
+    const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+    return egl ? "EGL, " + egl->DisplayName : "EGL";
+  }
+  return this->BackendInUse == OSMesa ? "OSMesa" : "";
 }
 
 //------------------------------------------------------------------------------
@@ -85,7 +141,7 @@ bool vtkFXOffscreenRenderWindow::CheckSymbolOrder(std::string& why)
 {
   std::ostringstream report;
   const std::string clearLib = LibraryDefining("glClear");
-  if (clearLib.find("OSMesa") == std::string::npos)
+  if (vtkfx::headless::HasOSMesa() && clearLib.find("OSMesa") == std::string::npos)
   {
     report << "glClear resolves in " << clearLib << ", not libOSMesa. ";
   }
@@ -111,10 +167,44 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
     std::string why;
     if (!vtkFXOffscreenRenderWindow::CheckSymbolOrder(why))
     {
-      this->ReportGLFailure("GL calls will not reach OSMesa: " + why);
+      this->ReportGLFailure("GL calls will not reach the headless context: " + why);
       return false;
     }
   }
+  // the backend: the one asked for, else VTKFX_HEADLESS's, else the process's,
+  // else EGL where a context can be made, else OSMesa
+  int backend = this->Backend != Auto ? this->Backend : vtkfx::headless::BackendFromEnvironment();
+  backend = backend != Auto ? backend : vtkfx::headless::Chosen();
+  std::string why;
+  if (backend == Auto)
+  {
+    if (vtkfx::headless::Display(why) != EGL_NO_DISPLAY && this->CreateEGLContext(false) &&
+      vtkfx::headless::Choose(EGL, why))
+    {
+      return true;
+    }
+    this->DestroyContext(); // EGL could not: OSMesa, where this build has it
+    if (!vtkfx::headless::HasOSMesa())
+    {
+      this->ReportGLFailure(
+        "no headless context: EGL: " + why + "; and this vtkfx was built without OSMesa");
+      return false;
+    }
+    backend = OSMesa;
+  }
+  if (!vtkfx::headless::Choose(backend, why))
+  {
+    this->ReportGLFailure(std::string("the headless backend ") + GetBackendAsString(backend) +
+      " cannot be used: " + why);
+    return false;
+  }
+  return backend == EGL ? this->CreateEGLContext(true) : this->CreateOSMesaContext();
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXOffscreenRenderWindow::CreateOSMesaContext()
+{
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
   const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS,
     8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
     OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
@@ -125,6 +215,59 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
                           "(Mesa's libOSMesa 22 or later gives 4.5 core with llvmpipe)");
     return false;
   }
+  this->BackendInUse = OSMesa;
+  this->SetWindowName("vtkfx (OSMesa)");
+  return this->BindBuffer();
+#else
+  this->ReportGLFailure("this vtkfx was built without OSMesa");
+  return false;
+#endif
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXOffscreenRenderWindow::CreateEGLContext(bool report)
+{
+  std::string why;
+  const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+  EGLDisplay display = egl ? vtkfx::headless::Display(why) : EGL_NO_DISPLAY;
+  auto fail = [&](const std::string& cause) {
+    if (report)
+    {
+      this->ReportGLFailure("EGL: " + cause);
+    }
+    return false;
+  };
+  if (display == EGL_NO_DISPLAY)
+  {
+    return fail(why);
+  }
+  const EGLint configAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+    EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
+    EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_NONE };
+  EGLConfig config = nullptr;
+  EGLint configs = 0;
+  if (!egl->ChooseConfig(display, configAttributes, &config, 1, &configs) || configs < 1)
+  {
+    return fail("no RGBA8 configuration with a 24-bit depth and 8-bit stencil pbuffer");
+  }
+  if (!egl->BindAPI(EGL_OPENGL_API))
+  {
+    return fail("the display cannot bind desktop OpenGL (eglBindAPI)");
+  }
+  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+  EGLContext context = egl->CreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT)
+  {
+    std::ostringstream cause;
+    cause << "eglCreateContext failed to make a 3.2 core context (error 0x" << std::hex
+          << egl->GetError() << ")";
+    return fail(cause.str());
+  }
+  this->Context = context;
+  this->EGLConfiguration = config;
+  this->BackendInUse = EGL;
+  this->SetWindowName("vtkfx (EGL)");
   return this->BindBuffer();
 }
 
@@ -133,6 +276,42 @@ bool vtkFXOffscreenRenderWindow::BindBuffer()
 {
   const int width = std::max(1, this->Size[0]);
   const int height = std::max(1, this->Size[1]);
+  if (this->BackendInUse == EGL)
+  {
+    std::string why;
+    const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+    EGLDisplay display = egl->SharedDisplay;
+    if (!this->Surface || width != this->BufferSize[0] || height != this->BufferSize[1])
+    {
+      // a pbuffer of the window's size: drawn into as OSMesa's buffer is
+      if (this->Surface)
+      {
+        if (egl->GetCurrentSurface(EGL_DRAW) == this->Surface)
+        {
+          egl->MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        }
+        egl->DestroySurface(display, this->Surface);
+        this->Surface = nullptr;
+      }
+      const EGLint attributes[] = { EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE };
+      this->Surface = egl->CreatePbufferSurface(display, this->EGLConfiguration, attributes);
+      if (!this->Surface)
+      {
+        this->ReportGLFailure("eglCreatePbufferSurface failed for a " + std::to_string(width) +
+          "x" + std::to_string(height) + " buffer");
+        return false;
+      }
+      this->BufferSize[0] = width;
+      this->BufferSize[1] = height;
+    }
+    if (!egl->MakeCurrent(display, this->Surface, this->Surface, this->Context))
+    {
+      this->ReportGLFailure("eglMakeCurrent failed");
+      return false;
+    }
+    return true;
+  }
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
   if (width != this->BufferSize[0] || height != this->BufferSize[1])
   {
     this->Buffer.assign(static_cast<size_t>(width) * height * 4, 0);
@@ -148,16 +327,37 @@ bool vtkFXOffscreenRenderWindow::BindBuffer()
   }
   OSMesaPixelStore(OSMESA_Y_UP, 1); // GL's convention, as VTK reads it
   return true;
+#else
+  return false;
+#endif
 }
 
 //------------------------------------------------------------------------------
 void vtkFXOffscreenRenderWindow::DestroyContext()
 {
-  if (this->Context)
+  if (this->Context && this->BackendInUse == EGL)
+  {
+    std::string why;
+    const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+    EGLDisplay display = egl->SharedDisplay;
+    if (egl->GetCurrentContext() == this->Context)
+    {
+      egl->MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    if (this->Surface)
+    {
+      egl->DestroySurface(display, this->Surface);
+    }
+    egl->DestroyContext(display, this->Context);
+  }
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
+  else if (this->Context)
   {
     OSMesaDestroyContext(static_cast<OSMesaContext>(this->Context));
-    this->Context = nullptr;
   }
+#endif
+  this->Context = nullptr;
+  this->Surface = nullptr;
   this->Buffer.clear();
   this->Buffer.shrink_to_fit();
   this->BufferSize[0] = this->BufferSize[1] = 0;
@@ -185,11 +385,13 @@ void vtkFXOffscreenRenderWindow::Initialize()
     this->DestroyContext();
     return;
   }
-  // OSMesa draws into a single-buffered default framebuffer.
-  this->SetFrontLeftBuffer(GL_FRONT_LEFT);
-  this->SetFrontRightBuffer(GL_FRONT_LEFT);
-  this->SetBackLeftBuffer(GL_FRONT_LEFT);
-  this->SetBackRightBuffer(GL_FRONT_LEFT);
+  // OSMesa draws into a single-buffered default framebuffer, an EGL pbuffer
+  // into its back buffer: the one GL draws to by default, for every buffer VTK names.
+  const unsigned int buffer = this->BackendInUse == EGL ? GL_BACK : GL_FRONT_LEFT;
+  this->SetFrontLeftBuffer(buffer);
+  this->SetFrontRightBuffer(buffer);
+  this->SetBackLeftBuffer(buffer);
+  this->SetBackRightBuffer(buffer);
   // GL first: VTK 9.1's OpenGLInit goes on to set GL state even when GLEW
   // failed, through null function pointers.
   this->OpenGLInitContext();
@@ -216,13 +418,22 @@ void vtkFXOffscreenRenderWindow::OpenGLInitContext()
   if (!glLoaded || !GLEW_VERSION_3_2)
   {
     std::ostringstream cause;
-    cause << "GLEW could not load OpenGL 3.2 through OSMesa (glewInit returned " << result << ": "
-          << reinterpret_cast<const char*>(glewGetErrorString(result)) << "). " << OrderFix;
+    cause << "GLEW could not load OpenGL 3.2 through "
+          << (this->BackendInUse == EGL ? "EGL" : "OSMesa") << " (glewInit returned " << result
+          << ": " << reinterpret_cast<const char*>(glewGetErrorString(result)) << "). " << OrderFix;
     this->ReportGLFailure(cause.str());
     return;
   }
   this->Initialized = true;
   this->GlewInitValid = true;
+  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  this->GLVersion = std::string(version ? version : "?") + " / " + (renderer ? renderer : "?");
+  // errors left by the loading first: glGetError below must be this query's
+  // own (a stale one made VTK take the widest hardware line as 1 px)
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
+  {
+  }
   GLfloat range[2] = { 1.0f, 1.0f };
   glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
   this->MaximumHardwareLineWidth = glGetError() == GL_NO_ERROR ? range[1] : 1.0f;
@@ -252,7 +463,7 @@ void vtkFXOffscreenRenderWindow::MakeCurrent()
   {
     return;
   }
-  const bool sameContext = OSMesaGetCurrentContext() == this->Context;
+  const bool sameContext = this->CurrentContext() == this->Context;
   const bool sameSize = this->BufferSize[0] == std::max(1, this->Size[0]) &&
     this->BufferSize[1] == std::max(1, this->Size[1]);
   if (!sameContext || !sameSize)
@@ -264,7 +475,7 @@ void vtkFXOffscreenRenderWindow::MakeCurrent()
 //------------------------------------------------------------------------------
 bool vtkFXOffscreenRenderWindow::IsCurrent()
 {
-  return this->Context && OSMesaGetCurrentContext() == this->Context;
+  return this->Context && this->CurrentContext() == this->Context;
 }
 
 //------------------------------------------------------------------------------
@@ -411,15 +622,38 @@ int vtkFXOffscreenRenderWindow::GetZbufferData(
 }
 
 //------------------------------------------------------------------------------
+void* vtkFXOffscreenRenderWindow::CurrentContext() const
+{
+  if (this->BackendInUse == EGL)
+  {
+    std::string why;
+    const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+    return egl ? egl->GetCurrentContext() : nullptr;
+  }
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
+  return this->BackendInUse == OSMesa ? OSMesaGetCurrentContext() : nullptr;
+#else
+  return nullptr;
+#endif
+}
+
+//------------------------------------------------------------------------------
 void vtkFXOffscreenRenderWindow::PushContext()
 {
-  Current previous{ OSMesaGetCurrentContext(), nullptr, 0, 0 };
-  if (previous.Context)
+  Current previous{ this->CurrentContext(), nullptr, 0, 0 };
+  if (previous.Context && this->BackendInUse == EGL)
+  {
+    std::string why;
+    previous.Buffer = vtkfx::headless::LoadEGL(why)->GetCurrentSurface(EGL_DRAW);
+  }
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
+  else if (previous.Context)
   {
     GLint format = 0;
     OSMesaGetColorBuffer(static_cast<OSMesaContext>(previous.Context), &previous.Width,
       &previous.Height, &format, &previous.Buffer);
   }
+#endif
   this->ContextStack.push_back(previous);
   this->MakeCurrent();
 }
@@ -433,12 +667,22 @@ void vtkFXOffscreenRenderWindow::PopContext()
   }
   const Current previous = this->ContextStack.back();
   this->ContextStack.pop_back();
-  if (previous.Context && previous.Context != OSMesaGetCurrentContext())
+  if (!previous.Context || previous.Context == this->CurrentContext())
   {
-    OSMesaMakeCurrent(static_cast<OSMesaContext>(previous.Context), previous.Buffer,
-      GL_UNSIGNED_BYTE, previous.Width, previous.Height);
-    OSMesaPixelStore(OSMESA_Y_UP, 1);
+    return;
   }
+  if (this->BackendInUse == EGL)
+  {
+    std::string why;
+    const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
+    egl->MakeCurrent(egl->SharedDisplay, previous.Buffer, previous.Buffer, previous.Context);
+    return;
+  }
+#ifdef VTKFX_HEADLESS_HAS_OSMESA
+  OSMesaMakeCurrent(static_cast<OSMesaContext>(previous.Context), previous.Buffer, GL_UNSIGNED_BYTE,
+    previous.Width, previous.Height);
+  OSMesaPixelStore(OSMESA_Y_UP, 1);
+#endif
 }
 
 //------------------------------------------------------------------------------
@@ -465,20 +709,17 @@ void vtkFXOffscreenRenderWindow::SetSize(int width, int height)
 //------------------------------------------------------------------------------
 std::string vtkFXOffscreenRenderWindow::GetGLVersionString()
 {
-  if (!this->Context || !this->Initialized)
-  {
-    return std::string();
-  }
-  this->MakeCurrent();
-  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return std::string(version ? version : "?") + " / " + (renderer ? renderer : "?");
+  return this->GLVersion;
 }
 
 //------------------------------------------------------------------------------
 void vtkFXOffscreenRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Backend: " << GetBackendAsString(this->Backend) << "\n";
+  os << indent << "BackendInUse: "
+     << (this->BackendInUse == Auto ? "(none yet)" : GetBackendAsString(this->BackendInUse))
+     << "\n";
   os << indent << "HasContext: " << (this->Context ? "yes" : "no") << "\n";
   os << indent << "GLFailed: " << (this->GLFailed ? "yes" : "no") << "\n";
   os << indent << "BufferSize: " << this->BufferSize[0] << "x" << this->BufferSize[1] << "\n";

@@ -1,6 +1,7 @@
 /**
  * @class   vtkFXOffscreenRenderWindow
- * @brief   A render window that draws headless through OSMesa, with no X server.
+ * @brief   A render window that draws headless, with no X server, through
+ *          EGL or OSMesa.
  *
  * Debian's VTK 9.1 is built with X only: vtkOSOpenGLRenderWindow does not exist
  * and a plain vtkRenderWindow needs a display. This window is a
@@ -18,6 +19,22 @@
  *
  * NewHeadless() returns VTK's own off-screen window where VTK was built with
  * native OSMesa or EGL support, and this class otherwise.
+ *
+ * Backends (SetBackend, or the environment variable VTKFX_HEADLESS=auto|egl|osmesa
+ * for windows left at Auto):
+ * - EGL: an EGL context without X, drawing into a pbuffer of the window's
+ *   size: through the device platform on a GPU (the first EGL device that is
+ *   not Mesa's software one: NVIDIA's driver), else Mesa's surfaceless
+ *   platform (llvmpipe, or the GPU Mesa drives), else Mesa's software device.
+ *   libEGL.so.1 is loaded at run time: a machine without it gets an error,
+ *   not a program that does not start.
+ * - OSMesa: Mesa's off-screen library (gone from Mesa 25.1 on; Debian 12 and
+ *   13 still ship it). Present only where vtkfx was built with it (HasOSMesa).
+ * - Auto (default): EGL where a context can be made, else OSMesa.
+ * One backend a process: GL is loaded once (GLEW's pointers), so every
+ * headless window of a process uses the backend of its first one; asking a
+ * later window for the other is an error naming both. GetBackendInUse says
+ * which one a window got, GetDisplayDescription which EGL display.
  *
  * What it expects:
  * - libOSMesa before libOpenGL/libGL in the process's symbol lookup order, and
@@ -56,11 +73,42 @@ public:
   vtkTypeMacro(vtkFXOffscreenRenderWindow, vtkGenericOpenGLRenderWindow);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  enum Backends
+  {
+    Auto = 0,  ///< EGL where a context can be made, else OSMesa
+    EGL = 1,   ///< an EGL pbuffer (a GPU through the device platform, or Mesa's llvmpipe)
+    OSMesa = 2 ///< Mesa's OSMesa (llvmpipe)
+  };
+
   /**
    * A headless render window: VTK's own when it has native OSMesa or EGL,
-   * a vtkFXOffscreenRenderWindow otherwise. The caller owns the reference.
+   * a vtkFXOffscreenRenderWindow with `backend` otherwise. The caller owns
+   * the reference.
    */
-  static vtkRenderWindow* NewHeadless();
+  static vtkRenderWindow* NewHeadless(int backend = Auto);
+
+  ///@{
+  /**
+   * The backend this window asks for: Auto (default), EGL or OSMesa (see
+   * the class description). Set before the first render; afterwards an error.
+   */
+  virtual void SetBackend(int backend);
+  vtkGetMacro(Backend, int);
+  /// "auto", "egl" or "osmesa".
+  static const char* GetBackendAsString(int backend);
+  /// The backend a name gives ("egl", "osmesa"; anything else: Auto).
+  static int GetBackendFromString(const std::string& name);
+  ///@}
+
+  /// The backend the window draws with: Auto until its context exists.
+  int GetBackendInUse() const { return this->BackendInUse; }
+  /// The process's backend (that of its first headless context), or Auto.
+  static int GetProcessBackend();
+  /// Whether this build of vtkfx has the OSMesa backend.
+  static bool HasOSMesa();
+  /// "EGL, surfaceless, EGL 1.5", "EGL, device 0, EGL 1.5", "OSMesa", or
+  /// empty before the context exists.
+  std::string GetDisplayDescription();
 
   /**
    * Checks that GL calls from VTK reach OSMesa: glClear must resolve in
@@ -82,7 +130,8 @@ public:
   bool GetGLFailed() const { return this->GLFailed; }
 
   /**
-   * GL_VERSION and GL_RENDERER of the context, empty before it exists.
+   * GL_VERSION and GL_RENDERER of the context (of the last one after
+   * Finalize), empty before one exists.
    */
   std::string GetGLVersionString();
 
@@ -158,12 +207,20 @@ private:
   void operator=(const vtkFXOffscreenRenderWindow&) = delete;
 
   bool CreateContext();
+  bool CreateOSMesaContext();
+  bool CreateEGLContext(bool report);
   void DestroyContext();
+  void* CurrentContext() const; // the backend's current context
   bool BindBuffer();
   void ReportGLFailure(const std::string& cause);
   bool CanRead() const { return this->Context && this->Initialized && !this->GLFailed; }
 
-  void* Context = nullptr;           // an OSMesaContext
+  std::string GLVersion; // GL_VERSION / GL_RENDERER, read once the context works
+  int Backend = Auto;
+  int BackendInUse = Auto;
+  void* Context = nullptr;           // an OSMesaContext or an EGLContext
+  void* Surface = nullptr;           // EGL: the pbuffer
+  void* EGLConfiguration = nullptr;  // EGL: the pbuffer's configuration
   std::vector<unsigned char> Buffer; // RGBA8 colour buffer OSMesa draws into
   int BufferSize[2] = { 0, 0 };
   bool SymbolOrderChecked = false;
@@ -171,7 +228,7 @@ private:
   struct Current         // what PushContext found current, for PopContext
   {
     void* Context;
-    void* Buffer;
+    void* Buffer; // OSMesa's colour buffer, or the EGL surface
     int Width, Height;
   };
   std::vector<Current> ContextStack;

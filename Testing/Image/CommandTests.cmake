@@ -49,9 +49,32 @@ set_tests_properties(command.headless_gl_lookup_order_reported PROPERTIES LABELS
 # and one line. vtkfx-render hands them to vtkfx-render-x.
 vtkfx_command_test(window_x_without_display 2 "^vtkfx-render: --window x and --interactive need an X display: DISPLAY is not set$" --window x --source sphere --output ${out})
 vtkfx_command_test(interactive_without_display 2 "^vtkfx-render: --window x and --interactive need an X display: DISPLAY is not set$" --interactive --source sphere)
-vtkfx_command_test(window_unknown 2 "^vtkfx-render: --window: 'osmesa' \\(valid: headless, x\\)$" --window osmesa --source sphere --output ${out})
+vtkfx_command_test(window_unknown 2 "^vtkfx-render: --window: 'glx' \\(valid: headless, egl, osmesa, x\\)$" --window glx --source sphere --output ${out})
 set_tests_properties(command.window_x_without_display command.interactive_without_display
   PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# Headless backends (Documentation/headless-rendering.md): --verbose says which drew; auto
+# takes EGL (Mesa's surfaceless platform here) and OSMesa where libEGL cannot be loaded; an
+# explicit --window egl without libEGL is one report, exit 1, the earlier output kept.
+set(gl_drawn "(Core Profile) Mesa [0-9.]+ / llvmpipe")
+string(REPLACE "(" "\\(" gl_drawn "${gl_drawn}")
+string(REPLACE ")" "\\)" gl_drawn "${gl_drawn}")
+vtkfx_command_test(window_egl_says_so 0 "^vtkfx-render: drew headless through EGL, (surfaceless|device [0-9]+|software device), EGL 1\\.[0-9]+: [0-9.]+ ${gl_drawn}" --window egl --verbose --source sphere --output ${out})
+vtkfx_command_test(window_osmesa_says_so 0 "^vtkfx-render: drew headless through OSMesa: [0-9.]+ ${gl_drawn}" --window osmesa --verbose --source sphere --output ${out})
+vtkfx_command_test(window_headless_is_egl_here 0 "^vtkfx-render: drew headless through EGL, " --verbose --source sphere --output ${out})
+vtkfx_command_test(window_headless_without_egl_is_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
+vtkfx_command_test(window_environment_picks_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
+set_tests_properties(command.window_headless_without_egl_is_osmesa
+  PROPERTIES ENVIRONMENT "VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1")
+set_tests_properties(command.window_environment_picks_osmesa PROPERTIES ENVIRONMENT "VTKFX_HEADLESS=osmesa")
+string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--window;egl;--source;sphere;--output;${vtkfx_test_output}/egl-failure.png")
+add_test(NAME command.window_egl_without_libegl_reported COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/egl-failure.png"
+  "-DENVIRONMENT=VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1"
+  "-DREPORT=the headless backend egl cannot be used: /nonexistent/libEGL.so.1 cannot be loaded"
+  "-DPARTS=apt-get install libegl1 libegl-mesa0"
+  -P "${CMAKE_CURRENT_LIST_DIR}/CheckGLFailure.cmake")
+set_tests_properties(command.window_egl_without_libegl_reported PROPERTIES LABELS "command")
 
 # Outputs: every path is checked before anything is written, so a bad second
 # output leaves the first as it was (CheckKeptOutput.cmake); float outputs

@@ -16,7 +16,10 @@ add_test(NAME python.x.effects_and_passes_match_their_models
 add_test(NAME python.import_orders_and_the_launcher
   COMMAND ${onscreen} "VTKFX_PYTHON_LAUNCHER=${launcher}" ${py}
     "${CMAKE_CURRENT_LIST_DIR}/test_import_order.py")
-set_tests_properties(python.effects_and_passes_match_their_models PROPERTIES LABELS "python")
+add_test(NAME python.headless_backends_draw_alike
+  COMMAND ${headless} ${py} "${CMAKE_CURRENT_LIST_DIR}/test_headless_backends.py")
+set_tests_properties(python.effects_and_passes_match_their_models
+  python.headless_backends_draw_alike PROPERTIES LABELS "python")
 set_tests_properties(python.x.effects_and_passes_match_their_models
   python.import_orders_and_the_launcher PROPERTIES LABELS "python;x" FIXTURES_REQUIRED xvfb)
 
@@ -31,26 +34,28 @@ foreach(path IN LISTS scripts)
   endif()
   vtkfx_snake_case(baseline "${script}")
   set(baseline example_${baseline})
-  vtkfx_add_image_test(python_${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
-    COMMAND ${headless} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data")
   set(x_thresholds)
   if(script STREQUAL "CadPartEdges")
-    # measured: 205 pixels, all on the 2 px crease lines, up to 229 levels
-    set(x_thresholds MAX_BAD_PIXELS 260 MAX_RMS 9 REASON "its 2 px wide lines rasterise differently in VTK's X window's GL context than in the OSMesa one (only line pixels differ)")
+    # measured: 70 pixels, all on the 2 px crease lines, up to 73 levels, RMS 2.26
+    set(x_thresholds MAX_BAD_PIXELS 90 MAX_RMS 3 REASON "its 2 px wide lines rasterise differently in VTK's X window's GL context than in the headless ones (only line pixels differ)")
   endif()
+  vtkfx_headless_image_test(python_${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png"
+    COMMAND ${headless} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data")
   vtkfx_add_image_test(python.x.${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png" ${x_thresholds}
     COMMAND ${onscreen} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
   set_tests_properties(image.python_${baseline} PROPERTIES LABELS "image;python")
+  set_tests_properties(image.egl.python_${baseline} PROPERTIES LABELS "image;python;egl")
   set_tests_properties(image.python.x.${baseline} PROPERTIES LABELS "image;python;x"
     FIXTURES_REQUIRED xvfb)
 endforeach()
 
 # vedo (Debian python3-vedo): headless through vtkfx-python (vedo imports VTK
 # before the script can import vtkfx), and in VTK's X window.
-vtkfx_add_image_test(vedo_toon BASELINE_DIR "${vtkfx_baselines}"
+vtkfx_headless_image_test(vedo_toon BASELINE_DIR "${vtkfx_baselines}"
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${launcher} "${examples}/VedoToon.py"
     --data "${PROJECT_SOURCE_DIR}/Data")
 vtkfx_add_image_test(x.vedo_toon BASELINE "${vtkfx_baselines}/vedo_toon.png"
   COMMAND ${onscreen} ${py} "${examples}/VedoToon.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
 set_tests_properties(image.vedo_toon PROPERTIES LABELS "image;python")
+set_tests_properties(image.egl.vedo_toon PROPERTIES LABELS "image;python;egl")
 set_tests_properties(image.x.vedo_toon PROPERTIES LABELS "image;python;x" FIXTURES_REQUIRED xvfb)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib> // VTKFX_HEADLESS
 #include <sstream>
 
 using vtkfx::test::NewSphereActor;
@@ -163,4 +164,94 @@ TEST(OffscreenRenderWindow, PrintSelfReportsTheContext)
   window->Print(after);
   EXPECT_NE(after.str().find("HasContext: yes"), std::string::npos);
   EXPECT_NE(after.str().find("BufferSize: 20x10"), std::string::npos);
+}
+
+TEST(OffscreenRenderWindow, BackendsByName)
+{
+  for (int backend : { vtkFXOffscreenRenderWindow::Auto, vtkFXOffscreenRenderWindow::EGL,
+         vtkFXOffscreenRenderWindow::OSMesa })
+  {
+    EXPECT_EQ(vtkFXOffscreenRenderWindow::GetBackendFromString(
+                vtkFXOffscreenRenderWindow::GetBackendAsString(backend)),
+      backend);
+  }
+  EXPECT_STREQ(
+    vtkFXOffscreenRenderWindow::GetBackendAsString(vtkFXOffscreenRenderWindow::EGL), "egl");
+  EXPECT_EQ(
+    vtkFXOffscreenRenderWindow::GetBackendFromString("glx"), vtkFXOffscreenRenderWindow::Auto);
+}
+
+// The backend this test process draws with: the one VTKFX_HEADLESS names
+// (ctest runs the unit tests under auto, which is EGL here, and again under
+// osmesa), reported by the window, the process and the display description.
+TEST(OffscreenRenderWindow, TheBackendInUseIsReported)
+{
+  const char* named = std::getenv("VTKFX_HEADLESS");
+  const int wanted = vtkFXOffscreenRenderWindow::GetBackendFromString(named ? named : "auto");
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  auto window = NewWindow(renderer, 16, 16);
+  auto* fx = vtkFXOffscreenRenderWindow::SafeDownCast(window);
+  ASSERT_NE(fx, nullptr);
+  EXPECT_EQ(fx->GetBackendInUse(), vtkFXOffscreenRenderWindow::Auto);
+  EXPECT_EQ(fx->GetDisplayDescription(), "");
+  window->Render();
+  const int used = fx->GetBackendInUse();
+  // auto: EGL, since Mesa's surfaceless platform makes a context on these machines
+  EXPECT_EQ(
+    used, wanted == vtkFXOffscreenRenderWindow::Auto ? vtkFXOffscreenRenderWindow::EGL : wanted);
+  EXPECT_EQ(vtkFXOffscreenRenderWindow::GetProcessBackend(), used);
+  const std::string display = fx->GetDisplayDescription();
+  EXPECT_EQ(display.rfind(used == vtkFXOffscreenRenderWindow::EGL ? "EGL, " : "OSMesa", 0), 0u)
+    << display;
+  std::ostringstream printed;
+  fx->PrintSelf(printed, vtkIndent());
+  EXPECT_NE(printed.str().find(
+              std::string("BackendInUse: ") + vtkFXOffscreenRenderWindow::GetBackendAsString(used)),
+    std::string::npos)
+    << printed.str();
+  EXPECT_EQ(Pixel(window, 8, 8), (std::array<int, 4>{ 51, 102, 153, 255 }));
+}
+
+// GL is loaded once a process: a window asking for the other backend is
+// refused with one error naming both, draws nothing, reads back zeros, and
+// the first window goes on drawing.
+TEST(OffscreenRenderWindow, TheOtherBackendInTheSameProcessIsRefused)
+{
+  vtkNew<vtkRenderer> first;
+  Background(first);
+  auto window = NewWindow(first, 16, 16);
+  auto* fx = vtkFXOffscreenRenderWindow::SafeDownCast(window);
+  ASSERT_NE(fx, nullptr);
+  window->Render();
+  const int used = fx->GetBackendInUse();
+  const int other = used == vtkFXOffscreenRenderWindow::EGL ? vtkFXOffscreenRenderWindow::OSMesa
+                                                            : vtkFXOffscreenRenderWindow::EGL;
+  vtkNew<vtkFXOffscreenRenderWindow> second;
+  second->SetBackend(other);
+  vtkNew<vtkRenderer> renderer;
+  Background(renderer);
+  second->AddRenderer(renderer);
+  second->SetSize(8, 8);
+  vtkfx::test::CapturedMessages messages;
+  second->Render();
+  second->Render();
+  EXPECT_EQ(messages.Errors(), 1) << messages.Text();
+  EXPECT_NE(messages.Text().find(std::string("the headless backend ") +
+              vtkFXOffscreenRenderWindow::GetBackendAsString(other) + " cannot be used"),
+    std::string::npos)
+    << messages.Text();
+  EXPECT_NE(messages.Text().find(
+              used == vtkFXOffscreenRenderWindow::EGL ? "through EGL" : "through OSMesa"),
+    std::string::npos)
+    << messages.Text();
+  EXPECT_TRUE(second->GetGLFailed());
+  EXPECT_EQ(Pixel(second, 4, 4), (std::array<int, 4>{ 0, 0, 0, 0 }));
+  window->Render();
+  EXPECT_EQ(Pixel(window, 8, 8), (std::array<int, 4>{ 51, 102, 153, 255 }));
+  // and a backend cannot change under a window that has a context
+  fx->SetBackend(other);
+  EXPECT_EQ(messages.Errors(), 2);
+  EXPECT_EQ(fx->GetBackend(), vtkFXOffscreenRenderWindow::Auto);
+  second->Finalize();
 }

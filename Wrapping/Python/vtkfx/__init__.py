@@ -34,6 +34,7 @@ from ._layer import (  # noqa: E402,F401
     effect_names,
     effects,
     float_capture,
+    headless_backend,
     headless_window,
     list_effects,
     pass_names,

@@ -90,14 +90,29 @@ def list_effects():
     return _command.list_effects()
 
 
-def headless_window(width=512, height=512):
-    """A render window that needs no X display (OSMesa). Raises RuntimeError
+def headless_window(width=512, height=512, backend="auto"):
+    """A render window that needs no X display: backend "auto" (EGL where a
+    context can be made, else OSMesa; VTKFX_HEADLESS=egl|osmesa picks), "egl"
+    or "osmesa". After its first render, GetBackendInUse() and
+    GetDisplayDescription() say which drew (headless_backend() for the
+    process). Raises ValueError for another backend name, and RuntimeError
     naming the fix when this process loaded VTK's OpenGL library first."""
+    if backend not in ("auto", "egl", "osmesa"):
+        raise ValueError("headless_window: backend %r (valid: auto, egl, osmesa)" % (backend,))
     _loading.check_headless_order()
     headless = _loading.load_headless()
-    window = headless.vtkFXOffscreenRenderWindow.NewHeadless()
+    window_class = headless.vtkFXOffscreenRenderWindow
+    window = window_class.NewHeadless(window_class.GetBackendFromString(backend))
     window.SetSize(width, height)
     return window
+
+
+def headless_backend():
+    """The backend this process's headless windows draw with: "egl",
+    "osmesa", or "auto" before the first one has drawn."""
+    headless = _loading.load_headless()
+    window_class = headless.vtkFXOffscreenRenderWindow
+    return window_class.GetBackendAsString(window_class.GetProcessBackend())
 
 
 def float_capture(renderer):
