@@ -26,8 +26,27 @@ set(VTKFX_EXTRA_VTK_COMPONENTS
   ChartsCore InteractionStyle RenderingContext2D RenderingContextOpenGL2 RenderingFreeType
   RenderingUI)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
-if(NOT TARGET vtkfx::OSMesa)
-  message(FATAL_ERROR "vtkfx::Headless needs OSMesa (Debian: apt-get install libosmesa6-dev)")
+# The headless window draws through EGL always and through OSMesa where it is found (Mesa
+# 25.1 and later have none): Documentation/headless-rendering.md.
+if(TARGET vtkfx::OSMesa)
+  set(vtkfx_osmesa_default ON)
+else()
+  set(vtkfx_osmesa_default OFF)
+  message(STATUS "vtkfx: no OSMesa (Debian: libosmesa6-dev): the headless window draws through EGL alone")
+endif()
+option(VTKFX_USE_OSMESA "The headless window's OSMesa backend (OFF: EGL alone, as for a GPU's EGL)"
+  ${vtkfx_osmesa_default})
+if(VTKFX_USE_OSMESA AND NOT TARGET vtkfx::OSMesa)
+  message(FATAL_ERROR "VTKFX_USE_OSMESA: OSMesa not found (Debian: apt-get install libosmesa6-dev)")
+endif()
+find_path(VTKFX_EGL_INCLUDE_DIR NAMES EGL/egl.h EGL/eglext.h)
+if(NOT VTKFX_EGL_INCLUDE_DIR)
+  message(FATAL_ERROR "vtkfx::Headless needs the EGL headers (Debian: apt-get install libegl-dev)")
+endif()
+if(VTKFX_USE_OSMESA)
+  set(VTKFX_HEADLESS_BACKENDS "egl;osmesa")
+else()
+  set(VTKFX_HEADLESS_BACKENDS "egl")
 endif()
 unset(VTKFX_EXTRA_VTK_COMPONENTS)
 include(vtkfxOpenImageIO) # vtkfx::OpenImageIO for image comparison and vtkfx-render

@@ -65,8 +65,10 @@ endforeach()
 # context can be made, as here) and under OSMesa (Documentation/headless-rendering.md).
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT ${vtkfx_unit_timeout})
-gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit-osmesa." DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS "osmesa" TIMEOUT ${vtkfx_unit_timeout} ENVIRONMENT "VTKFX_HEADLESS=osmesa")
+if(VTKFX_USE_OSMESA)
+  gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit-osmesa." DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "osmesa" TIMEOUT ${vtkfx_unit_timeout} ENVIRONMENT "VTKFX_HEADLESS=osmesa")
+endif()
 # gtest_discover_tests runs the tests (and their listing) through the target's
 # CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
@@ -100,6 +102,10 @@ function(vtkfx_headless_image_test name)
     list(SUBLIST args ${at} -1 egl)
     list(SUBLIST args 0 ${at} args)
     list(POP_FRONT egl)
+  endif()
+  if(NOT VTKFX_USE_OSMESA) # EGL alone: one test
+    vtkfx_add_image_test(${name} ${args} ${egl} ENVIRONMENT VTKFX_HEADLESS=egl)
+    return()
   endif()
   vtkfx_add_image_test(${name} ${args} ENVIRONMENT VTKFX_HEADLESS=osmesa)
   if(NOT args MATCHES "BASELINE;")

@@ -13,6 +13,9 @@
 #ifndef GLAPI
 #define GLAPI extern // glew.h undefines it; osmesa.h needs it
 #endif
+#ifndef APIENTRY
+#define APIENTRY // and APIENTRY: Mesa 25's osmesa.h (Debian 13) declares with it, glew.h undefines it
+#endif
 #include <GL/osmesa.h> // the context
 #endif
 
@@ -268,7 +271,22 @@ bool vtkFXOffscreenRenderWindow::CreateEGLContext(bool report)
   this->EGLConfiguration = config;
   this->BackendInUse = EGL;
   this->SetWindowName("vtkfx (EGL)");
-  return this->BindBuffer();
+  if (!this->BindBuffer())
+  {
+    return false;
+  }
+  // VTK's GL 1.x calls (glGetString, glClear, ...) are linked directly: with libOSMesa first
+  // they reach an EGL context only where both share Mesa's dispatch (Mesa 22, Debian 12), not
+  // in Mesa 25 (Debian 13), where libOSMesa keeps its own
+  if (vtkfx::headless::HasOSMesa() && !glGetString(GL_VERSION))
+  {
+    this->DestroyContext();
+    this->BackendInUse = Auto;
+    return fail("GL calls reach libOSMesa, not this EGL context (this Mesa's OSMesa and EGL "
+                "do not share their GL dispatch): use OSMesa here, or build vtkfx with "
+                "-DVTKFX_USE_OSMESA=OFF for EGL");
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -40,5 +40,6 @@ endforeach()
 
 add_test(NAME host.effects_library_has_no_gl_overrides
   COMMAND ${CMAKE_COMMAND} "-DEFFECTS=$<TARGET_FILE:vtkfx::Effects>"
-    "-DHEADLESS=$<TARGET_FILE:vtkfx::Headless>" -P "${host_dir}/CheckLibraries.cmake")
+    "-DHEADLESS=$<TARGET_FILE:vtkfx::Headless>" "-DUSE_OSMESA=${VTKFX_USE_OSMESA}"
+    -P "${host_dir}/CheckLibraries.cmake")
 set_tests_properties(host.effects_library_has_no_gl_overrides PROPERTIES LABELS "host")

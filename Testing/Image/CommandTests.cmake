@@ -60,6 +60,7 @@ set(gl_drawn "(Core Profile) Mesa [0-9.]+ / llvmpipe")
 string(REPLACE "(" "\\(" gl_drawn "${gl_drawn}")
 string(REPLACE ")" "\\)" gl_drawn "${gl_drawn}")
 vtkfx_command_test(window_egl_says_so 0 "^vtkfx-render: drew headless through EGL, (surfaceless|device [0-9]+|software device), EGL 1\\.[0-9]+: [0-9.]+ ${gl_drawn}" --window egl --verbose --source sphere --output ${out})
+if(VTKFX_USE_OSMESA)
 vtkfx_command_test(window_osmesa_says_so 0 "^vtkfx-render: drew headless through OSMesa: [0-9.]+ ${gl_drawn}" --window osmesa --verbose --source sphere --output ${out})
 vtkfx_command_test(window_headless_is_egl_here 0 "^vtkfx-render: drew headless through EGL, " --verbose --source sphere --output ${out})
 vtkfx_command_test(window_headless_without_egl_is_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
@@ -67,6 +68,7 @@ vtkfx_command_test(window_environment_picks_osmesa 0 "^vtkfx-render: drew headle
 set_tests_properties(command.window_headless_without_egl_is_osmesa
   PROPERTIES ENVIRONMENT "VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1")
 set_tests_properties(command.window_environment_picks_osmesa PROPERTIES ENVIRONMENT "VTKFX_HEADLESS=osmesa")
+endif()
 string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--window;egl;--source;sphere;--output;${vtkfx_test_output}/egl-failure.png")
 add_test(NAME command.window_egl_without_libegl_reported COMMAND ${CMAKE_COMMAND}
   "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/egl-failure.png"

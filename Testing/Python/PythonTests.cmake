@@ -16,8 +16,10 @@ add_test(NAME python.x.effects_and_passes_match_their_models
 add_test(NAME python.import_orders_and_the_launcher
   COMMAND ${onscreen} "VTKFX_PYTHON_LAUNCHER=${launcher}" ${py}
     "${CMAKE_CURRENT_LIST_DIR}/test_import_order.py")
+string(REPLACE ";" "," backends "${VTKFX_HEADLESS_BACKENDS}")
 add_test(NAME python.headless_backends_draw_alike
-  COMMAND ${headless} ${py} "${CMAKE_CURRENT_LIST_DIR}/test_headless_backends.py")
+  COMMAND ${headless} "VTKFX_TEST_BACKENDS=${backends}" ${py}
+    "${CMAKE_CURRENT_LIST_DIR}/test_headless_backends.py")
 set_tests_properties(python.effects_and_passes_match_their_models
   python.headless_backends_draw_alike PROPERTIES LABELS "python")
 set_tests_properties(python.x.effects_and_passes_match_their_models
@@ -44,7 +46,9 @@ foreach(path IN LISTS scripts)
   vtkfx_add_image_test(python.x.${baseline} BASELINE "${vtkfx_baselines}/${baseline}.png" ${x_thresholds}
     COMMAND ${onscreen} ${py} "${examples}/${script}.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
   set_tests_properties(image.python_${baseline} PROPERTIES LABELS "image;python")
-  set_tests_properties(image.egl.python_${baseline} PROPERTIES LABELS "image;python;egl")
+  if(VTKFX_USE_OSMESA)
+    set_tests_properties(image.egl.python_${baseline} PROPERTIES LABELS "image;python;egl")
+  endif()
   set_tests_properties(image.python.x.${baseline} PROPERTIES LABELS "image;python;x"
     FIXTURES_REQUIRED xvfb)
 endforeach()
@@ -57,5 +61,7 @@ vtkfx_headless_image_test(vedo_toon BASELINE_DIR "${vtkfx_baselines}"
 vtkfx_add_image_test(x.vedo_toon BASELINE "${vtkfx_baselines}/vedo_toon.png"
   COMMAND ${onscreen} ${py} "${examples}/VedoToon.py" --data "${PROJECT_SOURCE_DIR}/Data" --window x)
 set_tests_properties(image.vedo_toon PROPERTIES LABELS "image;python")
-set_tests_properties(image.egl.vedo_toon PROPERTIES LABELS "image;python;egl")
+if(VTKFX_USE_OSMESA)
+  set_tests_properties(image.egl.vedo_toon PROPERTIES LABELS "image;python;egl")
+endif()
 set_tests_properties(image.x.vedo_toon PROPERTIES LABELS "image;python;x" FIXTURES_REQUIRED xvfb)

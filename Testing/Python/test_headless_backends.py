@@ -51,10 +51,13 @@ def draw(backend):
     return said.split(" ", 2), [int(v) for v in pixels.split(",")]
 
 
+BUILT = os.environ.get("VTKFX_TEST_BACKENDS", "egl,osmesa").split(",")
+
+
 class Backends(unittest.TestCase):
     def test_each_backend_draws_and_says_so(self):
         drawn = {}
-        for backend in ("egl", "osmesa", "auto"):
+        for backend in [b for b in ("egl", "osmesa") if b in BUILT] + ["auto"]:
             (process, code, display), pixels = draw(backend)
             self.assertEqual(process, "egl" if backend == "auto" else backend)
             self.assertEqual(int(code), 1 if process == "egl" else 2)
@@ -63,8 +66,9 @@ class Backends(unittest.TestCase):
         self.assertEqual(len(drawn["egl"]), 64 * 64 * 4)
         lit = sum(1 for i in range(0, len(drawn["egl"]), 4) if drawn["egl"][i] > 200)
         self.assertGreater(lit, 100)  # the sphere's highlight, not only the background
-        differing = sum(1 for a, b in zip(drawn["egl"], drawn["osmesa"]) if a != b)
-        self.assertEqual(differing, 0, "EGL and OSMesa differ in %d channel values" % differing)
+        if "osmesa" in drawn:
+            differing = sum(1 for a, b in zip(drawn["egl"], drawn["osmesa"]) if a != b)
+            self.assertEqual(differing, 0, "EGL and OSMesa differ in %d channel values" % differing)
         self.assertEqual(drawn["auto"], drawn["egl"])
 
     def test_an_unknown_backend_is_a_value_error(self):

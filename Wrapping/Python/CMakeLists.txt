@@ -42,7 +42,10 @@ endforeach()
 
 # vtkfx-python: the same relative layout in the build tree and an install
 # (bin/, lib/, the package folder), so one script serves both.
-get_filename_component(vtkfx_osmesa_real "${VTKFX_OSMESA_LIBRARY}" REALPATH)
+set(vtkfx_osmesa_real "")
+if(VTKFX_USE_OSMESA)
+  get_filename_component(vtkfx_osmesa_real "${VTKFX_OSMESA_LIBRARY}" REALPATH)
+endif()
 set(VTKFX_PYTHON_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
 set(VTKFX_PYTHON_PACKAGES "${vtkfx_python_destination}")
 set(VTKFX_PYTHON_OSMESA "${vtkfx_osmesa_real}")
