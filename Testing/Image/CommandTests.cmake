@@ -76,7 +76,13 @@ add_test(NAME command.window_egl_without_libegl_reported COMMAND ${CMAKE_COMMAND
   "-DREPORT=the headless backend egl cannot be used: /nonexistent/libEGL.so.1 cannot be loaded"
   "-DPARTS=apt-get install libegl1 libegl-mesa0"
   -P "${CMAKE_CURRENT_LIST_DIR}/CheckGLFailure.cmake")
-set_tests_properties(command.window_egl_without_libegl_reported PROPERTIES LABELS "command")
+set_tests_properties(command.window_egl_without_libegl_reported PROPERTIES LABELS "command;egl")
+# (label egl: they draw through EGL whatever the environment says; the sanitizer run leaves them out)
+set_tests_properties(command.window_egl_says_so PROPERTIES LABELS "command;egl")
+if(VTKFX_USE_OSMESA)
+  set_tests_properties(command.window_headless_is_egl_here PROPERTIES LABELS "command;egl"
+    ENVIRONMENT "VTKFX_HEADLESS=auto")
+endif()
 
 # Outputs: every path is checked before anything is written, so a bad second
 # output leaves the first as it was (CheckKeptOutput.cmake); float outputs

@@ -36,10 +36,12 @@ HEADLESS = "vtkfx.headless_window(64, 64)"
 ONSCREEN = "vtkRenderWindow(); w.SetSize(64, 64)".replace("; w.", "\nw.")
 
 
-def run(code, launcher=False, display=None, stdin=None):
+def run(code, launcher=False, display=None, stdin=None, backend=None):
     env = dict(os.environ)
     env.pop("DISPLAY", None)
     env.pop("VTKFX_HEADLESS", None)
+    if backend:
+        env["VTKFX_HEADLESS"] = backend
     if display:
         env["DISPLAY"] = display
     if stdin is not None:
@@ -67,9 +69,17 @@ class Headless(unittest.TestCase):
         # `import vtk` (every VTK module, as older scripts do) after vtkfx
         self.assert_red(run("import vtkfx\nimport vtk\n" + scene(HEADLESS)))
 
+    def test_vtk_gl_first_draws_through_egl(self):
+        # VTK's GL calls then go to GLVND's libOpenGL, which reaches an EGL context
+        code = VTK_GL_FIRST + scene(HEADLESS) + "print('backend', vtkfx.headless_backend())\n"
+        self.assert_red(run(code))
+        self.assertIn("backend egl", run(code)[1])
+        direct = VTK_GL_FIRST + scene("vtkfx.vtkFXOffscreenRenderWindow(); w.SetSize(64, 64)")
+        self.assert_red(run(direct.replace("; w.", "\nw.")))
+
     def test_vtk_gl_first_raises_naming_the_fix(self):
         code = VTK_GL_FIRST + (
-            "try:\n    vtkfx.headless_window(64, 64)\n"
+            "try:\n    vtkfx.headless_window(64, 64, backend='osmesa')\n"
             "except RuntimeError as e:\n    print('raised:', e)\n")
         rc, out, err = run(code)
         self.assertEqual(rc, 0, err)
@@ -77,11 +87,11 @@ class Headless(unittest.TestCase):
         self.assertIn("vtkfx-python", out)
 
     def test_vtk_gl_first_direct_window_reports_once_and_lives(self):
-        # bypassing the Pythonic layer: the C++ window reports once, draws nothing
+        # bypassing the Pythonic layer, through OSMesa: the C++ window reports once, draws nothing
         code = VTK_GL_FIRST + (
             "w = vtkfx.vtkFXOffscreenRenderWindow()\nw.SetSize(8, 8)\nw.Render()\nw.Render()\n"
             "print('failed', w.GetGLFailed())\n")
-        rc, out, err = run(code)
+        rc, out, err = run(code, backend="osmesa")
         self.assertEqual(rc, 0, err)
         self.assertIn("failed True", out)
         # VTK bound its GL calls to libOpenGL: GLEW cannot load GL through OSMesa

@@ -95,11 +95,18 @@ def headless_window(width=512, height=512, backend="auto"):
     context can be made, else OSMesa; VTKFX_HEADLESS=egl|osmesa picks), "egl"
     or "osmesa". After its first render, GetBackendInUse() and
     GetDisplayDescription() say which drew (headless_backend() for the
-    process). Raises ValueError for another backend name, and RuntimeError
-    naming the fix when this process loaded VTK's OpenGL library first."""
+    process). Where this process loaded VTK's OpenGL library first, auto is
+    EGL (OSMesa cannot work then). Raises ValueError for another backend
+    name, and RuntimeError naming the fix for OSMesa in that order."""
     if backend not in ("auto", "egl", "osmesa"):
         raise ValueError("headless_window: backend %r (valid: auto, egl, osmesa)" % (backend,))
-    _loading.check_headless_order()
+    if backend == "auto":
+        import os
+
+        backend = os.environ.get("VTKFX_HEADLESS", "auto")
+        if backend not in ("egl", "osmesa") and _loading.vtk_gl_loaded_first():
+            backend = "egl"  # VTK's OpenGL came first: OSMesa cannot work here, EGL can
+    _loading.check_headless_order(backend)
     headless = _loading.load_headless()
     window_class = headless.vtkFXOffscreenRenderWindow
     window = window_class.NewHeadless(window_class.GetBackendFromString(backend))

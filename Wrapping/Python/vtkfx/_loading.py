@@ -56,10 +56,15 @@ def load_headless():
     return _headless
 
 
-def check_headless_order():
-    """Raises RuntimeError naming the fix when headless rendering cannot work."""
+def check_headless_order(backend="osmesa"):
+    """Raises RuntimeError naming the fix when headless rendering through
+    `backend` cannot work. EGL works in either order: VTK's GL calls and
+    GLEW's lookups then go through GLVND, which reaches the EGL context."""
     from vtkmodules.vtkCommonCore import reference
 
+    if backend == "egl":
+        load_headless()
+        return
     if vtk_gl_loaded_first():
         # VTK's OpenGL library bound its GL calls when it was loaded, before
         # OSMesa was there; a later global OSMesa would fool the C++ check.
