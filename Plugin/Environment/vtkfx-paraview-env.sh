@@ -28,33 +28,22 @@ packages=(paraview paraview-dev python3-paraview openmpi-bin libopenmpi-dev cmak
   libpng-dev libjpeg-dev libtiff-dev libxml2-dev libeigen3-dev libutfcpp-dev libgl2ps-dev)
 # The stamp names what the root holds: a changed list makes a new root.
 stamp_text="vtkfx paraview root 1: ${packages[*]}"
+# making and entering roots (Testing/Support/vtkfx-debian-root.sh), with the checkout and the
+# build folder at the host's paths
+root_tool="$here/Testing/Support/vtkfx-debian-root.sh"
+export VTKFX_ROOT_BINDS="$here:$build" VTKFX_ROOT_LOG="$log"
 
 fail() {
   echo "vtkfx paraview: $*" >&2
   exit 1
 }
 
-host_mirror() {
-  # the first Debian archive the host's apt uses (deb822 or one-line sources)
-  local uri
-  uri="$(grep -h '^URIs:' /etc/apt/sources.list.d/*.sources 2>/dev/null |
-    awk '{print $2}' | grep -v security | head -n 1 || true)"
-  [ -n "$uri" ] || uri="$(grep -h '^deb ' /etc/apt/sources.list 2>/dev/null |
-    awk '{print $2}' | grep -v security | head -n 1 || true)"
-  echo "${uri:-http://deb.debian.org/debian}"
-}
-
 ready() {
-  [ -f "$root/etc/vtkfx-paraview-stamp" ] && [ "$(cat "$root/etc/vtkfx-paraview-stamp")" = "$stamp_text" ]
+  "$root_tool" ready "$root" "$stamp_text"
 }
 
-host_packages() {
-  # debootstrap is the host's only need
-  command -v debootstrap >/dev/null 2>&1 && return 0
-  env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 update >>"$log" 2>&1 &&
-    env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 install -y \
-      --no-install-recommends debootstrap >>"$log" 2>&1 ||
-    { tail -n 20 "$log" >&2; fail "installing debootstrap failed (log: $log)"; }
+inside() {
+  "$root_tool" run "$@"
 }
 
 # The expat workaround (vtkfx-expat-reparse.c says why), in every process of the root through
@@ -75,63 +64,12 @@ make_shim() {
 }
 
 setup() {
-  if ready; then
-    shim_ready || make_shim "$root"
-    return 0
+  if ! ready; then
+    mkdir -p "$(dirname "$log")"
+    echo "vtkfx paraview: the ParaView 5.11 environment (about 5 minutes the first time)"
+    "$root_tool" make "$root" bookworm "$stamp_text" "${packages[@]}" || exit 1
   fi
-  [ "$(id -u)" -eq 0 ] || fail "making the ParaView root needs root or sudo (debootstrap and chroot)"
-  mkdir -p "$(dirname "$log")" "$(dirname "$root")"
-  : >"$log"
-  host_packages
-  local mirror new="$root.new"
-  mirror="$(host_mirror)"
-  echo "vtkfx paraview: making a Debian bookworm root with ParaView 5.11 in $root"
-  echo "vtkfx paraview: (about 5 minutes and 500 MB from $mirror; the log is $log)"
-  rm -rf "$new"
-  debootstrap --variant=minbase bookworm "$new" "$mirror" >>"$log" 2>&1 ||
-    { tail -n 20 "$log" >&2; fail "debootstrap failed (log: $log)"; }
-  local security="${mirror%/debian}/debian-security"
-  cat >"$new/etc/apt/sources.list" <<SOURCES
-deb $mirror bookworm main
-deb $mirror bookworm-updates main
-deb $security bookworm-security main
-SOURCES
-  cp /etc/resolv.conf "$new/etc/resolv.conf"
-  inside "$new" env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 update \
-    >>"$log" 2>&1 || { tail -n 20 "$log" >&2; fail "apt-get update inside the root failed (log: $log)"; }
-  inside "$new" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    "${packages[@]}" >>"$log" 2>&1 ||
-    { tail -n 20 "$log" >&2; fail "installing ParaView inside the root failed (log: $log)"; }
-  inside "$new" apt-get clean >>"$log" 2>&1
-  make_shim "$new"
-  echo "$stamp_text" >"$new/etc/vtkfx-paraview-stamp"
-  # the old root goes only once the new one is whole
-  rm -rf "$root.old"
-  [ -d "$root" ] && mv "$root" "$root.old"
-  mv "$new" "$root"
-  rm -rf "$root.old"
-  echo "vtkfx paraview: ready"
-}
-
-# inside ROOT CMD...: CMD in ROOT, in a private mount namespace (the mounts vanish with it),
-# with proc, sys, dev, the checkout, the build folder and /tmp at the host's paths
-inside() {
-  local r="$1"
-  shift
-  local binds=("$here" "$build" "${TMPDIR:-/tmp}")
-  unshare --mount --propagation private -- /bin/bash -c '
-    set -e
-    r="$1"; shift
-    n="$1"; shift
-    mount -t proc proc "$r/proc"
-    mount --rbind /sys "$r/sys"
-    mount --rbind /dev "$r/dev"
-    for ((i = 0; i < n; i++)); do
-      mkdir -p "$r$1" "$1"
-      mount --bind "$1" "$r$1"
-      shift
-    done
-    exec chroot "$r" "$@"' inside "$r" "${#binds[@]}" "${binds[@]}" "$@"
+  shim_ready || make_shim "$root"
 }
 
 run() {

@@ -13,11 +13,11 @@ add_executable(vtkfx-bench
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE
-  vtkfx::Effects vtkfx::Headless vtkfxImageCompare benchmark::benchmark
+  vtkfx::Effects vtkfx::Headless vtkfxPixelCompare benchmark::benchmark
   VTK::ChartsCore VTK::CommonComputationalGeometry VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
   VTK::IOXML VTK::IOImage VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  VTK::glew)
+  VTK::glew VTK::opengl) # VTK::opengl: its own glFinish, where no libOSMesa comes first
 vtk_module_autoinit(TARGETS vtkfx-bench MODULES
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)
 set_target_properties(vtkfx-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

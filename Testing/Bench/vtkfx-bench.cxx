@@ -33,6 +33,19 @@
 
 namespace
 {
+// Whether a run ended in an error. Google Benchmark 1.8 replaced Run::error_occurred (1.7,
+// Debian 12) by Run::skipped (1.9 in Debian 13): the overload that compiles is the one used.
+template <class R>
+auto RunFailed(const R& run, int) -> decltype(run.error_occurred, bool())
+{
+  return run.error_occurred;
+}
+template <class R>
+auto RunFailed(const R& run, long) -> decltype(run.skipped, bool())
+{
+  return static_cast<int>(run.skipped) != 0;
+}
+
 // Keeps every run for the report after the console has shown it.
 class CollectingReporter : public benchmark::ConsoleReporter
 {
@@ -44,7 +57,7 @@ public:
     {
       // the median of the repetitions when there are several, else the run
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      if ((median || run.run_type == Run::RT_Iteration) && !run.error_occurred)
+      if ((median || run.run_type == Run::RT_Iteration) && !RunFailed(run, 0))
       {
         this->Times[run.run_name.function_name] = run.GetAdjustedRealTime(); // without /manual_time
         auto base = run.counters.find("baseline_ms");

@@ -248,11 +248,12 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
 
   std::ostringstream md;
   md << "# vtkfx benchmarks\n\n"
-     << "512x512, llvmpipe through "
+     << "512x512, through "
      << (vtkFXOffscreenRenderWindow::GetProcessBackend() == vtkFXOffscreenRenderWindow::EGL
             ? "EGL"
             : "OSMesa")
-     << " (./vtkfx bench --window egl|osmesa). Frame time is Render() plus glFinish(); the ratio "
+     << " (./vtkfx bench --window egl|osmesa): GL " << (GLInUse().empty() ? "?" : GLInUse())
+     << ". Frame time is Render() plus glFinish(); the ratio "
         "is\n"
      << "to the row named in \"ratio to\", the same scene measured in the same run. Error is\n"
      << "against an exact reference (dual depth peeling with 64 peels), in 8-bit levels\n"

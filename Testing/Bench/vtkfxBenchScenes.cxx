@@ -7,7 +7,7 @@
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXTwoSidedLightingEffect.h"
-#include "vtkfxImageCompare.h" // the error against the reference
+#include "vtkfxPixelCompare.h" // the error against the reference
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -33,6 +33,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib> // std::getenv
 
 namespace vtkfx
 {
@@ -268,6 +269,31 @@ Bench::Bench(int width, int height)
 {
   this->Window = vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
   this->Window->SetSize(width, height);
+}
+
+namespace
+{
+std::string& GLDescription()
+{
+  static std::string description;
+  return description;
+}
+}
+
+std::string GLInUse()
+{
+  return GLDescription();
+}
+
+void Bench::RecordGL()
+{
+  auto* headless = vtkFXOffscreenRenderWindow::SafeDownCast(this->Window);
+  if (headless && GLDescription().empty())
+  {
+    const std::string gl = headless->GetGLVersionString();
+    const std::string display = headless->GetDisplayDescription();
+    GLDescription() = gl + (display.empty() || gl.empty() ? "" : ", " + display);
+  }
 }
 
 Bench::~Bench()
@@ -759,6 +785,7 @@ void Bench::Run(Case& c, benchmark::State& state)
       frame(baseRenderer);
     }
   }
+  this->RecordGL();
   double baseSeconds = 0;
   int baseFrames = 0;
   bool baseFirst = true; // the order alternates, so neither is always the one after a switch
@@ -945,6 +972,13 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     this->Renderers[exact.Name()]->ReleaseGraphicsResources(this->Window);
     this->Renderers.erase(exact.Name());
   }
+}
+
+//------------------------------------------------------------------------------
+std::string DataDir()
+{
+  const char* dir = std::getenv("VTKFX_DATA_DIR");
+  return dir && *dir ? dir : VTKFX_DATA_DIR;
 }
 }
 }

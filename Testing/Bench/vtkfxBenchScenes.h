@@ -145,6 +145,14 @@ std::vector<Case> SphereShadowCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
 int ShadowCasterResolution(int triangles);
+
+/// GL_VERSION / GL_RENDERER of the bench's window and its EGL display (the card and its driver
+/// on a GPU), once a case has drawn; empty before.
+std::string GLInUse();
+
+/// The folder of vtkfx's datasets: $VTKFX_DATA_DIR where set (the GPU bundle carries them),
+/// else the checkout's Data/.
+std::string DataDir();
 /// The Effect of a harness check: a row that draws its baseline's scene
 /// again, in a renderer of its own, interleaved with the baseline.
 const char* const HarnessCheckEffect = "harness-check";
@@ -169,6 +177,8 @@ public:
 
 private:
   vtkRenderer* RendererFor(const Case& c);
+  /// Keeps the window's GL strings for GLInUse(), after its first frames.
+  void RecordGL();
   /// Draws `renderer` alone in the window through `steps`, into a float
   /// capture (for the errors against a CPU model); returns the capture.
   vtkSmartPointer<vtkFXFloatCapturePass> RenderToFloat(vtkRenderer* renderer, vtkRenderPass* steps);

@@ -38,6 +38,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib> // VTKFX_BENCH_GLYPH_TRIANGLES
 #include <random>
 
 namespace vtkfx
@@ -89,6 +90,10 @@ void Look(vtkRenderer* renderer)
 std::vector<Case> SphereCases()
 {
   std::vector<Case> cases;
+  // glyphs up to 1e7 triangles in all, where a frame takes seconds at most on llvmpipe;
+  // VTKFX_BENCH_GLYPH_TRIANGLES raises it (the GPU bundle: 1e8, so 1M spheres of 8x8)
+  const char* budgetText = std::getenv("VTKFX_BENCH_GLYPH_TRIANGLES");
+  const double budget = budgetText && std::atof(budgetText) > 0 ? std::atof(budgetText) : 1e7;
   for (int n : { 1000, 10000, 100000, 1000000 })
   {
     Case vtk;
@@ -102,11 +107,10 @@ std::vector<Case> SphereCases()
     impostors.Spheres = "vtkfx";
     impostors.Method = "vtkfx impostors";
     cases.push_back(impostors);
-    // glyphs while a frame takes seconds at most: about 100, 450 and 1900
-    // triangles a sphere
+    // glyphs of about 100, 450 and 1900 triangles a sphere, within the budget
     for (int resolution : { 8, 16, 32 })
     {
-      if (static_cast<double>(n) * resolution * resolution <= 1e7)
+      if (static_cast<double>(n) * resolution * resolution <= budget)
       {
         Case glyphs = vtk;
         glyphs.Spheres = "glyphs";

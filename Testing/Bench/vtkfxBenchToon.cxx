@@ -67,7 +67,7 @@ std::vector<Case> ToonCases()
     if (mesh.File)
     {
       vtkNew<vtkXMLPolyDataReader> reader;
-      reader->SetFileName((std::string(VTKFX_DATA_DIR) + "/" + mesh.File).c_str());
+      reader->SetFileName((DataDir() + "/" + mesh.File).c_str());
       reader->Update();
       plain.Triangles = static_cast<int>(reader->GetOutput()->GetNumberOfPolys());
     }
@@ -103,7 +103,7 @@ vtkPolyData* Bench::ToonMeshFor(const Case& c)
     else
     {
       vtkNew<vtkXMLPolyDataReader> reader;
-      reader->SetFileName((std::string(VTKFX_DATA_DIR) + "/" + c.Toon).c_str());
+      reader->SetFileName((DataDir() + "/" + c.Toon).c_str());
       reader->Update();
       mesh = reader->GetOutput();
     }

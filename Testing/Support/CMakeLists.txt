@@ -3,9 +3,13 @@
 # downstream projects, run.
 
 
+# vtkfxPixelCompare: buffers alone, no image library (the bench: its GPU bundle carries no
+# OpenImageIO, whose closure is 345 MB); vtkfxImageCompare: files, through OpenImageIO.
+add_library(vtkfxPixelCompare STATIC vtkfxPixelCompare.cxx)
+target_include_directories(vtkfxPixelCompare PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(vtkfxPixelCompare PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(vtkfxImageCompare STATIC vtkfxImageCompare.cxx)
-target_include_directories(vtkfxImageCompare PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(vtkfxImageCompare PUBLIC vtkfx::OpenImageIO)
+target_link_libraries(vtkfxImageCompare PUBLIC vtkfxPixelCompare vtkfx::OpenImageIO)
 set_target_properties(vtkfxImageCompare PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(vtkfx-compare vtkfx-compare.cxx)

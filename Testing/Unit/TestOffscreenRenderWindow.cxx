@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib> // VTKFX_HEADLESS
+#include <cstdlib> // VTKFX_HEADLESS, std::atoi
 #include <sstream>
 
 using vtkfx::test::NewSphereActor;
@@ -197,9 +197,16 @@ TEST(OffscreenRenderWindow, TheBackendInUseIsReported)
   EXPECT_EQ(fx->GetDisplayDescription(), "");
   window->Render();
   const int used = fx->GetBackendInUse();
-  // auto: EGL, since Mesa's surfaceless platform makes a context on these machines
-  EXPECT_EQ(
-    used, wanted == vtkFXOffscreenRenderWindow::Auto ? vtkFXOffscreenRenderWindow::EGL : wanted);
+  // auto: EGL, since Mesa's surfaceless platform makes a context on these machines, except
+  // where libOSMesa is linked and Mesa is 25 or later (Debian 13): its OSMesa keeps a GL
+  // dispatch of its own, so EGL is refused and auto falls back to OSMesa
+  const std::string gl = fx->GetGLVersionString();
+  const std::size_t mesa = gl.find("Mesa ");
+  const int mesaMajor = mesa == std::string::npos ? 0 : std::atoi(gl.c_str() + mesa + 5);
+  const int autoBackend = vtkFXOffscreenRenderWindow::HasOSMesa() && mesaMajor >= 25
+    ? vtkFXOffscreenRenderWindow::OSMesa
+    : vtkFXOffscreenRenderWindow::EGL;
+  EXPECT_EQ(used, wanted == vtkFXOffscreenRenderWindow::Auto ? autoBackend : wanted) << gl;
   EXPECT_EQ(vtkFXOffscreenRenderWindow::GetProcessBackend(), used);
   const std::string display = fx->GetDisplayDescription();
   EXPECT_EQ(display.rfind(used == vtkFXOffscreenRenderWindow::EGL ? "EGL, " : "OSMesa", 0), 0u)

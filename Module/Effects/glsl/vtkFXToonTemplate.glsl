@@ -92,7 +92,7 @@ uniform float @P@hullWidth;
         vec2 a = h0.xy / h0.w, b = h1.xy / h1.w, c = h2.xy / h2.w;
         bool ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;
         if (!(@P@hullWidth > 0.0) || (ahead && ccw != (vtkfxMirrored != 0)))
-          break; // a front face of the hull: hidden, never drawn
+          vtkfxDropCopy = true; // a front face of the hull: hidden, never drawn
       }
       gl_Position = @P@hullVSOutput[i];
 //VTKFX::Section HullFragmentDeclarations

@@ -5,7 +5,10 @@
 // its values (colours, normals, positions, texture coordinates, clip
 // distances, picking ids) through as it does for its wide lines; vtkfx's
 // values come through //VTKFX tags. The mesh's triangle is emitted first,
-// then the copy, whose vertex positions the effects' code sets.
+// then the copy, whose vertex positions the effects' code sets. The copy's code
+// drops a copy by setting vtkfxDropCopy, never by break or return: Mesa 25's
+// llvmpipe (Debian 13) loses every vertex of a draw in which some invocations
+// leave an emitting loop early (Mesa 22.3 does not).
 //VTK::PositionVC::Dec
 //VTK::PrimID::Dec
 //VTK::Color::Dec
@@ -22,6 +25,7 @@ flat out int vtkfxCopyGSOutput; // 1 on the copy
 void main()
 {
   //VTK::Normal::Start
+  bool vtkfxDropCopy = false; // set by the copy's code: its vertices are not emitted
   for (int j = 0; j < 6; j++)
   {
     int i = j % 3;
@@ -40,7 +44,10 @@ void main()
     {
       //VTKFX::CopyImpl
     }
-    EmitVertex();
+    if (!vtkfxDropCopy)
+    {
+      EmitVertex();
+    }
     if (j == 2)
     {
       EndPrimitive();
