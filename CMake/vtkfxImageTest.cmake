@@ -13,6 +13,11 @@ vtkfx_add_image_test: one baseline-image test in one line.
     [REASON <text>]                  # required when a threshold is loosened
     [ENVIRONMENT <VAR=value>...])    # the program's environment (VTKFX_HEADLESS=egl)
 
+A platform's own baseline: where VTKFX_BASELINE_VARIANT is set (e.g. vtk-9.3) and
+<baseline's folder>/<variant>/<baseline's name> exists, the test compares with that one, and
+VTKFX_REBASELINE=1 writes there (a second baseline for what that platform draws differently;
+say why beside it).
+
 The test is named image.<name>. It writes the rendered image and, on failure,
 a difference image (x10) to <build>/Testing/Images/ and prints their paths. A
 missing baseline fails. With VTKFX_REBASELINE=1 in the environment the
@@ -33,6 +38,15 @@ function(vtkfx_add_image_test name)
   endif()
   if(NOT arg_COMMAND OR NOT arg_BASELINE)
     message(FATAL_ERROR "vtkfx_add_image_test(${name}): COMMAND and BASELINE_DIR (or BASELINE) are required")
+  endif()
+  set(rebaseline "${arg_BASELINE}")
+  if(VTKFX_BASELINE_VARIANT)
+    get_filename_component(dir "${arg_BASELINE}" DIRECTORY)
+    get_filename_component(file "${arg_BASELINE}" NAME)
+    set(rebaseline "${dir}/${VTKFX_BASELINE_VARIANT}/${file}")
+    if(EXISTS "${rebaseline}")
+      set(arg_BASELINE "${rebaseline}")
+    endif()
   endif()
   set(defaults PIXEL_TOLERANCE 2 MAX_BAD_PIXELS 0 MAX_ERROR 255 MAX_RMS 1)
   set(loosened FALSE)
@@ -61,6 +75,7 @@ function(vtkfx_add_image_test name)
       "-DRENDERED=${out}/${name}.png"
       "-DDIFF=${out}/${name}.diff.png"
       "-DBASELINE=${arg_BASELINE}"
+      "-DREBASELINE_TO=${rebaseline}"
       "-DCOMPARE=${compare}"
       "-DTOLERANCES=--pixel-tolerance^^${arg_PIXEL_TOLERANCE}^^--max-bad-pixels^^${arg_MAX_BAD_PIXELS}^^--max-error^^${arg_MAX_ERROR}^^--max-rms^^${arg_MAX_RMS}"
       -P "${_vtkfx_image_test_script}")

@@ -18,8 +18,13 @@ if(NOT EXISTS "${RENDERED}")
 endif()
 
 if("$ENV{VTKFX_REBASELINE}")
-  file(COPY_FILE "${RENDERED}" "${BASELINE}")
-  message(STATUS "baseline written: ${BASELINE} -- look at it before you commit it")
+  if(NOT REBASELINE_TO) # a test made by an earlier vtkfxImageTest.cmake
+    set(REBASELINE_TO "${BASELINE}")
+  endif()
+  get_filename_component(dir "${REBASELINE_TO}" DIRECTORY)
+  file(MAKE_DIRECTORY "${dir}")
+  file(COPY_FILE "${RENDERED}" "${REBASELINE_TO}")
+  message(STATUS "baseline written: ${REBASELINE_TO} -- look at it before you commit it")
   return()
 endif()
 

@@ -40,7 +40,8 @@ set(vtkfx_headless_only_tests
   Unit/TestOffscreenRenderWindow.cxx
   Unit/TestRenderOptions.cxx)
 set(vtkfx_x_only_tests
-  Unit/TestInteractive.cxx) # the interactive window needs an X display
+  Unit/TestInteractive.cxx # the interactive window needs an X display
+  Unit/vtkfxHoldXServer.cxx) # an X connection held through the run (the file says why)
 file(GLOB vtkfx_window_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/Unit/Test*.cxx")
 list(REMOVE_ITEM vtkfx_window_tests ${vtkfx_headless_only_tests} ${vtkfx_x_only_tests})
@@ -54,7 +55,7 @@ target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_link
 add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests} ${vtkfx_x_only_tests})
 target_compile_definitions(vtkfx-unit-tests-x PRIVATE VTKFX_TEST_WINDOW_X)
 target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI
-  VTK::InteractionStyle VTK::RenderingFreeType)
+  VTK::InteractionStyle VTK::RenderingFreeType X11)
 foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
   target_compile_definitions(${target} PRIVATE
     VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
@@ -74,6 +75,12 @@ endif()
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS x TIMEOUT ${vtkfx_unit_timeout} FIXTURES_REQUIRED xvfb) # one label: the list would split
+# Windows finalized and made again, one process, on an X server that resets when its last
+# client leaves (xvfb-run's): without the held connection (Unit/vtkfxHoldXServer.cxx) VTK aborts
+add_test(NAME x.windows_survive_a_server_that_resets
+  COMMAND env VTKFX_XVFB_RESET=1 "${PROJECT_SOURCE_DIR}/Testing/Support/vtkfx-xvfb-run.sh"
+    "${CMAKE_CURRENT_BINARY_DIR}" $<TARGET_FILE:vtkfx-unit-tests-x> --gtest_filter=WindowChanges.*)
+set_tests_properties(x.windows_survive_a_server_that_resets PROPERTIES LABELS x TIMEOUT 300)
 
 # ---- the modules' own tests, beside them (Module/NAME/Testing) ------------
 add_subdirectory("${PROJECT_SOURCE_DIR}/Module/Effects/Testing" "${CMAKE_BINARY_DIR}/Module/Effects/Testing")
@@ -90,6 +97,11 @@ set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABEL
 
 # ---- baseline-image tests: one line each ------------------------------------
 set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+# Debian 12's VTK 9.1 draws the baselines; another VTK (with its Mesa) may have a second
+# baseline where it draws a picture differently: Baselines/vtk-9.3/ (its README says why)
+if(NOT VTK_VERSION VERSION_LESS 9.2)
+  set(VTKFX_BASELINE_VARIANT "vtk-${VTK_VERSION_MAJOR}.${VTK_VERSION_MINOR}")
+endif()
 # vtkfx_headless_image_test(<name> <vtkfx_add_image_test args>... [EGL <looser thresholds, REASON>]):
 # a headless picture through both backends against one baseline: image.<name> through OSMesa
 # (the baselines' backend) and image.egl.<name> through EGL, with the same thresholds unless
@@ -251,3 +263,16 @@ add_test(NAME bench.every_case_runs
     "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckEveryCase.cmake")
 set_tests_properties(bench.every_case_runs PROPERTIES LABELS "bench" TIMEOUT 1500)
 endif()
+
+# ---- EGL where this build cannot use it ------------------------------------
+# With libOSMesa linked, Mesa 25 (Debian 13) keeps OSMesa's GL dispatch apart from its EGL
+# driver's, and the window refuses EGL with one message naming the cause (auto then takes
+# OSMesa). There the tests of label egl are reported skipped, on that message alone; any other
+# failure fails. A build with -DVTKFX_USE_OSMESA=OFF draws them through EGL.
+get_directory_property(vtkfx_tests TESTS)
+foreach(test IN LISTS vtkfx_tests)
+  get_test_property(${test} LABELS labels)
+  if("egl" IN_LIST labels)
+    set_tests_properties(${test} PROPERTIES SKIP_REGULAR_EXPRESSION "do not share their GL dispatch")
+  endif()
+endforeach()

@@ -448,9 +448,10 @@ void CheckPly(std::ifstream& in, std::streamoff size, const std::string& what)
       for (const PlyProperty& p : e.Properties)
       {
         long long n = 1;
-        if (p.CountSize &&
-          (at >= t.size() || !ParseCount(t[at++], n) || n < 0 ||
-            n > static_cast<long long>(t.size() - at)))
+        // a list: its count (read, then skipped), then that many values on the line
+        const bool counted = p.CountSize && at < t.size() && ParseCount(t[at], n);
+        at += p.CountSize && at < t.size() ? 1 : 0;
+        if (p.CountSize && (!counted || n < 0 || n > static_cast<long long>(t.size() - at)))
         {
           throw UsageError(what + ": " + e.Name + " " + std::to_string(i) + " lists " +
             (at <= t.size() && at > 0 ? t[at - 1] : std::string("nothing")) +
@@ -614,8 +615,8 @@ void CheckXml(std::ifstream& in, const std::string& what)
            "NumberOfStrips", "NumberOfPolys" })
     {
       const std::string attribute = std::string(name) + "=\"";
-      for (size_t at = line.find(attribute); at != std::string::npos;
-           at = line.find(attribute, at + 1))
+      size_t at = line.find(attribute);
+      for (; at != std::string::npos; at = line.find(attribute, at + 1))
       {
         const size_t start = at + attribute.size();
         const std::string value = line.substr(start, line.find('"', start) - start);

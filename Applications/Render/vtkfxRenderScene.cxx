@@ -544,8 +544,8 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
     {
       auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
       const std::string* method = pass.Find("method");
-      for (int m = vtkFXOrderIndependentPass::Additive;
-           m <= vtkFXOrderIndependentPass::PerPixelLists; ++m)
+      const int last = vtkFXOrderIndependentPass::PerPixelLists;
+      for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
       {
         if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
         {

@@ -78,8 +78,8 @@ void Paint(QPushButton* button, const std::array<double, 3>& rgb, bool isDefault
 {
   const QColor c = QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
   button->setText(isDefault ? "default" : c.name());
-  button->setStyleSheet(QString("background-color: %1; color: %2")
-                          .arg(c.name(), c.lightnessF() > 0.5 ? "black" : "white"));
+  const QString style = QString("background-color: %1; color: %2");
+  button->setStyleSheet(style.arg(c.name(), c.lightnessF() > 0.5 ? "black" : "white"));
 }
 
 // A panel's width: the controls are laid out for it.

@@ -4,8 +4,8 @@ the inverted-hull outline, and a sphere cut open with a hatched cap.
     vtkfx-python VedoToon.py --data DIR --output out.png              headless
     python3 VedoToon.py --data DIR --output out.png --window x        on a display
 
-vedo 2023.4's Mesh is itself a vtkActor, so vtkfx.add_effect takes it as it
-is. vedo builds VTK's own window, which needs a display; headless, vtkfx
+vtkfx.add_effect takes a vedo Mesh as it is (vedo 2023.4's is a vtkActor, later
+ones hold it in Mesh.actor). vedo builds VTK's own window, which needs a display; headless, vtkfx
 swaps in its OSMesa window (vtkfx.vedo_headless) before anything is drawn.
 """
 import argparse

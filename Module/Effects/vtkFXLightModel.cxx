@@ -74,7 +74,6 @@ std::string vtkFXLightModel::AddLightTerms(const vtkFXShaderCode::Context& conte
   std::ostringstream out;
   for (int i = 0; i < context.NumberOfLights; ++i)
   {
-    const std::string n = std::to_string(i);
     if (context.LightComplexity == 1 && !weighted)
     {
       out << "    vtkfxAddHeadlight(" << N << ", " << Color(context, i, P) << ", " << shininess
@@ -123,7 +122,6 @@ std::string vtkFXLightModel::ForEachLight(const vtkFXShaderCode::Context& contex
   std::ostringstream out;
   for (int i = 0; i < context.NumberOfLights; ++i)
   {
-    const std::string n = std::to_string(i);
     out << "    {\n"
         << (context.LightComplexity == 1
                ? std::string("    vec3 L = vec3(0.0, 0.0, 1.0); // VTK's headlight\n"

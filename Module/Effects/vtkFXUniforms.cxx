@@ -23,6 +23,7 @@ void vtkFXUniforms::Bind(vtkShaderProgram* program, const std::string& prefix)
   if (found == this->Names.end())
   {
     std::vector<std::string> names;
+    names.reserve(this->Suffixes.size());
     for (const std::string& suffix : this->Suffixes)
     {
       names.push_back(prefix + suffix);

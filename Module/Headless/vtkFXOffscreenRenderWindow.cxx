@@ -136,6 +136,10 @@ std::string vtkFXOffscreenRenderWindow::GetDisplayDescription()
     const vtkfx::headless::EGL* egl = vtkfx::headless::LoadEGL(why);
     return egl ? "EGL, " + egl->DisplayName : "EGL";
   }
+  if (this->BackendInUse == OSMesa && !this->AutoFallback.empty())
+  {
+    return "OSMesa (auto: EGL refused: " + this->AutoFallback + ")";
+  }
   return this->BackendInUse == OSMesa ? "OSMesa" : "";
 }
 
@@ -184,9 +188,14 @@ bool vtkFXOffscreenRenderWindow::CreateContext()
     if (vtkfx::headless::Display(why) != EGL_NO_DISPLAY && this->CreateEGLContext(false) &&
       vtkfx::headless::Choose(EGL, why))
     {
+      this->AutoFallback.clear();
       return true;
     }
     this->DestroyContext(); // EGL could not: OSMesa, where this build has it
+    if (this->AutoFallback.empty())
+    {
+      this->AutoFallback = why;
+    }
     if (!vtkfx::headless::HasOSMesa())
     {
       this->ReportGLFailure(
@@ -238,6 +247,7 @@ bool vtkFXOffscreenRenderWindow::CreateEGLContext(bool report)
     {
       this->ReportGLFailure("EGL: " + cause);
     }
+    this->AutoFallback = cause; // under auto: why OSMesa drew (GetDisplayDescription)
     return false;
   };
   if (display == EGL_NO_DISPLAY)

@@ -106,8 +106,8 @@ public:
   static int GetProcessBackend();
   /// Whether this build of vtkfx has the OSMesa backend.
   static bool HasOSMesa();
-  /// "EGL, surfaceless, EGL 1.5", "EGL, device 0, EGL 1.5", "OSMesa", or
-  /// empty before the context exists.
+  /// "EGL, surfaceless, EGL 1.5", "EGL, device 0, EGL 1.5", "OSMesa" ("OSMesa (auto: EGL
+  /// refused: CAUSE)" where auto could not use EGL), or empty before the context exists.
   std::string GetDisplayDescription();
 
   /**
@@ -215,7 +215,8 @@ private:
   void ReportGLFailure(const std::string& cause);
   bool CanRead() const { return this->Context && this->Initialized && !this->GLFailed; }
 
-  std::string GLVersion; // GL_VERSION / GL_RENDERER, read once the context works
+  std::string GLVersion;    // GL_VERSION / GL_RENDERER, read once the context works
+  std::string AutoFallback; // why EGL could not be used under auto, where OSMesa then drew
   int Backend = Auto;
   int BackendInUse = Auto;
   void* Context = nullptr;           // an OSMesaContext or an EGLContext

@@ -80,6 +80,7 @@ void CheckParameters(
   const Description& description, const NamedParameters& given, const std::string& option)
 {
   std::vector<std::string> keys;
+  keys.reserve(description.Parameters.size());
   for (const ParameterDescription& p : description.Parameters)
   {
     keys.push_back(p.Key);

@@ -40,8 +40,8 @@ void vtkFXRenderView::SetOrderIndependentMethod(const char* name)
     return;
   }
   std::string valid = "paraview";
-  for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::PerPixelLists;
-       ++m)
+  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
   {
     valid += std::string(", ") + vtkFXOrderIndependentPass::GetMethodAsString(m);
     if (method == vtkFXOrderIndependentPass::GetMethodAsString(m))

@@ -96,7 +96,7 @@ public:
     {
       std::cerr << ", about " << Clock(elapsed / done * (this->Total - done)) << " left";
     }
-    std::cerr << std::endl;
+    std::cerr << "\n" << std::flush;
   }
   static std::string Clock(double seconds)
   {

@@ -368,8 +368,8 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   else if (!c.OIT.empty())
   {
     vtkNew<vtkFXOrderIndependentPass> oit;
-    for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::PerPixelLists;
-         ++m)
+    const int last = vtkFXOrderIndependentPass::PerPixelLists;
+    for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
     {
       if (c.OIT == vtkFXOrderIndependentPass::GetMethodAsString(m))
       {

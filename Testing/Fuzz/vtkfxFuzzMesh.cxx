@@ -48,6 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     vtkfx::ReadMesh(path, mesh);
   }
+  // NOLINTNEXTLINE(bugprone-empty-catch): a refusal is a right answer here
   catch (const vtkfx::UsageError&)
   {
     // refused with one line: vtkfx-render's exit 2

@@ -86,6 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     vtkfx::BuildScene(options, log);
   }
+  // NOLINTNEXTLINE(bugprone-empty-catch): a refusal is a right answer here
   catch (const vtkfx::UsageError&)
   {
     // refused while building (a source's parameters against its limits)

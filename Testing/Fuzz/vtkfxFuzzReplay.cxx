@@ -49,7 +49,8 @@ int main(int argc, char* argv[])
     std::ifstream in(path, std::ios::binary);
     const std::vector<char> bytes(
       (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::cout << path.filename().string() << std::endl; // the last one named is the culprit
+    // the last one named is the culprit
+    std::cout << path.filename().string() << "\n" << std::flush;
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
   }
   std::cout << "vtkfx-fuzz-replay: " << files.size() << " inputs, no crash\n";

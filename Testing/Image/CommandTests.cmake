@@ -56,14 +56,14 @@ set_tests_properties(command.window_x_without_display command.interactive_withou
 # Headless backends (Documentation/headless-rendering.md): --verbose says which drew; auto
 # takes EGL (Mesa's surfaceless platform here) and OSMesa where libEGL cannot be loaded; an
 # explicit --window egl without libEGL is one report, exit 1, the earlier output kept.
-set(gl_drawn "(Core Profile) Mesa [0-9.]+ / llvmpipe")
+set(gl_drawn "(Core Profile) Mesa [0-9][^ ]* / llvmpipe") # Debian 13: "Mesa 25.0.7-2+deb13u1"
 string(REPLACE "(" "\\(" gl_drawn "${gl_drawn}")
 string(REPLACE ")" "\\)" gl_drawn "${gl_drawn}")
 vtkfx_command_test(window_egl_says_so 0 "^vtkfx-render: drew headless through EGL, (surfaceless|device [0-9]+|software device), EGL 1\\.[0-9]+: [0-9.]+ ${gl_drawn}" --window egl --verbose --source sphere --output ${out})
 if(VTKFX_USE_OSMESA)
 vtkfx_command_test(window_osmesa_says_so 0 "^vtkfx-render: drew headless through OSMesa: [0-9.]+ ${gl_drawn}" --window osmesa --verbose --source sphere --output ${out})
 vtkfx_command_test(window_headless_is_egl_here 0 "^vtkfx-render: drew headless through EGL, " --verbose --source sphere --output ${out})
-vtkfx_command_test(window_headless_without_egl_is_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
+vtkfx_command_test(window_headless_without_egl_is_osmesa 0 "^vtkfx-render: drew headless through OSMesa \\(auto: EGL refused: /nonexistent/libEGL.so.1 cannot be loaded" --verbose --source sphere --output ${out})
 vtkfx_command_test(window_environment_picks_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
 set_tests_properties(command.window_headless_without_egl_is_osmesa
   PROPERTIES ENVIRONMENT "VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1")

@@ -52,24 +52,36 @@ def draw(backend):
 
 
 BUILT = os.environ.get("VTKFX_TEST_BACKENDS", "egl,osmesa").split(",")
+# the window's refusal of EGL where libOSMesa is linked and Mesa is 25 or later (Debian 13)
+DISPATCH = "do not share their GL dispatch"
 
 
 class Backends(unittest.TestCase):
     def test_each_backend_draws_and_says_so(self):
         drawn = {}
+        egl = "egl" in BUILT
         for backend in [b for b in ("egl", "osmesa") if b in BUILT] + ["auto"]:
-            (process, code, display), pixels = draw(backend)
-            self.assertEqual(process, "egl" if backend == "auto" else backend)
+            try:
+                (process, code, display), pixels = draw(backend)
+            except AssertionError as refused:
+                if backend != "egl" or DISPATCH not in str(refused):
+                    raise
+                egl = False  # refused with its cause, nothing drawn: auto must take OSMesa
+                print("EGL refused here (Mesa 25's OSMesa keeps its own GL dispatch)")
+                continue
+            wanted = backend if backend != "auto" else ("egl" if egl else "osmesa")
+            self.assertEqual(process, wanted)
             self.assertEqual(int(code), 1 if process == "egl" else 2)
             self.assertTrue(display.startswith("EGL, " if process == "egl" else "OSMesa"), display)
             drawn[backend] = pixels
-        self.assertEqual(len(drawn["egl"]), 64 * 64 * 4)
-        lit = sum(1 for i in range(0, len(drawn["egl"]), 4) if drawn["egl"][i] > 200)
+        first = "egl" if egl else "osmesa"
+        self.assertEqual(len(drawn[first]), 64 * 64 * 4)
+        lit = sum(1 for i in range(0, len(drawn[first]), 4) if drawn[first][i] > 200)
         self.assertGreater(lit, 100)  # the sphere's highlight, not only the background
-        if "osmesa" in drawn:
+        if egl and "osmesa" in drawn:
             differing = sum(1 for a, b in zip(drawn["egl"], drawn["osmesa"]) if a != b)
             self.assertEqual(differing, 0, "EGL and OSMesa differ in %d channel values" % differing)
-        self.assertEqual(drawn["auto"], drawn["egl"])
+        self.assertEqual(drawn["auto"], drawn[first])
 
     def test_an_unknown_backend_is_a_value_error(self):
         import vtkfx

@@ -72,7 +72,11 @@ class Headless(unittest.TestCase):
     def test_vtk_gl_first_draws_through_egl(self):
         # VTK's GL calls then go to GLVND's libOpenGL, which reaches an EGL context
         code = VTK_GL_FIRST + scene(HEADLESS) + "print('backend', vtkfx.headless_backend())\n"
-        self.assert_red(run(code))
+        first = run(code)
+        if "do not share their GL dispatch" in first[2]:
+            # Mesa 25 with libOSMesa linked (Debian 13): EGL refused with its cause, said once
+            self.skipTest("EGL refused here: Mesa 25's OSMesa keeps its own GL dispatch")
+        self.assert_red(first)
         self.assertIn("backend egl", run(code)[1])
         direct = VTK_GL_FIRST + scene("vtkfx.vtkFXOffscreenRenderWindow(); w.SetSize(64, 64)")
         self.assert_red(run(direct.replace("; w.", "\nw.")))

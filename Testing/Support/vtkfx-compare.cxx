@@ -22,7 +22,11 @@ int main(int argc, char* argv[])
     const std::string arg = argv[i];
     auto number = [&](double& out) {
       char* end = nullptr;
-      if (i + 1 >= argc || (out = std::strtod(argv[i + 1], &end), *end != '\0') || out < 0)
+      if (i + 1 < argc)
+      {
+        out = std::strtod(argv[i + 1], &end);
+      }
+      if (i + 1 >= argc || *end != '\0' || out < 0)
       {
         std::cerr << "vtkfx-compare: " << arg << " needs a number >= 0\n";
         std::exit(2);

@@ -2,6 +2,7 @@
 # The test suite's own X server: an Xvfb on a free display number (never the
 # user's DISPLAY), started and stopped by ctest fixtures (Testing/CMakeLists.txt).
 #   vtkfx-xvfb.sh start STATE    start Xvfb; STATE holds "DISPLAY PID" once it is ready
+#                                (-noreset; VTKFX_XVFB_RESET=1: without, as xvfb-run's server)
 #   vtkfx-xvfb.sh stop STATE     stop it
 #   vtkfx-xvfb.sh run STATE CMD  run CMD with DISPLAY set to that server; without
 #                                STATE (gtest's test listing at ctest start), with no DISPLAY
@@ -14,7 +15,9 @@ case "$action" in
     command -v Xvfb >/dev/null 2>&1 || { echo "Xvfb is missing (Debian package xvfb; ./vtkfx setup installs it)" >&2; exit 1; }
     rm -f "$state" "$state.display"
     # 4224x4224: the 4096x4096 viewport tests need a screen that holds the window.
-    setsid Xvfb -displayfd 3 -screen 0 4224x4224x24 -nolisten tcp -noreset \
+    noreset=-noreset
+    [ "${VTKFX_XVFB_RESET:-0}" = 1 ] && noreset=""
+    setsid Xvfb -displayfd 3 -screen 0 4224x4224x24 -nolisten tcp $noreset \
       3>"$state.display" >"$state.log" 2>&1 </dev/null &
     pid=$!
     i=0

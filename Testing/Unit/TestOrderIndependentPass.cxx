@@ -231,8 +231,8 @@ TEST(OrderIndependentPass, EveryMethodMatchesItsFormula)
 {
   for (int n : { 2, 8 })
   {
-    for (int method = vtkFXOrderIndependentPass::Additive;
-         method <= vtkFXOrderIndependentPass::Weighted; ++method)
+    const int last = vtkFXOrderIndependentPass::Weighted;
+    for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
     {
       for (int weight : { 0, 7, 8, 9, 10 })
       {
@@ -326,8 +326,8 @@ TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
   // Each method drawn, resized larger and odd, to 1x1 and back, and after
   // ReleaseGraphicsResources: the formula at every size, no VTK error. (The
   // per-pixel lists used to lose its list heads' format on a resize.)
-  for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
+  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     CapturedMessages messages;
     Scene scene(Layers(3, 0.4));
@@ -381,8 +381,8 @@ TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 
 TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
+  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     // an opaque quad between two translucent ones
     Scene scene(
@@ -400,8 +400,8 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 
 TEST(OrderIndependentPass, ExtremesStayFinite)
 {
-  for (int method = vtkFXOrderIndependentPass::Additive;
-       method <= vtkFXOrderIndependentPass::PerPixelLists; ++method)
+  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     // alpha -> 0: the background shows unchanged
     {

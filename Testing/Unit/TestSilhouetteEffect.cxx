@@ -747,7 +747,9 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
         if (x == 200 && y % 4 == 0)
         {
           // the fast search finds what the search of every triangle finds
-          EXPECT_EQ(Intersect(scene.Mesh, o, d, model)->Position, hit->Position);
+          const std::optional<Hit> found = Intersect(scene.Mesh, o, d, model);
+          ASSERT_TRUE(found.has_value());
+          EXPECT_EQ(found->Position, hit->Position);
         }
         worst = std::max(worst, std::abs(rgba[0] - want));
         ++checked;

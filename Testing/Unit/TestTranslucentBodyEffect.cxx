@@ -129,9 +129,13 @@ std::vector<std::pair<double, double>> MeshIntervals(
         entered = h.first;
       }
     }
-    else if (depth > 0 && --depth == 0)
+    else if (depth > 0)
     {
-      inside.emplace_back(entered, h.first);
+      --depth;
+      if (depth == 0)
+      {
+        inside.emplace_back(entered, h.first);
+      }
     }
   }
   if (depth > 0 && end < 1e300)
@@ -735,6 +739,7 @@ TEST(TranslucentBodyEffect, ACutBodysThicknessIsTheKeptPartsAtEveryPixel)
     std::function<void(CutScene&)> Cut;
   };
   auto nearSide = [](CutScene& s) { s.Plane({ 0.5, 0.3, 0.8 }, 0.2); };
+  auto farSide = [](CutScene& s) { s.Plane({ 0.5, 0.3, -0.8 }, 0.1); };
   auto lens = [](CutScene& s) {
     s.Sphere({ 0.5, 0.0, 0.0 }, 1.2);
     s.Sphere({ -0.5, 0.1, 0.0 }, 1.2);
@@ -744,10 +749,7 @@ TEST(TranslucentBodyEffect, ACutBodysThicknessIsTheKeptPartsAtEveryPixel)
   };
   const Case cases[] = {
     { "the near side", vtkFXTranslucentBodyEffect::Exact, nearSide },
-    { "the far side", vtkFXTranslucentBodyEffect::Exact,
-      [](CutScene& s) {
-        s.Plane({ 0.5, 0.3, -0.8 }, 0.1);
-      } },
+    { "the far side", vtkFXTranslucentBodyEffect::Exact, farSide },
     { "a sphere and a box", vtkFXTranslucentBodyEffect::Exact,
       [](CutScene& s) {
         s.Sphere({ 0.5, 0.3, 0.6 }, 0.6);

@@ -40,12 +40,20 @@ def _spec(name, params):
     return name + (":" + ",".join(parts) if parts else "")
 
 
+def _vtk_actor(actor):
+    # vedo 2023.5 and later (Debian 13's 2025.5) hold the vtkActor in Mesh.actor; up to 2023.4
+    # (Debian 12's) a Mesh is itself one
+    inner = getattr(actor, "actor", None)
+    return inner if inner is not None else actor
+
+
 def add_effect(actor, name, **params):
     """Adds the effect ``name`` (%s) to the actor's
-    effect stack, after any it has; returns the effect. A vedo Mesh is a vtkActor and works as it is.
+    effect stack, after any it has; returns the effect. A vedo Mesh works as it is (vedo 2023.4's
+    is a vtkActor, later ones hold it in ``.actor``).
     translucent-body makes the actor translucent and needs set_pass on its renderer (any
     pass: the chain measures the bodies)."""
-    return _command.add_effect(actor, _spec(name, params))
+    return _command.add_effect(_vtk_actor(actor), _spec(name, params))
 
 
 def set_pass(renderer, name, **params):
@@ -78,7 +86,7 @@ def effects(actor, enabled_only=False):
     """The actor's effects, in composition order."""
     import vtkfx
 
-    stack = vtkfx.vtkFXEffectStack.Find(actor)
+    stack = vtkfx.vtkFXEffectStack.Find(_vtk_actor(actor))
     if stack is None:
         return []
     found = [stack.GetEffect(i) for i in range(stack.GetNumberOfEffects())]
