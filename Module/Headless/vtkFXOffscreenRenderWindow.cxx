@@ -397,6 +397,7 @@ void vtkFXOffscreenRenderWindow::ReportGLFailure(const std::string& cause)
   if (!this->GLFailed)
   {
     vtkErrorMacro(<< cause);
+    this->GLFailureReason = cause;
   }
   this->GLFailed = true;
 }

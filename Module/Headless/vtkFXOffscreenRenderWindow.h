@@ -128,6 +128,9 @@ public:
    * failure): the error was reported once and nothing is drawn.
    */
   bool GetGLFailed() const { return this->GLFailed; }
+  /// The cause GetGLFailed's error named (empty while GL works): for callers whose VTK
+  /// messages are off, as vedo turns them off.
+  std::string GetGLFailureReason() const { return this->GLFailureReason; }
 
   /**
    * GL_VERSION and GL_RENDERER of the context (of the last one after
@@ -226,6 +229,7 @@ private:
   int BufferSize[2] = { 0, 0 };
   bool SymbolOrderChecked = false;
   bool GLFailed = false; // reported once; nothing is drawn or read back after
+  std::string GLFailureReason;
   struct Current         // what PushContext found current, for PopContext
   {
     void* Context;

@@ -48,7 +48,7 @@ def draw(backend):
     if done.returncode != 0:
         raise AssertionError("%s: exit %d\n%s" % (backend, done.returncode, done.stderr))
     said, pixels = done.stdout.strip().split("\n")
-    return said.split(" ", 2), [int(v) for v in pixels.split(",")]
+    return said.split(" ", 2), [int(v) for v in pixels.split(",")], done.stderr
 
 
 BUILT = os.environ.get("VTKFX_TEST_BACKENDS", "egl,osmesa").split(",")
@@ -61,11 +61,8 @@ class Backends(unittest.TestCase):
         drawn = {}
         egl = "egl" in BUILT
         for backend in [b for b in ("egl", "osmesa") if b in BUILT] + ["auto"]:
-            try:
-                (process, code, display), pixels = draw(backend)
-            except AssertionError as refused:
-                if backend != "egl" or DISPATCH not in str(refused):
-                    raise
+            (process, code, display), pixels, errors = draw(backend)
+            if backend == "egl" and int(code) == 0 and DISPATCH in errors:
                 egl = False  # refused with its cause, nothing drawn: auto must take OSMesa
                 print("EGL refused here (Mesa 25's OSMesa keeps its own GL dispatch)")
                 continue
@@ -82,6 +79,20 @@ class Backends(unittest.TestCase):
             differing = sum(1 for a, b in zip(drawn["egl"], drawn["osmesa"]) if a != b)
             self.assertEqual(differing, 0, "EGL and OSMesa differ in %d channel values" % differing)
         self.assertEqual(drawn["auto"], drawn[first])
+
+    def test_vedo_headless_raises_where_the_window_cannot_draw(self):
+        # vedo turns VTK's messages off: a window that cannot draw must say so as an exception
+        code = ("import vtkfx, vedo\n"
+                "plotter = vedo.Plotter(offscreen=True, size=(32, 32))\n"
+                "try:\n    vtkfx.vedo_headless(plotter)\n"
+                "except RuntimeError as refused:\n    print('raised:', refused)\n")
+        env = dict(os.environ, VTKFX_HEADLESS="egl", VTKFX_EGL_LIBRARY="/nonexistent/libEGL.so.1")
+        env.pop("DISPLAY", None)
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                              text=True, timeout=120)
+        self.assertIn("raised: vtkfx.vedo_headless: the headless window cannot draw: the headless "
+                      "backend egl cannot be used: /nonexistent/libEGL.so.1 cannot be loaded",
+                      done.stdout, done.stderr)
 
     def test_an_unknown_backend_is_a_value_error(self):
         import vtkfx

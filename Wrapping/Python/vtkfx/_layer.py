@@ -163,6 +163,12 @@ def vedo_headless(plotter):
     needs an X display. Returns the plotter."""
     old = plotter.window
     window = headless_window(*old.GetSize())
+    # its context now: vedo turns VTK's messages off, so a window that cannot draw would
+    # otherwise give black pictures without a word
+    window.Initialize()
+    if window.GetGLFailed():
+        raise RuntimeError("vtkfx.vedo_headless: the headless window cannot draw: " +
+                           window.GetGLFailureReason())
     for renderer in plotter.renderers:
         # off the old window first: its destructor would unset the renderers' window
         old.RemoveRenderer(renderer)
