@@ -748,8 +748,11 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
         {
           // the fast search finds what the search of every triangle finds
           const std::optional<Hit> found = Intersect(scene.Mesh, o, d, model);
-          ASSERT_TRUE(found.has_value());
-          EXPECT_EQ(found->Position, hit->Position);
+          EXPECT_TRUE(found.has_value());
+          if (found)
+          {
+            EXPECT_EQ(found->Position, hit->Position);
+          }
         }
         worst = std::max(worst, std::abs(rgba[0] - want));
         ++checked;
