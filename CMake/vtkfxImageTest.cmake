@@ -39,14 +39,12 @@ function(vtkfx_add_image_test name)
   if(NOT arg_COMMAND OR NOT arg_BASELINE)
     message(FATAL_ERROR "vtkfx_add_image_test(${name}): COMMAND and BASELINE_DIR (or BASELINE) are required")
   endif()
-  set(rebaseline "${arg_BASELINE}")
+  # the platform's own baseline, taken when the test runs where it exists then
+  set(variant "")
   if(VTKFX_BASELINE_VARIANT)
     get_filename_component(dir "${arg_BASELINE}" DIRECTORY)
     get_filename_component(file "${arg_BASELINE}" NAME)
-    set(rebaseline "${dir}/${VTKFX_BASELINE_VARIANT}/${file}")
-    if(EXISTS "${rebaseline}")
-      set(arg_BASELINE "${rebaseline}")
-    endif()
+    set(variant "${dir}/${VTKFX_BASELINE_VARIANT}/${file}")
   endif()
   set(defaults PIXEL_TOLERANCE 2 MAX_BAD_PIXELS 0 MAX_ERROR 255 MAX_RMS 1)
   set(loosened FALSE)
@@ -75,7 +73,7 @@ function(vtkfx_add_image_test name)
       "-DRENDERED=${out}/${name}.png"
       "-DDIFF=${out}/${name}.diff.png"
       "-DBASELINE=${arg_BASELINE}"
-      "-DREBASELINE_TO=${rebaseline}"
+      "-DVARIANT=${variant}"
       "-DCOMPARE=${compare}"
       "-DTOLERANCES=--pixel-tolerance^^${arg_PIXEL_TOLERANCE}^^--max-bad-pixels^^${arg_MAX_BAD_PIXELS}^^--max-error^^${arg_MAX_ERROR}^^--max-rms^^${arg_MAX_RMS}"
       -P "${_vtkfx_image_test_script}")

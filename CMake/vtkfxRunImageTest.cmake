@@ -17,14 +17,20 @@ if(NOT EXISTS "${RENDERED}")
   message(FATAL_ERROR "the render command wrote no image: ${COMMAND}")
 endif()
 
+# a platform's own baseline (VTKFX_BASELINE_VARIANT): compared with where it exists, written
+# when rebaselining there
+if(VARIANT AND EXISTS "${VARIANT}")
+  set(BASELINE "${VARIANT}")
+endif()
 if("$ENV{VTKFX_REBASELINE}")
-  if(NOT REBASELINE_TO) # a test made by an earlier vtkfxImageTest.cmake
-    set(REBASELINE_TO "${BASELINE}")
+  set(written "${BASELINE}")
+  if(VARIANT)
+    set(written "${VARIANT}")
   endif()
-  get_filename_component(dir "${REBASELINE_TO}" DIRECTORY)
+  get_filename_component(dir "${written}" DIRECTORY)
   file(MAKE_DIRECTORY "${dir}")
-  file(COPY_FILE "${RENDERED}" "${REBASELINE_TO}")
-  message(STATUS "baseline written: ${REBASELINE_TO} -- look at it before you commit it")
+  file(COPY_FILE "${RENDERED}" "${written}")
+  message(STATUS "baseline written: ${written} -- look at it before you commit it")
   return()
 endif()
 
