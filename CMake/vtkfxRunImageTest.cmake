@@ -19,6 +19,12 @@ endif()
 
 # a platform's own baseline (VTKFX_BASELINE_VARIANT): compared with where it exists, written
 # when rebaselining there
+# (VTKFX_BASELINE_VARIANT in the environment names the variant of this run: ParaView 5.13's)
+if(NOT "$ENV{VTKFX_BASELINE_VARIANT}" STREQUAL "")
+  get_filename_component(dir "${BASELINE}" DIRECTORY)
+  get_filename_component(file "${BASELINE}" NAME)
+  set(VARIANT "${dir}/$ENV{VTKFX_BASELINE_VARIANT}/${file}")
+endif()
 if(VARIANT AND EXISTS "${VARIANT}")
   set(BASELINE "${VARIANT}")
 endif()
