@@ -230,7 +230,7 @@ private:
   bool SymbolOrderChecked = false;
   bool GLFailed = false; // reported once; nothing is drawn or read back after
   std::string GLFailureReason;
-  struct Current         // what PushContext found current, for PopContext
+  struct Current // what PushContext found current, for PopContext
   {
     void* Context;
     void* Buffer; // OSMesa's colour buffer, or the EGL surface
