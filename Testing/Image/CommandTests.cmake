@@ -65,8 +65,9 @@ vtkfx_command_test(window_osmesa_says_so 0 "^vtkfx-render: drew headless through
 vtkfx_command_test(window_headless_is_egl_here 0 "^vtkfx-render: drew headless through EGL, " --verbose --source sphere --output ${out})
 vtkfx_command_test(window_headless_without_egl_is_osmesa 0 "^vtkfx-render: drew headless through OSMesa \\(auto: EGL refused: /nonexistent/libEGL.so.1 cannot be loaded" --verbose --source sphere --output ${out})
 vtkfx_command_test(window_environment_picks_osmesa 0 "^vtkfx-render: drew headless through OSMesa: " --verbose --source sphere --output ${out})
+# (auto whatever the environment says: the sanitizer runs export VTKFX_HEADLESS=osmesa)
 set_tests_properties(command.window_headless_without_egl_is_osmesa
-  PROPERTIES ENVIRONMENT "VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1")
+  PROPERTIES ENVIRONMENT "VTKFX_EGL_LIBRARY=/nonexistent/libEGL.so.1;VTKFX_HEADLESS=auto")
 set_tests_properties(command.window_environment_picks_osmesa PROPERTIES ENVIRONMENT "VTKFX_HEADLESS=osmesa")
 endif()
 string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--window;egl;--source;sphere;--output;${vtkfx_test_output}/egl-failure.png")
