@@ -7,7 +7,8 @@
 #   vtkfx-paraview-env.sh run CMD...     run CMD inside it, on its own Xvfb, with the checkout,
 #                                        the build folder and /tmp at the same paths
 # Made with debootstrap from the host's Debian mirror; kept between runs in
-# VTKFX_PARAVIEW_ROOT (default /var/cache/vtkfx/paraview-CODENAME). A failed setup leaves an
+# VTKFX_PARAVIEW_ROOT (default $VTKFX_DEBIAN_ROOT_DIR/paraview-CODENAME, the folder of every
+# vtkfx root: /var/cache/vtkfx unless set). A failed setup leaves an
 # earlier root as it was: the new one is made beside it and moved into place when complete.
 set -euo pipefail
 # debootstrap, unshare and chroot need root: through sudo for another user
@@ -17,7 +18,7 @@ fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 number="${VTKFX_PARAVIEW_DEBIAN:-12}"
 release="$("$here/Testing/Support/vtkfx-debian-root.sh" release "$number")" || exit 2
-root="${VTKFX_PARAVIEW_ROOT:-/var/cache/vtkfx/paraview-$release}"
+root="${VTKFX_PARAVIEW_ROOT:-${VTKFX_DEBIAN_ROOT_DIR:-/var/cache/vtkfx}/paraview-$release}"
 build="${VTKFX_BUILD_DIR:-$here/build}"
 # the plugin's build: build/paraview (Debian 12), build/paraview-debian-13
 plugin_build="${VTKFX_PARAVIEW_BUILD_DIR:-$build/paraview}"
