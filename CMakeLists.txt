@@ -21,10 +21,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/CMake")
 # VTK modules beyond the module's own, for the examples, tests and benchmarks.
 set(VTKFX_EXTRA_VTK_COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeometry FiltersSources FiltersModeling
-  FiltersHybrid FiltersGeneral
+  FiltersHybrid FiltersGeneral FiltersTexture
   ImagingCore ImagingHybrid IOChemistry IOGeometry IOLegacy IOPLY IOXML IOImage
   ChartsCore InteractionStyle RenderingContext2D RenderingContextOpenGL2 RenderingFreeType
-  RenderingUI)
+  RenderingUI RenderingLOD)
 include(vtkfxDependencies) # VTK components and OSMesa, shared with vtkfx-config.cmake
 # The headless window draws through EGL always and through OSMesa where it is found (Mesa
 # 25.1 and later have none): Documentation/headless-rendering.md.

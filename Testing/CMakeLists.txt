@@ -49,7 +49,7 @@ set(vtkfx_unit_links
   vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
   VTK::CommonTransforms VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
-  VTK::RenderingOpenGL2)
+  VTK::RenderingOpenGL2 VTK::FiltersTexture VTK::RenderingLOD)
 add_executable(vtkfx-unit-tests ${vtkfx_window_tests} ${vtkfx_headless_only_tests})
 target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})
 add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests} ${vtkfx_x_only_tests})
@@ -92,7 +92,7 @@ vtk_module_autoinit(TARGETS vtkfx-soak MODULES VTK::RenderingOpenGL2 VTK::Render
 add_test(NAME soak.memory_bounded_and_last_picture_right
   COMMAND vtkfx-soak --frames 2400 --warmup 1200 --rss-bound-mb 32 --leak-bound-mb 4
     --csv "${vtkfx_test_output}/soak.csv" --output "${vtkfx_test_output}/soak_last.png")
-set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABELS "soak"
+set_tests_properties(soak.memory_bounded_and_last_picture_right PROPERTIES LABELS "soak" COST 60
   TIMEOUT ${vtkfx_unit_timeout})
 
 # ---- baseline-image tests: one line each ------------------------------------
@@ -223,7 +223,7 @@ include(Host/HostTests.cmake)
 add_test(NAME build.option_combinations
   COMMAND ${CMAKE_COMMAND} "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DWORK=${CMAKE_BINARY_DIR}/Testing/options"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckOptions.cmake")
-set_tests_properties(build.option_combinations PROPERTIES LABELS "build" TIMEOUT 600)
+set_tests_properties(build.option_combinations PROPERTIES LABELS "build" TIMEOUT 600 COST 45)
 
 # ---- the pages generated from the program (./vtkfx docs writes them) -----
 add_test(NAME docs.render_usage_is_the_programs COMMAND ${CMAKE_COMMAND}
@@ -247,7 +247,9 @@ find_program(VTKFX_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
 if(VTKFX_RUN_CLANG_TIDY)
   add_test(NAME build.tidy COMMAND "${VTKFX_RUN_CLANG_TIDY}" -quiet -p "${CMAKE_BINARY_DIR}" -j 2
     "^${PROJECT_SOURCE_DIR}/(Module|Applications|Examples|Testing/(Bench|Fuzz|Soak|Support|Unit|Viewer)|Wrapping|Data)/.*[.]cxx$")
-  set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900)
+  # COST (seconds measured on 2 cores): ctest starts the longest tests first, so that none of
+  # them runs alone at the end of a first run (one with no timings of its own yet)
+  set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900 COST 280)
 endif()
 
 # ---- the benchmark harness still runs and writes its report --------------
@@ -261,7 +263,7 @@ set_tests_properties(bench.report_is_written PROPERTIES LABELS "bench" TIMEOUT 3
 add_test(NAME bench.every_case_runs
   COMMAND ${CMAKE_COMMAND} "-DBENCH=$<TARGET_FILE:vtkfx-bench>"
     "-DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke" -P "${CMAKE_CURRENT_SOURCE_DIR}/Bench/CheckEveryCase.cmake")
-set_tests_properties(bench.every_case_runs PROPERTIES LABELS "bench" TIMEOUT 1500)
+set_tests_properties(bench.every_case_runs PROPERTIES LABELS "bench" TIMEOUT 1500 COST 300)
 endif()
 
 # ---- EGL where this build cannot use it ------------------------------------

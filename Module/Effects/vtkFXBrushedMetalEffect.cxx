@@ -192,6 +192,15 @@ std::string vtkFXBrushedMetalEffect::PrepareActor(vtkActor* actor)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXBrushedMetalEffect::GetIdleReason(vtkActor* actor)
+{
+  return this->IsIdle(actor)
+    ? "the actor's lighting is off (vtkProperty::LightingOff), and brushed-metal "
+      "shapes VTK's lighting"
+    : "";
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXBrushedMetalEffect::IsIdle(vtkActor* actor)
 {
   return actor && !actor->GetProperty()->GetLighting();

@@ -101,6 +101,7 @@ public:
     vtkRenderer* renderer) override;
   /// Idle for an unlit actor.
   bool IsIdle(vtkActor* actor) override;
+  std::string GetIdleReason(vtkActor* actor) override;
   /// FromTextureCoordinates: point tangents dP/du from vtkPolyDataTangents put
   /// into the mesh of the actor's polydata mapper (its input replaced by a
   /// shallow copy with them), once per mesh; fails without texture coordinates.

@@ -835,6 +835,9 @@ Description CutawayDescription()
         "hatch", "0", "caps: a hatching line every this many pixels (0: none)", 0.0, 1000.0, 32),
       Choice("culling", "none", "which faces to discard (the mesh's front and back)",
         { "none", "back", "front" }) },
-    MakeCutaway };
+    MakeCutaway,
+    // the defaults cut nothing: a plane through the top of the sphere, capped
+    { "--source", "sphere:resolution=32", "--effect", "cutaway:plane=0,0,1,0.1,cap=1,0,0",
+      "--camera-position", "1,1,2" } };
 }
 }

@@ -120,15 +120,32 @@ vtkPolyData* DrawnPolyData(vtkAbstractMapper* mapper)
 // pass, which draws at its own origin).
 vtkRenderer* RendererDrawing(vtkProp* holder)
 {
+  // the renderers holding the prop, or the assemblies holding it (a part's renderers are
+  // its assembly's)
   std::vector<vtkRenderer*> renderers, all;
-  for (int c = 0; holder && c < holder->GetNumberOfConsumers(); ++c)
+  std::vector<vtkProp*> props{ holder }, seen;
+  while (!props.empty() && seen.size() < 64) // 64: a bound against a cycle
   {
-    if (auto* r = vtkRenderer::SafeDownCast(holder->GetConsumer(c)))
+    vtkProp* p = props.back();
+    props.pop_back();
+    seen.push_back(p);
+    for (int c = 0; p && c < p->GetNumberOfConsumers(); ++c)
     {
-      all.push_back(r);
-      if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
+      vtkObject* consumer = p->GetConsumer(c);
+      if (auto* r = vtkRenderer::SafeDownCast(consumer))
       {
-        renderers.push_back(r);
+        all.push_back(r);
+        if (r->GetRenderWindow() && r->GetRenderWindow()->IsCurrent())
+        {
+          renderers.push_back(r);
+        }
+      }
+      else if (auto* parent = vtkProp::SafeDownCast(consumer))
+      {
+        if (std::find(seen.begin(), seen.end(), parent) == seen.end())
+        {
+          props.push_back(parent);
+        }
       }
     }
   }

@@ -44,6 +44,12 @@ std::string vtkFXEffect::PrepareActor(vtkActor*)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXEffect::GetIdleReason(vtkActor*)
+{
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXEffect::IsIdle(vtkActor*)
 {
   return false;

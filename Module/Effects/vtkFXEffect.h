@@ -173,6 +173,14 @@ public:
    */
   virtual bool IsIdle(vtkActor* actor);
   virtual bool HidesActor(vtkActor* actor);
+  /**
+   * Why the effect is idle on `actor` when the reason is the actor's
+   * configuration rather than the geometry (the lighting off for an effect
+   * that shapes VTK's lighting): the stack warns once, naming the effect, the
+   * actor and this reason, so that an effect never does nothing silently.
+   * Empty (the default): idle by the model (a cutter that cuts nothing).
+   */
+  virtual std::string GetIdleReason(vtkActor* actor);
   ///@}
 
   ///@{

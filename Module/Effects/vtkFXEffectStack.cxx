@@ -6,6 +6,7 @@
 
 #include "vtkAbstractMapper.h"                 // its information
 #include "vtkActor.h"                          // the actor given to the effects
+#include "vtkAssembly.h"                       // parts keep their effects in its keys
 #include "vtkFXDrawScale.h"                    // how the actor is drawn now
 #include "vtkFXEffect.h"                       // the effects
 #include "vtkFXMeshTurns.h"                    // DrawScale: the mesh's spans
@@ -16,6 +17,7 @@
 #include "vtkMatrix4x4.h"                      // the actor's transform mirrors or not
 #include "vtkNew.h"                            // matrices
 #include "vtkObjectFactory.h"                  // for vtkStandardNewMacro
+#include "vtkProp.h"                           // the owner
 #include "vtkRenderer.h"                       // the renderer drawing the actor, for its camera
 #include "vtkShaderProgram.h"                  // uniforms
 #include "vtkVersionMacros.h"                  // the VTK the shader reading is checked against
@@ -65,13 +67,15 @@ vtkFXEffectStack::vtkFXEffectStack()
 //------------------------------------------------------------------------------
 vtkFXEffectStack::~vtkFXEffectStack()
 {
+  this->LetGoOfHolders();
   this->RemoveAllEffects();
 }
 
-//------------------------------------------------------------------------------
-vtkFXEffectStack* vtkFXEffectStack::Find(vtkProp* prop)
+namespace
 {
-  vtkInformation* info = prop ? prop->GetPropertyKeys() : nullptr;
+// The stack of `owner` among the render passes of `info`.
+vtkFXEffectStack* StackIn(vtkInformation* info, vtkProp* owner)
+{
   if (!info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
     return nullptr;
@@ -79,8 +83,65 @@ vtkFXEffectStack* vtkFXEffectStack::Find(vtkProp* prop)
   const int n = info->Length(vtkOpenGLRenderPass::RenderPasses());
   for (int i = 0; i < n; ++i)
   {
-    if (auto* stack =
-          vtkFXEffectStack::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    auto* stack = vtkFXEffectStack::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i));
+    if (stack && stack->GetOwner() == owner)
+    {
+      return stack;
+    }
+  }
+  return nullptr;
+}
+
+// The vtkAssembly objects that hold `prop` as a part, at any depth: VTK 9.1's
+// vtkAssembly gives each part its own property keys before drawing it
+// (vtkAssembly::RenderOpaqueGeometry), so a part's effects live in theirs.
+std::vector<vtkAssembly*> AssembliesHolding(vtkProp* prop)
+{
+  std::vector<vtkAssembly*> found;
+  std::vector<vtkProp*> todo{ prop };
+  while (!todo.empty() && found.size() < 64) // 64: a bound against a cycle
+  {
+    vtkProp* p = todo.back();
+    todo.pop_back();
+    for (int c = 0; c < p->GetNumberOfConsumers(); ++c)
+    {
+      auto* assembly = vtkAssembly::SafeDownCast(p->GetConsumer(c));
+      if (assembly && std::find(found.begin(), found.end(), assembly) == found.end())
+      {
+        found.push_back(assembly);
+        todo.push_back(assembly);
+      }
+    }
+  }
+  return found;
+}
+
+// `prop`'s property keys, made if it has none.
+vtkInformation* KeysOf(vtkProp* prop)
+{
+  if (!prop->GetPropertyKeys())
+  {
+    vtkNew<vtkInformation> keys;
+    prop->SetPropertyKeys(keys);
+  }
+  return prop->GetPropertyKeys();
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffectStack* vtkFXEffectStack::Find(vtkProp* prop)
+{
+  if (!prop)
+  {
+    return nullptr;
+  }
+  if (vtkFXEffectStack* stack = StackIn(prop->GetPropertyKeys(), prop))
+  {
+    return stack;
+  }
+  for (vtkAssembly* assembly : AssembliesHolding(prop))
+  {
+    if (vtkFXEffectStack* stack = StackIn(assembly->GetPropertyKeys(), prop))
     {
       return stack;
     }
@@ -100,33 +161,155 @@ vtkFXEffectStack* vtkFXEffectStack::For(vtkActor* actor)
   {
     return existing;
   }
-  vtkInformation* info = actor->GetPropertyKeys();
-  if (!info)
-  {
-    vtkNew<vtkInformation> keys;
-    actor->SetPropertyKeys(keys);
-    info = keys;
-  }
   vtkNew<vtkFXEffectStack> stack;
   stack->Owner = actor;
-  info->Append(vtkOpenGLRenderPass::RenderPasses(), stack);
-  // VTK 9.1's vtkInformationObjectBaseVectorKey::Append takes two references;
-  // Remove(info, value) gives both back, but destroying the information gives
-  // back one, so a stack left on a dying actor leaked (LeakSanitizer). The
-  // stack takes itself off when the actor goes, if no other prop shares the
-  // actor's keys (vtkProp::ShallowCopy shares them).
-  vtkNew<vtkCallbackCommand> release;
-  release->SetClientData(stack);
-  release->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
-    vtkInformation* keys = static_cast<vtkProp*>(caller)->GetPropertyKeys();
-    if (keys && keys->GetReferenceCount() == 1)
+  // The stack lives as long as its actor (or until Detach): its place in the
+  // actor's keys may be taken from it (a vtkAssembly that gains the actor as a
+  // part replaces them), and it then takes a place in the new ones.
+  stack->Register(nullptr);
+  vtkNew<vtkCallbackCommand> changed;
+  changed->SetClientData(stack);
+  changed->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
+    auto* me = static_cast<vtkFXEffectStack*>(self);
+    if (event == vtkCommand::DeleteEvent)
     {
-      keys->Remove(vtkOpenGLRenderPass::RenderPasses(), static_cast<vtkFXEffectStack*>(self));
+      me->LetGoOfHolders();
+      me->UnRegister(nullptr);
+    }
+    else
+    {
+      me->TakePlace();
     }
   });
-  stack->OwnerObserver = actor->AddObserver(vtkCommand::DeleteEvent, release);
+  stack->OwnerObserver = actor->AddObserver(vtkCommand::ModifiedEvent, changed);
+  stack->OwnerDeleteObserver = actor->AddObserver(vtkCommand::DeleteEvent, changed);
+  stack->TakePlace();
   actor->Modified();
   return stack;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Whether destroying a vtkInformation keeps one reference of each object in a
+// vtkInformationObjectBaseVectorKey: VTK 9.1's Append registers the object and
+// stores it in a smart pointer; Remove(info, value) gives both back, the
+// information's destruction one. Measured once, whatever the VTK version.
+bool DestroyedKeysKeepAReference()
+{
+  static const bool keeps = [] {
+    vtkNew<vtkObject> probe;
+    {
+      vtkNew<vtkInformation> keys;
+      keys->Append(vtkOpenGLRenderPass::RenderPasses(), probe);
+    }
+    const bool kept = probe->GetReferenceCount() > 1;
+    if (kept)
+    {
+      probe->UnRegister(nullptr);
+    }
+    return kept;
+  }();
+  return keeps;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::TakePlace()
+{
+  vtkProp* owner = this->Owner;
+  if (!owner || this->TakingPlace)
+  {
+    return;
+  }
+  this->TakingPlace = true; // making keys modifies the owner: no recursion
+  const std::vector<vtkAssembly*> assemblies = AssembliesHolding(owner);
+  std::vector<vtkProp*> holders(assemblies.begin(), assemblies.end());
+  if (holders.empty())
+  {
+    holders.push_back(owner);
+  }
+  // 1. the places that are no longer where the owner is drawn from: keys
+  // replaced (an assembly gives a part its own), or the owner's own keys
+  // once it is a part
+  std::vector<Place> kept;
+  int lost = 0;
+  for (Place& place : this->Places)
+  {
+    const bool current = place.Holder && place.Keys &&
+      place.Holder->GetPropertyKeys() == place.Keys &&
+      std::find(holders.begin(), holders.end(), place.Holder.GetPointer()) != holders.end();
+    if (current)
+    {
+      kept.push_back(place);
+    }
+    else if (place.Keys)
+    {
+      place.Keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this);
+    }
+    else
+    {
+      lost += DestroyedKeysKeepAReference() ? 1 : 0; // destroyed with the stack in them
+    }
+  }
+  this->Places.swap(kept);
+  // 2. a place in the keys of each holder that has none
+  for (vtkProp* holder : holders)
+  {
+    vtkInformation* keys = KeysOf(holder);
+    if (StackIn(keys, owner) != this)
+    {
+      keys->Append(vtkOpenGLRenderPass::RenderPasses(), this);
+      this->Places.push_back({ holder, keys });
+    }
+  }
+  this->TakingPlace = false;
+  for (int i = 0; i < lost; ++i)
+  {
+    this->UnRegister(nullptr); // For's reference keeps the stack alive
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::LetGoOfHolders()
+{
+  std::vector<Place> places;
+  places.swap(this->Places);
+  const bool alive = this->GetReferenceCount() > 0; // not from the destructor
+  if (alive)
+  {
+    this->Register(nullptr); // alive through the removals
+  }
+  this->TakingPlace = true; // the holders' Modified must not bring it back
+  int lost = 0;
+  for (Place& place : places)
+  {
+    if (place.Keys && StackIn(place.Keys, this->Owner) == this)
+    {
+      place.Keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this);
+      if (place.Keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+      {
+        place.Keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+      }
+      if (place.Holder)
+      {
+        place.Holder->Modified();
+      }
+    }
+    else if (!place.Keys)
+    {
+      lost += DestroyedKeysKeepAReference() ? 1 : 0;
+    }
+  }
+  this->TakingPlace = false;
+  if (alive)
+  {
+    for (int i = 0; i < lost; ++i)
+    {
+      this->UnRegister(nullptr);
+    }
+    this->UnRegister(nullptr);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -137,15 +320,28 @@ void vtkFXEffectStack::Detach(vtkActor* actor)
   {
     return;
   }
-  actor->RemoveObserver(stack->OwnerObserver); // the stack leaves by Remove, balanced
-  stack->OwnerObserver = 0;
-  vtkInformation* info = actor->GetPropertyKeys();
-  info->Remove(vtkOpenGLRenderPass::RenderPasses(), stack);
-  if (info->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
-  {
-    info->Remove(vtkOpenGLRenderPass::RenderPasses());
-  }
+  actor->RemoveObserver(stack->OwnerObserver);
+  actor->RemoveObserver(stack->OwnerDeleteObserver);
+  stack->OwnerObserver = stack->OwnerDeleteObserver = 0;
+  stack->LetGoOfHolders();
   actor->Modified();
+  stack->UnRegister(nullptr); // For's reference: the stack goes now
+}
+
+//------------------------------------------------------------------------------
+vtkProp* vtkFXEffectStack::GetOwner() const
+{
+  return this->Owner;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXEffectStack::DrawsFor(vtkProp* prop) const
+{
+  // The owner itself, or a prop drawn on its behalf: a vtkFollower's or
+  // vtkLODActor's device actor, which carries the owner's keys and is in no
+  // renderer. The other parts of an assembly carry its keys too, with every
+  // part's stack among them: each stack draws for its own part only.
+  return !this->Owner || prop == this->Owner || !prop || prop->GetNumberOfConsumers() == 0;
 }
 
 //------------------------------------------------------------------------------
@@ -183,6 +379,7 @@ void vtkFXEffectStack::RemoveEffect(vtkFXEffect* effect)
   if (it != this->Effects.end())
   {
     this->Effects.erase(it);
+    this->IdleReported.erase(effect);
     effect->UnRegister(this);
     this->ListModified();
   }
@@ -228,6 +425,20 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
     {
       active.push_back(effect);
       hides = hides || (actor && effect->HidesActor(actor));
+      this->IdleReported.erase(effect);
+      continue;
+    }
+    // idle because of how the actor is set up: said once, never silent
+    const std::string why = effect->GetIdleReason(actor);
+    if (why.empty())
+    {
+      this->IdleReported.erase(effect);
+    }
+    else if (this->IdleReported[effect] != why)
+    {
+      this->IdleReported[effect] = why;
+      vtkWarningMacro(<< effect->GetEffectName() << " on " << actor->GetClassName() << " (" << actor
+                      << ") changes nothing: " << why);
     }
   }
   const bool pixel = actor && !active.empty() && this->ViewFromPixelPossible &&
@@ -306,7 +517,7 @@ void vtkFXEffectStack::Render(const vtkRenderState*)
 bool vtkFXEffectStack::PreReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!MergedByMapper(mapper))
+  if (!MergedByMapper(mapper) && this->DrawsFor(prop))
   {
     this->Pre(this->ActiveEffects(this->ActorFor(prop)), vs, gs, fs, mapper, prop);
   }
@@ -332,7 +543,7 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
 bool vtkFXEffectStack::PostReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
-  if (!MergedByMapper(mapper))
+  if (!MergedByMapper(mapper) && this->DrawsFor(prop))
   {
     this->Post(this->ActiveEffects(this->ActorFor(prop)), vs, gs, fs, mapper, prop);
   }
@@ -421,7 +632,7 @@ bool vtkFXEffectStack::UseIfItCompiles(const std::string& vs, const std::string&
 bool vtkFXEffectStack::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
-  if (!MergedByMapper(mapper))
+  if (!MergedByMapper(mapper) && this->DrawsFor(prop))
   {
     vtkFXEffectStack::SetUniforms(
       this->ActiveEffects(this->ActorFor(prop)), program, prop, nullptr, this->Owner);

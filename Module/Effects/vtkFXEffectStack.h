@@ -27,8 +27,19 @@
  * they apply in alphabetical order and a second replacement of a tag
  * overwrites the first; the stack owns the merge instead.
  *
+ * Where the stack lives: in the actor's property keys, or, for a part of a
+ * vtkAssembly, in the assembly's (VTK gives each part its assembly's keys as
+ * it draws it); a part added to an assembly after its effects moves them
+ * there itself. The other parts of an assembly see the stack and are drawn as
+ * VTK draws them: a stack draws for its own actor only (and for the device
+ * actor a vtkFollower or vtkLODActor draws it through).
+ *
  * Guarantees:
  * - With no enabled effect the shaders are VTK's own, character for character.
+ * - An effect that is idle because of how the actor is set up (its lighting
+ *   off, for an effect that shapes VTK's lighting) says so once with a
+ *   warning naming the effect, the actor and the reason
+ *   (vtkFXEffect::GetIdleReason): no effect does nothing silently.
  * - The generated code holds only what the enabled effects and modes need.
  * - The merged shaders are compiled once per new configuration before VTK
  *   uses them; if one fails, the stack reports the effects, the stage and the
@@ -60,6 +71,7 @@
 #include "vtkWeakPointer.h"     // the actor the stack was made for
 #include "vtkfxEffectsModule.h" // for the export macro
 
+#include <map>    // the reasons warned
 #include <memory> // the mesh measure, private
 #include <set>    // the configurations already compiled
 #include <string> // shader sources
@@ -68,6 +80,7 @@
 class vtkActor;
 class vtkCollection;
 class vtkFXEffect;
+class vtkInformation;
 class vtkInformationIntegerKey;
 class vtkProp;
 class vtkRenderer;
@@ -92,6 +105,8 @@ public:
   static vtkFXEffectStack* For(vtkActor* actor);
   static vtkFXEffectStack* Find(vtkProp* prop);
   static void Detach(vtkActor* actor);
+  /// The actor For() made the stack for (null for a vtkfx mapper's own stack).
+  vtkProp* GetOwner() const;
   ///@}
 
   ///@{
@@ -201,11 +216,12 @@ private:
   bool UseIfItCompiles(const std::string& vs, const std::string& gs, const std::string& fs,
     const std::string& names, vtkProp* prop);
 
-  std::vector<vtkFXEffect*> Effects;    // registered references
-  vtkTimeStamp ListTime;                // the list or the order changed
-  std::set<size_t> Compiled;            // hashes of merged sources that compiled
-  std::set<size_t> Failed;              // ... and of those that did not
-  std::vector<vtkFXEffect*> LastActive; // ActiveEffects' last answer
+  std::vector<vtkFXEffect*> Effects;                // registered references
+  vtkTimeStamp ListTime;                            // the list or the order changed
+  std::set<size_t> Compiled;                        // hashes of merged sources that compiled
+  std::set<size_t> Failed;                          // ... and of those that did not
+  std::vector<vtkFXEffect*> LastActive;             // ActiveEffects' last answer
+  std::map<vtkFXEffect*, std::string> IdleReported; // the idle effects' reasons, as warned
   bool LastHides = false;
   vtkTimeStamp ActiveTime;         // ... changed
   std::vector<bool> LastPerVertex; // ... and which of them interpolate (InterpolatesPerVertex)
@@ -219,7 +235,20 @@ private:
   // actor: vtkFollower (vedo's Mesh is one) renders a device actor that
   // carries the follower's keys but is in no renderer.
   vtkWeakPointer<vtkProp> Owner;
-  unsigned long OwnerObserver = 0; // the owner's DeleteEvent: the stack leaves its keys
+  unsigned long OwnerObserver = 0;       // the owner's ModifiedEvent: TakePlace
+  unsigned long OwnerDeleteObserver = 0; // the owner's DeleteEvent: the stack leaves its keys
+  // Where the stack is: in its owner's keys, or in those of the assemblies holding it as
+  // a part (they give their keys to their parts as they draw them)
+  struct Place
+  {
+    vtkWeakPointer<vtkProp> Holder;
+    vtkWeakPointer<vtkInformation> Keys;
+  };
+  std::vector<Place> Places;
+  bool TakingPlace = false;
+  void TakePlace();      // into the keys the owner is drawn with, where it is not yet
+  void LetGoOfHolders(); // out of every holder's keys
+  bool DrawsFor(vtkProp* prop) const;
 };
 
 #endif

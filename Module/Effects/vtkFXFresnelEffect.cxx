@@ -86,6 +86,20 @@ void vtkFXFresnelEffect::SetUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXFresnelEffect::GetIdleReason(vtkActor* actor)
+{
+  if (!actor || !this->IsIdle(actor))
+  {
+    return std::string();
+  }
+  return actor->GetProperty()->GetLighting()
+    ? "the actor's specular coefficient is 0 (vtkProperty::SetSpecular): fresnel weights "
+      "highlights it has none of"
+    : "the actor's lighting is off (vtkProperty::LightingOff), and fresnel weights VTK's "
+      "specular highlights";
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXFresnelEffect::IsIdle(vtkActor* actor)
 {
   if (this->AffectsOpacity || !actor)

@@ -90,6 +90,7 @@ public:
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   /// Idle for an unlit actor or one without specular, unless AffectsOpacity.
   bool IsIdle(vtkActor* actor) override;
+  std::string GetIdleReason(vtkActor* actor) override;
 
 protected:
   vtkFXFresnelEffect();

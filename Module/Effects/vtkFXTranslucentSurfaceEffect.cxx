@@ -71,6 +71,15 @@ void vtkFXTranslucentSurfaceEffect::SetUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXTranslucentSurfaceEffect::GetIdleReason(vtkActor* actor)
+{
+  return this->IsIdle(actor)
+    ? "the actor's lighting is off (vtkProperty::LightingOff), and translucent-surface "
+      "shapes VTK's lighting"
+    : "";
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXTranslucentSurfaceEffect::IsIdle(vtkActor* actor)
 {
   return actor && !actor->GetProperty()->GetLighting();

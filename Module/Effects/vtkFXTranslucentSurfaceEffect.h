@@ -73,6 +73,7 @@ public:
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   /// Idle for an unlit actor (no light to transmit).
   bool IsIdle(vtkActor* actor) override;
+  std::string GetIdleReason(vtkActor* actor) override;
 
 protected:
   vtkFXTranslucentSurfaceEffect();

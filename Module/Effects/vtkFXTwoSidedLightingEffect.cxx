@@ -131,6 +131,10 @@ Description TwoSidedDescription()
       Number("back-ambient", "the actor's", "the back's ambient coefficient", 0.0, 1.0, 1),
       Choice("back-coloring", "scalars", "what the back of a scalar-coloured actor shows",
         { "scalars", "material", "tinted" }) },
-    MakeTwoSided };
+    MakeTwoSided,
+    // the defaults give the back the front's material: a red back shows it (tinted: on a
+    // scalar-coloured actor too)
+    { "--source", "mobius:resolution=48", "--effect",
+      "two-sided:back-diffuse=1,0,0,back-coloring=tinted", "--camera-position", "1,2,3" } };
 }
 }

@@ -10,9 +10,14 @@
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDepthPeelingPass.h>
 #include <vtkFloatArray.h>
+#include <vtkLookupTable.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkTransform.h>
 #include <vtkXMLPolyDataReader.h>
@@ -820,4 +825,123 @@ TEST(SilhouetteEffect, PrintSelfReportsEveryParameter)
   EXPECT_EQ(effect->GetExponent(), 0.0);
   effect->SetExponent(1e9);
   EXPECT_EQ(effect->GetExponent(), 10000.0);
+}
+
+// Issue 36: scalar-coloured translucent actors under the renderer's own translucency, as
+// applications switch it on (vtkRenderer::UseDepthPeeling: PyVista's enable_depth_peeling,
+// vedo's use_depth_peeling, ParaView's translucency), against the model. One layer: a quad
+// turned 60 degrees from a parallel view, drawn unlit, so V.N = cos 60 everywhere and the
+// pixel is alpha' c + (1 - alpha') background with alpha' = min(1, alpha / |V.N|^p). In 8
+// bits: a pass of one's own (the float capture) would replace the renderer's depth peeling.
+TEST(SilhouetteEffect, ScalarColoursUnderTheRenderersDepthPeelingMatchTheModel)
+{
+  const double c[3] = { 0.8, 0.4, 0.2 }, bg[3] = { 0.1, 0.2, 0.3 };
+  struct Colouring
+  {
+    const char* Name;
+    double Alpha; // the actor's alpha before the effect
+    std::function<void(vtkPolyData*, vtkPolyDataMapper*, vtkActor*)> Apply;
+  };
+  auto direct = [](int components, bool cells) {
+    return [components, cells](vtkPolyData* quad, vtkPolyDataMapper* mapper, vtkActor*) {
+      const vtkIdType n = cells ? quad->GetNumberOfCells() : quad->GetNumberOfPoints();
+      vtkNew<vtkUnsignedCharArray> rgba;
+      rgba->SetNumberOfComponents(components);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const unsigned char v[4] = { 204, 102, 51, 77 }; // c, and alpha 0.302
+        rgba->InsertNextTypedTuple(v);
+      }
+      (cells ? static_cast<vtkDataSetAttributes*>(quad->GetCellData()) : quad->GetPointData())
+        ->SetScalars(rgba);
+      mapper->SetColorModeToDirectScalars();
+    };
+  };
+  const std::vector<Colouring> colourings = {
+    { "uniform", 0.3,
+      [&](vtkPolyData*, vtkPolyDataMapper* mapper, vtkActor* actor) {
+        mapper->ScalarVisibilityOff();
+        actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+      } },
+    { "point RGB", 0.3, direct(3, false) },
+    { "cell RGB", 0.3, direct(3, true) },
+    { "point RGBA (alpha from the scalars)", 77.0 / 255.0, direct(4, false) },
+    { "cell RGBA (alpha from the scalars)", 77.0 / 255.0, direct(4, true) },
+    { "a lookup table", 0.3,
+      [](vtkPolyData* quad, vtkPolyDataMapper* mapper, vtkActor*) {
+        vtkNew<vtkFloatArray> values;
+        for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+        {
+          values->InsertNextValue(0.5f);
+        }
+        quad->GetPointData()->SetScalars(values);
+        vtkNew<vtkLookupTable> table;
+        table->SetNumberOfTableValues(1);
+        table->SetTableValue(0, 0.8, 0.4, 0.2, 1.0);
+        table->SetTableRange(0, 1);
+        mapper->SetLookupTable(table);
+        mapper->UseLookupTableScalarRangeOn();
+      } },
+  };
+  for (const char* translucency : { "VTK's default OIT", "UseDepthPeeling",
+         "UseDepthPeeling, occlusion ratio 0.1", "vtkDepthPeelingPass (single-layer)" })
+  {
+    for (const Colouring& colouring : colourings)
+    {
+      vtkNew<vtkPlaneSource> plane;
+      plane->Update();
+      vtkNew<vtkPolyData> quad;
+      quad->DeepCopy(plane->GetOutput());
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(quad);
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->RotateY(60);
+      actor->GetProperty()->LightingOff();
+      colouring.Apply(quad, mapper, actor);
+      if (colouring.Alpha == 0.3)
+      {
+        actor->GetProperty()->SetOpacity(0.3);
+      }
+      vtkNew<vtkRenderer> renderer;
+      renderer->SetBackground(bg[0], bg[1], bg[2]);
+      renderer->AddActor(actor);
+      const std::string mode = translucency;
+      if (mode.rfind("UseDepthPeeling", 0) == 0)
+      {
+        renderer->SetUseDepthPeeling(1);
+        renderer->SetOcclusionRatio(mode.find("0.1") != std::string::npos ? 0.1 : 0.0);
+      }
+      vtkNew<vtkRenderStepsPass> steps;
+      vtkNew<vtkDepthPeelingPass> single;
+      if (mode.rfind("vtkDepthPeelingPass", 0) == 0)
+      {
+        single->SetTranslucentPass(steps->GetTranslucentPass());
+        steps->SetTranslucentPass(single);
+        renderer->SetPass(steps);
+      }
+      vtkCamera* camera = renderer->GetActiveCamera();
+      camera->ParallelProjectionOn();
+      camera->SetParallelScale(0.6);
+      camera->SetPosition(0, 0, 3);
+      camera->SetFocalPoint(0, 0, 0);
+      renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+      auto window = NewWindow(renderer, 96, 96);
+      CapturedMessages messages;
+      vtkNew<vtkFXSilhouetteEffect> silhouette;
+      silhouette->SetExponent(1.5);
+      vtkFXEffectStack::For(actor)->AddEffect(silhouette);
+      window->Render();
+      const double a = std::min(1.0, colouring.Alpha / std::pow(0.5, 1.5));
+      const auto p = Pixel(window, 48, 48);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double want = 255.0 * (a * c[k] + (1.0 - a) * bg[k]);
+        EXPECT_NEAR(p[k], want, 2.0)
+          << translucency << ", " << colouring.Name << ", channel " << k << " (alpha' " << a << ")";
+      }
+      EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+      window->Finalize();
+    }
+  }
 }
