@@ -18,6 +18,7 @@
 #include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxTestUtilities.h"
 
+#include <vtkAssembly.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCompositePolyDataMapper2.h>
 #include <vtkDualDepthPeelingPass.h>
@@ -700,4 +701,82 @@ TEST(EffectFramework, AStackAndItsEffectsGoWithTheirActor)
     EXPECT_EQ(stack, nullptr) << "detached: nothing holds the stack";
     EXPECT_EQ(vtkFXEffectStack::Find(actor), nullptr);
   } // and the actor's death after Detach must not touch the stack again
+}
+
+// vtkAssembly gives each part the assembly's property keys as it draws it: a part's effects
+// live in the assembly's keys (issue 36: they were dropped silently), whether the part joined
+// the assembly before its effects or after, at any depth; the other parts draw as VTK draws
+// them; Detach gives the part VTK's own picture back.
+TEST(EffectFramework, AssemblyPartsKeepTheirEffectsAndOnlyTheirs)
+{
+  using Picture = std::vector<unsigned char>;
+  auto read = [](vtkRenderWindow* window) {
+    vtkNew<vtkUnsignedCharArray> rgba;
+    window->GetRGBACharPixelData(0, 0, 79, 39, 0, rgba);
+    return Picture(rgba->GetPointer(0), rgba->GetPointer(0) + 80 * 40 * 4);
+  };
+  // pixels that differ in the left (x < 40) and the right half
+  auto changed = [](const Picture& a, const Picture& b) {
+    std::pair<int, int> n{ 0, 0 };
+    for (size_t i = 0; i < a.size(); i += 4)
+    {
+      const bool differs = a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2];
+      (((i / 4) % 80) < 40 ? n.first : n.second) += differs ? 1 : 0;
+    }
+    return n;
+  };
+  for (const char* order : { "parts first", "effect first", "nested, effect first" })
+  {
+    const std::string how = order;
+    auto left = NewSphereActor(32, 0.9, 0.6, 0.3);
+    auto right = NewSphereActor(32, 0.3, 0.6, 0.9);
+    left->SetPosition(-0.6, 0, 0);
+    right->SetPosition(0.6, 0, 0);
+    vtkNew<vtkAssembly> assembly, inner;
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(assembly);
+    auto window = NewWindow(renderer, 80, 40);
+    vtkNew<vtkFXToonEffect> toon;
+    toon->SetNumberOfBands(2);
+    auto assemble = [&] {
+      if (how.rfind("nested", 0) == 0)
+      {
+        inner->AddPart(left);
+        assembly->AddPart(inner);
+      }
+      else
+      {
+        assembly->AddPart(left);
+      }
+      assembly->AddPart(right);
+    };
+    if (how == "parts first")
+    {
+      assemble();
+    }
+    CapturedMessages messages;
+    vtkFXEffectStack* stack = vtkFXEffectStack::For(left);
+    stack->AddEffect(toon);
+    toon->EnabledOff();
+    if (how != "parts first")
+    {
+      assemble();
+    }
+    renderer->ResetCamera();
+    window->Render();
+    const Picture plain = read(window);
+    toon->EnabledOn();
+    window->Render();
+    const Picture with = read(window);
+    const auto n = changed(plain, with);
+    EXPECT_GT(n.first, 100) << how << ": the left part's toon bands (172 of its ~700 pixels)";
+    EXPECT_EQ(n.second, 0) << how << ": the right part is drawn as VTK draws it";
+    EXPECT_EQ(vtkFXEffectStack::Find(left), stack) << how;
+    EXPECT_EQ(vtkFXEffectStack::Find(right), nullptr) << how;
+    vtkFXEffectStack::Detach(left);
+    window->Render();
+    EXPECT_EQ(changed(plain, read(window)), std::make_pair(0, 0)) << how << ": detached";
+    EXPECT_EQ(messages.Errors() + messages.Warnings(), 0) << how << messages.Text();
+    window->Finalize();
+  }
 }
