@@ -487,7 +487,8 @@ const std::vector<std::pair<std::string, std::string>>& VtkDrawsNothing()
 {
   static const std::vector<std::pair<std::string, std::string>> cells = {
     { "translucent, renderer depth peeling, multisampled window",
-      "VTK 9.1's dual depth peeling draws no translucent geometry in a multisampled window "
+      "VTK's dual depth peeling (9.1 and 9.3 measured) draws no translucent geometry in a "
+      "multisampled window "
       "(vtkfx's oit pass draws with per-pixel lists there)" },
     { "renderer shadows",
       "VTK's vtkShadowMapPass (vtkRenderer::UseShadows) draws opaque geometry only: a "
@@ -504,7 +505,7 @@ const std::vector<std::pair<std::pair<std::string, std::string>, std::string>>& 
     { { "two-sided", "points" },
       "points have no back side: gl_FrontFacing is true for every point" },
     { { "two-sided", "wireframe" },
-      "VTK 9.1 draws a wireframe as lines, and lines have no back side (gl_FrontFacing)" },
+      "VTK (9.1, 9.3) draws a wireframe as lines, and lines have no back side (gl_FrontFacing)" },
   };
   return cells;
 }
