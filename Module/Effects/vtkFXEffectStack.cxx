@@ -534,8 +534,19 @@ void vtkFXEffectStack::Pre(const std::vector<vtkFXEffect*>& effects, std::string
   }
   if (!vtkfx::ShaderComposer::InsertTags(effects, vs, gs, fs, mapper, prop))
   {
-    vtkErrorMacro(<< "the actor's shader templates lack VTK's tags (replaced whole by a "
-                     "vtkShaderProperty?): its effects are left out");
+    std::string names;
+    for (vtkFXEffect* effect : effects)
+    {
+      names += (names.empty() ? "" : ", ") + std::string(effect->GetEffectName());
+    }
+    // vtkPointGaussianMapper draws through a helper of this name (VTK 9.1 to 9.3)
+    const bool splats = mapper && mapper->IsA("vtkOpenGLPointGaussianMapperHelper");
+    vtkErrorMacro(<< "the effects on " << prop->GetClassName() << " (" << prop << ") are left out ("
+                  << names << "): "
+                  << (splats ? "vtkPointGaussianMapper draws its splats with shaders of its own, "
+                               "which effects cannot enter"
+                             : "its shader templates lack VTK's tags (replaced whole by a "
+                               "vtkShaderProperty?)"));
   }
 }
 

@@ -76,6 +76,11 @@ public:
     /// asked for it, vtkFXEffect::GetDrawsTriangleCopy): in the fragment
     /// shader `vtkfxCopyVSOutput` (flat int) is 1 on the copy, 0 on the mesh.
     bool TriangleCopy = false;
+    /// The vertex's opacity as the vertex shader can have it (GLSL float):
+    /// the material's, times the alpha of the point's scalar colour or of
+    /// the glyph instance's colour where VTK's fragment shader multiplies it
+    /// in. Per-cell and texture alpha are not known per vertex.
+    std::string VertexOpacity = "opacityUniform";
     /// The fragment's view-space position (vec3) as the fragment shader
     /// reads it, valid when the effect sets RequireView.
     std::string PositionVC;

@@ -6,6 +6,7 @@
 #include "vtkFXEffect.h"          // the effects
 #include "vtkFXShaderCode.h"      // what the effects give
 #include "vtkFXTriangleCopyGS.h"  // GLSL: the geometry shader for triangle copies
+#include "vtkGlyph3DMapper.h"     // instances' colours
 #include "vtkNew.h"               // the trial compile's shaders
 #include "vtkPointData.h"         // does the input have point normals
 #include "vtkPolyData.h"          // the mapper's input
@@ -120,10 +121,36 @@ std::string Declare(const std::string& source, const std::string& declaration)
 struct VTKShaders
 {
   vtkFXShaderCode::Context Context;
+  // the vertex shader's model-space values: a glyph instance's placed in the
+  // actor's model coordinates by its matrix (GCMCMatrix), which turns normals
+  // by its inverse transpose and tangents by itself
+  std::string PositionMC = "vertexMC", NormalMC = "normalMC", TangentMC = "tangentMC";
   bool Position = false;      // VTK interpolates vertexVCVSOutput (lit shaders)
   bool Normal = false;        // VTK interpolates normalVCVSOutput (lit, point normals)
   bool ViewFromPixel = false; // V from the pixel pays (ActiveEffects), if the effects allow
 };
+
+// Glyph instances carry a colour each (vertexColorVSOutput): their point's
+// scalar colour, or the actor's colour in bytes where the glyph mapper maps no
+// scalars (vtkOpenGLGlyph3DMapper::Render, VTK 9.1 to 9.3). True for anything
+// but instances.
+bool GlyphsColoredByScalars(const std::string& vs, vtkActor* actor)
+{
+  auto* glyphs = vtkGlyph3DMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
+  if (std::string(vtkfx::ShaderComposer::ModelPosition(vs)) == "vertexMC" || !glyphs)
+  {
+    return true;
+  }
+  if (!glyphs->GetScalarVisibility())
+  {
+    return false;
+  }
+  vtkDataSet* input = glyphs->GetInput();
+  int cellFlag = 0;
+  return !input || // composite input: per block, kept as scalars
+    vtkAbstractMapper::GetScalars(input, glyphs->GetScalarMode(), glyphs->GetArrayAccessMode(),
+      glyphs->GetArrayId(), glyphs->GetArrayName(), cellFlag) != nullptr;
+}
 
 // Stage 1, the one place that reads the text VTK generated. Written for the
 // shaders of VTK 9.1's vtkOpenGLPolyDataMapper; with another VTK it checks
@@ -161,6 +188,16 @@ bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::str
   context.ScalarColor = Has(fs, "vec4 texColor =") ? "texColor"
     : Has(fs, "vertexColorVSOutput.rgb;")          ? "vertexColorVSOutput"
                                                    : "";
+  // VTK 9.1 to 9.3: point scalars (vertexColorVSOutput = scalarColor) and
+  // instances (vertexColorVSOutput =  glyphColor) multiply their alpha in
+  if (Has(vs, "vertexColorVSOutput =") && context.ScalarColor == "vertexColorVSOutput")
+  {
+    context.VertexOpacity = "(opacityUniform * vertexColorVSOutput.a)";
+  }
+  if (!GlyphsColoredByScalars(vs, actor))
+  {
+    context.ScalarColor.clear(); // the instances' colour is the actor's: a plain material
+  }
   context.Edges = Has(fs, "float emix =");
   context.TriangleCopy = Has(gs, GeometryCopyImpl);
   vtkPolyData* input = vtkfx::DrawnPolyData(mapper);
@@ -176,6 +213,12 @@ bool ReadVTKShaders(const std::string& vs, const std::string& gs, const std::str
   // VTK 9.1 negates its normal on back faces
   context.NormalFlippedOnBackFaces = out.Normal;
   context.PositionVC = out.Position ? "vertexVCVSOutput.xyz" : "vtkfxPositionVCVSOutput";
+  out.PositionMC = vtkfx::ShaderComposer::ModelPosition(vs);
+  if (out.PositionMC != "vertexMC")
+  {
+    out.NormalMC = "(transpose(inverse(mat3(GCMCMatrix))) * normalMC)";
+    out.TangentMC = "(mat3(GCMCMatrix) * tangentMC)";
+  }
   return true;
 }
 
@@ -328,7 +371,7 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   if (plan.VertexPosition)
   {
     impl << (vtk.Position ? "  vec4 vtkfxPosVC = vertexVCVSOutput;\n"
-                          : "  vec4 vtkfxPosVC = MCVCMatrix * vertexMC;\n");
+                          : "  vec4 vtkfxPosVC = MCVCMatrix * " + vtk.PositionMC + ";\n");
   }
   if (plan.PositionVarying && !vtk.Position)
   {
@@ -336,16 +379,17 @@ void EmitVertex(const std::string& vs, const vtkFXShaderCode& merged, const VTKS
   }
   if (plan.NormalVarying && !vtk.Normal)
   {
-    impl << "  vtkfxNormalVCVSOutput = normalMatrix * normalMC;\n";
+    impl << "  vtkfxNormalVCVSOutput = normalMatrix * " << vtk.NormalMC << ";\n";
   }
   if (tangents)
   {
-    impl << "  vtkfxTangentVCVSOutput = normalMatrix * tangentMC; // as VTK turns tangents\n";
+    impl << "  vtkfxTangentVCVSOutput = normalMatrix * " << vtk.TangentMC
+         << "; // as VTK turns tangents\n";
   }
   if (merged.RequireNormal && merged.RequireVertexValues)
   {
     const std::string normal =
-      plan.NormalVarying || vtk.Normal ? plan.NormalName : "(normalMatrix * normalMC)";
+      plan.NormalVarying || vtk.Normal ? plan.NormalName : "(normalMatrix * " + vtk.NormalMC + ")";
     impl << (plan.VertexNormal ? "  vec3 vtkfxN = " + normal +
           ";\n"
           "  bool vtkfxHasN = vtkfxSafeNormalize(vtkfxN);\n"
@@ -552,6 +596,26 @@ void ShaderComposer::RemoveAllTags(std::string& vs, std::string& gs, std::string
 }
 
 //------------------------------------------------------------------------------
+void ShaderComposer::CompleteGlyphTemplate(std::string& vs)
+{
+  // vtkGlyph3DVS (VTK 9.1 to 9.3): //VTK::Clip::Dec ends its declarations and
+  // //VTK::PositionVC::Impl its main, where vtkPolyDataVS has the custom tags
+  if (Has(vs, "//VTK::Glyph::Impl") && !Has(vs, "//VTK::CustomEnd::Impl") &&
+    Has(vs, "//VTK::Clip::Dec") && Has(vs, "//VTK::PositionVC::Impl"))
+  {
+    InsertTag(vs, "//VTK::Clip::Dec", "//VTK::CustomUniforms::Dec", true);
+    InsertTag(vs, "//VTK::PositionVC::Impl", "//VTK::CustomEnd::Impl", true);
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* ShaderComposer::ModelPosition(const std::string& vs)
+{
+  // vtkOpenGLGlyph3DHelper::ReplaceShaderColor's Glyph::Impl (VTK 9.1 to 9.3)
+  return Has(vs, "vec4 vertex = GCMCMatrix * vertexMC;") ? "vertex" : "vertexMC";
+}
+
+//------------------------------------------------------------------------------
 bool ShaderComposer::InsertTags(const std::vector<vtkFXEffect*>& effects, std::string& vs,
   std::string& gs, std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
@@ -576,6 +640,7 @@ bool ShaderComposer::InsertTags(const std::vector<vtkFXEffect*>& effects, std::s
       gs = vtkFXTriangleCopyGS;
     }
   }
+  CompleteGlyphTemplate(vs);
   bool ok = InsertTag(vs, "//VTK::CustomUniforms::Dec", VertexDec, true) &&
     InsertTag(vs, "//VTK::CustomEnd::Impl", VertexImpl, false) &&
     InsertTag(fs, "//VTK::CustomUniforms::Dec", FragmentDec, true) &&

@@ -34,6 +34,18 @@ public:
   static bool InsertTags(const std::vector<vtkFXEffect*>& effects, std::string& vs, std::string& gs,
     std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
 
+  /// Gives the vertex template of vtkGlyph3DMapper's instances (VTK 9.1 to
+  /// 9.3's vtkGlyph3DVS, which lacks the polydata template's custom tags)
+  /// VTK's //VTK::CustomUniforms::Dec and //VTK::CustomEnd::Impl, where the
+  /// polydata template has them: after the declarations and at the end of
+  /// main. Before VTK's replacements; other templates are left as they are.
+  static void CompleteGlyphTemplate(std::string& vs);
+
+  /// The vertex shader's model-space position after VTK's replacements: a
+  /// glyph instance's `vertex` (GCMCMatrix * vertexMC: the actor's model
+  /// coordinates) or the polydata mapper's `vertexMC`.
+  static const char* ModelPosition(const std::string& vs);
+
   /// The uniform prefix of the i-th active effect ("vtkfx0_", ...).
   static const std::string& Prefix(size_t i);
 

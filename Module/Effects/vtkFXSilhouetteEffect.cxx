@@ -83,8 +83,8 @@ void vtkFXSilhouetteEffect::GetShaderCode(
     code.VertexDeclarations +=
       "uniform float " + p + "exponent;\n" + "uniform float opacityUniform;\n";
     code.AddVarying("float", p + "alpha");
-    code.VertexImpl += "  " + p + "alphaVSOutput = vtkfxSilhouetteOpacity(opacityUniform, " +
-      vDotN + ", " + p + "exponent);\n";
+    code.VertexImpl += "  " + p + "alphaVSOutput = vtkfxSilhouetteOpacity(" +
+      context.VertexOpacity + ", " + vDotN + ", " + p + "exponent);\n";
     code.FragmentPreLight += "  opacity = " + p + "alphaVSOutput; // silhouette, per vertex\n";
     return;
   }

@@ -20,9 +20,11 @@
 #include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkCompositePolyDataMapper2.h>
+#include <vtkConeSource.h>
 #include <vtkElevationFilter.h>
 #include <vtkFloatArray.h>
 #include <vtkFollower.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkImageData.h>
 #include <vtkLODActor.h>
 #include <vtkLightsPass.h>
@@ -31,8 +33,10 @@
 #include <vtkOpaquePass.h>
 #include <vtkOverlayPass.h>
 #include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkRenderPassCollection.h>
 #include <vtkSequencePass.h>
 #include <vtkTexture.h>
@@ -281,6 +285,30 @@ const std::vector<Configuration>& Configurations()
         blocks->SetBlock(1, moved);
         vtkNew<vtkCompositePolyDataMapper2> mapper;
         mapper->SetInputDataObject(blocks);
+        b.Actor->SetMapper(mapper);
+      } },
+    { "vtkGlyph3DMapper instances (cones on the sphere's points)",
+      [](Build& b) {
+        vtkNew<vtkConeSource> cone;
+        cone->SetResolution(12);
+        cone->SetHeight(0.12);
+        cone->SetRadius(0.04);
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputConnection(cone->GetOutputPort());
+        normals->Update();
+        vtkNew<vtkGlyph3DMapper> mapper;
+        mapper->SetInputData(b.Mesh);
+        mapper->SetSourceData(normals->GetOutput());
+        mapper->SetOrientationArray(vtkDataSetAttributes::NORMALS);
+        mapper->ScalarVisibilityOff();
+        b.Actor->SetMapper(mapper);
+      } },
+    { "vtkPointGaussianMapper splats",
+      [](Build& b) {
+        vtkNew<vtkPointGaussianMapper> mapper;
+        mapper->SetInputData(b.Mesh);
+        mapper->SetScaleFactor(0.05);
+        mapper->ScalarVisibilityOff();
         b.Actor->SetMapper(mapper);
       } },
     // representations
@@ -598,12 +626,14 @@ TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
       outcome = "unchanged by the model: " + *byModel;
       EXPECT_FALSE(visible) << d.Name << " in " << c.Name << ": listed as unchanged by the model";
     }
-    else if (visible)
+    else if (visible && with.Errors <= plain.Errors)
     {
       outcome = "drawn";
     }
     else if (reported)
     {
+      // an error is a refusal even where the picture changes: by what PrepareActor set on
+      // the actor (translucent-body's ForceTranslucent), not by the effect's code
       outcome = "refused: " + FirstLine(with.Text);
     }
     else if (drawn == 0 && NotBackground(with.Pixels) == 0 && vtkNothing)
