@@ -65,3 +65,17 @@ if(VTKFX_USE_OSMESA)
   set_tests_properties(image.egl.vedo_toon PROPERTIES LABELS "image;python;egl")
 endif()
 set_tests_properties(image.x.vedo_toon PROPERTIES LABELS "image;python;x" FIXTURES_REQUIRED xvfb)
+
+# The notebook (Examples/Notebooks), executed by nbclient in Debian's python3 kernel (ipykernel),
+# headless: each inline picture (vtkfx.display) against its baseline.
+set(notebook "${PROJECT_SOURCE_DIR}/Examples/Notebooks/EffectsInANotebook.ipynb")
+foreach(picture IN ITEMS 1 2)
+  set(name notebook_effects_${picture})
+  vtkfx_headless_image_test(${name} BASELINE_DIR "${vtkfx_baselines}"
+    COMMAND ${headless} ${py} "${CMAKE_CURRENT_LIST_DIR}/run_notebook.py" "${notebook}"
+      --image ${picture})
+  set_tests_properties(image.${name} PROPERTIES LABELS "image;python;notebook")
+  if(VTKFX_USE_OSMESA)
+    set_tests_properties(image.egl.${name} PROPERTIES LABELS "image;python;notebook;egl")
+  endif()
+endforeach()

@@ -118,6 +118,29 @@ class Effects(unittest.TestCase):
         self.assertAlmostEqual(rgba[100, 50, 2], 1.0, delta=1e-5)
         self.assertTrue(all(abs(c) < 1e-6 for c in rgba[100, 150, :3]), rgba[100, 150])
 
+    def test_display_gives_the_picture_a_notebook_shows(self):
+        # vtkfx.display: the renderer drawn alone in a headless window and given back, the
+        # PNG (Jupyter's _repr_png_) of that size with the effect's pixels in it
+        from vtkmodules.vtkIOImage import vtkPNGReader
+
+        a = ts.actor(ts.sphere(), color=(1, 0, 0))
+        vtkfx.add_effect(a, "toon", lit=(0, 1, 0), specular=(1, 1, 1, 0))
+        r = ts.scene(a)
+        picture = vtkfx.display(r, 64, 48)
+        self.assertIsNone(r.GetRenderWindow(), "the renderer is given back")
+        self.assertEqual((picture.width, picture.height), (64, 48))
+        self.assertEqual(picture._repr_png_()[:8], b"\x89PNG\r\n\x1a\n")
+        reader = vtkPNGReader()
+        reader.SetMemoryBuffer(picture.png)
+        reader.SetMemoryBufferLength(len(picture.png))
+        reader.Update()
+        image = reader.GetOutput()
+        self.assertEqual(image.GetDimensions()[:2], (64, 48))
+        centre = [image.GetScalarComponentAsDouble(32, 24, 0, k) for k in range(3)]
+        self.assertEqual(centre, [0, 255, 0], "toon's lit colour, not the actor's red")
+        with self.assertRaises(TypeError):
+            vtkfx.display("not a view")
+
     def test_translucent_body_reads_its_thickness_back(self):
         # a black, unlit sphere over white along parallel rays: the picture is
         # exp(-sigma t), t = 2 sqrt(R^2 - x^2) = sqrt(1 - r^2) for R = 0.5

@@ -31,13 +31,14 @@ set_target_properties(vtkfx_command PROPERTIES
   OUTPUT_NAME _command
   LIBRARY_OUTPUT_DIRECTORY "${vtkfx_python_dir}"
   INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS vtkfx_command LIBRARY DESTINATION "${vtkfx_python_destination}/vtkfx")
+install(TARGETS vtkfx_command LIBRARY DESTINATION "${vtkfx_python_destination}/vtkfx"
+  COMPONENT python)
 
 # The pure-Python files, next to the extensions in the build tree too.
 set(vtkfx_python_files __init__.py _layer.py _loading.py)
 foreach(file IN LISTS vtkfx_python_files)
   configure_file("vtkfx/${file}" "${vtkfx_python_dir}/${file}" COPYONLY)
-  install(FILES "vtkfx/${file}" DESTINATION "${vtkfx_python_destination}/vtkfx")
+  install(FILES "vtkfx/${file}" DESTINATION "${vtkfx_python_destination}/vtkfx" COMPONENT python)
 endforeach()
 
 # vtkfx-python: the same relative layout in the build tree and an install
@@ -53,5 +54,6 @@ set(VTKFX_PYTHON_HEADLESS "libvtkfxHeadless.so")
 configure_file(vtkfx-python.in "${CMAKE_BINARY_DIR}/bin/vtkfx-python" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
     WORLD_EXECUTE)
-install(PROGRAMS "${CMAKE_BINARY_DIR}/bin/vtkfx-python" DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(PROGRAMS "${CMAKE_BINARY_DIR}/bin/vtkfx-python" DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  COMPONENT python)
 set(VTKFX_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/${vtkfx_python_destination}" PARENT_SCOPE)

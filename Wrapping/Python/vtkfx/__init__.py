@@ -30,7 +30,9 @@ if _HEADLESS_WANTED:
 
 from .vtkfxEffects import *  # noqa: E402,F401,F403  the effects, passes, float capture
 from ._layer import (  # noqa: E402,F401
+    Picture,
     add_effect,
+    display,
     effect_names,
     effects,
     float_capture,

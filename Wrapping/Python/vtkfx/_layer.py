@@ -175,3 +175,64 @@ def vedo_headless(plotter):
         window.AddRenderer(renderer)
     plotter.window = window
     return plotter
+
+
+class Picture:
+    """A picture as PNG bytes (``png``), which Jupyter shows inline (``_repr_png_``);
+    ``save(path)`` writes it; ``width`` and ``height`` in pixels."""
+
+    def __init__(self, png, width, height):
+        self.png = png
+        self.width = width
+        self.height = height
+
+    def _repr_png_(self):
+        return self.png
+
+    def save(self, path):
+        with open(path, "wb") as out:
+            out.write(self.png)
+
+    def __repr__(self):
+        return "<vtkfx.Picture %dx%d, %d bytes of PNG>" % (self.width, self.height, len(self.png))
+
+
+def display(view, width=None, height=None):
+    """The picture of ``view`` for a notebook, drawn now: a vtkRenderWindow as it is (resized
+    to width x height where given), a vtkRenderer in its window or, where it has none, alone
+    in a headless window of width x height (default 400 x 300), or a vedo Plotter (its window:
+    vedo_headless first for no display). Returns a Picture, which Jupyter shows inline."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter
+
+    made = None
+    if isinstance(view, vtkRenderer):
+        window = view.GetRenderWindow()
+        if window is None:
+            made = window = headless_window(width or 400, height or 300)
+            window.AddRenderer(view)
+    elif isinstance(view, vtkRenderWindow):
+        window = view
+    elif isinstance(getattr(view, "window", None), vtkRenderWindow):  # a vedo Plotter
+        window = view.window
+    else:
+        raise TypeError("vtkfx.display: a vtkRenderWindow, a vtkRenderer or a vedo Plotter, "
+                        "not %s" % type(view).__name__)
+    if made is None and width and height:
+        window.SetSize(width, height)
+    window.Render()
+    capture = vtkWindowToImageFilter()
+    capture.SetInput(window)
+    capture.ReadFrontBufferOff()
+    writer = vtkPNGWriter()
+    writer.WriteToMemoryOn()
+    writer.SetInputConnection(capture.GetOutputPort())
+    writer.Write()
+    size = window.GetSize()
+    picture = Picture(vtk_to_numpy(writer.GetResult()).tobytes(), size[0], size[1])
+    if made is not None:
+        made.RemoveRenderer(view)  # the renderer is the caller's: free for another window
+        made.Finalize()
+    return picture
+

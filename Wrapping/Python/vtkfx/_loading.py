@@ -4,6 +4,7 @@ vtkfx::Headless redirects GL lookups to OSMesa (Documentation/headless-rendering
 That holds only if libOSMesa and libvtkfxHeadless come before VTK's OpenGL
 library (libvtkRenderingOpenGL2 binds glClear and friends when it is loaded).
 """
+import importlib
 import os
 import sys
 
@@ -49,10 +50,12 @@ def load_headless():
         flags = sys.getdlopenflags()
         sys.setdlopenflags(flags | os.RTLD_GLOBAL)
         try:
-            from . import vtkfxHeadless  # noqa: F401
+            # import_module, not "from . import": that asks the package for the attribute
+            # first, and the package's __getattr__ comes back here (a RecursionError for the
+            # first headless window of a process with a DISPLAY)
+            _headless = importlib.import_module(__package__ + ".vtkfxHeadless")
         finally:
             sys.setdlopenflags(flags)
-        _headless = vtkfxHeadless
     return _headless
 
 
