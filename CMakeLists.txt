@@ -109,7 +109,7 @@ install(FILES
   CMake/vtkfxDependencies.cmake
   CMake/vtkfxImageTest.cmake
   CMake/vtkfxRunImageTest.cmake
-  DESTINATION "${vtkfx_cmake_destination}")
+  DESTINATION "${vtkfx_cmake_destination}" COMPONENT development)
 
 if(VTKFX_BUILD_TESTING)
   enable_testing()
@@ -124,6 +124,7 @@ endif()
 if(VTKFX_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Bench) # before Testing, whose bench test needs the target
 endif()
+include(vtkfxPackaging) # cpack: the Debian packages (./vtkfx package)
 if(VTKFX_BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

@@ -31,7 +31,8 @@ vtk_module_autoinit(TARGETS vtkfx-render vtkfx-render-x MODULES
   VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingUI)
 set_target_properties(vtkfx-render vtkfx-render-x PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS vtkfx-render vtkfx-render-x RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  COMPONENT tools)
 
 # The Qt viewer (Debian: libvtk9-qt-dev, qtbase5-dev).
 if(VTKFX_BUILD_VIEWER)

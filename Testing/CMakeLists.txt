@@ -215,6 +215,12 @@ include(Fuzz/FuzzTests.cmake)
 
 # ---- the installed package, used by a separate CMake project -------------
 include(Downstream/DownstreamTests.cmake)
+# every installed file in a component the Debian packages take (./vtkfx package tries the
+# packages themselves, in a clean root: too long for the suite)
+add_test(NAME package.every_installed_file_is_packaged COMMAND ${CMAKE_COMMAND}
+  "-DBUILD=${CMAKE_BINARY_DIR}" "-DWORK=${CMAKE_BINARY_DIR}/Testing/package-components"
+  "-DCOMPONENTS=${CPACK_COMPONENTS_ALL}" -P "${CMAKE_CURRENT_SOURCE_DIR}/Packages/CheckComponents.cmake")
+set_tests_properties(package.every_installed_file_is_packaged PROPERTIES LABELS "package")
 
 # ---- linking vtkfx::Effects changes nothing in a host ---------------------
 include(Host/HostTests.cmake)

@@ -14,4 +14,4 @@ vtk_module_autoinit(TARGETS vtkfx-viewer MODULES
   VTK::GUISupportQt VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2
   VTK::RenderingUI)
 set_target_properties(vtkfx-viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-install(TARGETS vtkfx-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS vtkfx-viewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT tools)

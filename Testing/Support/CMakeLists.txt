@@ -17,8 +17,9 @@ target_link_libraries(vtkfx-compare PRIVATE vtkfxImageCompare)
 set_target_properties(vtkfx-compare PROPERTIES EXPORT_NAME compare
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-install(TARGETS vtkfx-compare EXPORT vtkfx-tools RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS vtkfx-compare EXPORT vtkfx-tools RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  COMPONENT tools)
 install(EXPORT vtkfx-tools NAMESPACE vtkfx:: FILE vtkfx-tools-targets.cmake
-  DESTINATION "${vtkfx_cmake_destination}")
+  DESTINATION "${vtkfx_cmake_destination}" COMPONENT development)
 export(EXPORT vtkfx-tools NAMESPACE vtkfx::
   FILE "${CMAKE_BINARY_DIR}/${vtkfx_cmake_destination}/vtkfx-tools-targets.cmake")
