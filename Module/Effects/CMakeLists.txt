@@ -49,6 +49,6 @@ vtk_module_add_module(vtkfx::Effects
   SOURCES vtkFXDrawScale.cxx vtkFXMeshTurns.cxx vtkFXRenderTarget.cxx vtkFXShaderComposer.cxx vtkFXTranslucentTargets.cxx vtkfxDescriptions.cxx
     ${glsl_sources}
   HEADERS vtkfxDescriptions.h
-  PRIVATE_HEADERS vtkFXDrawScale.h vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXShaderComposer.h vtkFXTranslucentTargets.h ${glsl_headers})
+  PRIVATE_HEADERS vtkfxOpenGL.h vtkFXDrawScale.h vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXShaderComposer.h vtkFXTranslucentTargets.h ${glsl_headers})
 # Nothing here knows OSMesa: the effects draw in whatever context the window
 # made current (X, Qt, or vtkfx::Headless's OSMesa window).

@@ -5,7 +5,7 @@
 #include "vtkOpenGLState.h"        // blend and depth state
 #include "vtkRenderState.h"        // the renderer
 #include "vtkRenderer.h"           // the window
-#include "vtk_glew.h"              // GL enums
+#include "vtkfxOpenGL.h"           // GL enums
 
 vtkStandardNewMacro(vtkFXBlendingPass);
 

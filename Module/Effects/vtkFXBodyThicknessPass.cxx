@@ -21,7 +21,7 @@
 #include "vtkRenderer.h"                 // camera, window
 #include "vtkShaderProgram.h"            // uniforms
 #include "vtkTextureObject.h"            // the measurements
-#include "vtk_glew.h"                    // GL enums
+#include "vtkfxOpenGL.h"                 // GL enums
 
 #include <algorithm> // std::min, std::max
 #include <cmath>     // std::floor, std::ceil

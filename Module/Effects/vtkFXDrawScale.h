@@ -8,7 +8,7 @@
 #define vtkFXDrawScale_h
 
 #include "vtkFXShaderCode.h" // DrawScale
-#include "vtk_glew.h"        // GLint
+#include "vtkfxOpenGL.h"     // GLint
 
 class vtkAbstractMapper;
 class vtkActor;

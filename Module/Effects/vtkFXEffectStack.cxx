@@ -21,7 +21,7 @@
 #include "vtkRenderer.h"                       // the renderer drawing the actor, for its camera
 #include "vtkShaderProgram.h"                  // uniforms
 #include "vtkVersionMacros.h"                  // the VTK the shader reading is checked against
-#include "vtk_glew.h"                          // the viewport
+#include "vtkfxOpenGL.h"                       // the viewport
 
 #include <algorithm>  // std::find
 #include <functional> // std::hash

@@ -4,7 +4,7 @@
 
 #include "vtkObjectFactory.h" // for vtkStandardNewMacro
 #include "vtkTextureObject.h" // the colour and depth textures
-#include "vtk_glew.h"         // glGetTexImage
+#include "vtkfxOpenGL.h"      // glGetTexImage
 
 #include <algorithm> // std::count_if
 #include <cmath>     // std::isfinite

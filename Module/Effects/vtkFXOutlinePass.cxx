@@ -20,7 +20,7 @@
 #include "vtkRenderer.h"                // viewport, camera
 #include "vtkShaderProgram.h"           // uniforms
 #include "vtkTextureObject.h"           // the steps' targets
-#include "vtk_glew.h"                   // GL enums
+#include "vtkfxOpenGL.h"                // GL enums
 
 #include <cmath> // std::ceil, std::cos
 

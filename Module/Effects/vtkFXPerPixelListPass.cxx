@@ -16,7 +16,7 @@
 #include "vtkRenderer.h"                   // the window
 #include "vtkShaderProgram.h"              // Substitute, uniforms
 #include "vtkTextureObject.h"              // the list heads
-#include "vtk_glew.h"                      // GL 4.3 entry points
+#include "vtkfxOpenGL.h"                   // GL 4.3 entry points
 
 #include <sstream> // the fallback's reason
 

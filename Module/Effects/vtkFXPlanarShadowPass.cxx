@@ -22,7 +22,7 @@
 #include "vtkShaderProgram.h"             // Substitute, uniforms
 #include "vtkShaderProperty.h"            // actors with their own shaders
 #include "vtkTextureObject.h"             // the stages' targets
-#include "vtk_glew.h"                     // GL enums
+#include "vtkfxOpenGL.h"                  // GL enums
 
 #include <cmath>  // std::sqrt
 #include <vector> // the casters

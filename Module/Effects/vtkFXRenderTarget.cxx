@@ -6,7 +6,7 @@
 #include "vtkRenderState.h"             // the framebuffer drawn into
 #include "vtkRenderer.h"                // the renderer's tile
 #include "vtkTextureObject.h"           // AllocateDepth
-#include "vtk_glew.h"                   // framebuffer queries
+#include "vtkfxOpenGL.h"                // framebuffer queries
 
 namespace vtkfx
 {

@@ -23,7 +23,7 @@
 #include "vtkShaderProgram.h"                 // uniforms, substitutions
 #include "vtkTransform.h"                     // the VBO's inverse shift and scale
 #include "vtkUnsignedCharArray.h"             // colours
-#include "vtk_glew.h"                         // glDrawArrays, depth clamp
+#include "vtkfxOpenGL.h"                      // glDrawArrays, depth clamp
 
 #include <algorithm> // std::min, std::max, std::copy
 #include <cmath>     // std::isfinite, std::cbrt

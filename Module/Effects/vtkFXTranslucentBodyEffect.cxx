@@ -13,7 +13,7 @@
 #include "vtkRenderer.h"                   // camera, window
 #include "vtkShaderProgram.h"              // the stack's measuring flag
 #include "vtkTextureObject.h"              // the measurement's texture unit
-#include "vtk_glew.h"                      // GL_VIEWPORT
+#include "vtkfxOpenGL.h"                   // GL_VIEWPORT
 
 vtkStandardNewMacro(vtkFXTranslucentBodyEffect);
 

@@ -8,7 +8,7 @@
 #include "vtkOpenGLState.h"             // scoped savers
 #include "vtkShaderProgram.h"           // uniforms
 #include "vtkTextureObject.h"           // the targets
-#include "vtk_glew.h"                   // GL enums
+#include "vtkfxOpenGL.h"                // GL enums
 
 //------------------------------------------------------------------------------
 vtkFXTranslucentTargets::~vtkFXTranslucentTargets()

@@ -11,7 +11,7 @@
 #include "vtkRenderState.h"            // the renderer
 #include "vtkRenderer.h"               // camera, window
 #include "vtkShaderProgram.h"          // Substitute, uniforms
-#include "vtk_glew.h"                  // GL enums
+#include "vtkfxOpenGL.h"               // GL enums
 
 vtkStandardNewMacro(vtkFXWeightedBlendPass);
 
