@@ -200,8 +200,9 @@ class Picture:
 def display(view, width=None, height=None):
     """The picture of ``view`` for a notebook, drawn now: a vtkRenderWindow as it is (resized
     to width x height where given), a vtkRenderer in its window or, where it has none, alone
-    in a headless window of width x height (default 400 x 300), or a vedo Plotter (its window:
-    vedo_headless first for no display). Returns a Picture, which Jupyter shows inline."""
+    in a window of width x height (default 400 x 300: headless without a DISPLAY, VTK's own
+    off screen with one), or a vedo Plotter (its window: vedo_headless first for no display).
+    Returns a Picture, which Jupyter shows inline."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkIOImage import vtkPNGWriter
     from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkWindowToImageFilter
@@ -210,7 +211,18 @@ def display(view, width=None, height=None):
     if isinstance(view, vtkRenderer):
         window = view.GetRenderWindow()
         if window is None:
-            made = window = headless_window(width or 400, height or 300)
+            import os
+
+            if os.environ.get("DISPLAY") and not os.environ.get("VTKFX_HEADLESS"):
+                # a process with a display draws in VTK's own windows (X, off screen): one
+                # backend a process, and VTK's X windows may be there already
+                # (Documentation/headless-rendering.md)
+                made = window = vtkRenderWindow()
+                window.SetOffScreenRendering(1)
+                window.SetMultiSamples(0)
+                window.SetSize(width or 400, height or 300)
+            else:
+                made = window = headless_window(width or 400, height or 300)
             window.AddRenderer(view)
     elif isinstance(view, vtkRenderWindow):
         window = view
