@@ -57,8 +57,9 @@
 
 #include <OpenImageIO/imageio.h> // PNG and EXR output
 
-#include <cerrno> // rename failures
-#include <cmath>  // the view angle
+#include <algorithm> // any_of
+#include <cerrno>    // rename failures
+#include <cmath>     // the view angle
 #include <cstdint>
 #include <cstdio>  // std::rename
 #include <cstring> // std::strerror
@@ -475,10 +476,90 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Whether `pass` is a chain InstallPasses built: VTK's render steps with vtkfx's thickness pass
+// as the translucent step, under an outline pass or a float capture or not.
+bool BuiltByInstallPasses(vtkRenderPass* pass)
+{
+  for (int depth = 0; pass && depth < 3; ++depth)
+  {
+    if (auto* steps = vtkRenderStepsPass::SafeDownCast(pass))
+    {
+      return vtkFXBodyThicknessPass::SafeDownCast(steps->GetTranslucentPass()) != nullptr;
+    }
+    if (auto* capture = vtkFXFloatCapturePass::SafeDownCast(pass))
+    {
+      pass = capture->GetDelegatePass();
+    }
+    else if (auto* outline = vtkFXOutlinePass::SafeDownCast(pass))
+    {
+      pass = outline->GetDelegatePass();
+    }
+    else
+    {
+      return false;
+    }
+  }
+  return false;
+}
+
+// What a renderer stops drawing once a pass chain is set on it: VTK's renderer draws its own
+// SSAO, shadow maps, FXAA and depth peeling only without a pass (vtkOpenGLRenderer::
+// DeviceRender, VTK 9.1 to 9.3), and a pass set before is replaced. Said once per
+// installation, never silent (issue 36). The renderer's depth peeling is kept where no
+// translucency pass is asked for (InstallPasses puts VTK's dual depth peeling there).
+void SayWhatThePassesReplace(vtkRenderer* renderer, bool translucencyAsked)
+{
+  std::vector<std::string> lost;
+  vtkRenderPass* own = renderer->GetPass();
+  if (own && !BuiltByInstallPasses(own))
+  {
+    lost.push_back(std::string("its own pass (") + own->GetClassName() + ")");
+  }
+  if (renderer->GetUseSSAO())
+  {
+    lost.emplace_back("UseSSAO");
+  }
+  if (renderer->GetUseShadows())
+  {
+    lost.emplace_back("UseShadows");
+  }
+  if (renderer->GetUseFXAA())
+  {
+    lost.emplace_back("UseFXAA");
+  }
+  if (renderer->GetUseDepthPeeling() && translucencyAsked)
+  {
+    lost.emplace_back("UseDepthPeeling (the translucency pass asked for draws instead)");
+  }
+  if (lost.empty())
+  {
+    return;
+  }
+  std::string list;
+  for (size_t i = 0; i < lost.size(); ++i)
+  {
+    list += (i == 0 ? "" : i + 1 == lost.size() ? " and " : ", ") + lost[i];
+  }
+  vtkGenericWarningMacro(<< "vtkfx passes on " << renderer->GetClassName() << " (" << renderer
+                         << ") replace the renderer's " << list
+                         << ": VTK's renderer draws those only without a render pass "
+                            "(vtkRenderer::SetPass), so they no longer draw");
+}
+}
+
+//------------------------------------------------------------------------------
 void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
   const std::vector<NamedParameters>& effects)
 {
   vtkRenderStepsPass* steps = built.Steps;
+  const bool translucencyAsked = std::any_of(passes.begin(), passes.end(),
+    [](const NamedParameters& p) { return p.Name == "oit" || p.Name == "depth-peeling"; });
+  if (built.Renderer)
+  {
+    SayWhatThePassesReplace(built.Renderer, translucencyAsked);
+  }
   // The passes replaced give back what they hold in the window first: VTK 9.1's
   // vtkOrderIndependentTranslucentPass frees its final quad only there, and
   // leaked it when dropped (LeakSanitizer, the soak test).
@@ -562,6 +643,15 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
       translucent = oit;
       built.OIT = oit;
     }
+  }
+  if (!translucent && built.Renderer && built.Renderer->GetUseDepthPeeling())
+  {
+    // the renderer's own depth peeling, kept: VTK's dual depth peeling with its settings
+    auto peeling = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+    peeling->SetTranslucentPass(built.TranslucentGeometry);
+    peeling->SetMaximumNumberOfPeels(built.Renderer->GetMaximumNumberOfPeels());
+    peeling->SetOcclusionRatio(built.Renderer->GetOcclusionRatio());
+    translucent = peeling;
   }
   if (!translucent)
   {

@@ -3,9 +3,11 @@
 #include "vtkfxParameterDescription.h" // the description
 
 #include "vtkActor.h"                     // casters
+#include "vtkAssembly.h"                  // casters: an assembly's parts
 #include "vtkCamera.h"                    // view and projection
 #include "vtkFXPlanarShadowCompositeFS.h" // GLSL: stage 3
 #include "vtkFXRenderTarget.h"            // the area drawn, a depth texture a blit can fill
+#include "vtkFXShaderComposer.h"          // the glyph template, the model position
 #include "vtkLight.h"                     // the light
 #include "vtkLightCollection.h"           // the renderer's lights
 #include "vtkMath.h"                      // finite checks
@@ -17,6 +19,7 @@
 #include "vtkOpenGLRenderWindow.h"        // state, shader cache
 #include "vtkOpenGLShaderCache.h"         // stage 3's program
 #include "vtkOpenGLState.h"               // framebuffer, blend and depth state
+#include "vtkProp3DCollection.h"          // an assembly's parts
 #include "vtkRenderState.h"               // the renderer, the props
 #include "vtkRenderer.h"                  // camera, lights, viewport
 #include "vtkShaderProgram.h"             // Substitute, uniforms
@@ -110,15 +113,31 @@ void vtkFXPlanarShadowPass::SetPlane(double nx, double ny, double nz, double d)
 //------------------------------------------------------------------------------
 bool vtkFXPlanarShadowPass::CanCast(vtkProp* prop)
 {
+  if (auto* assembly = vtkAssembly::SafeDownCast(prop))
+  {
+    // drawn whole: the parts get the assembly's keys (this pass) as they draw
+    vtkProp3DCollection* parts = assembly->GetParts();
+    vtkCollectionSimpleIterator it;
+    parts->InitTraversal(it);
+    bool any = false;
+    while (vtkProp3D* part = parts->GetNextProp3D(it))
+    {
+      any = any || CanCast(part);
+    }
+    return assembly->GetVisibility() && any;
+  }
   auto* actor = vtkActor::SafeDownCast(prop);
   if (!actor || !actor->GetVisibility() || !actor->GetMapper())
   {
     return false;
   }
   vtkMapper* mapper = actor->GetMapper();
-  // mappers that replace the vertex shader draw billboards, not their geometry
-  if (!mapper->IsA("vtkOpenGLPolyDataMapper") || mapper->IsA("vtkOpenGLSphereMapper") ||
-    mapper->IsA("vtkOpenGLStickMapper") || mapper->IsA("vtkFXSphereImpostorMapper"))
+  // mappers that replace the vertex shader draw billboards, not their geometry; the glyph
+  // mapper draws its instances through a polydata mapper (vtkOpenGLGlyph3DHelper)
+  const bool glyphs = mapper->IsA("vtkOpenGLGlyph3DMapper");
+  if ((!mapper->IsA("vtkOpenGLPolyDataMapper") && !glyphs) ||
+    mapper->IsA("vtkOpenGLSphereMapper") || mapper->IsA("vtkOpenGLStickMapper") ||
+    mapper->IsA("vtkFXSphereImpostorMapper"))
   {
     return false;
   }
@@ -269,6 +288,19 @@ void vtkFXPlanarShadowPass::Render(const vtkRenderState* s)
   {
     return;
   }
+  GLint samples = 0; // of the framebuffer drawn into
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (samples > 1)
+  {
+    if (!this->ReportedMultisampled)
+    {
+      vtkWarningMacro(<< "planar shadow: the framebuffer drawn into is multisampled (" << samples
+                      << " samples), where this pass draws no shadow: give the window "
+                         "SetMultiSamples(0) (vtkRenderWindow's default is 8)");
+      this->ReportedMultisampled = true;
+    }
+    return;
+  }
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   int width, height, x0, y0;
   vtkfx::GetTargetArea(s, width, height, x0, y0);
@@ -305,6 +337,16 @@ void vtkFXPlanarShadowPass::DrawMask(
     if (CanCast(prop) && prop->HasKeys(s->GetRequiredKeys()))
     {
       casters.push_back(prop);
+    }
+    else if (prop->GetVisibility() && prop->HasOpaqueGeometry() && prop->IsA("vtkActor") &&
+      this->ReportedNonCasters.insert(prop).second)
+    {
+      // said once per actor
+      auto* actor = static_cast<vtkActor*>(prop);
+      vtkWarningMacro(<< "planar shadow: " << prop->GetClassName() << " (" << prop << ") casts "
+                      << "no shadow: its mapper ("
+                      << (actor->GetMapper() ? actor->GetMapper()->GetClassName() : "none")
+                      << ") draws billboards or its own shaders, not its geometry");
     }
   }
   vtkOpenGLState* state = window->GetState();
@@ -397,6 +439,14 @@ void vtkFXPlanarShadowPass::Composite(
 }
 
 //------------------------------------------------------------------------------
+bool vtkFXPlanarShadowPass::PreReplaceShaderValues(
+  std::string& vs, std::string&, std::string&, vtkAbstractMapper*, vtkProp*)
+{
+  vtkfx::ShaderComposer::CompleteGlyphTemplate(vs); // the glyph template's end of main
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXPlanarShadowPass::PostReplaceShaderValues(
   std::string& vs, std::string& gs, std::string& fs, vtkAbstractMapper*, vtkProp*)
 {
@@ -415,7 +465,9 @@ bool vtkFXPlanarShadowPass::PostReplaceShaderValues(
   const std::string project =
     "  { // vtkfx planar shadow (vtkFXPlanarShadowPass): the vertex along the light, onto the "
     "plane\n"
-    "    vec4 vtkfxShadowP = MCVCMatrix * vertexMC;\n"
+    "    vec4 vtkfxShadowP = MCVCMatrix * " +
+    std::string(vtkfx::ShaderComposer::ModelPosition(vs)) +
+    ";\n"
     "    gl_ClipDistance[0] = dot(vtkfxShadowPlaneVC, vtkfxShadowP)\n"
     "      - vtkfxShadowTolerance * length(vtkfxShadowP.xyz);\n"
     "    gl_ClipDistance[1] = (vtkfxShadowVC * vtkfxShadowP).w;\n"

@@ -33,9 +33,14 @@
  * So shadows fall only on what is drawn on the plane (a ground mesh, a
  * floor), never in the air beside it, and are hidden by whatever stands in
  * front of them. They are seen from the plane's lit side only (the side its
- * normal points to, where the light must be). Translucent actors, VTK's
- * sphere and stick mappers and vtkFXSphereImpostorMapper cast no planar
- * shadow (a projected billboard is not a sphere's shadow). The light is Light, or the renderer's first
+ * normal points to, where the light must be). Casters: actors drawn by a
+ * polydata mapper, vtkGlyph3DMapper's instances and the parts of a
+ * vtkAssembly. Translucent actors cast none (the book's model); VTK's sphere
+ * and stick mappers, vtkPointGaussianMapper and vtkFXSphereImpostorMapper
+ * cast none either (a projected billboard is not a sphere's shadow), and the
+ * pass says so once for each such opaque actor. A multisampled framebuffer is
+ * refused, said once: the pass draws no shadow there (VTK 9.1 and 9.3 with
+ * Mesa measured; give the window SetMultiSamples(0)). The light is Light, or the renderer's first
  * switched-on light; a headlight's shadow lies behind the objects as seen.
  * @sa vtkShadowMapPass vtkRenderStepsPass vtkFXOutlinePass
  */
@@ -44,6 +49,8 @@
 
 #include "vtkOpenGLRenderPass.h"
 #include "vtkfxEffectsModule.h" // for the export macro
+
+#include <set> // the actors said to cast none
 
 class vtkLight;
 class vtkOpenGLFramebufferObject;
@@ -123,6 +130,8 @@ public:
 
   ///@{
   /// The projection of the casters, while the pass draws them.
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
@@ -131,7 +140,8 @@ public:
 
   /// Whether this pass can project `prop`'s geometry (an actor whose mapper
   /// is VTK's OpenGL polydata mapper or a subclass that keeps its vertex
-  /// shader; not the sphere, stick or impostor mappers).
+  /// shader, or vtkGlyph3DMapper; an assembly with such a part; not the
+  /// sphere, stick, point-Gaussian or impostor mappers).
   static bool CanCast(vtkProp* prop);
 
 protected:
@@ -154,6 +164,8 @@ protected:
   double Opacity = 0.5;
   double Tolerance = 1e-3;
   int NumberOfCasters = 0;
+  bool ReportedMultisampled = false;
+  std::set<const void*> ReportedNonCasters; ///< the actors said to cast none
 
   float PlaneVC[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; ///< unit normal and offset
   float ShadowVC[16] = {};                       ///< S in view coordinates (columns)

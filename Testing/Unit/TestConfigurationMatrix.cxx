@@ -12,6 +12,7 @@
 #include "vtkFXEffectStack.h"
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkfxDescriptions.h"
+#include "vtkfxRenderScene.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkAssembly.h>
@@ -27,11 +28,13 @@
 #include <vtkGlyph3DMapper.h>
 #include <vtkImageData.h>
 #include <vtkLODActor.h>
+#include <vtkLight.h>
 #include <vtkLightsPass.h>
 #include <vtkLookupTable.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkOpaquePass.h>
 #include <vtkOverlayPass.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
@@ -386,17 +389,39 @@ const std::vector<Configuration>& Configurations()
 
 using Picture = std::vector<unsigned char>;
 
-/// The parameters the description's scene gives the effect (its --effect NAME:k=v), else the
-/// defaults: a scene that shows what the effect does.
-vtkfx::NamedParameters ShowingParameters(const vtkfx::Description& d)
+/// What a matrix tests: an effect of the descriptions (on the actor) or a pass (on the
+/// renderer, installed as vtkfx-render and Python's set_pass install it).
+struct Subject
 {
+  const vtkfx::Description* D = nullptr;
+  bool Pass = false;
+  const char* Option() const { return this->Pass ? "--pass" : "--effect"; }
+};
+
+/// The parameters the description's scene gives the effect or pass (its --effect or --pass
+/// NAME:k=v), else the matrix's own for a pass that needs them, else the defaults: a scene that
+/// shows what it does.
+vtkfx::NamedParameters ShowingParameters(const Subject& s)
+{
+  const vtkfx::Description& d = *s.D;
   for (size_t i = 0; i + 1 < d.Scene.size(); ++i)
   {
     const std::string& value = d.Scene[i + 1];
-    if (d.Scene[i] == "--effect" && value.compare(0, value.find(':'), d.Name) == 0)
+    if (d.Scene[i] == s.Option() && value.compare(0, value.find(':'), d.Name) == 0)
     {
-      return vtkfx::NamedParameters::Parse(value, "--effect");
+      return vtkfx::NamedParameters::Parse(value, s.Option());
     }
+  }
+  if (s.Pass && d.Name == "planar-shadow")
+  {
+    // onto the matrix's ground (y = -0.55), under the sphere
+    return vtkfx::NamedParameters::Parse("planar-shadow:plane=0,1,0,0.55", "--pass");
+  }
+  if (s.Pass && d.Name == "oit")
+  {
+    // per-pixel lists, exact: the default (weighted) draws one sphere's layers much as VTK's
+    // own weighted blending does
+    return vtkfx::NamedParameters::Parse("oit:method=lists", "--pass");
   }
   return vtkfx::NamedParameters{ d.Name, {} };
 }
@@ -406,12 +431,18 @@ struct Drawn
   Picture Pixels;
   int Errors = 0, Warnings = 0;
   std::string Text;
+  /// the configuration drew something of its own that a pass chain replaces (the renderer's
+  /// pass, UseSSAO, UseShadows, UseFXAA; UseDepthPeeling under a translucency pass)
+  bool HasWhatPassesReplace = false;
+  bool ActorTranslucent = false; ///< VTK drew the actor as translucent geometry
 };
 
-/// One frame of configuration `c`, with the effect `d` (its defaults) on the actor or not,
-/// on a translucent base actor (opacity 0.4) when `translucentBase`.
-Drawn Draw(const Configuration& c, const vtkfx::Description* d, bool translucentBase)
+/// One frame of configuration `c`, with the subject (its description's parameters) or not, on
+/// a translucent base actor (opacity 0.4) when `translucentBase`. The pass matrix's scenes have
+/// a ground under the sphere (the planar shadow's receiver), with and without the pass.
+Drawn Draw(const Configuration& c, const Subject& s, bool with, bool translucentBase)
 {
+  const vtkfx::Description* d = with ? s.D : nullptr;
   Build b;
   b.Mesh = Sphere();
   b.Mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -432,17 +463,48 @@ Drawn Draw(const Configuration& c, const vtkfx::Description* d, bool translucent
     b.Actor->GetProperty()->SetOpacity(0.4);
   }
   b.Renderer->AddActor(b.Prop);
+  if (s.Pass)
+  {
+    vtkNew<vtkPlaneSource> ground;
+    ground->SetOrigin(-1.2, -0.55, 1.2);
+    ground->SetPoint1(1.2, -0.55, 1.2);
+    ground->SetPoint2(-1.2, -0.55, -1.2);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(ground->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.85, 0.85, 0.8);
+    b.Renderer->AddActor(actor);
+    // a light from above and behind, so that the planar shadow falls in front of the sphere
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(-1.0, 3.0, -1.5);
+    light->SetFocalPoint(0, 0, 0);
+    b.Renderer->AddLight(light);
+  }
   if (b.Pass)
   {
     b.Renderer->SetPass(b.Pass);
   }
   b.Renderer->ResetCamera();
   Drawn out;
+  const bool translucency = s.Pass && (s.D->Name == "oit" || s.D->Name == "depth-peeling");
+  out.HasWhatPassesReplace = b.Pass || b.Renderer->GetUseSSAO() || b.Renderer->GetUseShadows() ||
+    b.Renderer->GetUseFXAA() || (translucency && b.Renderer->GetUseDepthPeeling());
   {
     CapturedMessages messages;
-    if (d)
+    if (d && s.Pass)
     {
-      vtkSmartPointer<vtkFXEffect> effect = d->Make(ShowingParameters(*d), b.Actor->GetProperty());
+      // as Python's vtkfx.set_passes installs it on the application's renderer
+      vtkfx::Scene scene;
+      scene.Renderer = b.Renderer;
+      scene.Steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+      scene.TranslucentGeometry = scene.Steps->GetTranslucentPass();
+      vtkfx::InstallPasses(scene, { ShowingParameters(s) }, {});
+    }
+    else if (d)
+    {
+      vtkSmartPointer<vtkFXEffect> effect = d->Make(ShowingParameters(s), b.Actor->GetProperty());
       const std::string why = effect->PrepareActor(b.Actor);
       if (!why.empty())
       {
@@ -457,6 +519,7 @@ Drawn Draw(const Configuration& c, const vtkfx::Description* d, bool translucent
     window->AddRenderer(b.Renderer);
     window->SetSize(Size, Size);
     window->Render();
+    out.ActorTranslucent = b.Actor->HasTranslucentPolygonalGeometry() != 0;
     vtkNew<vtkUnsignedCharArray> rgba;
     window->GetRGBACharPixelData(0, 0, Size - 1, Size - 1, 0, rgba);
     out.Pixels.assign(rgba->GetPointer(0), rgba->GetPointer(0) + Size * Size * 4);
@@ -496,9 +559,17 @@ std::string FirstLine(const std::string& text)
   std::string line, last;
   while (std::getline(lines, line))
   {
-    if (line.find("): ") != std::string::npos)
+    // "CLASS (0x...): message"; a generic warning's line is the message itself
+    const size_t open = line.find(" (0x");
+    const size_t close = line.find("): ");
+    if (open != std::string::npos && close != std::string::npos && open < close &&
+      line.find(' ') == open)
     {
-      return line.substr(line.find("): ") + 3);
+      return line.substr(close + 3);
+    }
+    if (line.rfind("vtkfx", 0) == 0)
+    {
+      return line;
     }
     if (!line.empty())
     {
@@ -551,6 +622,26 @@ const std::string* ReasonIn(
   return nullptr;
 }
 
+/// Cells where the pass's model changes no pixel, each with the reason; checked unchanged.
+const std::vector<std::pair<std::pair<std::string, std::string>, std::string>>& PassUnchanged()
+{
+  static const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cells = {
+    { { "depth-peeling", "translucent, renderer depth peeling" },
+      "the renderer's depth peeling is VTK's dual depth peeling already: the same pass" },
+    { { "depth-peeling", "point RGB scalars, renderer depth peeling" },
+      "the renderer's depth peeling is VTK's dual depth peeling already: the same pass" },
+    { { "depth-peeling", "cell RGBA scalars, renderer depth peeling" },
+      "the renderer's depth peeling is VTK's dual depth peeling already: the same pass" },
+    { { "depth-peeling", "lookup table, renderer depth peeling" },
+      "the renderer's depth peeling is VTK's dual depth peeling already: the same pass" },
+    { { "depth-peeling", "translucent, vtkfx oit peeling" },
+      "vtkfx's peeling and VTK's dual depth peeling composite the same layers of one sphere" },
+    { { "oit", "translucent, vtkfx oit lists" },
+      "the configuration's own pass is vtkfx's oit with per-pixel lists already" },
+  };
+  return cells;
+}
+
 /// Effects the matrix leaves to their own tests, each with the reason.
 const std::vector<std::pair<std::string, std::string>>& NotInTheMatrix()
 {
@@ -589,25 +680,32 @@ TEST(ConfigurationMatrixSetup, EveryEffectIsInTheMatrixOrSaysWhyNot)
   EXPECT_EQ(MatrixEffects().size() + NotInTheMatrix().size(), vtkfx::EffectDescriptions().size());
 }
 
-TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
+namespace
 {
-  const vtkfx::Description& d = vtkfx::FindDescription("--effect", GetParam());
-  // The base: opaque where the effect changes the opaque sphere, else translucent (the
-  // silhouette changes only opacity)
+/// Every configuration with the subject and without: drawn, refused, unchanged as its model
+/// says, or VTK drawing nothing; never silently unchanged. A pass chain must also say what of
+/// the configuration's own it replaces. The table goes to Testing/Output.
+void CheckEveryCell(const Subject& subject)
+{
+  const vtkfx::Description& d = *subject.D;
+  // The base: opaque where the subject changes the opaque sphere, else translucent (the
+  // silhouette changes only opacity, the translucency passes only translucent actors)
   const Configuration& first = Configurations().front();
   bool translucentBase = false;
-  if (Changed(Draw(first, nullptr, false).Pixels, Draw(first, &d, false).Pixels) == 0)
+  if (Changed(
+        Draw(first, subject, false, false).Pixels, Draw(first, subject, true, false).Pixels) == 0)
   {
     translucentBase = true;
   }
   std::ostringstream table;
-  table << "| " << d.Name << " in | plain pixels | changed by the effect | outcome |\n"
+  table << "| " << d.Name << " in | plain pixels | changed by the "
+        << (subject.Pass ? "pass" : "effect") << " | outcome |\n"
         << "|---|---|---|---|\n";
   std::vector<std::string> silent;
   for (const Configuration& c : Configurations())
   {
-    const Drawn plain = Draw(c, nullptr, translucentBase);
-    const Drawn with = Draw(c, &d, translucentBase);
+    const Drawn plain = Draw(c, subject, false, translucentBase);
+    const Drawn with = Draw(c, subject, true, translucentBase);
     const int drawn = NotBackground(plain.Pixels);
     const int changed = Changed(plain.Pixels, with.Pixels);
     const bool reported = with.Errors + with.Warnings > plain.Errors + plain.Warnings;
@@ -615,9 +713,17 @@ TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
     // between VTK's shader and the merged one is no effect
     const bool visible = changed >= std::max(3, drawn / 100);
     const std::string* byModel = nullptr;
-    for (const auto& cell : UnchangedByModel())
+    for (const auto& cell : subject.Pass ? PassUnchanged() : UnchangedByModel())
     {
       byModel = cell.first.first == d.Name && cell.first.second == c.Name ? &cell.second : byModel;
+    }
+    static const std::string opaqueCasters =
+      "translucent actors cast no planar shadow (the book's model: the casters are opaque)";
+    const bool saysReplaced = with.Text.find("no longer draw") != std::string::npos;
+    // (where the chain replaces the configuration's own pass, the picture changes by that)
+    if (subject.Pass && d.Name == "planar-shadow" && with.ActorTranslucent && !saysReplaced)
+    {
+      byModel = &opaqueCasters;
     }
     const std::string* vtkNothing = ReasonIn(VtkDrawsNothing(), c.Name);
     std::string outcome;
@@ -626,9 +732,9 @@ TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
       outcome = "unchanged by the model: " + *byModel;
       EXPECT_FALSE(visible) << d.Name << " in " << c.Name << ": listed as unchanged by the model";
     }
-    else if (visible && with.Errors <= plain.Errors)
+    else if (visible && with.Errors <= plain.Errors && (saysReplaced || !reported))
     {
-      outcome = "drawn";
+      outcome = saysReplaced ? "drawn; says what it replaces: " + FirstLine(with.Text) : "drawn";
     }
     else if (reported)
     {
@@ -645,27 +751,67 @@ TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
       outcome = drawn == 0 ? "SILENTLY UNCHANGED (VTK draws nothing)" : "SILENTLY UNCHANGED";
       silent.push_back(c.Name);
     }
+    if (subject.Pass)
+    {
+      // what the pass chain replaces of the configuration's own is said, and only that
+      EXPECT_EQ(saysReplaced, with.HasWhatPassesReplace)
+        << d.Name << " in " << c.Name << ": " << with.Text;
+    }
     EXPECT_EQ(plain.Errors, 0) << c.Name << ": plain VTK reported: " << plain.Text;
     table << "| " << c.Name << " | " << drawn << " | " << changed << " | " << outcome << " |\n";
   }
-  std::ofstream(std::string(VTKFX_TEST_OUTPUT_DIR) + "/configuration-matrix-" + d.Name +
+  std::ofstream(std::string(VTKFX_TEST_OUTPUT_DIR) + "/configuration-matrix-" +
+    (subject.Pass ? "pass-" : "") + d.Name +
 #ifdef VTKFX_TEST_WINDOW_X
     "-x" +
 #endif
     ".md")
     << table.str();
   std::ostringstream list;
-  for (const std::string& s : silent)
+  for (const std::string& name : silent)
   {
-    list << "\n  " << s;
+    list << "\n  " << name;
   }
   EXPECT_TRUE(silent.empty()) << d.Name << " silently does nothing in:" << list.str() << "\n"
                               << table.str();
 }
 
-INSTANTIATE_TEST_SUITE_P(Effects, ConfigurationMatrix, ::testing::ValuesIn(MatrixEffects()),
-  [](const ::testing::TestParamInfo<std::string>& info) {
-    std::string name = info.param;
-    std::replace(name.begin(), name.end(), '-', '_');
-    return name;
-  });
+std::vector<std::string> MatrixPasses()
+{
+  std::vector<std::string> names;
+  for (const vtkfx::Description& d : vtkfx::PassDescriptions())
+  {
+    names.push_back(d.Name);
+  }
+  return names;
+}
+
+class PassConfigurationMatrix : public ::testing::TestWithParam<std::string>
+{
+};
+
+std::string ParamName(const ::testing::TestParamInfo<std::string>& info)
+{
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+}
+
+TEST_P(ConfigurationMatrix, EveryCellDrawsTheEffectOrRefusesIt)
+{
+  CheckEveryCell({ &vtkfx::FindDescription("--effect", GetParam()), false });
+}
+
+// The passes of the descriptions (a new one joins without an edit), installed on the
+// configuration's renderer as vtkfx-render and Python's set_pass install them.
+TEST_P(PassConfigurationMatrix, EveryCellDrawsThePassOrSaysWhatItReplaces)
+{
+  CheckEveryCell({ &vtkfx::FindDescription("--pass", GetParam()), true });
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  Passes, PassConfigurationMatrix, ::testing::ValuesIn(MatrixPasses()), ParamName);
+
+INSTANTIATE_TEST_SUITE_P(
+  Effects, ConfigurationMatrix, ::testing::ValuesIn(MatrixEffects()), ParamName);

@@ -8,9 +8,12 @@
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
+#include <vtkAssembly.h>
 #include <vtkCubeSource.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkLight.h>
 #include <vtkPlaneSource.h>
+#include <vtkPoints.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
@@ -375,6 +378,48 @@ TEST(PlanarShadowPass, EdgesShownCastTheSameShadow)
   const ShadowScene::Comparison edged = scene.Compare();
   ExpectMatches(edged, 500);
   EXPECT_EQ(edged.Shadowed, plain.Shadowed);
+}
+
+TEST(PlanarShadowPass, AssemblyPartsAndGlyphsCastAsTheirMeshDoes)
+{
+  // the same sphere as an actor, as a part of a vtkAssembly and as the one instance of a
+  // vtkGlyph3DMapper (at the origin, unscaled, unturned): each casts the ray caster's shadow
+  // (they cast none before, without a word)
+  for (const char* how : { "actor", "assembly part", "glyph" })
+  {
+    const std::string kind = how;
+    ShadowScene scene(160, 120);
+    scene.AddSphere({ 0.0, 0.0, 1.0 }, 0.6);
+    scene.PointLight({ 1.0, 1.5, 4.0 });
+    vtkActorCollection* actors = scene.Renderer->GetActors();
+    vtkSmartPointer<vtkActor> sphere = vtkActor::SafeDownCast(actors->GetItemAsObject(1));
+    vtkNew<vtkAssembly> assembly;
+    if (kind == "assembly part")
+    {
+      scene.Renderer->RemoveActor(sphere);
+      assembly->AddPart(sphere);
+      scene.Renderer->AddActor(assembly);
+    }
+    else if (kind == "glyph")
+    {
+      vtkNew<vtkPoints> origin;
+      origin->InsertNextPoint(0, 0, 0);
+      vtkNew<vtkPolyData> point;
+      point->SetPoints(origin);
+      vtkNew<vtkGlyph3DMapper> glyphs;
+      glyphs->SetInputData(point);
+      glyphs->SetSourceData(scene.Casters.back());
+      glyphs->OrientOff();
+      glyphs->ScalingOff();
+      glyphs->ScalarVisibilityOff();
+      sphere->SetMapper(glyphs);
+    }
+    CapturedMessages messages;
+    scene.Render({ 0.0, -9.0, 7.0 });
+    ExpectMatches(scene.Compare(), 500);
+    EXPECT_EQ(scene.Shadow->GetNumberOfCasters(), 2) << kind; // the ground and the sphere
+    EXPECT_EQ(messages.Errors() + messages.Warnings(), 0) << kind << ": " << messages.Text();
+  }
 }
 
 TEST(PlanarShadowPass, ExtremeViewports)
