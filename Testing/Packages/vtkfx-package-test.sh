@@ -46,11 +46,12 @@ echo "vtkfx package test: the downstream project built against /usr; its three p
 
 # 2. Debian's python3: the package imports from /usr and draws headless, an effect included
 env -u DISPLAY -u PYTHONPATH /usr/bin/python3 - >>"$log" 2>&1 <<'PYTHON' ||
+import vtkfx  # first, as documented: the headless library before VTK's OpenGL (Debian 13's
+# Mesa 25 draws headless only through OSMesa, which must come first)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
-import vtkfx
 
 assert vtkfx.__file__.startswith("/usr/lib/python3/dist-packages/vtkfx/"), vtkfx.__file__
 sphere = vtkSphereSource()
