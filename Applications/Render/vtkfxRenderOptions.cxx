@@ -4,6 +4,7 @@
 
 #include <algorithm> // std::min
 #include <cctype>    // std::tolower
+#include <cstdlib>   // std::strtod
 #include <map>       // the sources' keys
 #include <sstream>   // messages
 
@@ -335,6 +336,26 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
           ": not a float image type (valid: .exr .tif .tiff .pfm)");
       }
     }
+    else if (option == "--tolerance")
+    {
+      const std::string& v = value();
+      char* end = nullptr;
+      const double t = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(t >= 0.0 && t <= 1.0))
+      {
+        throw UsageError("--tolerance: '" + v + "' is not a colour difference in [0, 1]");
+      }
+      options.Tolerance = t;
+    }
+    else if (option == "--report")
+    {
+      options.Report = value();
+      const std::string& r = options.Report;
+      if (r.size() < 5 || Lower(r.substr(r.size() - 5)) != ".json")
+      {
+        throw UsageError("--report " + r + ": the report is JSON (give FILE.json)");
+      }
+    }
     else if (option == "--window")
     {
       const std::string& v = value();
@@ -416,6 +437,12 @@ Actors (repeatable, one actor each):
                      attenuation=C,L,Q,color=R,G,B,intensity=I,radius=R]
                               repeatable; default: VTK's headlight; radius: for
                               sphere-shadows, radians (directional) or units
+Accuracy:
+  --tolerance X               the accuracy budget, in colour units (default 1/255):
+                              each effect's mode=auto takes its cheapest method
+                              whose error bound is within it; 0: every exact method
+  --report FILE.json          what the frame chose for each actor and pass, why,
+                              and the bound on its error (vtkFXFrameReport)
 Window:
   --window headless|egl|osmesa|x
                               headless (default: EGL where a context can be made,

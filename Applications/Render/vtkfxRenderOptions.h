@@ -55,6 +55,10 @@ struct RenderOptions
   double ViewAngle = 30.0;    ///< vtkCamera default
   double ParallelScale = 0.0; ///< > 0: parallel projection
   std::string Output, OutputFloat;
+  /// --report FILE.json: what the frame chose to meet the accuracy budget (vtkFXFrameReport).
+  std::string Report;
+  /// --tolerance: the accuracy budget in colour units; < 0: not given (1/255).
+  double Tolerance = -1.0;
   /// "headless" (EGL where it works, else OSMesa), "egl" or "osmesa" (vtkfx-render), or
   /// "x" (VTK's X window, vtkfx-render-x).
   std::string Window = "headless";

@@ -7,6 +7,7 @@
 #include "vtkFXCutawayEffect.h"          // --effect cutaway
 #include "vtkFXEffectStack.h"            // --effect
 #include "vtkFXFloatCapturePass.h"       // --output-float
+#include "vtkFXFrameReport.h"            // --tolerance, --report
 #include "vtkFXOrderIndependentPass.h"   // --pass oit
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXPlanarShadowPass.h"       // --pass planar-shadow
@@ -158,7 +159,7 @@ void CheckOutputPath(const std::string& path, const std::string& option)
   {
     throw UsageError(option + " " + path + ": not a regular file"); // a device, a folder
   }
-  if (!OIIO::ImageOutput::create(path))
+  if (option != "--report" && !OIIO::ImageOutput::create(path))
   {
     throw UsageError("cannot write " + path + ": unknown image type (use .png or .exr)");
   }
@@ -182,6 +183,25 @@ struct WriteError : std::runtime_error
 {
   using std::runtime_error::runtime_error;
 };
+
+// Writes `text` to a temporary file beside `path`, as WriteTemporary does for images.
+std::string WriteTextTemporary(const std::string& path, const std::string& text)
+{
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  const std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
+    vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".vtkfx-" +
+    std::to_string(getpid()) + vtksys::SystemTools::GetFilenameLastExtension(path);
+  FILE* file = std::fopen(temporary.c_str(), "wb");
+  const bool written = file && std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const bool closed = file && std::fclose(file) == 0;
+  if (!written || !closed)
+  {
+    const std::string why = std::strerror(errno);
+    vtksys::SystemTools::RemoveFile(temporary);
+    throw WriteError("cannot write " + path + ": " + why);
+  }
+  return temporary;
+}
 
 std::string WriteTemporary(const std::string& path, int width, int height, int channels,
   const OIIO::TypeDesc& type, const void* bottomUpPixels)
@@ -995,6 +1015,7 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
   // nothing is rendered, nothing written, until every output can be written
   CheckOutputPath(options.Output, "--output");
   CheckOutputPath(options.OutputFloat, "--output-float");
+  CheckOutputPath(options.Report, "--report");
   Scene scene = BuildScene(options, log);
   CountedMessages counted(log);
   ErrorCountingOutputWindow* messages = counted.Messages;
@@ -1002,6 +1023,10 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
   vtkFXFloatCapturePass* capture = scene.Capture;
   window->AddRenderer(renderer);
   window->SetSize(options.Width, options.Height);
+  if (options.Tolerance >= 0.0)
+  {
+    vtkFXFrameReport::For(renderer)->SetTolerance(options.Tolerance);
+  }
   if (options.Interactive)
   {
     RunInteractive(scene, window, log);
@@ -1039,6 +1064,11 @@ int RenderScene(const RenderOptions& options, std::ostream& log, vtkRenderWindow
       written.emplace_back(WriteTemporary(options.OutputFloat, w, h, 4, OIIO::TypeDesc::FLOAT,
                              capture->GetRGBA().data()),
         options.OutputFloat);
+    }
+    if (!options.Report.empty())
+    {
+      vtkFXFrameReport* report = vtkFXFrameReport::For(renderer);
+      written.emplace_back(WriteTextTemporary(options.Report, report->ToJSON()), options.Report);
     }
   }
   catch (const WriteError& error)

@@ -6,6 +6,7 @@ set(classes
   vtkFXEffect
   vtkFXEffectStack
   vtkFXFloatCapturePass
+  vtkFXFrameReport
   vtkFXFresnelEffect
   vtkFXLightModel
   vtkFXOrderIndependentPass

@@ -62,9 +62,10 @@ bool vtkFXEffect::HidesActor(vtkActor*)
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXEffect::InterpolatesPerVertex(vtkActor*, const vtkFXShaderCode::DrawScale&, bool)
+vtkFXEffect::Choice vtkFXEffect::ChooseVariant(
+  vtkActor*, const vtkFXShaderCode::DrawScale&, double, int)
 {
-  return false;
+  return Choice{ 0, "exact", "the effect has one method", 0.0 };
 }
 
 //------------------------------------------------------------------------------

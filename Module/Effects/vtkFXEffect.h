@@ -185,17 +185,29 @@ public:
 
   ///@{
   /**
-   * For an effect whose per-fragment values may, on fine meshes, be computed
-   * per vertex and interpolated within its accuracy: UsesDrawScale says the
-   * stack should measure the actor's DrawScale before each draw (default:
-   * no), and InterpolatesPerVertex whether the effect's code interpolates now
-   * (Context::PerVertex), `now` being the current choice (for a band in which
-   * the choice stays). The choice must hold whatever the uniforms the effect
-   * reads are. Default: no.
+   * For an effect with cheaper variants of its code than the exact one (a
+   * value computed per vertex and interpolated, on fine meshes): UsesDrawScale
+   * says the stack should measure the actor's DrawScale before each draw and
+   * ask ChooseVariant (default: no). ChooseVariant picks the code for this
+   * draw within `tolerance`, the accuracy budget in colour units (vtkFXFrameReport):
+   * the cheapest variant whose bound on what it changes in a pixel's colour,
+   * against the effect's exact model, is within it; `now` is the current
+   * choice (for a band in which the choice stays). The choice must hold
+   * whatever the uniforms the effect reads are. GetShaderCode then finds
+   * Choice::Variant in Context::Variant (0: the exact code). The stack records
+   * every choice in the renderer's vtkFXFrameReport. Default: variant 0,
+   * exact.
    */
+  struct Choice
+  {
+    int Variant = 0;    ///< Context::Variant for GetShaderCode; 0: the exact code
+    std::string Mode;   ///< the method, as the report names it ("fragment", "vertex", ...)
+    std::string Reason; ///< why, in a few words
+    double Bound = 0.0; ///< on the colour change against the exact model; HUGE_VAL: unknown
+  };
   virtual bool UsesDrawScale() const { return false; }
-  virtual bool InterpolatesPerVertex(
-    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now);
+  virtual Choice ChooseVariant(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now);
   ///@}
 
   /// The last time the generated code changed (a mode, Enabled).

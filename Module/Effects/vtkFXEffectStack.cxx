@@ -9,6 +9,7 @@
 #include "vtkAssembly.h"                       // parts keep their effects in its keys
 #include "vtkFXDrawScale.h"                    // how the actor is drawn now
 #include "vtkFXEffect.h"                       // the effects
+#include "vtkFXFrameReport.h"                  // the accuracy budget, and the choices made
 #include "vtkFXMeshTurns.h"                    // DrawScale: the mesh's spans
 #include "vtkFXShaderComposer.h"               // the merge
 #include "vtkInformation.h"                    // the actor's property keys
@@ -444,11 +445,13 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
   const bool pixel = actor && !active.empty() && this->ViewFromPixelPossible &&
     this->ViewVectorSource != InterpolatedViewVector &&
     vtkfx::ViewFromPixelPays(actor, this->ViewFromPixel, this->ViewVectorSource == PixelViewVector);
-  // the effects that may interpolate their values on fine meshes weigh the
-  // actor's scale on screen; the scale is measured only for them
-  std::vector<bool> perVertex(active.size(), false);
+  // the effects with cheaper variants weigh the actor's scale on screen
+  // against the accuracy budget; the scale is measured only for them
+  std::vector<int> variants(active.size(), 0);
   bool measured = false;
   vtkFXShaderCode::DrawScale scale;
+  vtkRenderer* renderer = nullptr;
+  double tolerance = this->Tolerance;
   for (size_t i = 0; actor && i < active.size(); ++i)
   {
     if (active[i]->UsesDrawScale())
@@ -456,31 +459,58 @@ std::vector<vtkFXEffect*> vtkFXEffectStack::ActiveEffects(vtkActor* actor)
       if (!measured)
       {
         scale = vtkfx::MeasureDrawScale(actor, *this->MeshTurns);
+        renderer = vtkfx::RendererDrawing(actor);
+        tolerance = tolerance >= 0.0 ? tolerance : vtkFXFrameReport::ToleranceFor(renderer);
         measured = true;
       }
-      perVertex[i] = active[i]->InterpolatesPerVertex(actor, scale, this->PerVertex(active[i]));
+      const vtkFXEffect::Choice choice =
+        active[i]->ChooseVariant(actor, scale, tolerance, this->Variant(active[i]));
+      variants[i] = choice.Variant;
+      if (vtkFXFrameReport* report = vtkFXFrameReport::For(renderer))
+      {
+        report->Record(
+          actor, active[i]->GetEffectName(), choice.Mode, choice.Reason, choice.Bound, tolerance);
+      }
     }
   }
   if (active != this->LastActive || hides != this->LastHides || pixel != this->ViewFromPixel ||
-    perVertex != this->LastPerVertex)
+    variants != this->LastVariants)
   {
     // the code changes with the set: the mapper rebuilds (or finds the
     // shader in its cache) once, not every frame
     this->LastActive = active;
     this->LastHides = hides;
     this->ViewFromPixel = pixel;
-    this->LastPerVertex = perVertex;
+    this->LastVariants = variants;
     this->ActiveTime.Modified();
   }
   return active;
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXEffectStack::PerVertex(vtkFXEffect* effect) const
+int vtkFXEffectStack::Variant(vtkFXEffect* effect) const
 {
   auto at = std::find(this->LastActive.begin(), this->LastActive.end(), effect);
-  return at != this->LastActive.end() &&
-    this->LastPerVertex[static_cast<size_t>(at - this->LastActive.begin())];
+  return at != this->LastActive.end()
+    ? this->LastVariants[static_cast<size_t>(at - this->LastActive.begin())]
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkFXEffectStack::SetTolerance(double tolerance)
+{
+  if (!(tolerance < 0.0 || tolerance <= 1.0)) // NaN or above 1
+  {
+    vtkErrorMacro(<< "tolerance: " << tolerance << " is not a colour difference in [0, 1] (or "
+                  << "negative: the renderer's); it stays " << this->Tolerance);
+    return;
+  }
+  tolerance = tolerance < 0.0 ? -1.0 : tolerance;
+  if (tolerance != this->Tolerance)
+  {
+    this->Tolerance = tolerance;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -572,14 +602,14 @@ void vtkFXEffectStack::Post(const std::vector<vtkFXEffect*>& effects, std::strin
   {
     return;
   }
-  std::vector<bool> perVertex;
-  perVertex.reserve(effects.size());
+  std::vector<int> variants;
+  variants.reserve(effects.size());
   for (vtkFXEffect* effect : effects)
   {
-    perVertex.push_back(this->PerVertex(effect));
+    variants.push_back(this->Variant(effect));
   }
   const ShaderComposer::Composed out =
-    ShaderComposer::Compose(effects, perVertex, this->ViewFromPixel, vs, gs, fs, mapper, prop);
+    ShaderComposer::Compose(effects, variants, this->ViewFromPixel, vs, gs, fs, mapper, prop);
   if (out.Outcome == ShaderComposer::Composed::Unreadable)
   {
     if (!this->ReportedUnreadable)
@@ -724,6 +754,8 @@ void vtkFXEffectStack::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ViewVectorSource: " << GetViewVectorSourceAsString(this->ViewVectorSource)
      << (this->ViewFromPixel ? " (from the pixel now)" : "") << "\n";
+  os << indent << "Tolerance: " << this->Tolerance
+     << (this->Tolerance < 0 ? " (the renderer's)" : "") << "\n";
   os << indent << "Effects (" << this->Effects.size() << ", in composition order):\n";
   for (vtkFXEffect* effect : this->Effects)
   {

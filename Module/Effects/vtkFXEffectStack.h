@@ -165,6 +165,16 @@ public:
   static const char* GetViewVectorSourceAsString(int source);
   ///@}
 
+  ///@{
+  /**
+   * The accuracy budget for this actor's effects, in colour units in [0, 1]
+   * (see vtkFXFrameReport), replacing the renderer's; negative (the default,
+   * -1): the renderer's tolerance (vtkFXFrameReport::SetTolerance, 1/255
+   * unless set). Above 1 or not a number: an error, and the value is kept.
+   */
+  void SetTolerance(double tolerance);
+  double GetTolerance() const { return this->Tolerance; }
+  ///@}
   /**
    * How many times a merged configuration failed to compile (each is
    * reported once).
@@ -223,9 +233,10 @@ private:
   std::vector<vtkFXEffect*> LastActive;             // ActiveEffects' last answer
   std::map<vtkFXEffect*, std::string> IdleReported; // the idle effects' reasons, as warned
   bool LastHides = false;
-  vtkTimeStamp ActiveTime;         // ... changed
-  std::vector<bool> LastPerVertex; // ... and which of them interpolate (InterpolatesPerVertex)
-  bool PerVertex(vtkFXEffect* effect) const;
+  vtkTimeStamp ActiveTime;       // ... changed
+  std::vector<int> LastVariants; // ... and the variant each chose (vtkFXEffect::ChooseVariant)
+  int Variant(vtkFXEffect* effect) const;
+  double Tolerance = -1.0;                          // < 0: the renderer's (vtkFXFrameReport)
   std::unique_ptr<vtkfx::MeshTurnsCache> MeshTurns; // the actor's mesh, for DrawScale
   bool ViewFromPixel = false;        // whether V comes from the pixel for the actor now
   bool ViewFromPixelPossible = true; // the last merge needed V alone (true before the first)

@@ -104,9 +104,10 @@ public:
     /// actor shadows the lights (vtkFXEffect::GetLightVisibilityFunction);
     /// vtkFXLightModel multiplies each light's colour by it. Empty: none.
     std::string LightVisibility;
-    /// The effect said, before this draw, that its values may be computed
-    /// per vertex and interpolated at its accuracy (vtkFXEffect::
-    /// InterpolatesPerVertex); false for effects that never ask.
+    /// The variant of its code the effect chose before this draw (vtkFXEffect::
+    /// ChooseVariant; 0, the exact code, for effects that never choose), and
+    /// whether it is not 0 (a value computed per vertex and interpolated).
+    int Variant = 0;
     bool PerVertex = false;
   };
 

@@ -231,14 +231,15 @@ struct FragmentNeeds
 };
 
 vtkFXShaderCode CollectCode(const std::vector<vtkFXEffect*>& effects,
-  const std::vector<bool>& perVertex, vtkFXShaderCode::Context context, std::string& names,
+  const std::vector<int>& variants, vtkFXShaderCode::Context context, std::string& names,
   FragmentNeeds& fragment)
 {
   vtkFXShaderCode merged;
   for (size_t i = 0; i < effects.size(); ++i)
   {
     context.Prefix = vtkfx::ShaderComposer::Prefix(i);
-    context.PerVertex = perVertex[i];
+    context.Variant = variants[i];
+    context.PerVertex = variants[i] != 0;
     vtkFXShaderCode code;
     effects[i]->GetShaderCode(context, code);
     if (!(code.VertexValuesOnly && code.RequireVertexValues))
@@ -665,7 +666,7 @@ bool ShaderComposer::InsertTags(const std::vector<vtkFXEffect*>& effects, std::s
 
 //------------------------------------------------------------------------------
 ShaderComposer::Composed ShaderComposer::Compose(const std::vector<vtkFXEffect*>& effects,
-  const std::vector<bool>& perVertex, bool viewFromPixel, const std::string& vs,
+  const std::vector<int>& variants, bool viewFromPixel, const std::string& vs,
   const std::string& gs, const std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   Composed out;
@@ -704,7 +705,7 @@ ShaderComposer::Composed ShaderComposer::Compose(const std::vector<vtkFXEffect*>
   }
   vtk.ViewFromPixel = viewFromPixel;
   FragmentNeeds fragment;
-  const vtkFXShaderCode merged = CollectCode(effects, perVertex, vtk.Context, out.Names, fragment);
+  const vtkFXShaderCode merged = CollectCode(effects, variants, vtk.Context, out.Names, fragment);
   const SharedValues plan = PlanSharedValues(merged, fragment, vtk);
   out.ViewFromPixelPossible = plan.ViewFromPixelPossible;
   TagCode tags;

@@ -72,10 +72,10 @@ public:
   };
 
   /// Stages 1 to 7, after VTK's replacements, for the active `effects`
-  /// (`perVertex`: whether each interpolates now; `viewFromPixel`: whether V
+  /// (`variants`: the code variant each chose, vtkFXEffect::ChooseVariant; `viewFromPixel`: whether V
   /// from the pixel pays for the actor now).
   static Composed Compose(const std::vector<vtkFXEffect*>& effects,
-    const std::vector<bool>& perVertex, bool viewFromPixel, const std::string& vs,
+    const std::vector<int>& variants, bool viewFromPixel, const std::string& vs,
     const std::string& gs, const std::string& fs, vtkAbstractMapper* mapper, vtkProp* prop);
 
   /// Stage 8: compiles the sources as the shader cache will hand them to the

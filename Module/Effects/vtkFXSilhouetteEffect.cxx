@@ -63,7 +63,7 @@ void vtkFXSilhouetteEffect::SetExponent(double p)
 //------------------------------------------------------------------------------
 const char* vtkFXSilhouetteEffect::GetModeAsString(int mode)
 {
-  return mode == Vertex ? "vertex" : "fragment";
+  return mode == Vertex ? "vertex" : (mode == Auto ? "auto" : "fragment");
 }
 
 //------------------------------------------------------------------------------
@@ -77,7 +77,7 @@ void vtkFXSilhouetteEffect::GetShaderCode(
   code.FragmentDeclarations += "uniform float " + p + "exponent;\n";
   // |V.N| where both are known; 1 (alpha unchanged) where the normal is not.
   const std::string vDotN = "(vtkfxHasN && vtkfxHasV ? dot(vtkfxV, vtkfxN) : 1.0)";
-  if (this->Mode == Vertex && context.PointNormals)
+  if ((this->Mode == Vertex || context.Variant == AlphaPerVertex) && context.PointNormals)
   {
     code.RequireVertexValues = code.VertexValuesOnly = true;
     code.VertexDeclarations +=
@@ -89,7 +89,7 @@ void vtkFXSilhouetteEffect::GetShaderCode(
     return;
   }
   const std::string exponent = this->Exponent == 1.0 ? "" : ", " + p + "exponent";
-  if (context.PerVertex && context.PointNormals)
+  if (context.Variant == CosinePerVertex && context.PointNormals)
   {
     // a fine mesh: V.N interpolated (one varying), the opacity per fragment
     code.RequireVertexValues = code.VertexValuesOnly = true;
@@ -135,16 +135,70 @@ double vtkFXSilhouetteEffect::CosineInterpolationError(
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXSilhouetteEffect::InterpolatesPerVertex(
-  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now)
+double vtkFXSilhouetteEffect::VertexInterpolationError(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const
 {
+  const double tN = scale.NormalTurn, tV = scale.ViewTurn, p = this->Exponent;
+  auto* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper || !(tN < 1.0 && tV < 1.0) || (mapper->GetScalarVisibility() && HasScalars(mapper)))
+  {
+    return HUGE_VAL;
+  }
+  const double a = std::min(1.0, actor->GetProperty()->GetOpacity());
+  if (p == 0.0 || !(a > 0.0) || a == 1.0)
+  {
+    return 0.0; // alpha' = alpha, 0 or 1, whatever V.N is
+  }
+  // alpha' = f(t) = min(1, a / cos(t)^p) of the angle t between N and V.
+  // Per vertex, the fragment gets a weighted mean of f at the vertices; the
+  // exact f is at the angle between the renormalised interpolated normal
+  // (within tN of each vertex's) and the direction to the eye (within tV of
+  // each vertex's), so within tN + tV of every vertex's angle. f rises with
+  // t, steepest where it reaches 1 (cos t = a^(1/p)): f' = p tan t there.
+  // Every value lies in [a, 1].
+  const double c = std::pow(a, 1.0 / p);
+  return std::min(1.0 - a, p * (tN + tV) * std::sqrt(std::max(0.0, 1.0 - c * c)) / c);
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffect::Choice vtkFXSilhouetteEffect::ChooseVariant(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
+{
+  const double budget = this->CosineTolerance >= 0.0 ? this->CosineTolerance : tolerance;
+  if (this->Mode == Vertex)
+  {
+    return Choice{ AlphaPerVertex, "vertex", "mode=vertex",
+      this->VertexInterpolationError(actor, scale) };
+  }
   // about one triangle a pixel: coarser, per fragment costs little; finer,
   // the stack's V from the pixel is cheaper (bench rows "silhouette sphere").
-  // Lit, VTK interpolates N and the position anyway: V.N would add a varying.
   const double density = scale.TrianglesPerPixel;
-  return this->Mode == Fragment && density >= (now ? 0.75 : 1.0) && density < (now ? 5.0 : 4.0) &&
-    !(actor && actor->GetProperty()->GetLighting()) &&
-    this->CosineInterpolationError(actor, scale) <= this->CosineTolerance;
+  const bool band = density >= (now ? 0.75 : 1.0) && density < (now ? 5.0 : 4.0);
+  const bool lit = actor && actor->GetProperty()->GetLighting();
+  if (this->Mode == Auto)
+  {
+    // alpha' per vertex: no fragment work at all, and per vertex no more
+    // work than per fragment below about 4 triangles a pixel
+    const double vertexBound = this->VertexInterpolationError(actor, scale);
+    if (vertexBound <= budget && density < (now == AlphaPerVertex ? 5.0 : 4.0))
+    {
+      return Choice{ AlphaPerVertex, "vertex", "alpha' per vertex is within the tolerance",
+        vertexBound };
+    }
+  }
+  // V.N per vertex, alpha' per fragment. Lit, VTK interpolates N and the
+  // position anyway: V.N would add a varying.
+  const double cosineBound = this->CosineInterpolationError(actor, scale);
+  if (band && !lit && cosineBound <= budget)
+  {
+    return Choice{ CosinePerVertex, "fragment, V.N per vertex",
+      "about a triangle a pixel, V.N interpolated within the tolerance", cosineBound };
+  }
+  const char* why = !band ? "not about a triangle a pixel"
+                          : (lit ? "lit: VTK interpolates N and the position anyway"
+                                 : (budget <= 0.0 ? "tolerance 0: the exact method"
+                                                  : "no cheaper method within the tolerance"));
+  return Choice{ ExactPerFragment, "fragment", why, 0.0 };
 }
 
 //------------------------------------------------------------------------------
@@ -181,10 +235,11 @@ vtkSmartPointer<vtkFXEffect> MakeSilhouette(const NamedParameters& p, vtkPropert
 {
   auto silhouette = vtkSmartPointer<vtkFXSilhouetteEffect>::New();
   silhouette->SetExponent(NumberOf(p, "exponent", silhouette->GetExponent()));
-  silhouette->SetMode(
-    ChoiceOf(p, "mode", vtkFXSilhouetteEffect::GetModeAsString(silhouette->GetMode())) == "vertex"
+  const std::string mode =
+    ChoiceOf(p, "mode", vtkFXSilhouetteEffect::GetModeAsString(silhouette->GetMode()));
+  silhouette->SetMode(mode == "vertex"
       ? vtkFXSilhouetteEffect::Vertex
-      : vtkFXSilhouetteEffect::Fragment);
+      : (mode == "auto" ? vtkFXSilhouetteEffect::Auto : vtkFXSilhouetteEffect::Fragment));
   silhouette->SetCosineTolerance(NumberOf(p, "cosine-tolerance", silhouette->GetCosineTolerance()));
   return silhouette;
 }
@@ -196,11 +251,13 @@ Description SilhouetteDescription()
     "silhouette enhancement (book chapter 9): opacity' = min(1, opacity / |V.N|^exponent)",
     { Number("exponent", "1", "the exponent p; 1 is the physical model, 0 turns the effect off",
         0.0, 1e4, 8),
-      Choice("mode", "fragment", "where opacity' is computed", { "fragment", "vertex" }),
-      Number("cosine-tolerance", "9e-4",
-        "fragment mode: the largest change in opacity' allowed from interpolating V.N per "
-        "vertex on meshes of about a triangle a pixel; 0: always per fragment",
-        0.0, 1.0, 0.01) },
+      Choice("mode", "fragment",
+        "where opacity' is computed; auto: per vertex where that is within the tolerance",
+        { "fragment", "vertex", "auto" }),
+      Number("cosine-tolerance", "-1",
+        "the largest change in opacity' allowed from interpolating per vertex on fine meshes; "
+        "0: always per fragment; negative: the scene's accuracy budget (--tolerance, 1/255)",
+        -1.0, 1.0, 0.01) },
     MakeSilhouette };
 }
 }

@@ -17,12 +17,16 @@
  *
  * - Mode Fragment (default): N and V are interpolated and renormalised per
  *   fragment, as the book does. Vertex: alpha' is computed per vertex from
- *   the actor's opacity and interpolated: cheaper, coarser on coarse meshes,
- *   and it ignores per-vertex alpha from scalars.
- * - In Fragment mode, on meshes of about one triangle a pixel (1 to 4 over
+ *   the vertex's opacity and interpolated: cheaper, coarser on coarse meshes.
+ *   Auto: per vertex where a bound on what that changes in alpha' is within
+ *   the accuracy budget (VertexInterpolationError, vtkFXFrameReport), as
+ *   Fragment elsewhere; the choice is recorded in the renderer's
+ *   vtkFXFrameReport every frame, in every mode.
+ * - In Fragment and Auto modes, on meshes of about one triangle a pixel (1 to 4 over
  *   the pixels the actor's bounds cover), V.N is computed per vertex and
  *   interpolated, and only min(1, alpha / |V.N|^p) per fragment, where a
- *   bound on what that changes in alpha' is at most CosineTolerance: there
+ *   bound on what that changes in alpha' is at most CosineTolerance (by
+ *   default the accuracy budget, 1/255): there
  *   the normals turn little across a triangle and its interpolated V.N
  *   differs from the renormalised vectors' by a second-order term. The bound,
  *   for normals turning by at most tN within a triangle that subtends at most
@@ -78,29 +82,36 @@ public:
   enum Modes
   {
     Fragment = 0, ///< per fragment, as the book does
-    Vertex = 1    ///< per vertex, interpolated
+    Vertex = 1,   ///< per vertex, interpolated
+    Auto = 2      ///< per vertex where that is within the tolerance, else as Fragment
   };
 
   ///@{
   /**
-   * Where alpha' is computed: Fragment (default) or Vertex. Changing it
+   * Where alpha' is computed: Fragment (default), Vertex, or Auto: per
+   * vertex where VertexInterpolationError is within the tolerance and the
+   * mesh has fewer than about 4 triangles a pixel (per vertex is then no more
+   * work), otherwise as Fragment, decided before each draw. Changing it
    * rebuilds the shader once.
    */
-  vtkFXSetCodeClampMacro(Mode, int, Fragment, Vertex);
+  vtkFXSetCodeClampMacro(Mode, int, Fragment, Auto);
   vtkGetMacro(Mode, int);
   void SetModeToFragment() { this->SetMode(Fragment); }
   void SetModeToVertex() { this->SetMode(Vertex); }
+  void SetModeToAuto() { this->SetMode(Auto); }
   static const char* GetModeAsString(int mode);
   ///@}
 
   ///@{
   /**
-   * In Fragment mode, the largest change in alpha' allowed from computing
-   * V.N per vertex on fine meshes (see the class description), in [0, 1]; 0:
-   * always per fragment. Default: 9e-4, the accuracy the effect is held to
-   * (1e-3 of the CPU model at every pixel) less a margin for float rounding.
+   * In Fragment and Auto modes, the largest change in alpha' allowed from
+   * computing V.N or alpha' per vertex on fine meshes (see the class
+   * description), in [0, 1]; 0: always per fragment. Default: -1, which
+   * means the accuracy budget (vtkFXFrameReport::SetTolerance, or the
+   * stack's, 1/255 unless set): a change in alpha' changes the blended
+   * colour by at most as much.
    */
-  vtkSetClampMacro(CosineTolerance, double, 0.0, 1.0);
+  vtkSetClampMacro(CosineTolerance, double, -1.0, 1.0);
   vtkGetMacro(CosineTolerance, double);
   ///@}
 
@@ -108,12 +119,31 @@ public:
   /// `actor` at `scale` (see the class description); infinite where unknown.
   double CosineInterpolationError(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const;
 
+  /**
+   * The bound on what computing alpha' per vertex (Vertex mode) changes in
+   * it for `actor` at `scale`, infinite where unknown: with f(t) = min(1,
+   * a / cos(t)^p) of the angle t between N and V, the interpolated value
+   * differs from f at the fragment's angle by at most the rise of f over
+   * tN + tV, at most (tN + tV) p tan(tc) with cos(tc) = a^(1/p), where f
+   * reaches 1; and never more than 1 - a.
+   */
+  double VertexInterpolationError(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const;
+
+  /// The code variants ChooseVariant picks from.
+  enum Variants
+  {
+    ExactPerFragment = 0, ///< N and V per fragment
+    CosinePerVertex = 1,  ///< V.N interpolated, alpha' per fragment
+    AlphaPerVertex = 2    ///< alpha' interpolated
+  };
+
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
-  /// In Fragment mode: the stack measures the actor's scale on screen.
-  bool UsesDrawScale() const override { return this->Mode == Fragment; }
-  /// V.N per vertex where the mesh is fine and the bound within CosineTolerance.
-  bool InterpolatesPerVertex(
-    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, bool now) override;
+  /// The stack measures the actor's scale on screen before each draw.
+  bool UsesDrawScale() const override { return true; }
+  /// Auto: alpha' per vertex where its bound is within the tolerance; Fragment
+  /// and Auto: V.N per vertex where the mesh is fine and the bound within it.
+  Choice ChooseVariant(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   /// Idle (no code) at exponent 0, where alpha' = alpha.
   bool IsIdle(vtkActor* actor) override;
@@ -124,7 +154,7 @@ protected:
 
   double Exponent = 1.0;
   int Mode = Fragment;
-  double CosineTolerance = 9e-4;
+  double CosineTolerance = -1.0;
 
 private:
   vtkFXSilhouetteEffect(const vtkFXSilhouetteEffect&) = delete;

@@ -113,6 +113,33 @@ vtkfx_kept_output_test(full_disk_keeps_the_earlier_file 1
 vtkfx_command_test(float_output_not_float 2 "^vtkfx-render: --output-float .*x.png: not a float image type \\(valid: .exr .tif .tiff .pfm\\)$" --source sphere --output-float ${vtkfx_test_output}/x.png)
 vtkfx_command_test(output_device_refused 2 "^vtkfx-render: --output /dev/null: not a regular file$" --source sphere --output /dev/null)
 
+# The accuracy budget (Documentation/accuracy-budget.md): --tolerance picks the silhouette's
+# method on a sphere of about two triangles a pixel, and --report says which, within it
+# (CheckFrameReport.cmake reads the JSON); bad values exit 2 with one line.
+function(vtkfx_frame_report_test name what mode tolerance)
+  set(report "${vtkfx_test_output}/${name}.json")
+  string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;${ARGN};--report;${report}")
+  add_test(NAME command.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}"
+    "-DREPORT=${report}" "-DEXPECT_WHAT=${what}" "-DEXPECT_MODE=${mode}"
+    "-DEXPECT_TOLERANCE=${tolerance}" -P "${vtkfx_command_dir}/CheckFrameReport.cmake")
+  set_tests_properties(command.${name} PROPERTIES LABELS "command")
+endfunction()
+set(fine_sphere --source sphere:resolution=250 --size 400,400 --opacity 0.3 --lighting off)
+vtkfx_frame_report_test(report_auto_takes_vertex_within_a_loose_tolerance silhouette vertex 0.2
+  ${fine_sphere} --effect silhouette:mode=auto --tolerance 0.2 --output ${out})
+vtkfx_frame_report_test(report_default_tolerance_interpolates_the_cosine silhouette
+  "fragment, V.N per vertex" 0.00392156863 ${fine_sphere} --effect silhouette:mode=auto --output ${out})
+vtkfx_frame_report_test(report_tolerance_zero_is_exact silhouette fragment 0
+  ${fine_sphere} --effect silhouette:mode=auto --tolerance 0 --output ${out})
+vtkfx_command_test(tolerance_out_of_range 2 "^vtkfx-render: --tolerance: '2' is not a colour difference in \\[0, 1\\]$" --source sphere --tolerance 2 --output ${out})
+vtkfx_command_test(tolerance_not_a_number 2 "^vtkfx-render: --tolerance: 'nan' is not a colour difference" --source sphere --tolerance nan --output ${out})
+vtkfx_command_test(report_not_json 2 "^vtkfx-render: --report .*r.txt: the report is JSON \\(give FILE.json\\)$" --source sphere --report ${vtkfx_test_output}/r.txt --output ${out})
+vtkfx_kept_output_test(bad_report_keeps_the_picture 2
+  "^vtkfx-render: --report /nonexistent/r.json: no such folder /nonexistent$"
+  ${vtkfx_test_output}/keep-report.png
+  $<TARGET_FILE:vtkfx-render> --source sphere --output ${vtkfx_test_output}/keep-report.png
+  --report /nonexistent/r.json)
+
 # Hostile meshes that crashed vtkfx-render with a signal (Unit/TestMeshValidation.cxx has the
 # full set): exit 2 and one line.
 file(WRITE "${vtkfx_test_output}/zero-index.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")

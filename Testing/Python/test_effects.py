@@ -45,6 +45,39 @@ class Effects(unittest.TestCase):
             self.assertAlmostEqual(rgba[100, px, 0], model, delta=0.01, msg="x=%d" % px)
         self.assertEqual(vtkfx.effects(a), [effect])
 
+    def test_the_accuracy_budget_picks_the_method_and_the_frame_says_which(self):
+        # a 150 x 150 sphere in 200 x 200 pixels: about a triangle a pixel; alpha' per vertex
+        # (bound about 0.1 at opacity 0.3) only once the tolerance allows it
+        a = ts.actor(ts.sphere(150), opacity=0.3, lighting=False)
+        a.GetProperty().BackfaceCullingOn()
+        vtkfx.add_effect(a, "silhouette", mode="auto")
+        r = ts.scene(a)
+        w = ts.window(r)
+        self.assertEqual(vtkfx.frame_report(r), [], "no frame drawn yet")
+        ts.render(r, w)
+        (entry,) = vtkfx.frame_report(r)
+        self.assertIs(entry["subject"], a)
+        self.assertEqual((entry["what"], entry["mode"]), ("silhouette", "fragment, V.N per vertex"))
+        self.assertAlmostEqual(entry["tolerance"], 1 / 255)
+        self.assertTrue(entry["within"])
+        report = vtkfx.set_tolerance(r, tolerance=0.25)
+        self.assertEqual(report.GetTolerance(), 0.25)
+        rgba = ts.render(r, w)
+        (entry,) = vtkfx.frame_report(r)
+        self.assertEqual(entry["mode"], "vertex")
+        self.assertLess(1 / 255, entry["bound"])
+        self.assertLessEqual(entry["bound"], 0.25)
+        for px in (100, 150, 180, 190):
+            model = min(1.0, 0.3 / math.sqrt(1 - centre_of(px) ** 2))
+            self.assertAlmostEqual(rgba[100, px, 0], model, delta=entry["bound"], msg="x=%d" % px)
+        vtkfx.set_tolerance(r, 0)
+        ts.render(r, w)
+        self.assertEqual(vtkfx.frame_report(r)[0]["mode"], "fragment")
+        for bad in (-0.1, 1.5, float("nan"), "loose"):
+            with self.assertRaises(ValueError):
+                vtkfx.set_tolerance(r, bad)
+        self.assertEqual(report.GetTolerance(), 0.0, "a refused tolerance changes nothing")
+
     def test_toon_bands_and_outline(self):
         a = ts.actor(ts.sphere(), color=(1, 0, 0))
         vtkfx.add_effect(a, "toon", lit=(1, 0, 0), unlit=(0.2, 0, 0), specular=(1, 1, 1, 0),

@@ -67,7 +67,11 @@ TEST(RenderOptions, SceneOptions)
       "0,0,5", "--focal-point", "0,0,0", "--view-up", "0,1,0", "--view-angle", "45",
       "--parallel-scale", "2", "--light", "directional:dir=0,0,-1,color=1,0.9,0.8,intensity=0.5",
       "--light", "positional:pos=1,2,3,cone-angle=30", "--pass", "depth-peeling:peels=8",
-      "--output-float", "x.exr" });
+      "--output-float", "x.exr", "--tolerance", "0.02", "--report", "r.JSON" });
+  EXPECT_EQ(options.Tolerance, 0.02);
+  EXPECT_EQ(options.Report, "r.JSON");
+  EXPECT_EQ(ParseRenderOptions({ "--source", "torus", "--output", "x.png" }).Tolerance, -1.0)
+    << "not given: the default budget";
   EXPECT_EQ(options.Width, 320);
   EXPECT_EQ(options.Height, 200);
   EXPECT_TRUE(options.HasPosition);
@@ -85,6 +89,13 @@ TEST(RenderOptions, SceneOptions)
 TEST(RenderOptions, BadInputNamesTheProblem)
 {
   EXPECT_EQ(ErrorOf({ "--bogus" }), "unknown option '--bogus' (see --help)");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--tolerance", "-0.5", "--output", "x.png" }),
+    "--tolerance: '-0.5' is not a colour difference in [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--tolerance", "0.1x", "--output", "x.png" }),
+    "--tolerance: '0.1x' is not a colour difference in [0, 1]");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--tolerance" }), "--tolerance needs a value");
+  EXPECT_EQ(ErrorOf({ "--source", "sphere", "--report", "r.jsn", "--output", "x.png" }),
+    "--report r.jsn: the report is JSON (give FILE.json)");
   EXPECT_EQ(ErrorOf({ "--source", "sphre", "--output", "x.png" }),
     "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, spheres, torus)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radius=-1", "--output", "x.png" }),
@@ -187,7 +198,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-shininess=500" }),
     "--effect two-sided:back-shininess: 500 is out of range [0, 128]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:mode=pixel" }),
-    "--effect silhouette:mode: 'pixel' (valid: fragment, vertex)");
+    "--effect silhouette:mode: 'pixel' (valid: fragment, vertex, auto)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:exponent=-1" }),
     "--effect silhouette:exponent: -1 is out of range [0, 10000]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "silhouette:power=2" }),

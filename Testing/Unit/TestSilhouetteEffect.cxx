@@ -6,6 +6,7 @@
 // float framebuffer).
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFrameReport.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
@@ -712,6 +713,202 @@ TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
   EXPECT_EQ(effect->CosineInterpolationError(actor, fine), 0.0);
 }
 
+// The bound VertexInterpolationError gives (Vertex mode, and Auto where it
+// takes it), against the exact alpha' on the CPU: random small triangles near
+// the eye as above; alpha' at the vertices, interpolated, never differs from
+// the exact alpha' at the same point by more than the bound, and the bound is
+// not far above what happens.
+TEST(SilhouetteEffect, VertexInterpolationBoundHolds)
+{
+  vtkNew<vtkFXSilhouetteEffect> effect;
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(Sphere(8));
+  actor->SetMapper(mapper);
+  std::mt19937 random(15);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  auto randomUnit = [&]() {
+    glm::dvec3 v;
+    do
+    {
+      v = glm::dvec3(unit(random), unit(random), unit(random));
+    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
+    return glm::normalize(v);
+  };
+  int tight = 0, changed = 0;
+  double closest = 0.0; // the largest change / bound seen
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const double p = std::vector<double>{ 1.0, 2.0, 10.0 }[trial % 3];
+    const double a = std::vector<double>{ 0.05, 0.3, 0.9 }[(trial / 3) % 3];
+    effect->SetExponent(p);
+    actor->GetProperty()->SetOpacity(a);
+    const glm::dvec3 centre = randomUnit() * (1.0 + 2.0 * fraction(random));
+    const double size = 0.2 * fraction(random);
+    glm::dvec3 P[3], N[3];
+    // normals near the direction where alpha' reaches 1, where it is steepest
+    const glm::dvec3 toEye = glm::normalize(-centre);
+    const glm::dvec3 across = glm::normalize(glm::cross(toEye, randomUnit()));
+    const double rim = std::acos(std::pow(a, 1.0 / p)) + 0.3 * unit(random);
+    const glm::dvec3 base = std::cos(rim) * toEye + std::sin(rim) * across;
+    const double spread = 0.15 * fraction(random);
+    for (int i = 0; i < 3; ++i)
+    {
+      P[i] = centre + size * randomUnit();
+      N[i] = glm::normalize(base + spread * randomUnit());
+    }
+    double minCos = 1.0, longest = 0.0;
+    glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]), hi = glm::max(glm::max(P[0], P[1]), P[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = i + 1; j < 3; ++j)
+      {
+        minCos = std::min(minCos, glm::dot(N[i], N[j]));
+        longest = std::max(longest, glm::distance(P[i], P[j]));
+      }
+    }
+    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
+    vtkFXShaderCode::DrawScale scale;
+    scale.NormalTurn = std::acos(std::min(1.0, minCos));
+    scale.ViewTurn = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const double bound = effect->VertexInterpolationError(actor, scale);
+    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
+    w /= w.x + w.y + w.z;
+    double interpolated = 0.0;
+    glm::dvec3 n(0.0), position(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      interpolated += w[i] * ModelAlpha(a, glm::dot(N[i], glm::normalize(-P[i])), p);
+      n += w[i] * N[i];
+      position += w[i] * P[i];
+    }
+    const double exact = ModelAlpha(a, glm::dot(glm::normalize(n), glm::normalize(-position)), p);
+    const double change = std::abs(interpolated - exact);
+    ASSERT_LE(change, bound + 1e-12) << "trial " << trial << ": p " << p << ", a " << a;
+    if (bound < HUGE_VAL && bound > 0.0)
+    {
+      closest = std::max(closest, change / bound);
+      tight += change > 0.1 * bound ? 1 : 0;
+      changed += change > 0.0 ? 1 : 0;
+    }
+  }
+  std::cout << "vertex bound: " << tight << " of " << changed
+            << " changes within 10x of it, closest " << closest << " of it\n";
+  EXPECT_GT(tight, 100) << "the bound is not far above what happens";
+  EXPECT_GT(closest, 0.3);
+  vtkFXShaderCode::DrawScale unknown; // nothing known: no bound
+  EXPECT_EQ(effect->VertexInterpolationError(actor, unknown), HUGE_VAL);
+  vtkFXShaderCode::DrawScale fine;
+  fine.NormalTurn = fine.ViewTurn = 0.01;
+  actor->GetProperty()->SetOpacity(1.0); // opaque stays opaque
+  EXPECT_EQ(effect->VertexInterpolationError(actor, fine), 0.0);
+  actor->GetProperty()->SetOpacity(0.0); // and transparent transparent
+  EXPECT_EQ(effect->VertexInterpolationError(actor, fine), 0.0);
+  actor->GetProperty()->SetOpacity(0.3);
+  effect->SetExponent(0.0);
+  EXPECT_EQ(effect->VertexInterpolationError(actor, fine), 0.0);
+  effect->SetExponent(1e4); // a huge exponent: the bound is 1 - a, finite
+  EXPECT_NEAR(effect->VertexInterpolationError(actor, fine), 0.7, 1e-12);
+}
+
+// Mode auto on a mesh of about one triangle a pixel (a sphere of 300 x 300 in
+// 400 x 400 pixels): alpha' per vertex is taken only where the accuracy budget
+// allows its bound (0.067 here), V.N per vertex (bound 1e-4) under the default
+// budget, N and V per fragment at tolerance 0; each against the CPU model
+// within what the frame report says, and a tolerance changed between frames
+// changes the choice at the next frame.
+TEST(SilhouetteEffect, AutoTakesTheCheapestMethodWithinTheTolerance)
+{
+  Scene scene(Sphere(300), 0.3, 400, 400);
+  ShaderRecorder shaders(scene.Mapper);
+  scene.Silhouette->SetModeToAuto();
+  scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+  vtkFXFrameReport* report = vtkFXFrameReport::For(scene.Renderer);
+  auto chosen = [&]() {
+    const int entry = report->FindEntry(scene.Actor, "silhouette");
+    EXPECT_GE(entry, 0) << "the frame reports the silhouette's choice";
+    return entry < 0 ? std::string() : std::string(report->GetMode(entry));
+  };
+  auto bound = [&]() {
+    return report->GetErrorBound(report->FindEntry(scene.Actor, "silhouette"));
+  };
+  // sampled pixels against the book's alpha' from the exact N and V (every
+  // pixel against 179k triangles is too slow); returns the worst difference
+  const NearSphereHits sphere(scene.Mesh, 0.5);
+  auto compare = [&](double tolerance) {
+    const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+    const glm::dmat4 model = scene.Model();
+    double worst = 0.0;
+    int checked = 0;
+    for (int y = 3; y < scene.Height; y += 5)
+    {
+      for (int x = 4; x < scene.Width; x += 5)
+      {
+        glm::dvec3 o, d;
+        camera.Ray(x, y, o, d);
+        const std::optional<Hit> hit = sphere.Intersect(o, d);
+        if (hit)
+        {
+          float rgba[4];
+          scene.Capture->GetPixel(x, y, rgba);
+          const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
+          const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
+          EXPECT_NEAR(rgba[0], want, tolerance) << "pixel " << x << "," << y;
+          worst = std::max(worst, std::abs(rgba[0] - want));
+          ++checked;
+        }
+      }
+    }
+    EXPECT_GT(checked, 1000);
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+    return worst;
+  };
+
+  scene.Render(); // the default budget, 1/255
+  EXPECT_EQ(report->GetTolerance(), 1.0 / 255.0);
+  EXPECT_EQ(chosen(), "fragment, V.N per vertex");
+  EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  EXPECT_LE(bound(), 1.0 / 255.0);
+  EXPECT_TRUE(report->GetWithinTolerance(report->FindEntry(scene.Actor, "silhouette")));
+  compare(1.0 / 255.0);
+
+  report->SetTolerance(0.1); // alpha' per vertex is now within the budget: at the next frame
+  scene.Render();
+  EXPECT_EQ(chosen(), "vertex");
+  EXPECT_NE(shaders.FS.find("alphaVSOutput"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("cosineVSOutput"), std::string::npos);
+  const double vertexBound = bound();
+  EXPECT_GT(vertexBound, 1.0 / 255.0);
+  EXPECT_LE(vertexBound, 0.1);
+  const double perVertex = compare(vertexBound + 1e-4);
+  EXPECT_GT(perVertex, 1e-3) << "alpha' per vertex differs: the case is not vacuous";
+  std::cout << "auto at tolerance 0.1: vertex, worst " << perVertex << " within the bound "
+            << vertexBound << "\n";
+
+  report->SetTolerance(0.0); // every exact method
+  scene.Render();
+  EXPECT_EQ(chosen(), "fragment");
+  EXPECT_NE(shaders.FS.find("vtkfxNormalVC"), std::string::npos);
+  EXPECT_EQ(shaders.FS.find("alphaVSOutput"), std::string::npos);
+  EXPECT_EQ(bound(), 0.0);
+  compare(Tolerance);
+
+  // the stack's own tolerance replaces the renderer's for its actor
+  vtkFXEffectStack::For(scene.Actor)->SetTolerance(0.1);
+  scene.Render();
+  EXPECT_EQ(chosen(), "vertex");
+  vtkFXEffectStack::For(scene.Actor)->SetTolerance(-1.0);
+  scene.Render();
+  EXPECT_EQ(chosen(), "fragment");
+  // and the effect's own CosineTolerance replaces both
+  scene.Silhouette->SetCosineTolerance(0.1);
+  scene.Render();
+  EXPECT_EQ(chosen(), "vertex");
+  scene.Silhouette->SetModeToFragment(); // fragment never takes alpha' per vertex
+  scene.Render();
+  EXPECT_EQ(chosen(), "fragment, V.N per vertex");
+}
+
 // A mesh of about one triangle a pixel with normals turning little within
 // each (a sphere of 300 x 300, 179k triangles, in 400 x 400 pixels): V.N is
 // interpolated (one varying, no normal or position per fragment), and alpha'
@@ -724,6 +921,8 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
   Scene scene(Sphere(300), 0.3, 400, 400);
   ShaderRecorder shaders(scene.Mapper);
   scene.Camera()->SetPosition(0.3, 0.4, 2.2);
+  // the budget of 1e-3 of the model at every pixel, less a margin for float rounding
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(9e-4);
   scene.Render();
   EXPECT_NE(shaders.FS.find("cosineVSOutput"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxNormalVC"), std::string::npos);

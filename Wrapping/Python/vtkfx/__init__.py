@@ -10,6 +10,7 @@ whose keyword arguments are vtkfx-render's (``outline_method`` for
     vtkfx.set_pass(renderer, "oit", method="lists")
     window = vtkfx.headless_window(512, 512)   # no X display needed
     capture = vtkfx.float_capture(renderer)    # after window.Render(): read_float(capture)
+    vtkfx.set_tolerance(renderer, 0.5 / 255)   # the accuracy budget; frame_report(renderer)
 
 Headless rendering needs the process's GL lookups to reach OSMesa, which
 works only when vtkfx's headless library is loaded before VTK's OpenGL
@@ -36,6 +37,7 @@ from ._layer import (  # noqa: E402,F401
     effect_names,
     effects,
     float_capture,
+    frame_report,
     headless_backend,
     headless_window,
     list_effects,
@@ -43,6 +45,7 @@ from ._layer import (  # noqa: E402,F401
     read_float,
     set_pass,
     set_passes,
+    set_tolerance,
     vedo_headless,
 )
 

@@ -93,6 +93,55 @@ def effects(actor, enabled_only=False):
     return [e for e in found if e.GetEnabled()] if enabled_only else found
 
 
+def _renderer_of(view):
+    # a vtkRenderer, or a vedo Plotter's (.renderer)
+    inner = getattr(view, "renderer", None)
+    return inner if inner is not None else view
+
+
+def set_tolerance(renderer, tolerance=1.0 / 255.0):
+    """The accuracy budget of the renderer's effects and passes, in colour units in [0, 1]
+    (default 1/255): every mode=auto takes its cheapest method whose bound on the error is
+    within it, from the next frame on; 0 takes every exact method. Returns the renderer's
+    vtkFXFrameReport. ValueError outside [0, 1]."""
+    import vtkfx
+
+    try:
+        value = float(tolerance)
+    except (TypeError, ValueError):
+        raise ValueError("tolerance: %r is not a number" % (tolerance,)) from None
+    if not 0.0 <= value <= 1.0:  # NaN too
+        raise ValueError("tolerance: %r is not a colour difference in [0, 1]" % (tolerance,))
+    report = vtkfx.vtkFXFrameReport.For(_renderer_of(renderer))
+    report.SetTolerance(value)
+    return report
+
+
+def frame_report(renderer):
+    """What the renderer's last frame chose to meet its accuracy budget: a list of dicts, one
+    for each actor's effect and each pass that chose, with "subject" (the vtkActor or pass),
+    "what", "mode", "reason", "bound" (on the colour error against the exact method; inf where
+    unknown), "tolerance" and "within". The vtkFXFrameReport itself:
+    vtkfx.vtkFXFrameReport.For(renderer)."""
+    import vtkfx
+
+    report = vtkfx.vtkFXFrameReport.Find(_renderer_of(renderer))
+    if report is None:
+        return []
+    return [
+        {
+            "subject": report.GetSubjectObject(i),
+            "what": report.GetWhat(i),
+            "mode": report.GetMode(i),
+            "reason": report.GetReason(i),
+            "bound": report.GetErrorBound(i),
+            "tolerance": report.GetToleranceUsed(i),
+            "within": bool(report.GetWithinTolerance(i)),
+        }
+        for i in range(report.GetNumberOfEntries())
+    ]
+
+
 def list_effects():
     """vtkfx-render --list-effects: every effect and pass with its parameters."""
     return _command.list_effects()

@@ -1,0 +1,28 @@
+# Runs COMMAND (vtkfx-render ... --report REPORT) and checks the frame report it wrote: exit 0,
+# one entry, made by EXPECT_WHAT, with the mode EXPECT_MODE, within the tolerance EXPECT_TOLERANCE.
+string(REPLACE "^^" ";" COMMAND "${COMMAND}")
+file(REMOVE "${REPORT}")
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit status ${rc}; stderr:\n${err}")
+endif()
+if(NOT EXISTS "${REPORT}")
+  message(FATAL_ERROR "no report written at ${REPORT}")
+endif()
+file(READ "${REPORT}" json)
+string(JSON tolerance GET "${json}" tolerance)
+string(JSON count LENGTH "${json}" entries)
+if(NOT count EQUAL 1)
+  message(FATAL_ERROR "${count} entries, expected 1:\n${json}")
+endif()
+string(JSON what GET "${json}" entries 0 what)
+string(JSON mode GET "${json}" entries 0 mode)
+string(JSON within GET "${json}" entries 0 within)
+string(JSON used GET "${json}" entries 0 tolerance)
+string(JSON subject GET "${json}" entries 0 subject)
+if(NOT what STREQUAL EXPECT_WHAT OR NOT mode STREQUAL EXPECT_MODE OR NOT within STREQUAL "ON"
+    OR NOT tolerance EQUAL EXPECT_TOLERANCE OR NOT used EQUAL EXPECT_TOLERANCE
+    OR NOT subject MATCHES "^vtkOpenGLActor \\(0x[0-9a-f]+\\)$")
+  message(FATAL_ERROR "expected ${EXPECT_WHAT}: ${EXPECT_MODE} within ${EXPECT_TOLERANCE}:\n${json}")
+endif()
+message(STATUS "${what}: ${mode} within ${tolerance}")
