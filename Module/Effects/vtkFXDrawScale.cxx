@@ -263,8 +263,8 @@ bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
 }
 
 // vtkFXShaderCode::DrawScale of `actor` now. The normals' and the edges'
-// spans are measured (once per mesh) only where the mesh is fine enough on
-// screen for an effect to interpolate: at least half a triangle a pixel.
+// spans are measured once per mesh (cached on its times), on coarse meshes
+// too: Gouraud's bound pays most on large flat faces.
 vtkFXShaderCode::DrawScale MeasureDrawScale(vtkActor* actor, MeshTurnsCache& cache)
 {
   vtkFXShaderCode::DrawScale scale;
@@ -278,7 +278,7 @@ vtkFXShaderCode::DrawScale MeasureDrawScale(vtkActor* actor, MeshTurnsCache& cac
   scale.TrianglesPerPixel = TrianglesPerPixel(actor, renderer, projection, viewport);
   auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   const double similarity = SimilarityScale(actor);
-  if (scale.TrianglesPerPixel < 0.5 || !mapper || similarity <= 0.0)
+  if (!mapper || similarity <= 0.0)
   {
     return scale;
   }

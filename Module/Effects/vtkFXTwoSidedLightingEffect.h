@@ -20,6 +20,10 @@
  *   VTK 9.1's own shaders no longer offer: cheaper, coarser where the
  *   highlights are smaller than the triangles. Without point normals (or with
  *   flat interpolation) both modes light with the face normal per fragment.
+ *   Mode Auto: per vertex where a proved bound on what that changes
+ *   (GouraudError) is within the accuracy budget (vtkFXFrameReport): flat
+ *   faces with split normals, matte surfaces turning little within a
+ *   triangle; per pixel elsewhere.
  * - Lights: all of the renderer's lights as VTK 9.1 models them (its light
  *   complexity): the headlight, directional lights, positional lights with
  *   attenuation 1/(a0 + a1 d + a2 d^2) and spot cones with their exponent.
@@ -65,6 +69,8 @@
 #include "vtkSmartPointer.h"    // the back material
 #include "vtkfxEffectsModule.h" // for the export macro
 
+#include <vector> // GouraudError's terms
+
 class vtkProperty;
 
 class VTKFXEFFECTS_EXPORT vtkFXTwoSidedLightingEffect : public vtkFXEffect
@@ -78,20 +84,60 @@ public:
 
   enum Modes
   {
-    Pixel = 0, ///< per fragment (Phong shading), chapter 14
-    Vertex = 1 ///< per vertex (Gouraud shading), chapter 12
+    Pixel = 0,  ///< per fragment (Phong shading), chapter 14
+    Vertex = 1, ///< per vertex (Gouraud shading), chapter 12
+    Auto = 2    ///< per vertex where GouraudError is within the tolerance, else per pixel
   };
 
   ///@{
   /**
-   * Where the lighting is computed: Pixel (default) or Vertex. Changing it
-   * rebuilds the shader once.
+   * Where the lighting is computed: Pixel (default), Vertex, or Auto: per
+   * vertex where GouraudError is within the accuracy budget (vtkFXFrameReport)
+   * and the mesh has fewer than about 4 triangles a pixel, per pixel
+   * elsewhere, decided before each draw and recorded in the frame report.
+   * Changing it rebuilds the shader once.
    */
-  vtkFXSetCodeClampMacro(Mode, int, Pixel, Vertex);
+  vtkFXSetCodeClampMacro(Mode, int, Pixel, Auto);
   vtkGetMacro(Mode, int);
   void SetModeToPixel() { this->SetMode(Pixel); }
   void SetModeToVertex() { this->SetMode(Vertex); }
+  void SetModeToAuto() { this->SetMode(Auto); }
   static const char* GetModeAsString(int mode);
+  ///@}
+
+  ///@{
+  /**
+   * The bound on what lighting per vertex (Gouraud) changes in a pixel's
+   * colour against per pixel (Phong), for normals turning by at most tN
+   * within a triangle that subtends at most tV at the eye
+   * (vtkFXShaderCode::DrawScale). For each side's material (kd Cd: the
+   * diffuse colour times its coefficient, at least kd where scalars colour
+   * the actor; ks Cs; shininess s) and each light of colour I that is not
+   * positional, in each channel:
+   *     I kd Cd tN + I ks Cs (min(1, M(s) (2 tN + tV)) + J),
+   * M(s) = sqrt(s) ((s - 1) / s)^((s - 1) / 2) the steepest slope of cos^s
+   * (s >= 1; below 1, (2 tN + tV)^s; 0 at s = 0), J the jump of the
+   * highlight where N.L crosses 0: (-L.V)^s at most over the directions V to
+   * the actor (1 at s = 0). The diffuse factor max(0, N.L) moves by at most
+   * the normal's turn; Phong's reflected direction by twice it and V by tV.
+   * Summed over the lights; the largest channel of the larger side. A
+   * positional light (its direction, attenuation and cone vary across a
+   * triangle), an unknown scale or no renderer: infinite. Unlit: 0.
+   */
+  struct SideTerms
+  {
+    double Diffuse[3] = { 0, 0, 0 };  ///< kd Cd (or kd where scalars colour the side)
+    double Specular[3] = { 0, 0, 0 }; ///< ks Cs
+    double Shininess = 1.0;
+  };
+  struct LightTerms
+  {
+    double Color[3] = { 1, 1, 1 };   ///< colour times intensity
+    double ToLight[3] = { 0, 0, 1 }; ///< the unit direction to the light, view coordinates
+  };
+  static double GouraudError(double tN, double tV, const std::vector<SideTerms>& sides,
+    const std::vector<LightTerms>& lights, const double viewCentre[3], double viewSpread);
+  double GouraudError(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const;
   ///@}
 
   ///@{
@@ -129,6 +175,11 @@ public:
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+  /// Auto and Vertex: the stack measures the actor's scale on screen before each draw.
+  bool UsesDrawScale() const override { return this->Mode != Pixel; }
+  /// Auto: per vertex where GouraudError is within the tolerance.
+  Choice ChooseVariant(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now) override;
 
 protected:
   vtkFXTwoSidedLightingEffect();

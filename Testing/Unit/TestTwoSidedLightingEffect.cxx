@@ -6,11 +6,13 @@
 // zero and NaN normals, non-uniform scaling, tiny and huge coordinates).
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFrameReport.h"
 #include "vtkFXTwoSidedLightingEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
@@ -25,6 +27,7 @@
 
 #include <functional>
 #include <limits>
+#include <random>
 #include <sstream>
 
 using namespace vtkfx::test;
@@ -400,6 +403,200 @@ TEST(TwoSidedLightingEffect, VertexModeInterpolatesBothSidesPerVertexLighting)
   const Scene::Stats perPixel = scene.Compare(Tolerance, false);
   EXPECT_GT(perPixel.Worst, 0.02);
   std::cout << "vertex mode on 12x12: worst difference from per-pixel " << perPixel.Worst << "\n";
+}
+
+// The bound GouraudError gives, against Phong's lighting on the CPU: random
+// small triangles near the eye with normals turning up to 0.3 rad, lit by a
+// random directional light (behind the surface too, where the highlight
+// jumps at N.L = 0) or by the headlight, random materials and shininess 0 to
+// 100. Lighting at the vertices and interpolating never differs from
+// lighting the point by more than the bound, and the bound is not far above
+// what happens.
+TEST(TwoSidedLightingEffect, GouraudBoundHolds)
+{
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  auto randomUnit = [&]() {
+    glm::dvec3 v;
+    do
+    {
+      v = glm::dvec3(unit(random), unit(random), unit(random));
+    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
+    return glm::normalize(v);
+  };
+  int tight = 0, changed = 0;
+  double closest = 0.0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const double shininess = std::vector<double>{ 0.0, 0.5, 1.0, 5.0, 20.0, 100.0 }[trial % 6];
+    vtkFXTwoSidedLightingEffect::SideTerms side;
+    for (int k = 0; k < 3; ++k)
+    {
+      side.Diffuse[k] = fraction(random);
+      side.Specular[k] = fraction(random);
+    }
+    side.Shininess = shininess;
+    LightModel light;
+    vtkFXTwoSidedLightingEffect::LightTerms terms;
+    light.Headlight = trial % 5 == 0;
+    const glm::dvec3 toLight = light.Headlight ? glm::dvec3(0, 0, 1) : randomUnit();
+    light.Direction = -toLight;
+    light.Color = glm::dvec3(fraction(random), fraction(random), fraction(random));
+    for (int k = 0; k < 3; ++k)
+    {
+      terms.Color[k] = light.Color[k];
+      terms.ToLight[k] = toLight[k];
+    }
+    // a triangle of size up to 0.2 at distance 1 to 3 from the eye at the origin, its
+    // normals near the terminator or the highlight half of the time
+    const glm::dvec3 centre = randomUnit() * (1.0 + 2.0 * fraction(random));
+    const double size = 0.2 * fraction(random);
+    const glm::dvec3 V0 = glm::normalize(-centre);
+    glm::dvec3 base = randomUnit();
+    if (trial % 2)
+    {
+      base = glm::normalize(glm::cross(toLight, randomUnit()) + 0.2 * unit(random) * toLight);
+    }
+    else if (trial % 4 == 2)
+    {
+      base = glm::normalize(toLight + V0 + 0.3 * randomUnit()); // near the half vector
+    }
+    const double spread = 0.15 * fraction(random);
+    glm::dvec3 P[3], N[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      P[i] = centre + size * randomUnit();
+      N[i] = glm::normalize(base + spread * randomUnit());
+    }
+    double minCos = 1.0, longest = 0.0, coneCos = 1.0;
+    const glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]),
+                     hi = glm::max(glm::max(P[0], P[1]), P[2]);
+    const glm::dvec3 axis = glm::normalize(-(P[0] + P[1] + P[2]) / 3.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      coneCos = std::min(coneCos, glm::dot(axis, glm::normalize(-P[i])));
+      for (int j = i + 1; j < 3; ++j)
+      {
+        minCos = std::min(minCos, glm::dot(N[i], N[j]));
+        longest = std::max(longest, glm::distance(P[i], P[j]));
+      }
+    }
+    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
+    const double tN = std::acos(std::min(1.0, minCos));
+    const double tV = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const double view[3] = { axis.x, axis.y, axis.z };
+    const double bound = vtkFXTwoSidedLightingEffect::GouraudError(
+      tN, tV, { side }, { terms }, view, std::acos(std::min(1.0, coneCos)));
+    const glm::dvec3 kd(side.Diffuse[0], side.Diffuse[1], side.Diffuse[2]);
+    const glm::dvec3 ks(side.Specular[0], side.Specular[1], side.Specular[2]);
+    auto lit = [&](const glm::dvec3& n, const glm::dvec3& p) {
+      glm::dvec3 d(0.0), s(0.0);
+      AddLights({ light }, n, glm::normalize(-p), p, shininess, d, s);
+      return d * kd + s * ks;
+    };
+    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
+    w /= w.x + w.y + w.z;
+    glm::dvec3 gouraud(0.0), n(0.0), position(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      gouraud += w[i] * lit(N[i], P[i]);
+      n += w[i] * N[i];
+      position += w[i] * P[i];
+    }
+    const glm::dvec3 phong = lit(glm::normalize(n), position);
+    const double change = std::max({ std::abs(gouraud.x - phong.x), std::abs(gouraud.y - phong.y),
+      std::abs(gouraud.z - phong.z) });
+    ASSERT_LE(change, bound + 1e-12) << "trial " << trial << ": shininess " << shininess;
+    if (bound > 0.0 && bound < HUGE_VAL)
+    {
+      closest = std::max(closest, change / bound);
+      tight += change > 0.1 * bound ? 1 : 0;
+      changed += change > 0.0 ? 1 : 0;
+    }
+  }
+  std::cout << "Gouraud bound: " << tight << " of " << changed
+            << " changes within 10x of it, closest " << closest << " of it\n";
+  EXPECT_GT(tight, 100) << "the bound is not far above what happens";
+  EXPECT_GT(closest, 0.3);
+  // nothing known: no bound; flat faces (tN = 0) under a matte material: exact
+  const double axis[3] = { 0, 0, 1 };
+  vtkFXTwoSidedLightingEffect::SideTerms matte;
+  matte.Diffuse[0] = matte.Diffuse[1] = matte.Diffuse[2] = 0.8;
+  EXPECT_EQ(
+    vtkFXTwoSidedLightingEffect::GouraudError(3.14, 0.1, { matte }, { {} }, axis, 0.1), HUGE_VAL);
+  EXPECT_EQ(vtkFXTwoSidedLightingEffect::GouraudError(0.0, 0.5, { matte }, { {} }, axis, 0.3), 0.0);
+}
+
+// Mode auto: per vertex on flat faces with split normals under a matte
+// material (the bound is 0: Gouraud is Phong there), per pixel once they are
+// glossy or the mesh is curved, per vertex again on the curved mesh once the
+// tolerance allows Gouraud's bound; each against the CPU model, the pixel
+// differences within the bound the frame report gives, and none for a
+// positional light, which the bound does not cover.
+TEST(TwoSidedLightingEffect, AutoTakesGouraudOnlyWithinTheTolerance)
+{
+  vtkNew<vtkCubeSource> cubeSource; // split normals: each face flat
+  cubeSource->Update();
+  Scene cube(cubeSource->GetOutput());
+  ShaderRecorder shaders(cube.Mapper);
+  cube.TwoSided->SetModeToAuto();
+  cube.Actor->GetProperty()->SetSpecular(0.0);
+  cube.Back->SetSpecular(0.0);
+  cube.Actor->SetOrientation(20, 30, 0);
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->SetPosition(-1, 2, 3);
+  sun->SetFocalPoint(0, 0, 0);
+  sun->SetIntensity(0.6);
+  cube.Renderer->AddLight(sun);
+  cube.Renderer->ResetCamera();
+  vtkFXFrameReport* report = vtkFXFrameReport::For(cube.Renderer);
+  auto entry = [&](vtkActor* actor) { return report->FindEntry(actor, "two-sided"); };
+  cube.Render();
+  ASSERT_GE(entry(cube.Actor), 0);
+  EXPECT_STREQ(report->GetMode(entry(cube.Actor)), "vertex");
+  EXPECT_EQ(report->GetErrorBound(entry(cube.Actor)), 0.0);
+  EXPECT_NE(shaders.VS.find("diffuse"), std::string::npos);
+  const Scene::Stats flat = cube.Compare(Tolerance); // Phong's model: exact on flat faces
+  EXPECT_GT(flat.Front, 1000);
+  cube.Actor->GetProperty()->SetSpecular(0.3); // a highlight turns across each face
+  cube.Render();
+  EXPECT_STREQ(report->GetMode(entry(cube.Actor)), "pixel");
+  EXPECT_STREQ(report->GetReason(entry(cube.Actor)), "Gouraud's bound is over the tolerance");
+  cube.Compare(Tolerance);
+
+  Scene curved(HalfSphere(24));
+  curved.TwoSided->SetModeToAuto();
+  curved.Actor->GetProperty()->SetSpecular(0.0);
+  curved.Back->SetSpecular(0.0);
+  vtkFXFrameReport* curvedReport = vtkFXFrameReport::For(curved.Renderer);
+  curved.Render();
+  const int at = curvedReport->FindEntry(curved.Actor, "two-sided");
+  ASSERT_GE(at, 0);
+  EXPECT_STREQ(curvedReport->GetMode(at), "pixel");
+  curved.Compare(Tolerance);
+  curvedReport->SetTolerance(0.25); // Gouraud's bound: the normals turn 0.13 rad a triangle
+  curved.Render();
+  EXPECT_STREQ(curvedReport->GetMode(at), "vertex");
+  const double bound = curvedReport->GetErrorBound(at);
+  EXPECT_GT(bound, 1.0 / 255.0);
+  EXPECT_LE(bound, 0.25);
+  const Scene::Stats gouraud = curved.Compare(bound + Tolerance, true); // Phong's model
+  EXPECT_GT(gouraud.Worst, 1e-3) << "Gouraud differs here: the case is not vacuous";
+  std::cout << "auto at tolerance 0.25 on 24x24: vertex, worst " << gouraud.Worst
+            << " within the bound " << bound << "\n";
+  vtkNew<vtkLight> lamp; // positional: no bound
+  lamp->SetPositional(1);
+  lamp->SetPosition(0.3, -1, 1);
+  lamp->SetFocalPoint(0, 0, 0);
+  curved.Renderer->AddLight(lamp);
+  curved.Render();
+  EXPECT_STREQ(curvedReport->GetMode(at), "pixel");
+  EXPECT_STREQ(curvedReport->GetReason(at), "no bound (positional lights, or the scale unknown)");
+  curved.Compare(Tolerance);
+  curvedReport->SetTolerance(1.0);
+  curved.Render();
+  EXPECT_STREQ(curvedReport->GetMode(at), "pixel") << "a positional light: whatever the tolerance";
 }
 
 TEST(TwoSidedLightingEffect, ShininessZeroAndHuge)
