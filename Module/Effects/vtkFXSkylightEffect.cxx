@@ -2,14 +2,21 @@
 
 #include "vtkfxParameterDescription.h" // the description
 
+#include "vtkActor.h"               // the material the bound weighs
 #include "vtkCamera.h"              // the view transform
+#include "vtkCellData.h"            // scalars
+#include "vtkDataSet.h"             // scalars
 #include "vtkFXLightModel.h"        // IsLit
 #include "vtkFXSkylightFunctions.h" // GLSL: vtkfxSkyFraction, vtkfxSkylight
+#include "vtkMapper.h"              // scalar colours
 #include "vtkMatrix4x4.h"           // the view transform
 #include "vtkObjectFactory.h"       // for vtkStandardNewMacro
+#include "vtkPointData.h"           // scalars
+#include "vtkProperty.h"            // the diffuse colour
 #include "vtkRenderer.h"            // the camera
 
-#include <cmath> // std::isfinite
+#include <algorithm> // std::max
+#include <cmath>     // std::isfinite, the bound
 
 vtkStandardNewMacro(vtkFXSkylightEffect);
 
@@ -34,7 +41,7 @@ vtkFXSkylightEffect::~vtkFXSkylightEffect() = default;
 //------------------------------------------------------------------------------
 const char* vtkFXSkylightEffect::GetModeAsString(int mode)
 {
-  return mode == Vertex ? "vertex" : "pixel";
+  return mode == Vertex ? "vertex" : (mode == Auto ? "auto" : "pixel");
 }
 
 //------------------------------------------------------------------------------
@@ -78,7 +85,7 @@ void vtkFXSkylightEffect::GetShaderCode(
   code.FragmentDeclarations +=
     uniforms + "uniform vec3 " + p + "upper;\nuniform vec3 " + p + "lower;\n";
   std::string w;
-  if (this->Mode == Vertex && context.PointNormals)
+  if ((this->Mode == Vertex || context.Variant == 1) && context.PointNormals)
   {
     // the book's shader: w per vertex, for the outward normal; the back of a
     // face sees the other hemisphere (1 - w)
@@ -107,6 +114,57 @@ void vtkFXSkylightEffect::GetShaderCode(
     code.FragmentPostLight +=
       "  gl_FragData[0].rgb = ambientColor + " + sky + "; // skylight, unlit\n";
   }
+}
+
+//------------------------------------------------------------------------------
+double vtkFXSkylightEffect::VertexInterpolationError(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const
+{
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  const double tN = scale.NormalTurn;
+  if (!mapper || !(tN >= 0.0 && tN < 1.0))
+  {
+    return HUGE_VAL;
+  }
+  vtkDataSet* input = mapper->GetInput();
+  const bool scalars = mapper->GetScalarVisibility() && input &&
+    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
+      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
+  vtkProperty* property = actor->GetProperty();
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    // scalar colours stand for the diffuse colour (at most 1)
+    const double diffuse =
+      property->GetDiffuse() * std::max(property->GetDiffuseColor()[k], scalars ? 1.0 : 0.0);
+    worst = std::max(worst, std::abs(this->UpperColor[k] - this->LowerColor[k]) * diffuse);
+  }
+  return worst * (1.0 - std::sqrt(std::cos(tN))) / 2.0;
+}
+
+//------------------------------------------------------------------------------
+vtkFXEffect::Choice vtkFXSkylightEffect::ChooseVariant(
+  vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
+{
+  const double bound = this->VertexInterpolationError(actor, scale);
+  if (this->Mode == Vertex)
+  {
+    return Choice{ 1, "vertex", "mode=vertex", bound };
+  }
+  // per vertex is no more work than per pixel below about 4 triangles a pixel (5 once taken)
+  if (scale.TrianglesPerPixel >= (now ? 5.0 : 4.0))
+  {
+    return Choice{ 0, "pixel", "finer than about 4 triangles a pixel", 0.0 };
+  }
+  if (bound <= tolerance)
+  {
+    return Choice{ 1, "vertex", "w per vertex is within the tolerance", bound };
+  }
+  return Choice{ 0, "pixel",
+    tolerance <= 0.0 ? "tolerance 0: the exact method"
+                     : (bound == HUGE_VAL ? "no bound (the normals' turn unknown)"
+                                          : "w per vertex is over the tolerance"),
+    0.0 };
 }
 
 //------------------------------------------------------------------------------
@@ -168,10 +226,11 @@ vtkSmartPointer<vtkFXEffect> MakeSkylight(const NamedParameters& p, vtkProperty*
     throw UsageError("--effect skylight:up: " + *p.Find("up") + " is not a direction");
   }
   skylight->SetUp(up.data());
-  skylight->SetMode(
-    ChoiceOf(p, "mode", vtkFXSkylightEffect::GetModeAsString(skylight->GetMode())) == "vertex"
+  const std::string mode =
+    ChoiceOf(p, "mode", vtkFXSkylightEffect::GetModeAsString(skylight->GetMode()));
+  skylight->SetMode(mode == "vertex"
       ? vtkFXSkylightEffect::Vertex
-      : vtkFXSkylightEffect::Pixel);
+      : (mode == "auto" ? vtkFXSkylightEffect::Auto : vtkFXSkylightEffect::Pixel));
   return skylight;
 }
 }
@@ -184,8 +243,10 @@ Description SkylightDescription()
     { Color("upper", "1,1,1", "the sky's colour R,G,B (the upper hemisphere)"),
       Color("lower", "0,0,0", "the ground's colour R,G,B (the lower hemisphere)"),
       Numbers("up", "0,1,0", "the up direction X,Y,Z in world coordinates", 3, -1e6, 1e6),
-      Choice("mode", "pixel", "where w is computed (vertex: the book's shader)",
-        { "pixel", "vertex" }) },
+      Choice("mode", "pixel",
+        "where w is computed (vertex: the book's shader; auto: per vertex where that is within "
+        "the tolerance)",
+        { "pixel", "vertex", "auto" }) },
     MakeSkylight };
 }
 }

@@ -26,7 +26,8 @@
  * Modes: Pixel (default) computes w per fragment from the interpolated
  * normal; Vertex computes it per vertex and interpolates it (the book's
  * shader; cheaper, coarser on coarse meshes; without point normals it is
- * Pixel).
+ * Pixel); Auto takes Vertex where a proved bound on what that changes is
+ * within the accuracy budget (VertexInterpolationError, vtkFXFrameReport).
  *
  * Extremes: U = N gives UpperColor, U = -N LowerColor; a zero or NaN normal
  * faces the viewer; Up is normalized, and a zero, infinite or NaN Up or a
@@ -73,18 +74,45 @@ public:
 
   enum Modes
   {
-    Pixel = 0, ///< w per fragment
-    Vertex = 1 ///< w per vertex, interpolated (the book's shader)
+    Pixel = 0,  ///< w per fragment
+    Vertex = 1, ///< w per vertex, interpolated (the book's shader)
+    Auto = 2    ///< per vertex where VertexInterpolationError is within the tolerance
   };
 
   ///@{
-  /// Where w is computed: Pixel (default) or Vertex. Changing it rebuilds the shader once.
-  vtkFXSetCodeClampMacro(Mode, int, Pixel, Vertex);
+  /**
+   * Where w is computed: Pixel (default), Vertex, or Auto: per vertex where
+   * VertexInterpolationError is within the accuracy budget (vtkFXFrameReport)
+   * and the mesh has fewer than about 4 triangles a pixel, per pixel
+   * elsewhere, decided before each draw and recorded in the frame report.
+   * Changing it rebuilds the shader once.
+   */
+  vtkFXSetCodeClampMacro(Mode, int, Pixel, Auto);
   vtkGetMacro(Mode, int);
   void SetModeToPixel() { this->SetMode(Pixel); }
   void SetModeToVertex() { this->SetMode(Vertex); }
+  void SetModeToAuto() { this->SetMode(Auto); }
   static const char* GetModeAsString(int mode);
   ///@}
+
+  /**
+   * The bound on what computing w per vertex changes in a pixel's colour, for
+   * normals turning by at most tN within a triangle (vtkFXShaderCode::
+   * DrawScale), infinite where unknown: w is linear in the normal, so per
+   * vertex gives (1 + U.n) / 2 for the interpolated normal n before it is
+   * normalised, and U.(n/|n| - n) = U.(n/|n|) (1 - |n|) with |n|^2 >= cos tN
+   * (every pair of unit vertex normals within tN). The sky's colour then
+   * changes by at most
+   *     (1 - sqrt(cos tN)) / 2 |UpperColor - LowerColor| kd Cd
+   * in each channel (Cd at most 1 where scalars colour the actor): second
+   * order in tN.
+   */
+  double VertexInterpolationError(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const;
+  /// Auto and Vertex: the stack measures the actor's scale on screen before each draw.
+  bool UsesDrawScale() const override { return this->Mode != Pixel; }
+  /// Auto: w per vertex where VertexInterpolationError is within the tolerance.
+  Choice ChooseVariant(
+    vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now) override;
 
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;

@@ -7,6 +7,7 @@
 // pixel and per vertex, and the extremes.
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFrameReport.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
@@ -272,6 +273,114 @@ TEST(SkylightEffect, VertexModeInterpolatesTheBooksPerVertexFraction)
   EXPECT_GT(fromPixelModel, 0.003) << "on 8x8 facets the modes differ (measured 0.0069)";
   std::cout << "vertex mode on an 8x8 half sphere: worst " << stats.Worst
             << "; it differs from the pixel model by up to " << fromPixelModel << "\n";
+}
+
+// The bound VertexInterpolationError gives, against w from the normalised
+// normal: random small triangles with normals turning up to 0.6 rad and a
+// random up direction. w per vertex, interpolated, never moves the sky's
+// colour by more than the bound, and the bound is not far above what happens
+// (0.61 of it reached).
+TEST(SkylightEffect, VertexInterpolationBoundHolds)
+{
+  vtkNew<vtkFXSkylightEffect> effect;
+  effect->SetUpperColor(Upper.x, Upper.y, Upper.z);
+  effect->SetLowerColor(Lower.x, Lower.y, Lower.z);
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(HalfSphere(8));
+  mapper->ScalarVisibilityOff();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(Colour.x, Colour.y, Colour.z);
+  actor->GetProperty()->SetDiffuse(Kd);
+  std::mt19937 random(32);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  auto randomUnit = [&]() {
+    glm::dvec3 v;
+    do
+    {
+      v = glm::dvec3(unit(random), unit(random), unit(random));
+    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
+    return glm::normalize(v);
+  };
+  double closest = 0.0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const glm::dvec3 U = randomUnit(), base = randomUnit();
+    const double spread = 0.3 * fraction(random);
+    glm::dvec3 N[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      N[i] = glm::normalize(base + spread * randomUnit());
+    }
+    double minCos = 1.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = i + 1; j < 3; ++j)
+      {
+        minCos = std::min(minCos, glm::dot(N[i], N[j]));
+      }
+    }
+    vtkFXShaderCode::DrawScale scale;
+    scale.NormalTurn = std::acos(std::min(1.0, minCos));
+    const double bound = effect->VertexInterpolationError(actor, scale);
+    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
+    w /= w.x + w.y + w.z;
+    double perVertex = 0.0;
+    glm::dvec3 n(0.0);
+    for (int i = 0; i < 3; ++i)
+    {
+      perVertex += w[i] * 0.5 * (1.0 + glm::dot(U, N[i]));
+      n += w[i] * N[i];
+    }
+    const double perPixel = 0.5 * (1.0 + glm::dot(U, glm::normalize(n)));
+    const glm::dvec3 change =
+      std::abs(perVertex - perPixel) * glm::abs(Upper - Lower) * Kd * Colour;
+    const double worst = std::max({ change.x, change.y, change.z });
+    ASSERT_LE(worst, bound + 1e-12) << "trial " << trial;
+    if (bound > 0.0)
+    {
+      closest = std::max(closest, worst / bound);
+    }
+  }
+  std::cout << "skylight vertex bound: closest " << closest << " of it\n";
+  EXPECT_GT(closest, 0.5) << "the bound is not far above what happens";
+  vtkFXShaderCode::DrawScale unknown;
+  EXPECT_EQ(effect->VertexInterpolationError(actor, unknown), HUGE_VAL);
+}
+
+// Mode auto on both sides of an open half sphere, unlit: w per vertex where
+// its bound is within the budget (48 x 48: 4.7e-4 under 1/255), per pixel
+// where it is not (8 x 8: 0.019), per vertex there too once the tolerance
+// allows it, per pixel at tolerance 0; each against the Monte-Carlo sky, and
+// the frame report says which.
+TEST(SkylightEffect, AutoTakesTheVertexFractionWithinTheTolerance)
+{
+  auto check = [](int resolution, double tolerance, const char* mode) {
+    Scene scene(HalfSphere(resolution));
+    scene.Actor->GetProperty()->LightingOff();
+    scene.Skylight->SetModeToAuto();
+    vtkFXFrameReport* report = vtkFXFrameReport::For(scene.Renderer);
+    report->SetTolerance(tolerance);
+    scene.Render();
+    const int at = report->FindEntry(scene.Actor, "skylight");
+    EXPECT_GE(at, 0);
+    EXPECT_STREQ(report->GetMode(at), mode) << resolution << " x " << resolution;
+    const double bound = report->GetErrorBound(at);
+    EXPECT_LE(bound, tolerance);
+    const auto stats =
+      scene.Compare([&](const Hit&, const glm::dvec3& N, const glm::dvec3&, const glm::dvec3&,
+                      bool) { return Ka * Colour + scene.SkyLight(N); },
+        Tolerance + bound);
+    EXPECT_GT(stats.Back, 2000);
+    std::cout << resolution << " x " << resolution << ", tolerance " << tolerance << ": " << mode
+              << ", bound " << bound << ", worst " << stats.Worst << "\n";
+    return bound;
+  };
+  const double fine = check(48, 1.0 / 255.0, "vertex");
+  EXPECT_GT(fine, 1e-4);
+  check(8, 1.0 / 255.0, "pixel");
+  EXPECT_GT(check(8, 0.1, "vertex"), 1.0 / 255.0);
+  EXPECT_EQ(check(48, 0.0, "pixel"), 0.0);
 }
 
 TEST(SkylightEffect, FacingTheSkyOrTheGroundGivesOneColour)
