@@ -7,21 +7,10 @@
 #              Headless) from /usr (component development).
 # The library dependencies are dpkg-shlibdeps' (CPACK_DEBIAN_PACKAGE_SHLIBDEPS) from what the
 # programs and libraries link; the few written here are what no ELF file names, each with why.
-set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME vtkfx)
-set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
-set(CPACK_PACKAGE_CONTACT "vtkfx developers <vtkfx@localhost>")
-set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "effects of the Wikibook GLSL Programming/Unity for VTK polydata rendering")
-# the release in the version (1~debian12): the packages of one release link its libraries
-file(STRINGS /etc/os-release vtkfx_os_version REGEX "^VERSION_ID=")
-string(REGEX REPLACE "^VERSION_ID=\"?([0-9]+).*" "\\1" vtkfx_os_version "${vtkfx_os_version}")
-set(CPACK_DEBIAN_PACKAGE_RELEASE "1~debian${vtkfx_os_version}")
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT) # NAME_VERSION-RELEASE_ARCH.deb
-set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://en.wikibooks.org/wiki/GLSL_Programming/Unity")
-set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
+include("${CMAKE_CURRENT_LIST_DIR}/vtkfxDebianPackage.cmake") # what the packages share
 
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_GROUPING ONE_PER_GROUP)

@@ -83,19 +83,11 @@ if(vtkfx_conf_diverted)
     "${CMAKE_CURRENT_BINARY_DIR}/package/preinst;${CMAKE_CURRENT_BINARY_DIR}/package/postrm")
 endif()
 
-set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME vtkfx-paraview)
 set(CPACK_DEBIAN_PACKAGE_NAME vtkfx-paraview)
-set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
-set(CPACK_PACKAGE_CONTACT "vtkfx developers <vtkfx@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "vtkfx's effects as ParaView ${vtkfx_paraview_version} representations (plugin, loaded at start-up)")
-file(STRINGS /etc/os-release vtkfx_os_version REGEX "^VERSION_ID=")
-string(REGEX REPLACE "^VERSION_ID=\"?([0-9]+).*" "\\1" vtkfx_os_version "${vtkfx_os_version}")
-set(CPACK_DEBIAN_PACKAGE_RELEASE "1~debian${vtkfx_os_version}")
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
+include("${CMAKE_CURRENT_SOURCE_DIR}/../CMake/vtkfxDebianPackage.cmake") # what the packages share
 set(CPACK_DEB_COMPONENT_INSTALL OFF)
 # the plugin's library (ParaView 5.11 and 5.13 install it without a component) and the files
 # above; not its static modules and CMake files (component development)

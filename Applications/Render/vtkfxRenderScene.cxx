@@ -188,7 +188,7 @@ struct WriteError : std::runtime_error
 std::string WriteTextTemporary(const std::string& path, const std::string& text)
 {
   const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
-  const std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
+  std::string temporary = (folder.empty() ? "" : folder + "/") + "." +
     vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".vtkfx-" +
     std::to_string(getpid()) + vtksys::SystemTools::GetFilenameLastExtension(path);
   FILE* file = std::fopen(temporary.c_str(), "wb");

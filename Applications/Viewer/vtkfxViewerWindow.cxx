@@ -8,6 +8,7 @@
 #include <vtkCommand.h>
 #include <vtkFXEffect.h>
 #include <vtkFXEffectStack.h>
+#include <vtkFXFrameReport.h> // the accuracy budget and what the frame chose
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkProperty.h>
@@ -107,6 +108,10 @@ ViewerWindow::ViewerWindow(const RenderOptions& options)
   : Options(options)
 {
   this->Built = BuildScene(options, std::cerr);
+  if (options.Tolerance >= 0.0) // --tolerance
+  {
+    vtkFXFrameReport::For(this->Built.Renderer)->SetTolerance(options.Tolerance);
+  }
   this->EffectStates.resize(this->Built.Actors.size());
   this->EffectOrder.resize(this->Built.Actors.size());
   for (size_t a = 0; a < options.Actors.size(); ++a)
@@ -150,6 +155,7 @@ ViewerWindow::ViewerWindow(const RenderOptions& options)
     {
       self->FrameTime->setText(QString("frame %1 ms").arg(self->LastFrameMs, 0, 'f', 1));
     }
+    self->ShowChoices();
   });
   this->FrameObservers[0] = window->AddObserver(vtkCommand::StartEvent, start);
   this->FrameObservers[1] = window->AddObserver(vtkCommand::EndEvent, end);
@@ -258,6 +264,29 @@ void ViewerWindow::BuildPanels()
     this->Panels->setCurrentIndex(open);
   });
   form->addRow("actor", choice);
+  // the accuracy budget (vtkFXFrameReport): every mode=auto picks within it
+  auto* tolerance = new QDoubleSpinBox;
+  tolerance->setObjectName("scene.tolerance");
+  tolerance->setRange(0.0, 1.0);
+  tolerance->setDecimals(5);
+  tolerance->setSingleStep(1.0 / 255.0);
+  tolerance->setValue(vtkFXFrameReport::ToleranceFor(this->Built.Renderer));
+  tolerance->setToolTip("the accuracy budget in colour units (1/255 = 0.00392: one 8-bit level); "
+                        "0: every exact method");
+  QObject::connect(
+    tolerance, QOverload<double>::of(&QDoubleSpinBox::valueChanged), [this](double v) {
+      vtkFXFrameReport::For(this->Built.Renderer)->SetTolerance(v);
+      this->View->renderWindow()->Render();
+      this->View->update();
+    });
+  form->addRow("tolerance", tolerance);
+  // what the last frame chose within it, for each actor and effect
+  this->Choices = new QLabel;
+  this->Choices->setObjectName("scene.choices");
+  this->Choices->setWordWrap(true);
+  this->Choices->setTextFormat(Qt::PlainText);
+  form->addRow("chosen", this->Choices);
+  this->ShowChoices();
   this->Panels->addItem(Scrolled(actors), "scene");
 
   for (const Description& effect : EffectDescriptions())
@@ -470,6 +499,35 @@ QWidget* ViewerWindow::BuildControl(
   layout->addWidget(slider, 1);
   layout->addWidget(spinBox);
   return row;
+}
+
+//------------------------------------------------------------------------------
+void ViewerWindow::ShowChoices()
+{
+  if (!this->Choices)
+  {
+    return;
+  }
+  vtkFXFrameReport* report = vtkFXFrameReport::Find(this->Built.Renderer);
+  QString text;
+  for (int i = 0; report && i < report->GetNumberOfEntries(); ++i)
+  {
+    // the actor by its number in the scene list
+    int number = 0;
+    for (size_t a = 0; a < this->Built.Actors.size(); ++a)
+    {
+      number =
+        this->Built.Actors[a] == report->GetSubjectObject(i) ? static_cast<int>(a) + 1 : number;
+    }
+    const double bound = report->GetErrorBound(i);
+    text += QString("%1%2: %3: %4 (bound %5)")
+              .arg(text.isEmpty() ? "" : "\n")
+              .arg(number)
+              .arg(report->GetWhat(i))
+              .arg(report->GetMode(i))
+              .arg(bound == HUGE_VAL ? QString("unknown") : QString::number(bound, 'g', 2));
+  }
+  this->Choices->setText(text.isEmpty() ? QString("(no effect chooses a method)") : text);
 }
 
 //------------------------------------------------------------------------------

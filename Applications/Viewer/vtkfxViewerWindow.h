@@ -75,6 +75,8 @@ private:
   QToolBox* Panels = nullptr;
   QLabel* FrameTime = nullptr;
   QLabel* Problem = nullptr;
+  QLabel* Choices = nullptr; // the scene panel's readout of the frame report
+  void ShowChoices();
   int Actor = 0;                                               // the actor the effect panels edit
   std::vector<std::map<std::string, PanelState>> EffectStates; // per actor, by effect name
   std::vector<std::vector<std::string>> EffectOrder;           // per actor: composition order

@@ -3,6 +3,7 @@
 #include "vtkActor.h"                // bounds, transform, property
 #include "vtkCamera.h"               // the view transform, the eye
 #include "vtkCellArray.h"            // the triangles in strips
+#include "vtkCellData.h"             // scalars
 #include "vtkFXMeshTurns.h"          // the mesh's spans
 #include "vtkMath.h"                 // AreBoundsInitialized
 #include "vtkMatrix3x3.h"            // GetKeyMatrices
@@ -10,6 +11,7 @@
 #include "vtkNew.h"                  // matrices
 #include "vtkOpenGLCamera.h"         // the projection VTK draws with
 #include "vtkOpenGLPolyDataMapper.h" // the polydata drawn now (CurrentInput)
+#include "vtkPointData.h"            // scalars
 #include "vtkPolyData.h"             // the mapper's input
 #include "vtkPolyDataMapper.h"       // the mapper's input
 #include "vtkProperty.h"             // flat interpolation drops normals
@@ -260,6 +262,14 @@ bool ViewFromPixelPays(vtkActor* actor, bool now, bool always)
     return false;
   }
   return always || TrianglesPerPixel(actor, renderer, projection, viewport) >= (now ? 2.0 : 4.0);
+}
+
+bool ColoursByScalars(vtkMapper* mapper)
+{
+  vtkDataSet* input = mapper ? mapper->GetInput() : nullptr;
+  return input && mapper->GetScalarVisibility() &&
+    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
+      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
 }
 
 // vtkFXShaderCode::DrawScale of `actor` now. The normals' and the edges'

@@ -12,6 +12,7 @@
 
 class vtkAbstractMapper;
 class vtkActor;
+class vtkMapper;
 class vtkMatrix4x4;
 class vtkPolyData;
 class vtkProp;
@@ -47,6 +48,10 @@ vtkRenderer* DrawnView(vtkActor* actor, vtkMatrix4x4* projection, GLint viewport
 /// Whether V from the pixel pays for `actor` now (`now`: the current choice,
 /// for a band; `always`: whenever the projection allows it).
 bool ViewFromPixelPays(vtkActor* actor, bool now, bool always);
+
+/// Whether `mapper` colours its input by scalars (which replace the diffuse
+/// colour, and whose alpha varies): scalar visibility on and scalars to map.
+bool ColoursByScalars(vtkMapper* mapper);
 
 /// vtkFXShaderCode::DrawScale of `actor` now.
 vtkFXShaderCode::DrawScale MeasureDrawScale(vtkActor* actor, MeshTurnsCache& cache);

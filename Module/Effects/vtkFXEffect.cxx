@@ -69,6 +69,28 @@ vtkFXEffect::Choice vtkFXEffect::ChooseVariant(
 }
 
 //------------------------------------------------------------------------------
+vtkFXEffect::Choice vtkFXEffect::ChoosePerVertex(bool vertexAsked, double bound, double tolerance,
+  const vtkFXShaderCode::DrawScale& scale, int now, const char* exact, const char* within,
+  const char* unknown, const char* over)
+{
+  if (vertexAsked)
+  {
+    return Choice{ 1, "vertex", "mode=vertex", bound };
+  }
+  if (scale.TrianglesPerPixel >= (now ? 5.0 : 4.0))
+  {
+    return Choice{ 0, exact, "finer than about 4 triangles a pixel", 0.0 };
+  }
+  if (bound <= tolerance)
+  {
+    return Choice{ 1, "vertex", within, bound };
+  }
+  return Choice{ 0, exact,
+    tolerance <= 0.0 ? "tolerance 0: the exact method" : (bound == HUGE_VAL ? unknown : over),
+    0.0 };
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXEffect::SetColorParameter(
   const char* parameter, double colour[3], double r, double g, double b)
 {

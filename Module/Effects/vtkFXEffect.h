@@ -221,6 +221,19 @@ protected:
   void CodeModified();
 
   /**
+   * ChooseVariant for an effect whose variant 1 computes per vertex what its
+   * exact code (0, named `exact`) computes per pixel, with `bound` the bound
+   * on the colour change per vertex: variant 1 where `vertexAsked` (its mode
+   * is Vertex), else where the mesh has fewer than about 4 triangles a pixel
+   * (5 once taken: per vertex is then no more work) and the bound is within
+   * `tolerance`; the reasons `within`, `unknown` (an infinite bound) and
+   * `over` name why.
+   */
+  static Choice ChoosePerVertex(bool vertexAsked, double bound, double tolerance,
+    const vtkFXShaderCode::DrawScale& scale, int now, const char* exact, const char* within,
+    const char* unknown, const char* over);
+
+  /**
    * For a colour parameter's setter: sets `colour` to (r, g, b) and marks the
    * object modified if every component is finite and >= 0 (colours may
    * exceed 1: a bright light); otherwise a vtkErrorMacro naming the effect and

@@ -3,12 +3,10 @@
 #include "vtkfxParameterDescription.h" // the description
 
 #include "vtkActor.h"                 // the opacity the bound needs
-#include "vtkCellData.h"              // scalars
-#include "vtkDataSet.h"               // scalars
+#include "vtkFXDrawScale.h"           // ColoursByScalars
 #include "vtkFXSilhouetteFunctions.h" // GLSL: vtkfxSilhouetteOpacity
 #include "vtkMapper.h"                // scalar colours
 #include "vtkObjectFactory.h"         // for vtkStandardNewMacro
-#include "vtkPointData.h"             // scalars
 #include "vtkProperty.h"              // the opacity
 
 #include <algorithm> // std::min
@@ -23,13 +21,17 @@ enum Uniform
   ExponentUniform
 };
 
-// Whether the mapper colours the actor by scalars (whose alpha varies).
-bool HasScalars(vtkMapper* mapper)
+// The opacity a the bounds weigh, or -1 where they cannot know it or the
+// scale is unknown (scalar colours, whose alpha varies; turns of a radian or more).
+double BoundedOpacity(vtkActor* actor, const vtkFXShaderCode::DrawScale& scale)
 {
-  vtkDataSet* input = mapper->GetInput();
-  return input &&
-    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
-      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
+  auto* mapper = actor ? actor->GetMapper() : nullptr;
+  if (!mapper || !(scale.NormalTurn < 1.0 && scale.ViewTurn < 1.0) ||
+    vtkfx::ColoursByScalars(mapper))
+  {
+    return -1.0;
+  }
+  return std::min(1.0, actor->GetProperty()->GetOpacity());
 }
 }
 
@@ -112,12 +114,11 @@ double vtkFXSilhouetteEffect::CosineInterpolationError(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const
 {
   const double tN = scale.NormalTurn, tV = scale.ViewTurn, p = this->Exponent;
-  auto* mapper = actor ? actor->GetMapper() : nullptr;
-  if (!mapper || !(tN < 1.0 && tV < 1.0) || (mapper->GetScalarVisibility() && HasScalars(mapper)))
+  const double a = BoundedOpacity(actor, scale);
+  if (a < 0.0)
   {
     return HUGE_VAL;
   }
-  const double a = std::min(1.0, actor->GetProperty()->GetOpacity());
   if (p == 0.0 || !(a > 0.0))
   {
     return 0.0; // alpha' = alpha, or 0, whatever V.N is
@@ -139,12 +140,11 @@ double vtkFXSilhouetteEffect::VertexInterpolationError(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale) const
 {
   const double tN = scale.NormalTurn, tV = scale.ViewTurn, p = this->Exponent;
-  auto* mapper = actor ? actor->GetMapper() : nullptr;
-  if (!mapper || !(tN < 1.0 && tV < 1.0) || (mapper->GetScalarVisibility() && HasScalars(mapper)))
+  const double a = BoundedOpacity(actor, scale);
+  if (a < 0.0)
   {
     return HUGE_VAL;
   }
-  const double a = std::min(1.0, actor->GetProperty()->GetOpacity());
   if (p == 0.0 || !(a > 0.0) || a == 1.0)
   {
     return 0.0; // alpha' = alpha, 0 or 1, whatever V.N is

@@ -4,14 +4,12 @@
 
 #include "vtkActor.h"               // the material the bound weighs
 #include "vtkCamera.h"              // the view transform
-#include "vtkCellData.h"            // scalars
-#include "vtkDataSet.h"             // scalars
+#include "vtkFXDrawScale.h"         // ColoursByScalars
 #include "vtkFXLightModel.h"        // IsLit
 #include "vtkFXSkylightFunctions.h" // GLSL: vtkfxSkyFraction, vtkfxSkylight
 #include "vtkMapper.h"              // scalar colours
 #include "vtkMatrix4x4.h"           // the view transform
 #include "vtkObjectFactory.h"       // for vtkStandardNewMacro
-#include "vtkPointData.h"           // scalars
 #include "vtkProperty.h"            // the diffuse colour
 #include "vtkRenderer.h"            // the camera
 
@@ -126,10 +124,7 @@ double vtkFXSkylightEffect::VertexInterpolationError(
   {
     return HUGE_VAL;
   }
-  vtkDataSet* input = mapper->GetInput();
-  const bool scalars = mapper->GetScalarVisibility() && input &&
-    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
-      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
+  const bool scalars = vtkfx::ColoursByScalars(mapper);
   vtkProperty* property = actor->GetProperty();
   double worst = 0.0;
   for (int k = 0; k < 3; ++k)
@@ -146,25 +141,9 @@ double vtkFXSkylightEffect::VertexInterpolationError(
 vtkFXEffect::Choice vtkFXSkylightEffect::ChooseVariant(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
 {
-  const double bound = this->VertexInterpolationError(actor, scale);
-  if (this->Mode == Vertex)
-  {
-    return Choice{ 1, "vertex", "mode=vertex", bound };
-  }
-  // per vertex is no more work than per pixel below about 4 triangles a pixel (5 once taken)
-  if (scale.TrianglesPerPixel >= (now ? 5.0 : 4.0))
-  {
-    return Choice{ 0, "pixel", "finer than about 4 triangles a pixel", 0.0 };
-  }
-  if (bound <= tolerance)
-  {
-    return Choice{ 1, "vertex", "w per vertex is within the tolerance", bound };
-  }
-  return Choice{ 0, "pixel",
-    tolerance <= 0.0 ? "tolerance 0: the exact method"
-                     : (bound == HUGE_VAL ? "no bound (the normals' turn unknown)"
-                                          : "w per vertex is over the tolerance"),
-    0.0 };
+  return ChoosePerVertex(this->Mode == Vertex, this->VertexInterpolationError(actor, scale),
+    tolerance, scale, now, "pixel", "w per vertex is within the tolerance",
+    "no bound (the normals' turn unknown)", "w per vertex is over the tolerance");
 }
 
 //------------------------------------------------------------------------------

@@ -5,8 +5,7 @@
 #include "vtkActor.h"           // the materials the bound weighs
 #include "vtkCamera.h"          // the view the lights are in
 #include "vtkCellData.h"        // scalars
-#include "vtkDataSet.h"         // scalars
-#include "vtkFXDrawScale.h"     // the renderer drawing the actor
+#include "vtkFXDrawScale.h"     // the renderer drawing the actor, ColoursByScalars
 #include "vtkLight.h"           // the lights the bound weighs
 #include "vtkLightCollection.h" // the renderer's lights
 #include "vtkMapper.h"          // scalar colours
@@ -96,10 +95,7 @@ double vtkFXTwoSidedLightingEffect::GouraudError(
   {
     return 0.0; // unlit: each side shows its colours, per vertex as per pixel
   }
-  vtkDataSet* input = mapper->GetInput();
-  const bool scalars = mapper->GetScalarVisibility() && input &&
-    (input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars() ||
-      mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT);
+  const bool scalars = vtkfx::ColoursByScalars(mapper);
   vtkProperty* back = this->BackProperty
     ? this->BackProperty.Get()
     : (actor->GetBackfaceProperty() ? actor->GetBackfaceProperty() : actor->GetProperty());
@@ -192,26 +188,9 @@ double vtkFXTwoSidedLightingEffect::GouraudError(
 vtkFXEffect::Choice vtkFXTwoSidedLightingEffect::ChooseVariant(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
 {
-  const double bound = this->GouraudError(actor, scale);
-  if (this->Mode == Vertex)
-  {
-    return Choice{ 1, "vertex", "mode=vertex", bound };
-  }
-  // per vertex is no more work than per pixel below about 4 triangles a pixel (5 once taken)
-  const double density = scale.TrianglesPerPixel;
-  if (density >= (now ? 5.0 : 4.0))
-  {
-    return Choice{ 0, "pixel", "finer than about 4 triangles a pixel", 0.0 };
-  }
-  if (bound <= tolerance)
-  {
-    return Choice{ 1, "vertex", "Gouraud within the tolerance", bound };
-  }
-  return Choice{ 0, "pixel",
-    tolerance <= 0.0 ? "tolerance 0: the exact method"
-                     : (bound == HUGE_VAL ? "no bound (positional lights, or the scale unknown)"
-                                          : "Gouraud's bound is over the tolerance"),
-    0.0 };
+  return ChoosePerVertex(this->Mode == Vertex, this->GouraudError(actor, scale), tolerance, scale,
+    now, "pixel", "Gouraud within the tolerance",
+    "no bound (positional lights, or the scale unknown)", "Gouraud's bound is over the tolerance");
 }
 
 //------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include "vtkDualDepthPeelingPass.h"
 #include "vtkFXBodyThicknessPass.h"
 #include "vtkFXEffectStack.h"
+#include "vtkFXFrameReport.h" // the accuracy budget
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXOutlinePass.h"
 #include "vtkFXTranslucentBodyEffect.h"
@@ -96,6 +97,7 @@ void vtkFXRenderView::SetOutlineCreaseAngle(double degrees)
 void vtkFXRenderView::AboutToRenderOnLocalProcess(bool interactive)
 {
   const bool several = vtkFXRenderView::RendersOnSeveralRanks(this);
+  vtkFXFrameReport::For(this->GetRenderer())->SetTolerance(this->Tolerance);
   this->SynchronizedRenderers->SetRenderPass(this->ChooseRenderPass(several));
   this->InstallOutlinePass(several);
   this->Superclass::AboutToRenderOnLocalProcess(interactive);
@@ -202,10 +204,32 @@ void vtkFXRenderView::InstallOutlinePass(bool several)
 }
 
 //------------------------------------------------------------------------------
+void vtkFXRenderView::SetTolerance(double tolerance)
+{
+  if (!(tolerance >= 0.0 && tolerance <= 1.0))
+  {
+    vtkErrorMacro(<< "Tolerance: " << tolerance
+                  << " is not a colour difference in [0, 1]; it stays " << this->Tolerance);
+    return;
+  }
+  if (tolerance != this->Tolerance)
+  {
+    this->Tolerance = tolerance;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkFXRenderView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OrderIndependentMethod: " << this->Method << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  if (vtkFXFrameReport* report = vtkFXFrameReport::Find(this->GetRenderer()))
+  {
+    os << indent << "FrameReport:\n";
+    report->PrintSelf(os, indent.GetNextIndent());
+  }
   os << indent << "MeasuredBodies: "
      << (this->ActiveThickness ? this->ActiveThickness->GetNumberOfMeasuredBodies() : 0) << "\n";
   os << indent << "Outline:\n";

@@ -86,6 +86,18 @@ public:
   void SetOutlineCreaseAngle(double degrees);
   ///@}
 
+  ///@{
+  /**
+   * The accuracy budget of the view's effects, in colour units in [0, 1]
+   * (vtkFXFrameReport::SetTolerance on the view's renderer): every mode=auto
+   * picks its cheapest method within it. Default: 1/255. Outside [0, 1]: an
+   * error naming the property, and the value stays. PrintSelf lists what the
+   * last frame chose.
+   */
+  void SetTolerance(double tolerance);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
   /**
    * True when several ranks render VIEW's frames and IceT composites them
    * (pvbatch or pvserver on several MPI ranks, rendering remotely); each rank
@@ -108,6 +120,7 @@ protected:
   void InstallOutlinePass(bool several);
   ///@}
 
+  double Tolerance = 1.0 / 255.0;
   std::string Method = "paraview";
   int MethodIndex = -1; ///< vtkFXOrderIndependentPass's method; -1 for "paraview"
   /// vtkfx's translucency: VTK's steps, translucent step thickness -> oit -> VTK's

@@ -310,10 +310,18 @@ void WriteRenderView(std::ostream& os)
       os << "          <String value=\"" << choice << "\"/>\n";
     }
   }
-  os << "        </StringListDomain>\n"
-     << "        <Documentation>paraview: ParaView's own translucency; otherwise "
-     << Escape(method->Help) << " (vtkfx-render: --pass oit:method=...)</Documentation>\n"
-     << "      </StringVectorProperty>\n";
+  os
+    << "        </StringListDomain>\n"
+    << "        <Documentation>paraview: ParaView's own translucency; otherwise "
+    << Escape(method->Help) << " (vtkfx-render: --pass oit:method=...)</Documentation>\n"
+    << "      </StringVectorProperty>\n"
+    << "      <DoubleVectorProperty name=\"Tolerance\" command=\"SetTolerance\""
+    << " number_of_elements=\"1\" default_values=\"0.00392156863\">\n"
+    << "        <DoubleRangeDomain name=\"range\" min=\"0\" max=\"1\"/>\n"
+    << "        <Documentation>the accuracy budget in colour units (1/255: one 8-bit level): every "
+    << "effect's mode=auto takes its cheapest method within it; 0: every exact method "
+    << "(vtkfx-render: --tolerance)</Documentation>\n"
+    << "      </DoubleVectorProperty>\n";
   WriteOutlineProperties(os);
   os << "    </RenderViewProxy>\n"
      << "  </ProxyGroup>\n";

@@ -95,7 +95,7 @@ std::vector<Case> LightingCases()
       plain.Approximate = true; // the error of leaving the effect out
       cases.push_back(plain);
       const std::vector<std::string> modes = plain.Lighting == "skylight"
-        ? std::vector<std::string>{ "pixel", "vertex" }
+        ? std::vector<std::string>{ "pixel", "vertex", "auto" }
         : plain.Lighting == "fresnel" ? std::vector<std::string>{ "schlick", "exact" }
                                       : std::vector<std::string>{ "" }; // no modes
       for (const std::string& mode : modes)
@@ -130,7 +130,9 @@ void Bench::AddLightingScene(const Case& c, vtkRenderer* renderer)
       sky->SetUpperColor(Upper);
       sky->SetLowerColor(Lower);
       sky->SetUp(0, 0, 1);
-      sky->SetMode(c.Effect == "vertex" ? vtkFXSkylightEffect::Vertex : vtkFXSkylightEffect::Pixel);
+      sky->SetMode(c.Effect == "vertex" ? vtkFXSkylightEffect::Vertex
+          : c.Effect == "auto"          ? vtkFXSkylightEffect::Auto
+                                        : vtkFXSkylightEffect::Pixel);
       vtkFXEffectStack::For(actor)->AddEffect(sky);
     }
     camera->SetPosition(0, -3, 1.5);

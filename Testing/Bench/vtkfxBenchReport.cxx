@@ -235,7 +235,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
   std::ofstream csv(dir + "/results.csv");
   csv << "scene,method,triangles,ms_per_frame,ratio,ratio_to,error_rms_levels,error_max_levels,"
          "percent_pixels_over_1_level,percent_edges_covered,percent_outline_spurious,"
-         "cut_update_ms,cut_edge_offset_px\n";
+         "cut_update_ms,cut_edge_offset_px,chose\n";
   for (const Case& c : cases)
   {
     csv << "\"" << c.Scene << "\",\"" << c.Method << "\"," << c.ActualTriangles << ","
@@ -243,7 +243,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
         << c.Baseline << "\"," << Fixed(c.ErrorRms, 3) << "," << Fixed(c.ErrorMax, 0) << ","
         << Fixed(c.PercentOver, 2) << "," << Fixed(c.EdgeCoverage, 1) << ","
         << Fixed(c.EdgeSpurious, 1) << "," << Fixed(c.UpdateMilliseconds, 2) << ","
-        << Fixed(c.EdgeOffset, 3) << "\n";
+        << Fixed(c.EdgeOffset, 3) << ",\"" << c.Chose << "\"\n";
   }
 
   std::ostringstream md;
@@ -261,10 +261,13 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
      << "true edge pixels (silhouettes and creases over 40 degrees, found on the mesh) with an\n"
      << "outline pixel within 1.5 px, and the share of outline pixels farther than 2.5 px from\n"
      << "any true edge. Cutaway rows: the CPU time to cut again when the cutter moves (geometric\n"
-     << "clipping only), and the cut edge's mean offset from the analytic one in pixels.\n\n"
+     << "clipping only), and the cut edge's mean offset from the analytic one in pixels. Chose:\n"
+     << "what the frame report said each effect drew in the row's last frame (the auto rows pick\n"
+     << "within the accuracy budget, 1/255).\n\n"
      << "| scene | method | triangles | ms/frame | ratio | ratio to | error RMS | error max | "
-        "% px over 1 level | % edges covered | % outline spurious | cut update ms | cut edge px |\n"
-     << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "% px over 1 level | % edges covered | % outline spurious | cut update ms | cut edge px | "
+        "chose |\n"
+     << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const Case& c : cases)
   {
     md << "| " << c.Scene << " | " << c.Method << " | " << c.ActualTriangles << " | "
@@ -272,7 +275,7 @@ bool WriteReport(const std::vector<Case>& cases, const std::string& dir)
        << c.Baseline << " | " << Fixed(c.ErrorRms, 2) << " | " << Fixed(c.ErrorMax, 0) << " | "
        << Fixed(c.PercentOver, 2) << " | " << Fixed(c.EdgeCoverage, 1) << " | "
        << Fixed(c.EdgeSpurious, 1) << " | " << Fixed(c.UpdateMilliseconds, 1) << " | "
-       << Fixed(c.EdgeOffset, 2) << " |\n";
+       << Fixed(c.EdgeOffset, 2) << " | " << c.Chose << " |\n";
   }
   // one chart per scene and measure: the ratio to plain VTK against mesh size,
   // the error against frame time, outline quality against frame time

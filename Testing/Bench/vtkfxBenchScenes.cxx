@@ -3,6 +3,7 @@
 #include "vtkFXBodyThicknessPass.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFrameReport.h"           // what the auto rows chose
 #include "vtkFXOffscreenRenderWindow.h" // vtkfx::Headless
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXSilhouetteEffect.h"
@@ -141,6 +142,8 @@ std::vector<Case> SilhouetteCases()
           Variant(fragment, "silhouette fragment, V from the pixel", "silhouette-fragment-pixel"));
       }
       cases.push_back(Variant(plain, "silhouette vertex", "silhouette-vertex"));
+      // the accuracy budget's choice (1/255) among the three
+      cases.push_back(Variant(plain, "silhouette auto", "silhouette-auto"));
       Case idle = plain;
       idle.Method = "silhouette exponent 0 (idle)";
       idle.Effect = "silhouette-idle";
@@ -167,6 +170,7 @@ std::vector<Case> TwoSidedCases()
     cases.push_back(plain);
     cases.push_back(Variant(plain, "two-sided pixel", "two-sided-pixel"));
     cases.push_back(Variant(plain, "two-sided vertex", "two-sided-vertex"));
+    cases.push_back(Variant(plain, "two-sided auto", "two-sided-auto")); // the budget's choice
   }
   return cases;
 }
@@ -530,6 +534,7 @@ void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
   {
     vtkNew<vtkFXSilhouetteEffect> silhouette;
     silhouette->SetMode(c.Effect == "silhouette-vertex" ? vtkFXSilhouetteEffect::Vertex
+        : c.Effect == "silhouette-auto"                 ? vtkFXSilhouetteEffect::Auto
                                                         : vtkFXSilhouetteEffect::Fragment);
     silhouette->SetExponent(c.Effect == "silhouette-idle" ? 0.0 : 1.0);
     vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
@@ -581,6 +586,7 @@ void Bench::AddTwoSidedScene(const Case& c, vtkRenderer* renderer)
     vtkNew<vtkFXTwoSidedLightingEffect> twoSided;
     twoSided->SetBackProperty(back);
     twoSided->SetMode(c.Effect == "two-sided-vertex" ? vtkFXTwoSidedLightingEffect::Vertex
+        : c.Effect == "two-sided-auto"               ? vtkFXTwoSidedLightingEffect::Auto
                                                      : vtkFXTwoSidedLightingEffect::Pixel);
     vtkFXEffectStack::For(actor)->AddEffect(twoSided);
   }
@@ -811,6 +817,16 @@ void Bench::Run(Case& c, benchmark::State& state)
   }
   this->Window->GetRenderers()->RemoveAllItems();
   this->Window->AddRenderer(renderer);
+  // what the accuracy budget chose in the last frame (the auto rows)
+  c.Chose.clear();
+  if (vtkFXFrameReport* report = vtkFXFrameReport::Find(renderer))
+  {
+    for (int i = 0; i < report->GetNumberOfEntries(); ++i)
+    {
+      c.Chose +=
+        std::string(c.Chose.empty() ? "" : "; ") + report->GetWhat(i) + ": " + report->GetMode(i);
+    }
+  }
   if (baseRenderer)
   {
     state.counters["baseline_ms"] = 1000.0 * baseSeconds / std::max(baseFrames, 1);

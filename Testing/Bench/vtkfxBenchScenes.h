@@ -43,8 +43,9 @@ struct Case
   std::string OIT;          ///< OIT scene: "" (VTK's default), or a vtkfx method name
   int Weight = 7;           ///< OIT scene, weighted: the weight function
   bool PlainSteps = false;  ///< vtkRenderStepsPass as it comes: no translucency pass at all
-  bool TwoSided = false;  ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex"
-  std::string Toon;       ///< toon scene: "sphere" or a file in Data/
+  bool TwoSided =
+    false;          ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex|auto"
+  std::string Toon; ///< toon scene: "sphere" or a file in Data/
   int ToonResolution = 0; ///< toon scene, sphere: its theta and phi resolution
   std::string Outline;    ///< toon scene: "" (plain VTK), "none", "normal", "hull" or "screen"
   std::string Cut; ///< cutaway scene: "none", "vtk-plane", "discard", "discard-caps", "clip-closed"
@@ -63,6 +64,10 @@ struct Case
   /// row's, one each in turn, and BaselineMilliseconds is their time.
   const Case* BaselineCase = nullptr;
   double BaselineMilliseconds = -1;
+
+  /// What the frame report said the effects chose in the case's last frame
+  /// ("silhouette: vertex; ..."; empty where nothing chose): the auto rows' choice.
+  std::string Chose;
 
   double MillisecondsPerFrame = -1;
   int ActualTriangles = 0;
@@ -110,7 +115,7 @@ std::vector<Case> ToonCases();
 /// cut edge's offset from the analytic circle.
 std::vector<Case> CutawayCases();
 
-/// Lighting beyond Phong: skylight (pixel, vertex; unlit, the book's shader),
+/// Lighting beyond Phong: skylight (pixel, vertex, auto; unlit, the book's shader),
 /// Fresnel highlights (Schlick, exact), brushed metal and translucent surfaces
 /// (a front light and a backlight) on a sphere tessellated from 20x20 to
 /// 1000x1000, beside plain VTK; errors against each effect's model on the

@@ -146,6 +146,26 @@ Render(fx_view)
 check("  Width: 256\n" in str(fx_view.GetClientSideObject()),
       "an outline width beyond 256 is clamped to 256, as the pass clamps it")
 
+# the accuracy budget: the view's Tolerance reaches its renderer's frame report, a silhouette in
+# mode auto reports its choice there, and a tolerance outside [0, 1] is refused
+check(abs(fx_view.Tolerance - 1 / 255) < 1e-9, "the view's tolerance is 1/255 by default")
+budget = Show(reader, fx_view)
+budget.SetRepresentationType("vtkfx Silhouette")
+budget.SilhouetteMode = "auto"
+budget.Opacity = 0.4
+fx_view.Tolerance = 0.25
+Render(fx_view)
+text = str(fx_view.GetClientSideObject())
+check("Tolerance: 0.25\n" in text and "FrameReport:" in text and "  Tolerance: 0.25\n" in text,
+      "the view's tolerance reaches its renderer's frame report: " + text[-600:])
+check(re.search(r"silhouette: (vertex|fragment)", text) is not None,
+      "the frame report lists the silhouette's choice: " + text[-600:])
+fx_view.Tolerance = 0
+Render(fx_view)
+check("silhouette: fragment (" in str(fx_view.GetClientSideObject()),
+      "tolerance 0: the silhouette's exact method")
+Delete(budget)
+
 if failures:
     sys.exit("vtkfx: properties: %d checks failed" % len(failures))
 print("vtkfx: properties: all checks passed")

@@ -188,7 +188,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0,2" }),
     "--effect two-sided:back-diffuse: 2 is out of range [0, 1]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:mode=fragment" }),
-    "--effect two-sided:mode: 'fragment' (valid: pixel, vertex)");
+    "--effect two-sided:mode: 'fragment' (valid: pixel, vertex, auto)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-coloring=none" }),
     "--effect two-sided:back-coloring: 'none' (valid: scalars, material, tinted)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-shininess=-1" }),

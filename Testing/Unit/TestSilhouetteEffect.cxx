@@ -642,14 +642,7 @@ TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
   actor->SetMapper(mapper);
   std::mt19937 random(14);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  auto randomUnit = [&]() {
-    glm::dvec3 v;
-    do
-    {
-      v = glm::dvec3(unit(random), unit(random), unit(random));
-    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
-    return glm::normalize(v);
-  };
+  auto randomUnit = [&]() { return RandomUnit(random); };
   int tight = 0;
   for (int trial = 0; trial < 20000; ++trial)
   {
@@ -668,20 +661,7 @@ TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
       P[i] = centre + size * randomUnit();
       N[i] = glm::normalize(base + spread * randomUnit());
     }
-    double minCos = 1.0, longest = 0.0;
-    glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]), hi = glm::max(glm::max(P[0], P[1]), P[2]);
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = i + 1; j < 3; ++j)
-      {
-        minCos = std::min(minCos, glm::dot(N[i], N[j]));
-        longest = std::max(longest, glm::distance(P[i], P[j]));
-      }
-    }
-    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
-    vtkFXShaderCode::DrawScale scale;
-    scale.NormalTurn = std::acos(std::min(1.0, minCos));
-    scale.ViewTurn = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N);
     const double bound = effect->CosineInterpolationError(actor, scale);
     // V.N at the vertices, interpolated; the exact V.N of the renormalised
     // normal and the direction to the eye at the same point
@@ -727,14 +707,7 @@ TEST(SilhouetteEffect, VertexInterpolationBoundHolds)
   actor->SetMapper(mapper);
   std::mt19937 random(15);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  auto randomUnit = [&]() {
-    glm::dvec3 v;
-    do
-    {
-      v = glm::dvec3(unit(random), unit(random), unit(random));
-    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
-    return glm::normalize(v);
-  };
+  auto randomUnit = [&]() { return RandomUnit(random); };
   int tight = 0, changed = 0;
   double closest = 0.0; // the largest change / bound seen
   for (int trial = 0; trial < 20000; ++trial)
@@ -757,20 +730,7 @@ TEST(SilhouetteEffect, VertexInterpolationBoundHolds)
       P[i] = centre + size * randomUnit();
       N[i] = glm::normalize(base + spread * randomUnit());
     }
-    double minCos = 1.0, longest = 0.0;
-    glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]), hi = glm::max(glm::max(P[0], P[1]), P[2]);
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = i + 1; j < 3; ++j)
-      {
-        minCos = std::min(minCos, glm::dot(N[i], N[j]));
-        longest = std::max(longest, glm::distance(P[i], P[j]));
-      }
-    }
-    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
-    vtkFXShaderCode::DrawScale scale;
-    scale.NormalTurn = std::acos(std::min(1.0, minCos));
-    scale.ViewTurn = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N);
     const double bound = effect->VertexInterpolationError(actor, scale);
     glm::dvec3 w(fraction(random), fraction(random), fraction(random));
     w /= w.x + w.y + w.z;

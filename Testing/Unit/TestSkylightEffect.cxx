@@ -294,14 +294,7 @@ TEST(SkylightEffect, VertexInterpolationBoundHolds)
   actor->GetProperty()->SetDiffuse(Kd);
   std::mt19937 random(32);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  auto randomUnit = [&]() {
-    glm::dvec3 v;
-    do
-    {
-      v = glm::dvec3(unit(random), unit(random), unit(random));
-    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
-    return glm::normalize(v);
-  };
+  auto randomUnit = [&]() { return RandomUnit(random); };
   double closest = 0.0;
   for (int trial = 0; trial < 20000; ++trial)
   {
@@ -312,16 +305,9 @@ TEST(SkylightEffect, VertexInterpolationBoundHolds)
     {
       N[i] = glm::normalize(base + spread * randomUnit());
     }
-    double minCos = 1.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = i + 1; j < 3; ++j)
-      {
-        minCos = std::min(minCos, glm::dot(N[i], N[j]));
-      }
-    }
-    vtkFXShaderCode::DrawScale scale;
-    scale.NormalTurn = std::acos(std::min(1.0, minCos));
+    const glm::dvec3 P[3] = { glm::dvec3(0, 0, -1), glm::dvec3(0.1, 0, -1),
+      glm::dvec3(0, 0.1, -1) };
+    const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N); // its normal turn alone counts
     const double bound = effect->VertexInterpolationError(actor, scale);
     glm::dvec3 w(fraction(random), fraction(random), fraction(random));
     w /= w.x + w.y + w.z;

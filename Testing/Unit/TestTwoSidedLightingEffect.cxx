@@ -416,14 +416,7 @@ TEST(TwoSidedLightingEffect, GouraudBoundHolds)
 {
   std::mt19937 random(12);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  auto randomUnit = [&]() {
-    glm::dvec3 v;
-    do
-    {
-      v = glm::dvec3(unit(random), unit(random), unit(random));
-    } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
-    return glm::normalize(v);
-  };
+  auto randomUnit = [&]() { return RandomUnit(random); };
   int tight = 0, changed = 0;
   double closest = 0.0;
   for (int trial = 0; trial < 20000; ++trial)
@@ -468,25 +461,17 @@ TEST(TwoSidedLightingEffect, GouraudBoundHolds)
       P[i] = centre + size * randomUnit();
       N[i] = glm::normalize(base + spread * randomUnit());
     }
-    double minCos = 1.0, longest = 0.0, coneCos = 1.0;
-    const glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]),
-                     hi = glm::max(glm::max(P[0], P[1]), P[2]);
+    // the directions to the eye: a cone about the centroid's holding the vertices'
     const glm::dvec3 axis = glm::normalize(-(P[0] + P[1] + P[2]) / 3.0);
+    double coneCos = 1.0;
     for (int i = 0; i < 3; ++i)
     {
       coneCos = std::min(coneCos, glm::dot(axis, glm::normalize(-P[i])));
-      for (int j = i + 1; j < 3; ++j)
-      {
-        minCos = std::min(minCos, glm::dot(N[i], N[j]));
-        longest = std::max(longest, glm::distance(P[i], P[j]));
-      }
     }
-    const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
-    const double tN = std::acos(std::min(1.0, minCos));
-    const double tV = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+    const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N);
     const double view[3] = { axis.x, axis.y, axis.z };
-    const double bound = vtkFXTwoSidedLightingEffect::GouraudError(
-      tN, tV, { side }, { terms }, view, std::acos(std::min(1.0, coneCos)));
+    const double bound = vtkFXTwoSidedLightingEffect::GouraudError(scale.NormalTurn, scale.ViewTurn,
+      { side }, { terms }, view, std::acos(std::min(1.0, coneCos)));
     const glm::dvec3 kd(side.Diffuse[0], side.Diffuse[1], side.Diffuse[2]);
     const glm::dvec3 ks(side.Specular[0], side.Specular[1], side.Specular[2]);
     auto lit = [&](const glm::dvec3& n, const glm::dvec3& p) {

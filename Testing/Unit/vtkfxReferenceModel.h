@@ -4,6 +4,8 @@
 #ifndef vtkfxReferenceModel_h
 #define vtkfxReferenceModel_h
 
+#include "vtkFXShaderCode.h" // DrawScale
+
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkLight.h>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <random>
 #include <vector>
 
 namespace vtkfx
@@ -229,6 +232,42 @@ inline glm::dvec3 ViewNormal(const Hit& hit, const glm::dmat4& model, const glm:
 inline glm::dvec3 ToViewNormal(const glm::dvec3& n, const glm::dmat4& model, const glm::dmat4& view)
 {
   return glm::transpose(glm::inverse(glm::dmat3(view * model))) * n;
+}
+
+/// A random unit vector (uniform: rejection sampling in the unit ball).
+inline glm::dvec3 RandomUnit(std::mt19937& random)
+{
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  glm::dvec3 v;
+  do
+  {
+    v = glm::dvec3(unit(random), unit(random), unit(random));
+  } while (glm::length(v) < 0.1 || glm::length(v) > 1.0);
+  return glm::normalize(v);
+}
+
+/// The draw scale of one triangle with vertices P (view space, the eye at
+/// the origin) and unit normals N, as the stack measures it for a mesh: the
+/// largest angle between two of its normals and the angle its longest edge
+/// subtends from the nearest point of its bounds (vtkFXShaderCode::DrawScale).
+inline vtkFXShaderCode::DrawScale TriangleScale(const glm::dvec3 P[3], const glm::dvec3 N[3])
+{
+  double minCos = 1.0, longest = 0.0;
+  const glm::dvec3 lo = glm::min(glm::min(P[0], P[1]), P[2]),
+                   hi = glm::max(glm::max(P[0], P[1]), P[2]);
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = i + 1; j < 3; ++j)
+    {
+      minCos = std::min(minCos, glm::dot(N[i], N[j]));
+      longest = std::max(longest, glm::distance(P[i], P[j]));
+    }
+  }
+  const double boxDistance = glm::length(glm::max(glm::max(lo, -hi), glm::dvec3(0.0)));
+  vtkFXShaderCode::DrawScale scale;
+  scale.NormalTurn = std::acos(std::min(1.0, minCos));
+  scale.ViewTurn = 2.0 * std::asin(std::min(1.0, longest / (2.0 * boxDistance)));
+  return scale;
 }
 
 /// x^p on [0, 1] with 0^0 = 1, as the effects document it.

@@ -16,6 +16,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QImage>
+#include <QLabel>
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -106,6 +107,30 @@ int main(int argc, char* argv[])
     Check(std::abs(exponent->value() - 8) < 1e-9 && red >= 254,
       "slider at its end: exponent " + std::to_string(exponent->value()) + ", red " +
         std::to_string(red));
+  }
+
+  // The scene panel's tolerance (the accuracy budget) and its readout of what
+  // the frame chose: at 1/255 the silhouette on this sphere of about two
+  // triangles a pixel interpolates V.N (its bound 1e-4); at 0 it is exact.
+  auto* tolerance = window.findChild<QDoubleSpinBox*>("scene.tolerance");
+  auto* choices = window.findChild<QLabel*>("scene.choices");
+  Check(tolerance != nullptr && choices != nullptr, "scene.tolerance and scene.choices exist");
+  if (tolerance && choices)
+  {
+    Check(std::abs(tolerance->value() - 0.00392) < 1e-5,
+      "the tolerance starts at 1/255: " + std::to_string(tolerance->value()));
+    Check(choices->text().startsWith("1: silhouette: fragment, V.N per vertex (bound "),
+      "the readout says the silhouette interpolates V.N: " + choices->text().toStdString());
+    frames = window.GetFramesDrawn();
+    tolerance->setFocus();
+    tolerance->selectAll();
+    QTest::keyClicks(tolerance, "0");
+    QTest::keyClick(tolerance, Qt::Key_Enter);
+    red = RedAtVN05(window, frames);
+    Check(tolerance->value() == 0.0 && choices->text() == "1: silhouette: fragment (bound 0)",
+      "tolerance 0: exact, " + choices->text().toStdString());
+    Check(std::abs(red - Expected(exponent ? exponent->value() : 8)) <= 3,
+      "tolerance 0: red " + std::to_string(red) + " as the model says");
   }
 
   // Switching the effect off through its check box gives back VTK's 0.2.
