@@ -70,16 +70,16 @@ vtkFXEffect::Choice vtkFXEffect::ChooseVariant(
 
 //------------------------------------------------------------------------------
 vtkFXEffect::Choice vtkFXEffect::ChoosePerVertex(bool vertexAsked, double bound, double tolerance,
-  const vtkFXShaderCode::DrawScale& scale, int now, const char* exact, const char* within,
-  const char* unknown, const char* over)
+  const vtkFXShaderCode::DrawScale& scale, int now, double finest, const char* exact,
+  const char* within, const char* unknown, const char* over)
 {
   if (vertexAsked)
   {
     return Choice{ 1, "vertex", "mode=vertex", bound };
   }
-  if (scale.TrianglesPerPixel >= (now ? 5.0 : 4.0))
+  if (scale.TrianglesPerPixel >= (now ? 1.25 * finest : finest))
   {
-    return Choice{ 0, exact, "finer than about 4 triangles a pixel", 0.0 };
+    return Choice{ 0, exact, "too fine: per vertex would be more work", 0.0 };
   }
   if (bound <= tolerance)
   {

@@ -224,14 +224,15 @@ protected:
    * ChooseVariant for an effect whose variant 1 computes per vertex what its
    * exact code (0, named `exact`) computes per pixel, with `bound` the bound
    * on the colour change per vertex: variant 1 where `vertexAsked` (its mode
-   * is Vertex), else where the mesh has fewer than about 4 triangles a pixel
-   * (5 once taken: per vertex is then no more work) and the bound is within
+   * is Vertex), else where the mesh has fewer than `finest` triangles a pixel
+   * (1.25 times that once taken: beyond it per vertex is more work; infinite
+   * where per vertex is never more work) and the bound is within
    * `tolerance`; the reasons `within`, `unknown` (an infinite bound) and
    * `over` name why.
    */
   static Choice ChoosePerVertex(bool vertexAsked, double bound, double tolerance,
-    const vtkFXShaderCode::DrawScale& scale, int now, const char* exact, const char* within,
-    const char* unknown, const char* over);
+    const vtkFXShaderCode::DrawScale& scale, int now, double finest, const char* exact,
+    const char* within, const char* unknown, const char* over);
 
   /**
    * For a colour parameter's setter: sets `colour` to (r, g, b) and marks the

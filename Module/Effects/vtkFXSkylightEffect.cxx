@@ -141,8 +141,10 @@ double vtkFXSkylightEffect::VertexInterpolationError(
 vtkFXEffect::Choice vtkFXSkylightEffect::ChooseVariant(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
 {
+  // one varying instead of the normal's three: per vertex is never more work (bench rows
+  // "skylight sphere": 1.13x against 1.20x at 2M triangles, 18 a pixel)
   return ChoosePerVertex(this->Mode == Vertex, this->VertexInterpolationError(actor, scale),
-    tolerance, scale, now, "pixel", "w per vertex is within the tolerance",
+    tolerance, scale, now, HUGE_VAL, "pixel", "w per vertex is within the tolerance",
     "no bound (the normals' turn unknown)", "w per vertex is over the tolerance");
 }
 

@@ -82,9 +82,10 @@ public:
   ///@{
   /**
    * Where w is computed: Pixel (default), Vertex, or Auto: per vertex where
-   * VertexInterpolationError is within the accuracy budget (vtkFXFrameReport)
-   * and the mesh has fewer than about 4 triangles a pixel, per pixel
-   * elsewhere, decided before each draw and recorded in the frame report.
+   * VertexInterpolationError is within the accuracy budget (vtkFXFrameReport;
+   * per vertex is never more work: one varying instead of the normal's
+   * three), per pixel elsewhere, decided before each draw and recorded in the
+   * frame report.
    * Changing it rebuilds the shader once.
    */
   vtkFXSetCodeClampMacro(Mode, int, Pixel, Auto);

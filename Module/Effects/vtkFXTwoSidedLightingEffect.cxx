@@ -188,8 +188,10 @@ double vtkFXTwoSidedLightingEffect::GouraudError(
 vtkFXEffect::Choice vtkFXTwoSidedLightingEffect::ChooseVariant(
   vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now)
 {
+  // both sides lit at every vertex: more work than per pixel beyond about 4 triangles a pixel
+  // (bench rows "two-sided half sphere": 1.24x against 1.08x at 2M triangles)
   return ChoosePerVertex(this->Mode == Vertex, this->GouraudError(actor, scale), tolerance, scale,
-    now, "pixel", "Gouraud within the tolerance",
+    now, 4.0, "pixel", "Gouraud within the tolerance",
     "no bound (positional lights, or the scale unknown)", "Gouraud's bound is over the tolerance");
 }
 
