@@ -42,3 +42,17 @@ foreach(module IN ITEMS Parameters Effects Headless)
     target_include_directories(${module} PRIVATE "${osmesa_include}")
   endif()
 endforeach()
+
+# With -DVTKFX_NEWER_VTK_RUN=ON (compile.sh VTK_DIR WORK run), against a VTK whose libraries are
+# built: vtkfx-newer-vtk-run draws every effect in that VTK's own window (Headless is left out).
+option(VTKFX_NEWER_VTK_RUN "link and run the effects against this VTK" OFF)
+if(VTKFX_NEWER_VTK_RUN)
+  find_package(VTK REQUIRED COMPONENTS FiltersSources)
+  add_executable(vtkfx-newer-vtk-run vtkfx-newer-vtk-run.cxx)
+  target_include_directories(vtkfx-newer-vtk-run PRIVATE "${CMAKE_CURRENT_BINARY_DIR}"
+    "${source}/Parameters" "${source}/Effects")
+  target_link_libraries(vtkfx-newer-vtk-run PRIVATE Parameters Effects VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources
+    VTK::RenderingCore VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS vtkfx-newer-vtk-run MODULES VTK::RenderingOpenGL2)
+endif()
