@@ -54,5 +54,13 @@ if(VTKFX_NEWER_VTK_RUN)
   target_link_libraries(vtkfx-newer-vtk-run PRIVATE Parameters Effects VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources
     VTK::RenderingCore VTK::RenderingOpenGL2)
+  # GL 1.1 names (glGetTexImage): VTK 9.1 to 9.3's GLEW leaves them to the GL library, which
+  # VTK::RenderingOpenGL2 links privately; 9.4's glad loads every name at run time
+  find_package(OpenGL)
+  if(TARGET OpenGL::OpenGL)
+    target_link_libraries(vtkfx-newer-vtk-run PRIVATE OpenGL::OpenGL)
+  elseif(TARGET OpenGL::GL)
+    target_link_libraries(vtkfx-newer-vtk-run PRIVATE OpenGL::GL)
+  endif()
   vtk_module_autoinit(TARGETS vtkfx-newer-vtk-run MODULES VTK::RenderingOpenGL2)
 endif()

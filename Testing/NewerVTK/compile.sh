@@ -17,7 +17,7 @@ rc=$?
 grep -E "error:" "$work.log" | sed "s|^$here/../../||" | sort | uniq -c | sort -rn
 echo "compile.sh: make exit $rc; the log: $work.log"
 if [ "$run" = run ] && [ -x "$work/vtkfx-newer-vtk-run" ]; then
-  env -u DISPLAY "$work/vtkfx-newer-vtk-run"
+  "$work/vtkfx-newer-vtk-run" # VTK 9.4+ draws without a display (EGL); 9.1 to 9.3 need X
   exit $?
 fi
 exit $rc

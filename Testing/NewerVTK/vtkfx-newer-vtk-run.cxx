@@ -8,6 +8,7 @@
 #include "vtkfxDescriptions.h"
 #include "vtkfxParameters.h"
 
+#include "vtkFXBodyThicknessPass.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
 
@@ -16,6 +17,7 @@
 #include <vtkOutputWindow.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -48,8 +50,11 @@ public:
 };
 vtkStandardNewMacro(Messages);
 
-// The picture of the sphere with the effect given by name (empty: none), as RGB bytes.
-std::vector<unsigned char> Draw(const vtkfx::Description* description, std::string& why)
+// The picture of the sphere with the effect `description` (null: none) in `window`, as RGB
+// bytes. The renderer draws with VTK's render steps, the bodies measured in the translucent
+// step, as vtkfx-render installs them (a translucent body needs its thickness pass).
+std::vector<unsigned char> Draw(
+  vtkRenderWindow* window, const vtkfx::Description* description, std::string& why)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(48);
@@ -71,16 +76,18 @@ std::vector<unsigned char> Draw(const vtkfx::Description* description, std::stri
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->SetBackground(0.1, 0.2, 0.3);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(96, 96);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkNew<vtkFXBodyThicknessPass> thickness;
+  thickness->SetTranslucentPass(steps->GetTranslucentPass());
+  steps->SetTranslucentPass(thickness);
+  renderer->SetPass(steps);
   window->AddRenderer(renderer);
   renderer->ResetCamera();
   window->Render();
   vtkNew<vtkUnsignedCharArray> pixels;
   window->GetPixelData(0, 0, 95, 95, 0, pixels);
-  window->Finalize();
+  renderer->ReleaseGraphicsResources(window);
+  window->RemoveRenderer(renderer);
   return std::vector<unsigned char>(
     pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
 }
@@ -91,16 +98,19 @@ int main()
   vtkNew<Messages> messages;
   vtkOutputWindow::SetInstance(messages);
   std::cout << "vtkfx-newer-vtk-run: VTK " << vtkVersion::GetVTKVersion() << "\n";
+  vtkNew<vtkRenderWindow> window; // one for all: VTK 9.1 to 9.3's X window aborts on a second
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(96, 96);
   std::string why;
-  const std::vector<unsigned char> plain = Draw(nullptr, why);
-  vtkNew<vtkRenderWindow> probe;
-  std::cout << "  the window: " << probe->GetClassName() << "\n";
+  const std::vector<unsigned char> plain = Draw(window, nullptr, why);
+  std::cout << "  the window: " << window->GetClassName() << "\n";
   int errors = messages->Errors;
   for (const vtkfx::Description& description : vtkfx::EffectDescriptions())
   {
     const int before = messages->Errors;
     messages->First.clear();
-    const std::vector<unsigned char> drawn = Draw(&description, why);
+    const std::vector<unsigned char> drawn = Draw(window, &description, why);
     int changed = 0;
     for (size_t i = 0; i + 2 < drawn.size() && drawn.size() == plain.size(); i += 3)
     {
@@ -119,6 +129,7 @@ int main()
                 << (why.empty() ? "" : " (" + why + ")") << "\n";
     }
   }
+  window->Finalize();
   errors = messages->Errors;
   std::cout << "vtkfx-newer-vtk-run: " << errors << " error(s)\n";
   return errors == 0 ? 0 : 1;
