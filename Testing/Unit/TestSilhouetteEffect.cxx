@@ -219,6 +219,45 @@ private:
   int Cells;
   std::vector<std::vector<vtkIdType>> Buckets;
 };
+
+// The sampled pixels (every `step` px) of a 0.3-opacity sphere drawn with p = 1, against the
+// book's alpha' at the nearest hit on the mesh (`sphere`): each within `tolerance`; `also`
+// sees each pixel's ray and hit. Returns the worst difference and, in `checked`, the pixels.
+double CompareSampled(Scene& scene, const NearSphereHits& sphere, int step, double tolerance,
+  int& checked,
+  const std::function<void(int, int, const glm::dvec3&, const glm::dvec3&, const Hit&)>& also =
+    nullptr)
+{
+  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  const glm::dmat4 model = scene.Model();
+  double worst = 0.0;
+  checked = 0;
+  for (int y = 3; y < scene.Height; y += step)
+  {
+    for (int x = 4; x < scene.Width; x += step)
+    {
+      glm::dvec3 o, d;
+      camera.Ray(x, y, o, d);
+      const std::optional<Hit> hit = sphere.Intersect(o, d);
+      if (hit)
+      {
+        float rgba[4];
+        scene.Capture->GetPixel(x, y, rgba);
+        const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
+        const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
+        EXPECT_NEAR(rgba[0], want, tolerance) << "pixel " << x << "," << y;
+        if (also)
+        {
+          also(x, y, o, d, *hit);
+        }
+        worst = std::max(worst, std::abs(rgba[0] - want));
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
+  return worst;
+}
 }
 
 // Perspective from off the axis, then off-axis projection too (VTK's window centre shears the
@@ -796,31 +835,9 @@ TEST(SilhouetteEffect, AutoTakesTheCheapestMethodWithinTheTolerance)
   // pixel against 179k triangles is too slow); returns the worst difference
   const NearSphereHits sphere(scene.Mesh, 0.5);
   auto compare = [&](double tolerance) {
-    const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
-    const glm::dmat4 model = scene.Model();
-    double worst = 0.0;
     int checked = 0;
-    for (int y = 3; y < scene.Height; y += 5)
-    {
-      for (int x = 4; x < scene.Width; x += 5)
-      {
-        glm::dvec3 o, d;
-        camera.Ray(x, y, o, d);
-        const std::optional<Hit> hit = sphere.Intersect(o, d);
-        if (hit)
-        {
-          float rgba[4];
-          scene.Capture->GetPixel(x, y, rgba);
-          const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
-          const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
-          EXPECT_NEAR(rgba[0], want, tolerance) << "pixel " << x << "," << y;
-          worst = std::max(worst, std::abs(rgba[0] - want));
-          ++checked;
-        }
-      }
-    }
+    const double worst = CompareSampled(scene, sphere, 5, tolerance, checked);
     EXPECT_GT(checked, 1000);
-    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
     return worst;
   };
 
@@ -888,43 +905,24 @@ TEST(SilhouetteEffect, FineMeshesInterpolateTheCosine)
   EXPECT_EQ(shaders.FS.find("vtkfxNormalVC"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxPositionVC"), std::string::npos);
   EXPECT_EQ(shaders.FS.find("vtkfxPixelRay"), std::string::npos);
-  // sampled pixels
-  const CameraModel camera(scene.Camera(), scene.Width, scene.Height);
+  // sampled pixels, within the target
   const glm::dmat4 model = scene.Model();
   const NearSphereHits sphere(scene.Mesh, 0.5);
-  double worst = 0.0;
   int checked = 0;
-  for (int y = 3; y < scene.Height; y += 7)
-  {
-    for (int x = 4; x < scene.Width; x += 7)
-    {
-      glm::dvec3 o, d;
-      camera.Ray(x, y, o, d);
-      const std::optional<Hit> hit = sphere.Intersect(o, d);
-      if (hit)
+  const double worst = CompareSampled(scene, sphere, 7, 1e-3, checked,
+    [&](int x, int y, const glm::dvec3& o, const glm::dvec3& d, const Hit& hit) {
+      if (x == 200 && y % 4 == 0)
       {
-        float rgba[4];
-        scene.Capture->GetPixel(x, y, rgba);
-        const glm::dvec3 n = ViewNormal(*hit, model, camera.View);
-        const double want = ModelAlpha(0.3, glm::dot(camera.ToViewer(hit->Position), n), 1.0);
-        EXPECT_NEAR(rgba[0], want, 1e-3) << "the issue's target, pixel " << x << "," << y;
-        if (x == 200 && y % 4 == 0)
+        // the fast search finds what the search of every triangle finds
+        const std::optional<Hit> found = Intersect(scene.Mesh, o, d, model);
+        EXPECT_TRUE(found.has_value());
+        if (found)
         {
-          // the fast search finds what the search of every triangle finds
-          const std::optional<Hit> found = Intersect(scene.Mesh, o, d, model);
-          EXPECT_TRUE(found.has_value());
-          if (found)
-          {
-            EXPECT_EQ(found->Position, hit->Position);
-          }
+          EXPECT_EQ(found->Position, hit.Position);
         }
-        worst = std::max(worst, std::abs(rgba[0] - want));
-        ++checked;
       }
-    }
-  }
+    });
   EXPECT_GT(checked, 400);
-  EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u);
   std::cout << "V.N interpolated: " << checked << " pixels, worst " << worst << "\n";
 
   scene.Silhouette->SetExponent(4.0); // the bound grows with p: past the tolerance
