@@ -46,9 +46,9 @@
  *   GLSL log through vtkErrorMacro and the actor is drawn without effects
  *   (until the configuration changes).
  * - VTK's generated shader text is read in one function (ReadVTKShaders in
- *   vtkFXShaderComposer.cxx), written for VTK 9.1; if a VTK's shaders lack what it relies
- *   on, one error names the VTK version and what is missing, and the actor is
- *   drawn without effects.
+ *   vtkFXShaderComposer.cxx), written for VTK 9.1 and checked on 9.3 and
+ *   9.7; if a VTK's shaders lack what it relies on, one error names the VTK
+ *   version and what is missing, and the actor is drawn without effects.
  *
  * The merge is the shader composer's (vtkfx::ShaderComposer, private:
  * vtkFXShaderComposer.h), in named stages as vtkOpenGLPolyDataMapper::

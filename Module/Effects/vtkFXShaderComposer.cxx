@@ -569,7 +569,9 @@ namespace vtkfx
 //------------------------------------------------------------------------------
 const char* ShaderComposer::WrittenForVTK()
 {
-  return "9.1";
+  // written for 9.1; the effects checked on 9.3 (the suite, Debian 13) and 9.7
+  // (Testing/NewerVTK's vtkfx-newer-vtk-run, Documentation/platforms.md#newer-vtk)
+  return "9.1, 9.3 and 9.7";
 }
 
 //------------------------------------------------------------------------------
