@@ -695,17 +695,12 @@ TEST(SilhouetteEffect, CosineInterpolationBoundHolds)
     glm::dvec3 P[3], N[3];
     const glm::dvec3 base = randomUnit();
     const double spread = 0.15 * fraction(random);
-    for (int i = 0; i < 3; ++i)
-    {
-      P[i] = centre + size * randomUnit();
-      N[i] = glm::normalize(base + spread * randomUnit());
-    }
+    glm::dvec3 w;
+    RandomTriangle(random, centre, size, base, spread, P, N, w);
     const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N);
     const double bound = effect->CosineInterpolationError(actor, scale);
     // V.N at the vertices, interpolated; the exact V.N of the renormalised
     // normal and the direction to the eye at the same point
-    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
-    w /= w.x + w.y + w.z;
     double interpolated = 0.0;
     glm::dvec3 n(0.0), position(0.0);
     for (int i = 0; i < 3; ++i)
@@ -764,15 +759,10 @@ TEST(SilhouetteEffect, VertexInterpolationBoundHolds)
     const double rim = std::acos(std::pow(a, 1.0 / p)) + 0.3 * unit(random);
     const glm::dvec3 base = std::cos(rim) * toEye + std::sin(rim) * across;
     const double spread = 0.15 * fraction(random);
-    for (int i = 0; i < 3; ++i)
-    {
-      P[i] = centre + size * randomUnit();
-      N[i] = glm::normalize(base + spread * randomUnit());
-    }
+    glm::dvec3 w;
+    RandomTriangle(random, centre, size, base, spread, P, N, w);
     const vtkFXShaderCode::DrawScale scale = TriangleScale(P, N);
     const double bound = effect->VertexInterpolationError(actor, scale);
-    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
-    w /= w.x + w.y + w.z;
     double interpolated = 0.0;
     glm::dvec3 n(0.0), position(0.0);
     for (int i = 0; i < 3; ++i)

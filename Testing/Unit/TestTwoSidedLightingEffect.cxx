@@ -455,12 +455,8 @@ TEST(TwoSidedLightingEffect, GouraudBoundHolds)
       base = glm::normalize(toLight + V0 + 0.3 * randomUnit()); // near the half vector
     }
     const double spread = 0.15 * fraction(random);
-    glm::dvec3 P[3], N[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      P[i] = centre + size * randomUnit();
-      N[i] = glm::normalize(base + spread * randomUnit());
-    }
+    glm::dvec3 P[3], N[3], w;
+    RandomTriangle(random, centre, size, base, spread, P, N, w);
     // the directions to the eye: a cone about the centroid's holding the vertices'
     const glm::dvec3 axis = glm::normalize(-(P[0] + P[1] + P[2]) / 3.0);
     double coneCos = 1.0;
@@ -479,8 +475,6 @@ TEST(TwoSidedLightingEffect, GouraudBoundHolds)
       AddLights({ light }, n, glm::normalize(-p), p, shininess, d, s);
       return d * kd + s * ks;
     };
-    glm::dvec3 w(fraction(random), fraction(random), fraction(random));
-    w /= w.x + w.y + w.z;
     glm::dvec3 gouraud(0.0), n(0.0), position(0.0);
     for (int i = 0; i < 3; ++i)
     {

@@ -246,6 +246,21 @@ inline glm::dvec3 RandomUnit(std::mt19937& random)
   return glm::normalize(v);
 }
 
+/// A random triangle for the bound tests: vertices `size` (at most) about `centre`, unit
+/// normals within `spread` of `base`, and barycentric weights `w` of a point in it.
+inline void RandomTriangle(std::mt19937& random, const glm::dvec3& centre, double size,
+  const glm::dvec3& base, double spread, glm::dvec3 P[3], glm::dvec3 N[3], glm::dvec3& w)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    P[i] = centre + size * RandomUnit(random);
+    N[i] = glm::normalize(base + spread * RandomUnit(random));
+  }
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
+  w = glm::dvec3(fraction(random), fraction(random), fraction(random));
+  w /= w.x + w.y + w.z;
+}
+
 /// The draw scale of one triangle with vertices P (view space, the eye at
 /// the origin) and unit normals N, as the stack measures it for a mesh: the
 /// largest angle between two of its normals and the angle its longest edge
