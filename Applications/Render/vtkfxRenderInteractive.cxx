@@ -103,7 +103,7 @@ struct InteractiveState
       this->Say("no --pass oit in this scene");
       return;
     }
-    const int next = oit->GetMethod() == vtkFXOrderIndependentPass::PerPixelLists
+    const int next = oit->GetMethod() == vtkFXOrderIndependentPass::Auto
       ? vtkFXOrderIndependentPass::Additive
       : oit->GetMethod() + 1;
     oit->SetMethod(next);

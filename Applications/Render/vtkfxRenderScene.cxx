@@ -645,17 +645,9 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
     {
       auto oit = vtkSmartPointer<vtkFXOrderIndependentPass>::New();
       const std::string* method = pass.Find("method");
-      const int last = vtkFXOrderIndependentPass::PerPixelLists;
-      for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
+      if (method) // the description checked the name
       {
-        if (method && *method == vtkFXOrderIndependentPass::GetMethodAsString(m))
-        {
-          oit->SetMethod(m);
-        }
-      }
-      if (method && *method == "exact") // the former name of lists
-      {
-        oit->SetMethodToPerPixelLists();
+        oit->SetMethod(vtkFXOrderIndependentPass::GetMethodFromString(method->c_str()));
       }
       oit->SetWeightFunction(static_cast<int>(NumberOf(pass, "weight", 7)));
       oit->SetNumberOfPeels(static_cast<int>(NumberOf(pass, "peels", 16)));

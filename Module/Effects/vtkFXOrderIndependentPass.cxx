@@ -4,6 +4,7 @@
 
 #include "vtkDualDepthPeelingPass.h"     // the Peeling method
 #include "vtkFXBlendingPass.h"           // Additive, Multiplicative, Book
+#include "vtkFXFrameReport.h"            // Auto: the budget, and what it chose
 #include "vtkFXPerPixelListPass.h"       // PerPixelLists
 #include "vtkFXPerPixelListStatistics.h" // its statistics
 #include "vtkFXWeightedBlendPass.h"      // Weighted
@@ -11,6 +12,10 @@
 #include "vtkRenderState.h"              // the renderer
 #include "vtkRenderWindow.h"             // multisampling
 #include "vtkRenderer.h"                 // the window
+
+#include <cmath>   // HUGE_VAL
+#include <cstring> // strcmp
+#include <sstream> // Auto's reasons
 
 vtkStandardNewMacro(vtkFXOrderIndependentPass);
 
@@ -38,9 +43,23 @@ const char* vtkFXOrderIndependentPass::GetMethodAsString(int method)
       return "weighted";
     case Peeling:
       return "peeling";
+    case Auto:
+      return "auto";
     default:
       return "lists";
   }
+}
+
+int vtkFXOrderIndependentPass::GetMethodFromString(const char* name)
+{
+  for (int m = Additive; name && m <= Auto; ++m)
+  {
+    if (std::strcmp(name, GetMethodAsString(m)) == 0)
+    {
+      return m;
+    }
+  }
+  return name && std::strcmp(name, "exact") == 0 ? PerPixelLists : -1; // the former name
 }
 
 //------------------------------------------------------------------------------
@@ -130,6 +149,7 @@ vtkRenderPass* vtkFXOrderIndependentPass::PassFor(const vtkRenderState* s)
   switch (this->Method)
   {
     case Weighted:
+      this->WeightedBlend->MeasureErrorBoundOff(); // Auto's alone
       return this->WeightedBlend;
     case Peeling:
     {
@@ -165,9 +185,79 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
   {
     return; // no delegate (warned), or no translucent geometry: no work
   }
+  if (this->Method == Auto)
+  {
+    this->RenderAuto(s);
+    return;
+  }
   vtkRenderPass* pass = this->PassFor(s);
   pass->Render(s);
   this->NumberOfRenderedProps = pass->GetNumberOfRenderedProps();
+  // the frame's report: the lists know whether they were exact; the others
+  // measure nothing
+  if (vtkFXFrameReport* report = vtkFXFrameReport::For(s->GetRenderer()))
+  {
+    const bool lists = pass == this->PerPixelList.GetPointer();
+    const bool exact = lists && this->GetLastFrameStatistics()->IsExact();
+    report->Record(this, "oit", lists ? "lists" : GetMethodAsString(this->Method),
+      lists ? (exact ? "method fixed; the lists sorted every pixel exactly"
+                     : "method fixed; the lists were not exact this frame")
+            : "method fixed; its error is not measured",
+      exact ? 0.0 : HUGE_VAL, vtkFXFrameReport::ToleranceFor(s->GetRenderer()));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXOrderIndependentPass::RenderAuto(const vtkRenderState* s)
+{
+  // 1. choose from the last measurement: blending where its bound was
+  // within the budget, else the lists (and at the first frame)
+  vtkRenderer* renderer = s->GetRenderer();
+  const double tolerance = vtkFXFrameReport::ToleranceFor(renderer);
+  const double last = this->LastWeightedBound;
+  const bool blend = last >= 0.0 && last <= tolerance;
+  std::ostringstream why;
+  double bound = HUGE_VAL;
+  // 2. draw, measuring this frame's bound for the next
+  if (blend)
+  {
+    this->WeightedBlend->MeasureErrorBoundOn();
+    this->WeightedBlend->Render(s);
+    this->NumberOfRenderedProps = this->WeightedBlend->GetNumberOfRenderedProps();
+    bound = this->WeightedBlend->GetLastErrorBound();
+    this->LastWeightedBound = bound < 0.0 ? -1.0 : bound;
+    why << "the last frame's layers allowed weighted blending (bound " << last
+        << "); this frame's layers differ in colour by at most " << (bound < 0.0 ? HUGE_VAL : bound)
+        << " where they overlap";
+    bound = bound < 0.0 ? HUGE_VAL : bound;
+  }
+  else
+  {
+    this->PerPixelList->Render(s);
+    this->NumberOfRenderedProps = this->PerPixelList->GetNumberOfRenderedProps();
+    vtkFXPerPixelListStatistics* statistics = this->PerPixelList->GetLastFrameStatistics();
+    this->LastWeightedBound = statistics->GetWeightedErrorBound();
+    bound = statistics->IsExact() ? 0.0 : HUGE_VAL;
+    if (last < 0.0)
+    {
+      why << "no measurement yet: the lists are exact and measure the layers";
+    }
+    else
+    {
+      why << "weighted blending's bound " << last << " exceeds the tolerance";
+    }
+    if (!statistics->IsExact())
+    {
+      why << "; not exact this frame: "
+          << (statistics->GetFellBack() ? statistics->GetFallbackReason()
+                                        : "pixels over the sort limit");
+    }
+  }
+  // 3. the frame's report
+  if (vtkFXFrameReport* report = vtkFXFrameReport::For(renderer))
+  {
+    report->Record(this, "oit", blend ? "weighted" : "lists", why.str(), bound, tolerance);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -185,6 +275,7 @@ void vtkFXOrderIndependentPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << GetMethodAsString(this->Method) << "\n";
+  os << indent << "LastWeightedBound: " << this->LastWeightedBound << "\n";
   os << indent << "WeightFunction: " << this->GetWeightFunction() << "\n";
   os << indent << "NumberOfPeels: " << this->NumberOfPeels << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->GetMaximumNumberOfNodes() << "\n";
@@ -203,8 +294,9 @@ Description OrderIndependentDescription()
 {
   return { "oit", "vtkfx's order-independent translucency (vtkFXOrderIndependentPass)",
     { Choice("method", "weighted",
-        "how translucent layers combine (lists: per-pixel lists, sorted; exact: its former name)",
-        { "additive", "multiplicative", "book", "weighted", "peeling", "lists", "exact" }),
+        "how translucent layers combine (lists: per-pixel lists, sorted; exact: its former name; "
+        "auto: weighted where its bound is within the tolerance, else lists)",
+        { "additive", "multiplicative", "book", "weighted", "peeling", "lists", "exact", "auto" }),
       Choice("weight", "7", "weighted: McGuire and Bavoil 2013's weight equation, 0 for w = 1",
         { "0", "7", "8", "9", "10" }),
       Integer("peels", "16", "peeling: maximum number of peels", 1, 10000, 64) },

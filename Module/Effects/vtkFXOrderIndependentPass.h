@@ -30,6 +30,22 @@
  * - PerPixelLists: vtkFXPerPixelListPass with MaximumNumberOfNodes, the
  *   sorted composite within the limits its statistics report every frame
  *   (GetLastFrameStatistics). `Exact` is its former name, kept as an alias.
+ * - Auto: the cheapest of weighted blending and the lists whose error bound
+ *   is within the renderer's accuracy budget (vtkFXFrameReport's tolerance),
+ *   chosen every frame from what the last frame measured, and recorded in
+ *   the frame report ("oit", on this pass) with the bound of the frame
+ *   drawn. Weighted blending differs from the sorted composite by at most
+ *   (1 - prod(1 - a)) (max C - min C) on a pixel (its colour range over
+ *   the pixel's layers: vtkFXWeightedBlendPass::GetLastErrorBound), exactly
+ *   0 where each pixel's layers have one colour (one layer among them); the
+ *   lists are exact within their limits. Both measure that bound in the
+ *   frames they draw (the lists compute it in their sort), so the choice
+ *   lags one frame: a frame drawn blended whose own bound exceeds the
+ *   tolerance is reported as not within it, and the next frame takes the
+ *   lists. The first frame takes the lists. Peeling is never chosen: on
+ *   llvmpipe it was not cheaper than the lists beyond 2 layers (0.92x their
+ *   time at 2, 3x at 8), and it cannot measure its own frame. Needs GL 4.3,
+ *   as the lists do.
  *
  * For every method translucent fragments are depth-tested against the opaque
  * geometry (they do not write depth), the framebuffer's alpha ends as
@@ -67,12 +83,13 @@ public:
     Weighted = 3,
     Peeling = 4,
     PerPixelLists = 5,
+    Auto = 6,
     Exact = PerPixelLists // the former name of PerPixelLists
   };
 
   ///@{
-  /// The method, clamped to [Additive, PerPixelLists]. Default: Weighted.
-  vtkSetClampMacro(Method, int, Additive, PerPixelLists);
+  /// The method, clamped to [Additive, Auto]. Default: Weighted.
+  vtkSetClampMacro(Method, int, Additive, Auto);
   vtkGetMacro(Method, int);
   void SetMethodToAdditive() { this->SetMethod(Additive); }
   void SetMethodToMultiplicative() { this->SetMethod(Multiplicative); }
@@ -81,8 +98,11 @@ public:
   void SetMethodToPeeling() { this->SetMethod(Peeling); }
   void SetMethodToPerPixelLists() { this->SetMethod(PerPixelLists); }
   void SetMethodToExact() { this->SetMethod(PerPixelLists); } // the former name
-  /// "additive", "multiplicative", "book", "weighted", "peeling", "lists".
+  void SetMethodToAuto() { this->SetMethod(Auto); }
+  /// "additive", "multiplicative", "book", "weighted", "peeling", "lists", "auto".
   static const char* GetMethodAsString(int method);
+  /// The method a name names (GetMethodAsString's, or "exact"); -1 for none.
+  static int GetMethodFromString(const char* name);
   ///@}
 
   ///@{
@@ -145,8 +165,12 @@ private:
   void operator=(const vtkFXOrderIndependentPass&) = delete;
 
   vtkRenderPass* PassFor(const vtkRenderState* s);
+  /// Auto: draws with the cheapest method the last measurement allows, and
+  /// reports the frame.
+  void RenderAuto(const vtkRenderState* s);
 
   int Method = Weighted;
+  double LastWeightedBound = -1.0; // Auto: weighted blending's, as last measured (-1: none)
   int NumberOfPeels = 16;
   bool WarnedPeelingMultisampled = false;
   vtkNew<vtkFXBlendingPass> Blending;

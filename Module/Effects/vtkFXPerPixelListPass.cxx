@@ -18,6 +18,8 @@
 #include "vtkTextureObject.h"              // the list heads
 #include "vtkfxOpenGL.h"                   // GL 4.3 entry points
 
+#include <cmath>   // HUGE_VAL, isfinite
+#include <cstring> // memcpy
 #include <sstream> // the fallback's reason
 
 vtkStandardNewMacro(vtkFXPerPixelListPass);
@@ -122,7 +124,7 @@ void vtkFXPerPixelListPass::MakeLists(vtkOpenGLRenderWindow* window, int width, 
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
     glGenBuffers(1, &this->StatisticsBuffer);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
     glGenBuffers(1, &this->NodeBuffer);
     this->NodeCapacity = 0;
   }
@@ -158,7 +160,8 @@ vtkIdType vtkFXPerPixelListPass::AppendFragments(const vtkRenderState* s)
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
   glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zeros), zeros);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
-  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(GLuint), zeros); // the deepest pixel
+  // the deepest pixel, weighted blending's bound
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, 2 * sizeof(GLuint), zeros);
   // VTK tracks none of these bindings: bind them before the draws
   glBindImageTexture(0, this->HeadTexture->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->NodeBuffer);
@@ -258,9 +261,13 @@ void vtkFXPerPixelListPass::Resolve(vtkOpenGLRenderWindow* window, int width, in
   GLuint counters[3] = { 0, 0, 0 };
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
   glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(counters), counters);
-  GLuint deepest = 0;
+  GLuint statistics[2] = { 0, 0 }; // the deepest pixel, weighted blending's bound's bits
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(deepest), &deepest);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(statistics), statistics);
+  const GLuint deepest = statistics[0];
+  float weighted = 0.0f;
+  std::memcpy(&weighted, &statistics[1], sizeof(weighted));
+  this->Statistics->SetWeightedErrorBound(std::isfinite(weighted) ? weighted : HUGE_VAL);
   this->Statistics->SetPixelsOverSortLimit(counters[1]);
   this->Statistics->SetPixelsSorted(counters[2]);
   this->Statistics->SetDeepestPixel(deepest);

@@ -23,6 +23,7 @@ void vtkFXPerPixelListStatistics::Reset()
 {
   this->Fragments = this->NodeCapacity = this->PixelsSorted = 0;
   this->DeepestPixel = this->PixelsOverSortLimit = 0;
+  this->WeightedErrorBound = -1.0;
   this->FallbackReason.clear();
   this->Modified();
 }
@@ -38,6 +39,7 @@ void vtkFXPerPixelListStatistics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DeepestPixel: " << this->DeepestPixel << "\n";
   os << indent << "PixelsOverSortLimit: " << this->PixelsOverSortLimit << "\n";
   os << indent << "SortLimit: " << this->SortLimit << "\n";
+  os << indent << "WeightedErrorBound: " << this->WeightedErrorBound << "\n";
   os << indent << "FellBack: " << (this->GetFellBack() ? "yes: " : "no") << this->FallbackReason
      << "\n";
   os << indent << "Exact: " << (this->IsExact() ? "yes" : "no") << "\n";

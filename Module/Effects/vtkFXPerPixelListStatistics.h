@@ -48,6 +48,19 @@ public:
   vtkGetMacro(SortLimit, int);
   ///@}
 
+  ///@{
+  /**
+   * What weighted blending's bound would have been on the same layers
+   * (vtkFXWeightedBlendPass::GetLastErrorBound): the largest
+   * (1 - prod(1 - a)) (max C - min C) over the pixels, in colour units; 0
+   * where every pixel's layers have one colour; -1 before a sorted frame
+   * (and after a fallback). vtkFXOrderIndependentPass's automatic method
+   * reads it.
+   */
+  vtkSetMacro(WeightedErrorBound, double);
+  vtkGetMacro(WeightedErrorBound, double);
+  ///@}
+
   /// The nodes the frame used: its fragments, at most the pool's size.
   vtkIdType GetNodesUsed() const { return std::min(this->Fragments, this->NodeCapacity); }
 
@@ -79,6 +92,7 @@ private:
   vtkIdType DeepestPixel = 0;
   vtkIdType PixelsOverSortLimit = 0;
   int SortLimit = 128;
+  double WeightedErrorBound = -1.0;
   std::string FallbackReason;
 };
 

@@ -10,10 +10,13 @@
 #include "vtkTextureObject.h"           // the targets
 #include "vtkfxOpenGL.h"                // GL enums
 
+#include <cfloat> // FLT_MAX
+
 //------------------------------------------------------------------------------
 vtkFXTranslucentTargets::~vtkFXTranslucentTargets()
 {
-  for (vtkTextureObject* texture : { this->Color, this->Weights, this->Depth })
+  for (vtkTextureObject* texture :
+    { this->Color, this->Weights, this->Depth, this->Highest, this->Lowest })
   {
     if (texture)
     {
@@ -39,7 +42,7 @@ void vtkFXTranslucentTargets::Prepare(
   {
     this->Color->Resize(width, height);
   }
-  if (kind == Accumulation && !this->Framebuffer)
+  if (kind != ColorOnly && !this->Framebuffer)
   {
     this->Weights = vtkfx::NewFloatTexture(window, width, height, GL_R32F, GL_RED, 1);
     this->Depth = vtkTextureObject::New();
@@ -59,6 +62,25 @@ void vtkFXTranslucentTargets::Prepare(
   {
     this->Weights->Resize(width, height);
     this->Depth->Resize(width, height);
+    for (vtkTextureObject* texture : { this->Highest, this->Lowest })
+    {
+      if (texture)
+      {
+        texture->Resize(width, height);
+      }
+    }
+  }
+  this->DrawRange = kind == AccumulationWithRange;
+  if (this->DrawRange && !this->Highest)
+  {
+    this->Highest = vtkfx::NewFloatTexture(window, width, height, GL_RGBA32F, GL_RGBA, 4);
+    this->Lowest = vtkfx::NewFloatTexture(window, width, height, GL_RGBA32F, GL_RGBA, 4);
+    vtkOpenGLState* state = window->GetState();
+    state->PushFramebufferBindings();
+    this->Framebuffer->Bind();
+    this->Framebuffer->AddColorAttachment(2, this->Highest);
+    this->Framebuffer->AddColorAttachment(3, this->Lowest);
+    state->PopFramebufferBindings();
   }
   this->Width = width;
   this->Height = height;
@@ -77,7 +99,7 @@ void vtkFXTranslucentTargets::BeginAccumulation(
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
-  this->Framebuffer->ActivateDrawBuffers(2);
+  this->Framebuffer->ActivateDrawBuffers(this->DrawRange ? 4 : 2);
   state->vtkglViewport(0, 0, this->Width, this->Height);
   const int all[4] = { 0, 0, this->Width, this->Height };
   if (rect)
@@ -94,6 +116,16 @@ void vtkFXTranslucentTargets::BeginAccumulation(
   state->vtkglClearColor(0.0, 0.0, 0.0, 1.0); // revealage starts at 1, sums at 0
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (this->DrawRange)
+  {
+    // maxima start below every colour; GL 4.0's per-buffer blend equation
+    // (the colour and weight targets keep the caller's)
+    const float lowest[4] = { -FLT_MAX, -FLT_MAX, -FLT_MAX, -FLT_MAX };
+    glClearBufferfv(GL_COLOR, 2, lowest);
+    glClearBufferfv(GL_COLOR, 3, lowest);
+    glBlendEquationi(2, GL_MAX);
+    glBlendEquationi(3, GL_MAX);
+  }
   // the opaque depth, so that hidden translucent fragments are rejected
   state->vtkglBlitFramebuffer(x0 + rect[0], y0 + rect[1], x0 + rect[0] + rect[2],
     y0 + rect[1] + rect[3], rect[0], rect[1], rect[0] + rect[2], rect[1] + rect[3],
@@ -104,6 +136,11 @@ void vtkFXTranslucentTargets::BeginAccumulation(
 //------------------------------------------------------------------------------
 void vtkFXTranslucentTargets::EndAccumulation(vtkOpenGLRenderWindow* window)
 {
+  if (this->DrawRange)
+  {
+    glBlendEquationi(2, GL_FUNC_ADD); // VTK's state cache knows only one equation, this one
+    glBlendEquationi(3, GL_FUNC_ADD);
+  }
   window->GetState()->PopFramebufferBindings();
 }
 
@@ -160,7 +197,8 @@ void vtkFXTranslucentTargets::Composite(
 //------------------------------------------------------------------------------
 void vtkFXTranslucentTargets::Release(vtkWindow* window)
 {
-  for (vtkTextureObject** texture : { &this->Color, &this->Weights, &this->Depth })
+  for (vtkTextureObject** texture :
+    { &this->Color, &this->Weights, &this->Depth, &this->Highest, &this->Lowest })
   {
     if (*texture)
     {

@@ -15,6 +15,9 @@ class vtkWindow;
  * - Colour: RGBA, 32-bit float (the weights of weighted blending reach 3e3
  *   times many layers, beyond half floats), the sums or the sorted composite;
  * - Weights (weighted blending only): R, 32-bit float;
+ * - Highest and Lowest (weighted blending measuring its error bound): RGBA,
+ *   32-bit float, blended by maximum: the largest r, g, b of the pixel's
+ *   layers, and the largest -r, -g, -b (their smallest, negated);
  * - a copy of the opaque depth, so that hidden translucent fragments are
  *   rejected while the layers accumulate.
  * Composite draws a full-screen fragment shader over the area with
@@ -26,8 +29,9 @@ class vtkFXTranslucentTargets
 public:
   enum Kind
   {
-    ColorOnly,   // an image a compute shader writes
-    Accumulation // colour and weight targets with the opaque depth, to draw into
+    ColorOnly,            // an image a compute shader writes
+    Accumulation,         // colour and weight targets with the opaque depth, to draw into
+    AccumulationWithRange // those, and the layers' colour range (Highest, Lowest)
   };
 
   vtkFXTranslucentTargets() = default;
@@ -46,7 +50,9 @@ public:
    * the scissor test (a renderer's tile is not where the targets are), and
    * sets the colour mask, clear colour and depth mask: the caller saves these
    * with vtkOpenGLState's scoped savers around the accumulation. End pops the
-   * bindings.
+   * bindings. Prepared AccumulationWithRange, the range targets are drawn too
+   * (cleared to -FLT_MAX, blended by maximum until End, which gives their
+   * blend equation back).
    */
   void BeginAccumulation(vtkOpenGLRenderWindow* window, int x0, int y0);
   /// The same for the part `rect` (x, y, width, height in the targets) alone:
@@ -64,6 +70,9 @@ public:
 
   vtkTextureObject* GetColor() const { return this->Color; }
   vtkTextureObject* GetWeights() const { return this->Weights; }
+  /// The range targets (AccumulationWithRange; else nullptr).
+  vtkTextureObject* GetHighest() const { return this->Highest; }
+  vtkTextureObject* GetLowest() const { return this->Lowest; }
   /// The copy of the opaque depth (Accumulation).
   vtkTextureObject* GetDepth() const { return this->Depth; }
 
@@ -76,6 +85,9 @@ private:
   vtkTextureObject* Color = nullptr;
   vtkTextureObject* Weights = nullptr;
   vtkTextureObject* Depth = nullptr;
+  vtkTextureObject* Highest = nullptr;
+  vtkTextureObject* Lowest = nullptr;
+  bool DrawRange = false; // this accumulation draws the range targets
   vtkOpenGLFramebufferObject* Framebuffer = nullptr;
   vtkOpenGLQuadHelper* Quad = nullptr;
   const char* QuadShader = nullptr; // the source the quad was made from

@@ -41,7 +41,7 @@ void vtkFXRenderView::SetOrderIndependentMethod(const char* name)
     return;
   }
   std::string valid = "paraview";
-  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  const int last = vtkFXOrderIndependentPass::Auto;
   for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
   {
     valid += std::string(", ") + vtkFXOrderIndependentPass::GetMethodAsString(m);

@@ -372,14 +372,7 @@ vtkRenderer* Bench::RendererFor(const Case& c)
   else if (!c.OIT.empty())
   {
     vtkNew<vtkFXOrderIndependentPass> oit;
-    const int last = vtkFXOrderIndependentPass::PerPixelLists;
-    for (int m = vtkFXOrderIndependentPass::Additive; m <= last; ++m)
-    {
-      if (c.OIT == vtkFXOrderIndependentPass::GetMethodAsString(m))
-      {
-        oit->SetMethod(m);
-      }
-    }
+    oit->SetMethod(vtkFXOrderIndependentPass::GetMethodFromString(c.OIT.c_str()));
     oit->SetWeightFunction(c.Weight);
     oit->SetNumberOfPeels(std::max(1, c.Peels));
     oit->SetMaximumNumberOfNodes(vtkIdType(1) << 26); // 2 GiB: 128 layers at 512x512

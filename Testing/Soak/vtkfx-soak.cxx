@@ -225,8 +225,7 @@ int main(int argc, char* argv[])
   const std::vector<std::vector<std::string>> chains = { { "oit:method=weighted",
                                                            "outline:width=2" },
     { "depth-peeling:peels=8" }, { "oit:method=lists" }, {} };
-  const int methods =
-    vtkFXOrderIndependentPass::PerPixelLists - vtkFXOrderIndependentPass::Additive + 1;
+  const int methods = vtkFXOrderIndependentPass::Auto - vtkFXOrderIndependentPass::Additive + 1;
 
   std::ostringstream csv;
   csv << "frame,rss_mib,allocated_mib,width,height,chain\n";

@@ -3,20 +3,24 @@
 // method's own formula. Float readback, so the comparisons are on values.
 #include "vtkFXBlendingPass.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXFrameReport.h"
 #include "vtkFXOrderIndependentPass.h"
 #include "vtkFXPerPixelListPass.h"
 #include "vtkFXPerPixelListStatistics.h"
 #include "vtkFXWeightedBlendPass.h"
 #include "vtkfxTestUtilities.h"
 
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkPlaneSource.h>
+#include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <random>
 #include <vector>
 
 using namespace vtkfx::test;
@@ -318,7 +322,18 @@ TEST(OrderIndependentPass, ExactIsTheFormerNameOfPerPixelLists)
   EXPECT_EQ(pass->GetMethod(), vtkFXOrderIndependentPass::PerPixelLists);
   EXPECT_STREQ(vtkFXOrderIndependentPass::GetMethodAsString(pass->GetMethod()), "lists");
   pass->SetMethod(99); // clamped
-  EXPECT_EQ(pass->GetMethod(), vtkFXOrderIndependentPass::PerPixelLists);
+  EXPECT_EQ(pass->GetMethod(), vtkFXOrderIndependentPass::Auto);
+  // names, both ways
+  for (int m = vtkFXOrderIndependentPass::Additive; m <= vtkFXOrderIndependentPass::Auto; ++m)
+  {
+    EXPECT_EQ(vtkFXOrderIndependentPass::GetMethodFromString(
+                vtkFXOrderIndependentPass::GetMethodAsString(m)),
+      m);
+  }
+  EXPECT_EQ(vtkFXOrderIndependentPass::GetMethodFromString("exact"),
+    vtkFXOrderIndependentPass::PerPixelLists);
+  EXPECT_EQ(vtkFXOrderIndependentPass::GetMethodFromString("sorted"), -1);
+  EXPECT_EQ(vtkFXOrderIndependentPass::GetMethodFromString(nullptr), -1);
 }
 
 TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
@@ -326,7 +341,7 @@ TEST(OrderIndependentPass, EveryMethodSurvivesResizes)
   // Each method drawn, resized larger and odd, to 1x1 and back, and after
   // ReleaseGraphicsResources: the formula at every size, no VTK error. (The
   // per-pixel lists used to lose its list heads' format on a resize.)
-  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  const int last = vtkFXOrderIndependentPass::Auto;
   for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     CapturedMessages messages;
@@ -381,7 +396,7 @@ TEST(OrderIndependentPass, PeelingIsExactUpToItsPeelCount)
 
 TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 {
-  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  const int last = vtkFXOrderIndependentPass::Auto;
   for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     // an opaque quad between two translucent ones
@@ -400,7 +415,7 @@ TEST(OrderIndependentPass, OpaqueGeometryIsUntouchedAndHidesWhatIsBehind)
 
 TEST(OrderIndependentPass, ExtremesStayFinite)
 {
-  const int last = vtkFXOrderIndependentPass::PerPixelLists;
+  const int last = vtkFXOrderIndependentPass::Auto;
   for (int method = vtkFXOrderIndependentPass::Additive; method <= last; ++method)
   {
     // alpha -> 0: the background shows unchanged
@@ -650,4 +665,224 @@ TEST(OrderIndependentPass, PerPixelListBudgetAt4096)
   EXPECT_EQ(scene.OIT->GetLastNumberOfFragments(), vtkIdType(2) * 4096 * 4096);
   EXPECT_LT(MaxError(got, scene.Model(vtkFXOrderIndependentPass::Weighted, 7)), 1e-5);
   scene.Window->Finalize(); // frees the pool now
+}
+
+// ---- the automatic method (the accuracy budget, vtkFXFrameReport) ----------------
+
+namespace
+{
+// The bound weighted blending keeps to (vtkFXWeightedBlendPass::
+// GetLastErrorBound), from the layers: (1 - prod(1 - a)) times the largest
+// channel's range of the colours of the layers with alpha above 0.
+double WeightedBound(const std::vector<Layer>& layers)
+{
+  double range = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const Layer& l : layers)
+    {
+      if (l.Alpha > 0)
+      {
+        lo = std::min(lo, l.Colour[i]);
+        hi = std::max(hi, l.Colour[i]);
+      }
+    }
+    range = std::max(range, hi - lo);
+  }
+  return (1 - Transmittance(layers)) * range;
+}
+
+// What the last frame reported for the scene's switch.
+struct Reported
+{
+  std::string Mode;
+  double Bound = -1;
+  bool Within = false;
+};
+Reported ReportOf(Scene& scene)
+{
+  Reported r;
+  vtkFXFrameReport* report = vtkFXFrameReport::Find(scene.Renderer);
+  const int i = report ? report->FindEntry(scene.OIT, "oit") : -1;
+  if (i >= 0)
+  {
+    r.Mode = report->GetMode(i);
+    r.Bound = report->GetErrorBound(i);
+    r.Within = report->GetWithinTolerance(i);
+  }
+  return r;
+}
+
+// n layers of one colour, of different opacities, not in depth order.
+std::vector<Layer> OneColour(int n, const Rgb& colour, double spread = 0)
+{
+  std::vector<Layer> layers = Layers(n, 0.3);
+  for (int k = 0; k < n; ++k)
+  {
+    layers[k].Alpha = 0.15 + 0.6 * ((k * 7) % n) / n;
+    for (int i = 0; i < 3; ++i)
+    {
+      layers[k].Colour[i] = colour[i] + spread * (((k + i) % 3) - 1.0); // within +-spread
+    }
+  }
+  return layers;
+}
+}
+
+TEST(OrderIndependentPass, WeightedBlendingsBoundHoldsOnRandomLayersAndIsNotVacuous)
+{
+  // The derivation on the CPU: both composites are (1 - T) times an average of
+  // the layers' colours (over T times the background), so they differ by at
+  // most (1 - T) times the colours' range. 20,000 random stacks, every weight
+  // function, against the sorted composite.
+  std::mt19937 random(33);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double tightest = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const int n = 1 + trial % 16;
+    std::vector<Layer> layers;
+    for (int k = 0; k < n; ++k)
+    {
+      const double alpha = trial % 5 == 0 && k == 0 ? 0.0 : unit(random); // some alpha 0
+      layers.push_back(
+        { -5.0 + 8.0 * unit(random), { unit(random), unit(random), unit(random) }, alpha });
+    }
+    const int weight = std::array<int, 5>{ 0, 7, 8, 9, 10 }[trial % 5];
+    const Rgb bg{ unit(random), unit(random), unit(random) };
+    // the weighted composite as vtkFXWeightedBlendPass draws it (camera at z 10,
+    // parallel projection, clipping range 0.5 to 100)
+    double sum[3] = { 0, 0, 0 }, weights = 0;
+    for (const Layer& l : layers)
+    {
+      const double z = 10 - l.Z, d = (z - 0.5) / 99.5;
+      const double w = Weight(weight, l.Alpha, z, d);
+      for (int i = 0; i < 3; ++i)
+      {
+        sum[i] += l.Colour[i] * l.Alpha * w;
+      }
+      weights += l.Alpha * w;
+    }
+    const double t = Transmittance(layers);
+    const Rgb exact = Exact(layers, bg);
+    const double bound = WeightedBound(layers);
+    double error = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double blended = weights > 0 ? sum[i] / weights * (1 - t) + bg[i] * t : bg[i];
+      error = std::max(error, std::abs(blended - exact[i]));
+    }
+    ASSERT_LE(error, bound + 1e-12) << "trial " << trial << ", " << n << " layers, w" << weight;
+    tightest = std::max(tightest, bound > 1e-9 ? error / bound : 0.0);
+  }
+  std::cout << "weighted blending's bound: largest error reached, as a share of the bound: "
+            << tightest << "\n";
+  EXPECT_GT(tightest, 0.5) << "the bound is not vacuous";
+}
+
+TEST(OrderIndependentPass, AutoBlendsWhereEveryPixelsLayersHaveOneColour)
+{
+  Scene scene(OneColour(6, { 0.8, 0.4, 0.1 }));
+  scene.OIT->SetMethodToAuto();
+  // frame 1: nothing measured yet: the lists, exact; they measure the layers
+  auto got = scene.Render();
+  Reported r = ReportOf(scene);
+  EXPECT_EQ(r.Mode, "lists");
+  EXPECT_EQ(r.Bound, 0.0);
+  EXPECT_TRUE(r.Within);
+  EXPECT_EQ(scene.OIT->GetLastFrameStatistics()->GetWeightedErrorBound(), 0.0);
+  EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
+  // frame 2 on: weighted blending, whose bound is 0 here: exact, also at tolerance 0
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(0.0);
+  for (int frame = 2; frame <= 3; ++frame)
+  {
+    got = scene.Render();
+    r = ReportOf(scene);
+    EXPECT_EQ(r.Mode, "weighted") << "frame " << frame;
+    EXPECT_EQ(r.Bound, 0.0) << "frame " << frame;
+    EXPECT_TRUE(r.Within) << "frame " << frame;
+    EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), 0.0);
+    EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5) << "frame " << frame;
+    EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
+  }
+  // fixed weighted blending measures nothing (and its shader has no range)
+  scene.OIT->SetMethodToWeighted();
+  scene.Render();
+  EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), -1.0);
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted");
+  EXPECT_FALSE(ReportOf(scene).Within) << "its error is not known";
+}
+
+TEST(OrderIndependentPass, AutoKeepsTheListsWhereColoursDiffer)
+{
+  Scene scene(Layers(8, 0.3));
+  scene.OIT->SetMethodToAuto();
+  const double bound = WeightedBound(scene.Layers);
+  ASSERT_GT(bound, 1.0 / 255) << "the scene must not allow blending";
+  for (int frame = 1; frame <= 3; ++frame)
+  {
+    const auto got = scene.Render();
+    const Reported r = ReportOf(scene);
+    EXPECT_EQ(r.Mode, "lists") << "frame " << frame;
+    EXPECT_EQ(r.Bound, 0.0);
+    EXPECT_TRUE(r.Within);
+    EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5) << "frame " << frame;
+    // what blending would have cost in accuracy, as the lists measured it
+    EXPECT_NEAR(scene.OIT->GetLastFrameStatistics()->GetWeightedErrorBound(), bound, 1e-5);
+  }
+  // and blending would indeed have been off by more than the tolerance
+  EXPECT_GT(
+    MaxError(Scene(Layers(8, 0.3)).Render(), Exact(scene.Layers, scene.Background)), 1.0 / 255);
+}
+
+TEST(OrderIndependentPass, AutoFollowsTheToleranceAndTheLayersFromFrameToFrame)
+{
+  // colours within 0.002 of each other: blending's bound is below 1/255
+  Scene scene(OneColour(5, { 0.5, 0.6, 0.3 }, 0.002));
+  scene.OIT->SetMethodToAuto();
+  const double bound = WeightedBound(scene.Layers);
+  ASSERT_GT(bound, 0.0);
+  ASSERT_LT(bound, 1.0 / 255);
+  scene.Render(); // the lists measure
+  auto got = scene.Render();
+  Reported r = ReportOf(scene);
+  EXPECT_EQ(r.Mode, "weighted");
+  EXPECT_NEAR(r.Bound, bound, 1e-6);
+  EXPECT_TRUE(r.Within);
+  const double error = MaxError(got, Exact(scene.Layers, scene.Background));
+  EXPECT_LE(error, r.Bound + 1e-6) << "the bound holds on the picture";
+  EXPECT_LT(error, 1.0 / 255);
+  // a tolerance below the bound: the next frame takes the lists
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(bound / 2);
+  got = scene.Render();
+  r = ReportOf(scene);
+  EXPECT_EQ(r.Mode, "lists");
+  EXPECT_TRUE(r.Within);
+  EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
+  // tolerance 0: the lists, exact
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(0.0);
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "lists");
+  // back to 1/255: blending again at once (the lists measured the bound)
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(1.0 / 255);
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted");
+  // a layer changes colour: the frame drawn blended says it was not within,
+  // and the next is drawn with the lists
+  vtkActor* changed = vtkActor::SafeDownCast(scene.Renderer->GetActors()->GetItemAsObject(2));
+  ASSERT_NE(changed, nullptr);
+  changed->GetProperty()->SetColor(0.1, 0.9, 0.9);
+  scene.Layers[2].Colour[0] = 0.1;
+  scene.Layers[2].Colour[1] = scene.Layers[2].Colour[2] = 0.9;
+  got = scene.Render();
+  r = ReportOf(scene);
+  EXPECT_EQ(r.Mode, "weighted");
+  EXPECT_NEAR(r.Bound, WeightedBound(scene.Layers), 1e-5);
+  EXPECT_FALSE(r.Within) << "a frame beyond the tolerance is never reported within it";
+  EXPECT_LE(MaxError(got, Exact(scene.Layers, scene.Background)), r.Bound + 1e-6);
+  got = scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "lists");
+  EXPECT_TRUE(ReportOf(scene).Within);
+  EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
 }

@@ -10,6 +10,10 @@ layout(binding = 0, offset = 8) uniform atomic_uint vtkfxPixelsSorted;
 layout(std430, binding = 1) buffer vtkfxStatisticsBuffer
 {
   uint vtkfxDeepestPixel; // the longest list
+  // the bound weighted blending would have here (vtkFXWeightedBlendPass::
+  // GetLastErrorBound): the largest (1 - prod(1 - a)) (max C - min C), as its
+  // bits (non-negative floats order as their bits do)
+  uint vtkfxWeightedBound;
 };
 uniform ivec2 vtkfxViewportSize;
 
@@ -45,6 +49,7 @@ void main()
   uint nodes[VTKFX_MAX_LAYERS];
   int n = 0;
   vec3 restColour = vec3(0.0);
+  vec3 highest = vec3(-3.0e38), lowest = vec3(3.0e38); // the colours of layers that show
   float restAlpha = 0.0, restThrough = 1.0;
   uint index = head;
   uint length = 0u;
@@ -60,6 +65,11 @@ void main()
       bool farther = !vtkfxAfter(depths[n - 1], nodes[n - 1], z, node);
       uint rest = farther ? node : nodes[n - 1];
       vec4 c = vtkfxNodes[rest].color;
+      if (c.a > 0.0)
+      {
+        highest = max(highest, c.rgb);
+        lowest = min(lowest, c.rgb);
+      }
       restColour += c.a * c.rgb;
       restAlpha += c.a;
       restThrough *= 1.0 - c.a;
@@ -91,12 +101,26 @@ void main()
     vec4 c = vtkfxNodes[nodes[k]].color;
     colour += through * c.a * c.rgb;
     through *= 1.0 - c.a;
+    if (c.a > 0.0)
+    {
+      highest = max(highest, c.rgb);
+      lowest = min(lowest, c.rgb);
+    }
   }
   if (restAlpha > 0.0)
   {
     atomicCounterIncrement(vtkfxPixelsOverLimit);
     colour += through * (restColour / restAlpha) * (1.0 - restThrough);
     through *= restThrough;
+  }
+  if (through < 1.0) // now prod(1 - a) over every layer
+  {
+    vec3 range = highest - lowest;
+    float bound = (1.0 - through) * max(range.r, max(range.g, range.b));
+    if (!(bound <= 0.0))
+    {
+      atomicMax(vtkfxWeightedBound, floatBitsToUint(bound));
+    }
   }
   imageStore(vtkfxResult, pixel, vec4(colour, 1.0 - through));
 }

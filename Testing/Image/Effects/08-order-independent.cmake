@@ -11,3 +11,7 @@ vtkfx_render_test(oit_lists ${oit_scene} --pass oit:method=lists)
 # "exact" is the former name of "lists": the same picture.
 vtkfx_add_image_test(oit_exact_is_lists BASELINE "${vtkfx_baselines}/oit_lists.png"
   COMMAND "$<TARGET_FILE:vtkfx-render>" ${oit_scene} --pass oit:method=exact)
+# "auto" draws its first frame with the lists (nothing measured yet; they are exact), and a
+# one-frame render is that frame: the same picture. Its later frames: TestOrderIndependentPass.
+vtkfx_add_image_test(oit_auto_first_frame_is_lists BASELINE "${vtkfx_baselines}/oit_lists.png"
+  COMMAND "$<TARGET_FILE:vtkfx-render>" ${oit_scene} --pass oit:method=auto)
