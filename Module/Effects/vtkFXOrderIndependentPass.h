@@ -42,10 +42,12 @@
  *   frames they draw (the lists compute it in their sort), so the choice
  *   lags one frame: a frame drawn blended whose own bound exceeds the
  *   tolerance is reported as not within it, and the next frame takes the
- *   lists. The first frame takes the lists. Peeling is never chosen: on
- *   llvmpipe it was not cheaper than the lists beyond 2 layers (0.92x their
- *   time at 2, 3x at 8), and it cannot measure its own frame. Needs GL 4.3,
- *   as the lists do.
+ *   lists. The first frame takes the lists. Peeling is never chosen: it
+ *   blends in 8-bit textures (2 levels off the sorted composite in the
+ *   bench, beyond the default tolerance), it is exact only to 2N layers,
+ *   which a blended frame does not count, and it measures nothing of its
+ *   own frame. VTK's plain blending is not a candidate either: it rounds to
+ *   the window's 8 bits at every layer. Needs GL 4.3, as the lists do.
  *
  * For every method translucent fragments are depth-tested against the opaque
  * geometry (they do not write depth), the framebuffer's alpha ends as

@@ -4,8 +4,10 @@
 //
 //   vtkfx-bench --output-dir DIR [--quick | --smoke] [Google Benchmark flags]
 //
-// --quick: one size a scene (the middle one by cost), 0.1 s a case, one
-// repetition: a look at every scene in minutes. --smoke: every case built and
+// --quick: one size a scene (the middle one by cost; of a scene with an auto
+// row, that row and the two fixed modes it chooses between, with the baseline
+// and the harness check), 0.1 s a case, one repetition: a look at every scene
+// in minutes. --smoke: every case built and
 // drawn in two runs of one frame, untimed, then its error measured (the
 // suite's check that the bench still runs).
 //
@@ -119,7 +121,9 @@ std::string Family(const std::string& scene)
 }
 
 // --quick: of each family, the rows of one size, the middle one by the cost of
-// a frame (triangles or layers times pixels).
+// a frame (triangles or layers times pixels); of a family with an auto row,
+// only that row, the two fixed modes it chooses between, the baseline and the
+// harness check.
 std::vector<vtkfx::bench::Case> QuickCases(const std::vector<vtkfx::bench::Case>& cases)
 {
   using Variant = std::pair<double, std::string>; // cost, scene and size
@@ -134,13 +138,28 @@ std::vector<vtkfx::bench::Case> QuickCases(const std::vector<vtkfx::bench::Case>
   {
     variants[Family(c.Scene)].insert(variantOf(c));
   }
+  // a family with an auto row: that row, the two fixed modes it chooses
+  // between, the baseline and the harness check
+  auto isAuto = [](const vtkfx::bench::Case& c) {
+    return c.Method.size() >= 4 && c.Method.compare(c.Method.size() - 4, 4, "auto") == 0;
+  };
+  std::set<std::string> withAuto;
+  for (const vtkfx::bench::Case& c : cases)
+  {
+    if (isAuto(c))
+    {
+      withAuto.insert(Family(c.Scene));
+    }
+  }
   std::vector<vtkfx::bench::Case> kept;
   for (const vtkfx::bench::Case& c : cases)
   {
     const std::set<Variant>& sizes = variants[Family(c.Scene)];
     auto middle = sizes.begin();
     std::advance(middle, (sizes.size() - 1) / 2);
-    if (variantOf(c) == *middle)
+    const bool row = !withAuto.count(Family(c.Scene)) || isAuto(c) || c.AutoChoice ||
+      c.Method == c.Baseline || c.Method.find("harness check") != std::string::npos;
+    if (variantOf(c) == *middle && row)
     {
       kept.push_back(c);
     }

@@ -103,6 +103,7 @@ std::vector<Case> LightingCases()
         Case c = plain;
         c.Effect = mode.empty() ? "on" : mode;
         c.Method = std::string(lighting) + (mode.empty() ? "" : " " + mode);
+        c.AutoChoice = plain.Lighting == "skylight" && mode != "auto";
         cases.push_back(c);
       }
       cases.push_back(HarnessCheck(plain));

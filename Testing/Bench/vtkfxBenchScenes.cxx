@@ -95,12 +95,15 @@ std::vector<Case> BaselineCases()
 
 namespace
 {
-// A row of `base`'s scene: another method, drawn with `effect`.
-Case Variant(const Case& base, const std::string& method, const std::string& effect)
+// A row of `base`'s scene: another method, drawn with `effect` (one of the
+// two the auto row chooses between: `choice`).
+Case Variant(
+  const Case& base, const std::string& method, const std::string& effect, bool choice = false)
 {
   Case c = base;
   c.Method = method;
   c.Effect = effect;
+  c.AutoChoice = choice;
   return c;
 }
 }
@@ -131,17 +134,17 @@ std::vector<Case> SilhouetteCases()
       plain.Opacity = 0.3;
       plain.Approximate = true; // the error of leaving the effect out
       cases.push_back(plain);
-      const Case fragment = Variant(plain, "silhouette fragment", "silhouette-fragment");
+      const Case fragment = Variant(plain, "silhouette fragment", "silhouette-fragment", true);
       cases.push_back(fragment);
       if (!lit) // lit, VTK interpolates the position anyway
       {
         // the two ways the automatic row chooses between, side by side
+        cases.push_back(Variant(fragment, "silhouette fragment, V interpolated",
+          "silhouette-fragment-interpolated", false));
         cases.push_back(Variant(
-          fragment, "silhouette fragment, V interpolated", "silhouette-fragment-interpolated"));
-        cases.push_back(
-          Variant(fragment, "silhouette fragment, V from the pixel", "silhouette-fragment-pixel"));
+          fragment, "silhouette fragment, V from the pixel", "silhouette-fragment-pixel", false));
       }
-      cases.push_back(Variant(plain, "silhouette vertex", "silhouette-vertex"));
+      cases.push_back(Variant(plain, "silhouette vertex", "silhouette-vertex", true));
       // the accuracy budget's choice (1/255) among the three
       cases.push_back(Variant(plain, "silhouette auto", "silhouette-auto"));
       Case idle = plain;
@@ -168,8 +171,8 @@ std::vector<Case> TwoSidedCases()
     plain.Triangles = resolution * (resolution - 2);
     plain.Approximate = true; // the error of leaving the effect out: the back in the front material
     cases.push_back(plain);
-    cases.push_back(Variant(plain, "two-sided pixel", "two-sided-pixel"));
-    cases.push_back(Variant(plain, "two-sided vertex", "two-sided-vertex"));
+    cases.push_back(Variant(plain, "two-sided pixel", "two-sided-pixel", true));
+    cases.push_back(Variant(plain, "two-sided vertex", "two-sided-vertex", true));
     cases.push_back(Variant(plain, "two-sided auto", "two-sided-auto")); // the budget's choice
   }
   return cases;
@@ -182,19 +185,22 @@ const double TwoSidedFront[3] = { 0.2, 0.45, 0.8 }, TwoSidedBack[3] = { 0.9, 0.5
 const double TwoSidedKa = 0.1, TwoSidedKd = 0.7, TwoSidedKs = 0.3;
 const double TwoSidedFrontPower = 20, TwoSidedBackPower = 5;
 
-// Layer k of n: a quad at z in [1, -1], its colour, opacity 0.3; drawn in an
-// order that is not the depth order.
+// Layer k of n: a quad at z in [1, -1], its colour (one for all: the one-colour
+// scenes), opacity 0.3; drawn in an order that is not the depth order.
 struct LayerSpec
 {
   double Z, Colour[3], Alpha;
 };
-std::vector<LayerSpec> LayerSpecs(int n)
+std::vector<LayerSpec> LayerSpecs(const Case& c)
 {
+  const int n = c.Layers;
   std::vector<LayerSpec> layers;
   for (int k = 0; k < n; ++k)
   {
-    const double h = static_cast<double>(k) / std::max(1, n - 1);
-    layers.push_back({ 1.0 - 2.0 * h, { 1.0 - h, 0.3 + 0.5 * h, 0.2 + 0.7 * (k % 2) }, 0.3 });
+    const double h = c.OneColour ? 0.5 : static_cast<double>(k) / std::max(1, n - 1);
+    const double odd = c.OneColour ? 0.5 : k % 2;
+    layers.push_back({ 1.0 - 2.0 * static_cast<double>(k) / std::max(1, n - 1),
+      { 1.0 - h, 0.3 + 0.5 * h, 0.2 + 0.7 * odd }, 0.3 });
   }
   std::rotate(layers.begin(), layers.begin() + n / 2, layers.end());
   return layers;
@@ -237,17 +243,29 @@ std::vector<Case> OITCases()
         Case c = base;
         c.OIT = method;
         c.Method = std::string("vtkfx ") + method + (c.OIT == "weighted" ? " eq.7" : "");
+        c.AutoChoice = c.OIT == "weighted";
         cases.push_back(c);
       }
       Case lists = base;
       lists.OIT = "lists";
       lists.Method = "vtkfx per-pixel lists";
+      lists.AutoChoice = true;
       cases.push_back(lists);
       Case uniform = base;
       uniform.OIT = "weighted";
       uniform.Weight = 0;
       uniform.Method = "vtkfx weighted w=1";
       cases.push_back(uniform);
+      // auto draws the lists here (the layers' colours differ): to 32 layers,
+      // as peeling, since at 128 each lists frame takes seconds on llvmpipe;
+      // at 512x512 (1024 adds only time: the suite's smoke run draws every case)
+      if (layers <= 32 && size == 512)
+      {
+        Case automatic = base;
+        automatic.OIT = "auto";
+        automatic.Method = "vtkfx auto";
+        cases.push_back(automatic);
+      }
       // dual depth peeling redraws every layer per peel: at 128 layers that is
       // minutes a frame on llvmpipe, so it is measured up to 32 layers
       for (int peels : { layers / 4, layers / 2 }) // dual peeling takes two layers a peel
@@ -262,6 +280,28 @@ std::vector<Case> OITCases()
         p.Method = "vtkfx peeling " + std::to_string(p.Peels) + " peels";
         cases.push_back(p);
       }
+    }
+  }
+  // Layers of one colour: weighted blending is exact there, and auto takes it.
+  for (int layers : { 8, 32 })
+  {
+    Case base;
+    base.Scene = "oit one colour " + std::to_string(layers) + " layers 512px";
+    base.Method = base.Baseline = "VTK default (w=1, half floats)";
+    base.Layers = layers;
+    base.OneColour = true;
+    base.Triangles = 2 * layers;
+    base.Approximate = true;
+    base.Opacity = 0.3;
+    cases.push_back(base);
+    for (const char* method : { "weighted", "lists", "auto" })
+    {
+      Case c = base;
+      c.OIT = method;
+      c.Method = std::string("vtkfx ") + (c.OIT == "weighted" ? "weighted eq.7" : method);
+      c.Method = c.OIT == "lists" ? "vtkfx per-pixel lists" : c.Method;
+      c.AutoChoice = c.OIT != "auto";
+      cases.push_back(c);
     }
   }
   return cases;
@@ -451,7 +491,7 @@ void Bench::AddNestedSpheres(const Case& c, vtkRenderer* renderer)
 
 void Bench::AddLayers(const Case& c, vtkRenderer* renderer)
 {
-  for (const LayerSpec& l : LayerSpecs(c.Layers))
+  for (const LayerSpec& l : LayerSpecs(c))
   {
     vtkNew<vtkPlaneSource> plane;
     plane->SetOrigin(-2, -2, l.Z);
@@ -932,7 +972,7 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (c.Layers > 0)
     {
       // the exactly sorted composite of the layers over the background
-      std::vector<LayerSpec> layers = LayerSpecs(c.Layers);
+      std::vector<LayerSpec> layers = LayerSpecs(c);
       std::sort(layers.begin(), layers.end(),
         [](const LayerSpec& a, const LayerSpec& b) { return a.Z > b.Z; });
       double exact[3] = { 0, 0, 0 }, through = 1;

@@ -39,10 +39,14 @@ struct Case
   int Resolution = 0;       ///< silhouette scene: the sphere's theta and phi resolution
   bool Lit = false;         ///< silhouette scene: VTK's headlight on (error read from alpha)
   int Layers = 0;           ///< OIT scene: full-view translucent quads, out of depth order
-  int Size = 512;           ///< the window's width and height
-  std::string OIT;          ///< OIT scene: "" (VTK's default), or a vtkfx method name
-  int Weight = 7;           ///< OIT scene, weighted: the weight function
-  bool PlainSteps = false;  ///< vtkRenderStepsPass as it comes: no translucency pass at all
+  bool OneColour = false;   ///< OIT scene: every layer one colour (weighted blending is exact)
+  /// A fixed mode the scene's auto row chooses between (--quick keeps these
+  /// two, the auto row, the baseline and the harness check of such a scene).
+  bool AutoChoice = false;
+  int Size = 512;          ///< the window's width and height
+  std::string OIT;         ///< OIT scene: "" (VTK's default), or a vtkfx method name
+  int Weight = 7;          ///< OIT scene, weighted: the weight function
+  bool PlainSteps = false; ///< vtkRenderStepsPass as it comes: no translucency pass at all
   bool TwoSided =
     false;          ///< two-sided scene: an open half sphere, Effect "two-sided-pixel|vertex|auto"
   std::string Toon; ///< toon scene: "sphere" or a file in Data/
