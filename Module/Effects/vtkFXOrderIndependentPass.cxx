@@ -2,20 +2,28 @@
 
 #include "vtkfxParameterDescription.h" // the description
 
+#include "vtkActor.h"                    // Auto: the layers' colours
+#include "vtkCellData.h"                 // ... scalars
 #include "vtkDualDepthPeelingPass.h"     // the Peeling method
 #include "vtkFXBlendingPass.h"           // Additive, Multiplicative, Book
+#include "vtkFXEffectStack.h"            // ... effects change them
 #include "vtkFXFrameReport.h"            // Auto: the budget, and what it chose
 #include "vtkFXPerPixelListPass.h"       // PerPixelLists
 #include "vtkFXPerPixelListStatistics.h" // its statistics
 #include "vtkFXWeightedBlendPass.h"      // Weighted
+#include "vtkMapper.h"                   // ... the mapper
 #include "vtkObjectFactory.h"            // for vtkStandardNewMacro
+#include "vtkPointData.h"                // ... scalars
+#include "vtkPolyData.h"                 // ... the mapper's input
+#include "vtkProperty.h"                 // ... the material
 #include "vtkRenderState.h"              // the renderer
 #include "vtkRenderWindow.h"             // multisampling
 #include "vtkRenderer.h"                 // the window
 
-#include <cmath>   // HUGE_VAL
-#include <cstring> // strcmp
-#include <sstream> // Auto's reasons
+#include <algorithm> // min, max
+#include <cmath>     // HUGE_VAL
+#include <cstring>   // strcmp
+#include <sstream>   // Auto's reasons
 
 vtkStandardNewMacro(vtkFXOrderIndependentPass);
 
@@ -208,18 +216,92 @@ void vtkFXOrderIndependentPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The largest channel range of the translucent layers' colours where the
+// scene fixes them (else -1): every translucent prop an unlit vtkActor drawn
+// by VTK's own polydata mapper, not colouring by scalars, without textures,
+// edges, vertices, a back-face property, spheres or tubes, PBR or vtkfx
+// effects. VTK 9.1 to 9.7 draw each fragment of such an actor in
+// Ka Ca + Kd Cd (the "no lighting" case of vtkOpenGLPolyDataMapper's
+// shader), so no pixel's layers can differ by more than these colours do.
+double FixedColourRange(const vtkRenderState* s)
+{
+  double lowest[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL };
+  double highest[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (!prop->HasTranslucentPolygonalGeometry())
+    {
+      continue;
+    }
+    auto* actor = vtkActor::SafeDownCast(prop);
+    vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+    auto* input = mapper ? vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0)) : nullptr;
+    vtkProperty* p = actor ? actor->GetProperty() : nullptr;
+    vtkFXEffectStack* effects = actor ? vtkFXEffectStack::Find(actor) : nullptr;
+    const bool scalars = mapper && mapper->GetScalarVisibility() &&
+      (!input || mapper->GetScalarMode() != VTK_SCALAR_MODE_DEFAULT ||
+        input->GetPointData()->GetScalars() || input->GetCellData()->GetScalars());
+    if (!mapper || std::strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper") != 0 || scalars ||
+      p->GetLighting() || actor->GetTexture() || p->GetNumberOfTextures() > 0 ||
+      p->GetEdgeVisibility() || p->GetVertexVisibility() || actor->GetBackfaceProperty() ||
+      p->GetRenderPointsAsSpheres() || p->GetRenderLinesAsTubes() ||
+      p->GetInterpolation() == VTK_PBR || (effects && effects->GetNumberOfEffects() > 0))
+    {
+      return -1.0;
+    }
+    if (p->GetOpacity() <= 0.0)
+    {
+      continue; // no colour of it shows
+    }
+    double ambient[3], diffuse[3];
+    p->GetAmbientColor(ambient);
+    p->GetDiffuseColor(diffuse);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double colour = p->GetAmbient() * ambient[c] + p->GetDiffuse() * diffuse[c];
+      lowest[c] = std::min(lowest[c], colour);
+      highest[c] = std::max(highest[c], colour);
+    }
+  }
+  double range = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    range = std::max(range, highest[c] - lowest[c]);
+  }
+  // the shader's float arithmetic: equal colours stay equal, others may
+  // differ by a few float roundings more
+  return range > 0.0 ? range + 1e-6 : 0.0;
+}
+}
+
+//------------------------------------------------------------------------------
 void vtkFXOrderIndependentPass::RenderAuto(const vtkRenderState* s)
 {
   // 1. choose from the last measurement: blending where its bound was
   // within the budget, else the lists (and at the first frame)
   vtkRenderer* renderer = s->GetRenderer();
   const double tolerance = vtkFXFrameReport::ToleranceFor(renderer);
+  const double fixed = FixedColourRange(s);
   const double last = this->LastWeightedBound;
-  const bool blend = last >= 0.0 && last <= tolerance;
+  const bool blend = (fixed >= 0.0 && fixed <= tolerance) || (last >= 0.0 && last <= tolerance);
   std::ostringstream why;
   double bound = HUGE_VAL;
-  // 2. draw, measuring this frame's bound for the next
-  if (blend)
+  // 2. draw, measuring this frame's bound for the next (unless the actors'
+  // colours bound it)
+  if (blend && fixed >= 0.0 && fixed <= tolerance)
+  {
+    this->WeightedBlend->MeasureErrorBoundOff();
+    this->WeightedBlend->Render(s);
+    this->NumberOfRenderedProps = this->WeightedBlend->GetNumberOfRenderedProps();
+    bound = this->LastWeightedBound = fixed;
+    why << "every translucent actor is unlit in one colour of its own, and those colours differ "
+           "by at most "
+        << fixed << ": weighted blending's bound";
+  }
+  else if (blend)
   {
     this->WeightedBlend->MeasureErrorBoundOn();
     this->WeightedBlend->Render(s);

@@ -38,9 +38,12 @@
  *   (1 - prod(1 - a)) (max C - min C) on a pixel (its colour range over
  *   the pixel's layers: vtkFXWeightedBlendPass::GetLastErrorBound), exactly
  *   0 where each pixel's layers have one colour (one layer among them); the
- *   lists are exact within their limits. Both measure that bound in the
- *   frames they draw (the lists compute it in their sort), so the choice
- *   lags one frame: a frame drawn blended whose own bound exceeds the
+ *   lists are exact within their limits. Where every translucent prop is
+ *   an unlit vtkActor of VTK's own polydata mapper in its property's colour
+ *   (no scalars, textures, edges, back-face property, PBR or vtkfx effects),
+ *   the actors' colours bound it before the frame: blending, nothing
+ *   measured. Otherwise both methods measure that bound in the frames they
+ *   draw (the lists compute it in their sort), so the choice lags one frame: a frame drawn blended whose own bound exceeds the
  *   tolerance is reported as not within it, and the next frame takes the
  *   lists. The first frame takes the lists. Peeling is never chosen: it
  *   blends in 8-bit textures (2 levels off the sorted composite in the

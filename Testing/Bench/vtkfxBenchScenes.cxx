@@ -282,11 +282,16 @@ std::vector<Case> OITCases()
       }
     }
   }
-  // Layers of one colour: weighted blending is exact there, and auto takes it.
-  for (int layers : { 8, 32 })
+  // Layers of one colour: weighted blending is exact there, and auto takes it:
+  // unlit, from the actors' colours; lit (head-on under the headlight: each
+  // layer still its diffuse colour), from its measurement of each frame.
+  for (const auto& [layers, lit] :
+    { std::make_pair(8, false), std::make_pair(32, false), std::make_pair(8, true) })
   {
     Case base;
-    base.Scene = "oit one colour " + std::to_string(layers) + " layers 512px";
+    base.Scene = std::string("oit one colour") + (lit ? " lit " : " ") + std::to_string(layers) +
+      " layers 512px";
+    base.Lit = lit;
     base.Method = base.Baseline = "VTK default (w=1, half floats)";
     base.Layers = layers;
     base.OneColour = true;
@@ -503,7 +508,7 @@ void Bench::AddLayers(const Case& c, vtkRenderer* renderer)
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(l.Colour[0], l.Colour[1], l.Colour[2]);
     actor->GetProperty()->SetOpacity(c.Opacity < 1 ? l.Alpha : 1.0);
-    actor->GetProperty()->LightingOff();
+    actor->GetProperty()->SetLighting(c.Lit); // lit: head-on, N.L = 1: the same colour
     renderer->AddActor(actor);
   }
   renderer->SetBackground(LayerBackground[0], LayerBackground[1], LayerBackground[2]);

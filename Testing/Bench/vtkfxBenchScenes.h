@@ -37,9 +37,10 @@ struct Case
   bool Approximate = false; ///< measure its error against the exact reference
   std::string Effect;       ///< "", "silhouette-fragment" or "silhouette-vertex"
   int Resolution = 0;       ///< silhouette scene: the sphere's theta and phi resolution
-  bool Lit = false;         ///< silhouette scene: VTK's headlight on (error read from alpha)
-  int Layers = 0;           ///< OIT scene: full-view translucent quads, out of depth order
-  bool OneColour = false;   ///< OIT scene: every layer one colour (weighted blending is exact)
+  bool Lit =
+    false;        ///< silhouette scene: VTK's headlight on (error read from alpha); OIT: layers lit
+  int Layers = 0; ///< OIT scene: full-view translucent quads, out of depth order
+  bool OneColour = false; ///< OIT scene: every layer one colour (weighted blending is exact)
   /// A fixed mode the scene's auto row chooses between (--quick keeps these
   /// two, the auto row, the baseline and the harness check of such a scene).
   bool AutoChoice = false;

@@ -150,6 +150,18 @@ struct Scene
   }
   vtkCamera* camera() { return this->Renderer->GetActiveCamera(); }
 
+  // Every layer lit by VTK's headlight: seen head-on, each still draws its
+  // diffuse colour (N.L = 1, no ambient or specular), so the models hold.
+  void LightAll()
+  {
+    vtkActorCollection* actors = this->Renderer->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* actor = actors->GetNextActor())
+    {
+      actor->GetProperty()->LightingOn();
+    }
+  }
+
   // The method's own formula.
   Rgb Model(int method, int weight = 7)
   {
@@ -781,19 +793,66 @@ TEST(OrderIndependentPass, WeightedBlendingsBoundHoldsOnRandomLayersAndIsNotVacu
   EXPECT_GT(tightest, 0.5) << "the bound is not vacuous";
 }
 
-TEST(OrderIndependentPass, AutoBlendsWhereEveryPixelsLayersHaveOneColour)
+TEST(OrderIndependentPass, AutoBlendsUnlitLayersOfOneColourFromTheFirstFrame)
 {
+  // unlit actors of one colour: the scene fixes every fragment's colour, so
+  // weighted blending's bound is 0 before anything is drawn, and nothing is
+  // measured
   Scene scene(OneColour(6, { 0.8, 0.4, 0.1 }));
   scene.OIT->SetMethodToAuto();
-  // frame 1: nothing measured yet: the lists, exact; they measure the layers
-  auto got = scene.Render();
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(0.0); // exact only
+  for (int frame = 1; frame <= 2; ++frame)
+  {
+    const auto got = scene.Render();
+    const Reported r = ReportOf(scene);
+    EXPECT_EQ(r.Mode, "weighted") << "frame " << frame;
+    EXPECT_EQ(r.Bound, 0.0);
+    EXPECT_TRUE(r.Within);
+    EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), -1.0) << "not measured";
+    EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5) << "frame " << frame;
+    EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
+  }
+  // the colours differ by more than the tolerance: not from the colours
+  vtkFXFrameReport::For(scene.Renderer)->SetTolerance(1.0 / 255);
+  vtkActor* changed = vtkActor::SafeDownCast(scene.Renderer->GetActors()->GetItemAsObject(1));
+  changed->GetProperty()->SetColor(0.8, 0.4, 0.2);
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted") << "measured by the last frame";
+  EXPECT_FALSE(ReportOf(scene).Within) << "but this frame is not within";
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "lists");
+  // within it again, by the colours: weighted again, with their range as the bound
+  changed->GetProperty()->SetColor(0.8, 0.4, 0.102);
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted");
+  EXPECT_NEAR(ReportOf(scene).Bound, 0.002, 2e-6);
+  // one actor lit: its colours follow its normals, the scene does not fix them
+  changed->GetProperty()->LightingOn();
+  scene.Render();
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted") << "the last frame's bound, measured next";
+  EXPECT_GE(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), 0.0) << "measured";
+  // fixed weighted blending measures nothing (and its shader has no range)
+  scene.OIT->SetMethodToWeighted();
+  scene.Render();
+  EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), -1.0);
+  EXPECT_EQ(ReportOf(scene).Mode, "weighted");
+  EXPECT_FALSE(ReportOf(scene).Within) << "its error is not known";
+}
+
+TEST(OrderIndependentPass, AutoMeasuresLitLayersOfOneColour)
+{
+  // lit by the headlight, head-on: each layer's colour is still its diffuse
+  // colour (N.L = 1), but only a measurement can tell
+  Scene scene(OneColour(6, { 0.8, 0.4, 0.1 }));
+  scene.LightAll();
+  scene.OIT->SetMethodToAuto();
+  auto got = scene.Render(); // nothing measured yet: the lists, which measure
   Reported r = ReportOf(scene);
   EXPECT_EQ(r.Mode, "lists");
   EXPECT_EQ(r.Bound, 0.0);
   EXPECT_TRUE(r.Within);
   EXPECT_EQ(scene.OIT->GetLastFrameStatistics()->GetWeightedErrorBound(), 0.0);
   EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
-  // frame 2 on: weighted blending, whose bound is 0 here: exact, also at tolerance 0
   vtkFXFrameReport::For(scene.Renderer)->SetTolerance(0.0);
   for (int frame = 2; frame <= 3; ++frame)
   {
@@ -804,14 +863,7 @@ TEST(OrderIndependentPass, AutoBlendsWhereEveryPixelsLayersHaveOneColour)
     EXPECT_TRUE(r.Within) << "frame " << frame;
     EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), 0.0);
     EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5) << "frame " << frame;
-    EXPECT_NEAR(got[3], 1 - Transmittance(scene.Layers), 1e-5);
   }
-  // fixed weighted blending measures nothing (and its shader has no range)
-  scene.OIT->SetMethodToWeighted();
-  scene.Render();
-  EXPECT_EQ(scene.OIT->GetWeightedBlendPass()->GetLastErrorBound(), -1.0);
-  EXPECT_EQ(ReportOf(scene).Mode, "weighted");
-  EXPECT_FALSE(ReportOf(scene).Within) << "its error is not known";
 }
 
 TEST(OrderIndependentPass, AutoKeepsTheListsWhereColoursDiffer)
@@ -838,8 +890,10 @@ TEST(OrderIndependentPass, AutoKeepsTheListsWhereColoursDiffer)
 
 TEST(OrderIndependentPass, AutoFollowsTheToleranceAndTheLayersFromFrameToFrame)
 {
-  // colours within 0.002 of each other: blending's bound is below 1/255
+  // colours within 0.002 of each other, lit (measured): blending's bound is
+  // below 1/255
   Scene scene(OneColour(5, { 0.5, 0.6, 0.3 }, 0.002));
+  scene.LightAll();
   scene.OIT->SetMethodToAuto();
   const double bound = WeightedBound(scene.Layers);
   ASSERT_GT(bound, 0.0);
