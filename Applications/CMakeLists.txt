@@ -9,6 +9,7 @@ set(vtkfx_application_vtk_modules
 # The command layer, a library so that the unit tests can drive its parser.
 # It links vtkfx::Effects only: the window comes from the program.
 add_library(vtkfxRenderCommand STATIC
+  Render/vtkfxFreedMemory.cxx
   Render/vtkfxMeshValidation.cxx
   Render/vtkfxRenderInteractive.cxx
   Render/vtkfxRenderOptions.cxx

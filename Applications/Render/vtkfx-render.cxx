@@ -6,6 +6,7 @@
 // vtkfx::Effects alone and draws in VTK's X window (--window x,
 // --interactive). Each hands a run meant for the other to its twin in the
 // same folder, so users call either with the same options.
+#include "vtkfxFreedMemory.h" // keep what llvmpipe frees
 #include "vtkfxRenderOptions.h"
 #include "vtkfxRenderScene.h"
 
@@ -101,6 +102,7 @@ void SayWhatDrew(vtkRenderWindow* window, std::ostream& out)
 
 int main(int argc, char* argv[])
 {
+  vtkfx::KeepFreedMemory(); // llvmpipe's frames: vtkfxFreedMemory.h
   try
   {
     const vtkfx::RenderOptions options =

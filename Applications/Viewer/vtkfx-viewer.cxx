@@ -6,6 +6,7 @@
 // screenshot tests: a new effect's panel changes none of them);
 // --screenshot-panel the open panel's controls, --screenshot-window the whole
 // window (the gallery); --panel opens an effect's or pass's panel.
+#include "vtkfxFreedMemory.h" // keep what llvmpipe frees
 #include "vtkfxRenderOptions.h"
 #include "vtkfxViewerWindow.h"
 
@@ -41,6 +42,7 @@ Needs an X display (DISPLAY).
 
 int main(int argc, char* argv[])
 {
+  vtkfx::KeepFreedMemory(); // llvmpipe's frames: vtkfxFreedMemory.h
   std::string screenshot, panelShot, windowShot, panel;
   std::vector<std::string> args;
   try

@@ -13,7 +13,7 @@ add_executable(vtkfx-bench
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE
-  vtkfx::Effects vtkfx::Headless vtkfxPixelCompare benchmark::benchmark
+  vtkfx::Effects vtkfx::Headless vtkfxPixelCompare vtkfxRenderCommand benchmark::benchmark
   VTK::ChartsCore VTK::CommonComputationalGeometry VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
   VTK::IOXML VTK::IOImage VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2

@@ -18,6 +18,7 @@
 // interleaved with its baseline's, in one benchmark.
 #include "vtkfxBenchReport.h"
 #include "vtkfxBenchScenes.h"
+#include "vtkfxFreedMemory.h"
 
 #include <benchmark/benchmark.h>
 
@@ -26,7 +27,6 @@
 #include <cmath>   // std::lround
 #include <cstdlib> // setenv
 #include <iostream>
-#include <malloc.h> // mallopt
 #include <map>
 #include <regex>
 #include <set>
@@ -174,8 +174,9 @@ int main(int argc, char* argv[])
   // buffers back to the kernel and map them again every frame: page faults
   // took about a fifth of the main thread and added 10-20 ms at 179k
   // triangles, more to the larger scene, which skewed interleaved ratios.
-  // Freed memory is kept instead (the largest mmap threshold glibc takes).
-  if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 1 << 30))
+  // Freed memory is kept instead, up to 1 GiB (vtkfxFreedMemory.h; the
+  // programs keep 64 MiB).
+  if (!vtkfx::KeepFreedMemory(std::size_t(1) << 30))
   {
     std::cerr << "vtkfx-bench: malloc's thresholds could not be set: ratios may be skewed\n";
   }

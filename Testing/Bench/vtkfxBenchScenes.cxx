@@ -11,6 +11,7 @@
 #include "vtkfxPixelCompare.h" // the error against the reference
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkClipClosedSurface.h> // the cutaway rows' filters, held by the bench
 #include <vtkDualDepthPeelingPass.h>
@@ -153,6 +154,20 @@ std::vector<Case> SilhouetteCases()
       idle.Approximate = false; // alpha' = alpha: plain VTK's error
       cases.push_back(idle);
       cases.push_back(HarnessCheck(plain));
+      if (!lit && (resolution == 100 || resolution == 300))
+      {
+        // the same figure in the other arrangement: plain VTK's actor and this
+        // row's in one renderer, a frame each by visibility
+        Case shared = fragment;
+        shared.Method = "silhouette fragment, one renderer";
+        shared.OneRenderer = true;
+        shared.AutoChoice = false;
+        cases.push_back(shared);
+        Case twin = HarnessCheck(plain);
+        twin.Method = "plain VTK again, one renderer (harness check)";
+        twin.OneRenderer = true;
+        cases.push_back(twin);
+      }
     }
   }
   return cases;
@@ -559,6 +574,13 @@ vtkPolyData* Bench::SphereMesh(int resolution)
 
 void Bench::AddSilhouetteScene(const Case& c, vtkRenderer* renderer)
 {
+  if (c.OneRenderer)
+  {
+    Case plain = c; // plain VTK's actor first, with a mapper of its own
+    plain.OneRenderer = false;
+    plain.Effect.clear();
+    this->AddSilhouetteScene(plain, renderer);
+  }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(this->SphereMesh(c.Resolution));
   vtkNew<vtkActor> actor;
@@ -806,12 +828,20 @@ void Bench::Run(Case& c, benchmark::State& state)
   }
   this->KeptCase = c.Name();
   vtkRenderer* renderer = this->RendererFor(c);
-  vtkRenderer* baseRenderer = base ? this->RendererFor(*base) : nullptr;
+  // OneRenderer: the baseline's actor is the first in this row's renderer
+  const bool shared = c.OneRenderer && base;
+  vtkRenderer* baseRenderer = shared ? renderer : base ? this->RendererFor(*base) : nullptr;
   this->Window->SetSize(c.Size, c.Size);
   // one renderer in the window at a time (two in it, one drawing, gave the
   // second a bias of its own: an idle effect, VTK's own shader, came out at
-  // 1.1-1.2x at 720 triangles)
-  auto frame = [&](vtkRenderer* drawn) {
+  // 1.1-1.2x at 720 triangles); in one renderer, one actor visible at a time
+  auto frame = [&](vtkRenderer* drawn, bool own) {
+    if (shared)
+    {
+      vtkActorCollection* actors = renderer->GetActors();
+      vtkActor::SafeDownCast(actors->GetItemAsObject(0))->SetVisibility(!own);
+      vtkActor::SafeDownCast(actors->GetItemAsObject(1))->SetVisibility(own);
+    }
     this->Window->GetRenderers()->RemoveAllItems();
     this->Window->AddRenderer(drawn);
     const auto start = std::chrono::steady_clock::now();
@@ -823,10 +853,10 @@ void Bench::Run(Case& c, benchmark::State& state)
   // every page of them (the first frames of a large mesh are slower).
   for (int warmup = 0; warmup < this->WarmupFrames; ++warmup)
   {
-    frame(renderer);
+    frame(renderer, true);
     if (baseRenderer)
     {
-      frame(baseRenderer);
+      frame(baseRenderer, false);
     }
   }
   this->RecordGL();
@@ -838,15 +868,15 @@ void Bench::Run(Case& c, benchmark::State& state)
     double own = 0;
     if (baseRenderer && baseFirst)
     {
-      baseSeconds += frame(baseRenderer);
-      own = frame(renderer);
+      baseSeconds += frame(baseRenderer, false);
+      own = frame(renderer, true);
     }
     else
     {
-      own = frame(renderer);
+      own = frame(renderer, true);
       if (baseRenderer)
       {
-        baseSeconds += frame(baseRenderer);
+        baseSeconds += frame(baseRenderer, false);
       }
     }
     baseFrames += baseRenderer ? 1 : 0;

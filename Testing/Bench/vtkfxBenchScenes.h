@@ -37,9 +37,13 @@ struct Case
   bool Approximate = false; ///< measure its error against the exact reference
   std::string Effect;       ///< "", "silhouette-fragment" or "silhouette-vertex"
   int Resolution = 0;       ///< silhouette scene: the sphere's theta and phi resolution
-  bool Lit =
-    false;        ///< silhouette scene: VTK's headlight on (error read from alpha); OIT: layers lit
-  int Layers = 0; ///< OIT scene: full-view translucent quads, out of depth order
+  /// Silhouette scene: VTK's headlight on (error read from alpha); OIT scene: the layers lit.
+  bool Lit = false;
+  /// Silhouette scene: the baseline's actor in this row's renderer, the
+  /// frames in turn by visibility (several actors in one renderer), not two
+  /// renderers in turn.
+  bool OneRenderer = false;
+  int Layers = 0;         ///< OIT scene: full-view translucent quads, out of depth order
   bool OneColour = false; ///< OIT scene: every layer one colour (weighted blending is exact)
   /// A fixed mode the scene's auto row chooses between (--quick keeps these
   /// two, the auto row, the baseline and the harness check of such a scene).
