@@ -88,11 +88,30 @@ void vtkFXPerPixelListPass::Render(const vtkRenderState* s)
   }
   this->Statistics->SetFragments(fragments);
   this->Statistics->SetNodeCapacity(this->NodeCapacity);
-  // 3. sort and composite each list, 4. the result over the scene
-  if (this->MakeResolveProgram())
+  // 3. sort and composite each list: first with the local array that held
+  // the last frame's deepest pixel (16 to 128 layers), then, where a pixel
+  // was deeper, again with 128 (the lists are still there): exact to 128
+  // layers either way
+  int layers = 16;
+  while (layers < 128 && layers < this->LastDeepestPixel)
+  {
+    layers *= 2;
+  }
+  unsigned int program = this->ResolveProgramFor(layers);
+  if (program)
   {
     this->Targets->Prepare(window, width, height, vtkFXTranslucentTargets::ColorOnly);
-    this->Resolve(window, width, height);
+    this->Resolve(window, width, height, program);
+    if (layers < 128 && this->Statistics->GetPixelsOverSortLimit() > 0)
+    {
+      program = this->ResolveProgramFor(128);
+      this->Resolve(window, width, height, program);
+    }
+    this->LastDeepestPixel = this->Statistics->GetDeepestPixel();
+  }
+  // 4. the result over the scene
+  if (program)
+  {
     this->Targets->Composite(
       window, vtkFXPremultipliedCompositeFS, this->ViewportOrigin[0], this->ViewportOrigin[1]);
   }
@@ -207,17 +226,20 @@ bool vtkFXPerPixelListPass::FallBack(const vtkRenderState* s, vtkIdType needed)
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXPerPixelListPass::MakeResolveProgram()
+unsigned int vtkFXPerPixelListPass::ResolveProgramFor(int layers)
 {
   // Raw GL: VTK 9.1 has no compute shader wrapper. (A fragment-shader resolve
   // on llvmpipe read stale links in some 4x4 blocks; the compute path does not
   // go through the rasterizer.)
-  if (this->ResolveProgram)
+  const int slot = layers <= 16 ? 0 : layers <= 32 ? 1 : layers <= 64 ? 2 : 3;
+  if (this->ResolvePrograms[slot])
   {
-    return true;
+    return this->ResolvePrograms[slot];
   }
   std::string source = std::string("#version 430 core\n") + vtkFXPerPixelListResolveCS;
   vtkShaderProgram::Substitute(source, "//VTKFX::Nodes", vtkFXPerPixelListNodes);
+  vtkShaderProgram::Substitute(source, "#define VTKFX_MAX_LAYERS 128",
+    "#define VTKFX_MAX_LAYERS " + std::to_string(16 << slot));
   const char* text = source.c_str();
   const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
   glShaderSource(shader, 1, &text, nullptr);
@@ -230,23 +252,30 @@ bool vtkFXPerPixelListPass::MakeResolveProgram()
     glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
     vtkErrorMacro(<< "per-pixel lists: the resolve compute shader failed to compile:\n" << log);
     glDeleteShader(shader);
-    return false;
+    return 0;
   }
-  this->ResolveProgram = glCreateProgram();
-  glAttachShader(this->ResolveProgram, shader);
-  glLinkProgram(this->ResolveProgram);
+  this->ResolvePrograms[slot] = glCreateProgram();
+  glAttachShader(this->ResolvePrograms[slot], shader);
+  glLinkProgram(this->ResolvePrograms[slot]);
   glDeleteShader(shader);
-  return true;
+  return this->ResolvePrograms[slot];
 }
 
 //------------------------------------------------------------------------------
-void vtkFXPerPixelListPass::Resolve(vtkOpenGLRenderWindow* window, int width, int height)
+void vtkFXPerPixelListPass::Resolve(
+  vtkOpenGLRenderWindow* window, int width, int height, unsigned int program)
 {
+  // this resolve's counts from 0 (the fragment count, at offset 0, stays)
+  const GLuint zeros[2] = { 0, 0 };
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
+  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), sizeof(zeros), zeros);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->StatisticsBuffer);
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zeros), zeros);
   window->GetShaderCache()->ReleaseCurrentShader(); // VTK must rebind its own next
-  glUseProgram(this->ResolveProgram);
-  glUniform1i(glGetUniformLocation(this->ResolveProgram, "vtkfxNodeCapacity"),
-    static_cast<GLint>(this->NodeCapacity));
-  glUniform2i(glGetUniformLocation(this->ResolveProgram, "vtkfxViewportSize"), width, height);
+  glUseProgram(program);
+  glUniform1i(
+    glGetUniformLocation(program, "vtkfxNodeCapacity"), static_cast<GLint>(this->NodeCapacity));
+  glUniform2i(glGetUniformLocation(program, "vtkfxViewportSize"), width, height);
   glBindImageTexture(0, this->HeadTexture->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glBindImageTexture(
     1, this->Targets->GetColor()->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
@@ -311,10 +340,13 @@ void vtkFXPerPixelListPass::ReleaseOwnResources(vtkWindow* w)
 {
   this->Fallback->ReleaseGraphicsResources(w);
   this->Targets->Release(w);
-  if (this->ResolveProgram)
+  for (unsigned int& program : this->ResolvePrograms)
   {
-    glDeleteProgram(this->ResolveProgram);
-    this->ResolveProgram = 0;
+    if (program)
+    {
+      glDeleteProgram(program);
+      program = 0;
+    }
   }
   if (this->HeadTexture && this->HeadTexture->GetHandle())
   {

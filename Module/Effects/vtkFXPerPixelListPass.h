@@ -111,8 +111,9 @@ private:
   void AllocateNodes(vtkIdType nodes);
   vtkIdType AppendFragments(const vtkRenderState* s);
   bool FallBack(const vtkRenderState* s, vtkIdType needed);
-  bool MakeResolveProgram();
-  void Resolve(vtkOpenGLRenderWindow* window, int width, int height);
+  /// The resolve for lists of up to `layers` sorted (16, 32, 64 or 128).
+  unsigned int ResolveProgramFor(int layers);
+  void Resolve(vtkOpenGLRenderWindow* window, int width, int height, unsigned int program);
 
   vtkIdType MaximumNumberOfNodes = vtkIdType(1) << 24;
   vtkIdType NodeCapacity = 0;
@@ -125,7 +126,10 @@ private:
   unsigned int NodeBuffer = 0;                      // GL names: VTK 9.1 wraps none of these
   unsigned int CounterBuffer = 0;
   unsigned int StatisticsBuffer = 0; // the deepest pixel (atomicMax)
-  unsigned int ResolveProgram = 0;   // the compute shader that sorts and composites
+  // the compute shaders that sort and composite, by how many layers they sort
+  // (16, 32, 64, 128): a smaller local array is faster on llvmpipe
+  unsigned int ResolvePrograms[4] = { 0, 0, 0, 0 };
+  vtkIdType LastDeepestPixel = 0; // the last frame's, to pick the first resolve to try
 };
 
 #endif

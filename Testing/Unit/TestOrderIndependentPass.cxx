@@ -594,6 +594,11 @@ TEST(OrderIndependentPass, PerPixelListsMatchTheSortedCompositeUpTo128Layers)
     EXPECT_EQ(stats->GetPixelsOverSortLimit(), 0);
     EXPECT_FALSE(stats->GetFellBack());
     EXPECT_TRUE(stats->IsExact()) << n << " layers";
+    // the first frame sorted with the smallest local array (16 layers) and,
+    // where pixels were deeper, again with 128; the next starts with the one
+    // that holds the last frame's deepest pixel: the same values
+    EXPECT_EQ(scene.Render(), got) << n << " layers, second frame";
+    EXPECT_TRUE(stats->IsExact()) << n << " layers, second frame";
   }
 }
 
