@@ -88,14 +88,14 @@ void vtkFXPerPixelListPass::Render(const vtkRenderState* s)
   }
   this->Statistics->SetFragments(fragments);
   this->Statistics->SetNodeCapacity(this->NodeCapacity);
-  // 3. sort and composite each list: first with the local array that held
-  // the last frame's deepest pixel (16 to 128 layers), then, where a pixel
-  // was deeper, again with 128 (the lists are still there): exact to 128
-  // layers either way
-  int layers = 16;
+  // 3. sort and composite each list: first with the resolve that held the
+  // last frame's deepest pixel (4 layers by selection, 16 to 128 in a local
+  // array), then, where a pixel was deeper, again with 128 (the lists are
+  // still there): exact to 128 layers either way
+  int layers = 4;
   while (layers < 128 && layers < this->LastDeepestPixel)
   {
-    layers *= 2;
+    layers = layers == 4 ? 16 : 2 * layers;
   }
   unsigned int program = this->ResolveProgramFor(layers);
   if (program)
@@ -231,15 +231,17 @@ unsigned int vtkFXPerPixelListPass::ResolveProgramFor(int layers)
   // Raw GL: VTK 9.1 has no compute shader wrapper. (A fragment-shader resolve
   // on llvmpipe read stale links in some 4x4 blocks; the compute path does not
   // go through the rasterizer.)
-  const int slot = layers <= 16 ? 0 : layers <= 32 ? 1 : layers <= 64 ? 2 : 3;
+  static const int limits[5] = { 4, 16, 32, 64, 128 };
+  const int slot = layers <= 4 ? 0 : layers <= 16 ? 1 : layers <= 32 ? 2 : layers <= 64 ? 3 : 4;
   if (this->ResolvePrograms[slot])
   {
     return this->ResolvePrograms[slot];
   }
-  std::string source = std::string("#version 430 core\n") + vtkFXPerPixelListResolveCS;
+  std::string source = std::string("#version 430 core\n") +
+    (slot == 0 ? "#define VTKFX_SELECT\n" : "") + vtkFXPerPixelListResolveCS;
   vtkShaderProgram::Substitute(source, "//VTKFX::Nodes", vtkFXPerPixelListNodes);
   vtkShaderProgram::Substitute(source, "#define VTKFX_MAX_LAYERS 128",
-    "#define VTKFX_MAX_LAYERS " + std::to_string(16 << slot));
+    "#define VTKFX_MAX_LAYERS " + std::to_string(limits[slot]));
   const char* text = source.c_str();
   const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
   glShaderSource(shader, 1, &text, nullptr);

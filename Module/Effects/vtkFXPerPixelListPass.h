@@ -111,7 +111,8 @@ private:
   void AllocateNodes(vtkIdType nodes);
   vtkIdType AppendFragments(const vtkRenderState* s);
   bool FallBack(const vtkRenderState* s, vtkIdType needed);
-  /// The resolve for lists of up to `layers` sorted (16, 32, 64 or 128).
+  /// The resolve for lists of up to `layers` sorted (4 by selection; 16, 32,
+  /// 64 or 128 in a local array).
   unsigned int ResolveProgramFor(int layers);
   void Resolve(vtkOpenGLRenderWindow* window, int width, int height, unsigned int program);
 
@@ -127,8 +128,8 @@ private:
   unsigned int CounterBuffer = 0;
   unsigned int StatisticsBuffer = 0; // the deepest pixel (atomicMax)
   // the compute shaders that sort and composite, by how many layers they sort
-  // (16, 32, 64, 128): a smaller local array is faster on llvmpipe
-  unsigned int ResolvePrograms[4] = { 0, 0, 0, 0 };
+  // (4 by selection, 16, 32, 64, 128): less local memory is faster on llvmpipe
+  unsigned int ResolvePrograms[5] = { 0, 0, 0, 0, 0 };
   vtkIdType LastDeepestPixel = 0; // the last frame's, to pick the first resolve to try
 };
 

@@ -29,6 +29,91 @@ bool vtkfxAfter(float depth, uint index, float lastDepth, uint lastIndex)
   return depth > lastDepth || (depth == lastDepth && index > lastIndex);
 }
 
+// Both composites end here: the colour over what is behind as premultiplied
+// alpha, and weighted blending's bound on the pixel.
+void vtkfxStore(ivec2 pixel, vec3 colour, float through, vec3 highest, vec3 lowest)
+{
+  if (through < 1.0) // prod(1 - a) over every layer
+  {
+    vec3 range = highest - lowest;
+    float bound = (1.0 - through) * max(range.r, max(range.g, range.b));
+    if (!(bound <= 0.0))
+    {
+      atomicMax(vtkfxWeightedBound, floatBitsToUint(bound));
+    }
+  }
+  imageStore(vtkfxResult, pixel, vec4(colour, 1.0 - through));
+}
+
+#ifdef VTKFX_SELECT
+// Shallow lists (VTKFX_MAX_LAYERS at most, 4): no local arrays (llvmpipe keeps
+// them in memory, lane by lane), the nearest fragment after the last one
+// found by walking the list again, as many times as it is long. The same
+// (depth, index) order and the same sums as the sort below: the same values.
+// A deeper pixel is counted over the limit and left for the sort.
+void main()
+{
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(pixel, vtkfxViewportSize)))
+  {
+    return;
+  }
+  uint head = imageLoad(vtkfxHeads, pixel).r;
+  if (head == 0xFFFFFFFFu)
+  {
+    imageStore(vtkfxResult, pixel, vec4(0.0)); // no translucent fragment here
+    return;
+  }
+  uint capacity = uint(vtkfxNodeCapacity);
+  uint length = 0u;
+  for (uint index = head, guard = 0u; index != 0xFFFFFFFFu && index < capacity && guard < capacity;
+       ++guard)
+  {
+    ++length;
+    index = vtkfxNodes[index].link.y;
+  }
+  atomicCounterIncrement(vtkfxPixelsSorted);
+  atomicMax(vtkfxDeepestPixel, length);
+  if (length > uint(VTKFX_MAX_LAYERS))
+  {
+    atomicCounterIncrement(vtkfxPixelsOverLimit); // sorted again, with arrays
+    return;
+  }
+  vec3 colour = vec3(0.0);
+  float through = 1.0;
+  vec3 highest = vec3(-3.0e38), lowest = vec3(3.0e38); // the colours of layers that show
+  float lastDepth = 0.0;
+  uint last = 0xFFFFFFFFu; // none yet
+  for (uint k = 0u; k < length; ++k)
+  {
+    float bestDepth = 0.0;
+    uint best = 0xFFFFFFFFu;
+    uint index = head;
+    for (uint i = 0u; i < length; ++i)
+    {
+      float z = uintBitsToFloat(vtkfxNodes[index].link.x);
+      bool later = last == 0xFFFFFFFFu || vtkfxAfter(z, index, lastDepth, last);
+      if (later && (best == 0xFFFFFFFFu || vtkfxAfter(bestDepth, best, z, index)))
+      {
+        bestDepth = z;
+        best = index;
+      }
+      index = vtkfxNodes[index].link.y;
+    }
+    vec4 c = vtkfxNodes[best].color;
+    colour += through * c.a * c.rgb;
+    through *= 1.0 - c.a;
+    if (c.a > 0.0)
+    {
+      highest = max(highest, c.rgb);
+      lowest = min(lowest, c.rgb);
+    }
+    lastDepth = bestDepth;
+    last = best;
+  }
+  vtkfxStore(pixel, colour, through, highest, lowest);
+}
+#else
 void main()
 {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -113,14 +198,6 @@ void main()
     colour += through * (restColour / restAlpha) * (1.0 - restThrough);
     through *= restThrough;
   }
-  if (through < 1.0) // now prod(1 - a) over every layer
-  {
-    vec3 range = highest - lowest;
-    float bound = (1.0 - through) * max(range.r, max(range.g, range.b));
-    if (!(bound <= 0.0))
-    {
-      atomicMax(vtkfxWeightedBound, floatBitsToUint(bound));
-    }
-  }
-  imageStore(vtkfxResult, pixel, vec4(colour, 1.0 - through));
+  vtkfxStore(pixel, colour, through, highest, lowest);
 }
+#endif
