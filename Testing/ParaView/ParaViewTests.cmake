@@ -109,7 +109,7 @@ add_test(NAME paraview.properties_from_python
 # the refusal's one line names the representation type, the property and the parameter
 set_tests_properties(paraview.properties_from_python PROPERTIES
   LABELS "paraview" FIXTURES_REQUIRED paraview_scene
-  PASS_REGULAR_EXPRESSION "vtkfx Shader Debug: show=texcoord: the mesh has no point texture coordinates; drawn without the effect.*vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists\\).*vtkfx Translucent Body: needs the vtkfx Render View[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
+  PASS_REGULAR_EXPRESSION "vtkfx Shader Debug: show=texcoord: the mesh has no point texture coordinates; drawn without the effect.*vtkfx Toon: property ToonBands \\(toon:bands\\): [^\n]*100[^\n]*drawn without the effect.*vtkfx Render View: property OrderIndependentMethod: 'bogus' \\(valid: paraview, [^)]*lists, auto\\).*vtkfx Translucent Body: needs the vtkfx Render View[^\n]*drawn without the effect.*vtkfx: properties: all checks passed")
 
 # The example pipeline (Examples/ParaView, in the gallery), on two ranks as the gallery draws it.
 vtkfx_add_image_test(paraview_example_effects
@@ -147,6 +147,12 @@ foreach(method IN ITEMS lists weighted)
   set_tests_properties(image.paraview_oit_${method} PROPERTIES
     LABELS "image;paraview" FIXTURES_SETUP paraview_oit_${method} FIXTURES_REQUIRED paraview_spheres)
 endforeach()
+# auto: the spheres' colours differ where they overlap, so the lists (their picture), every frame
+vtkfx_add_image_test(paraview_oit_auto
+  COMMAND ${pv_run} ${pv_batch} "${pv_oit}" --input "${pv_spheres}" --method auto
+  BASELINE "${pv_images}/paraview_oit_lists.png")
+set_tests_properties(image.paraview_oit_auto PROPERTIES
+  LABELS "image;paraview" FIXTURES_REQUIRED "paraview_spheres;paraview_oit_lists")
 vtkfx_add_image_test(paraview_oit_lists_np2
   COMMAND ${pv_run} ${pv_mpi} "${pv_oit}" --input "${pv_spheres}" --method lists
   BASELINE "${pv_images}/paraview_oit_lists.png"
