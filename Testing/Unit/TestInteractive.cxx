@@ -104,6 +104,9 @@ TEST(Interactive, OITKeyCyclesTheMethodsAndHShowsTheKeys)
   EXPECT_EQ(session.GetStatus(), "oit method peeling");
   session.Press('o');
   session.Press('o');
+  EXPECT_EQ(scene.Built.OIT->GetMethod(), vtkFXOrderIndependentPass::Auto);
+  EXPECT_EQ(session.GetStatus(), "oit method auto");
+  session.Press('o');
   EXPECT_EQ(scene.Built.OIT->GetMethod(), vtkFXOrderIndependentPass::Additive) << "wraps around";
   EXPECT_FALSE(session.GetKeysShown());
   session.Press('h');
