@@ -21,6 +21,7 @@
 #include "vtkfxFreedMemory.h"
 
 #include <benchmark/benchmark.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <chrono>
@@ -224,6 +225,13 @@ int main(int argc, char* argv[])
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data()))
   {
+    return 2;
+  }
+  // before the cases: the error measurements write pictures there (the
+  // outline rows' wrote nothing into a folder that did not exist yet)
+  if (!vtksys::SystemTools::MakeDirectory(outputDir))
+  {
+    std::cerr << "vtkfx-bench: cannot make the output directory " << outputDir << "\n";
     return 2;
   }
 
