@@ -945,3 +945,24 @@ TEST(OrderIndependentPass, AutoFollowsTheToleranceAndTheLayersFromFrameToFrame)
   EXPECT_TRUE(ReportOf(scene).Within);
   EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5);
 }
+
+TEST(OrderIndependentPass, AutoMeasuresAtTinyAndLargeViewports)
+{
+  // the measurement's targets and its reduction at 1x1 and 1024x1024: lit
+  // layers of one colour, the lists and then weighted blending, bound 0
+  for (int size : { 1, 1024 })
+  {
+    Scene scene(OneColour(4, { 0.3, 0.7, 0.5 }), size);
+    scene.LightAll();
+    scene.OIT->SetMethodToAuto();
+    CapturedMessages messages;
+    EXPECT_EQ((scene.Render(), ReportOf(scene).Mode), "lists") << size;
+    const auto got = scene.Render();
+    const Reported r = ReportOf(scene);
+    EXPECT_EQ(r.Mode, "weighted") << size;
+    EXPECT_EQ(r.Bound, 0.0) << size;
+    EXPECT_LT(MaxError(got, Exact(scene.Layers, scene.Background)), 1e-5) << size;
+    EXPECT_EQ(scene.Capture->CountNonFiniteValues(), 0u) << size;
+    EXPECT_EQ(messages.Errors(), 0) << messages.Text();
+  }
+}
