@@ -228,38 +228,25 @@ bool vtkFXPerPixelListPass::FallBack(const vtkRenderState* s, vtkIdType needed)
 //------------------------------------------------------------------------------
 unsigned int vtkFXPerPixelListPass::ResolveProgramFor(int layers)
 {
-  // Raw GL: VTK 9.1 has no compute shader wrapper. (A fragment-shader resolve
-  // on llvmpipe read stale links in some 4x4 blocks; the compute path does not
-  // go through the rasterizer.)
+  // A compute shader: a fragment-shader resolve on llvmpipe read stale links
+  // in some 4x4 blocks; the compute path does not go through the rasterizer.
   static const int limits[5] = { 4, 16, 32, 64, 128 };
   const int slot = layers <= 4 ? 0 : layers <= 16 ? 1 : layers <= 32 ? 2 : layers <= 64 ? 3 : 4;
   if (this->ResolvePrograms[slot])
   {
     return this->ResolvePrograms[slot];
   }
-  std::string source = std::string("#version 430 core\n") +
-    (slot == 0 ? "#define VTKFX_SELECT\n" : "") + vtkFXPerPixelListResolveCS;
+  std::string source =
+    std::string(slot == 0 ? "#define VTKFX_SELECT\n" : "") + vtkFXPerPixelListResolveCS;
   vtkShaderProgram::Substitute(source, "//VTKFX::Nodes", vtkFXPerPixelListNodes);
   vtkShaderProgram::Substitute(source, "#define VTKFX_MAX_LAYERS 128",
     "#define VTKFX_MAX_LAYERS " + std::to_string(limits[slot]));
-  const char* text = source.c_str();
-  const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok)
+  std::string log;
+  this->ResolvePrograms[slot] = vtkfx::MakeComputeProgram(source, log);
+  if (!this->ResolvePrograms[slot])
   {
-    char log[4096] = { 0 };
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
     vtkErrorMacro(<< "per-pixel lists: the resolve compute shader failed to compile:\n" << log);
-    glDeleteShader(shader);
-    return 0;
   }
-  this->ResolvePrograms[slot] = glCreateProgram();
-  glAttachShader(this->ResolvePrograms[slot], shader);
-  glLinkProgram(this->ResolvePrograms[slot]);
-  glDeleteShader(shader);
   return this->ResolvePrograms[slot];
 }
 

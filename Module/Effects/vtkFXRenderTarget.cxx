@@ -84,4 +84,28 @@ vtkOpenGLFramebufferObject* NewFramebuffer(
   state->PopFramebufferBindings();
   return framebuffer;
 }
+
+unsigned int MakeComputeProgram(const std::string& source, std::string& log)
+{
+  const std::string text = "#version 430 core\n" + source;
+  const char* lines = text.c_str();
+  const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+  glShaderSource(shader, 1, &lines, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok)
+  {
+    char message[4096] = { 0 };
+    glGetShaderInfoLog(shader, sizeof(message), nullptr, message);
+    log = message;
+    glDeleteShader(shader);
+    return 0;
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  glDeleteShader(shader);
+  return program;
+}
 }

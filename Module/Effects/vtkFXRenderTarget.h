@@ -2,6 +2,8 @@
 #ifndef vtkFXRenderTarget_h
 #define vtkFXRenderTarget_h
 
+#include <string> // compute shader source, its log
+
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkRenderState;
@@ -30,6 +32,12 @@ void AllocateDepthLikeReadFramebuffer(vtkTextureObject* texture, int width, int 
 /// null); the bindings are given back as they were. The caller deletes it.
 vtkOpenGLFramebufferObject* NewFramebuffer(
   vtkOpenGLRenderWindow* window, vtkTextureObject* color, vtkTextureObject* depth);
+
+/// A linked GL program of the compute shader `source` (its "#version 430
+/// core" line put first), in the current context; raw GL, since VTK 9.1 has
+/// no compute shader wrapper. 0 when it does not compile, with the
+/// compiler's log in `log`. The caller deletes it (glDeleteProgram).
+unsigned int MakeComputeProgram(const std::string& source, std::string& log);
 }
 
 #endif

@@ -124,27 +124,15 @@ double vtkFXWeightedBlendPass::MeasureBound(vtkOpenGLRenderWindow* window, int w
 {
   if (!this->BoundProgram)
   {
-    std::string source = std::string("#version 430 core\n") + vtkFXWeightedBlendBoundCS;
-    const char* text = source.c_str();
-    const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok)
+    std::string log;
+    this->BoundProgram = vtkfx::MakeComputeProgram(vtkFXWeightedBlendBoundCS, log);
+    if (!this->BoundProgram)
     {
-      char log[4096] = { 0 };
-      glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
       vtkErrorMacro(<< "weighted blending: the error bound's compute shader failed to compile "
                        "(it needs GL 4.3):\n"
                     << log);
-      glDeleteShader(shader);
       return HUGE_VAL;
     }
-    this->BoundProgram = glCreateProgram();
-    glAttachShader(this->BoundProgram, shader);
-    glLinkProgram(this->BoundProgram);
-    glDeleteShader(shader);
     glGenBuffers(1, &this->BoundBuffer);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->BoundBuffer);
     glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);

@@ -29,6 +29,25 @@ bool vtkfxAfter(float depth, uint index, float lastDepth, uint lastIndex)
   return depth > lastDepth || (depth == lastDepth && index > lastIndex);
 }
 
+// The pixel this invocation resolves and the head of its list; false where
+// there is nothing to sort (outside the area; no fragment: the result cleared).
+bool vtkfxPixelHead(out ivec2 pixel, out uint head)
+{
+  pixel = ivec2(gl_GlobalInvocationID.xy);
+  head = 0xFFFFFFFFu;
+  if (any(greaterThanEqual(pixel, vtkfxViewportSize)))
+  {
+    return false;
+  }
+  head = imageLoad(vtkfxHeads, pixel).r;
+  if (head == 0xFFFFFFFFu)
+  {
+    imageStore(vtkfxResult, pixel, vec4(0.0)); // no translucent fragment here
+    return false;
+  }
+  return true;
+}
+
 // Both composites end here: the colour over what is behind as premultiplied
 // alpha, and weighted blending's bound on the pixel.
 void vtkfxStore(ivec2 pixel, vec3 colour, float through, vec3 highest, vec3 lowest)
@@ -53,15 +72,10 @@ void vtkfxStore(ivec2 pixel, vec3 colour, float through, vec3 highest, vec3 lowe
 // A deeper pixel is counted over the limit and left for the sort.
 void main()
 {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, vtkfxViewportSize)))
+  ivec2 pixel;
+  uint head;
+  if (!vtkfxPixelHead(pixel, head))
   {
-    return;
-  }
-  uint head = imageLoad(vtkfxHeads, pixel).r;
-  if (head == 0xFFFFFFFFu)
-  {
-    imageStore(vtkfxResult, pixel, vec4(0.0)); // no translucent fragment here
     return;
   }
   uint capacity = uint(vtkfxNodeCapacity);
@@ -116,15 +130,10 @@ void main()
 #else
 void main()
 {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, vtkfxViewportSize)))
+  ivec2 pixel;
+  uint head;
+  if (!vtkfxPixelHead(pixel, head))
   {
-    return;
-  }
-  uint head = imageLoad(vtkfxHeads, pixel).r;
-  if (head == 0xFFFFFFFFu)
-  {
-    imageStore(vtkfxResult, pixel, vec4(0.0)); // no translucent fragment here
     return;
   }
   uint capacity = uint(vtkfxNodeCapacity);
