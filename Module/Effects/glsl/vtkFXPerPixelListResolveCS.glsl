@@ -48,6 +48,25 @@ bool vtkfxPixelHead(out ivec2 pixel, out uint head)
   return true;
 }
 
+// The colour range of the layers that show (alpha above 0), for weighted
+// blending's bound.
+void vtkfxWiden(vec4 c, inout vec3 highest, inout vec3 lowest)
+{
+  if (c.a > 0.0)
+  {
+    highest = max(highest, c.rgb);
+    lowest = min(lowest, c.rgb);
+  }
+}
+
+// One more layer behind what is composited so far, front to back.
+void vtkfxOver(vec4 c, inout vec3 colour, inout float through, inout vec3 highest, inout vec3 lowest)
+{
+  colour += through * c.a * c.rgb;
+  through *= 1.0 - c.a;
+  vtkfxWiden(c, highest, lowest);
+}
+
 // Both composites end here: the colour over what is behind as premultiplied
 // alpha, and weighted blending's bound on the pixel.
 void vtkfxStore(ivec2 pixel, vec3 colour, float through, vec3 highest, vec3 lowest)
@@ -115,13 +134,7 @@ void main()
       index = vtkfxNodes[index].link.y;
     }
     vec4 c = vtkfxNodes[best].color;
-    colour += through * c.a * c.rgb;
-    through *= 1.0 - c.a;
-    if (c.a > 0.0)
-    {
-      highest = max(highest, c.rgb);
-      lowest = min(lowest, c.rgb);
-    }
+    vtkfxOver(c, colour, through, highest, lowest);
     lastDepth = bestDepth;
     last = best;
   }
@@ -159,11 +172,7 @@ void main()
       bool farther = !vtkfxAfter(depths[n - 1], nodes[n - 1], z, node);
       uint rest = farther ? node : nodes[n - 1];
       vec4 c = vtkfxNodes[rest].color;
-      if (c.a > 0.0)
-      {
-        highest = max(highest, c.rgb);
-        lowest = min(lowest, c.rgb);
-      }
+      vtkfxWiden(c, highest, lowest);
       restColour += c.a * c.rgb;
       restAlpha += c.a;
       restThrough *= 1.0 - c.a;
@@ -193,13 +202,7 @@ void main()
   for (int k = 0; k < n; ++k)
   {
     vec4 c = vtkfxNodes[nodes[k]].color;
-    colour += through * c.a * c.rgb;
-    through *= 1.0 - c.a;
-    if (c.a > 0.0)
-    {
-      highest = max(highest, c.rgb);
-      lowest = min(lowest, c.rgb);
-    }
+    vtkfxOver(c, colour, through, highest, lowest);
   }
   if (restAlpha > 0.0)
   {
