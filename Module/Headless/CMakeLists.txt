@@ -6,6 +6,9 @@ vtk_module_add_module(vtkfx::Headless
   CLASSES vtkFXOffscreenRenderWindow
   SOURCES vtkFXGLXProcAddress.cxx vtkFXHeadlessBackend.cxx
   PRIVATE_HEADERS vtkFXHeadlessBackend.h)
+# GLEW or glad, by VTK's version: Effects' vtkfxOpenGL.h, the one place that decides (VTK 9.1 to
+# 9.3 bring VTK::glew through VTK::RenderingOpenGL2, 9.4+ VTK::glad).
+vtk_module_include(vtkfx::Headless PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Effects")
 # EGL: libEGL.so.1 is loaded at run time (vtkFXHeadlessBackend.cxx); only its headers here.
 vtk_module_include(vtkfx::Headless PRIVATE "${VTKFX_EGL_INCLUDE_DIR}")
 vtk_module_link(vtkfx::Headless PRIVATE ${CMAKE_DL_LIBS})

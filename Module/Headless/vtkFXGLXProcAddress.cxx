@@ -11,7 +11,12 @@
 // They also break GLX for the whole process: that is why they live in
 // vtkfx::Headless and never in vtkfx::Effects.
 //
-// Not needed (and not used) where VTK has native OSMesa or EGL support.
+// Not needed (and not used) where VTK has native OSMesa or EGL support, and left out from
+// VTK 9.4 (glad): glad never looks glXGetProcAddressARB up by name, and these definitions would
+// still break GLX.
+#include "vtkfxOpenGL.h" // VTKFX_VTK_GLAD
+
+#if !VTKFX_VTK_GLAD
 #include "vtkFXHeadlessBackend.h" // where the lookups go
 
 extern "C"
@@ -29,3 +34,4 @@ extern "C"
     return glXGetProcAddressARB(name);
   }
 }
+#endif

@@ -3,9 +3,9 @@
 #include "vtkCommand.h"                  // WindowFrameEvent
 #include "vtkFloatArray.h"               // readback without a context
 #include "vtkObjectFactory.h"            // for vtkStandardNewMacro
-#include "vtkRenderingOpenGLConfigure.h" // for VTK_OPENGL_HAS_OSMESA / _EGL
+#include "vtkRenderingOpenGLConfigure.h" // for VTK_OPENGL_HAS_OSMESA (to 9.3) / _EGL
 #include "vtkUnsignedCharArray.h"        // readback without a context
-#include "vtk_glew.h"                    // GLEW before GL/osmesa.h, or gl.h errors
+#include "vtkfxOpenGL.h" // GLEW (to 9.3) or glad (9.4+) before GL/osmesa.h, or gl.h errors
 
 #include "vtkFXHeadlessBackend.h" // the process's backend, EGL's entry points
 
@@ -14,7 +14,9 @@
 #define GLAPI extern // glew.h undefines it; osmesa.h needs it
 #endif
 #ifndef APIENTRY
-#define APIENTRY // and APIENTRY: Mesa 25's osmesa.h (Debian 13) declares with it, glew.h undefines it
+// and APIENTRY: Mesa 25's osmesa.h (Debian 13) declares with it; glew.h undefines it, and
+// glad (VTK 9.4+) defines GLAPIENTRY only
+#define APIENTRY
 #endif
 #include <GL/osmesa.h> // the context
 #endif
@@ -66,6 +68,15 @@ vtkFXOffscreenRenderWindow::vtkFXOffscreenRenderWindow()
   // the window reports its own context state; no observers are needed
   this->SetIsDirect(1);
   this->SetSupportsOpenGL(1);
+#if VTKFX_VTK_GLAD
+  // glad (VTK 9.4+) loads every GL entry point VTK calls, GL 1.x included, through the loader
+  // a window gives it, when its context is first made current (OpenGLInitContext)
+  this->SetOpenGLSymbolLoader(
+    [](void*, const char* name) -> VTKOpenGLAPIProc {
+      return reinterpret_cast<VTKOpenGLAPIProc>(vtkfx::headless::ProcAddress(name));
+    },
+    nullptr);
+#endif
 }
 
 //------------------------------------------------------------------------------
@@ -77,7 +88,10 @@ vtkFXOffscreenRenderWindow::~vtkFXOffscreenRenderWindow()
 //------------------------------------------------------------------------------
 vtkRenderWindow* vtkFXOffscreenRenderWindow::NewHeadless(int backend)
 {
-#if defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL)
+  // VTK 9.1 to 9.3 built with OSMesa or EGL: VTK's own window (vtkfx's would need its GL
+  // lookup redirection, which breaks VTK's). From 9.4 vtkfx's window needs no redirection, so
+  // it is vtkfx's everywhere: the same backends, choice and messages on every VTK.
+#if !VTKFX_VTK_GLAD && (defined(VTK_OPENGL_HAS_OSMESA) || defined(VTK_OPENGL_HAS_EGL))
   (void)backend; // VTK's own window has its own backend
   vtkRenderWindow* window = vtkRenderWindow::New();
   window->SetMultiSamples(0);
@@ -146,6 +160,12 @@ std::string vtkFXOffscreenRenderWindow::GetDisplayDescription()
 //------------------------------------------------------------------------------
 bool vtkFXOffscreenRenderWindow::CheckSymbolOrder(std::string& why)
 {
+#if VTKFX_VTK_GLAD
+  // glad (VTK 9.4+) calls GL through the pointers the window's loader gave it: no GL name is
+  // linked, so there is no order to check
+  why.clear();
+  return true;
+#else
   std::ostringstream report;
   const std::string clearLib = LibraryDefining("glClear");
   if (vtkfx::headless::HasOSMesa() && clearLib.find("OSMesa") == std::string::npos)
@@ -163,6 +183,7 @@ bool vtkFXOffscreenRenderWindow::CheckSymbolOrder(std::string& why)
   }
   why = report.str();
   return why.empty();
+#endif
 }
 
 //------------------------------------------------------------------------------
@@ -285,9 +306,11 @@ bool vtkFXOffscreenRenderWindow::CreateEGLContext(bool report)
   {
     return false;
   }
-  // VTK's GL 1.x calls (glGetString, glClear, ...) are linked directly: with libOSMesa first
-  // they reach an EGL context only where both share Mesa's dispatch (Mesa 22, Debian 12), not
-  // in Mesa 25 (Debian 13), where libOSMesa keeps its own
+#if !VTKFX_VTK_GLAD
+  // VTK 9.1 to 9.3's GL 1.x calls (glGetString, glClear, ...) are linked directly: with
+  // libOSMesa first they reach an EGL context only where both share Mesa's dispatch (Mesa 22,
+  // Debian 12), not in Mesa 25 (Debian 13), where libOSMesa keeps its own. (With glad, 9.4+,
+  // every call goes through eglGetProcAddress's pointers, and glGetString is not loaded yet.)
   if (vtkfx::headless::HasOSMesa() && !glGetString(GL_VERSION))
   {
     this->DestroyContext();
@@ -296,6 +319,7 @@ bool vtkFXOffscreenRenderWindow::CreateEGLContext(bool report)
                 "do not share their GL dispatch): use OSMesa here, or build vtkfx with "
                 "-DVTKFX_USE_OSMESA=OFF for EGL");
   }
+#endif
   return true;
 }
 
@@ -440,6 +464,21 @@ void vtkFXOffscreenRenderWindow::OpenGLInitContext()
   {
     return;
   }
+#if VTKFX_VTK_GLAD
+  // VTK 9.4+: glad through the loader the constructor gave (gladLoadGLUserPtr). 9.7 leaves
+  // Initialized true below GL 3.2 with a warning only, hence the version test.
+  this->Superclass::OpenGLInitContext();
+  if (!this->Initialized || !GLAD_GL_VERSION_3_2)
+  {
+    this->Initialized = false;
+    const char* loaded =
+      glGetString ? reinterpret_cast<const char*>(glGetString(GL_VERSION)) : nullptr;
+    this->ReportGLFailure(std::string("glad could not load OpenGL 3.2 through ") +
+      (this->BackendInUse == EGL ? "EGL" : "OSMesa") +
+      " (GL_VERSION: " + (loaded ? loaded : "none") + ")");
+    return;
+  }
+#else
   const GLenum result = glewInit();
   // 3 and 4 come from glxewInit, after every GL entry point has been loaded.
   const bool glLoaded = result == GLEW_OK || result == GLEW_ERROR_GLX_VERSION_11_ONLY ||
@@ -454,7 +493,8 @@ void vtkFXOffscreenRenderWindow::OpenGLInitContext()
     return;
   }
   this->Initialized = true;
-  this->GlewInitValid = true;
+  this->GlewInitValid = true; // VTK 9.1 to 9.3 (gone in 9.4)
+#endif
   const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   this->GLVersion = std::string(version ? version : "?") + " / " + (renderer ? renderer : "?");
@@ -481,7 +521,9 @@ void vtkFXOffscreenRenderWindow::Finalize()
     this->DestroyContext();
   }
   this->Initialized = false;
-  this->GlewInitValid = false;
+#if !VTKFX_VTK_GLAD
+  this->GlewInitValid = false; // VTK 9.1 to 9.3 (gone in 9.4)
+#endif
   this->Mapped = 0;
 }
 

@@ -31,12 +31,13 @@
  * - OSMesa: Mesa's off-screen library (gone from Mesa 25.1 on; Debian 12 and
  *   13 still ship it). Present only where vtkfx was built with it (HasOSMesa).
  * - Auto (default): EGL where a context can be made, else OSMesa.
- * One backend a process: GL is loaded once (GLEW's pointers), so every
- * headless window of a process uses the backend of its first one; asking a
- * later window for the other is an error naming both. GetBackendInUse says
+ * One backend a process: GL's entry points are process-wide pointers (GLEW's
+ * or glad's), so every headless window of a process uses the backend of its
+ * first one; asking a later window for the other is an error naming both. GetBackendInUse says
  * which one a window got, GetDisplayDescription which EGL display.
  *
- * What it expects:
+ * What it expects (VTK 9.1 to 9.3, whose GLEW Debian builds for GLX; from VTK
+ * 9.4 glad loads GL through the window's own loader and none of this applies):
  * - libOSMesa before libOpenGL/libGL in the process's symbol lookup order, and
  *   vtkfx's glXGetProcAddressARB before libGLX's. Linking vtkfx::Headless sets
  *   this up (see Module/Headless/CMakeLists.txt); the first render checks it.
@@ -198,10 +199,14 @@ protected:
   ~vtkFXOffscreenRenderWindow() override;
 
   /**
-   * glewInit returns GLEW_ERROR_NO_GLX_DISPLAY (or GLX_VERSION_11_ONLY) from
-   * its GLX half after it has loaded every GL pointer, which VTK 9.1 takes
-   * as a failure. This accepts those two results. (VTK 9.2 and later build
-   * with glad or EGL-aware loaders and do not need this.)
+   * Loads GL for the context just made, once, and reports a failure once.
+   * VTK 9.1 to 9.3 (GLEW): glewInit returns GLEW_ERROR_NO_GLX_DISPLAY (or
+   * GLX_VERSION_11_ONLY) from its GLX half after it has loaded every GL
+   * pointer, which VTK takes as a failure; this accepts those two results.
+   * VTK 9.4 and later (glad): VTK's own loading through the loader the
+   * constructor gave (SetOpenGLSymbolLoader: eglGetProcAddress or
+   * OSMesaGetProcAddress), then a test for GL 3.2, which VTK 9.7 only warns
+   * about.
    */
   void OpenGLInitContext() override;
 

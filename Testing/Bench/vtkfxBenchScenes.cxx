@@ -29,7 +29,6 @@
 #include <vtkRendererCollection.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtk_glew.h> // glFinish
 
 #include <benchmark/benchmark.h>
 
@@ -846,7 +845,7 @@ void Bench::Run(Case& c, benchmark::State& state)
     this->Window->AddRenderer(drawn);
     const auto start = std::chrono::steady_clock::now();
     this->Window->Render();
-    glFinish(); // llvmpipe queues the work: wait for the frame
+    this->Window->WaitForCompletion(); // glFinish: llvmpipe queues the work, wait for the frame
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   // Outside the timing: build the shaders and buffers, and let llvmpipe touch

@@ -12,7 +12,7 @@
 #       CMD in ROOT, in a private mount namespace (the mounts vanish with it), with proc, sys,
 #       dev, the folders in $VTKFX_ROOT_BINDS (colon-separated) and ${TMPDIR:-/tmp} at the
 #       host's paths
-#   vtkfx-debian-root.sh release N            the code name of Debian N (12, 13)
+#   vtkfx-debian-root.sh release N            the code name of Debian N (12, 13, 14)
 set -euo pipefail
 # debootstrap, unshare and chroot need root: through sudo for another user
 if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1; then
@@ -29,7 +29,9 @@ release_name() {
   case "$1" in
     12 | bookworm) echo bookworm ;;
     13 | trixie) echo trixie ;;
-    *) fail "no Debian release '$1' (valid: 12, 13)" ;;
+    # testing (VTK 9.6, Mesa 26 without OSMesa): Testing/NewerVTK only, kept out of CI, since it moves
+    14 | forky) echo forky ;;
+    *) fail "no Debian release '$1' (valid: 12, 13, 14)" ;;
   esac
 }
 
@@ -90,14 +92,24 @@ make_root() {
   echo "vtkfx root: making a Debian $release root in $root"
   echo "vtkfx root: (a few minutes and about 1 GB from $mirror; the log is $log)"
   rm -rf "$new"
-  debootstrap --variant=minbase "$release" "$new" "$mirror" >>"$log" 2>&1 ||
+  # Debian 12's debootstrap has no script for releases after it (forky): they are made as sid
+  local script=()
+  [ -e "/usr/share/debootstrap/scripts/$release" ] || script=(/usr/share/debootstrap/scripts/sid)
+  debootstrap --variant=minbase "$release" "$new" "$mirror" "${script[@]}" >>"$log" 2>&1 ||
     { tail -n 20 "$log" >&2; fail "debootstrap failed (log: $log)"; }
   local security="${mirror%/debian}/debian-security"
-  cat >"$new/etc/apt/sources.list" <<SOURCES
+  if [ "$release" = forky ]; then
+    # testing: one suite (its -updates and -security go stale), and a mirror's snapshot of it
+    # may be past its Release file's Valid-Until date (this machine's was, by 48 days)
+    echo "deb $mirror $release main" >"$new/etc/apt/sources.list"
+    echo 'Acquire::Check-Valid-Until "false";' >"$new/etc/apt/apt.conf.d/90vtkfx-testing"
+  else
+    cat >"$new/etc/apt/sources.list" <<SOURCES
 deb $mirror $release main
 deb $mirror $release-updates main
 deb $security $release-security main
 SOURCES
+  fi
   cp /etc/resolv.conf "$new/etc/resolv.conf"
   # /proc is mounted while packages install: openjdk's scripts (libvtk9-dev pulls Java) need it
   VTKFX_ROOT_BINDS="" inside "$new" env DEBIAN_FRONTEND=noninteractive apt-get \

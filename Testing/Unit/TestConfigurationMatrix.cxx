@@ -20,7 +20,6 @@
 #include <vtkCameraPass.h>
 #include <vtkCell.h>
 #include <vtkCellData.h>
-#include <vtkCompositePolyDataMapper2.h>
 #include <vtkConeSource.h>
 #include <vtkElevationFilter.h>
 #include <vtkFloatArray.h>
@@ -272,7 +271,8 @@ const std::vector<Configuration>& Configurations()
         assembly->SetPosition(0.05, 0, 0);
         b.Prop = assembly;
       } },
-    { "vtkCompositePolyDataMapper2, two blocks",
+    { "the composite mapper (vtkCompositePolyDataMapper2; 9.5+: vtkCompositePolyDataMapper), two "
+      "blocks",
       [](Build& b) {
         vtkNew<vtkMultiBlockDataSet> blocks;
         blocks->SetNumberOfBlocks(2);
@@ -286,7 +286,7 @@ const std::vector<Configuration>& Configurations()
           moved->GetPoints()->SetPoint(i, 0.5 * p[0] + 0.45, 0.5 * p[1] + 0.3, 0.5 * p[2]);
         }
         blocks->SetBlock(1, moved);
-        vtkNew<vtkCompositePolyDataMapper2> mapper;
+        vtkNew<vtkfx::test::CompositeMapper> mapper;
         mapper->SetInputDataObject(blocks);
         b.Actor->SetMapper(mapper);
       } },

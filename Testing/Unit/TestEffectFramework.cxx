@@ -20,7 +20,6 @@
 
 #include <vtkAssembly.h>
 #include <vtkCallbackCommand.h>
-#include <vtkCompositePolyDataMapper2.h>
 #include <vtkDualDepthPeelingPass.h>
 #include <vtkLight.h>
 #include <vtkMultiBlockDataSet.h>
@@ -529,7 +528,7 @@ TEST(EffectFramework, SilhouetteThroughTheVtkfxMapperEqualsTheStockMapper)
 TEST(EffectFramework, ACompositeMappersBlocksDrawAsThePlainMapperDraws)
 {
   auto render = [](bool composite) {
-    vtkNew<vtkCompositePolyDataMapper2> blocks;
+    vtkNew<vtkfx::test::CompositeMapper> blocks;
     Scene scene(composite ? blocks.Get() : nullptr, true);
     if (composite)
     {

@@ -4,6 +4,7 @@
 #include "vtkfxTestUtilities.h"
 
 #include <vtkFloatArray.h>
+#include <vtkVersionMacros.h> // which GL loading the window has (as Effects' vtkfxOpenGL.h)
 
 #include <gtest/gtest.h>
 
@@ -198,12 +199,14 @@ TEST(OffscreenRenderWindow, TheBackendInUseIsReported)
   window->Render();
   const int used = fx->GetBackendInUse();
   // auto: EGL, since Mesa's surfaceless platform makes a context on these machines, except
-  // where libOSMesa is linked and Mesa is 25 or later (Debian 13): its OSMesa keeps a GL
-  // dispatch of its own, so EGL is refused and auto falls back to OSMesa
+  // where libOSMesa is linked and Mesa is 25 or later (Debian 13) under VTK 9.1 to 9.3: its
+  // OSMesa keeps a GL dispatch of its own, which VTK's directly linked GL calls reach, so EGL
+  // is refused and auto falls back to OSMesa (VTK 9.4+'s glad calls through EGL's pointers)
   const std::string gl = fx->GetGLVersionString();
   const std::size_t mesa = gl.find("Mesa ");
   const int mesaMajor = mesa == std::string::npos ? 0 : std::atoi(gl.c_str() + mesa + 5);
-  const int autoBackend = vtkFXOffscreenRenderWindow::HasOSMesa() && mesaMajor >= 25
+  const bool linkedGL = VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 3, 20240913);
+  const int autoBackend = vtkFXOffscreenRenderWindow::HasOSMesa() && mesaMajor >= 25 && linkedGL
     ? vtkFXOffscreenRenderWindow::OSMesa
     : vtkFXOffscreenRenderWindow::EGL;
   EXPECT_EQ(used, wanted == vtkFXOffscreenRenderWindow::Auto ? autoBackend : wanted) << gl;

@@ -27,6 +27,15 @@
 
 #include <vtkWeakPointer.h>
 
+#include <vtkVersionMacros.h> // the composite mapper's class
+// VTK's composite mapper for multiblock data: vtkCompositePolyDataMapper2 up to VTK 9.4;
+// 9.5 removed it for vtkCompositePolyDataMapper (rewritten in 9.3 on batched helpers)
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
+#include <vtkCompositePolyDataMapper.h>
+#else
+#include <vtkCompositePolyDataMapper2.h>
+#endif
+
 #include <array>
 #include <set>
 #include <string>
@@ -36,6 +45,12 @@ namespace vtkfx
 {
 namespace test
 {
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
+using CompositeMapper = vtkCompositePolyDataMapper;
+#else
+using CompositeMapper = vtkCompositePolyDataMapper2;
+#endif
+
 /// The window the tests draw in: vtkfx's headless window, or in
 /// vtkfx-unit-tests-x VTK's own (vtkXOpenGLRenderWindow on the suite's Xvfb),
 /// on screen as a desktop program's, without multisampling as the headless one.
