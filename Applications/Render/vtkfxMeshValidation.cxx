@@ -991,7 +991,7 @@ void CheckCells(vtkDataSet* data, const std::string& what)
     if ((expected > 0 && n != expected) || (expected == 0 && n < 1))
     {
       throw UsageError(what + ": cell " + std::to_string(i) + " (" +
-        vtkCellTypes::GetClassNameFromTypeId(type) + ") has " + std::to_string(n) + " points" +
+        cell->GetRepresentativeCell()->GetClassName() + ") has " + std::to_string(n) + " points" +
         (expected ? " instead of " + std::to_string(expected) : std::string()));
     }
   }

@@ -38,12 +38,16 @@ vtkfx_command_test(spheres_count_zero 2 "^vtkfx-render: --source spheres:count: 
 vtkfx_command_test(cutaway_box_order 2 "^vtkfx-render: --effect cutaway:box: each minimum must not exceed its maximum$" --source sphere --effect cutaway:box=1,0,0,1,0,1 --output ${out})
 
 # GL that cannot be set up headless: one report naming the cause and the fix,
-# exit 1, no crash, earlier output kept (CheckGLFailure.cmake).
-string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--source;sphere;--output;${vtkfx_test_output}/gl-failure.png")
-add_test(NAME command.headless_gl_lookup_order_reported COMMAND ${CMAKE_COMMAND}
-  "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/gl-failure.png"
-  -P "${CMAKE_CURRENT_LIST_DIR}/CheckGLFailure.cmake")
-set_tests_properties(command.headless_gl_lookup_order_reported PROPERTIES LABELS "command")
+# exit 1, no crash, earlier output kept (CheckGLFailure.cmake). VTK 9.1 to 9.3 only: from
+# 9.4 glad calls GL through the window's loader, and no lookup order can go wrong
+# (VTKFX_VTK_GLAD, Module/Effects/vtkfxOpenGL.h, with the same version).
+if(VTK_VERSION VERSION_LESS "9.3.20240913")
+  string(REPLACE ";" "^^" command "$<TARGET_FILE:vtkfx-render>;--source;sphere;--output;${vtkfx_test_output}/gl-failure.png")
+  add_test(NAME command.headless_gl_lookup_order_reported COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${command}" "-DOUTPUT=${vtkfx_test_output}/gl-failure.png"
+    -P "${CMAKE_CURRENT_LIST_DIR}/CheckGLFailure.cmake")
+  set_tests_properties(command.headless_gl_lookup_order_reported PROPERTIES LABELS "command")
+endif()
 
 # Windows: --window x and --interactive need a display; without one, exit 2
 # and one line. vtkfx-render hands them to vtkfx-render-x.

@@ -2,6 +2,14 @@
 # Default thresholds (Testing/CMake: PIXEL_TOLERANCE 2, MAX_BAD_PIXELS 0) hold
 # unless a line says otherwise, with its reason.
 set(s 256,256) # baseline size: small files, quick to render
+# Real molecules: pymol-data's (Debian 12 and 13). Debian 14 (testing, the newer VTK) has no
+# pymol-data: there the pictures of molecules are left out, and configuring says so.
+set(vtkfx_molecules /usr/share/pymol/data/demo)
+set(vtkfx_have_molecules ON)
+if(NOT EXISTS "${vtkfx_molecules}/pept.pdb")
+  set(vtkfx_have_molecules OFF)
+  message(STATUS "vtkfx: no ${vtkfx_molecules} (pymol-data): the molecules' pictures are left out")
+endif()
 
 vtkfx_render_test(sphere_lit --size ${s} --source sphere:resolution=64 --color 1,0.5,0.3 --specular 0.5 --specular-power 20)
 vtkfx_render_test(sphere_unlit --size ${s} --source sphere:resolution=64 --color 0.2,0.6,1 --lighting off --background 1,1,1)
@@ -35,5 +43,9 @@ file(GLOB vtkfx_example_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Example
 foreach(source IN LISTS vtkfx_example_sources)
   get_filename_component(example "${source}" NAME_WE)
   vtkfx_snake_case(snake "${example}")
+  file(STRINGS "${source}" molecules REGEX "pymol-data")
+  if(molecules AND NOT vtkfx_have_molecules)
+    continue()
+  endif()
   vtkfx_example_test(example_${snake} ${example} --data ${d})
 endforeach()

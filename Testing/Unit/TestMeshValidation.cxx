@@ -209,6 +209,10 @@ TEST(MeshValidation, WhatTheFuzzTargetsFound)
               "format=\"ascii\">4</DataArray><DataArray type=\"UInt8\" Name=\"types\" "
               "format=\"ascii\">10</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>\n"),
     "a cell refers to point 7, but the mesh has 1 points");
+  EXPECT_EQ(Refusal("short-tetra.vtk",
+              "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+              "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n"),
+    "cell 0 (vtkTetra) has 3 points instead of 4");
   const std::string legacy = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
                              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
   EXPECT_EQ(Refusal("count.vtk", legacy + "POLYGONS 1 4\n100 0 1 2\n"),

@@ -2,11 +2,12 @@
 
 // Normalizes v in place; false (v unchanged) when v is zero, infinite or NaN,
 // where GLSL's normalize is undefined. Lengths from about 1e-18 to 1e18 are
-// normalized (dot(v, v) stays a normal float).
+// normalized (dot(v, v) stays a normal float). NaN is tested by name: Mesa 26
+// folds !(l2 > x) into l2 <= x, which NaN fails (Mesa 22 and 25 kept it).
 bool vtkfxSafeNormalize(inout vec3 v)
 {
   float l2 = dot(v, v);
-  if (!(l2 > 1e-36) || isinf(l2))
+  if (!(l2 > 1e-36) || isinf(l2) || isnan(l2))
   {
     return false;
   }
@@ -20,7 +21,7 @@ bool vtkfxSafeNormalize(inout vec3 v)
 float vtkfxAbsCosine(vec3 a, vec3 b)
 {
   float l2 = dot(a, a) * dot(b, b);
-  if (!(l2 > 1e-36) || isinf(l2))
+  if (!(l2 > 1e-36) || isinf(l2) || isnan(l2))
   {
     return -1.0;
   }
