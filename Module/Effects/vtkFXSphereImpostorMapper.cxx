@@ -27,6 +27,7 @@
 
 #include <algorithm> // std::min, std::max, std::copy
 #include <cmath>     // std::isfinite, std::cbrt
+#include <regex>     // the lights' colours in VTK's code
 
 vtkStandardNewMacro(vtkFXSphereImpostorMapper);
 
@@ -173,17 +174,14 @@ void vtkFXSphereImpostorMapper::ReplaceShaderValues(
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   if (this->Shadows)
   {
-    // each of VTK's lights in its lighting code, times what the point sees of it
+    // each of VTK's lights in its lighting code, however many (lightColor0 ... lightColorN,
+    // whole names: lightColor1 is no part of lightColor10), times what the point sees of it
     fs = shaders[vtkShader::Fragment]->GetSource();
     const std::string visibility = this->Shadows->GetLightVisibilityFunction();
     const size_t main = fs.find("void main");
     std::string body = main == std::string::npos ? std::string() : fs.substr(main);
-    for (int i = 0; i < 8; ++i)
-    {
-      const std::string color = "lightColor" + std::to_string(i);
-      vtkShaderProgram::Substitute(body, color,
-        "(" + visibility + "(" + std::to_string(i) + ", vertexVC.xyz) * " + color + ")", true);
-    }
+    static const std::regex lightColor("\\blightColor([0-9]+)\\b");
+    body = std::regex_replace(body, lightColor, "(" + visibility + "($1, vertexVC.xyz) * $&)");
     if (main != std::string::npos)
     {
       fs = fs.substr(0, main) + body;

@@ -271,8 +271,7 @@ const std::vector<Configuration>& Configurations()
         assembly->SetPosition(0.05, 0, 0);
         b.Prop = assembly;
       } },
-    { "the composite mapper (vtkCompositePolyDataMapper2; 9.5+: vtkCompositePolyDataMapper), two "
-      "blocks",
+    { "VTK's composite mapper (vtkfxTestUtilities.h's CompositeMapper), two blocks",
       [](Build& b) {
         vtkNew<vtkMultiBlockDataSet> blocks;
         blocks->SetNumberOfBlocks(2);

@@ -6,6 +6,7 @@
 // radii from arrays, scaled actors, far coordinates; what draws nothing.
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXSphereImpostorMapper.h"
+#include "vtkFXSphereShadowEffect.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
 
@@ -234,13 +235,13 @@ TEST(SphereImpostorMapper, OutlineAndDepthUnderParallelProjection)
   EXPECT_GT(result.second, 2500);
 }
 
-TEST(SphereImpostorMapper, LitAsVTKLightsTheSphere)
+namespace
 {
-  // VTK's Phong under a headlight and a directional light, at the analytic
-  // crossing with the analytic normal (SetColor sets the ambient, diffuse and
-  // specular colours alike)
-  ImpostorScene scene({ { { 0, 0, 0 }, 1.0 }, { { 1.1, 0.6, 0.8 }, 0.5 } });
-  scene.Look({ 0, 0, 4.5 }, { 0, 0, 0 }, 45);
+// Every pixel of the spheres against VTK's Phong with the renderer's lights, at the analytic
+// crossing with the analytic normal (SetColor sets the ambient, diffuse and specular colours
+// alike: the property's colour 0.8, 0.5, 0.3, ambient 0.1, diffuse 0.8, specular 0.4, power 20).
+void ExpectPhong(ImpostorScene& scene)
+{
   vtkProperty* property = scene.Actor->GetProperty();
   property->LightingOn();
   property->SetColor(0.8, 0.5, 0.3);
@@ -248,19 +249,10 @@ TEST(SphereImpostorMapper, LitAsVTKLightsTheSphere)
   property->SetDiffuse(0.8);
   property->SetSpecular(0.4);
   property->SetSpecularPower(20);
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(2, 3, 4);
-  key->SetFocalPoint(0, 0, 0);
-  key->PositionalOff();
-  key->SetIntensity(0.7);
-  scene.Renderer->AddLight(key);
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.5);
-  scene.Renderer->AddLight(head);
+  CapturedMessages messages;
   scene.Renderer->ResetCameraClippingRange();
   scene.Window->Render();
+  EXPECT_EQ(messages.Errors(), 0) << messages.Text();
   const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
   const auto lights = ViewLights(scene.Renderer, camera.View);
   int compared = 0;
@@ -289,7 +281,45 @@ TEST(SphereImpostorMapper, LitAsVTKLightsTheSphere)
       ++compared;
     });
   EXPECT_GT(compared, 1500);
-  std::cout << "lit: worst " << worst << " over " << compared << " pixels\n";
+  std::cout << lights.size() << " lights: worst " << worst << " over " << compared << " pixels\n";
+}
+}
+
+TEST(SphereImpostorMapper, LitAsVTKLightsTheSphere)
+{
+  // VTK's Phong under a headlight and a directional light
+  ImpostorScene scene({ { { 0, 0, 0 }, 1.0 }, { { 1.1, 0.6, 0.8 }, 0.5 } });
+  scene.Look({ 0, 0, 4.5 }, { 0, 0, 0 }, 45);
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToSceneLight();
+  key->SetPosition(2, 3, 4);
+  key->SetFocalPoint(0, 0, 0);
+  key->PositionalOff();
+  key->SetIntensity(0.7);
+  scene.Renderer->AddLight(key);
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.5);
+  scene.Renderer->AddLight(head);
+  ExpectPhong(scene);
+}
+
+// Book chapter 15 (TestMultipleLights.cxx): receiving sphere shadows, the spheres shadow each of
+// many lights, not the first 8 or 10. One sphere, its own caster: it never shadows its lit
+// side, so every light reaches it as VTK's Phong says, through the shadowed code.
+TEST(SphereImpostorMapper, ShadowsReachEveryLightOfMany)
+{
+  ImpostorScene scene({ { { 0, 0, 0 }, 1.0 } });
+  scene.Look({ 0.5, -0.8, 4.5 }, { 0, 0, 0 }, 40);
+  AddLightsOfEveryKind(scene.Renderer, 12);
+  vtkNew<vtkFXSphereShadowEffect> shadows;
+  shadows->AddCaster(scene.Actor);
+  scene.Mapper->SetShadows(shadows);
+  ShaderRecorder shaders(scene.Mapper);
+  ExpectPhong(scene);
+  // each light's colour times its visibility, lightColor11 included
+  EXPECT_GE(shaders.CountInFS("vtkfxSphereShadowVisibility(11, vertexVC.xyz) * lightColor11)"), 1);
+  EXPECT_EQ(shaders.CountInFS("lightColor1)0"), 0);
 }
 
 TEST(SphereImpostorMapper, ImpostorsAndMeshesIntersectExactly)

@@ -10,6 +10,7 @@
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -28,15 +29,17 @@
 #include <vtkWeakPointer.h>
 
 #include <vtkVersionMacros.h> // the composite mapper's class
-// VTK's composite mapper for multiblock data: vtkCompositePolyDataMapper2 up to VTK 9.4;
-// 9.5 removed it for vtkCompositePolyDataMapper (rewritten in 9.3 on batched helpers)
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
+// VTK's composite mapper for multiblock data: vtkCompositePolyDataMapper2 in VTK 9.1 and 9.2;
+// 9.3 rewrote vtkCompositePolyDataMapper on batched helpers and deprecated the other, which
+// 9.5 removed
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
 #include <vtkCompositePolyDataMapper.h>
 #else
 #include <vtkCompositePolyDataMapper2.h>
 #endif
 
 #include <array>
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -45,7 +48,7 @@ namespace vtkfx
 {
 namespace test
 {
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
 using CompositeMapper = vtkCompositePolyDataMapper;
 #else
 using CompositeMapper = vtkCompositePolyDataMapper2;
@@ -125,6 +128,36 @@ struct MeshScene
     this->Window->Render();
   }
 };
+
+/// n lights: 1 is VTK's headlight alone (light complexity 1); more are scene lights taking turns
+/// as directional, point and spot lights around the scene (complexity 3 from 2 on: a point light
+/// is the second), of summed intensity 1.2 so that no channel saturates.
+inline void AddLightsOfEveryKind(vtkRenderer* renderer, int n)
+{
+  if (n == 1)
+  {
+    return; // VTK makes its headlight on the first render
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = 2 * M_PI * i / n + 0.3;
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(1.6 * std::cos(a), 1.6 * std::sin(a), 1.2 + 0.4 * std::sin(3 * a));
+    light->SetFocalPoint(0.1 * std::sin(a), 0, 0);
+    light->SetColor(0.6 + 0.4 * std::cos(a), 0.8, 0.6 + 0.4 * std::sin(a));
+    light->SetIntensity(1.2 / n);
+    const int kind = i % 3;
+    light->SetPositional(kind != 0);
+    if (kind != 0)
+    {
+      light->SetAttenuationValues(0.6, 0.2, 0.1);
+      light->SetConeAngle(kind == 1 ? 180 : 50); // a point light, a spot
+      light->SetExponent(kind == 1 ? 1 : 2);
+    }
+    renderer->AddLight(light);
+  }
+}
 
 /// Collects VTK's messages while it lives (errors counted), instead of
 /// printing them.
