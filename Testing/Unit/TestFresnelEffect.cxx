@@ -189,6 +189,16 @@ TEST(FresnelEffect, SchlickModeMatchesPhongWithSchlicksReflectance)
   std::cout << "schlick: worst " << scene.Compare(Schlick) << "\n";
 }
 
+// Book chapter 15 (TestMultipleLights.cxx): each of twelve lights of every kind weighted by
+// its own Fresnel factor
+TEST(FresnelEffect, SchlickModeWithTwelveLightsOfEveryKind)
+{
+  Scene scene(Sphere(40));
+  AddLightsOfEveryKind(scene.Renderer, 12);
+  scene.Render();
+  std::cout << "schlick, 12 lights: worst " << scene.Compare(Schlick) << "\n";
+}
+
 TEST(FresnelEffect, ExactModeMatchesTheFresnelEquations)
 {
   for (double n : { 1.33, 1.5, 2.4 })

@@ -217,6 +217,24 @@ TEST(SkylightEffect, UnlitPixelModeMatchesTheMonteCarloSkyOnBothSides)
             << stats.Back << " back pixels\n";
 }
 
+namespace
+{
+// Renders, then every pixel against VTK's Phong with the renderer's lights plus the sky.
+void ExpectSkyAndLights(Scene& scene)
+{
+  scene.Render();
+  const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
+  const std::vector<LightModel> lights = ViewLights(scene.Renderer, camera.View);
+  const auto stats = scene.Compare(
+    [&](const Hit&, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& P, bool) {
+      glm::dvec3 d(0.0), s(0.0);
+      AddLights(lights, N, V, P, Shininess, d, s);
+      return Ka * Colour + d * Kd * Colour + s * Ks * Colour + scene.SkyLight(N);
+    });
+  EXPECT_GT(stats.Front + stats.Back, 800);
+}
+}
+
 TEST(SkylightEffect, LitAddsTheSkyToVTKsLights)
 {
   Scene scene(HalfSphere(48));
@@ -234,16 +252,15 @@ TEST(SkylightEffect, LitAddsTheSkyToVTKsLights)
   spot->SetConeAngle(40);
   spot->SetColor(0.5, 0.6, 1.0);
   scene.Renderer->AddLight(spot);
-  scene.Render();
-  const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
-  const std::vector<LightModel> lights = ViewLights(scene.Renderer, camera.View);
-  const auto stats = scene.Compare(
-    [&](const Hit&, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& P, bool) {
-      glm::dvec3 d(0.0), s(0.0);
-      AddLights(lights, N, V, P, Shininess, d, s);
-      return Ka * Colour + d * Kd * Colour + s * Ks * Colour + scene.SkyLight(N);
-    });
-  EXPECT_GT(stats.Front + stats.Back, 800);
+  ExpectSkyAndLights(scene);
+}
+
+// Book chapter 15 (TestMultipleLights.cxx): the sky beside twelve lights of every kind
+TEST(SkylightEffect, LitAddsTheSkyToTwelveLightsOfEveryKind)
+{
+  Scene scene(HalfSphere(48));
+  AddLightsOfEveryKind(scene.Renderer, 12);
+  ExpectSkyAndLights(scene);
 }
 
 TEST(SkylightEffect, VertexModeInterpolatesTheBooksPerVertexFraction)

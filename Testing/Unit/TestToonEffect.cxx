@@ -312,6 +312,19 @@ TEST(ToonEffect, BandsOutlinesAndOneHighlightPerLight)
   std::cout << "directional + spot + point, 4 bands: worst " << stats.Worst << "\n";
 }
 
+// Book chapter 15 (TestMultipleLights.cxx): twelve lights of every kind, past the first
+// two-digit light name; the key light picks the bands, each light adds its highlight.
+TEST(ToonEffect, TwelveLightsOfEveryKind)
+{
+  Scene scene(Sphere(48));
+  AddLightsOfEveryKind(scene.Renderer, 12);
+  scene.Render();
+  const Scene::Stats stats = scene.Compare();
+  EXPECT_GT(stats.Covered, 2000);
+  EXPECT_GT(stats.Lit, 100);
+  std::cout << "12 lights: worst " << stats.Worst << " over " << stats.Covered << " pixels\n";
+}
+
 // ParaView's default lights: VTK's light kit lists a headlight at a third of the key light's
 // intensity first. The key light picks the bands, as with one light: the lit band is lit by it.
 TEST(ToonEffect, TheKeyLightOfALightKitPicksTheBands)
