@@ -196,6 +196,17 @@ TEST(BrushedMetalEffect, AnAxisOnARotatedActorMatchesWardsModel)
   std::cout << "axis: worst " << scene.Compare(AxisTangent({ 0, 0, 1 }), 0.1, 0.5) << "\n";
 }
 
+// Book chapter 15 (TestMultipleLights.cxx): Ward's highlight of each of twelve lights of every
+// kind (the scene's two and ten more)
+TEST(BrushedMetalEffect, TwelveLightsOfEveryKindMatchWardsModel)
+{
+  Scene scene(Sphere(48));
+  AddLightsOfEveryKind(scene.Renderer, 10);
+  scene.Metal->SetAxis(0, 0, 1);
+  scene.Render();
+  std::cout << "12 lights: worst " << scene.Compare(AxisTangent({ 0, 0, 1 }), 0.1, 0.5) << "\n";
+}
+
 TEST(BrushedMetalEffect, PointTangentsMatchWardsModel)
 {
   auto mesh = Sphere(48, true);

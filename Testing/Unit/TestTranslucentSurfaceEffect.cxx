@@ -12,6 +12,7 @@
 #include "vtkfxTestUtilities.h"
 
 #include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkPointData.h>
 #include <vtkRenderStepsPass.h>
 
@@ -142,10 +143,12 @@ struct Scene : MeshScene
 };
 }
 
-TEST(TranslucentSurfaceEffect, BothSidesShowTheLightFromBehind)
+namespace
 {
-  Scene scene(HalfSphere(40));
-  scene.AddLights();
+// Renders the translucent surface, then every pixel against Phong plus the light coming through;
+// the most light that came through a pixel.
+double ExpectPhongAndTransmitted(Scene& scene)
+{
   vtkFXEffectStack::For(scene.Actor)->AddEffect(scene.Translucent);
   scene.Render();
   double transmitted = 0;
@@ -159,8 +162,25 @@ TEST(TranslucentSurfaceEffect, BothSidesShowTheLightFromBehind)
     return Ka * Colour + d * Kd * Colour + s * Ks * Colour + dt * DiffuseTranslucent +
       ft * ForwardTranslucent;
   });
-  EXPECT_GT(transmitted, 0.5) << "the scene has light coming through";
-  std::cout << "worst " << worst << "\n";
+  std::cout << scene.Renderer->GetLights()->GetNumberOfItems() << " lights: worst " << worst
+            << "\n";
+  return transmitted;
+}
+}
+
+TEST(TranslucentSurfaceEffect, BothSidesShowTheLightFromBehind)
+{
+  Scene scene(HalfSphere(40));
+  scene.AddLights();
+  EXPECT_GT(ExpectPhongAndTransmitted(scene), 0.5) << "the scene has light coming through";
+}
+
+// Book chapter 15 (TestMultipleLights.cxx): twelve lights of every kind, each seen through
+TEST(TranslucentSurfaceEffect, TwelveLightsOfEveryKindShowThrough)
+{
+  Scene scene(HalfSphere(40));
+  AddLightsOfEveryKind(scene.Renderer, 12);
+  EXPECT_GT(ExpectPhongAndTransmitted(scene), 0.05) << "the scene has light coming through";
 }
 
 TEST(TranslucentSurfaceEffect, AfterTwoSidedLightingItAddsTheTransmittedLight)
