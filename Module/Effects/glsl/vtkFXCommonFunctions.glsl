@@ -2,8 +2,8 @@
 
 // Normalizes v in place; false (v unchanged) when v is zero, infinite or NaN,
 // where GLSL's normalize is undefined. Lengths from about 1e-18 to 1e18 are
-// normalized (dot(v, v) stays a normal float). NaN is tested by name: Mesa 26
-// folds !(l2 > x) into l2 <= x, which NaN fails (Mesa 22 and 25 kept it).
+// normalized (dot(v, v) stays a normal float). NaN is tested by name: Mesa 26's
+// compiler does not keep !(l2 > x) true for a NaN l2 (Mesa 22 and 25 did).
 bool vtkfxSafeNormalize(inout vec3 v)
 {
   float l2 = dot(v, v);
