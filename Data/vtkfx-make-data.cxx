@@ -37,6 +37,13 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cstdint>
+
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -331,6 +338,148 @@ bool ClosedAndOutward(vtkPolyData* input, std::string& why)
   return true;
 }
 
+// A made-up planet as an equirectangular map (720 x 360, like the book's Earth map, chapter
+// 16): oceans and continents from fractal noise evaluated on the unit sphere (so the map has no
+// seam at the date line and is one colour along each pole's row), ice caps, a graticule every 30
+// degrees, a red prime meridian and a yellow date line: the texture effects' test picture,
+// where a seam, a pinch or a shifted longitude shows.
+double Hash(int x, int y, int z)
+{
+  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^
+    static_cast<uint32_t>(z) * 83492791u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return (h & 0xffffff) / static_cast<double>(0xffffff);
+}
+
+double ValueNoise(double x, double y, double z)
+{
+  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y)),
+            iz = static_cast<int>(std::floor(z));
+  auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+  const double fx = smooth(x - ix), fy = smooth(y - iy), fz = smooth(z - iz);
+  double v = 0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+    v += Hash(ix + dx, iy + dy, iz + dz) * (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) *
+      (dz ? fz : 1 - fz);
+  }
+  return v;
+}
+
+vtkSmartPointer<vtkImageData> PlanetMap()
+{
+  const int w = 720, h = 360;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < h; ++j)
+  {
+    const double latitude = ((j + 0.5) / h - 0.5) * vtkMath::Pi(); // row 0: the south
+    for (int i = 0; i < w; ++i)
+    {
+      const double longitude = (i + 0.5) / w * 2 * vtkMath::Pi(); // column 0: longitude 0
+      const double d[3] = { std::cos(latitude) * std::cos(longitude),
+        std::cos(latitude) * std::sin(longitude), std::sin(latitude) };
+      double n = 0, amplitude = 0.5, frequency = 1.7;
+      for (int octave = 0; octave < 5; ++octave)
+      {
+        n += amplitude *
+          ValueNoise(frequency * d[0] + 11, frequency * d[1] + 23, frequency * d[2] + 5);
+        amplitude *= 0.5;
+        frequency *= 2.1;
+      }
+      double c[3];
+      if (n < 0.5)
+      {
+        const double depth = std::min(1.0, (0.5 - n) * 5);
+        c[0] = 0.05;
+        c[1] = 0.25 - 0.15 * depth;
+        c[2] = 0.65 - 0.3 * depth;
+      }
+      else
+      {
+        const double height = std::min(1.0, (n - 0.5) * 4);
+        c[0] = 0.2 + 0.45 * height;
+        c[1] = 0.5 - 0.1 * height;
+        c[2] = 0.15 + 0.1 * height;
+      }
+      if (std::abs(latitude) > vtkMath::RadiansFromDegrees(68.0) + 0.15 * (n - 0.5))
+      {
+        c[0] = c[1] = c[2] = 0.93; // ice
+      }
+      const double degLat = vtkMath::DegreesFromRadians(latitude);
+      const double degLon = vtkMath::DegreesFromRadians(longitude);
+      const double pixel = 180.0 / h; // degrees a pixel
+      auto near = [pixel](double deg, double step) {
+        const double r = std::fmod(deg + 3600.0, step);
+        return std::min(r, step - r) < 0.6 * pixel;
+      };
+      if (near(degLat, 30.0) || near(degLon, 30.0))
+      {
+        for (double& x : c)
+        {
+          x *= 0.45; // the graticule
+        }
+      }
+      if (near(degLon, 360.0) && std::abs(degLat) < 80)
+      {
+        c[0] = 0.9; // the prime meridian
+        c[1] = c[2] = 0.1;
+      }
+      if (near(degLon - 180.0, 360.0) && std::abs(degLat) < 80)
+      {
+        c[0] = c[1] = 0.9; // the date line
+        c[2] = 0.1;
+      }
+      unsigned char* p = rgb + 3 * (static_cast<size_t>(j) * w + i);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = static_cast<unsigned char>(std::lround(255 * std::min(1.0, std::max(0.0, c[k]))));
+      }
+    }
+  }
+  return image;
+}
+
+// The images' check and output: the file decodes to the generator's pixels exactly.
+int Images(const std::string& mode, const std::string& dir)
+{
+  const std::string path = dir + "/planet_map.png";
+  vtkSmartPointer<vtkImageData> image = PlanetMap();
+  if (mode == "--output")
+  {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(image);
+    writer->Write();
+    std::cout << path << ": 720 x 360 pixels\n";
+    return 0;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkDataArray* read = reader->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* made = image->GetPointData()->GetScalars();
+  bool same = read && read->GetNumberOfTuples() == made->GetNumberOfTuples() &&
+    read->GetNumberOfComponents() == made->GetNumberOfComponents();
+  for (vtkIdType t = 0; same && t < made->GetNumberOfTuples() * made->GetNumberOfComponents(); ++t)
+  {
+    same = read->GetComponent(t / 3, t % 3) == made->GetComponent(t / 3, t % 3);
+  }
+  if (!same)
+  {
+    std::cerr << path
+              << ": differs from its generator (regenerate with vtkfx-make-data --output Data)\n";
+    return 1;
+  }
+  std::cout << path << " matches its generator\n";
+  return 0;
+}
+
 const std::map<std::string, std::function<vtkSmartPointer<vtkPolyData>()>>& Datasets()
 {
   static const std::map<std::string, std::function<vtkSmartPointer<vtkPolyData>()>> sets = {
@@ -376,7 +525,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string dir = argv[2];
-  int failures = 0;
+  int failures = Images(mode, dir);
   for (const auto& entry : Datasets())
   {
     const std::string path = dir + "/" + entry.first;

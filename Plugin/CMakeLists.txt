@@ -23,6 +23,8 @@ endif()
 set(vtkfx_paraview_version "${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}")
 
 set(CMAKE_POSITION_INDEPENDENT_CODE ON) # static modules inside the plugin's shared library
+# vtkfx::Effects reads the texture effects' image files through OpenImageIO
+include("${CMAKE_CURRENT_SOURCE_DIR}/../CMake/vtkfxOpenImageIO.cmake")
 
 # The plugin itself: Plugin/vtkfxParaView (paraview.plugin). Each plugin lives in its own folder
 # of lib/paraview-X.Y/plugins (ParaView's X.Y), where PV_PLUGIN_PATH points (./vtkfx paraview run).

@@ -45,6 +45,8 @@ const std::map<std::string, std::vector<SourceKey>>& SourceKeys()
     { "mobius",
       { { "radius", 1e-15, 1e15, 1 }, { "width", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 } } },
     { "klein", { { "resolution", 3, 4096, 1 } } },
+    // vtkTexturedSphereSource: texture coordinates at the vertices, the seam's points doubled
+    { "textured-sphere", { { "radius", 1e-15, 1e15, 1 }, { "resolution", 3, 4096, 1 } } },
     // points drawn as sphere impostors (vtkFXSphereImpostorMapper)
     { "spheres",
       { { "count", 1, 1e7, 1 }, { "seed", 0, 2147483647, 1 }, { "radius", 1e-15, 1e15, 1 },
@@ -254,6 +256,14 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args, bool need
     {
       lastActor(option).SpecularPower = ParseNumber(value(), option, 0.0, 1e4);
     }
+    else if (option == "--texture")
+    {
+      lastActor(option).Texture = value();
+      if (lastActor(option).Texture.empty())
+      {
+        throw UsageError("--texture: no file named");
+      }
+    }
     else if (option == "--culling")
     {
       const std::string& v = value();
@@ -419,9 +429,13 @@ Actors (repeatable, one actor each):
                               torus:ring-radius=1,cross-section-radius=0.5,resolution=64
                               mobius:radius=1,width=0.6,resolution=64
                               klein:resolution=64
+                              textured-sphere:radius=0.5,resolution=32 (texture
+                              coordinates at the vertices: vtkTexturedSphereSource)
                               spheres:count=1000,seed=1,radius=0.05,size=2 (sphere
                               impostors at random in a cube; radii 0.5 to 1.5 x radius)
   --color R,G,B   --opacity A   --lighting on|off   --culling none|back|front
+  --texture FILE              VTK's own texture (vtkTexture, bilinear) through the
+                              mesh's texture coordinates
   --ambient X   --diffuse X   --specular X   --specular-power X
   --effect NAME[:k=v,...]     repeatable; order is composition order (--list-effects):
 )" + UsageList(EffectDescriptions(), std::string(30, ' '), 94) +

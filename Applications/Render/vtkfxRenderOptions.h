@@ -24,6 +24,7 @@ struct ActorOptions
   bool Lighting = true;
   double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 1.0;
   std::string Culling = "none";         ///< none | back | front
+  std::string Texture;                  ///< --texture: VTK's own texture, or empty
   std::vector<NamedParameters> Effects; ///< in composition order
 };
 

@@ -8,6 +8,7 @@
 #include "vtkFXEffectStack.h"            // --effect
 #include "vtkFXFloatCapturePass.h"       // --output-float
 #include "vtkFXFrameReport.h"            // --tolerance, --report
+#include "vtkFXImageReader.h"            // --texture
 #include "vtkFXOrderIndependentPass.h"   // --pass oit
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXPlanarShadowPass.h"       // --pass planar-shadow
@@ -26,6 +27,7 @@
 #include <vtkFXSphereImpostorMapper.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericDataObjectReader.h> // .vtk
+#include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkLogger.h> // VTK's own stderr logging, replaced by the counting window
 #include <vtkMath.h>   // degenerate cameras, the view angle
@@ -51,6 +53,8 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTexture.h>
+#include <vtkTexturedSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -406,7 +410,15 @@ void MakeSource(const NamedParameters& p, vtkPolyData* output)
 {
   vtkSmartPointer<vtkAlgorithm> source;
   const int resolution = static_cast<int>(NumberOf(p, "resolution", -1));
-  if (p.Name == "sphere")
+  if (p.Name == "textured-sphere")
+  {
+    auto s = vtkSmartPointer<vtkTexturedSphereSource>::New();
+    s->SetRadius(NumberOf(p, "radius", 0.5));
+    s->SetThetaResolution(resolution > 0 ? resolution : 32);
+    s->SetPhiResolution(resolution > 0 ? resolution : 32);
+    source = s;
+  }
+  else if (p.Name == "sphere")
   {
     auto s = vtkSmartPointer<vtkSphereSource>::New();
     s->SetRadius(NumberOf(p, "radius", 0.5));
@@ -854,6 +866,16 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
     property->SetSpecularPower(a.SpecularPower);
     property->SetBackfaceCulling(a.Culling == "back");
     property->SetFrontfaceCulling(a.Culling == "front");
+    if (!a.Texture.empty())
+    {
+      // VTK's own texturing, through the mesh's texture coordinates (the cheap mode the
+      // texture effects are measured against)
+      vtkNew<vtkTexture> texture;
+      texture->SetInputData(ReadImageParameter(a.Texture, "--texture").GetPointer());
+      texture->InterpolateOn();
+      texture->MipmapOff();
+      actor->SetTexture(texture);
+    }
     built.Effects.emplace_back();
     built.EffectNames.emplace_back();
     for (const NamedParameters& effect : a.Effects)

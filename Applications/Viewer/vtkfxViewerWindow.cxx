@@ -18,6 +18,7 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -413,6 +414,41 @@ QWidget* ViewerWindow::BuildControl(
         set(value);
       });
       return text;
+    }
+    case ParameterType::File:
+    {
+      // the path typed, or chosen: an image file for the texture effects
+      auto* row = new QWidget;
+      auto* layout = new QHBoxLayout(row);
+      layout->setContentsMargins(0, 0, 0, 0);
+      auto* text = new QLineEdit(QString::fromStdString(given ? *given : ""));
+      text->setObjectName(QString::fromStdString(name));
+      text->setPlaceholderText(QString::fromStdString(p.Default));
+      auto apply = [text, set, key, &state, this]() {
+        const std::string value = text->text().toStdString();
+        if (value.empty())
+        {
+          Unset(state.Given, key);
+          this->Changed();
+          return;
+        }
+        set(value);
+      };
+      QObject::connect(text, &QLineEdit::editingFinished, apply);
+      auto* browse = new QPushButton("...");
+      browse->setObjectName(QString::fromStdString(name + ".browse"));
+      QObject::connect(browse, &QPushButton::clicked, [text, apply, this]() {
+        const QString file = QFileDialog::getOpenFileName(this, "image", text->text(),
+          "Images (*.png *.jpg *.jpeg *.exr *.tif *.tiff *.hdr);;All files (*)");
+        if (!file.isEmpty())
+        {
+          text->setText(file);
+          apply();
+        }
+      });
+      layout->addWidget(text, 1);
+      layout->addWidget(browse);
+      return row;
     }
     case ParameterType::Number:
     case ParameterType::Integer:

@@ -8,6 +8,7 @@ set(classes
   vtkFXFloatCapturePass
   vtkFXFrameReport
   vtkFXFresnelEffect
+  vtkFXImageReader
   vtkFXLightModel
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
@@ -23,6 +24,7 @@ set(classes
   vtkFXSphereCaster
   vtkFXSphereShadowEffect
   vtkFXSphereImpostorMapper
+  vtkFXSphericalTextureEffect
   vtkFXToonEffect
   vtkFXTranslucentBodyEffect
   vtkFXTranslucentPass
@@ -47,9 +49,11 @@ endforeach()
 
 vtk_module_add_module(vtkfx::Effects
   CLASSES ${classes}
-  SOURCES vtkFXDrawScale.cxx vtkFXMeshTurns.cxx vtkFXRenderTarget.cxx vtkFXShaderComposer.cxx vtkFXTranslucentTargets.cxx vtkfxDescriptions.cxx
+  SOURCES vtkFXDrawScale.cxx vtkFXEffectTexture.cxx vtkFXMeshTurns.cxx vtkFXRenderTarget.cxx vtkFXShaderComposer.cxx vtkFXTranslucentTargets.cxx vtkfxDescriptions.cxx
     ${glsl_sources}
   HEADERS vtkfxDescriptions.h
-  PRIVATE_HEADERS vtkfxOpenGL.h vtkFXDrawScale.h vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXShaderComposer.h vtkFXTranslucentTargets.h ${glsl_headers})
+  PRIVATE_HEADERS vtkfxOpenGL.h vtkFXDrawScale.h vtkFXEffectTexture.h vtkFXMeshTurns.h vtkFXRenderTarget.h vtkFXShaderComposer.h vtkFXTranslucentTargets.h ${glsl_headers})
+# The image files the texture effects take (vtkFXImageReader): PNG, JPEG, OpenEXR, TIFF
+vtk_module_link(vtkfx::Effects PRIVATE vtkfx::OpenImageIO)
 # Nothing here knows OSMesa: the effects draw in whatever context the window
 # made current (X, Qt, or vtkfx::Headless's OSMesa window).

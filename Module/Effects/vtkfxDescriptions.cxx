@@ -13,6 +13,7 @@ Description TranslucentSurfaceDescription();
 Description BrushedMetalDescription();
 Description TranslucentBodyDescription();
 Description SphereShadowsDescription();
+Description SphericalTextureDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -38,7 +39,7 @@ const std::vector<Description>& EffectDescriptions()
   static const std::vector<Description> effects = { SilhouetteDescription(), TwoSidedDescription(),
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
-    SphereShadowsDescription(), ShaderDebugDescription() };
+    SphereShadowsDescription(), SphericalTextureDescription(), ShaderDebugDescription() };
   return effects;
 }
 

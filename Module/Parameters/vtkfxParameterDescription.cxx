@@ -34,6 +34,10 @@ ParameterDescription Numbers(const char* key, const char* def, const char* help,
 {
   return { key, ParameterType::Numbers, def, help, min, max, max, {}, components, maxGroups };
 }
+ParameterDescription File(const char* key, const char* def, const char* help)
+{
+  return { key, ParameterType::File, def, help, 0, 0, 0, {}, 1 };
+}
 
 //------------------------------------------------------------------------------
 bool ParameterDescription::HasValueDefault() const
@@ -42,7 +46,8 @@ bool ParameterDescription::HasValueDefault() const
   {
     return true;
   }
-  if (this->Type == ParameterType::Numbers || this->Default.empty())
+  if (this->Type == ParameterType::Numbers || this->Type == ParameterType::File ||
+    this->Default.empty())
   {
     return false;
   }
@@ -62,6 +67,20 @@ bool ParameterDescription::HasValueDefault() const
   {
     return false; // words, such as "the actor's colour"
   }
+}
+
+std::vector<std::string> Description::SceneIn(const std::string& dataDirectory) const
+{
+  std::vector<std::string> scene = this->Scene;
+  for (std::string& argument : scene)
+  {
+    for (size_t at = argument.find("{data}"); at != std::string::npos;
+         at = argument.find("{data}", at + dataDirectory.size()))
+    {
+      argument.replace(at, 6, dataDirectory);
+    }
+  }
+  return scene;
 }
 
 const ParameterDescription* Description::Find(const std::string& key) const
@@ -128,6 +147,12 @@ void CheckParameters(
         }
         break;
       }
+      case ParameterType::File:
+        if (value->empty())
+        {
+          throw UsageError(what + ": no file named");
+        }
+        break;
     }
   }
 }
@@ -170,6 +195,9 @@ std::string ListDescriptions(
               out << ", at most " << p.MaxGroups << " groups";
             }
             break;
+          case ParameterType::File:
+            out << "FILE";
+            break;
         }
         out << " (default " << p.Default << "): " << p.Help << "\n";
       }
@@ -211,6 +239,8 @@ std::string UsageForm(const ParameterDescription& p)
       return p.Key + "=" + Join(p.Choices, "|");
     case ParameterType::Color:
       return p.Key + "=R,G,B";
+    case ParameterType::File:
+      return p.Key + "=FILE";
     case ParameterType::Numbers:
       break;
   }

@@ -30,7 +30,8 @@ enum class ParameterType
   Flag,    ///< 0 or 1: a check box
   Choice,  ///< one of Choices: a choice list
   Color,   ///< R,G,B in [0, 1]: a colour button
-  Numbers  ///< Components numbers (a multiple of -Components when negative): a text field
+  Numbers, ///< Components numbers (a multiple of -Components when negative): a text field
+  File     ///< a file's path (no comma in it: the parser splits there): a text field and a chooser
 };
 
 struct VTKFXPARAMETERS_EXPORT ParameterDescription
@@ -65,8 +66,12 @@ struct VTKFXPARAMETERS_EXPORT Description
   std::function<vtkSmartPointer<vtkFXEffect>(const NamedParameters&, vtkProperty* front)> Make;
   /// vtkfx-render arguments of a small scene that shows it with its defaults, its own
   /// --effect or --pass included, for the tests that iterate the descriptions (window
-  /// changes). Empty: a lit sphere with the effect or pass.
+  /// changes). Empty: a lit sphere with the effect or pass. `{data}` in an argument stands
+  /// for vtkfx's Data folder (SceneIn puts it in).
   std::vector<std::string> Scene;
+
+  /// Scene with `{data}` replaced by `dataDirectory`.
+  std::vector<std::string> SceneIn(const std::string& dataDirectory) const;
 
   const ParameterDescription* Find(const std::string& key) const;
 };
@@ -84,6 +89,8 @@ VTKFXPARAMETERS_EXPORT ParameterDescription Color(
   const char* key, const char* def, const char* help);
 VTKFXPARAMETERS_EXPORT ParameterDescription Numbers(const char* key, const char* def,
   const char* help, int components, double min, double max, int maxGroups = 0);
+VTKFXPARAMETERS_EXPORT ParameterDescription File(
+  const char* key, const char* def, const char* help);
 
 /// Checks every parameter against its description; throws UsageError naming
 /// the option, the parameter and what is valid.

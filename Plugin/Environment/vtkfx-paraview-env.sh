@@ -27,11 +27,13 @@ log="${VTKFX_PARAVIEW_LOG:-$build/paraview-setup.log}"
 # What the plugin builds and runs with. The ParaView components the plugin asks for need no
 # Qt development files, but their VTK modules' own dependencies' (X11, GL, GLEW, double-conversion,
 # the image and compression libraries, ...): paraview-dev's CMake files look for them.
-# paraview (the GUI) is there for the documentation's screenshot.
+# paraview (the GUI) is there for the documentation's screenshot; OpenImageIO for the texture
+# effects' image files (vtkFXImageReader).
 packages=(paraview paraview-dev python3-paraview openmpi-bin libopenmpi-dev cmake g++ make
   xvfb xauth python3-numpy ccache libx11-dev libgl-dev libxt-dev libglew-dev
   libdouble-conversion-dev liblz4-dev liblzma-dev zlib1g-dev libexpat1-dev libfreetype-dev
-  libpng-dev libjpeg-dev libtiff-dev libxml2-dev libeigen3-dev libutfcpp-dev libgl2ps-dev)
+  libpng-dev libjpeg-dev libtiff-dev libxml2-dev libeigen3-dev libutfcpp-dev libgl2ps-dev
+  libopenimageio-dev)
 # ParaView 5.13's VTK::Python names Python3::Module, which needs Python's headers
 [ "$release" = bookworm ] || packages+=(python3-dev)
 # The stamp names what the root holds: a changed list makes a new root.

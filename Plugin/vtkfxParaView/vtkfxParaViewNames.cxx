@@ -86,6 +86,8 @@ ParaViewKind ParaViewKindOf(const ParameterDescription& p)
       return numbers && (p.Components == 3 || p.Components == 4) ? ParaViewKind::Vector
                                                                  : ParaViewKind::Text;
     }
+    case ParameterType::File:
+      return ParaViewKind::File;
   }
   return ParaViewKind::Text;
 }

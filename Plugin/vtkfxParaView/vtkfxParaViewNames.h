@@ -20,7 +20,8 @@ enum class ParaViewKind
   Choice,  ///< StringVectorProperty with a list of values
   Color,   ///< DoubleVectorProperty, 3 elements, a colour button
   Vector,  ///< DoubleVectorProperty, 3 or 4 numbers with a value default
-  Text     ///< StringVectorProperty: lists of numbers, and defaults in words ("" = the default)
+  Text,    ///< StringVectorProperty: lists of numbers, and defaults in words ("" = the default)
+  File     ///< StringVectorProperty with a file chooser ("" = none)
 };
 
 ParaViewKind ParaViewKindOf(const ParameterDescription& p);

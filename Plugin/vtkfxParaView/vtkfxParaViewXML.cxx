@@ -147,6 +147,13 @@ void WriteProperty(std::ostream& os, const Description& effect, const ParameterD
          << "1\" default_values=\"\">\n"
          << documentation << "      </StringVectorProperty>\n";
       break;
+    case vtkfx::ParaViewKind::File:
+      // a file chooser; the path is read where the representation runs (the server)
+      os << "      <StringVectorProperty command=\"SetTextParameter\" " << common
+         << "1\" default_values=\"\">\n"
+         << "        <FileListDomain name=\"files\"/>\n"
+         << documentation << "      </StringVectorProperty>\n";
+      break;
   }
 }
 

@@ -403,10 +403,11 @@ struct Subject
 vtkfx::NamedParameters ShowingParameters(const Subject& s)
 {
   const vtkfx::Description& d = *s.D;
-  for (size_t i = 0; i + 1 < d.Scene.size(); ++i)
+  const std::vector<std::string> scene = d.SceneIn(VTKFX_DATA_DIR);
+  for (size_t i = 0; i + 1 < scene.size(); ++i)
   {
-    const std::string& value = d.Scene[i + 1];
-    if (d.Scene[i] == s.Option() && value.compare(0, value.find(':'), d.Name) == 0)
+    const std::string& value = scene[i + 1];
+    if (scene[i] == s.Option() && value.compare(0, value.find(':'), d.Name) == 0)
     {
       return vtkfx::NamedParameters::Parse(value, s.Option());
     }

@@ -133,10 +133,11 @@ vtkfx::NamedParameters Parameters(const vtkfx::Description& d, const std::string
   {
     return vtkfx::NamedParameters::Parse(given, "--effect");
   }
-  for (size_t i = 0; i + 1 < d.Scene.size(); ++i)
+  const std::vector<std::string> scene = d.SceneIn(VTKFX_DATA_DIR);
+  for (size_t i = 0; i + 1 < scene.size(); ++i)
   {
-    const std::string& value = d.Scene[i + 1];
-    if (d.Scene[i] == "--effect" && value.compare(0, value.find(':'), d.Name) == 0)
+    const std::string& value = scene[i + 1];
+    if (scene[i] == "--effect" && value.compare(0, value.find(':'), d.Name) == 0)
     {
       return vtkfx::NamedParameters::Parse(value, "--effect");
     }

@@ -97,7 +97,8 @@ TEST(RenderOptions, BadInputNamesTheProblem)
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--report", "r.jsn", "--output", "x.png" }),
     "--report r.jsn: the report is JSON (give FILE.json)");
   EXPECT_EQ(ErrorOf({ "--source", "sphre", "--output", "x.png" }),
-    "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, spheres, torus)");
+    "--source: unknown source 'sphre' (valid: cube, klein, mobius, plane, sphere, spheres, "
+    "textured-sphere, torus)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radius=-1", "--output", "x.png" }),
     "--source sphere:radius: -1 is out of range [1e-15, 1e+15]");
   EXPECT_EQ(ErrorOf({ "--source", "sphere:radus=1", "--output", "x.png" }),

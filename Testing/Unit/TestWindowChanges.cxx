@@ -77,7 +77,7 @@ std::vector<Case> WithEveryDescription(std::vector<Case> cases)
         cases.push_back({ d.Name + "-defaults",
           d.Scene.empty() ? std::vector<std::string>{ "--source", "sphere:resolution=32",
                               "--camera-position", "1,1,2", option, d.Name }
-                          : d.Scene });
+                          : d.SceneIn(VTKFX_DATA_DIR) });
       }
     }
   }

@@ -1,0 +1,385 @@
+#include "vtkFXSphericalTextureEffect.h"
+
+#include "vtkfxParameterDescription.h" // the description
+
+#include "vtkActor.h"                       // its mapper, its matrix
+#include "vtkCamera.h"                      // the view matrix
+#include "vtkFXDrawScale.h"                 // the renderer drawing the actor
+#include "vtkFXEffectTexture.h"             // the map as a GL texture
+#include "vtkFXImageReader.h"               // map=FILE
+#include "vtkFXSphericalTextureFunctions.h" // GLSL: the map's coordinates of a direction
+#include "vtkFXSphericalTextureMipmapped.h" // GLSL: the seamless mipmapped lookup
+#include "vtkImageData.h"                   // the map
+#include "vtkMapper.h"                      // the input's bounds
+#include "vtkMath.h"                        // the frame
+#include "vtkMatrix4x4.h"                   // data to view
+#include "vtkObjectFactory.h"               // for vtkStandardNewMacro
+#include "vtkOpenGLRenderWindow.h"          // GL's texture size limit
+#include "vtkRenderer.h"                    // the camera
+#include "vtkTexture.h"                     // a map given as a texture
+#include "vtkTextureObject.h"               // GL's texture size limit
+
+#include <cmath> // std::isfinite
+
+vtkStandardNewMacro(vtkFXSphericalTextureEffect);
+
+namespace
+{
+enum Uniform
+{
+  MapUniform,
+  CenterUniform,
+  Row0Uniform,
+  Row1Uniform,
+  Row2Uniform
+};
+
+bool Finite(double x, double y, double z)
+{
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFXSphericalTextureEffect::vtkFXSphericalTextureEffect()
+  : Map(new vtkfx::EffectTexture)
+{
+  this->Uniforms.SetSuffixes({ "map", "center", "row0", "row1", "row2" });
+}
+
+vtkFXSphericalTextureEffect::~vtkFXSphericalTextureEffect() = default;
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::SetImage(vtkImageData* image)
+{
+  if (image != this->Map->GetImage() || this->Map->GetTexture())
+  {
+    this->Map->SetImage(image);
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkFXSphericalTextureEffect::GetImage()
+{
+  return this->Map->GetImage();
+}
+
+void vtkFXSphericalTextureEffect::SetTexture(vtkTexture* texture)
+{
+  if (texture != this->Map->GetTexture() || this->Map->GetImage())
+  {
+    this->Map->SetTexture(texture);
+    this->Modified();
+  }
+}
+
+vtkTexture* vtkFXSphericalTextureEffect::GetTexture()
+{
+  return this->Map->GetTexture();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkFXSphericalTextureEffect::GetFilterAsString(int filter)
+{
+  return filter == Linear ? "linear" : "mipmap";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::SetCenter(double x, double y, double z)
+{
+  if (!Finite(x, y, z))
+  {
+    vtkErrorMacro(<< "spherical-texture: Center (" << x << ", " << y << ", " << z
+                  << ") is not finite; it stays (" << this->Center[0] << ", " << this->Center[1]
+                  << ", " << this->Center[2] << ")");
+    return;
+  }
+  this->Center[0] = x;
+  this->Center[1] = y;
+  this->Center[2] = z;
+  this->AutomaticCenter = false;
+  this->Modified();
+}
+
+void vtkFXSphericalTextureEffect::SetPole(double x, double y, double z)
+{
+  if (!Finite(x, y, z) || (x == 0 && y == 0 && z == 0))
+  {
+    vtkErrorMacro(<< "spherical-texture: Pole (" << x << ", " << y << ", " << z
+                  << ") must be a finite direction, not zero; it stays (" << this->Pole[0] << ", "
+                  << this->Pole[1] << ", " << this->Pole[2] << ")");
+    return;
+  }
+  this->Pole[0] = x;
+  this->Pole[1] = y;
+  this->Pole[2] = z;
+  this->Modified();
+}
+
+void vtkFXSphericalTextureEffect::SetPrime(double x, double y, double z)
+{
+  if (!Finite(x, y, z) || (x == 0 && y == 0 && z == 0))
+  {
+    vtkErrorMacro(<< "spherical-texture: Prime (" << x << ", " << y << ", " << z
+                  << ") must be a finite direction, not zero; it stays (" << this->Prime[0] << ", "
+                  << this->Prime[1] << ", " << this->Prime[2] << ")");
+    return;
+  }
+  this->Prime[0] = x;
+  this->Prime[1] = y;
+  this->Prime[2] = z;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::GetFrame(double frame[3][3]) const
+{
+  double z[3] = { this->Pole[0], this->Pole[1], this->Pole[2] };
+  vtkMath::Normalize(z);
+  double x[3] = { this->Prime[0], this->Prime[1], this->Prime[2] };
+  vtkMath::Normalize(x);
+  const double along = vtkMath::Dot(x, z);
+  for (int i = 0; i < 3; ++i)
+  {
+    x[i] -= along * z[i];
+  }
+  if (vtkMath::Normalize(x) < 1e-6)
+  {
+    // Prime along Pole: longitude 0 towards the data axis least along the pole
+    double axis[3] = { 0, 0, 0 };
+    axis[std::abs(z[0]) <= std::abs(z[1]) && std::abs(z[0]) <= std::abs(z[2]) ? 0
+        : std::abs(z[1]) <= std::abs(z[2])                                    ? 1
+                                                                              : 2] = 1;
+    const double a = vtkMath::Dot(axis, z);
+    for (int i = 0; i < 3; ++i)
+    {
+      x[i] = axis[i] - a * z[i];
+    }
+    vtkMath::Normalize(x);
+  }
+  double y[3];
+  vtkMath::Cross(z, x, y);
+  for (int i = 0; i < 3; ++i)
+  {
+    frame[0][i] = x[i];
+    frame[1][i] = y[i];
+    frame[2][i] = z[i];
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  code.RequireView = true; // Context::PositionVC
+  code.AddFunction("vtkfxSphericalCoordinates", vtkFXSphericalTextureFunctions);
+  code.FragmentDeclarations += "uniform sampler2D " + p + "map;\nuniform vec3 " + p +
+    "center;\nuniform vec3 " + p + "row0;\nuniform vec3 " + p + "row1;\nuniform vec3 " + p +
+    "row2;\n";
+  if (this->Filter == Mipmap)
+  {
+    code.FragmentDeclarations += vtkFXSphericalTextureMipmapped;
+  }
+  // 1. the direction from the centre in the map's frame (rows: view to map); 2. the texel;
+  // 3. the book's chapter 17: the texel is the material's diffuse and ambient colour, and
+  // VTK's lighting that follows keeps the highlight apart
+  const std::string lookup = this->Filter == Mipmap ? "vtkfxSphericalMipmapped(" + p + "map, uv)"
+                                                    : "textureLod(" + p + "map, uv, 0.0)";
+  code.FragmentPreLight += "  { // spherical texture\n    vec3 e = " + context.PositionVC + " - " +
+    p + "center;\n    vec2 uv = vtkfxSphericalCoordinates(vec3(dot(" + p + "row0, e), dot(" + p +
+    "row1, e), dot(" + p + "row2, e)));\n    vec3 texel = " + lookup +
+    ".rgb;\n    diffuseColor *= texel;\n    ambientColor *= texel;\n  }\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::SetUniforms(vtkShaderProgram*, const std::string&, vtkActor*)
+{
+  // everything depends on the renderer: SetRendererUniforms
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::SetRendererUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
+{
+  this->Uniforms.Bind(program, prefix);
+  vtkfx::EffectTexture::Sampling sampling;
+  sampling.WrapS = vtkTextureObject::Repeat; // longitude goes round
+  sampling.WrapT = vtkTextureObject::ClampToEdge;
+  sampling.Mipmaps = this->Filter == Mipmap;
+  std::string error;
+  const int unit = this->Map->Bind(renderer, sampling, error);
+  if (unit < 0)
+  {
+    vtkImageData* image = this->Map->CurrentImage();
+    if (this->Refusal != error)
+    {
+      vtkErrorMacro(<< "spherical-texture on " << (actor ? actor->GetClassName() : "a prop") << " ("
+                    << actor << "): " << error
+                    << "; the actor is drawn without the map from the next frame on");
+    }
+    this->Refusal = error;
+    this->RefusedTime = image ? image->GetMTime() : 0;
+    return;
+  }
+  this->Refusal.clear();
+  this->Uniforms.Set(MapUniform, unit);
+
+  // data to view: the camera's view matrix times the actor's
+  vtkNew<vtkMatrix4x4> toView;
+  vtkMatrix4x4::Multiply4x4(
+    renderer->GetActiveCamera()->GetModelViewTransformMatrix(), actor->GetMatrix(), toView);
+  double c[4] = { this->Center[0], this->Center[1], this->Center[2], 1.0 };
+  if (this->AutomaticCenter && actor->GetMapper())
+  {
+    const double* b = actor->GetMapper()->GetBounds();
+    for (int i = 0; i < 3; ++i)
+    {
+      c[i] = vtkMath::AreBoundsInitialized(b) ? 0.5 * (b[2 * i] + b[2 * i + 1]) : 0.0;
+    }
+  }
+  double centerVC[4];
+  toView->MultiplyPoint(c, centerVC);
+  this->Uniforms.Set3(CenterUniform, centerVC);
+  // view to data: the inverse of the linear part; then data to the map's frame
+  vtkNew<vtkMatrix4x4> fromView;
+  vtkMatrix4x4::Invert(toView, fromView);
+  double frame[3][3];
+  this->GetFrame(frame);
+  const int rows[3] = { Row0Uniform, Row1Uniform, Row2Uniform };
+  for (int r = 0; r < 3; ++r)
+  {
+    double row[3] = { 0, 0, 0 };
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        row[j] += frame[r][k] * fromView->GetElement(k, j);
+      }
+    }
+    this->Uniforms.Set3(rows[r], row);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkFXSphericalTextureEffect::IsIdle(vtkActor* actor)
+{
+  return !this->GetIdleReason(actor).empty();
+}
+
+std::string vtkFXSphericalTextureEffect::GetIdleReason(vtkActor* actor)
+{
+  const std::string problem = this->Map->Problem();
+  if (!problem.empty())
+  {
+    return problem == "no image" ? std::string("it has no map (map=FILE, or SetImage / SetTexture)")
+                                 : "its map is unusable: " + problem;
+  }
+  vtkImageData* image = this->Map->CurrentImage();
+  // GL's limit, checked before the first draw in the window that draws the actor
+  vtkRenderer* renderer = vtkfx::RendererDrawing(actor);
+  auto* window =
+    vtkOpenGLRenderWindow::SafeDownCast(renderer ? renderer->GetRenderWindow() : nullptr);
+  if (window && window->GetContextCreationTime() > 0) // a context to ask
+  {
+    const int limit = vtkTextureObject::GetMaximumTextureSize(window);
+    const int* d = image->GetDimensions();
+    if (limit > 0 && (d[0] > limit || d[1] > limit))
+    {
+      const std::string why = "its map is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
+        " pixels, more than this GL's texture limit of " + std::to_string(limit) +
+        " a side (GL_MAX_TEXTURE_SIZE)";
+      if (this->Refusal != why)
+      {
+        vtkErrorMacro(<< "spherical-texture on " << actor->GetClassName() << " (" << actor
+                      << "): " << why);
+        this->Refusal = why;
+      }
+      return why;
+    }
+  }
+  if (!this->Refusal.empty() && image->GetMTime() <= this->RefusedTime)
+  {
+    return this->Refusal;
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::ReleaseGraphicsResources()
+{
+  this->Map->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXSphericalTextureEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  vtkImageData* image = this->Map->GetImage();
+  os << indent << "Image: " << image << "\n";
+  os << indent << "Texture: " << this->Map->GetTexture() << "\n";
+  os << indent << "Filter: " << GetFilterAsString(this->Filter) << "\n";
+  os << indent << "Center: " << this->Center[0] << ", " << this->Center[1] << ", "
+     << this->Center[2] << "\n";
+  os << indent << "AutomaticCenter: " << (this->AutomaticCenter ? "On" : "Off") << "\n";
+  os << indent << "Pole: " << this->Pole[0] << ", " << this->Pole[1] << ", " << this->Pole[2]
+     << "\n";
+  os << indent << "Prime: " << this->Prime[0] << ", " << this->Prime[1] << ", " << this->Prime[2]
+     << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeSphericalTexture(const NamedParameters& p, vtkProperty*)
+{
+  auto effect = vtkSmartPointer<vtkFXSphericalTextureEffect>::New();
+  if (const std::string* file = p.Find("map"))
+  {
+    effect->SetImage(ReadImageParameter(*file, "spherical-texture:map"));
+  }
+  effect->SetFilter(
+    ChoiceOf(p, "filter", vtkFXSphericalTextureEffect::GetFilterAsString(effect->GetFilter())) ==
+        "linear"
+      ? vtkFXSphericalTextureEffect::Linear
+      : vtkFXSphericalTextureEffect::Mipmap);
+  if (p.Has("center"))
+  {
+    effect->SetCenter(VectorOf(p, "center", effect->GetCenter()).data());
+  }
+  effect->SetPole(VectorOf(p, "pole", effect->GetPole()).data());
+  effect->SetPrime(VectorOf(p, "prime", effect->GetPrime()).data());
+  return effect;
+}
+}
+
+Description SphericalTextureDescription()
+{
+  return { "spherical-texture",
+    "textured spheres (book chapters 16 and 17): an equirectangular map read per pixel by the "
+    "direction from the centre, no seam, no pinch, as the lit diffuse colour",
+    { File("map", "none",
+        "the equirectangular image (PNG, JPEG, EXR, TIFF): longitude across, "
+        "latitude up"),
+      Choice("filter", "mipmap",
+        "through mipmaps (seamless at the date line) or bilinear from "
+        "the full image",
+        { "mipmap", "linear" }),
+      Numbers("center", "the mesh's centre",
+        "the centre directions are taken from (data "
+        "coordinates)",
+        3, -1e30, 1e30)
+        .Writes("X,Y,Z"),
+      Numbers("pole", "0,0,1", "the north pole's direction (data coordinates)", 3, -1e30, 1e30)
+        .Writes("X,Y,Z"),
+      Numbers("prime", "1,0,0", "the direction of longitude 0 (data coordinates)", 3, -1e30, 1e30)
+        .Writes("X,Y,Z") },
+    MakeSphericalTexture,
+    { "--source", "textured-sphere", "--effect",
+      "spherical-texture:map={data}/planet_map.png,center=0,0,0" } };
+}
+}
