@@ -161,6 +161,14 @@ bool EffectTexture::Upload(vtkImageData* image, const Sampling& sampling, std::s
   t->SetMagnificationFilter(vtkTextureObject::Linear);
   t->SetMinificationFilter(
     sampling.Mipmaps ? vtkTextureObject::LinearMipmapLinear : vtkTextureObject::Linear);
+  // every level down to 1 x 1 (vtkTextureObject's default, 0, reads the full image alone)
+  int levels = 0;
+  for (int side = std::max(d[0], d[1]); side > 1; side /= 2)
+  {
+    ++levels;
+  }
+  t->SetBaseLevel(0);
+  t->SetMaxLevel(sampling.Mipmaps ? levels : 0);
   if (!t->Create2DFromRaw(
         d[0], d[1], components, scalars->GetDataType(), scalars->GetVoidPointer(0)))
   {
