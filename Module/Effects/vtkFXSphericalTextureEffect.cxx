@@ -19,6 +19,7 @@
 #include "vtkTexture.h"                     // a map given as a texture
 #include "vtkTextureObject.h"               // GL's texture size limit
 
+#include <array> // the parameters
 #include <cmath> // std::isfinite
 
 vtkStandardNewMacro(vtkFXSphericalTextureEffect);
@@ -340,7 +341,7 @@ vtkSmartPointer<vtkFXEffect> MakeSphericalTexture(const NamedParameters& p, vtkP
   auto effect = vtkSmartPointer<vtkFXSphericalTextureEffect>::New();
   if (const std::string* file = p.Find("map"))
   {
-    effect->SetImage(ReadImageParameter(*file, "spherical-texture:map"));
+    effect->SetImage(ReadImageParameter(*file, "--effect spherical-texture:map"));
   }
   effect->SetFilter(
     ChoiceOf(p, "filter", vtkFXSphericalTextureEffect::GetFilterAsString(effect->GetFilter())) ==
@@ -351,8 +352,19 @@ vtkSmartPointer<vtkFXEffect> MakeSphericalTexture(const NamedParameters& p, vtkP
   {
     effect->SetCenter(VectorOf(p, "center", effect->GetCenter()).data());
   }
-  effect->SetPole(VectorOf(p, "pole", effect->GetPole()).data());
-  effect->SetPrime(VectorOf(p, "prime", effect->GetPrime()).data());
+  const std::array<double, 3> pole = VectorOf(p, "pole", effect->GetPole());
+  const std::array<double, 3> prime = VectorOf(p, "prime", effect->GetPrime());
+  for (const char* key : { "pole", "prime" })
+  {
+    const std::array<double, 3>& v = key[1] == 'o' ? pole : prime;
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0)
+    {
+      throw UsageError(std::string("--effect spherical-texture:") + key + ": " + *p.Find(key) +
+        " is not a direction");
+    }
+  }
+  effect->SetPole(pole.data());
+  effect->SetPrime(prime.data());
   return effect;
 }
 }

@@ -12,6 +12,7 @@
 #include "vtkFXShaderCode.h"
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
+#include "vtkFXSphericalTextureEffect.h"
 #include "vtkFXToonEffect.h"
 #include "vtkFXTranslucentBodyEffect.h"
 #include "vtkFXTranslucentSurfaceEffect.h"
@@ -21,10 +22,12 @@
 #include <vtkAssembly.h>
 #include <vtkCallbackCommand.h>
 #include <vtkDualDepthPeelingPass.h>
+#include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkOrderIndependentTranslucentPass.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
@@ -211,6 +214,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "translucent surface", { "vtkfxAddTranslucency", "translucent surface" } },
     { "brushed metal", { "vtkfxAddWard", "vtkfxBrushDirection", "brushed metal" } },
     { "translucent body", { "vtkfxBodyDistance", "vtkfxBodyCrossing", "translucent body" } },
+    { "spherical texture", { "vtkfxSphericalCoordinates", "spherical texture" } },
+    { "spherical mipmaps", { "vtkfxSphericalMipmapped", "textureGrad" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -240,6 +245,16 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetMode(mode);
     return effect;
   };
+  auto spherical = [](int filter) {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXSphericalTextureEffect>::New();
+    effect->SetImage(map);
+    effect->SetFilter(filter);
+    return effect;
+  };
   const std::vector<Case> cases = {
     { "silhouette", vtkSmartPointer<vtkFXSilhouetteEffect>::New(), { "silhouette" } },
     { "toon, normal outline", toon(vtkFXToonEffect::NormalOutline),
@@ -261,6 +276,10 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "brushed metal", "light model", "side", "seen normal" } },
     { "translucent body", vtkSmartPointer<vtkFXTranslucentBodyEffect>::New(),
       { "translucent body", "light model", "side", "seen normal" } },
+    { "spherical texture", spherical(vtkFXSphericalTextureEffect::Linear),
+      { "spherical texture" } },
+    { "spherical texture, mipmapped", spherical(vtkFXSphericalTextureEffect::Mipmap),
+      { "spherical texture", "spherical mipmaps" } },
   };
   for (const Case& c : cases)
   {

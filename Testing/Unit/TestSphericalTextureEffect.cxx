@@ -760,13 +760,13 @@ TEST(ImageReader, BadFilesNameTheProblem)
     // the factories' one line, as vtkfx-render exits 2 with it
     try
     {
-      vtkfx::ReadImageParameter(bad.Path, "spherical-texture:map");
+      vtkfx::ReadImageParameter(bad.Path, "--effect spherical-texture:map");
       ADD_FAILURE() << "no error for " << bad.Path;
     }
     catch (const vtkfx::UsageError& error)
     {
       EXPECT_EQ(std::string(error.what()),
-        "spherical-texture:map: '" + bad.Path + "': " + reader->GetErrorText());
+        "--effect spherical-texture:map: '" + bad.Path + "': " + reader->GetErrorText());
       EXPECT_EQ(std::string(error.what()).find('\n'), std::string::npos) << error.what();
     }
   }
