@@ -10,11 +10,12 @@ add_executable(vtkfx-bench
   vtkfxBenchLighting.cxx
   vtkfxBenchScenes.cxx
   vtkfxBenchShadows.cxx
+  vtkfxBenchTextures.cxx
   vtkfxBenchToon.cxx)
 target_compile_definitions(vtkfx-bench PRIVATE VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 target_link_libraries(vtkfx-bench PRIVATE
   vtkfx::Effects vtkfx::Headless vtkfxPixelCompare vtkfxRenderCommand benchmark::benchmark
-  VTK::ChartsCore VTK::CommonComputationalGeometry VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources
+  VTK::ChartsCore VTK::CommonComputationalGeometry VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid VTK::FiltersSources VTK::ImagingCore
   VTK::IOXML VTK::IOImage VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
 # no GL of its own: a frame is waited for through vtkRenderWindow::WaitForCompletion (VTK's

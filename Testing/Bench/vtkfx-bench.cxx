@@ -277,6 +277,10 @@ int main(int argc, char* argv[])
   {
     cases.push_back(c);
   }
+  for (const vtkfx::bench::Case& c : vtkfx::bench::TextureCases())
+  {
+    cases.push_back(c);
+  }
   if (quick)
   {
     cases = QuickCases(cases);

@@ -379,7 +379,11 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     return found->second;
   }
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  if (!c.Toon.empty())
+  if (!c.Texture.empty())
+  {
+    this->AddTextureScene(c, renderer);
+  }
+  else if (!c.Toon.empty())
   {
     this->AddToonScene(c, renderer);
   }
@@ -924,6 +928,10 @@ void Bench::Run(Case& c, benchmark::State& state)
   {
     c.ActualTriangles = c.Triangles; // the sphere count, the scene's x axis
   }
+  if (!c.Texture.empty())
+  {
+    c.ActualTriangles = c.Triangles; // vtkTexturedSphereSource's 2 n^2
+  }
   else if (!c.Shadow.empty())
   {
     c.ActualTriangles =
@@ -961,6 +969,11 @@ void Bench::MeasureErrors(std::vector<Case>& cases)
     if (c.TwoSided)
     {
       this->MeasureTwoSidedError(c);
+      continue;
+    }
+    if (!c.Texture.empty())
+    {
+      this->MeasureTextureError(c);
       continue;
     }
     if (!c.Lighting.empty())

@@ -67,6 +67,9 @@ struct Case
                         ///< sphere-shadow scene: "none", "spheres" or "map"
   bool SphereShadows = false; ///< sphere-shadow scene (Triangles: the sphere count)
   int ShadowMapSize = 0;      ///< ground-shadow scene, map: the map's width and height
+  /// textured-sphere scene: "none" (plain VTK), "vtk" (VTK's texture through the per-vertex
+  /// coordinates), "linear" or "mipmap" (spherical-texture); Resolution: the sphere's
+  std::string Texture;
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
   /// another row of the same size, its frames are drawn interleaved with this
@@ -156,6 +159,11 @@ std::vector<Case> ShadowCases();
 /// the error on the floor against the true visible fraction of the sun (Monte
 /// Carlo), in levels of the floor's unshadowed brightness.
 std::vector<Case> SphereShadowCases();
+/// Textured spheres: the planet's map on a vtkTexturedSphereSource of 16x16 to 1000x1000,
+/// unlit, by plain VTK without the map (the baseline), VTK's own texture through per-vertex
+/// coordinates, and spherical-texture (linear, mipmap); errors against the per-pixel mapping
+/// of the true sphere.
+std::vector<Case> TextureCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
 int ShadowCasterResolution(int triangles);
@@ -223,6 +231,8 @@ private:
   vtkSmartPointer<vtkRenderPass> ShadowPass(const Case& c, vtkRenderStepsPass* steps);
   void MeasureShadowError(Case& c);
   void AddSphereShadowScene(const Case& c, vtkRenderer* renderer);
+  void AddTextureScene(const Case& c, vtkRenderer* renderer);
+  void MeasureTextureError(Case& c);
   void MeasureSphereShadowError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around

@@ -6,8 +6,11 @@
 // parser let through what a class then rejects, and aborts (a finding), as
 // does any other exception or signal. Nothing is drawn and no file is read:
 // arguments naming an input file are dropped before building.
+#include "vtkfxDescriptions.h"
 #include "vtkfxRenderOptions.h"
 #include "vtkfxRenderScene.h"
+
+#include <algorithm> // the file parameters left out
 
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -79,6 +82,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     {
       actor.Input.clear();
       actor.Source = vtkfx::NamedParameters::Parse("sphere:resolution=8", "--source");
+    }
+    actor.Texture.clear(); // nor image files: the effects go without their maps (idle)
+    for (vtkfx::NamedParameters& effect : actor.Effects)
+    {
+      const vtkfx::Description& d = vtkfx::FindDescription("--effect", effect.Name);
+      auto& p = effect.Parameters;
+      p.erase(std::remove_if(p.begin(), p.end(),
+                [&](const std::pair<std::string, std::string>& kv) {
+                  const vtkfx::ParameterDescription* found = d.Find(kv.first);
+                  return found && found->Type == vtkfx::ParameterType::File;
+                }),
+        p.end());
     }
   }
   std::ostringstream log;

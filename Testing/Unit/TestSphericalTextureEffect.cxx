@@ -381,13 +381,16 @@ TEST(SphericalTextureEffect, MipmapsShowNoSeamAtTheDateLineOrThePrimeMeridian)
   // a map large against the sphere on screen, so that mipmaps are read: red smooth, its mean
   // (0.5) far from its value at longitudes 0 (0.95) and 180 (0.05), where a lookup whose
   // gradient saw the jump of u would read the coarsest level, the mean, in a column of
-  // pixels; green a checker of single texels, which only the mipmaps average away
+  // pixels; green a checker of single texels, which only the mipmaps average away; blue the
+  // latitude, 1 at the north pole, where a filter sized by the longitudes' convergence would
+  // blur in the lower latitudes (a spot of the mean)
   vtkSmartPointer<vtkImageData> image =
     MakeImage(1024, 512, VTK_UNSIGNED_CHAR, [](double s, double t) {
       const int i = static_cast<int>(s * 1024), j = static_cast<int>(t * 512);
       return glm::dvec3(0.5 + 0.45 * std::cos(2 * M_PI * s), (i + j) % 2, t);
     });
-  for (const glm::dvec3& from : { glm::dvec3(2.5, 0.3, 0.4), glm::dvec3(-2.5, -0.3, 0.4) })
+  for (const glm::dvec3& from :
+    { glm::dvec3(2.5, 0.3, 0.4), glm::dvec3(-2.5, -0.3, 0.4), glm::dvec3(0.3, -0.2, 2.5) })
   {
     Scene scene(Sphere(64));
     scene.Actor->GetProperty()->LightingOff();
@@ -401,7 +404,7 @@ TEST(SphericalTextureEffect, MipmapsShowNoSeamAtTheDateLineOrThePrimeMeridian)
     const std::vector<float> mipmapped = scene.Capture->GetRGBA();
     // away from the limb (N.V above 0.5): at grazing angles the isotropic filter rightly
     // averages many longitudes, seam or not
-    double red = 0, green = 0;
+    double red = 0, green = 0, blue = 0;
     const CameraModel camera(scene.Renderer->GetActiveCamera(), scene.Width, scene.Height);
     const double* eye = scene.Renderer->GetActiveCamera()->GetPosition();
     ForEachPixel(camera, scene.Mesh, glm::dmat4(1.0), scene.Width, scene.Height,
@@ -415,12 +418,19 @@ TEST(SphericalTextureEffect, MipmapsShowNoSeamAtTheDateLineOrThePrimeMeridian)
         const size_t i = 4 * (static_cast<size_t>(y) * scene.Width + x);
         red = std::max(red, std::abs(static_cast<double>(linear[i]) - mipmapped[i]));
         green = std::max(green, std::abs(static_cast<double>(linear[i + 1]) - mipmapped[i + 1]));
+        blue = std::max(blue, std::abs(static_cast<double>(linear[i + 2]) - mipmapped[i + 2]));
       });
-    std::cout << "mipmapped against linear, facing longitude " << (from.x > 0 ? 0 : 180)
+    const bool pole = from.z > 1;
+    std::cout << "mipmapped against linear, facing "
+              << (pole ? "the north pole" : from.x > 0 ? "longitude 0" : "longitude 180")
               << ": red (smooth) worst " << red << ", green (texel checker) worst " << green
-              << "\n";
+              << ", blue (latitude) worst " << blue << "\n";
     // the levels of detail of a smooth map differ little; the mean would differ by 0.45
-    EXPECT_LT(red, 0.02);
+    if (!pole) // (at the pole every longitude meets: red there is the pixel centre's)
+    {
+      EXPECT_LT(red, 0.02);
+    }
+    EXPECT_LT(blue, 0.02);
     EXPECT_GT(green, 0.2) << "the mipmaps were read";
   }
 }

@@ -1,0 +1,184 @@
+// The texture rows of vtkfx-bench (book chapters 16 and 17): the made-up planet's map
+// (Data/planet_map.png, 720 x 360, 8-bit) on a vtkTexturedSphereSource of radius 0.5 from
+// 16 x 16 to 1000 x 1000, unlit, seen from above its north pole's latitude, drawn by plain VTK
+// without the map (the baseline), by VTK's own texture through the source's per-vertex
+// coordinates (the cheap way) and by vtkFXSphericalTextureEffect per pixel (linear and
+// mipmapped), frames interleaved with plain VTK's. The error of each row is measured against
+// the per-pixel mapping of the surface it draws (double precision: the pixel's point from its
+// depth, its longitude and latitude, GL's bilinear lookup of the full map), in levels: the
+// method's own error, the pinch at the pole and the interpolation across big triangles for
+// VTK's per-vertex coordinates, the mipmaps' filtering for the mipmapped row; the facets' error
+// against the true sphere, the same for every row, is not in it.
+#include "vtkfxBenchScenes.h"
+
+#include "vtkFXEffectStack.h"
+#include "vtkFXFloatCapturePass.h"
+#include "vtkFXImageReader.h"
+#include "vtkFXSphericalTextureEffect.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkTexture.h>
+#include <vtkTexturedSphereSource.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkfx
+{
+namespace bench
+{
+namespace
+{
+vtkImageData* PlanetMap()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  if (!map)
+  {
+    vtkNew<vtkFXImageReader> reader;
+    reader->SetFileName((DataDir() + "/planet_map.png").c_str());
+    reader->Update();
+    map = reader->GetOutput();
+  }
+  return map;
+}
+
+// GL's bilinear lookup of the 8-bit map at (u, v): repeat in u, clamp in v
+void Bilinear(vtkImageData* map, double u, double v, double rgb[3])
+{
+  const int* d = map->GetDimensions();
+  vtkDataArray* texels = map->GetPointData()->GetScalars();
+  const double x = u * d[0] - 0.5, y = v * d[1] - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y), a = x - fx, b = y - fy;
+  auto texel = [&](int i, int j, int k) {
+    i = ((i % d[0]) + d[0]) % d[0];
+    j = std::min(std::max(j, 0), d[1] - 1);
+    return texels->GetComponent(static_cast<vtkIdType>(j) * d[0] + i, k) / 255.0;
+  };
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = (1 - b) * ((1 - a) * texel(i, j, k) + a * texel(i + 1, j, k)) +
+      b * ((1 - a) * texel(i, j + 1, k) + a * texel(i + 1, j + 1, k));
+  }
+}
+}
+
+std::vector<Case> TextureCases()
+{
+  std::vector<Case> cases;
+  for (int resolution : { 16, 64, 256, 1000 })
+  {
+    Case plain;
+    plain.Scene = "textured sphere";
+    plain.Method = plain.Baseline = "plain VTK unlit (no map)";
+    plain.Resolution = resolution;
+    plain.Triangles = 2 * resolution * resolution;
+    plain.Texture = "none";
+    cases.push_back(plain);
+    for (const char* way : { "vtk", "linear", "mipmap" })
+    {
+      Case c = plain;
+      c.Texture = way;
+      c.Method = c.Texture == "vtk" ? "VTK texture (per-vertex coordinates)"
+                                    : "spherical-texture " + c.Texture;
+      c.Approximate = true;
+      cases.push_back(c);
+    }
+    Case twin = HarnessCheck(plain);
+    twin.Texture = "none";
+    cases.push_back(twin);
+  }
+  return cases;
+}
+
+void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
+{
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(c.Resolution);
+  sphere->SetPhiResolution(c.Resolution);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  if (c.Texture == "vtk")
+  {
+    vtkNew<vtkTexture> texture;
+    texture->SetInputData(PlanetMap());
+    texture->InterpolateOn();
+    actor->SetTexture(texture);
+  }
+  else if (c.Texture == "linear" || c.Texture == "mipmap")
+  {
+    vtkNew<vtkFXSphericalTextureEffect> globe;
+    globe->SetImage(PlanetMap());
+    globe->SetFilter(c.Texture == "linear" ? vtkFXSphericalTextureEffect::Linear
+                                           : vtkFXSphericalTextureEffect::Mipmap);
+    vtkFXEffectStack::For(actor)->AddEffect(globe);
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(1.2, -2.2, 2.4);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  renderer->ResetCamera();
+}
+
+void Bench::MeasureTextureError(Case& c)
+{
+  vtkNew<vtkRenderer> renderer;
+  this->AddTextureScene(c, renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
+  double sum = 0, worst = 0;
+  int covered = 0;
+  for (int y = 0; y < this->Height; ++y)
+  {
+    for (int x = 0; x < this->Width; ++x)
+    {
+      float rgba[4];
+      capture->GetPixel(x, y, rgba);
+      const float depth = capture->GetDepth(x, y);
+      if (rgba[3] == 0.0f || depth < 0.0f || depth >= 1.0f)
+      {
+        continue; // the background
+      }
+      renderer->SetDisplayPoint(x + 0.5, y + 0.5, depth);
+      renderer->DisplayToWorld();
+      const double* w = renderer->GetWorldPoint();
+      const double p[3] = { w[0] / w[3], w[1] / w[3], w[2] / w[3] };
+      const double r = std::hypot(p[0], p[1]);
+      const double u = std::atan2(p[1], p[0]) / (2 * vtkMath::Pi());
+      const double v = 0.5 + std::atan2(p[2], r) / vtkMath::Pi();
+      double want[3];
+      Bilinear(PlanetMap(), u, v, want);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double error = std::abs(static_cast<double>(rgba[k]) - want[k]);
+        sum += error * error;
+        worst = std::max(worst, error);
+      }
+      ++covered;
+    }
+  }
+  c.ErrorRms = covered ? std::sqrt(sum / (3 * covered)) * 255.0 : -1;
+  c.ErrorMax = worst * 255.0;
+  renderer->ReleaseGraphicsResources(this->Window);
+  this->Window->GetRenderers()->RemoveAllItems();
+}
+}
+}
