@@ -422,7 +422,9 @@ TEST(SphericalTextureEffect, MipmapsShowNoSeamAtTheDateLineOrThePrimeMeridian)
       });
     const bool pole = from.z > 1;
     std::cout << "mipmapped against linear, facing "
-              << (pole ? "the north pole" : from.x > 0 ? "longitude 0" : "longitude 180")
+              << (pole            ? "the north pole"
+                     : from.x > 0 ? "longitude 0"
+                                  : "longitude 180")
               << ": red (smooth) worst " << red << ", green (texel checker) worst " << green
               << ", blue (latitude) worst " << blue << "\n";
     // the levels of detail of a smooth map differ little; the mean would differ by 0.45
