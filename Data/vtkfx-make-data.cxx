@@ -468,7 +468,8 @@ int Images(const std::string& mode, const std::string& dir)
     read->GetNumberOfComponents() == made->GetNumberOfComponents();
   for (vtkIdType t = 0; same && t < made->GetNumberOfTuples() * made->GetNumberOfComponents(); ++t)
   {
-    same = read->GetComponent(t / 3, t % 3) == made->GetComponent(t / 3, t % 3);
+    const int c = static_cast<int>(t % 3);
+    same = read->GetComponent(t / 3, c) == made->GetComponent(t / 3, c);
   }
   if (!same)
   {

@@ -20,7 +20,7 @@ vtkStandardNewMacro(vtkFXImageReader);
 namespace
 {
 // OIIO's errors come one a line: the first, for a one-line message
-std::string FirstLine(std::string text)
+std::string FirstLine(const std::string& text)
 {
   const size_t end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);

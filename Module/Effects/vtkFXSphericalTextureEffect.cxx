@@ -287,7 +287,7 @@ std::string vtkFXSphericalTextureEffect::GetIdleReason(vtkActor* actor)
     const int* d = image->GetDimensions();
     if (limit > 0 && (d[0] > limit || d[1] > limit))
     {
-      const std::string why = "its map is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
+      std::string why = "its map is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
         " pixels, more than this GL's texture limit of " + std::to_string(limit) +
         " a side (GL_MAX_TEXTURE_SIZE)";
       if (this->Refusal != why)

@@ -674,7 +674,7 @@ std::string TemporaryFile(const std::string& name)
 }
 
 // Writes w x h pixels of `channels` of `type` (top row first, as files hold them) with OIIO.
-void WriteFile(const std::string& path, int w, int h, int channels, OIIO::TypeDesc type,
+void WriteFile(const std::string& path, int w, int h, int channels, const OIIO::TypeDesc& type,
   const std::function<double(int x, int y, int c)>& value)
 {
   std::vector<float> pixels;
