@@ -123,3 +123,9 @@ std::string vtkFXEffect::GetCutFractionCode(const std::string&) const
 {
   return std::string();
 }
+
+//------------------------------------------------------------------------------
+bool vtkFXEffect::SetImageParameter(const char*, vtkImageData*)
+{
+  return false;
+}

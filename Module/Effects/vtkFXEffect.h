@@ -57,6 +57,7 @@
   }
 
 class vtkActor;
+class vtkImageData;
 class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -209,6 +210,14 @@ public:
   virtual Choice ChooseVariant(
     vtkActor* actor, const vtkFXShaderCode::DrawScale& scale, double tolerance, int now);
   ///@}
+
+  /**
+   * For an effect that reads images (the texture effects): sets the image its file parameter
+   * `key` names (`map` for spherical-texture) from memory, as the front ends do for a
+   * vtkImageData given instead of a file (Python's add_effect). Returns false where the effect
+   * has no such parameter. Default: none.
+   */
+  virtual bool SetImageParameter(const char* key, vtkImageData* image);
 
   /// The last time the generated code changed (a mode, Enabled).
   vtkMTimeType GetCodeMTime() const { return this->CodeTime.GetMTime(); }

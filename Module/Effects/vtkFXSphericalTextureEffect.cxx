@@ -79,6 +79,16 @@ vtkTexture* vtkFXSphericalTextureEffect::GetTexture()
   return this->Map->GetTexture();
 }
 
+bool vtkFXSphericalTextureEffect::SetImageParameter(const char* key, vtkImageData* image)
+{
+  if (!key || std::string(key) != "map")
+  {
+    return false;
+  }
+  this->SetImage(image);
+  return true;
+}
+
 //------------------------------------------------------------------------------
 const char* vtkFXSphericalTextureEffect::GetFilterAsString(int filter)
 {

@@ -137,6 +137,9 @@ public:
   vtkGetVector3Macro(Prime, double);
   ///@}
 
+  /// `map`: SetImage.
+  bool SetImageParameter(const char* key, vtkImageData* image) override;
+
   /// The map's frame in the actor's data coordinates: rows x (longitude 0), y (longitude 90)
   /// and z (the north pole), unit and orthogonal.
   void GetFrame(double frame[3][3]) const;

@@ -264,6 +264,69 @@ class Effects(unittest.TestCase):
         self.assertLess(rgba[100, 100, 0], 1e-3)  # under it: the umbra
         self.assertAlmostEqual(rgba[100, 195, 0], 1.0, delta=1e-3)  # x = 0.48: lit
 
+    def test_spherical_texture_from_an_image_a_file_and_a_texture(self):
+        # a 4 x 1 float map, one colour a column: the map's longitude u = atan2(y, x) / 2 pi at
+        # the sphere's point under the pixel, read bilinearly (repeat: column -1 is column 3)
+        import os
+        import tempfile
+
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.vtkIOImage import vtkPNGWriter
+        from vtkmodules.vtkRenderingCore import vtkTexture
+
+        columns = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 0.0)]
+        image = vtkImageData()
+        image.SetDimensions(4, 1, 1)
+        image.AllocateScalars(10, 3)  # VTK_FLOAT
+        for i, c in enumerate(columns):
+            for k in range(3):
+                image.GetPointData().GetScalars().SetComponent(i, k, c[k])
+
+        def model(px, py):
+            x, y = (px + 0.5 - 100) / 200.0, (py + 0.5 - 100) / 200.0
+            u = math.atan2(y, x) / (2 * math.pi)
+            t = u * 4 - 0.5
+            i = math.floor(t)
+            a = t - i
+            return [(1 - a) * columns[i % 4][k] + a * columns[(i + 1) % 4][k] for k in range(3)]
+
+        png = os.path.join(tempfile.mkdtemp(), "map.png")
+        writer = vtkPNGWriter()  # the same map in 8 bits, every value 0 or 1
+        writer.SetFileName(png)
+        image8 = vtkImageData()
+        image8.DeepCopy(image)
+        scalars = image8.GetPointData().GetScalars()
+        from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+
+        bytes_ = vtkUnsignedCharArray()
+        bytes_.SetNumberOfComponents(3)
+        for i in range(4):
+            bytes_.InsertNextTuple3(*[255 * scalars.GetComponent(i, k) for k in range(3)])
+        image8.GetPointData().SetScalars(bytes_)
+        writer.SetInputData(image8)
+        writer.Write()
+        texture = vtkTexture()
+        texture.SetInputData(image)
+        for given in (image, png, texture):
+            a = ts.actor(ts.sphere(), lighting=False)
+            effect = vtkfx.add_effect(a, "spherical-texture", map=given, filter="linear")
+            self.assertEqual(effect.GetEffectName(), "spherical-texture")
+            r = ts.scene(a)
+            rgba = ts.render(r, ts.window(r))
+            # an 8-bit texture's bilinear weights are 8-bit fractions on llvmpipe: 1/256 of a
+            # colour step
+            delta = 5e-3 if given is png else 2e-3
+            for px, py in ((150, 100), (100, 150), (40, 60), (130, 30)):
+                for c, m in zip(rgba[py, px, :3], model(px, py)):
+                    self.assertAlmostEqual(c, m, delta=delta, msg="%r at %d,%d" % (given, px, py))
+        a = ts.actor(ts.sphere())
+        with self.assertRaisesRegex(ValueError, r"^--effect spherical-texture:map: '/nonexistent"
+                                    r"/map.png': no such file$"):
+            vtkfx.add_effect(a, "spherical-texture", map="/nonexistent/map.png")
+        with self.assertRaisesRegex(ValueError, r"^--effect silhouette:map: takes no image$"):
+            vtkfx.add_effect(a, "silhouette", map=image)
+        self.assertEqual(vtkfx.effects(a), [])
+
     def test_bad_parameters_raise_vtkfx_renders_messages(self):
         a = ts.actor(ts.sphere())
         with self.assertRaisesRegex(ValueError, r"^--effect toon:outline-method: 'glow' "

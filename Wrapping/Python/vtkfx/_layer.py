@@ -52,8 +52,22 @@ def add_effect(actor, name, **params):
     effect stack, after any it has; returns the effect. A vedo Mesh works as it is (vedo 2023.4's
     is a vtkActor, later ones hold it in ``.actor``).
     translucent-body makes the actor translucent and needs set_pass on its renderer (any
-    pass: the chain measures the bodies)."""
-    return _command.add_effect(_vtk_actor(actor), _spec(name, params))
+    pass: the chain measures the bodies). An image parameter (spherical-texture's ``map``) takes
+    a file name, a vtkImageData or a vtkTexture (its input image)."""
+    images = {}
+    for key, value in list(params.items()):
+        if hasattr(value, "IsA") and (value.IsA("vtkImageData") or value.IsA("vtkTexture")):
+            images[key] = value if value.IsA("vtkImageData") else value.GetInput()
+            del params[key]
+    effect = _command.add_effect(_vtk_actor(actor), _spec(name, params))
+    for key, image in images.items():
+        if image is None or not effect.SetImageParameter(key.replace("_", "-"), image):
+            import vtkfx
+
+            vtkfx.vtkFXEffectStack.For(_vtk_actor(actor)).RemoveEffect(effect)  # as before the call
+            raise ValueError("--effect %s:%s: %s" % (name, key, "the vtkTexture has no input image"
+                                                     if image is None else "takes no image"))
+    return effect
 
 
 def set_pass(renderer, name, **params):
