@@ -1,12 +1,17 @@
 #include "vtkFXEffectTexture.h"
 
+#include "vtkActor.h"              // its mapper, its renderer
 #include "vtkCallbackCommand.h"    // the renderer's EndEvent
 #include "vtkDataArray.h"          // the scalars
+#include "vtkFXDrawScale.h"        // the renderer drawing an actor
 #include "vtkImageData.h"          // the image
 #include "vtkOpenGLRenderWindow.h" // the context
 #include "vtkOpenGLState.h"        // the unpack alignment
 #include "vtkPointData.h"          // the scalars
+#include "vtkPolyData.h"           // the texture coordinates
+#include "vtkPolyDataMapper.h"     // MapDataArrayToVertexAttribute
 #include "vtkRenderer.h"           // its window
+#include "vtkSmartPointer.h"       // the coordinates' copy
 #include "vtkTexture.h"            // an image given as a texture
 #include "vtkTextureObject.h"      // the GL texture
 #include "vtkfxOpenGL.h"           // GL names
@@ -279,5 +284,89 @@ void EffectTexture::Release()
   }
   this->Object = nullptr;
   this->UploadedImage = nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string EffectTexture::IdleReason(vtkActor* actor, const char* effect, const char* key)
+{
+  const std::string problem = this->Problem();
+  if (!problem.empty())
+  {
+    return problem == "no image"
+      ? "it has no " + std::string(key) + " (" + key + "=FILE, or SetImage / SetTexture)"
+      : "its " + std::string(key) + " is unusable: " + problem;
+  }
+  vtkImageData* image = this->CurrentImage();
+  // GL's limit, before the first draw in the window that draws the actor
+  vtkRenderer* renderer = RendererDrawing(actor);
+  auto* window =
+    vtkOpenGLRenderWindow::SafeDownCast(renderer ? renderer->GetRenderWindow() : nullptr);
+  if (window && window->GetContextCreationTime() > 0) // a context to ask
+  {
+    const int limit = vtkTextureObject::GetMaximumTextureSize(window);
+    const int* d = image->GetDimensions();
+    if (limit > 0 && (d[0] > limit || d[1] > limit))
+    {
+      this->Refuse("its " + std::string(key) + " is " + std::to_string(d[0]) + " x " +
+          std::to_string(d[1]) + " pixels, more than this GL's texture limit of " +
+          std::to_string(limit) + " a side (GL_MAX_TEXTURE_SIZE)",
+        actor, effect);
+      return this->Refusal;
+    }
+  }
+  if (!this->Refusal.empty() && image->GetMTime() <= this->RefusedTime)
+  {
+    return this->Refusal;
+  }
+  return std::string();
+}
+
+void EffectTexture::Refuse(const std::string& error, vtkActor* actor, const char* effect)
+{
+  vtkImageData* image = this->CurrentImage();
+  if (this->Refusal != error)
+  {
+    this->Refusal = error;
+    if (actor)
+    {
+      vtkErrorWithObjectMacro(
+        actor, << effect << " on " << actor->GetClassName() << " (" << actor << "): " << error);
+    }
+    else
+    {
+      vtkGenericWarningMacro(<< effect << ": " << error);
+    }
+  }
+  this->RefusedTime = image ? image->GetMTime() : 0;
+}
+
+//------------------------------------------------------------------------------
+std::string MapTextureCoordinates(vtkActor* actor, const char* array, const char* attribute)
+{
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
+  if (!mapper)
+  {
+    return "the actor has no polydata mapper";
+  }
+  mapper->Update();
+  vtkPolyData* mesh = mapper->GetInput();
+  vtkDataArray* tcoords = mesh ? mesh->GetPointData()->GetTCoords() : nullptr;
+  if (!tcoords)
+  {
+    return "the mesh has no point texture coordinates";
+  }
+  vtkPointData* points = mesh->GetPointData();
+  vtkDataArray* copy = points->GetArray(array);
+  if (!copy || copy->GetNumberOfTuples() != tcoords->GetNumberOfTuples() ||
+    copy->GetMTime() < tcoords->GetMTime())
+  {
+    vtkSmartPointer<vtkDataArray> made = vtk::TakeSmartPointer(tcoords->NewInstance());
+    made->DeepCopy(tcoords);
+    made->SetName(array);
+    points->AddArray(made);
+  }
+  mapper->MapDataArrayToVertexAttribute(
+    attribute, array, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  return std::string();
 }
 }

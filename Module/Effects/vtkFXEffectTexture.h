@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+class vtkActor;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkRenderer;
@@ -66,6 +67,18 @@ public:
   /// The GL limit found at the last upload attempt (0 before).
   int GetMaximumSize() const { return this->MaximumSize; }
 
+  /**
+   * Why an effect with this image changes nothing on `actor` now, for its IsIdle and
+   * GetIdleReason, or "": no usable image ("it has no map (map=FILE, ...)"), or one larger than
+   * the GL_MAX_TEXTURE_SIZE of the window drawing the actor (checked before the first draw;
+   * said once as an error by `effect`), or the reason the last Bind failed, until the image
+   * changes. `key` names the file parameter (`map`).
+   */
+  std::string IdleReason(vtkActor* actor, const char* effect, const char* key);
+
+  /// For a failed Bind: keeps its reason for IdleReason, and says it once as an error.
+  void Refuse(const std::string& error, vtkActor* actor, const char* effect);
+
 private:
   void Unbind();
   bool Upload(vtkImageData* image, const Sampling& sampling, std::string& error);
@@ -80,6 +93,8 @@ private:
   Sampling Uploaded;
   int MaximumSize = 0;
   bool Bound = false;
+  std::string Refusal;          ///< why GL refused the image, until it changes
+  vtkMTimeType RefusedTime = 0; ///< the image's time then
   struct Observer
   {
     vtkWeakPointer<vtkRenderer> Renderer;
@@ -87,6 +102,15 @@ private:
   };
   std::vector<Observer> Observers;
 };
+
+/**
+ * Maps the point texture coordinates of the mesh `actor`'s polydata mapper draws to the
+ * vertex attribute `attribute` (VTK 9.1 sends its own only for a vtkTexture, and an array
+ * mapped to two attributes reaches the second one wrong, so the attribute reads a copy named
+ * `array`, refreshed when the coordinates change). Returns "" or why not ("the mesh has no
+ * point texture coordinates", "the actor has no polydata mapper").
+ */
+std::string MapTextureCoordinates(vtkActor* actor, const char* array, const char* attribute);
 }
 
 #endif

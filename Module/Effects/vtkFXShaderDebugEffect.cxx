@@ -6,13 +6,14 @@
 #include "vtkCamera.h"                 // the view transform
 #include "vtkDataArray.h"              // the texture coordinates
 #include "vtkDataObject.h"             // FIELD_ASSOCIATION_POINTS
+#include "vtkFXEffectTexture.h"        // MapTextureCoordinates
 #include "vtkFXShaderDebugFunctions.h" // GLSL: vtkfxDebugDirection
 #include "vtkMatrix4x4.h"              // the uniforms
 #include "vtkNew.h"                    // matrices
 #include "vtkObjectFactory.h"          // for vtkStandardNewMacro
 #include "vtkPointData.h"              // the texture coordinates
 #include "vtkPolyData.h"               // the mesh
-#include "vtkPolyDataMapper.h"         // MapDataArrayToVertexAttribute
+#include "vtkPolyDataMapper.h"         // the drawn mesh
 #include "vtkRenderer.h"               // the camera
 #include "vtkSmartPointer.h"           // the copy
 
@@ -181,34 +182,9 @@ std::string vtkFXShaderDebugEffect::PrepareActor(vtkActor* actor)
   {
     return std::string();
   }
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
-  if (!mapper)
-  {
-    return "show=texcoord: the actor has no polydata mapper";
-  }
-  mapper->Update();
-  vtkPolyData* mesh = mapper->GetInput();
-  vtkDataArray* tcoords = mesh ? mesh->GetPointData()->GetTCoords() : nullptr;
-  if (!tcoords)
-  {
-    return "show=texcoord: the mesh has no point texture coordinates";
-  }
-  // VTK 9.1 sends texture coordinates only for a texture, and an array mapped
-  // to two attributes (VTK's own tcoord too, when there is a texture) reaches
-  // the second one wrong: the effect's attribute reads a copy of its own.
-  vtkPointData* points = mesh->GetPointData();
-  vtkDataArray* copy = points->GetArray(GetTextureCoordinatesArray());
-  if (!copy || copy->GetNumberOfTuples() != tcoords->GetNumberOfTuples() ||
-    copy->GetMTime() < tcoords->GetMTime())
-  {
-    vtkSmartPointer<vtkDataArray> made = vtk::TakeSmartPointer(tcoords->NewInstance());
-    made->DeepCopy(tcoords);
-    made->SetName(GetTextureCoordinatesArray());
-    points->AddArray(made);
-  }
-  mapper->MapDataArrayToVertexAttribute(GetTextureCoordinatesAttribute(),
-    GetTextureCoordinatesArray(), vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-  return std::string();
+  const std::string why = vtkfx::MapTextureCoordinates(
+    actor, GetTextureCoordinatesArray(), GetTextureCoordinatesAttribute());
+  return why.empty() ? why : "show=texcoord: " + why;
 }
 
 //------------------------------------------------------------------------------

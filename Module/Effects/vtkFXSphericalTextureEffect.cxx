@@ -4,7 +4,6 @@
 
 #include "vtkActor.h"                       // its mapper, its matrix
 #include "vtkCamera.h"                      // the view matrix
-#include "vtkFXDrawScale.h"                 // the renderer drawing the actor
 #include "vtkFXEffectTexture.h"             // the map as a GL texture
 #include "vtkFXImageReader.h"               // map=FILE
 #include "vtkFXSphericalTextureFunctions.h" // GLSL: the map's coordinates of a direction
@@ -14,10 +13,9 @@
 #include "vtkMath.h"                        // the frame
 #include "vtkMatrix4x4.h"                   // data to view
 #include "vtkObjectFactory.h"               // for vtkStandardNewMacro
-#include "vtkOpenGLRenderWindow.h"          // GL's texture size limit
 #include "vtkRenderer.h"                    // the camera
 #include "vtkTexture.h"                     // a map given as a texture
-#include "vtkTextureObject.h"               // GL's texture size limit
+#include "vtkTextureObject.h"               // the wrap modes
 
 #include <array> // the parameters
 #include <cmath> // std::isfinite
@@ -222,18 +220,10 @@ void vtkFXSphericalTextureEffect::SetRendererUniforms(
   const int unit = this->Map->Bind(renderer, sampling, error);
   if (unit < 0)
   {
-    vtkImageData* image = this->Map->CurrentImage();
-    if (this->Refusal != error)
-    {
-      vtkErrorMacro(<< "spherical-texture on " << (actor ? actor->GetClassName() : "a prop") << " ("
-                    << actor << "): " << error
-                    << "; the actor is drawn without the map from the next frame on");
-    }
-    this->Refusal = error;
-    this->RefusedTime = image ? image->GetMTime() : 0;
+    this->Map->Refuse(error + "; the actor is drawn without the map from the next frame on", actor,
+      "spherical-texture");
     return;
   }
-  this->Refusal.clear();
   this->Uniforms.Set(MapUniform, unit);
 
   // data to view: the camera's view matrix times the actor's
@@ -280,40 +270,7 @@ bool vtkFXSphericalTextureEffect::IsIdle(vtkActor* actor)
 
 std::string vtkFXSphericalTextureEffect::GetIdleReason(vtkActor* actor)
 {
-  const std::string problem = this->Map->Problem();
-  if (!problem.empty())
-  {
-    return problem == "no image" ? std::string("it has no map (map=FILE, or SetImage / SetTexture)")
-                                 : "its map is unusable: " + problem;
-  }
-  vtkImageData* image = this->Map->CurrentImage();
-  // GL's limit, checked before the first draw in the window that draws the actor
-  vtkRenderer* renderer = vtkfx::RendererDrawing(actor);
-  auto* window =
-    vtkOpenGLRenderWindow::SafeDownCast(renderer ? renderer->GetRenderWindow() : nullptr);
-  if (window && window->GetContextCreationTime() > 0) // a context to ask
-  {
-    const int limit = vtkTextureObject::GetMaximumTextureSize(window);
-    const int* d = image->GetDimensions();
-    if (limit > 0 && (d[0] > limit || d[1] > limit))
-    {
-      std::string why = "its map is " + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
-        " pixels, more than this GL's texture limit of " + std::to_string(limit) +
-        " a side (GL_MAX_TEXTURE_SIZE)";
-      if (this->Refusal != why)
-      {
-        vtkErrorMacro(<< "spherical-texture on " << actor->GetClassName() << " (" << actor
-                      << "): " << why);
-        this->Refusal = why;
-      }
-      return why;
-    }
-  }
-  if (!this->Refusal.empty() && image->GetMTime() <= this->RefusedTime)
-  {
-    return this->Refusal;
-  }
-  return std::string();
+  return this->Map->IdleReason(actor, "spherical-texture", "map");
 }
 
 //------------------------------------------------------------------------------

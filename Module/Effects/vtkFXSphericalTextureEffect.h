@@ -56,7 +56,6 @@
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <memory> // the texture
-#include <string> // the refusal
 
 class vtkImageData;
 class vtkTexture;
@@ -170,8 +169,6 @@ private:
   void operator=(const vtkFXSphericalTextureEffect&) = delete;
 
   std::unique_ptr<vtkfx::EffectTexture> Map;
-  std::string Refusal;          ///< why GL refused the image, until it changes
-  vtkMTimeType RefusedTime = 0; ///< the image's time then
 };
 
 #endif
