@@ -369,12 +369,14 @@ double ValueNoise(double x, double y, double z)
   return v;
 }
 
-vtkSmartPointer<vtkImageData> PlanetMap()
+// With `alpha`, a fourth channel as the book's Earth for glossy textures (chapter 18) has it:
+// 1 on land and ice, 0 on the water.
+vtkSmartPointer<vtkImageData> PlanetMap(bool alpha)
 {
-  const int w = 720, h = 360;
+  const int w = 720, h = 360, channels = alpha ? 4 : 3;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(w, h, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, channels);
   auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
   for (int j = 0; j < h; ++j)
   {
@@ -393,6 +395,7 @@ vtkSmartPointer<vtkImageData> PlanetMap()
         frequency *= 2.1;
       }
       double c[3];
+      const bool water = n < 0.5;
       if (n < 0.5)
       {
         const double depth = std::min(1.0, (0.5 - n) * 5);
@@ -407,7 +410,8 @@ vtkSmartPointer<vtkImageData> PlanetMap()
         c[1] = 0.5 - 0.1 * height;
         c[2] = 0.15 + 0.1 * height;
       }
-      if (std::abs(latitude) > vtkMath::RadiansFromDegrees(68.0) + 0.15 * (n - 0.5))
+      const bool ice = std::abs(latitude) > vtkMath::RadiansFromDegrees(68.0) + 0.15 * (n - 0.5);
+      if (ice)
       {
         c[0] = c[1] = c[2] = 0.93; // ice
       }
@@ -435,50 +439,60 @@ vtkSmartPointer<vtkImageData> PlanetMap()
         c[0] = c[1] = 0.9; // the date line
         c[2] = 0.1;
       }
-      unsigned char* p = rgb + 3 * (static_cast<size_t>(j) * w + i);
+      unsigned char* p = rgb + channels * (static_cast<size_t>(j) * w + i);
       for (int k = 0; k < 3; ++k)
       {
         p[k] = static_cast<unsigned char>(std::lround(255 * std::min(1.0, std::max(0.0, c[k]))));
+      }
+      if (alpha)
+      {
+        p[3] = water && !ice ? 0 : 255;
       }
     }
   }
   return image;
 }
 
-// The images' check and output: the file decodes to the generator's pixels exactly.
+// The images' check and output: each file decodes to the generator's pixels exactly.
 int Images(const std::string& mode, const std::string& dir)
 {
-  const std::string path = dir + "/planet_map.png";
-  vtkSmartPointer<vtkImageData> image = PlanetMap();
-  if (mode == "--output")
+  int failures = 0;
+  for (bool alpha : { false, true })
   {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(image);
-    writer->Write();
-    std::cout << path << ": 720 x 360 pixels\n";
-    return 0;
+    const std::string path = dir + (alpha ? "/planet_land_alpha.png" : "/planet_map.png");
+    vtkSmartPointer<vtkImageData> image = PlanetMap(alpha);
+    if (mode == "--output")
+    {
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetFileName(path.c_str());
+      writer->SetInputData(image);
+      writer->Write();
+      std::cout << path << ": 720 x 360 pixels\n";
+      continue;
+    }
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkDataArray* read = reader->GetOutput()->GetPointData()->GetScalars();
+    vtkDataArray* made = image->GetPointData()->GetScalars();
+    const int n = made->GetNumberOfComponents();
+    bool same = read && read->GetNumberOfTuples() == made->GetNumberOfTuples() &&
+      read->GetNumberOfComponents() == n;
+    for (vtkIdType t = 0; same && t < made->GetNumberOfTuples() * n; ++t)
+    {
+      const int c = static_cast<int>(t % n);
+      same = read->GetComponent(t / n, c) == made->GetComponent(t / n, c);
+    }
+    if (!same)
+    {
+      std::cerr << path
+                << ": differs from its generator (regenerate with vtkfx-make-data --output Data)\n";
+      ++failures;
+      continue;
+    }
+    std::cout << path << " matches its generator\n";
   }
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkDataArray* read = reader->GetOutput()->GetPointData()->GetScalars();
-  vtkDataArray* made = image->GetPointData()->GetScalars();
-  bool same = read && read->GetNumberOfTuples() == made->GetNumberOfTuples() &&
-    read->GetNumberOfComponents() == made->GetNumberOfComponents();
-  for (vtkIdType t = 0; same && t < made->GetNumberOfTuples() * made->GetNumberOfComponents(); ++t)
-  {
-    const int c = static_cast<int>(t % 3);
-    same = read->GetComponent(t / 3, c) == made->GetComponent(t / 3, c);
-  }
-  if (!same)
-  {
-    std::cerr << path
-              << ": differs from its generator (regenerate with vtkfx-make-data --output Data)\n";
-    return 1;
-  }
-  std::cout << path << " matches its generator\n";
-  return 0;
+  return failures;
 }
 
 const std::map<std::string, std::function<vtkSmartPointer<vtkPolyData>()>>& Datasets()

@@ -8,6 +8,7 @@ set(classes
   vtkFXFloatCapturePass
   vtkFXFrameReport
   vtkFXFresnelEffect
+  vtkFXGlossyTextureEffect
   vtkFXImageReader
   vtkFXLightModel
   vtkFXOrderIndependentPass

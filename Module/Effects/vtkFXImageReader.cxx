@@ -33,6 +33,18 @@ OIIO::TypeDesc ReadType(int scalarType)
                                          : OIIO::TypeDesc::FLOAT;
 }
 
+// Colours as the file stores them: OpenImageIO would multiply a PNG's or TIFF's colours by its
+// alpha (associated alpha), and a gloss map's or a cut-out's colour is not its coverage
+const OIIO::ImageSpec& Unassociated()
+{
+  static const OIIO::ImageSpec config = []() {
+    OIIO::ImageSpec c;
+    c.attribute("oiio:UnassociatedAlpha", 1);
+    return c;
+  }();
+  return config;
+}
+
 struct Header
 {
   int Width = 0, Height = 0, Channels = 0, ScalarType = VTK_UNSIGNED_CHAR;
@@ -54,7 +66,7 @@ std::string ReadHeader(const std::string& file, Header& header)
   {
     return "not a regular file";
   }
-  auto in = OIIO::ImageInput::open(file);
+  auto in = OIIO::ImageInput::open(file, &Unassociated());
   if (!in)
   {
     const std::string why = FirstLine(OIIO::geterror());
@@ -96,7 +108,7 @@ std::string ReadPixels(const std::string& file, const Header& header, vtkImageDa
   output->AllocateScalars(header.ScalarType, header.Channels);
   vtkDataArray* scalars = output->GetPointData()->GetScalars();
   scalars->SetName("Colors");
-  auto in = OIIO::ImageInput::open(file);
+  auto in = OIIO::ImageInput::open(file, &Unassociated());
   const OIIO::TypeDesc type = ReadType(header.ScalarType);
   const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(header.Channels * type.size());
   const OIIO::stride_t rowBytes = pixelBytes * header.Width;

@@ -11,7 +11,8 @@
  * other type float (OpenImageIO's conversion: unsigned integers to [0, 1]).
  * The first four channels are read (grey, grey and alpha, RGB or RGBA); rows
  * run bottom to top, as VTK's images and GL's textures do. Colour values are
- * kept as stored (no sRGB decoding), as vtkTexture uses them by default.
+ * kept as stored (no sRGB decoding, and not multiplied by the alpha, which
+ * OpenImageIO would otherwise do for PNG and TIFF), as vtkTexture uses them.
  *
  * A missing, unreadable or empty file, or one whose decoded pixels would
  * exceed 1 GiB (or 65536 pixels a side), gives a vtkErrorMacro naming the

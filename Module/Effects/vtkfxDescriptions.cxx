@@ -14,6 +14,7 @@ Description BrushedMetalDescription();
 Description TranslucentBodyDescription();
 Description SphereShadowsDescription();
 Description SphericalTextureDescription();
+Description GlossyTextureDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -39,7 +40,8 @@ const std::vector<Description>& EffectDescriptions()
   static const std::vector<Description> effects = { SilhouetteDescription(), TwoSidedDescription(),
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
-    SphereShadowsDescription(), SphericalTextureDescription(), ShaderDebugDescription() };
+    SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
+    ShaderDebugDescription() };
   return effects;
 }
 

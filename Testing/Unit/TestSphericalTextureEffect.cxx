@@ -14,6 +14,7 @@
 #include "vtkfxParameters.h"
 #include "vtkfxReferenceModel.h"
 #include "vtkfxTestUtilities.h"
+#include "vtkfxTextureModel.h"
 
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -40,93 +41,6 @@ using namespace vtkfx::test;
 
 namespace
 {
-using Texels = std::function<glm::dvec3(double s, double t)>; // s, t: the texel's centre in [0, 1]
-
-/// An image of w x h RGB texels of `type` (VTK_FLOAT, VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT).
-vtkSmartPointer<vtkImageData> MakeImage(int w, int h, int type, const Texels& f)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  image->AllocateScalars(type, 3);
-  vtkDataArray* a = image->GetPointData()->GetScalars();
-  const double scale = type == VTK_UNSIGNED_CHAR ? 255 : type == VTK_UNSIGNED_SHORT ? 65535 : 1;
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      const glm::dvec3 c = f((i + 0.5) / w, (j + 0.5) / h);
-      for (int k = 0; k < 3; ++k)
-      {
-        a->SetComponent(j * w + i, k, scale == 1 ? c[k] : std::round(scale * c[k]));
-      }
-    }
-  }
-  return image;
-}
-
-/// A smooth map: its colour turns once round the longitudes and once from pole to pole, so a
-/// wrong longitude or latitude shows, and its gradient is small enough that the float
-/// arithmetic of the direction costs no more than 1e-5 of colour.
-glm::dvec3 Smooth(double s, double t)
-{
-  const double a = 2 * M_PI * s;
-  return { 0.5 + 0.4 * std::cos(a), 0.5 + 0.4 * std::sin(a) * std::sin(M_PI * t), 0.2 + 0.7 * t };
-}
-
-/// The map as GL reads it: bilinear, repeating in s, clamped in t, grey components copied.
-struct MapModel
-{
-  int W = 0, H = 0;
-  std::vector<glm::dvec3> T;
-
-  explicit MapModel(vtkImageData* image)
-  {
-    const int* d = image->GetDimensions();
-    W = d[0];
-    H = d[1];
-    vtkDataArray* a = image->GetPointData()->GetScalars();
-    const double scale = a->GetDataType() == VTK_UNSIGNED_CHAR ? 255
-      : a->GetDataType() == VTK_UNSIGNED_SHORT                 ? 65535
-                                                               : 1;
-    for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
-    {
-      const int n = a->GetNumberOfComponents();
-      glm::dvec3 c;
-      for (int k = 0; k < 3; ++k)
-      {
-        c[k] = a->GetComponent(t, n >= 3 ? k : 0) / scale;
-      }
-      T.push_back(c);
-    }
-  }
-
-  glm::dvec3 Texel(int i, int j) const
-  {
-    i = ((i % W) + W) % W;
-    j = std::min(std::max(j, 0), H - 1);
-    return T[static_cast<size_t>(j) * W + i];
-  }
-
-  glm::dvec3 Bilinear(const glm::dvec2& uv) const
-  {
-    const double x = uv.x * W - 0.5, y = uv.y * H - 0.5;
-    const double fx = std::floor(x), fy = std::floor(y);
-    const double a = x - fx, b = y - fy;
-    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
-    return (1 - b) * ((1 - a) * Texel(i, j) + a * Texel(i + 1, j)) +
-      b * ((1 - a) * Texel(i, j + 1) + a * Texel(i + 1, j + 1));
-  }
-
-  /// vtkTexturedSphereSource's layout: u = longitude / 2 pi, v = 1/2 + latitude / pi.
-  static glm::dvec2 Coordinates(const glm::dvec3& d)
-  {
-    const double r = std::hypot(d.x, d.y);
-    const double longitude = r > 0 ? std::atan2(d.y, d.x) : 0.0;
-    const double latitude = r > 0 || d.z != 0 ? std::atan2(d.z, r) : 0.0;
-    return { longitude / (2 * M_PI), 0.5 + latitude / M_PI };
-  }
-};
-
 const glm::dvec3 Colour(0.9, 0.8, 1.0);
 const double Ka = 0.2, Kd = 0.7, Ks = 0.6, Shininess = 20;
 
@@ -690,7 +604,9 @@ void WriteFile(const std::string& path, int w, int h, int channels, const OIIO::
   }
   auto out = OIIO::ImageOutput::create(path);
   ASSERT_TRUE(out);
-  ASSERT_TRUE(out->open(path, OIIO::ImageSpec(w, h, channels, type)));
+  OIIO::ImageSpec spec(w, h, channels, type);
+  spec.attribute("oiio:UnassociatedAlpha", 1); // the values stored as given, alpha or not
+  ASSERT_TRUE(out->open(path, spec));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
   out->close();
 }

@@ -1,0 +1,207 @@
+#include "vtkFXGlossyTextureEffect.h"
+
+#include "vtkfxParameterDescription.h" // the description
+
+#include "vtkActor.h"           // the actor refused
+#include "vtkFXEffectTexture.h" // the map as a GL texture, the texture coordinates
+#include "vtkFXImageReader.h"   // map=FILE
+#include "vtkImageData.h"       // the map
+#include "vtkObjectFactory.h"   // for vtkStandardNewMacro
+#include "vtkTextureObject.h"   // the wrap modes
+
+vtkStandardNewMacro(vtkFXGlossyTextureEffect);
+
+namespace
+{
+enum Uniform
+{
+  MapUniform
+};
+}
+
+//------------------------------------------------------------------------------
+vtkFXGlossyTextureEffect::vtkFXGlossyTextureEffect()
+  : Map(new vtkfx::EffectTexture)
+{
+  this->Uniforms.SetSuffixes({ "map" });
+}
+
+vtkFXGlossyTextureEffect::~vtkFXGlossyTextureEffect() = default;
+
+//------------------------------------------------------------------------------
+void vtkFXGlossyTextureEffect::SetImage(vtkImageData* image)
+{
+  if (image != this->Map->GetImage() || this->Map->GetTexture())
+  {
+    this->Map->SetImage(image);
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkFXGlossyTextureEffect::GetImage()
+{
+  return this->Map->GetImage();
+}
+
+void vtkFXGlossyTextureEffect::SetTexture(vtkTexture* texture)
+{
+  if (texture != this->Map->GetTexture() || this->Map->GetImage())
+  {
+    this->Map->SetTexture(texture);
+    this->Modified();
+  }
+}
+
+vtkTexture* vtkFXGlossyTextureEffect::GetTexture()
+{
+  return this->Map->GetTexture();
+}
+
+bool vtkFXGlossyTextureEffect::SetImageParameter(const char* key, vtkImageData* image)
+{
+  if (!key || std::string(key) != "map")
+  {
+    return false;
+  }
+  this->SetImage(image);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkFXGlossyTextureEffect::GetGlossAsString(int gloss)
+{
+  return gloss == OneMinusAlpha ? "one-minus-alpha" : "alpha";
+}
+
+const char* vtkFXGlossyTextureEffect::GetFilterAsString(int filter)
+{
+  return filter == Linear ? "linear" : "mipmap";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXGlossyTextureEffect::GetShaderCode(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  const std::string& p = context.Prefix;
+  // the attribute PrepareActor maps; declared once however many effects read it
+  const std::string attribute = GetTextureCoordinatesAttribute();
+  code.VertexDeclarations +=
+    "#ifndef VTKFX_GLOSS_TCOORD\n#define VTKFX_GLOSS_TCOORD\nin vec2 " + attribute + ";\n#endif\n";
+  code.AddVarying("vec2", p + "tcoord");
+  code.VertexImpl += "  " + p + "tcoordVSOutput = " + attribute + "; // glossy texture\n";
+  code.FragmentDeclarations += "uniform sampler2D " + p + "map;\n";
+  const std::string lookup = this->Filter == Mipmap
+    ? "texture(" + p + "map, " + p + "tcoordVSOutput)"
+    : "textureLod(" + p + "map, " + p + "tcoordVSOutput, 0.0)";
+  // the texel is the material's diffuse and ambient colour; its alpha (or 1 - alpha) scales
+  // the specular colour VTK's lighting that follows uses
+  std::string pre = "  { // glossy texture\n    vec4 texel = " + lookup +
+    ";\n    diffuseColor *= texel.rgb;\n    ambientColor *= texel.rgb;\n";
+  if (context.Lit)
+  {
+    pre += std::string("    specularColor *= ") +
+      (this->Gloss == OneMinusAlpha ? "1.0 - texel.a" : "texel.a") + ";\n";
+  }
+  code.FragmentPreLight += pre + "  }\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkFXGlossyTextureEffect::SetUniforms(vtkShaderProgram*, const std::string&, vtkActor*)
+{
+  // the texture's unit depends on the renderer's window: SetRendererUniforms
+}
+
+void vtkFXGlossyTextureEffect::SetRendererUniforms(
+  vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
+{
+  this->Uniforms.Bind(program, prefix);
+  vtkfx::EffectTexture::Sampling sampling;
+  sampling.WrapS = sampling.WrapT = vtkTextureObject::Repeat; // as vtkTexture repeats
+  sampling.Mipmaps = this->Filter == Mipmap;
+  std::string error;
+  const int unit = this->Map->Bind(renderer, sampling, error);
+  if (unit < 0)
+  {
+    this->Map->Refuse(error + "; the actor is drawn without the map from the next frame on", actor,
+      "glossy-texture");
+    return;
+  }
+  this->Uniforms.Set(MapUniform, unit);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXGlossyTextureEffect::PrepareActor(vtkActor* actor)
+{
+  return vtkfx::MapTextureCoordinates(
+    actor, GetTextureCoordinatesArray(), GetTextureCoordinatesAttribute());
+}
+
+bool vtkFXGlossyTextureEffect::IsIdle(vtkActor* actor)
+{
+  return !this->GetIdleReason(actor).empty();
+}
+
+std::string vtkFXGlossyTextureEffect::GetIdleReason(vtkActor* actor)
+{
+  return this->Map->IdleReason(actor, "glossy-texture", "map");
+}
+
+void vtkFXGlossyTextureEffect::ReleaseGraphicsResources()
+{
+  this->Map->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkFXGlossyTextureEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Image: " << this->Map->GetImage() << "\n";
+  os << indent << "Texture: " << this->Map->GetTexture() << "\n";
+  os << indent << "Gloss: " << GetGlossAsString(this->Gloss) << "\n";
+  os << indent << "Filter: " << GetFilterAsString(this->Filter) << "\n";
+}
+
+//------------------------------------------------------------------------------
+// The description vtkfx-render, Python, vtkfx-viewer and ParaView read
+// (vtkfxDescriptions.h lists it).
+namespace vtkfx
+{
+namespace
+{
+vtkSmartPointer<vtkFXEffect> MakeGlossyTexture(const NamedParameters& p, vtkProperty*)
+{
+  auto effect = vtkSmartPointer<vtkFXGlossyTextureEffect>::New();
+  if (const std::string* file = p.Find("map"))
+  {
+    effect->SetImage(ReadImageParameter(*file, "--effect glossy-texture:map"));
+  }
+  effect->SetGloss(
+    ChoiceOf(p, "gloss", vtkFXGlossyTextureEffect::GetGlossAsString(effect->GetGloss())) ==
+        "one-minus-alpha"
+      ? vtkFXGlossyTextureEffect::OneMinusAlpha
+      : vtkFXGlossyTextureEffect::Alpha);
+  effect->SetFilter(ChoiceOf(p, "filter",
+                      vtkFXGlossyTextureEffect::GetFilterAsString(effect->GetFilter())) == "linear"
+      ? vtkFXGlossyTextureEffect::Linear
+      : vtkFXGlossyTextureEffect::Mipmap);
+  return effect;
+}
+}
+
+Description GlossyTextureDescription()
+{
+  return { "glossy-texture",
+    "glossy textures (book chapter 18): an RGBA map through the mesh's texture coordinates, its "
+    "RGB the diffuse colour, its alpha the highlight's strength",
+    { File("map", "none", "the RGBA image (PNG, JPEG, EXR, TIFF) through the texture coordinates"),
+      Choice("gloss", "alpha",
+        "the highlight's strength: the alpha (a gloss map) or 1 - alpha "
+        "(the book's Earth, glossy water)",
+        { "alpha", "one-minus-alpha" }),
+      Choice("filter", "mipmap", "through mipmaps or bilinear from the full image",
+        { "mipmap", "linear" }) },
+    MakeGlossyTexture,
+    { "--source", "textured-sphere", "--specular", "0.8", "--specular-power", "30", "--effect",
+      "glossy-texture:map={data}/planet_land_alpha.png,gloss=one-minus-alpha" } };
+}
+}

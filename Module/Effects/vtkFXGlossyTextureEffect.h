@@ -1,0 +1,132 @@
+/**
+ * @class   vtkFXGlossyTextureEffect
+ * @brief   Glossy textures: an RGBA image through the mesh's texture
+ *          coordinates, its RGB the diffuse colour and its alpha the strength
+ *          of the specular highlight (a gloss map).
+ *
+ * Chapter 18 (Glossy Textures) of the Wikibook "GLSL Programming/Unity". One
+ * texture carries both: the texel T multiplies the actor's diffuse and ambient
+ * colours (the property's colour filters it, as chapter 17), and the specular
+ * colour is multiplied by the gloss g, before VTK's per-pixel lighting:
+ *
+ *     colour = (Ka + Kd sum_i a_i max(0, N.L_i)) C T.rgb
+ *            + Ks Cs g sum_i a_i max(0, R_i.V)^shininess,
+ *     g = T.a (Gloss Alpha, the usual gloss map) or 1 - T.a (OneMinusAlpha:
+ *     the book's Earth, whose alpha is 1 on land and 0 on the glossy water).
+ *
+ * The coordinates are the mesh's point texture coordinates, interpolated, as
+ * the book reads gl_MultiTexCoord0 and VTK's own vtkTexture does; the texture
+ * repeats in both directions. PrepareActor maps them to the effect's vertex
+ * attribute (a mesh without them is refused). An image without alpha is all
+ * gloss (alpha 1). Filter Mipmap (default) reads the image through mipmaps,
+ * Linear bilinearly from the full image (the tests' CPU model). Unlit actors
+ * show T times their colour; a highlight needs the property's Specular.
+ * Images, precision, refusals and GL resources as vtkFXSphericalTextureEffect.
+ *
+ * @sa vtkFXSphericalTextureEffect vtkFXImageReader vtkTexture vtkFXEffect
+ */
+#ifndef vtkFXGlossyTextureEffect_h
+#define vtkFXGlossyTextureEffect_h
+
+#include "vtkFXEffect.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <memory> // the texture
+
+class vtkImageData;
+class vtkTexture;
+namespace vtkfx
+{
+class EffectTexture;
+}
+
+class VTKFXEFFECTS_EXPORT vtkFXGlossyTextureEffect : public vtkFXEffect
+{
+public:
+  static vtkFXGlossyTextureEffect* New();
+  vtkTypeMacro(vtkFXGlossyTextureEffect, vtkFXEffect);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  const char* GetEffectName() const override { return "glossy-texture"; }
+
+  ///@{
+  /// The map: 1 to 4 components (grey, grey and alpha, RGB, RGBA) of unsigned char, unsigned
+  /// short or float. Default: none (the effect is idle).
+  void SetImage(vtkImageData* image);
+  vtkImageData* GetImage();
+  ///@}
+
+  ///@{
+  /// The map as the input of a vtkTexture. Setting one clears the other.
+  void SetTexture(vtkTexture* texture);
+  vtkTexture* GetTexture();
+  ///@}
+
+  /// `map`: SetImage.
+  bool SetImageParameter(const char* key, vtkImageData* image) override;
+
+  enum Glosses
+  {
+    Alpha = 0,        ///< g = alpha: the usual gloss map
+    OneMinusAlpha = 1 ///< g = 1 - alpha: the book's Earth (alpha 1 on land, water glossy)
+  };
+
+  ///@{
+  /// Where the gloss comes from: Alpha (default) or OneMinusAlpha. Changing it rebuilds the
+  /// shader once.
+  vtkFXSetCodeClampMacro(Gloss, int, Alpha, OneMinusAlpha);
+  vtkGetMacro(Gloss, int);
+  void SetGlossToAlpha() { this->SetGloss(Alpha); }
+  void SetGlossToOneMinusAlpha() { this->SetGloss(OneMinusAlpha); }
+  static const char* GetGlossAsString(int gloss);
+  ///@}
+
+  enum Filters
+  {
+    Linear = 0, ///< bilinear from the full image, as GL samples it
+    Mipmap = 1  ///< trilinear through mipmaps
+  };
+
+  ///@{
+  /// How the map is read: Mipmap (default) or Linear. Changing it rebuilds the shader once.
+  vtkFXSetCodeClampMacro(Filter, int, Linear, Mipmap);
+  vtkGetMacro(Filter, int);
+  void SetFilterToLinear() { this->SetFilter(Linear); }
+  void SetFilterToMipmap() { this->SetFilter(Mipmap); }
+  static const char* GetFilterAsString(int filter);
+  ///@}
+
+  /// The vertex attribute the texture coordinates are mapped to, and the point array (a copy
+  /// of the mesh's texture coordinates) it reads.
+  static const char* GetTextureCoordinatesAttribute() { return "vtkfxGlossTCoordMC"; }
+  static const char* GetTextureCoordinatesArray() { return "vtkfx glossy-texture tcoords"; }
+
+  void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
+  void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
+  void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,
+    vtkRenderer* renderer) override;
+  /// Maps the mesh's point texture coordinates to the effect's attribute; refuses a mesh
+  /// without them. Call it again after the mesh changes.
+  std::string PrepareActor(vtkActor* actor) override;
+  /// Idle without a usable image, or after GL refused it (until the image changes).
+  bool IsIdle(vtkActor* actor) override;
+  std::string GetIdleReason(vtkActor* actor) override;
+
+  /// Frees the texture (in the window that holds it).
+  void ReleaseGraphicsResources();
+
+protected:
+  vtkFXGlossyTextureEffect();
+  ~vtkFXGlossyTextureEffect() override;
+
+  int Gloss = Alpha;
+  int Filter = Mipmap;
+
+private:
+  vtkFXGlossyTextureEffect(const vtkFXGlossyTextureEffect&) = delete;
+  void operator=(const vtkFXGlossyTextureEffect&) = delete;
+
+  std::unique_ptr<vtkfx::EffectTexture> Map;
+};
+
+#endif
