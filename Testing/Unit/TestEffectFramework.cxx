@@ -8,6 +8,7 @@
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXFresnelEffect.h"
+#include "vtkFXGlossyTextureEffect.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXShaderCode.h"
 #include "vtkFXSilhouetteEffect.h"
@@ -216,6 +217,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "translucent body", { "vtkfxBodyDistance", "vtkfxBodyCrossing", "translucent body" } },
     { "spherical texture", { "vtkfxSphericalCoordinates", "spherical texture" } },
     { "spherical mipmaps", { "vtkfxSphericalMipmapped", "textureGrad" } },
+    { "glossy texture", { "vtkfxGlossTCoordMC", "glossy texture" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -243,6 +245,15 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
   auto skylight = [](int mode) {
     auto effect = vtkSmartPointer<vtkFXSkylightEffect>::New();
     effect->SetMode(mode);
+    return effect;
+  };
+  auto glossy = []() {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXGlossyTextureEffect>::New();
+    effect->SetImage(map);
     return effect;
   };
   auto spherical = [](int filter) {
@@ -280,6 +291,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "spherical texture" } },
     { "spherical texture, mipmapped", spherical(vtkFXSphericalTextureEffect::Mipmap),
       { "spherical texture", "spherical mipmaps" } },
+    { "glossy texture", glossy(), { "glossy texture" } },
   };
   for (const Case& c : cases)
   {
