@@ -26,6 +26,7 @@ set(classes
   vtkFXSphereShadowEffect
   vtkFXSphereImpostorMapper
   vtkFXSphericalTextureEffect
+  vtkFXTextureEffect
   vtkFXToonEffect
   vtkFXTranslucentBodyEffect
   vtkFXTranslucentPass

@@ -21,7 +21,6 @@ enum Uniform
 
 //------------------------------------------------------------------------------
 vtkFXGlossyTextureEffect::vtkFXGlossyTextureEffect()
-  : Map(new vtkfx::EffectTexture)
 {
   this->Uniforms.SetSuffixes({ "map" });
 }
@@ -29,53 +28,9 @@ vtkFXGlossyTextureEffect::vtkFXGlossyTextureEffect()
 vtkFXGlossyTextureEffect::~vtkFXGlossyTextureEffect() = default;
 
 //------------------------------------------------------------------------------
-void vtkFXGlossyTextureEffect::SetImage(vtkImageData* image)
-{
-  if (image != this->Map->GetImage() || this->Map->GetTexture())
-  {
-    this->Map->SetImage(image);
-    this->Modified();
-  }
-}
-
-vtkImageData* vtkFXGlossyTextureEffect::GetImage()
-{
-  return this->Map->GetImage();
-}
-
-void vtkFXGlossyTextureEffect::SetTexture(vtkTexture* texture)
-{
-  if (texture != this->Map->GetTexture() || this->Map->GetImage())
-  {
-    this->Map->SetTexture(texture);
-    this->Modified();
-  }
-}
-
-vtkTexture* vtkFXGlossyTextureEffect::GetTexture()
-{
-  return this->Map->GetTexture();
-}
-
-bool vtkFXGlossyTextureEffect::SetImageParameter(const char* key, vtkImageData* image)
-{
-  if (!key || std::string(key) != "map")
-  {
-    return false;
-  }
-  this->SetImage(image);
-  return true;
-}
-
-//------------------------------------------------------------------------------
 const char* vtkFXGlossyTextureEffect::GetGlossAsString(int gloss)
 {
   return gloss == OneMinusAlpha ? "one-minus-alpha" : "alpha";
-}
-
-const char* vtkFXGlossyTextureEffect::GetFilterAsString(int filter)
-{
-  return filter == Linear ? "linear" : "mipmap";
 }
 
 //------------------------------------------------------------------------------
@@ -115,18 +70,8 @@ void vtkFXGlossyTextureEffect::SetRendererUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
 {
   this->Uniforms.Bind(program, prefix);
-  vtkfx::EffectTexture::Sampling sampling;
-  sampling.WrapS = sampling.WrapT = vtkTextureObject::Repeat; // as vtkTexture repeats
-  sampling.Mipmaps = this->Filter == Mipmap;
-  std::string error;
-  const int unit = this->Map->Bind(renderer, sampling, error);
-  if (unit < 0)
-  {
-    this->Map->Refuse(error + "; the actor is drawn without the map from the next frame on", actor,
-      "glossy-texture");
-    return;
-  }
-  this->Uniforms.Set(MapUniform, unit);
+  // repeating both ways, as vtkTexture does
+  this->BindImage(actor, renderer, vtkTextureObject::Repeat, vtkTextureObject::Repeat, MapUniform);
 }
 
 //------------------------------------------------------------------------------
@@ -136,29 +81,11 @@ std::string vtkFXGlossyTextureEffect::PrepareActor(vtkActor* actor)
     actor, GetTextureCoordinatesArray(), GetTextureCoordinatesAttribute());
 }
 
-bool vtkFXGlossyTextureEffect::IsIdle(vtkActor* actor)
-{
-  return !this->GetIdleReason(actor).empty();
-}
-
-std::string vtkFXGlossyTextureEffect::GetIdleReason(vtkActor* actor)
-{
-  return this->Map->IdleReason(actor, "glossy-texture", "map");
-}
-
-void vtkFXGlossyTextureEffect::ReleaseGraphicsResources()
-{
-  this->Map->Release();
-}
-
 //------------------------------------------------------------------------------
 void vtkFXGlossyTextureEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Image: " << this->Map->GetImage() << "\n";
-  os << indent << "Texture: " << this->Map->GetTexture() << "\n";
   os << indent << "Gloss: " << GetGlossAsString(this->Gloss) << "\n";
-  os << indent << "Filter: " << GetFilterAsString(this->Filter) << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -28,42 +28,17 @@
 #ifndef vtkFXGlossyTextureEffect_h
 #define vtkFXGlossyTextureEffect_h
 
-#include "vtkFXEffect.h"
+#include "vtkFXTextureEffect.h"
 #include "vtkfxEffectsModule.h" // for the export macro
 
-#include <memory> // the texture
-
-class vtkImageData;
-class vtkTexture;
-namespace vtkfx
-{
-class EffectTexture;
-}
-
-class VTKFXEFFECTS_EXPORT vtkFXGlossyTextureEffect : public vtkFXEffect
+class VTKFXEFFECTS_EXPORT vtkFXGlossyTextureEffect : public vtkFXTextureEffect
 {
 public:
   static vtkFXGlossyTextureEffect* New();
-  vtkTypeMacro(vtkFXGlossyTextureEffect, vtkFXEffect);
+  vtkTypeMacro(vtkFXGlossyTextureEffect, vtkFXTextureEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetEffectName() const override { return "glossy-texture"; }
-
-  ///@{
-  /// The map: 1 to 4 components (grey, grey and alpha, RGB, RGBA) of unsigned char, unsigned
-  /// short or float. Default: none (the effect is idle).
-  void SetImage(vtkImageData* image);
-  vtkImageData* GetImage();
-  ///@}
-
-  ///@{
-  /// The map as the input of a vtkTexture. Setting one clears the other.
-  void SetTexture(vtkTexture* texture);
-  vtkTexture* GetTexture();
-  ///@}
-
-  /// `map`: SetImage.
-  bool SetImageParameter(const char* key, vtkImageData* image) override;
 
   enum Glosses
   {
@@ -81,21 +56,6 @@ public:
   static const char* GetGlossAsString(int gloss);
   ///@}
 
-  enum Filters
-  {
-    Linear = 0, ///< bilinear from the full image, as GL samples it
-    Mipmap = 1  ///< trilinear through mipmaps
-  };
-
-  ///@{
-  /// How the map is read: Mipmap (default) or Linear. Changing it rebuilds the shader once.
-  vtkFXSetCodeClampMacro(Filter, int, Linear, Mipmap);
-  vtkGetMacro(Filter, int);
-  void SetFilterToLinear() { this->SetFilter(Linear); }
-  void SetFilterToMipmap() { this->SetFilter(Mipmap); }
-  static const char* GetFilterAsString(int filter);
-  ///@}
-
   /// The vertex attribute the texture coordinates are mapped to, and the point array (a copy
   /// of the mesh's texture coordinates) it reads.
   static const char* GetTextureCoordinatesAttribute() { return "vtkfxGlossTCoordMC"; }
@@ -108,25 +68,16 @@ public:
   /// Maps the mesh's point texture coordinates to the effect's attribute; refuses a mesh
   /// without them. Call it again after the mesh changes.
   std::string PrepareActor(vtkActor* actor) override;
-  /// Idle without a usable image, or after GL refused it (until the image changes).
-  bool IsIdle(vtkActor* actor) override;
-  std::string GetIdleReason(vtkActor* actor) override;
-
-  /// Frees the texture (in the window that holds it).
-  void ReleaseGraphicsResources();
 
 protected:
   vtkFXGlossyTextureEffect();
   ~vtkFXGlossyTextureEffect() override;
 
   int Gloss = Alpha;
-  int Filter = Mipmap;
 
 private:
   vtkFXGlossyTextureEffect(const vtkFXGlossyTextureEffect&) = delete;
   void operator=(const vtkFXGlossyTextureEffect&) = delete;
-
-  std::unique_ptr<vtkfx::EffectTexture> Map;
 };
 
 #endif

@@ -14,7 +14,6 @@
 #include "vtkMatrix4x4.h"                   // data to view
 #include "vtkObjectFactory.h"               // for vtkStandardNewMacro
 #include "vtkRenderer.h"                    // the camera
-#include "vtkTexture.h"                     // a map given as a texture
 #include "vtkTextureObject.h"               // the wrap modes
 
 #include <array> // the parameters
@@ -41,57 +40,11 @@ bool Finite(double x, double y, double z)
 
 //------------------------------------------------------------------------------
 vtkFXSphericalTextureEffect::vtkFXSphericalTextureEffect()
-  : Map(new vtkfx::EffectTexture)
 {
   this->Uniforms.SetSuffixes({ "map", "center", "row0", "row1", "row2" });
 }
 
 vtkFXSphericalTextureEffect::~vtkFXSphericalTextureEffect() = default;
-
-//------------------------------------------------------------------------------
-void vtkFXSphericalTextureEffect::SetImage(vtkImageData* image)
-{
-  if (image != this->Map->GetImage() || this->Map->GetTexture())
-  {
-    this->Map->SetImage(image);
-    this->Modified();
-  }
-}
-
-vtkImageData* vtkFXSphericalTextureEffect::GetImage()
-{
-  return this->Map->GetImage();
-}
-
-void vtkFXSphericalTextureEffect::SetTexture(vtkTexture* texture)
-{
-  if (texture != this->Map->GetTexture() || this->Map->GetImage())
-  {
-    this->Map->SetTexture(texture);
-    this->Modified();
-  }
-}
-
-vtkTexture* vtkFXSphericalTextureEffect::GetTexture()
-{
-  return this->Map->GetTexture();
-}
-
-bool vtkFXSphericalTextureEffect::SetImageParameter(const char* key, vtkImageData* image)
-{
-  if (!key || std::string(key) != "map")
-  {
-    return false;
-  }
-  this->SetImage(image);
-  return true;
-}
-
-//------------------------------------------------------------------------------
-const char* vtkFXSphericalTextureEffect::GetFilterAsString(int filter)
-{
-  return filter == Linear ? "linear" : "mipmap";
-}
 
 //------------------------------------------------------------------------------
 void vtkFXSphericalTextureEffect::SetCenter(double x, double y, double z)
@@ -212,19 +165,12 @@ void vtkFXSphericalTextureEffect::SetRendererUniforms(
   vtkShaderProgram* program, const std::string& prefix, vtkActor* actor, vtkRenderer* renderer)
 {
   this->Uniforms.Bind(program, prefix);
-  vtkfx::EffectTexture::Sampling sampling;
-  sampling.WrapS = vtkTextureObject::Repeat; // longitude goes round
-  sampling.WrapT = vtkTextureObject::ClampToEdge;
-  sampling.Mipmaps = this->Filter == Mipmap;
-  std::string error;
-  const int unit = this->Map->Bind(renderer, sampling, error);
-  if (unit < 0)
+  // longitude goes round; the latitudes end at the poles
+  if (!this->BindImage(
+        actor, renderer, vtkTextureObject::Repeat, vtkTextureObject::ClampToEdge, MapUniform))
   {
-    this->Map->Refuse(error + "; the actor is drawn without the map from the next frame on", actor,
-      "spherical-texture");
     return;
   }
-  this->Uniforms.Set(MapUniform, unit);
 
   // data to view: the camera's view matrix times the actor's
   vtkNew<vtkMatrix4x4> toView;
@@ -263,30 +209,9 @@ void vtkFXSphericalTextureEffect::SetRendererUniforms(
 }
 
 //------------------------------------------------------------------------------
-bool vtkFXSphericalTextureEffect::IsIdle(vtkActor* actor)
-{
-  return !this->GetIdleReason(actor).empty();
-}
-
-std::string vtkFXSphericalTextureEffect::GetIdleReason(vtkActor* actor)
-{
-  return this->Map->IdleReason(actor, "spherical-texture", "map");
-}
-
-//------------------------------------------------------------------------------
-void vtkFXSphericalTextureEffect::ReleaseGraphicsResources()
-{
-  this->Map->Release();
-}
-
-//------------------------------------------------------------------------------
 void vtkFXSphericalTextureEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  vtkImageData* image = this->Map->GetImage();
-  os << indent << "Image: " << image << "\n";
-  os << indent << "Texture: " << this->Map->GetTexture() << "\n";
-  os << indent << "Filter: " << GetFilterAsString(this->Filter) << "\n";
   os << indent << "Center: " << this->Center[0] << ", " << this->Center[1] << ", "
      << this->Center[2] << "\n";
   os << indent << "AutomaticCenter: " << (this->AutomaticCenter ? "On" : "Off") << "\n";

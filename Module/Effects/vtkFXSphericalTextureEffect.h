@@ -52,55 +52,17 @@
 #ifndef vtkFXSphericalTextureEffect_h
 #define vtkFXSphericalTextureEffect_h
 
-#include "vtkFXEffect.h"
+#include "vtkFXTextureEffect.h"
 #include "vtkfxEffectsModule.h" // for the export macro
 
-#include <memory> // the texture
-
-class vtkImageData;
-class vtkTexture;
-namespace vtkfx
-{
-class EffectTexture;
-}
-
-class VTKFXEFFECTS_EXPORT vtkFXSphericalTextureEffect : public vtkFXEffect
+class VTKFXEFFECTS_EXPORT vtkFXSphericalTextureEffect : public vtkFXTextureEffect
 {
 public:
   static vtkFXSphericalTextureEffect* New();
-  vtkTypeMacro(vtkFXSphericalTextureEffect, vtkFXEffect);
+  vtkTypeMacro(vtkFXSphericalTextureEffect, vtkFXTextureEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   const char* GetEffectName() const override { return "spherical-texture"; }
-
-  ///@{
-  /// The map: an image of 1 to 4 components (grey, grey and alpha, RGB, RGBA) of unsigned
-  /// char, unsigned short or float, rows bottom to top. Default: none (the effect is idle).
-  void SetImage(vtkImageData* image);
-  vtkImageData* GetImage();
-  ///@}
-
-  ///@{
-  /// The map as the input of a vtkTexture (its pipeline is updated before each draw; its own
-  /// settings, interpolation and wrapping, are not read). Setting one clears the other.
-  void SetTexture(vtkTexture* texture);
-  vtkTexture* GetTexture();
-  ///@}
-
-  enum Filters
-  {
-    Linear = 0, ///< bilinear from the full image, as GL samples it
-    Mipmap = 1  ///< trilinear through mipmaps, the date line's gradient taken without its jump
-  };
-
-  ///@{
-  /// How the map is read: Mipmap (default) or Linear. Changing it rebuilds the shader once.
-  vtkFXSetCodeClampMacro(Filter, int, Linear, Mipmap);
-  vtkGetMacro(Filter, int);
-  void SetFilterToLinear() { this->SetFilter(Linear); }
-  void SetFilterToMipmap() { this->SetFilter(Mipmap); }
-  static const char* GetFilterAsString(int filter);
-  ///@}
 
   ///@{
   /// The centre the directions are taken from, in the actor's data coordinates; setting it
@@ -136,9 +98,6 @@ public:
   vtkGetVector3Macro(Prime, double);
   ///@}
 
-  /// `map`: SetImage.
-  bool SetImageParameter(const char* key, vtkImageData* image) override;
-
   /// The map's frame in the actor's data coordinates: rows x (longitude 0), y (longitude 90)
   /// and z (the north pole), unit and orthogonal.
   void GetFrame(double frame[3][3]) const;
@@ -147,18 +106,11 @@ public:
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,
     vtkRenderer* renderer) override;
-  /// Idle without a usable image, or after GL refused it (until the image changes).
-  bool IsIdle(vtkActor* actor) override;
-  std::string GetIdleReason(vtkActor* actor) override;
-
-  /// Frees the texture (in the window that holds it).
-  void ReleaseGraphicsResources();
 
 protected:
   vtkFXSphericalTextureEffect();
   ~vtkFXSphericalTextureEffect() override;
 
-  int Filter = Mipmap;
   double Center[3] = { 0.0, 0.0, 0.0 };
   bool AutomaticCenter = true;
   double Pole[3] = { 0.0, 0.0, 1.0 };
@@ -167,8 +119,6 @@ protected:
 private:
   vtkFXSphericalTextureEffect(const vtkFXSphericalTextureEffect&) = delete;
   void operator=(const vtkFXSphericalTextureEffect&) = delete;
-
-  std::unique_ptr<vtkfx::EffectTexture> Map;
 };
 
 #endif

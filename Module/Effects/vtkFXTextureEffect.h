@@ -1,0 +1,106 @@
+/**
+ * @class   vtkFXTextureEffect
+ * @brief   Base class of the effects that read an image (book chapters 16 to
+ *          25): the image, how it is read, and its GL texture.
+ *
+ * The image comes as vtkImageData (SetImage; vtkFXImageReader reads PNG, JPEG,
+ * OpenEXR and TIFF files) or as the input of a vtkTexture (SetTexture), kept
+ * in its precision (8-bit, 16-bit normalized, float; grey and grey-alpha read
+ * as grey colours). Without a usable one the effect is idle and the actor's
+ * stack warns once saying why; an image larger than GL_MAX_TEXTURE_SIZE is
+ * refused before the first draw with a vtkErrorMacro naming the limit. The
+ * texture is made lazily in the window that draws, uploaded again when the
+ * image changes, bound to a texture unit for the frame only, and freed by
+ * ReleaseGraphicsResources or with the effect.
+ *
+ * A subclass names its image parameter (GetImageKey, `map`), declares
+ * `uniform sampler2D <prefix><key>` in its code and calls BindImage from
+ * SetRendererUniforms.
+ *
+ * @sa vtkFXSphericalTextureEffect vtkFXGlossyTextureEffect vtkFXImageReader
+ */
+#ifndef vtkFXTextureEffect_h
+#define vtkFXTextureEffect_h
+
+#include "vtkFXEffect.h"
+#include "vtkfxEffectsModule.h" // for the export macro
+
+#include <memory> // the texture
+
+class vtkImageData;
+class vtkTexture;
+namespace vtkfx
+{
+class EffectTexture;
+}
+
+class VTKFXEFFECTS_EXPORT vtkFXTextureEffect : public vtkFXEffect
+{
+public:
+  vtkTypeMacro(vtkFXTextureEffect, vtkFXEffect);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The image: 1 to 4 components (grey, grey and alpha, RGB, RGBA) of unsigned char, unsigned
+  /// short or float, rows bottom to top. Default: none (the effect is idle).
+  void SetImage(vtkImageData* image);
+  vtkImageData* GetImage();
+  ///@}
+
+  ///@{
+  /// The image as the input of a vtkTexture (its pipeline is updated before each draw; its own
+  /// settings, interpolation and wrapping, are not read). Setting one clears the other.
+  void SetTexture(vtkTexture* texture);
+  vtkTexture* GetTexture();
+  ///@}
+
+  /// The image parameter's name in the descriptions ("map").
+  virtual const char* GetImageKey() const { return "map"; }
+
+  /// GetImageKey(): SetImage.
+  bool SetImageParameter(const char* key, vtkImageData* image) override;
+
+  enum Filters
+  {
+    Linear = 0, ///< bilinear from the full image, as GL samples it
+    Mipmap = 1  ///< trilinear through mipmaps
+  };
+
+  ///@{
+  /// How the image is read: Mipmap (default) or Linear. Changing it rebuilds the shader once.
+  vtkFXSetCodeClampMacro(Filter, int, Linear, Mipmap);
+  vtkGetMacro(Filter, int);
+  void SetFilterToLinear() { this->SetFilter(Linear); }
+  void SetFilterToMipmap() { this->SetFilter(Mipmap); }
+  static const char* GetFilterAsString(int filter);
+  ///@}
+
+  /// Idle without a usable image, or after GL refused it (until the image changes).
+  bool IsIdle(vtkActor* actor) override;
+  std::string GetIdleReason(vtkActor* actor) override;
+
+  /// Frees the texture (in the window that holds it).
+  void ReleaseGraphicsResources();
+
+protected:
+  vtkFXTextureEffect();
+  ~vtkFXTextureEffect() override;
+
+  /**
+   * Binds the image for this draw in `renderer`'s window, repeating or clamped (vtkTextureObject's
+   * wrap modes) and through mipmaps with Filter Mipmap, and sets the sampler uniform at index
+   * `uniform` of this->Uniforms (bound to the program already). Returns false, the refusal said
+   * once, where GL refused it.
+   */
+  bool BindImage(vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform);
+
+  int Filter = Mipmap;
+
+private:
+  vtkFXTextureEffect(const vtkFXTextureEffect&) = delete;
+  void operator=(const vtkFXTextureEffect&) = delete;
+
+  std::unique_ptr<vtkfx::EffectTexture> Map;
+};
+
+#endif
