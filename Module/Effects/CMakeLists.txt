@@ -1,4 +1,5 @@
 set(classes
+  vtkFXAlphaCutoutEffect
   vtkFXBlendingPass
   vtkFXBodyThicknessPass
   vtkFXBrushedMetalEffect

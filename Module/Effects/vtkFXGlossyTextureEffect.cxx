@@ -2,12 +2,11 @@
 
 #include "vtkfxParameterDescription.h" // the description
 
-#include "vtkActor.h"           // the actor refused
-#include "vtkFXEffectTexture.h" // the map as a GL texture, the texture coordinates
-#include "vtkFXImageReader.h"   // map=FILE
-#include "vtkImageData.h"       // the map
-#include "vtkObjectFactory.h"   // for vtkStandardNewMacro
-#include "vtkTextureObject.h"   // the wrap modes
+#include "vtkActor.h"         // the actor refused
+#include "vtkFXImageReader.h" // map=FILE
+#include "vtkImageData.h"     // the map
+#include "vtkObjectFactory.h" // for vtkStandardNewMacro
+#include "vtkTextureObject.h" // the wrap modes
 
 vtkStandardNewMacro(vtkFXGlossyTextureEffect);
 
@@ -38,16 +37,9 @@ void vtkFXGlossyTextureEffect::GetShaderCode(
   const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
 {
   const std::string& p = context.Prefix;
-  // the attribute PrepareActor maps; declared once however many effects read it
-  const std::string attribute = GetTextureCoordinatesAttribute();
-  code.VertexDeclarations +=
-    "#ifndef VTKFX_GLOSS_TCOORD\n#define VTKFX_GLOSS_TCOORD\nin vec2 " + attribute + ";\n#endif\n";
-  code.AddVarying("vec2", p + "tcoord");
-  code.VertexImpl += "  " + p + "tcoordVSOutput = " + attribute + "; // glossy texture\n";
+  AddTextureCoordinates(code, p);
   code.FragmentDeclarations += "uniform sampler2D " + p + "map;\n";
-  const std::string lookup = this->Filter == Mipmap
-    ? "texture(" + p + "map, " + p + "tcoordVSOutput)"
-    : "textureLod(" + p + "map, " + p + "tcoordVSOutput, 0.0)";
+  const std::string lookup = this->Lookup(p, p + "tcoordVSOutput");
   // the texel is the material's diffuse and ambient colour; its alpha (or 1 - alpha) scales
   // the specular colour VTK's lighting that follows uses
   std::string pre = "  { // glossy texture\n    vec4 texel = " + lookup +
@@ -77,8 +69,7 @@ void vtkFXGlossyTextureEffect::SetRendererUniforms(
 //------------------------------------------------------------------------------
 std::string vtkFXGlossyTextureEffect::PrepareActor(vtkActor* actor)
 {
-  return vtkfx::MapTextureCoordinates(
-    actor, GetTextureCoordinatesArray(), GetTextureCoordinatesAttribute());
+  return this->MapTextureCoordinates(actor);
 }
 
 //------------------------------------------------------------------------------

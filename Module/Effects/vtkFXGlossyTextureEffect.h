@@ -56,11 +56,6 @@ public:
   static const char* GetGlossAsString(int gloss);
   ///@}
 
-  /// The vertex attribute the texture coordinates are mapped to, and the point array (a copy
-  /// of the mesh's texture coordinates) it reads.
-  static const char* GetTextureCoordinatesAttribute() { return "vtkfxGlossTCoordMC"; }
-  static const char* GetTextureCoordinatesArray() { return "vtkfx glossy-texture tcoords"; }
-
   void GetShaderCode(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code) override;
   void SetUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor) override;
   void SetRendererUniforms(vtkShaderProgram* program, const std::string& prefix, vtkActor* actor,

@@ -80,6 +80,28 @@ bool vtkFXTextureEffect::BindImage(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXTextureEffect::MapTextureCoordinates(vtkActor* actor)
+{
+  return vtkfx::MapTextureCoordinates(actor, "vtkfx texture tcoords", "vtkfxTCoordMC");
+}
+
+void vtkFXTextureEffect::AddTextureCoordinates(vtkFXShaderCode& code, const std::string& prefix)
+{
+  // the attribute MapTextureCoordinates maps; declared once however many effects read it
+  code.VertexDeclarations +=
+    "#ifndef VTKFX_TCOORD\n#define VTKFX_TCOORD\nin vec2 vtkfxTCoordMC;\n#endif\n";
+  code.AddVarying("vec2", prefix + "tcoord");
+  code.VertexImpl += "  " + prefix + "tcoordVSOutput = vtkfxTCoordMC; // texture coordinates\n";
+}
+
+std::string vtkFXTextureEffect::Lookup(const std::string& prefix, const std::string& uv) const
+{
+  const std::string sampler = prefix + this->GetImageKey();
+  return this->Filter == Mipmap ? "texture(" + sampler + ", " + uv + ")"
+                                : "textureLod(" + sampler + ", " + uv + ", 0.0)";
+}
+
+//------------------------------------------------------------------------------
 bool vtkFXTextureEffect::IsIdle(vtkActor* actor)
 {
   return !this->GetIdleReason(actor).empty();

@@ -94,6 +94,23 @@ protected:
    */
   bool BindImage(vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform);
 
+  ///@{
+  /**
+   * For a subclass that reads its image through the mesh's texture coordinates (glossy
+   * textures, cut-outs): MapTextureCoordinates (from PrepareActor) maps a copy of the mesh's
+   * point TCoords to the vertex attribute `vtkfxTCoordMC`, or says why not ("the mesh has no
+   * point texture coordinates"); AddTextureCoordinates gives the fragment shader
+   * `<prefix>tcoordVSOutput`, interpolated. Every such effect of an actor shares the
+   * attribute.
+   */
+  std::string MapTextureCoordinates(vtkActor* actor);
+  static void AddTextureCoordinates(vtkFXShaderCode& code, const std::string& prefix);
+  ///@}
+
+  /// The GLSL that reads the image at `uv` (a vec2) as Filter says: `texture(<prefix><key>,
+  /// uv)`, or `textureLod(..., 0.0)` for Linear.
+  std::string Lookup(const std::string& prefix, const std::string& uv) const;
+
   int Filter = Mipmap;
 
 private:

@@ -15,6 +15,7 @@ Description TranslucentBodyDescription();
 Description SphereShadowsDescription();
 Description SphericalTextureDescription();
 Description GlossyTextureDescription();
+Description AlphaCutoutDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -41,7 +42,7 @@ const std::vector<Description>& EffectDescriptions()
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
     SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
-    ShaderDebugDescription() };
+    AlphaCutoutDescription(), ShaderDebugDescription() };
   return effects;
 }
 

@@ -171,3 +171,4 @@ vtkfx_command_test(spherical_texture_zero_pole 2 "^vtkfx-render: --effect spheri
 vtkfx_command_test(texture_missing 2 "^vtkfx-render: --texture: '/nonexistent/map.png': no such file$" --source textured-sphere --texture /nonexistent/map.png --output ${out})
 vtkfx_command_test(glossy_texture_without_tcoords 2 "^vtkfx-render: --effect glossy-texture: the mesh has no point texture coordinates$" --source sphere --effect glossy-texture:map=${PROJECT_SOURCE_DIR}/Data/planet_land_alpha.png --output ${out})
 vtkfx_command_test(glossy_texture_missing_map 2 "^vtkfx-render: --effect glossy-texture:map: '/nonexistent/map.png': no such file$" --source textured-sphere --effect glossy-texture:map=/nonexistent/map.png --output ${out})
+vtkfx_command_test(alpha_cutout_threshold_above_one 2 "^vtkfx-render: --effect alpha-cutout:threshold: 1.5 is out of range \\[0, 1\\]$" --source textured-sphere --effect alpha-cutout:threshold=1.5 --output ${out})

@@ -2,6 +2,7 @@
 // in order, rebuilds only when code changes, compile failures reported with
 // the actor drawn without its effects, the vtkfx mapper, edges (geometry
 // shader), lighting, and VTK's translucent passes.
+#include "vtkFXAlphaCutoutEffect.h"
 #include "vtkFXBrushedMetalEffect.h"
 #include "vtkFXCutawayEffect.h"
 #include "vtkFXEffect.h"
@@ -217,7 +218,9 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "translucent body", { "vtkfxBodyDistance", "vtkfxBodyCrossing", "translucent body" } },
     { "spherical texture", { "vtkfxSphericalCoordinates", "spherical texture" } },
     { "spherical mipmaps", { "vtkfxSphericalMipmapped", "textureGrad" } },
-    { "glossy texture", { "vtkfxGlossTCoordMC", "glossy texture" } },
+    { "glossy texture", { "glossy texture" } },
+    { "texture coordinates", { "vtkfxTCoordMC" } },
+    { "alpha cut-out", { "alpha cut-out" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -245,6 +248,15 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
   auto skylight = [](int mode) {
     auto effect = vtkSmartPointer<vtkFXSkylightEffect>::New();
     effect->SetMode(mode);
+    return effect;
+  };
+  auto cutout = []() {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXAlphaCutoutEffect>::New();
+    effect->SetImage(map);
     return effect;
   };
   auto glossy = []() {
@@ -291,7 +303,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "spherical texture" } },
     { "spherical texture, mipmapped", spherical(vtkFXSphericalTextureEffect::Mipmap),
       { "spherical texture", "spherical mipmaps" } },
-    { "glossy texture", glossy(), { "glossy texture" } },
+    { "glossy texture", glossy(), { "glossy texture", "texture coordinates" } },
+    { "alpha cut-out", cutout(), { "alpha cut-out", "texture coordinates" } },
   };
   for (const Case& c : cases)
   {
