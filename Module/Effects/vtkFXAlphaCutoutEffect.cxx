@@ -64,7 +64,7 @@ void vtkFXAlphaCutoutEffect::SetRendererUniforms(
 //------------------------------------------------------------------------------
 std::string vtkFXAlphaCutoutEffect::PrepareActor(vtkActor* actor)
 {
-  const std::string why = this->MapTextureCoordinates(actor);
+  std::string why = this->MapTextureCoordinates(actor);
   if (why.empty() && this->Blend)
   {
     actor->ForceTranslucentOn(); // drawn in the translucent step, sorted by its pass
