@@ -343,9 +343,13 @@ class Effects(unittest.TestCase):
         names = vtkfx.effect_names()
         self.assertGreaterEqual(len(names), 10)
         self.assertEqual(names[:3], ["silhouette", "two-sided", "toon"])
+        from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
+
         for name in names:
             self.assertIn(name, vtkfx.add_effect.__doc__)
-            a = ts.actor(ts.sphere())
+            # texture coordinates too: the effects that read an image through them refuse a
+            # mesh without
+            a = ts.actor(vtkTexturedSphereSource())
             effect = vtkfx.add_effect(a, name)
             self.assertEqual(effect.GetEffectName(), name)
             self.assertEqual(vtkfx.effects(a), [effect])
