@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional> // the text fields
 #include <iostream>
 #include <sstream>
 
@@ -353,6 +354,29 @@ QWidget* ViewerWindow::BuildControl(
     SetGiven(state.Given, key, value);
     this->Changed();
   };
+  // a text field (lists of numbers, file names): its value on editing, unset when emptied;
+  // `apply` (if given) gets what editing does, for another control to call
+  auto textField = [&](std::function<void()>* apply) {
+    auto* text = new QLineEdit(QString::fromStdString(given ? *given : ""));
+    text->setObjectName(QString::fromStdString(name));
+    text->setPlaceholderText(QString::fromStdString(p.Default));
+    std::function<void()> edited = [text, set, key, &state, this]() {
+      const std::string value = text->text().toStdString();
+      if (value.empty())
+      {
+        Unset(state.Given, key);
+        this->Changed();
+        return;
+      }
+      set(value);
+    };
+    QObject::connect(text, &QLineEdit::editingFinished, edited);
+    if (apply)
+    {
+      *apply = edited;
+    }
+    return text;
+  };
 
   switch (p.Type)
   {
@@ -399,42 +423,15 @@ QWidget* ViewerWindow::BuildControl(
       return button;
     }
     case ParameterType::Numbers:
-    {
-      auto* text = new QLineEdit(QString::fromStdString(given ? *given : ""));
-      text->setObjectName(QString::fromStdString(name));
-      text->setPlaceholderText(QString::fromStdString(p.Default));
-      QObject::connect(text, &QLineEdit::editingFinished, [text, set, key, &state, this]() {
-        const std::string value = text->text().toStdString();
-        if (value.empty())
-        {
-          Unset(state.Given, key);
-          this->Changed();
-          return;
-        }
-        set(value);
-      });
-      return text;
-    }
+      return textField(nullptr);
     case ParameterType::File:
     {
       // the path typed, or chosen: an image file for the texture effects
       auto* row = new QWidget;
       auto* layout = new QHBoxLayout(row);
       layout->setContentsMargins(0, 0, 0, 0);
-      auto* text = new QLineEdit(QString::fromStdString(given ? *given : ""));
-      text->setObjectName(QString::fromStdString(name));
-      text->setPlaceholderText(QString::fromStdString(p.Default));
-      auto apply = [text, set, key, &state, this]() {
-        const std::string value = text->text().toStdString();
-        if (value.empty())
-        {
-          Unset(state.Given, key);
-          this->Changed();
-          return;
-        }
-        set(value);
-      };
-      QObject::connect(text, &QLineEdit::editingFinished, apply);
+      std::function<void()> apply;
+      QLineEdit* text = textField(&apply);
       auto* browse = new QPushButton("...");
       browse->setObjectName(QString::fromStdString(name + ".browse"));
       QObject::connect(browse, &QPushButton::clicked, [text, apply, this]() {

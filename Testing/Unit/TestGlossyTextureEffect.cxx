@@ -13,7 +13,6 @@
 
 #include <vtkLight.h>
 #include <vtkPointData.h>
-#include <vtkTexturedSphereSource.h>
 
 #include <gtest/gtest.h>
 
@@ -30,16 +29,6 @@ const double Ka = 0.15, Kd = 0.7, Ks = 0.8, Shininess = 25;
 glm::dvec4 Glossy(double s, double t)
 {
   return glm::dvec4(Smooth(s, t), 0.5 + 0.45 * std::sin(4 * M_PI * s) * std::cos(M_PI * t));
-}
-
-vtkSmartPointer<vtkPolyData> TexturedSphere(int resolution)
-{
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(resolution);
-  s->SetPhiResolution(resolution);
-  s->SetRadius(0.5);
-  s->Update();
-  return s->GetOutput();
 }
 
 struct Scene : MeshScene

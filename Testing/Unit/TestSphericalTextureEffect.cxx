@@ -24,7 +24,6 @@
 #include <vtkPointData.h>
 #include <vtkTexture.h>
 #include <vtkTextureObject.h>
-#include <vtkTexturedSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnsignedShortArray.h>
@@ -160,15 +159,6 @@ vtkSmartPointer<vtkPolyData> Sphere(int resolution, double radius = 0.5)
   return s->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> TexturedSphere(int resolution)
-{
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(resolution);
-  s->SetPhiResolution(resolution);
-  s->SetRadius(0.5);
-  s->Update();
-  return s->GetOutput();
-}
 }
 
 //------------------------------------------------------------------------------

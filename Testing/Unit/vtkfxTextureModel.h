@@ -5,8 +5,11 @@
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTexturedSphereSource.h>
 
 #include <glm/glm.hpp>
 
@@ -60,6 +63,18 @@ inline glm::dvec3 Smooth(double s, double t)
 {
   const double a = 2 * M_PI * s;
   return { 0.5 + 0.4 * std::cos(a), 0.5 + 0.4 * std::sin(a) * std::sin(M_PI * t), 0.2 + 0.7 * t };
+}
+
+/// vtkTexturedSphereSource's sphere of radius 0.5: texture coordinates at the vertices, the
+/// seam's points doubled, a pole point a column.
+inline vtkSmartPointer<vtkPolyData> TexturedSphere(int resolution)
+{
+  vtkNew<vtkTexturedSphereSource> s;
+  s->SetThetaResolution(resolution);
+  s->SetPhiResolution(resolution);
+  s->SetRadius(0.5);
+  s->Update();
+  return s->GetOutput();
 }
 
 /// The map as GL reads it: bilinear, repeating in s, clamped in t (or repeating: RepeatT),
