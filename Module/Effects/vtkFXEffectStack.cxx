@@ -225,11 +225,11 @@ void vtkFXEffectStack::TakePlace()
   }
   this->TakingPlace = true; // making keys modifies the owner: no recursion
   const std::vector<vtkAssembly*> assemblies = AssembliesHolding(owner);
-  std::vector<vtkProp*> holders(assemblies.begin(), assemblies.end());
-  if (holders.empty())
-  {
-    holders.push_back(owner);
-  }
+  // (built whole: GCC 14 takes a push_back into the empty vector for a free of its storage,
+  // -Wfree-nonheap-object, a false warning)
+  const std::vector<vtkProp*> holders = assemblies.empty()
+    ? std::vector<vtkProp*>{ owner }
+    : std::vector<vtkProp*>(assemblies.begin(), assemblies.end());
   // 1. the places that are no longer where the owner is drawn from: keys
   // replaced (an assembly gives a part its own), or the owner's own keys
   // once it is a part
