@@ -33,7 +33,8 @@ include(HeaderTests.cmake)
 # Xvfb (vtkfx-unit-tests-x, vtkfx::Effects alone, as a desktop program links).
 # Every Unit/Test*.cxx is a window test but those that need one kind of
 # window (the headless-only and X-only lists below): a new effect's test joins
-# by its file name alone.
+# by its file name alone. The window tests are compiled once (an object
+# library): each program links the one file that makes its window.
 set(vtkfx_headless_only_tests
   Unit/TestImageCompare.cxx
   Unit/TestMeshValidation.cxx
@@ -46,17 +47,19 @@ file(GLOB vtkfx_window_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DE
   "${CMAKE_CURRENT_SOURCE_DIR}/Unit/Test*.cxx")
 list(REMOVE_ITEM vtkfx_window_tests ${vtkfx_headless_only_tests} ${vtkfx_x_only_tests})
 set(vtkfx_unit_links
-  vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest_main
+  vtkfx::Effects vtkfxImageCompare vtkfxRenderCommand vtkfx::OpenImageIO glm::glm GTest::gtest
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOCore
   VTK::CommonTransforms VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::FiltersTexture VTK::RenderingLOD)
-add_executable(vtkfx-unit-tests ${vtkfx_window_tests} ${vtkfx_headless_only_tests})
-target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx::Headless ${vtkfx_unit_links})
-add_executable(vtkfx-unit-tests-x ${vtkfx_window_tests} ${vtkfx_x_only_tests})
-target_compile_definitions(vtkfx-unit-tests-x PRIVATE VTKFX_TEST_WINDOW_X)
-target_link_libraries(vtkfx-unit-tests-x PRIVATE ${vtkfx_unit_links} VTK::RenderingUI
-  VTK::InteractionStyle VTK::RenderingFreeType X11)
-foreach(target vtkfx-unit-tests vtkfx-unit-tests-x)
+add_library(vtkfx-unit-window-tests OBJECT ${vtkfx_window_tests})
+target_link_libraries(vtkfx-unit-window-tests PRIVATE ${vtkfx_unit_links})
+add_executable(vtkfx-unit-tests Unit/vtkfxTestWindowHeadless.cxx ${vtkfx_headless_only_tests})
+target_link_libraries(vtkfx-unit-tests PRIVATE vtkfx-unit-window-tests vtkfx::Headless
+  ${vtkfx_unit_links} GTest::gtest_main)
+add_executable(vtkfx-unit-tests-x Unit/vtkfxTestWindowX.cxx ${vtkfx_x_only_tests})
+target_link_libraries(vtkfx-unit-tests-x PRIVATE vtkfx-unit-window-tests ${vtkfx_unit_links}
+  GTest::gtest_main VTK::RenderingUI VTK::InteractionStyle VTK::RenderingFreeType X11)
+foreach(target vtkfx-unit-window-tests vtkfx-unit-tests vtkfx-unit-tests-x)
   target_compile_definitions(${target} PRIVATE
     VTKFX_TEST_OUTPUT_DIR="${vtkfx_test_output}" VTKFX_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
   vtk_module_autoinit(TARGETS ${target} MODULES VTK::InteractionStyle VTK::RenderingFreeType

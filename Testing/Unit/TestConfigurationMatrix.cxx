@@ -761,11 +761,7 @@ void CheckEveryCell(const Subject& subject)
     table << "| " << c.Name << " | " << drawn << " | " << changed << " | " << outcome << " |\n";
   }
   std::ofstream(std::string(VTKFX_TEST_OUTPUT_DIR) + "/configuration-matrix-" +
-    (subject.Pass ? "pass-" : "") + d.Name +
-#ifdef VTKFX_TEST_WINDOW_X
-    "-x" +
-#endif
-    ".md")
+    (subject.Pass ? "pass-" : "") + d.Name + (vtkfx::test::WindowIsX() ? "-x" : "") + ".md")
     << table.str();
   std::ostringstream list;
   for (const std::string& name : silent)

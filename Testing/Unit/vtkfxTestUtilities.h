@@ -3,9 +3,6 @@
 #define vtkfxTestUtilities_h
 
 #include "vtkFXFloatCapturePass.h"
-#ifndef VTKFX_TEST_WINDOW_X
-#include "vtkFXOffscreenRenderWindow.h"
-#endif
 #include <vtkRenderWindow.h>
 
 #include <vtkActor.h>
@@ -57,16 +54,11 @@ using CompositeMapper = vtkCompositePolyDataMapper2;
 /// The window the tests draw in: vtkfx's headless window, or in
 /// vtkfx-unit-tests-x VTK's own (vtkXOpenGLRenderWindow on the suite's Xvfb),
 /// on screen as a desktop program's, without multisampling as the headless one.
-inline vtkSmartPointer<vtkRenderWindow> NewWindow()
-{
-#ifdef VTKFX_TEST_WINDOW_X
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetMultiSamples(0);
-  return window;
-#else
-  return vtkSmartPointer<vtkRenderWindow>::Take(vtkFXOffscreenRenderWindow::NewHeadless());
-#endif
-}
+/// The tests are compiled once and linked into both programs: each links the
+/// file that defines these two (vtkfxTestWindowHeadless.cxx, vtkfxTestWindowX.cxx).
+vtkSmartPointer<vtkRenderWindow> NewWindow();
+/// Whether NewWindow gives VTK's X window (vtkfx-unit-tests-x).
+bool WindowIsX();
 
 inline vtkSmartPointer<vtkRenderWindow> NewWindow(vtkRenderer* renderer, int width, int height)
 {
