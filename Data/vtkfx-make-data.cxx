@@ -369,10 +369,20 @@ double ValueNoise(double x, double y, double z)
   return v;
 }
 
-// With `alpha`, a fourth channel as the book's Earth for glossy textures (chapter 18) has it:
-// 1 on land and ice, 0 on the water.
-vtkSmartPointer<vtkImageData> PlanetMap(bool alpha)
+// LandAlpha: a fourth channel as the book's Earth for glossy textures (chapter 18) has it: 1
+// on land and ice, 0 on the water. Night: the same planet unlit (chapter 20's second layer):
+// black water and ice, dark land with the warm lights of towns (finer noise above a
+// threshold), the graticule and the two meridians dim, so that the layers' alignment shows.
+enum class Planet
 {
+  Day,
+  LandAlpha,
+  Night
+};
+
+vtkSmartPointer<vtkImageData> PlanetMap(Planet kind)
+{
+  const bool alpha = kind == Planet::LandAlpha, night = kind == Planet::Night;
   const int w = 720, h = 360, channels = alpha ? 4 : 3;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(w, h, 1);
@@ -415,6 +425,16 @@ vtkSmartPointer<vtkImageData> PlanetMap(bool alpha)
       {
         c[0] = c[1] = c[2] = 0.93; // ice
       }
+      if (night)
+      {
+        // towns on land: finer noise above a threshold, brightest at their centres
+        const double towns = ValueNoise(45 * d[0] + 3, 45 * d[1] + 7, 45 * d[2] + 13);
+        const double light = water || ice ? 0.0 : std::max(0.0, (towns - 0.72) / 0.28);
+        const double ground = water || ice ? 0.0 : 0.03;
+        c[0] = ground + 1.0 * std::sqrt(light);
+        c[1] = ground + 0.8 * std::sqrt(light);
+        c[2] = ground + 0.35 * std::sqrt(light);
+      }
       const double degLat = vtkMath::DegreesFromRadians(latitude);
       const double degLon = vtkMath::DegreesFromRadians(longitude);
       const double pixel = 180.0 / h; // degrees a pixel
@@ -422,22 +442,23 @@ vtkSmartPointer<vtkImageData> PlanetMap(bool alpha)
         const double r = std::fmod(deg + 3600.0, step);
         return std::min(r, step - r) < 0.6 * pixel;
       };
+      const double lines = night ? 0.3 : 1.0; // dim on the night side
       if (near(degLat, 30.0) || near(degLon, 30.0))
       {
         for (double& x : c)
         {
-          x *= 0.45; // the graticule
+          x = night ? std::max(x, 0.12) : 0.45 * x; // the graticule
         }
       }
       if (near(degLon, 360.0) && std::abs(degLat) < 80)
       {
-        c[0] = 0.9; // the prime meridian
-        c[1] = c[2] = 0.1;
+        c[0] = 0.9 * lines; // the prime meridian
+        c[1] = c[2] = 0.1 * lines;
       }
       if (near(degLon - 180.0, 360.0) && std::abs(degLat) < 80)
       {
-        c[0] = c[1] = 0.9; // the date line
-        c[2] = 0.1;
+        c[0] = c[1] = 0.9 * lines; // the date line
+        c[2] = 0.1 * lines;
       }
       unsigned char* p = rgb + channels * (static_cast<size_t>(j) * w + i);
       for (int k = 0; k < 3; ++k)
@@ -457,10 +478,13 @@ vtkSmartPointer<vtkImageData> PlanetMap(bool alpha)
 int Images(const std::string& mode, const std::string& dir)
 {
   int failures = 0;
-  for (bool alpha : { false, true })
+  for (Planet kind : { Planet::Day, Planet::LandAlpha, Planet::Night })
   {
-    const std::string path = dir + (alpha ? "/planet_land_alpha.png" : "/planet_map.png");
-    vtkSmartPointer<vtkImageData> image = PlanetMap(alpha);
+    const std::string path = dir +
+      (kind == Planet::LandAlpha ? "/planet_land_alpha.png"
+          : kind == Planet::Night ? "/planet_night.png"
+                                  : "/planet_map.png");
+    vtkSmartPointer<vtkImageData> image = PlanetMap(kind);
     if (mode == "--output")
     {
       vtkNew<vtkPNGWriter> writer;

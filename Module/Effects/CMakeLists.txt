@@ -28,6 +28,7 @@ set(classes
   vtkFXSphereImpostorMapper
   vtkFXSphericalTextureEffect
   vtkFXTextureEffect
+  vtkFXTextureLayersEffect
   vtkFXToonEffect
   vtkFXTranslucentBodyEffect
   vtkFXTranslucentPass

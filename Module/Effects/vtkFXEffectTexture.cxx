@@ -16,6 +16,8 @@
 #include "vtkTextureObject.h"      // the GL texture
 #include "vtkfxOpenGL.h"           // GL names
 
+#include <cctype> // the setters' names
+
 namespace vtkfx
 {
 namespace
@@ -292,9 +294,12 @@ std::string EffectTexture::IdleReason(vtkActor* actor, const char* effect, const
   const std::string problem = this->Problem();
   if (!problem.empty())
   {
-    return problem == "no image"
-      ? "it has no " + std::string(key) + " (" + key + "=FILE, or SetImage / SetTexture)"
-      : "its " + std::string(key) + " is unusable: " + problem;
+    // the setters: SetImage / SetTexture for a map, SetNightImage / ... for another key
+    std::string name = key;
+    name = name == "map" ? "" : std::string(1, static_cast<char>(std::toupper(name[0]))) + name.substr(1);
+    return problem == "no image" ? "it has no " + std::string(key) + " (" + key + "=FILE, or Set" +
+        name + "Image / Set" + name + "Texture)"
+                                 : "its " + std::string(key) + " is unusable: " + problem;
   }
   vtkImageData* image = this->CurrentImage();
   // GL's limit, before the first draw in the window that draws the actor

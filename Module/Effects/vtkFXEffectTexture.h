@@ -72,7 +72,8 @@ public:
    * GetIdleReason, or "": no usable image ("it has no map (map=FILE, ...)"), or one larger than
    * the GL_MAX_TEXTURE_SIZE of the window drawing the actor (checked before the first draw;
    * said once as an error by `effect`), or the reason the last Bind failed, until the image
-   * changes. `key` names the file parameter (`map`).
+   * changes. `key` names the file parameter (`map`; another, `night`, names its setters
+   * SetNightImage / SetNightTexture).
    */
   std::string IdleReason(vtkActor* actor, const char* effect, const char* key);
 

@@ -5,6 +5,12 @@
 
 #include <string>
 
+struct vtkFXTextureEffect::Extra
+{
+  std::string Key;
+  std::unique_ptr<vtkfx::EffectTexture> Image;
+};
+
 //------------------------------------------------------------------------------
 vtkFXTextureEffect::vtkFXTextureEffect()
   : Map(new vtkfx::EffectTexture)
@@ -14,13 +20,38 @@ vtkFXTextureEffect::vtkFXTextureEffect()
 vtkFXTextureEffect::~vtkFXTextureEffect() = default;
 
 //------------------------------------------------------------------------------
+int vtkFXTextureEffect::AddImage(const char* key)
+{
+  this->Extras.push_back({ key ? key : "", std::make_unique<vtkfx::EffectTexture>() });
+  return static_cast<int>(this->Extras.size());
+}
+
+vtkfx::EffectTexture* vtkFXTextureEffect::ImageAt(int index) const
+{
+  if (index == 0)
+  {
+    return this->Map.get();
+  }
+  return index > 0 && index <= static_cast<int>(this->Extras.size())
+    ? this->Extras[index - 1].Image.get()
+    : nullptr;
+}
+
+const char* vtkFXTextureEffect::KeyAt(int index) const
+{
+  if (index == 0)
+  {
+    return this->GetImageKey();
+  }
+  return index > 0 && index <= static_cast<int>(this->Extras.size())
+    ? this->Extras[index - 1].Key.c_str()
+    : "";
+}
+
+//------------------------------------------------------------------------------
 void vtkFXTextureEffect::SetImage(vtkImageData* image)
 {
-  if (image != this->Map->GetImage() || this->Map->GetTexture())
-  {
-    this->Map->SetImage(image);
-    this->Modified();
-  }
+  this->SetImage(0, image);
 }
 
 vtkImageData* vtkFXTextureEffect::GetImage()
@@ -30,11 +61,7 @@ vtkImageData* vtkFXTextureEffect::GetImage()
 
 void vtkFXTextureEffect::SetTexture(vtkTexture* texture)
 {
-  if (texture != this->Map->GetTexture() || this->Map->GetImage())
-  {
-    this->Map->SetTexture(texture);
-    this->Modified();
-  }
+  this->SetTexture(0, texture);
 }
 
 vtkTexture* vtkFXTextureEffect::GetTexture()
@@ -42,14 +69,49 @@ vtkTexture* vtkFXTextureEffect::GetTexture()
   return this->Map->GetTexture();
 }
 
+void vtkFXTextureEffect::SetImage(int index, vtkImageData* image)
+{
+  vtkfx::EffectTexture* map = this->ImageAt(index);
+  if (map && (image != map->GetImage() || map->GetTexture()))
+  {
+    map->SetImage(image);
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkFXTextureEffect::GetImage(int index)
+{
+  vtkfx::EffectTexture* map = this->ImageAt(index);
+  return map ? map->GetImage() : nullptr;
+}
+
+void vtkFXTextureEffect::SetTexture(int index, vtkTexture* texture)
+{
+  vtkfx::EffectTexture* map = this->ImageAt(index);
+  if (map && (texture != map->GetTexture() || map->GetImage()))
+  {
+    map->SetTexture(texture);
+    this->Modified();
+  }
+}
+
+vtkTexture* vtkFXTextureEffect::GetTexture(int index)
+{
+  vtkfx::EffectTexture* map = this->ImageAt(index);
+  return map ? map->GetTexture() : nullptr;
+}
+
 bool vtkFXTextureEffect::SetImageParameter(const char* key, vtkImageData* image)
 {
-  if (!key || std::string(key) != this->GetImageKey())
+  for (int i = 0; key && this->ImageAt(i); ++i)
   {
-    return false;
+    if (std::string(key) == this->KeyAt(i))
+    {
+      this->SetImage(i, image);
+      return true;
+    }
   }
-  this->SetImage(image);
-  return true;
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -60,18 +122,23 @@ const char* vtkFXTextureEffect::GetFilterAsString(int filter)
 
 //------------------------------------------------------------------------------
 bool vtkFXTextureEffect::BindImage(
-  vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform)
+  int index, vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform)
 {
+  vtkfx::EffectTexture* map = this->ImageAt(index);
+  if (!map)
+  {
+    return false;
+  }
   vtkfx::EffectTexture::Sampling sampling;
   sampling.WrapS = wrapS;
   sampling.WrapT = wrapT;
   sampling.Mipmaps = this->Filter == Mipmap;
   std::string error;
-  const int unit = this->Map->Bind(renderer, sampling, error);
+  const int unit = map->Bind(renderer, sampling, error);
   if (unit < 0)
   {
-    this->Map->Refuse(
-      error + "; the actor is drawn without the " + this->GetImageKey() + " from the next frame on",
+    map->Refuse(
+      error + "; the actor is drawn without the " + this->KeyAt(index) + " from the next frame on",
       actor, this->GetEffectName());
     return false;
   }
@@ -94,9 +161,10 @@ void vtkFXTextureEffect::AddTextureCoordinates(vtkFXShaderCode& code, const std:
   code.VertexImpl += "  " + prefix + "tcoordVSOutput = vtkfxTCoordMC; // texture coordinates\n";
 }
 
-std::string vtkFXTextureEffect::Lookup(const std::string& prefix, const std::string& uv) const
+std::string vtkFXTextureEffect::Lookup(
+  int index, const std::string& prefix, const std::string& uv) const
 {
-  const std::string sampler = prefix + this->GetImageKey();
+  const std::string sampler = prefix + this->KeyAt(index);
   return this->Filter == Mipmap ? "texture(" + sampler + ", " + uv + ")"
                                 : "textureLod(" + sampler + ", " + uv + ", 0.0)";
 }
@@ -109,19 +177,34 @@ bool vtkFXTextureEffect::IsIdle(vtkActor* actor)
 
 std::string vtkFXTextureEffect::GetIdleReason(vtkActor* actor)
 {
-  return this->Map->IdleReason(actor, this->GetEffectName(), this->GetImageKey());
+  for (int i = 0; this->ImageAt(i); ++i)
+  {
+    std::string reason = this->ImageAt(i)->IdleReason(actor, this->GetEffectName(), this->KeyAt(i));
+    if (!reason.empty())
+    {
+      return reason;
+    }
+  }
+  return std::string();
 }
 
 void vtkFXTextureEffect::ReleaseGraphicsResources()
 {
-  this->Map->Release();
+  for (int i = 0; this->ImageAt(i); ++i)
+  {
+    this->ImageAt(i)->Release();
+  }
 }
 
 //------------------------------------------------------------------------------
 void vtkFXTextureEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Image: " << this->Map->GetImage() << "\n";
-  os << indent << "Texture: " << this->Map->GetTexture() << "\n";
+  for (int i = 0; this->ImageAt(i); ++i)
+  {
+    const std::string key = this->KeyAt(i);
+    os << indent << "Image (" << key << "): " << this->ImageAt(i)->GetImage() << "\n";
+    os << indent << "Texture (" << key << "): " << this->ImageAt(i)->GetTexture() << "\n";
+  }
   os << indent << "Filter: " << GetFilterAsString(this->Filter) << "\n";
 }

@@ -15,7 +15,9 @@
  *
  * A subclass names its image parameter (GetImageKey, `map`), declares
  * `uniform sampler2D <prefix><key>` in its code and calls BindImage from
- * SetRendererUniforms.
+ * SetRendererUniforms. One that reads more images (day and night layers)
+ * adds each under its own key (AddImage) and passes its index to the
+ * protected calls; the effect is idle while any of them is missing.
  *
  * @sa vtkFXSphericalTextureEffect vtkFXGlossyTextureEffect vtkFXImageReader
  */
@@ -26,6 +28,8 @@
 #include "vtkfxEffectsModule.h" // for the export macro
 
 #include <memory> // the texture
+#include <string> // the keys
+#include <vector> // more images
 
 class vtkImageData;
 class vtkTexture;
@@ -57,7 +61,7 @@ public:
   /// The image parameter's name in the descriptions ("map").
   virtual const char* GetImageKey() const { return "map"; }
 
-  /// GetImageKey(): SetImage.
+  /// GetImageKey(), or the key of an image a subclass added: SetImage.
   bool SetImageParameter(const char* key, vtkImageData* image) override;
 
   enum Filters
@@ -75,11 +79,11 @@ public:
   static const char* GetFilterAsString(int filter);
   ///@}
 
-  /// Idle without a usable image, or after GL refused it (until the image changes).
+  /// Idle without a usable image (each of them), or after GL refused one (until it changes).
   bool IsIdle(vtkActor* actor) override;
   std::string GetIdleReason(vtkActor* actor) override;
 
-  /// Frees the texture (in the window that holds it).
+  /// Frees the textures (in the window that holds them).
   void ReleaseGraphicsResources();
 
 protected:
@@ -92,7 +96,26 @@ protected:
    * `uniform` of this->Uniforms (bound to the program already). Returns false, the refusal said
    * once, where GL refused it.
    */
-  bool BindImage(vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform);
+  bool BindImage(vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform)
+  {
+    return this->BindImage(0, actor, renderer, wrapS, wrapT, uniform);
+  }
+
+  ///@{
+  /**
+   * More images than the first: AddImage (from the subclass's constructor) adds one under
+   * `key` and returns its index (1, 2, ...); index 0 is the first (GetImageKey). The calls
+   * taking an index do for that image what those without one do for the first.
+   */
+  int AddImage(const char* key);
+  void SetImage(int index, vtkImageData* image);
+  vtkImageData* GetImage(int index);
+  void SetTexture(int index, vtkTexture* texture);
+  vtkTexture* GetTexture(int index);
+  bool BindImage(
+    int index, vtkActor* actor, vtkRenderer* renderer, int wrapS, int wrapT, int uniform);
+  std::string Lookup(int index, const std::string& prefix, const std::string& uv) const;
+  ///@}
 
   ///@{
   /**
@@ -109,7 +132,10 @@ protected:
 
   /// The GLSL that reads the image at `uv` (a vec2) as Filter says: `texture(<prefix><key>,
   /// uv)`, or `textureLod(..., 0.0)` for Linear.
-  std::string Lookup(const std::string& prefix, const std::string& uv) const;
+  std::string Lookup(const std::string& prefix, const std::string& uv) const
+  {
+    return this->Lookup(0, prefix, uv);
+  }
 
   int Filter = Mipmap;
 
@@ -117,7 +143,13 @@ private:
   vtkFXTextureEffect(const vtkFXTextureEffect&) = delete;
   void operator=(const vtkFXTextureEffect&) = delete;
 
+  /// The image at `index` (0: the first) and its key; null and "" past the last.
+  vtkfx::EffectTexture* ImageAt(int index) const;
+  const char* KeyAt(int index) const;
+
   std::unique_ptr<vtkfx::EffectTexture> Map;
+  struct Extra;
+  std::vector<Extra> Extras; ///< the images AddImage added
 };
 
 #endif

@@ -16,6 +16,7 @@ Description SphereShadowsDescription();
 Description SphericalTextureDescription();
 Description GlossyTextureDescription();
 Description AlphaCutoutDescription();
+Description TextureLayersDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -42,7 +43,7 @@ const std::vector<Description>& EffectDescriptions()
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
     SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
-    AlphaCutoutDescription(), ShaderDebugDescription() };
+    AlphaCutoutDescription(), TextureLayersDescription(), ShaderDebugDescription() };
   return effects;
 }
 
