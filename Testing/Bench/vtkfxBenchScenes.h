@@ -68,7 +68,9 @@ struct Case
   bool SphereShadows = false; ///< sphere-shadow scene (Triangles: the sphere count)
   int ShadowMapSize = 0;      ///< ground-shadow scene, map: the map's width and height
   /// textured-sphere scene: "none" (plain VTK), "vtk" (VTK's texture through the per-vertex
-  /// coordinates), "linear" or "mipmap" (spherical-texture); Resolution: the sphere's
+  /// coordinates), "linear" or "mipmap" (spherical-texture); day and night sphere:
+  /// "plain-lit", "day" (VTK's texture), "layers-pixel" or "layers-vertex" (texture-layers);
+  /// Resolution: the sphere's
   std::string Texture;
 
   /// The row this one is a ratio to (set by vtkfx-bench's main); when it is
@@ -162,7 +164,9 @@ std::vector<Case> SphereShadowCases();
 /// Textured spheres: the planet's map on a vtkTexturedSphereSource of 16x16 to 1000x1000,
 /// unlit, by plain VTK without the map (the baseline), VTK's own texture through per-vertex
 /// coordinates, and spherical-texture (linear, mipmap); errors against the per-pixel mapping
-/// of the true sphere.
+/// of the true sphere. And the day and night sphere (16x16 to 256x256, a sun from the side):
+/// plain VTK lit, VTK's texture of the day map, texture-layers per pixel and per vertex (its
+/// error against the per-pixel picture).
 std::vector<Case> TextureCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
@@ -233,6 +237,7 @@ private:
   void AddSphereShadowScene(const Case& c, vtkRenderer* renderer);
   void AddTextureScene(const Case& c, vtkRenderer* renderer);
   void MeasureTextureError(Case& c);
+  void MeasureLayersError(Case& c);
   void MeasureSphereShadowError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around

@@ -9,17 +9,26 @@
 // method's own error, the pinch at the pole and the interpolation across big triangles for
 // VTK's per-vertex coordinates, the mipmaps' filtering for the mipmapped row; the facets' error
 // against the true sphere, the same for every row, is not in it.
+//
+// The day and night rows (book chapter 20): the same sphere, 16 x 16 to 256 x 256, under a sun
+// from the side, drawn by plain VTK lit without a map (the baseline), by VTK's own texture of
+// the day map alone, and by vtkFXTextureLayersEffect with the night map (Data/planet_night.png)
+// at the key light's level per pixel and per vertex (the book's). The per-vertex row's error is
+// measured against the per-pixel row's picture (float), which the unit tests check against
+// their CPU model to 1e-5: the cost of interpolating the level across the triangles.
 #include "vtkfxBenchScenes.h"
 
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXImageReader.h"
 #include "vtkFXSphericalTextureEffect.h"
+#include "vtkFXTextureLayersEffect.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -41,17 +50,33 @@ namespace bench
 {
 namespace
 {
-vtkImageData* PlanetMap()
+vtkImageData* ReadMap(const char* name, vtkSmartPointer<vtkImageData>& map)
 {
-  static vtkSmartPointer<vtkImageData> map;
   if (!map)
   {
     vtkNew<vtkFXImageReader> reader;
-    reader->SetFileName((DataDir() + "/planet_map.png").c_str());
+    reader->SetFileName((DataDir() + "/" + name).c_str());
     reader->Update();
     map = reader->GetOutput();
   }
   return map;
+}
+
+vtkImageData* PlanetMap()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  return ReadMap("planet_map.png", map);
+}
+
+vtkImageData* NightMap()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  return ReadMap("planet_night.png", map);
+}
+
+bool DayAndNight(const Case& c)
+{
+  return c.Texture == "plain-lit" || c.Texture == "day" || c.Texture.rfind("layers-", 0) == 0;
 }
 
 // GL's bilinear lookup of the 8-bit map at (u, v): repeat in u, clamp in v
@@ -100,6 +125,29 @@ std::vector<Case> TextureCases()
     twin.Texture = "none";
     cases.push_back(twin);
   }
+  for (int resolution : { 16, 64, 256 })
+  {
+    Case plain;
+    plain.Scene = "day and night sphere";
+    plain.Method = plain.Baseline = "plain VTK lit (no map)";
+    plain.Resolution = resolution;
+    plain.Triangles = 2 * resolution * resolution;
+    plain.Texture = "plain-lit";
+    cases.push_back(plain);
+    for (const char* way : { "day", "layers-pixel", "layers-vertex" })
+    {
+      Case c = plain;
+      c.Texture = way;
+      c.Method = c.Texture == "day" ? "VTK texture (the day map alone)"
+        : c.Texture == "layers-pixel" ? "texture-layers pixel"
+                                      : "texture-layers vertex";
+      c.Approximate = c.Texture == "layers-vertex";
+      cases.push_back(c);
+    }
+    Case twin = HarnessCheck(plain);
+    twin.Texture = "plain-lit";
+    cases.push_back(twin);
+  }
   return cases;
 }
 
@@ -113,7 +161,7 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
   mapper->SetInputConnection(sphere->GetOutputPort());
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
-  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetLighting(DayAndNight(c));
   if (c.Texture == "vtk")
   {
     vtkNew<vtkTexture> texture;
@@ -129,6 +177,34 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
                                            : vtkFXSphericalTextureEffect::Mipmap);
     vtkFXEffectStack::For(actor)->AddEffect(globe);
   }
+  else if (c.Texture == "day")
+  {
+    vtkNew<vtkTexture> texture;
+    texture->SetInputData(PlanetMap());
+    texture->InterpolateOn();
+    actor->SetTexture(texture);
+  }
+  else if (c.Texture == "layers-pixel" || c.Texture == "layers-vertex")
+  {
+    vtkNew<vtkFXTextureLayersEffect> layers;
+    layers->SetDayImage(PlanetMap());
+    layers->SetNightImage(NightMap());
+    layers->SetFilterToLinear(); // as VTK's texture reads the day map
+    layers->SetLevel(c.Texture == "layers-pixel" ? vtkFXTextureLayersEffect::Pixel
+                                                 : vtkFXTextureLayersEffect::Vertex);
+    mapper->Update(); // the coordinates to map
+    layers->PrepareActor(actor);
+    vtkFXEffectStack::For(actor)->AddEffect(layers);
+  }
+  if (DayAndNight(c))
+  {
+    vtkNew<vtkLight> sun; // from the side: the terminator across the visible side
+    sun->SetLightTypeToSceneLight();
+    sun->SetPositional(false);
+    sun->SetPosition(2.4, 0.2, 1.0);
+    sun->SetFocalPoint(0, 0, 0);
+    renderer->AddLight(sun);
+  }
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(1.2, -2.2, 2.4);
   camera->SetFocalPoint(0, 0, 0);
@@ -140,6 +216,11 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
 
 void Bench::MeasureTextureError(Case& c)
 {
+  if (DayAndNight(c))
+  {
+    this->MeasureLayersError(c);
+    return;
+  }
   vtkNew<vtkRenderer> renderer;
   this->AddTextureScene(c, renderer);
   vtkNew<vtkRenderStepsPass> steps;
@@ -179,6 +260,49 @@ void Bench::MeasureTextureError(Case& c)
   c.ErrorMax = worst * 255.0;
   renderer->ReleaseGraphicsResources(this->Window);
   this->Window->GetRenderers()->RemoveAllItems();
+}
+void Bench::MeasureLayersError(Case& c)
+{
+  // the per-vertex level's picture against the per-pixel one's, both in float
+  std::vector<float> pictures[2];
+  for (int i = 0; i < 2; ++i)
+  {
+    Case drawn = c;
+    drawn.Texture = i == 0 ? "layers-pixel" : c.Texture;
+    vtkNew<vtkRenderer> renderer;
+    this->AddTextureScene(drawn, renderer);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
+    for (int y = 0; y < this->Height; ++y)
+    {
+      for (int x = 0; x < this->Width; ++x)
+      {
+        float rgba[4];
+        capture->GetPixel(x, y, rgba);
+        pictures[i].insert(pictures[i].end(), rgba, rgba + 4);
+      }
+    }
+    renderer->ReleaseGraphicsResources(this->Window);
+    this->Window->GetRenderers()->RemoveAllItems();
+  }
+  double sum = 0, worst = 0;
+  int covered = 0;
+  for (size_t p = 0; p + 3 < pictures[0].size(); p += 4)
+  {
+    if (pictures[0][p + 3] == 0.0f && pictures[1][p + 3] == 0.0f)
+    {
+      continue; // the background in both
+    }
+    for (size_t k = 0; k < 3; ++k)
+    {
+      const double error = std::abs(static_cast<double>(pictures[1][p + k]) - pictures[0][p + k]);
+      sum += error * error;
+      worst = std::max(worst, error);
+    }
+    ++covered;
+  }
+  c.ErrorRms = covered ? std::sqrt(sum / (3 * covered)) * 255.0 : -1;
+  c.ErrorMax = worst * 255.0;
 }
 }
 }

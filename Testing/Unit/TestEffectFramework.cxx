@@ -15,6 +15,7 @@
 #include "vtkFXSilhouetteEffect.h"
 #include "vtkFXSkylightEffect.h"
 #include "vtkFXSphericalTextureEffect.h"
+#include "vtkFXTextureLayersEffect.h"
 #include "vtkFXToonEffect.h"
 #include "vtkFXTranslucentBodyEffect.h"
 #include "vtkFXTranslucentSurfaceEffect.h"
@@ -221,6 +222,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "glossy texture", { "glossy texture" } },
     { "texture coordinates", { "vtkfxTCoordMC" } },
     { "alpha cut-out", { "alpha cut-out" } },
+    { "texture layers", { "texture layers" } },
+    { "level per vertex", { "levelVSOutput" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -268,6 +271,17 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetImage(map);
     return effect;
   };
+  auto layers = [](int level) {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXTextureLayersEffect>::New();
+    effect->SetDayImage(map);
+    effect->SetNightImage(map);
+    effect->SetLevel(level);
+    return effect;
+  };
   auto spherical = [](int filter) {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(4, 2, 1);
@@ -305,6 +319,10 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "spherical texture", "spherical mipmaps" } },
     { "glossy texture", glossy(), { "glossy texture", "texture coordinates" } },
     { "alpha cut-out", cutout(), { "alpha cut-out", "texture coordinates" } },
+    { "texture layers", layers(vtkFXTextureLayersEffect::Pixel),
+      { "texture layers", "texture coordinates", "light model", "side", "seen normal" } },
+    { "texture layers, per vertex", layers(vtkFXTextureLayersEffect::Vertex),
+      { "texture layers", "texture coordinates", "light model", "level per vertex" } },
   };
   for (const Case& c : cases)
   {
