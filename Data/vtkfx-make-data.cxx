@@ -369,6 +369,19 @@ double ValueNoise(double x, double y, double z)
   return v;
 }
 
+// The planet's fractal noise at unit direction d: water below 0.5, land above.
+double PlanetNoise(const double d[3])
+{
+  double n = 0, amplitude = 0.5, frequency = 1.7;
+  for (int octave = 0; octave < 5; ++octave)
+  {
+    n += amplitude * ValueNoise(frequency * d[0] + 11, frequency * d[1] + 23, frequency * d[2] + 5);
+    amplitude *= 0.5;
+    frequency *= 2.1;
+  }
+  return n;
+}
+
 // LandAlpha: a fourth channel as the book's Earth for glossy textures (chapter 18) has it: 1
 // on land and ice, 0 on the water. Night: the same planet unlit (chapter 20's second layer):
 // black water and ice, dark land with the warm lights of towns (finer noise above a
@@ -396,14 +409,7 @@ vtkSmartPointer<vtkImageData> PlanetMap(Planet kind)
       const double longitude = (i + 0.5) / w * 2 * vtkMath::Pi(); // column 0: longitude 0
       const double d[3] = { std::cos(latitude) * std::cos(longitude),
         std::cos(latitude) * std::sin(longitude), std::sin(latitude) };
-      double n = 0, amplitude = 0.5, frequency = 1.7;
-      for (int octave = 0; octave < 5; ++octave)
-      {
-        n += amplitude *
-          ValueNoise(frequency * d[0] + 11, frequency * d[1] + 23, frequency * d[2] + 5);
-        amplitude *= 0.5;
-        frequency *= 2.1;
-      }
+      const double n = PlanetNoise(d);
       double c[3];
       const bool water = n < 0.5;
       if (n < 0.5)
@@ -474,17 +480,56 @@ vtkSmartPointer<vtkImageData> PlanetMap(Planet kind)
   return image;
 }
 
+// The planet's relief as a tangent-space normal map (chapter 21), in the map's layout: x east
+// (u), y north (v), z out, encoded as rgb = (n + 1) / 2. The height is the noise above the sea
+// level (the water flat at 0.5; ice lies on the land), its slopes taken by central differences a texel apart on the
+// unit sphere (east over cos(latitude) of arc), exaggerated 0.08 times the planet's radius.
+vtkSmartPointer<vtkImageData> PlanetNormalMap()
+{
+  const int w = 720, h = 360;
+  const double step = vtkMath::Pi() / h, relief = 0.08;
+  auto height = [](double latitude, double longitude) {
+    const double d[3] = { std::cos(latitude) * std::cos(longitude),
+      std::cos(latitude) * std::sin(longitude), std::sin(latitude) };
+    return std::max(PlanetNoise(d), 0.5); // the sea level
+  };
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < h; ++j)
+  {
+    const double latitude = ((j + 0.5) / h - 0.5) * vtkMath::Pi();
+    for (int i = 0; i < w; ++i)
+    {
+      const double longitude = (i + 0.5) / w * 2 * vtkMath::Pi();
+      const double east = (height(latitude, longitude + step) - height(latitude, longitude - step)) /
+        (2 * step * std::max(std::cos(latitude), 1e-3));
+      const double north =
+        (height(latitude + step, longitude) - height(latitude - step, longitude)) / (2 * step);
+      double n[3] = { -relief * east, -relief * north, 1.0 };
+      vtkMath::Normalize(n);
+      unsigned char* p = rgb + 3 * (static_cast<size_t>(j) * w + i);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = static_cast<unsigned char>(std::lround(255 * (0.5 + 0.5 * n[k])));
+      }
+    }
+  }
+  return image;
+}
+
 // The images' check and output: each file decodes to the generator's pixels exactly.
 int Images(const std::string& mode, const std::string& dir)
 {
   int failures = 0;
-  for (Planet kind : { Planet::Day, Planet::LandAlpha, Planet::Night })
+  for (int kind = 0; kind < 4; ++kind)
   {
-    const std::string path = dir +
-      (kind == Planet::LandAlpha ? "/planet_land_alpha.png"
-          : kind == Planet::Night ? "/planet_night.png"
-                                  : "/planet_map.png");
-    vtkSmartPointer<vtkImageData> image = PlanetMap(kind);
+    const char* const names[] = { "/planet_map.png", "/planet_land_alpha.png", "/planet_night.png",
+      "/planet_normal.png" };
+    const std::string path = dir + names[kind];
+    vtkSmartPointer<vtkImageData> image =
+      kind == 3 ? PlanetNormalMap() : PlanetMap(static_cast<Planet>(kind));
     if (mode == "--output")
     {
       vtkNew<vtkPNGWriter> writer;

@@ -12,6 +12,7 @@ set(classes
   vtkFXGlossyTextureEffect
   vtkFXImageReader
   vtkFXLightModel
+  vtkFXNormalMapEffect
   vtkFXOrderIndependentPass
   vtkFXOutlinePass
   vtkFXPerPixelListPass

@@ -5,21 +5,13 @@
 #include "vtkActor.h"                   // its property and matrix
 #include "vtkCamera.h"                  // the view transform
 #include "vtkFXBrushedMetalFunctions.h" // GLSL: vtkfxBrushDirection, vtkfxAddWard
+#include "vtkFXEffectTexture.h"         // tangents from texture coordinates
 #include "vtkFXLightModel.h"            // every light
-#include "vtkFieldData.h"               // PrepareActor's mark on the mesh
-#include "vtkFloatArray.h"              // ... its tangents
-#include "vtkIntArray.h"
-#include "vtkMatrix4x4.h" // transforms
+#include "vtkMatrix4x4.h"               // transforms
 #include "vtkNew.h"
 #include "vtkObjectFactory.h" // for vtkStandardNewMacro
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkPolyDataNormals.h"
-#include "vtkPolyDataTangents.h"
-#include "vtkProperty.h" // lighting
+#include "vtkProperty.h"      // lighting
 #include "vtkRenderer.h" // the camera
-#include "vtkTriangleFilter.h"
 
 #include <cmath> // std::isfinite
 
@@ -146,49 +138,9 @@ std::string vtkFXBrushedMetalEffect::PrepareActor(vtkActor* actor)
     return std::string();
   }
   // The brush along the first texture coordinate: point tangents dP/du from
-  // vtkPolyDataTangents (triangles and normals first), once per mesh.
-  const char* const marker = "vtkfx tangents from texture coordinates";
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
-  if (!mapper)
-  {
-    return "tangent=tcoords: the actor has no polydata mapper";
-  }
-  mapper->Update();
-  vtkPolyData* input = mapper->GetInput();
-  if (input && input->GetFieldData()->GetAbstractArray(marker))
-  {
-    return std::string(); // done before (the viewer switches effects on and off)
-  }
-  if (!input || !input->GetPointData()->GetTCoords())
-  {
-    return "tangent=tcoords: the mesh has no texture coordinates";
-  }
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(input);
-  vtkNew<vtkPolyDataNormals> normals; // vtkPolyDataTangents needs them
-  normals->SetInputConnection(triangles->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  vtkNew<vtkPolyDataTangents> tangents;
-  tangents->SetInputConnection(
-    input->GetPointData()->GetNormals() ? triangles->GetOutputPort() : normals->GetOutputPort());
-  tangents->Update();
-  vtkDataArray* computed = tangents->GetOutput()->GetPointData()->GetTangents();
-  if (!computed)
-  {
-    return "tangent=tcoords: no tangents from the texture coordinates (vtkPolyDataTangents)";
-  }
-  auto withTangents = vtkSmartPointer<vtkPolyData>::New();
-  withTangents->ShallowCopy(tangents->GetOutput());
-  vtkNew<vtkFloatArray> floats; // what VTK 9.1's mapper sends as tangentMC
-  floats->DeepCopy(computed);
-  floats->SetName("Tangents");
-  withTangents->GetPointData()->SetTangents(floats);
-  vtkNew<vtkIntArray> done;
-  done->SetName(marker);
-  withTangents->GetFieldData()->AddArray(done);
-  mapper->SetInputData(withTangents);
-  return std::string();
+  // vtkPolyDataTangents, once per mesh (shared with the normal map).
+  const std::string why = vtkfx::AddTangentsFromTextureCoordinates(actor);
+  return why.empty() ? why : "tangent=tcoords: " + why;
 }
 
 //------------------------------------------------------------------------------

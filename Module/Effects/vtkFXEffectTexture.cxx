@@ -3,17 +3,24 @@
 #include "vtkActor.h"              // its mapper, its renderer
 #include "vtkCallbackCommand.h"    // the renderer's EndEvent
 #include "vtkDataArray.h"          // the scalars
+#include "vtkFieldData.h"          // the tangents' mark
+#include "vtkFloatArray.h"         // the tangents
 #include "vtkFXDrawScale.h"        // the renderer drawing an actor
 #include "vtkImageData.h"          // the image
+#include "vtkIntArray.h"           // the tangents' mark
+#include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h" // the context
 #include "vtkOpenGLState.h"        // the unpack alignment
 #include "vtkPointData.h"          // the scalars
 #include "vtkPolyData.h"           // the texture coordinates
 #include "vtkPolyDataMapper.h"     // MapDataArrayToVertexAttribute
+#include "vtkPolyDataNormals.h"    // ... for the tangents
+#include "vtkPolyDataTangents.h"   // tangents from texture coordinates
 #include "vtkRenderer.h"           // its window
 #include "vtkSmartPointer.h"       // the coordinates' copy
 #include "vtkTexture.h"            // an image given as a texture
 #include "vtkTextureObject.h"      // the GL texture
+#include "vtkTriangleFilter.h"     // ... for the tangents
 #include "vtkfxOpenGL.h"           // GL names
 
 #include <cctype> // the setters' names
@@ -372,6 +379,52 @@ std::string MapTextureCoordinates(vtkActor* actor, const char* array, const char
   }
   mapper->MapDataArrayToVertexAttribute(
     attribute, array, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  return std::string();
+}
+
+std::string AddTangentsFromTextureCoordinates(vtkActor* actor)
+{
+  const char* const marker = "vtkfx tangents from texture coordinates";
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor ? actor->GetMapper() : nullptr);
+  if (!mapper)
+  {
+    return "the actor has no polydata mapper";
+  }
+  mapper->Update();
+  vtkPolyData* input = mapper->GetInput();
+  if (input && input->GetFieldData()->GetAbstractArray(marker))
+  {
+    return std::string(); // done before (the viewer switches effects on and off)
+  }
+  if (!input || !input->GetPointData()->GetTCoords())
+  {
+    return "the mesh has no point texture coordinates";
+  }
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  vtkNew<vtkPolyDataNormals> normals; // vtkPolyDataTangents needs them
+  normals->SetInputConnection(triangles->GetOutputPort());
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputConnection(
+    input->GetPointData()->GetNormals() ? triangles->GetOutputPort() : normals->GetOutputPort());
+  tangents->Update();
+  vtkDataArray* computed = tangents->GetOutput()->GetPointData()->GetTangents();
+  if (!computed)
+  {
+    return "no tangents from the texture coordinates (vtkPolyDataTangents)";
+  }
+  auto withTangents = vtkSmartPointer<vtkPolyData>::New();
+  withTangents->ShallowCopy(tangents->GetOutput());
+  vtkNew<vtkFloatArray> floats; // what VTK 9.1's mapper sends as tangentMC
+  floats->DeepCopy(computed);
+  floats->SetName("Tangents");
+  withTangents->GetPointData()->SetTangents(floats);
+  vtkNew<vtkIntArray> done;
+  done->SetName(marker);
+  withTangents->GetFieldData()->AddArray(done);
+  mapper->SetInputData(withTangents);
   return std::string();
 }
 }

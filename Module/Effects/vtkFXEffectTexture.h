@@ -112,6 +112,17 @@ private:
  * point texture coordinates", "the actor has no polydata mapper").
  */
 std::string MapTextureCoordinates(vtkActor* actor, const char* array, const char* attribute);
+
+/**
+ * Point tangents dP/du from the mesh's texture coordinates: vtkPolyDataTangents (on the mesh
+ * triangulated, with normals where it has none) once per mesh, the mapper's input replaced by
+ * a shallow copy with them as a float Tangents array (what VTK 9.1's mapper sends as
+ * tangentMC) and a mark, so that a second call changes nothing. Returns "" or why not ("the
+ * actor has no polydata mapper", "the mesh has no point texture coordinates", "no tangents
+ * from the texture coordinates (vtkPolyDataTangents)"). For brushed metal's tangent=tcoords
+ * and normal maps.
+ */
+std::string AddTangentsFromTextureCoordinates(vtkActor* actor);
 }
 
 #endif

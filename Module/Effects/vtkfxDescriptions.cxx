@@ -17,6 +17,7 @@ Description SphericalTextureDescription();
 Description GlossyTextureDescription();
 Description AlphaCutoutDescription();
 Description TextureLayersDescription();
+Description NormalMapDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -43,7 +44,8 @@ const std::vector<Description>& EffectDescriptions()
     ToonDescription(), CutawayDescription(), SkylightDescription(), FresnelDescription(),
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
     SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
-    AlphaCutoutDescription(), TextureLayersDescription(), ShaderDebugDescription() };
+    AlphaCutoutDescription(), TextureLayersDescription(), NormalMapDescription(),
+    ShaderDebugDescription() };
   return effects;
 }
 

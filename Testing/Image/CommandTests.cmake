@@ -30,7 +30,7 @@ vtkfx_command_test(cutaway_zero_normal 2 "^vtkfx-render: --effect cutaway:plane:
 vtkfx_command_test(skylight_zero_up 2 "^vtkfx-render: --effect skylight:up: 0,0,0 is not a direction$" --source sphere --effect skylight:up=0,0,0 --output ${out})
 vtkfx_command_test(fresnel_index_below_one 2 "^vtkfx-render: --effect fresnel:index: 0.5 is out of range \\[1, 100\\]$" --source sphere --effect fresnel:index=0.5 --output ${out})
 vtkfx_command_test(translucent_surface_bad_colour 2 "^vtkfx-render: --effect translucent-surface:diffuse: " --source sphere --effect translucent-surface:diffuse=2,0,0 --output ${out})
-vtkfx_command_test(brushed_metal_tcoords_without_tcoords 2 "^vtkfx-render: --effect brushed-metal: tangent=tcoords: the mesh has no texture coordinates$" --source sphere --effect brushed-metal:tangent=tcoords --output ${out})
+vtkfx_command_test(brushed_metal_tcoords_without_tcoords 2 "^vtkfx-render: --effect brushed-metal: tangent=tcoords: the mesh has no point texture coordinates$" --source sphere --effect brushed-metal:tangent=tcoords --output ${out})
 vtkfx_command_test(translucent_body_culled 2 "^vtkfx-render: --effect translucent-body: the body's thickness needs both faces, not back-face culling$" --source sphere --culling back --effect translucent-body --output ${out})
 vtkfx_command_test(brushed_metal_zero_axis 2 "^vtkfx-render: --effect brushed-metal:axis: 0,0,0 is not a direction$" --source sphere --effect brushed-metal:axis=0,0,0 --output ${out})
 vtkfx_command_test(impostors_take_no_effects 2 "^vtkfx-render: --effect toon: --source spheres draws sphere impostors, which take no per-actor effects but sphere-shadows yet$" --source spheres:count=10 --effect toon --output ${out})

@@ -422,7 +422,7 @@ TEST(RenderScene, BrushedMetalAlongTheFirstTextureCoordinate)
   catch (const UsageError& error)
   {
     EXPECT_STREQ(
-      error.what(), "--effect brushed-metal: tangent=tcoords: the mesh has no texture coordinates");
+      error.what(), "--effect brushed-metal: tangent=tcoords: the mesh has no point texture coordinates");
   }
 }
 
