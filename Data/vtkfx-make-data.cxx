@@ -503,7 +503,8 @@ vtkSmartPointer<vtkImageData> PlanetNormalMap()
     for (int i = 0; i < w; ++i)
     {
       const double longitude = (i + 0.5) / w * 2 * vtkMath::Pi();
-      const double east = (height(latitude, longitude + step) - height(latitude, longitude - step)) /
+      const double east =
+        (height(latitude, longitude + step) - height(latitude, longitude - step)) /
         (2 * step * std::max(std::cos(latitude), 1e-3));
       const double north =
         (height(latitude + step, longitude) - height(latitude - step, longitude)) / (2 * step);

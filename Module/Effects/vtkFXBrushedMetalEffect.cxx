@@ -11,7 +11,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h" // for vtkStandardNewMacro
 #include "vtkProperty.h"      // lighting
-#include "vtkRenderer.h" // the camera
+#include "vtkRenderer.h"      // the camera
 
 #include <cmath> // std::isfinite
 

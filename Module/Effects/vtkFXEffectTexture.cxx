@@ -1,13 +1,13 @@
 #include "vtkFXEffectTexture.h"
 
-#include "vtkActor.h"              // its mapper, its renderer
-#include "vtkCallbackCommand.h"    // the renderer's EndEvent
-#include "vtkDataArray.h"          // the scalars
-#include "vtkFieldData.h"          // the tangents' mark
-#include "vtkFloatArray.h"         // the tangents
-#include "vtkFXDrawScale.h"        // the renderer drawing an actor
-#include "vtkImageData.h"          // the image
-#include "vtkIntArray.h"           // the tangents' mark
+#include "vtkActor.h"           // its mapper, its renderer
+#include "vtkCallbackCommand.h" // the renderer's EndEvent
+#include "vtkDataArray.h"       // the scalars
+#include "vtkFXDrawScale.h"     // the renderer drawing an actor
+#include "vtkFieldData.h"       // the tangents' mark
+#include "vtkFloatArray.h"      // the tangents
+#include "vtkImageData.h"       // the image
+#include "vtkIntArray.h"        // the tangents' mark
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h" // the context
 #include "vtkOpenGLState.h"        // the unpack alignment
@@ -303,7 +303,9 @@ std::string EffectTexture::IdleReason(vtkActor* actor, const char* effect, const
   {
     // the setters: SetImage / SetTexture for a map, SetNightImage / ... for another key
     std::string name = key;
-    name = name == "map" ? "" : std::string(1, static_cast<char>(std::toupper(name[0]))) + name.substr(1);
+    name = name == "map"
+      ? ""
+      : std::string(1, static_cast<char>(std::toupper(name[0]))) + name.substr(1);
     return problem == "no image" ? "it has no " + std::string(key) + " (" + key + "=FILE, or Set" +
         name + "Image / Set" + name + "Texture)"
                                  : "its " + std::string(key) + " is unusable: " + problem;

@@ -2,14 +2,14 @@
 
 #include "vtkfxParameterDescription.h" // the description
 
-#include "vtkActor.h"                  // its property
-#include "vtkFXEffectTexture.h"        // tangents from texture coordinates
-#include "vtkFXImageReader.h"          // map=FILE
-#include "vtkFXNormalMapFunctions.h"   // GLSL: vtkfxNormalMapDecode, ...Cotangents, ...Turn
-#include "vtkImageData.h"              // the map
-#include "vtkObjectFactory.h"          // for vtkStandardNewMacro
-#include "vtkProperty.h"               // lighting
-#include "vtkTextureObject.h"          // the wrap modes
+#include "vtkActor.h"                // its property
+#include "vtkFXEffectTexture.h"      // tangents from texture coordinates
+#include "vtkFXImageReader.h"        // map=FILE
+#include "vtkFXNormalMapFunctions.h" // GLSL: vtkfxNormalMapDecode, ...Cotangents, ...Turn
+#include "vtkImageData.h"            // the map
+#include "vtkObjectFactory.h"        // for vtkStandardNewMacro
+#include "vtkProperty.h"             // lighting
+#include "vtkTextureObject.h"        // the wrap modes
 
 vtkStandardNewMacro(vtkFXNormalMapEffect);
 
@@ -165,14 +165,12 @@ vtkSmartPointer<vtkFXEffect> MakeNormalMap(const NamedParameters& p, vtkProperty
     effect->SetImage(ReadImageParameter(*file, "--effect normal-map:map"));
   }
   effect->SetStrength(NumberOf(p, "strength", effect->GetStrength()));
-  effect->SetEncoding(
-    ChoiceOf(p, "encoding", vtkFXNormalMapEffect::GetEncodingAsString(effect->GetEncoding())) ==
-        "ag"
+  effect->SetEncoding(ChoiceOf(p, "encoding",
+                        vtkFXNormalMapEffect::GetEncodingAsString(effect->GetEncoding())) == "ag"
       ? vtkFXNormalMapEffect::AG
       : vtkFXNormalMapEffect::RGB);
-  effect->SetFrame(
-    ChoiceOf(p, "frame", vtkFXNormalMapEffect::GetFrameAsString(effect->GetFrame())) ==
-        "derivatives"
+  effect->SetFrame(ChoiceOf(p, "frame",
+                     vtkFXNormalMapEffect::GetFrameAsString(effect->GetFrame())) == "derivatives"
       ? vtkFXNormalMapEffect::Derivatives
       : vtkFXNormalMapEffect::Tangents);
   effect->SetFilter(
@@ -189,8 +187,8 @@ Description NormalMapDescription()
     "normal mapping (book chapter 21): a tangent-space normal map through the mesh's texture "
     "coordinates turns the normal VTK lights with",
     { File("map", "none", "the normal map (PNG, JPEG, EXR, TIFF): x along u, y along v, z out"),
-      Number("strength", "1", "the map's tilt applied: 0 the mesh's normal, 1 as stored", 0.0,
-        100.0, 3),
+      Number(
+        "strength", "1", "the map's tilt applied: 0 the mesh's normal, 1 as stored", 0.0, 100.0, 3),
       Choice("encoding", "rgb", "the texel: 2 rgb - 1, or x, y = 2 (a, g) - 1 (the book's)",
         { "rgb", "ag" }),
       Choice("frame", "tangents",

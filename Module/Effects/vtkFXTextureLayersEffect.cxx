@@ -90,8 +90,8 @@ void vtkFXTextureLayersEffect::GetShaderCode(
   const std::string uv = p + "tcoordVSOutput";
   // 1. the day texel is the material's colour, which VTK's lighting then lights
   code.FragmentPreLight += "  vec4 " + p + "dayTexel = " + this->Lookup(0, p, uv) +
-    "; // texture layers: the day map\n  diffuseColor *= " + p + "dayTexel.rgb;\n  ambientColor *= " +
-    p + "dayTexel.rgb;\n";
+    "; // texture layers: the day map\n  diffuseColor *= " + p +
+    "dayTexel.rgb;\n  ambientColor *= " + p + "dayTexel.rgb;\n";
   const bool lit = vtkFXLightModel::IsLit(context);
   if (!lit)
   {
@@ -106,8 +106,8 @@ void vtkFXTextureLayersEffect::GetShaderCode(
   for (int i = 0; i < lights; ++i)
   {
     const std::string n = std::to_string(i);
-    const std::string body = vtkFXLightModel::LightVector(context, code, i, "N",
-      vertex ? "vtkfxPosVC.xyz" : context.PositionVC, "L" + n, "a" + n);
+    const std::string body = vtkFXLightModel::LightVector(
+      context, code, i, "N", vertex ? "vtkfxPosVC.xyz" : context.PositionVC, "L" + n, "a" + n);
     level += (lights > 1 ? "    if (" + p + "keyLight == " + n + ")\n    {\n" : "    {\n") + body +
       "      Lk = L" + n + ";\n      ak = a" + n + ";\n    }\n";
   }
@@ -131,8 +131,8 @@ void vtkFXTextureLayersEffect::GetShaderCode(
   code.FragmentPostLight += "  { // texture layers (book chapter 20): the night map\n" +
     (vertex ? "    float level = clamp(" + p + "levelVSOutput, 0.0, 1.0);\n"
             : "    vec3 N = vtkfxNSeen;\n" + level) +
-    "    gl_FragData[0].rgb += (1.0 - level) * " + p + "nightColor * " + this->Lookup(this->Night, p, uv) +
-    ".rgb;\n  }\n";
+    "    gl_FragData[0].rgb += (1.0 - level) * " + p + "nightColor * " +
+    this->Lookup(this->Night, p, uv) + ".rgb;\n  }\n";
 }
 
 //------------------------------------------------------------------------------
@@ -194,8 +194,7 @@ vtkSmartPointer<vtkFXEffect> MakeTextureLayers(const NamedParameters& p, vtkProp
   }
   effect->SetNightColor(VectorOf(p, "night-color", effect->GetNightColor()).data());
   effect->SetLevel(
-    ChoiceOf(p, "level", vtkFXTextureLayersEffect::GetLevelAsString(effect->GetLevel())) ==
-        "vertex"
+    ChoiceOf(p, "level", vtkFXTextureLayersEffect::GetLevelAsString(effect->GetLevel())) == "vertex"
       ? vtkFXTextureLayersEffect::Vertex
       : vtkFXTextureLayersEffect::Pixel);
   effect->SetFilter(ChoiceOf(p, "filter",

@@ -138,7 +138,7 @@ std::vector<Case> TextureCases()
     {
       Case c = plain;
       c.Texture = way;
-      c.Method = c.Texture == "day" ? "VTK texture (the day map alone)"
+      c.Method = c.Texture == "day"   ? "VTK texture (the day map alone)"
         : c.Texture == "layers-pixel" ? "texture-layers pixel"
                                       : "texture-layers vertex";
       c.Approximate = c.Texture == "layers-vertex";

@@ -10,6 +10,7 @@
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXGlossyTextureEffect.h"
+#include "vtkFXNormalMapEffect.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXShaderCode.h"
 #include "vtkFXSilhouetteEffect.h"
@@ -224,6 +225,8 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "alpha cut-out", { "alpha cut-out" } },
     { "texture layers", { "texture layers" } },
     { "level per vertex", { "levelVSOutput" } },
+    { "normal map", { "vtkfxNormalMapDecode", "vtkfxNormalMapTurn", "normal map" } },
+    { "cotangent frame", { "dFdx(vtkfx0_tcoordVSOutput)" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -282,6 +285,16 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetLevel(level);
     return effect;
   };
+  auto bumps = [](int frame) {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXNormalMapEffect>::New();
+    effect->SetImage(map);
+    effect->SetFrame(frame);
+    return effect;
+  };
   auto spherical = [](int filter) {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(4, 2, 1);
@@ -323,6 +336,9 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
       { "texture layers", "texture coordinates", "light model", "side", "seen normal" } },
     { "texture layers, per vertex", layers(vtkFXTextureLayersEffect::Vertex),
       { "texture layers", "texture coordinates", "light model", "level per vertex" } },
+    // no tangents on this mesh (no PrepareActor): the derivatives' frame, said once
+    { "normal map, derivatives", bumps(vtkFXNormalMapEffect::Derivatives),
+      { "normal map", "cotangent frame", "texture coordinates", "side", "seen normal" } },
   };
   for (const Case& c : cases)
   {

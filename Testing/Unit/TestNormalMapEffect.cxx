@@ -255,8 +255,8 @@ TEST(NormalMapEffect, AConstantTiltDrawsCosTExactlyUnderTheHeadlight)
     for (double degrees : { 0.0, 30.0, 60.0, 85.0 })
     {
       const double t = glm::radians(degrees);
-      for (const glm::dvec3& axis : { glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0),
-             glm::normalize(glm::dvec3(1, -1, 0)) })
+      for (const glm::dvec3& axis :
+        { glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::normalize(glm::dvec3(1, -1, 0)) })
       {
         for (bool ag : { false, true })
         {
@@ -264,11 +264,13 @@ TEST(NormalMapEffect, AConstantTiltDrawsCosTExactlyUnderTheHeadlight)
           scene.Diffuse();
           scene.Look({ 0, 0, 3 }, { 0, 1, 0 });
           scene.Effect->SetFrame(frame);
-          scene.Effect->SetImage(ConstantMap(std::sin(t) * axis + glm::dvec3(0, 0, std::cos(t)), ag));
+          scene.Effect->SetImage(
+            ConstantMap(std::sin(t) * axis + glm::dvec3(0, 0, std::cos(t)), ag));
           scene.Effect->SetEncoding(ag ? vtkFXNormalMapEffect::AG : vtkFXNormalMapEffect::RGB);
           scene.Add();
           scene.Render();
-          const double worst = scene.Compare(2e-6,
+          const double worst = scene.Compare(
+            2e-6,
             [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
               return glm::dvec3(std::cos(t));
             },
@@ -296,7 +298,8 @@ TEST(NormalMapEffect, StrengthScalesTheTilt)
     const double want =
       std::cos(t) / std::sqrt(s * s * std::sin(t) * std::sin(t) + std::cos(t) * std::cos(t));
     scene.Compare(
-      2e-6, [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
+      2e-6,
+      [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
         return glm::dvec3(want);
       },
       0);
@@ -323,8 +326,8 @@ TEST(NormalMapEffect, TangentsFrameMatchesTheInterpolatedPointTangents)
   const glm::dmat4 model = ToGLM(scene.Actor->GetMatrix());
   const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(camera.View * model)));
   vtkDataArray* tangents = scene.Drawn()->GetPointData()->GetTangents();
-  const double worst = scene.Compare(3e-5,
-    [&](const Hit& hit, const glm::dvec3& P, const glm::dvec3& V, const glm::dvec3& N) {
+  const double worst = scene.Compare(
+    3e-5, [&](const Hit& hit, const glm::dvec3& P, const glm::dvec3& V, const glm::dvec3& N) {
       glm::dvec3 T(0.0);
       for (int k = 0; k < 3; ++k)
       {
@@ -451,7 +454,8 @@ TEST(NormalMapEffect, DerivativesFollowAMirroredMappingAndTangentsMirrorTheBumps
     const double sign = frame == vtkFXNormalMapEffect::Derivatives ? 1 : -1;
     const double want = (sign * std::sin(t) + std::cos(t)) / std::sqrt(2.0);
     scene.Compare(
-      2e-6, [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
+      2e-6,
+      [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
         return glm::dvec3(want);
       },
       0);
@@ -543,10 +547,9 @@ TEST(NormalMapEffect, RefusalsAndIdleReasons)
   scene.Render();
   scene.Render();
   EXPECT_EQ(messages.Warnings(), 1) << messages.Text();
-  EXPECT_NE(messages.Text().find(
-              "normal-map on vtkOpenGLActor"), std::string::npos);
-  EXPECT_NE(messages.Text().find("it has no map (map=FILE, or SetImage / SetTexture)"),
-    std::string::npos)
+  EXPECT_NE(messages.Text().find("normal-map on vtkOpenGLActor"), std::string::npos);
+  EXPECT_NE(
+    messages.Text().find("it has no map (map=FILE, or SetImage / SetTexture)"), std::string::npos)
     << messages.Text();
   scene.Effect->SetImage(ConstantMap({ 0, 0, 1 }));
   scene.Actor->GetProperty()->LightingOff();
@@ -576,7 +579,8 @@ TEST(NormalMapEffect, TangentsMissingAreReportedOnceAndTheDerivativesUsed)
     std::string::npos)
     << messages.Text();
   scene.Compare(
-    2e-6, [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
+    2e-6,
+    [&](const Hit&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&) {
       return glm::dvec3(std::cos(t));
     },
     0);

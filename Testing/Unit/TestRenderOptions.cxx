@@ -421,8 +421,8 @@ TEST(RenderScene, BrushedMetalAlongTheFirstTextureCoordinate)
   }
   catch (const UsageError& error)
   {
-    EXPECT_STREQ(
-      error.what(), "--effect brushed-metal: tangent=tcoords: the mesh has no point texture coordinates");
+    EXPECT_STREQ(error.what(),
+      "--effect brushed-metal: tangent=tcoords: the mesh has no point texture coordinates");
   }
 }
 

@@ -61,8 +61,8 @@ struct Scene : MeshScene
   }
 
   /// A light from `position` towards the origin; the terminator crosses the visible side.
-  vtkLight* AddLight(const glm::dvec3& position, double intensity = 1.0,
-    const glm::dvec3& colour = glm::dvec3(1.0))
+  vtkLight* AddLight(
+    const glm::dvec3& position, double intensity = 1.0, const glm::dvec3& colour = glm::dvec3(1.0))
   {
     vtkNew<vtkLight> light;
     light->SetLightTypeToSceneLight();
@@ -81,8 +81,8 @@ struct Scene : MeshScene
   }
 
   /// The key light's level at view-space point P of unit normal N (the brightest light).
-  static double Level(const std::vector<LightModel>& lights, const glm::dvec3& P,
-    const glm::dvec3& N)
+  static double Level(
+    const std::vector<LightModel>& lights, const glm::dvec3& P, const glm::dvec3& N)
   {
     size_t key = 0;
     auto brightness = [](const LightModel& l) { return (l.Color.x + l.Color.y + l.Color.z) / 3; };
