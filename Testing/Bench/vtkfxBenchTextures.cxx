@@ -16,11 +16,20 @@
 // at the key light's level per pixel and per vertex (the book's). The per-vertex row's error is
 // measured against the per-pixel row's picture (float), which the unit tests check against
 // their CPU model to 1e-5: the cost of interpolating the level across the triangles.
+//
+// The bumpy sphere rows (book chapter 21): the same sphere, 16 x 16 to 256 x 256, white, diffuse
+// only, under a sun from the side, drawn by plain VTK without a map (the baseline) and with
+// vtkFXNormalMapEffect and the planet's relief (Data/planet_normal.png, strength 3) in either
+// frame: the point tangents' (interpolated) and the derivatives' (per triangle). The error is
+// against the relief on the true sphere: the pixel's point from its depth, its direction d, the
+// sphere's frame there (east, north, d), the map's normal bilinear at d's longitude and
+// latitude, and max(0, N'.L): the frame's own error, the facets' normal included.
 #include "vtkfxBenchScenes.h"
 
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXImageReader.h"
+#include "vtkFXNormalMapEffect.h"
 #include "vtkFXSphericalTextureEffect.h"
 #include "vtkFXTextureLayersEffect.h"
 
@@ -72,6 +81,20 @@ vtkImageData* NightMap()
 {
   static vtkSmartPointer<vtkImageData> map;
   return ReadMap("planet_night.png", map);
+}
+
+vtkImageData* ReliefMap()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  return ReadMap("planet_normal.png", map);
+}
+
+const double Relief = 3.0;                    // the bumpy sphere's strength
+const double Sun[3] = { -0.8, 0.55, -0.2 }; // the bumpy sphere's light direction (not unit)
+
+bool Bumpy(const Case& c)
+{
+  return c.Texture.rfind("bumps-", 0) == 0;
 }
 
 bool DayAndNight(const Case& c)
@@ -148,6 +171,27 @@ std::vector<Case> TextureCases()
     twin.Texture = "plain-lit";
     cases.push_back(twin);
   }
+  for (int resolution : { 16, 64, 256 })
+  {
+    Case plain;
+    plain.Scene = "bumpy sphere";
+    plain.Method = plain.Baseline = "plain VTK lit (no map)";
+    plain.Resolution = resolution;
+    plain.Triangles = 2 * resolution * resolution;
+    plain.Texture = "bumps-none";
+    cases.push_back(plain);
+    for (const char* way : { "bumps-tangents", "bumps-derivatives" })
+    {
+      Case c = plain;
+      c.Texture = way;
+      c.Method = c.Texture == "bumps-tangents" ? "normal-map tangents" : "normal-map derivatives";
+      c.Approximate = true;
+      cases.push_back(c);
+    }
+    Case twin = HarnessCheck(plain);
+    twin.Texture = "bumps-none";
+    cases.push_back(twin);
+  }
   return cases;
 }
 
@@ -161,7 +205,7 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
   mapper->SetInputConnection(sphere->GetOutputPort());
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetLighting(DayAndNight(c));
+  actor->GetProperty()->SetLighting(DayAndNight(c) || Bumpy(c));
   if (c.Texture == "vtk")
   {
     vtkNew<vtkTexture> texture;
@@ -196,6 +240,26 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
     layers->PrepareActor(actor);
     vtkFXEffectStack::For(actor)->AddEffect(layers);
   }
+  else if (c.Texture == "bumps-tangents" || c.Texture == "bumps-derivatives")
+  {
+    vtkNew<vtkFXNormalMapEffect> bumps;
+    bumps->SetImage(ReliefMap());
+    bumps->SetStrength(Relief);
+    bumps->SetFilterToLinear(); // the error's model reads the full map
+    bumps->SetFrame(c.Texture == "bumps-tangents" ? vtkFXNormalMapEffect::Tangents
+                                                  : vtkFXNormalMapEffect::Derivatives);
+    bumps->PrepareActor(actor);
+    vtkFXEffectStack::For(actor)->AddEffect(bumps);
+  }
+  if (Bumpy(c))
+  {
+    vtkNew<vtkLight> sun;
+    sun->SetLightTypeToSceneLight();
+    sun->SetPositional(false);
+    sun->SetPosition(-Sun[0], -Sun[1], -Sun[2]);
+    sun->SetFocalPoint(0, 0, 0);
+    renderer->AddLight(sun);
+  }
   if (DayAndNight(c))
   {
     vtkNew<vtkLight> sun; // from the side: the terminator across the visible side
@@ -221,6 +285,7 @@ void Bench::MeasureTextureError(Case& c)
     this->MeasureLayersError(c);
     return;
   }
+  const bool bumpy = Bumpy(c);
   vtkNew<vtkRenderer> renderer;
   this->AddTextureScene(c, renderer);
   vtkNew<vtkRenderStepsPass> steps;
@@ -246,7 +311,36 @@ void Bench::MeasureTextureError(Case& c)
       const double u = std::atan2(p[1], p[0]) / (2 * vtkMath::Pi());
       const double v = 0.5 + std::atan2(p[2], r) / vtkMath::Pi();
       double want[3];
-      Bilinear(PlanetMap(), u, v, want);
+      if (bumpy && r < 0.25 * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]))
+      {
+        continue; // near the poles the east direction turns round (and the map pinches)
+      }
+      if (bumpy)
+      {
+        // the relief on the true sphere: its frame at d, the map's normal, diffuse white
+        double n[3];
+        Bilinear(ReliefMap(), u, v, n);
+        double m[3] = { Relief * (2 * n[0] - 1), Relief * (2 * n[1] - 1), 2 * n[2] - 1 };
+        vtkMath::Normalize(m);
+        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        const double d[3] = { p[0] / length, p[1] / length, p[2] / length };
+        const double east[3] = { -p[1] / r, p[0] / r, 0 };
+        double north[3];
+        vtkMath::Cross(d, east, north);
+        double N[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          N[k] = m[0] * east[k] + m[1] * north[k] + m[2] * d[k];
+        }
+        vtkMath::Normalize(N);
+        double sun[3] = { Sun[0], Sun[1], Sun[2] };
+        vtkMath::Normalize(sun);
+        want[0] = want[1] = want[2] = std::max(0.0, -vtkMath::Dot(N, sun));
+      }
+      else
+      {
+        Bilinear(PlanetMap(), u, v, want);
+      }
       for (int k = 0; k < 3; ++k)
       {
         const double error = std::abs(static_cast<double>(rgba[k]) - want[k]);
