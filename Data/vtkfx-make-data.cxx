@@ -520,24 +520,95 @@ vtkSmartPointer<vtkImageData> PlanetNormalMap()
   return image;
 }
 
+// Cobblestones for parallax and normal maps (chapters 21 and 22), a tile that repeats both ways:
+// stones around jittered points of an 8 x 8 grid (Worley's cellular noise on the torus), each a
+// rounded dome rising from the mortar at its edge, where the distances
+// to the nearest and the second-nearest point are equal; a third of a cell from it, the top.
+double CobbleHeight(double s, double t)
+{
+  const int cells = 8;
+  double f1 = 1e9, f2 = 1e9;
+  const int ci = static_cast<int>(std::floor(s * cells)),
+            cj = static_cast<int>(std::floor(t * cells));
+  for (int dj = -2; dj <= 2; ++dj)
+  {
+    for (int di = -2; di <= 2; ++di)
+    {
+      const int i = ci + di, j = cj + dj;
+      const int wi = ((i % cells) + cells) % cells, wj = ((j % cells) + cells) % cells;
+      const double x = (i + 0.15 + 0.7 * Hash(wi, wj, 1)) / cells;
+      const double y = (j + 0.15 + 0.7 * Hash(wi, wj, 2)) / cells;
+      const double d = std::hypot(s - x, t - y);
+      if (d < f1)
+      {
+        f2 = f1;
+        f1 = d;
+      }
+      else if (d < f2)
+      {
+        f2 = d;
+      }
+    }
+  }
+  const double e = std::min(1.0, (f2 - f1) / (0.3 * 2.0 / cells)); // 0 at the edge, 1 inside
+  return 0.15 + 0.85 * std::sqrt(e * (2 - e));
+}
+
+// The cobbles' height (16-bit grey: a smooth field) or their normal map for a tile one unit
+// across whose heights span 0.06 (x along s, y along t, rgb = (n + 1) / 2, 8-bit).
+vtkSmartPointer<vtkImageData> CobbleMap(bool normals)
+{
+  const int w = 256;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, w, 1);
+  image->AllocateScalars(normals ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, normals ? 3 : 1);
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  const double step = 1.0 / w, relief = 0.06;
+  for (int j = 0; j < w; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double s = (i + 0.5) / w, t = (j + 0.5) / w;
+      const vtkIdType id = static_cast<vtkIdType>(j) * w + i;
+      if (!normals)
+      {
+        a->SetComponent(id, 0, std::lround(65535 * CobbleHeight(s, t)));
+        continue;
+      }
+      double n[3] = { -relief * (CobbleHeight(s + step, t) - CobbleHeight(s - step, t)) /
+          (2 * step),
+        -relief * (CobbleHeight(s, t + step) - CobbleHeight(s, t - step)) / (2 * step), 1.0 };
+      vtkMath::Normalize(n);
+      for (int k = 0; k < 3; ++k)
+      {
+        a->SetComponent(id, k, std::lround(255 * (0.5 + 0.5 * n[k])));
+      }
+    }
+  }
+  return image;
+}
+
 // The images' check and output: each file decodes to the generator's pixels exactly.
 int Images(const std::string& mode, const std::string& dir)
 {
   int failures = 0;
-  for (int kind = 0; kind < 4; ++kind)
+  for (int kind = 0; kind < 6; ++kind)
   {
     const char* const names[] = { "/planet_map.png", "/planet_land_alpha.png", "/planet_night.png",
-      "/planet_normal.png" };
+      "/planet_normal.png", "/cobbles_height.png", "/cobbles_normal.png" };
     const std::string path = dir + names[kind];
-    vtkSmartPointer<vtkImageData> image =
-      kind == 3 ? PlanetNormalMap() : PlanetMap(static_cast<Planet>(kind));
+    vtkSmartPointer<vtkImageData> image = kind == 5 ? CobbleMap(true)
+      : kind == 4                                   ? CobbleMap(false)
+      : kind == 3                                   ? PlanetNormalMap()
+                                                    : PlanetMap(static_cast<Planet>(kind));
     if (mode == "--output")
     {
       vtkNew<vtkPNGWriter> writer;
       writer->SetFileName(path.c_str());
       writer->SetInputData(image);
       writer->Write();
-      std::cout << path << ": 720 x 360 pixels\n";
+      const int* d = image->GetDimensions();
+      std::cout << path << ": " << d[0] << " x " << d[1] << " pixels\n";
       continue;
     }
     vtkNew<vtkPNGReader> reader;

@@ -14,6 +14,7 @@ set(classes
   vtkFXLightModel
   vtkFXNormalMapEffect
   vtkFXOrderIndependentPass
+  vtkFXParallaxEffect
   vtkFXOutlinePass
   vtkFXPerPixelListPass
   vtkFXPerPixelListStatistics

@@ -37,7 +37,7 @@ void vtkFXAlphaCutoutEffect::GetShaderCode(
     "uniform sampler2D " + p + "map;\nuniform float " + p + "threshold;\n";
   // 1. at the start of main, before VTK's depth-peeling and clipping code: the cut reaches
   // every stage (the texel kept for the colour below)
-  code.FragmentEarly += "  vec4 " + p + "texel = " + this->Lookup(p, p + "tcoordVSOutput") +
+  code.FragmentEarly += "  vec4 " + p + "texel = " + this->Lookup(p, "vtkfxTCoord") +
     "; // alpha cut-out\n  if (" + p + "texel.a < " + p + "threshold)\n  {\n    discard;\n  }\n";
   // 2. the texel is the material's colour; blended, its alpha the opacity
   code.FragmentPreLight += "  diffuseColor *= " + p + "texel.rgb; // alpha cut-out\n  " +

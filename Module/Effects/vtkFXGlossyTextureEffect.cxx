@@ -39,7 +39,7 @@ void vtkFXGlossyTextureEffect::GetShaderCode(
   const std::string& p = context.Prefix;
   AddTextureCoordinates(code, p);
   code.FragmentDeclarations += "uniform sampler2D " + p + "map;\n";
-  const std::string lookup = this->Lookup(p, p + "tcoordVSOutput");
+  const std::string lookup = this->Lookup(p, "vtkfxTCoord");
   // the texel is the material's diffuse and ambient colour; its alpha (or 1 - alpha) scales
   // the specular colour VTK's lighting that follows uses
   std::string pre = "  { // glossy texture\n    vec4 texel = " + lookup +

@@ -63,6 +63,8 @@ public:
   /// Maps the mesh's point texture coordinates to the effect's attribute; refuses a mesh
   /// without them. Call it again after the mesh changes.
   std::string PrepareActor(vtkActor* actor) override;
+  /// It reads the texture coordinates (a parallax effect moves them).
+  bool ReadsTextureCoordinates() const override { return true; }
 
 protected:
   vtkFXGlossyTextureEffect();

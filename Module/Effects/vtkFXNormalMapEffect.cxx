@@ -68,7 +68,7 @@ void vtkFXNormalMapEffect::GetShaderCode(
   code.RequireTangent = tangents;
   code.FragmentDeclarations +=
     "uniform sampler2D " + p + "map;\nuniform float " + p + "strength;\n";
-  const std::string uv = p + "tcoordVSOutput";
+  const std::string uv = "vtkfxTCoord";
   std::string frame;
   if (tangents)
   {

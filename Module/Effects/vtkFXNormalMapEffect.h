@@ -101,6 +101,8 @@ public:
   /// input replaced by a shallow copy with them, once per mesh); refuses a mesh without
   /// texture coordinates. Call it again after the mesh changes.
   std::string PrepareActor(vtkActor* actor) override;
+  /// It reads the texture coordinates (a parallax effect moves them).
+  bool ReadsTextureCoordinates() const override { return true; }
   /// Idle without a usable map, or for an unlit actor (nothing lights the normal).
   bool IsIdle(vtkActor* actor) override;
   std::string GetIdleReason(vtkActor* actor) override;

@@ -7,6 +7,13 @@
 //------------------------------------------------------------------------------
 void vtkFXShaderCode::AddVarying(const std::string& type, const std::string& name)
 {
+  for (const Varying& v : this->Varyings)
+  {
+    if (v.Name == name)
+    {
+      return; // one varying of a name (effects sharing one: the texture coordinates)
+    }
+  }
   this->Varyings.push_back({ type, name });
 }
 
@@ -36,7 +43,10 @@ void vtkFXShaderCode::Append(const vtkFXShaderCode& other)
   this->RequireVertexValues = this->RequireVertexValues || other.RequireVertexValues;
   this->RequireModelFromView = this->RequireModelFromView || other.RequireModelFromView;
   this->RequireTangent = this->RequireTangent || other.RequireTangent;
-  this->Varyings.insert(this->Varyings.end(), other.Varyings.begin(), other.Varyings.end());
+  for (const Varying& v : other.Varyings)
+  {
+    this->AddVarying(v.Type, v.Name);
+  }
   this->Functions.insert(other.Functions.begin(), other.Functions.end());
 }
 

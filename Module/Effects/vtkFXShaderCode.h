@@ -180,7 +180,8 @@ public:
 
   /// A value computed in the vertex shader and interpolated: write
   /// `<name>VSOutput` in VertexImpl, read `<name>VSOutput` in the fragment
-  /// code. The stack declares it in every stage (geometry shader included).
+  /// code. The stack declares it in every stage (geometry shader included),
+  /// once per name: effects that add the same name share it.
   void AddVarying(const std::string& type, const std::string& name);
 
   /// A GLSL function (or constant) emitted once per shader however many

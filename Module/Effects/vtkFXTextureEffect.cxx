@@ -152,13 +152,18 @@ std::string vtkFXTextureEffect::MapTextureCoordinates(vtkActor* actor)
   return vtkfx::MapTextureCoordinates(actor, "vtkfx texture tcoords", "vtkfxTCoordMC");
 }
 
-void vtkFXTextureEffect::AddTextureCoordinates(vtkFXShaderCode& code, const std::string& prefix)
+void vtkFXTextureEffect::AddTextureCoordinates(vtkFXShaderCode& code, const std::string&)
 {
-  // the attribute MapTextureCoordinates maps; declared once however many effects read it
+  // the attribute MapTextureCoordinates maps, one varying and one fragment variable, declared
+  // once however many effects read them (vtkFXShaderCode merges varyings of one name)
   code.VertexDeclarations +=
     "#ifndef VTKFX_TCOORD\n#define VTKFX_TCOORD\nin vec2 vtkfxTCoordMC;\n#endif\n";
-  code.AddVarying("vec2", prefix + "tcoord");
-  code.VertexImpl += "  " + prefix + "tcoordVSOutput = vtkfxTCoordMC; // texture coordinates\n";
+  code.AddVarying("vec2", "vtkfxTCoord");
+  code.VertexImpl += "#ifndef VTKFX_TCOORD_SET\n#define VTKFX_TCOORD_SET\n"
+                     "  vtkfxTCoordVSOutput = vtkfxTCoordMC; // texture coordinates\n#endif\n";
+  code.FragmentEarly += "#ifndef VTKFX_TCOORD_READ\n#define VTKFX_TCOORD_READ\n"
+                        "  vec2 vtkfxTCoord = vtkfxTCoordVSOutput; // a parallax effect moves it\n"
+                        "#endif\n";
 }
 
 std::string vtkFXTextureEffect::Lookup(

@@ -79,6 +79,11 @@ public:
   static const char* GetFilterAsString(int filter);
   ///@}
 
+  /// Whether the effect reads the mesh's texture coordinates (vtkfxTCoord), which a parallax
+  /// effect moves: false here, true for glossy-texture, alpha-cutout, texture-layers and
+  /// normal-map.
+  virtual bool ReadsTextureCoordinates() const { return false; }
+
   /// Idle without a usable image (each of them), or after GL refused one (until it changes).
   bool IsIdle(vtkActor* actor) override;
   std::string GetIdleReason(vtkActor* actor) override;
@@ -122,9 +127,10 @@ protected:
    * For a subclass that reads its image through the mesh's texture coordinates (glossy
    * textures, cut-outs): MapTextureCoordinates (from PrepareActor) maps a copy of the mesh's
    * point TCoords to the vertex attribute `vtkfxTCoordMC`, or says why not ("the mesh has no
-   * point texture coordinates"); AddTextureCoordinates gives the fragment shader
-   * `<prefix>tcoordVSOutput`, interpolated. Every such effect of an actor shares the
-   * attribute.
+   * point texture coordinates"); AddTextureCoordinates gives the fragment shader `vec2
+   * vtkfxTCoord`, interpolated, from the early code on. Every such effect of an actor shares
+   * the attribute and the variable, so a parallax effect (vtkFXParallaxEffect) that moves
+   * vtkfxTCoord in its early code moves it for the texture effects composed after it.
    */
   std::string MapTextureCoordinates(vtkActor* actor);
   static void AddTextureCoordinates(vtkFXShaderCode& code, const std::string& prefix);

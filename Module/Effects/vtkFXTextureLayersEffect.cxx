@@ -87,7 +87,7 @@ void vtkFXTextureLayersEffect::GetShaderCode(
   AddTextureCoordinates(code, p);
   code.FragmentDeclarations += "uniform sampler2D " + p + "day;\nuniform sampler2D " + p +
     "night;\nuniform vec3 " + p + "nightColor;\n";
-  const std::string uv = p + "tcoordVSOutput";
+  const std::string uv = "vtkfxTCoord";
   // 1. the day texel is the material's colour, which VTK's lighting then lights
   code.FragmentPreLight += "  vec4 " + p + "dayTexel = " + this->Lookup(0, p, uv) +
     "; // texture layers: the day map\n  diffuseColor *= " + p +

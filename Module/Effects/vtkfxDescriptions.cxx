@@ -18,6 +18,7 @@ Description GlossyTextureDescription();
 Description AlphaCutoutDescription();
 Description TextureLayersDescription();
 Description NormalMapDescription();
+Description ParallaxDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -45,7 +46,7 @@ const std::vector<Description>& EffectDescriptions()
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
     SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
     AlphaCutoutDescription(), TextureLayersDescription(), NormalMapDescription(),
-    ShaderDebugDescription() };
+    ParallaxDescription(), ShaderDebugDescription() };
   return effects;
 }
 

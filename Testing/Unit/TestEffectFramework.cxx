@@ -226,7 +226,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "texture layers", { "texture layers" } },
     { "level per vertex", { "levelVSOutput" } },
     { "normal map", { "vtkfxNormalMapDecode", "vtkfxNormalMapTurn", "normal map" } },
-    { "cotangent frame", { "dFdx(vtkfx0_tcoordVSOutput)" } },
+    { "cotangent frame", { "dFdx(vtkfxTCoord)" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
