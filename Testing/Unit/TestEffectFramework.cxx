@@ -11,6 +11,7 @@
 #include "vtkFXFresnelEffect.h"
 #include "vtkFXGlossyTextureEffect.h"
 #include "vtkFXNormalMapEffect.h"
+#include "vtkFXParallaxEffect.h"
 #include "vtkFXPolyDataMapper.h"
 #include "vtkFXShaderCode.h"
 #include "vtkFXSilhouetteEffect.h"
@@ -227,6 +228,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "level per vertex", { "levelVSOutput" } },
     { "normal map", { "vtkfxNormalMapDecode", "vtkfxNormalMapTurn", "normal map" } },
     { "cotangent frame", { "dFdx(vtkfxTCoord)" } },
+    { "parallax", { "vtkfxParallax", "parallax (book chapter 22)" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -239,6 +241,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     std::string Name;
     vtkSmartPointer<vtkFXEffect> Effect;
     std::set<std::string> Uses; // the owners whose names must be there; the others must not
+    vtkSmartPointer<vtkFXEffect> Then = nullptr; // a second effect after it (parallax's reader)
   };
   auto toon = [](int outline) {
     auto effect = vtkSmartPointer<vtkFXToonEffect>::New();
@@ -295,6 +298,15 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetFrame(frame);
     return effect;
   };
+  auto parallax = []() {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    map->GetPointData()->GetScalars()->Fill(200);
+    auto effect = vtkSmartPointer<vtkFXParallaxEffect>::New();
+    effect->SetImage(map);
+    return effect;
+  };
   auto spherical = [](int filter) {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(4, 2, 1);
@@ -339,6 +351,9 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     // no tangents on this mesh (no PrepareActor): the derivatives' frame, said once
     { "normal map, derivatives", bumps(vtkFXNormalMapEffect::Derivatives),
       { "normal map", "cotangent frame", "texture coordinates", "side", "seen normal" } },
+    // parallax moves the coordinates a texture effect after it reads (alone it is idle)
+    { "parallax, then a glossy texture", parallax(),
+      { "parallax", "glossy texture", "texture coordinates", "cotangent frame" }, glossy() },
   };
   for (const Case& c : cases)
   {
@@ -355,6 +370,10 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     auto window = NewWindow(renderer, 32, 32);
     ShaderRecorder shaders(actor->GetMapper());
     vtkFXEffectStack::For(actor)->AddEffect(c.Effect);
+    if (c.Then)
+    {
+      vtkFXEffectStack::For(actor)->AddEffect(c.Then);
+    }
     window->Render();
     const std::string all = shaders.VS + shaders.GS + shaders.FS;
     ASSERT_NE(all.find("vtkfx: " + std::string(c.Effect->GetEffectName())), std::string::npos)
