@@ -70,6 +70,9 @@ struct Case
   /// textured-sphere scene: "none" (plain VTK), "vtk" (VTK's texture through the per-vertex
   /// coordinates), "linear" or "mipmap" (spherical-texture); day and night sphere:
   /// "plain-lit", "day" (VTK's texture), "layers-pixel" or "layers-vertex" (texture-layers);
+  /// bumpy sphere: "bumps-none", "bumps-tangents", "bumps-derivatives"; parallax plane:
+  /// "parallax-plain", "parallax-none", "parallax-book", "parallax-steep-N",
+  /// "parallax-relief-N-K" (Resolution: the view's angle off the normal, degrees);
   /// Resolution: the sphere's
   std::string Texture;
 
@@ -238,6 +241,8 @@ private:
   void AddTextureScene(const Case& c, vtkRenderer* renderer);
   void MeasureTextureError(Case& c);
   void MeasureLayersError(Case& c);
+  void AddParallaxScene(const Case& c, vtkRenderer* renderer);
+  void MeasureParallaxError(Case& c);
   void MeasureSphereShadowError(Case& c);
   std::map<int, vtkSmartPointer<vtkPolyData>> SphereClouds; // by sphere count
   /// The translucent step of the body rows: a vtkFXBodyThicknessPass around

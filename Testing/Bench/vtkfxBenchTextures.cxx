@@ -24,12 +24,22 @@
 // against the relief on the true sphere: the pixel's point from its depth, its direction d, the
 // sphere's frame there (east, north, d), the map's normal bilinear at d's longitude and
 // latitude, and max(0, N'.L): the frame's own error, the facets' normal included.
+//
+// The parallax plane rows (book chapter 22): a plane of two triangles, one tile of cobbles
+// (Data/cobbles_height.png, 16-bit, heights spanning 0.06), seen from 45 and 75 degrees off its
+// normal, unlit, its colour the height (glossy-texture, bilinear), drawn by plain VTK without a
+// map (the baseline), without parallax, and with vtkFXParallaxEffect's methods: the book's
+// step, steep parallax with 8 and 32 layers, relief mapping with 8 + 5 and 16 + 8 lookups. The
+// error is against the true hit: the pixel's point on the plane from its depth, the view ray
+// from the eye marched through the height field in 4000 steps and bisected, the colour there.
 #include "vtkfxBenchScenes.h"
 
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
+#include "vtkFXGlossyTextureEffect.h"
 #include "vtkFXImageReader.h"
 #include "vtkFXNormalMapEffect.h"
+#include "vtkFXParallaxEffect.h"
 #include "vtkFXSphericalTextureEffect.h"
 #include "vtkFXTextureLayersEffect.h"
 
@@ -40,6 +50,7 @@
 #include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
+#include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -52,6 +63,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>     // the rows' settings
+#include <functional> // the models
 
 namespace vtkfx
 {
@@ -89,12 +102,84 @@ vtkImageData* ReliefMap()
   return ReadMap("planet_normal.png", map);
 }
 
-const double Relief = 3.0;                    // the bumpy sphere's strength
+const double Relief = 3.0;                  // the bumpy sphere's strength
 const double Sun[3] = { -0.8, 0.55, -0.2 }; // the bumpy sphere's light direction (not unit)
 
 bool Bumpy(const Case& c)
 {
   return c.Texture.rfind("bumps-", 0) == 0;
+}
+
+vtkImageData* CobbleHeights()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  return ReadMap("cobbles_height.png", map);
+}
+
+const double CobbleScale = 0.06; // the parallax plane's height range
+
+bool Parallax(const Case& c)
+{
+  return c.Texture.rfind("parallax-", 0) == 0;
+}
+
+// GL's bilinear lookup of the first channel of a 16-bit grey map, repeating both ways
+double Grey(vtkImageData* map, double u, double v)
+{
+  const int* d = map->GetDimensions();
+  vtkDataArray* texels = map->GetPointData()->GetScalars();
+  const double x = u * d[0] - 0.5, y = v * d[1] - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y), a = x - fx, b = y - fy;
+  auto texel = [&](int i, int j) {
+    i = ((i % d[0]) + d[0]) % d[0];
+    j = ((j % d[1]) + d[1]) % d[1];
+    return texels->GetComponent(static_cast<vtkIdType>(j) * d[0] + i, 0) / 65535.0;
+  };
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  return (1 - b) * ((1 - a) * texel(i, j) + a * texel(i + 1, j)) +
+    b * ((1 - a) * texel(i, j + 1) + a * texel(i + 1, j + 1));
+}
+
+// Calls f(p, rgba) for every pixel of the capture the surface covers: p its world point (from
+// the pixel's depth), rgba what was drawn; the errors f returns (levels 0..1 per channel) are
+// summed into the case's RMS and max (in 8-bit levels).
+void MeasureSurface(Case& c, vtkRenderer* renderer, vtkFXFloatCapturePass* capture, int width,
+  int height, const std::function<void(const double p[3], double want[3])>& model)
+{
+  double sum = 0, worst = 0;
+  int covered = 0;
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      float rgba[4];
+      capture->GetPixel(x, y, rgba);
+      const float depth = capture->GetDepth(x, y);
+      if (rgba[3] == 0.0f || depth < 0.0f || depth >= 1.0f)
+      {
+        continue; // the background
+      }
+      renderer->SetDisplayPoint(x + 0.5, y + 0.5, depth);
+      renderer->DisplayToWorld();
+      const double* w = renderer->GetWorldPoint();
+      const double p[3] = { w[0] / w[3], w[1] / w[3], w[2] / w[3] };
+      double want[3] = { -1, -1, -1 };
+      model(p, want);
+      if (want[0] < 0)
+      {
+        continue; // left out by the model
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const double error = std::abs(static_cast<double>(rgba[k]) - want[k]);
+        sum += error * error;
+        worst = std::max(worst, error);
+      }
+      ++covered;
+    }
+  }
+  c.ErrorRms = covered ? std::sqrt(sum / (3 * covered)) * 255.0 : -1;
+  c.ErrorMax = worst * 255.0;
 }
 
 bool DayAndNight(const Case& c)
@@ -192,11 +277,132 @@ std::vector<Case> TextureCases()
     twin.Texture = "bumps-none";
     cases.push_back(twin);
   }
+  for (int degrees : { 45, 75 })
+  {
+    Case plain;
+    plain.Scene = "parallax plane " + std::to_string(degrees) + " degrees";
+    plain.Method = plain.Baseline = "plain VTK (no map)";
+    plain.Resolution = degrees; // the view's angle off the normal, for the scene
+    plain.Triangles = 2;
+    plain.Texture = "parallax-plain";
+    cases.push_back(plain);
+    const std::pair<const char*, const char*> ways[] = { { "parallax-none", "no parallax" },
+      { "parallax-book", "parallax book (1 lookup)" },
+      { "parallax-steep-8", "parallax steep 8 (9)" },
+      { "parallax-steep-32", "parallax steep 32 (33)" },
+      { "parallax-relief-8-5", "parallax relief 8+5 (14)" },
+      { "parallax-relief-16-8", "parallax relief 16+8 (25)" } };
+    for (const auto& way : ways)
+    {
+      Case c = plain;
+      c.Texture = way.first;
+      c.Method = way.second;
+      c.Approximate = true;
+      cases.push_back(c);
+    }
+    Case twin = HarnessCheck(plain);
+    twin.Texture = "parallax-plain";
+    cases.push_back(twin);
+  }
   return cases;
+}
+
+void Bench::AddParallaxScene(const Case& c, vtkRenderer* renderer)
+{
+  vtkNew<vtkPlaneSource> plane; // z = 0, u = x + 1/2, v = y + 1/2
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  if (c.Texture != "parallax-plain")
+  {
+    vtkFXEffectStack* stack = vtkFXEffectStack::For(actor);
+    if (c.Texture != "parallax-none")
+    {
+      vtkNew<vtkFXParallaxEffect> parallax;
+      parallax->SetImage(CobbleHeights());
+      parallax->SetScale(CobbleScale);
+      parallax->SetMaxOffset(1.0); // the book's step unclamped: its own error
+      if (c.Texture == "parallax-book")
+      {
+        parallax->SetMethodToBook();
+      }
+      else
+      {
+        int steps = 0, refine = 0;
+        const bool relief = c.Texture.rfind("parallax-relief-", 0) == 0;
+        std::sscanf(c.Texture.c_str() + (relief ? 16 : 15), "%d-%d", &steps, &refine);
+        parallax->SetMethod(relief ? vtkFXParallaxEffect::Relief : vtkFXParallaxEffect::Steep);
+        parallax->SetNumberOfSteps(steps);
+        parallax->SetNumberOfRefinements(refine);
+      }
+      parallax->PrepareActor(actor);
+      stack->AddEffect(parallax);
+    }
+    vtkNew<vtkFXGlossyTextureEffect> colour; // the height as the colour
+    colour->SetImage(CobbleHeights());
+    colour->SetFilterToLinear();
+    colour->PrepareActor(actor);
+    stack->AddEffect(colour);
+  }
+  const double a = vtkMath::RadiansFromDegrees(static_cast<double>(c.Resolution));
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, -2.0 * std::sin(a), 2.0 * std::cos(a));
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(22);
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  renderer->ResetCameraClippingRange();
+}
+
+void Bench::MeasureParallaxError(Case& c)
+{
+  vtkNew<vtkRenderer> renderer;
+  this->AddParallaxScene(c, renderer);
+  vtkNew<vtkRenderStepsPass> steps;
+  vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
+  const double* eye = renderer->GetActiveCamera()->GetPosition();
+  auto field = [](double u, double v) { return CobbleScale * (Grey(CobbleHeights(), u, v) - 0.5); };
+  MeasureSurface(
+    c, renderer, capture, this->Width, this->Height, [&](const double p[3], double want[3]) {
+      double V[3] = { eye[0] - p[0], eye[1] - p[1], eye[2] - p[2] }; // p on the plane z = 0
+      vtkMath::Normalize(V);
+      const double u0 = p[0] + 0.5, v0 = p[1] + 0.5;
+      const double wu = V[0] / V[2], wv = V[1] / V[2];
+      // the true first hit: a march from the top down, then bisection
+      const int n = 4000;
+      double above = 0.5 * CobbleScale, z = above;
+      for (int i = 0; i <= n; ++i)
+      {
+        z = 0.5 * CobbleScale - CobbleScale * i / n;
+        if (z <= field(u0 + z * wu, v0 + z * wv))
+        {
+          break;
+        }
+        above = z;
+      }
+      double below = z;
+      for (int k = 0; k < 40 && above > below; ++k)
+      {
+        const double mid = 0.5 * (above + below);
+        (mid <= field(u0 + mid * wu, v0 + mid * wv) ? below : above) = mid;
+      }
+      z = 0.5 * (above + below);
+      want[0] = want[1] = want[2] = Grey(CobbleHeights(), u0 + z * wu, v0 + z * wv);
+    });
+  renderer->ReleaseGraphicsResources(this->Window);
+  this->Window->GetRenderers()->RemoveAllItems();
 }
 
 void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
 {
+  if (Parallax(c))
+  {
+    this->AddParallaxScene(c, renderer);
+    return;
+  }
   vtkNew<vtkTexturedSphereSource> sphere;
   sphere->SetRadius(0.5);
   sphere->SetThetaResolution(c.Resolution);
@@ -285,73 +491,50 @@ void Bench::MeasureTextureError(Case& c)
     this->MeasureLayersError(c);
     return;
   }
+  if (Parallax(c))
+  {
+    this->MeasureParallaxError(c);
+    return;
+  }
   const bool bumpy = Bumpy(c);
   vtkNew<vtkRenderer> renderer;
   this->AddTextureScene(c, renderer);
   vtkNew<vtkRenderStepsPass> steps;
   vtkSmartPointer<vtkFXFloatCapturePass> capture = this->RenderToFloat(renderer, steps);
-  double sum = 0, worst = 0;
-  int covered = 0;
-  for (int y = 0; y < this->Height; ++y)
-  {
-    for (int x = 0; x < this->Width; ++x)
-    {
-      float rgba[4];
-      capture->GetPixel(x, y, rgba);
-      const float depth = capture->GetDepth(x, y);
-      if (rgba[3] == 0.0f || depth < 0.0f || depth >= 1.0f)
-      {
-        continue; // the background
-      }
-      renderer->SetDisplayPoint(x + 0.5, y + 0.5, depth);
-      renderer->DisplayToWorld();
-      const double* w = renderer->GetWorldPoint();
-      const double p[3] = { w[0] / w[3], w[1] / w[3], w[2] / w[3] };
+  MeasureSurface(
+    c, renderer, capture, this->Width, this->Height, [&](const double p[3], double want[3]) {
       const double r = std::hypot(p[0], p[1]);
       const double u = std::atan2(p[1], p[0]) / (2 * vtkMath::Pi());
       const double v = 0.5 + std::atan2(p[2], r) / vtkMath::Pi();
-      double want[3];
-      if (bumpy && r < 0.25 * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]))
-      {
-        continue; // near the poles the east direction turns round (and the map pinches)
-      }
-      if (bumpy)
-      {
-        // the relief on the true sphere: its frame at d, the map's normal, diffuse white
-        double n[3];
-        Bilinear(ReliefMap(), u, v, n);
-        double m[3] = { Relief * (2 * n[0] - 1), Relief * (2 * n[1] - 1), 2 * n[2] - 1 };
-        vtkMath::Normalize(m);
-        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-        const double d[3] = { p[0] / length, p[1] / length, p[2] / length };
-        const double east[3] = { -p[1] / r, p[0] / r, 0 };
-        double north[3];
-        vtkMath::Cross(d, east, north);
-        double N[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          N[k] = m[0] * east[k] + m[1] * north[k] + m[2] * d[k];
-        }
-        vtkMath::Normalize(N);
-        double sun[3] = { Sun[0], Sun[1], Sun[2] };
-        vtkMath::Normalize(sun);
-        want[0] = want[1] = want[2] = std::max(0.0, -vtkMath::Dot(N, sun));
-      }
-      else
+      const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (!bumpy)
       {
         Bilinear(PlanetMap(), u, v, want);
+        return;
       }
+      if (r < 0.25 * length)
+      {
+        return; // near the poles the east direction turns round (and the map pinches)
+      }
+      // the relief on the true sphere: its frame at d, the map's normal, diffuse white
+      double n[3];
+      Bilinear(ReliefMap(), u, v, n);
+      double m[3] = { Relief * (2 * n[0] - 1), Relief * (2 * n[1] - 1), 2 * n[2] - 1 };
+      vtkMath::Normalize(m);
+      const double d[3] = { p[0] / length, p[1] / length, p[2] / length };
+      const double east[3] = { -p[1] / r, p[0] / r, 0 };
+      double north[3];
+      vtkMath::Cross(d, east, north);
+      double N[3];
       for (int k = 0; k < 3; ++k)
       {
-        const double error = std::abs(static_cast<double>(rgba[k]) - want[k]);
-        sum += error * error;
-        worst = std::max(worst, error);
+        N[k] = m[0] * east[k] + m[1] * north[k] + m[2] * d[k];
       }
-      ++covered;
-    }
-  }
-  c.ErrorRms = covered ? std::sqrt(sum / (3 * covered)) * 255.0 : -1;
-  c.ErrorMax = worst * 255.0;
+      vtkMath::Normalize(N);
+      double sun[3] = { Sun[0], Sun[1], Sun[2] };
+      vtkMath::Normalize(sun);
+      want[0] = want[1] = want[2] = std::max(0.0, -vtkMath::Dot(N, sun));
+    });
   renderer->ReleaseGraphicsResources(this->Window);
   this->Window->GetRenderers()->RemoveAllItems();
 }
