@@ -59,7 +59,7 @@ std::string Case::Name() const
 {
   const std::string size = !this->Spheres.empty() || this->SphereShadows
     ? "spheres" + Count(this->Triangles)
-    : !this->Shadow.empty() ? "caster" + Count(this->Triangles)
+    : !this->Shadow.empty()                    ? "caster" + Count(this->Triangles)
     : this->Texture.rfind("parallax-", 0) == 0 ? std::to_string(this->Resolution) + "deg"
     : this->Resolution > 0
     ? std::to_string(this->Resolution) + "x" + std::to_string(this->Resolution)
