@@ -116,7 +116,7 @@ std::string vtkFXNormalMapEffect::PrepareActor(vtkActor* actor)
   if (this->Frame == Tangents)
   {
     // first: it may replace the mapper's input, which the coordinates' copy is then added to
-    const std::string why = vtkfx::AddTangentsFromTextureCoordinates(actor);
+    std::string why = vtkfx::AddTangentsFromTextureCoordinates(actor);
     if (!why.empty())
     {
       return why;
