@@ -66,11 +66,16 @@ foreach(target vtkfx-unit-window-tests vtkfx-unit-tests vtkfx-unit-tests-x)
     VTK::RenderingOpenGL2 VTK::RenderingUI)
 endforeach()
 # The headless unit tests twice: under the default backend (auto: EGL where a
-# context can be made, as here) and under OSMesa (Documentation/headless-rendering.md).
+# context can be made, as here) and under OSMesa (Documentation/headless-rendering.md). The
+# OSMesa repeats leave out each effect's own tests (suites <Name>Effect and the impostor
+# mapper's): the image tests draw every effect through OSMesa already, and Debian 13 runs
+# the whole unit suite through it; what the window changes (the framework, the passes, the
+# window tests, the configuration matrix) is repeated.
 gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit." DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" TIMEOUT ${vtkfx_unit_timeout})
 if(VTKFX_USE_OSMESA)
   gtest_discover_tests(vtkfx-unit-tests TEST_PREFIX "unit-osmesa." DISCOVERY_MODE PRE_TEST
+    TEST_FILTER "-*Effect.*:SphereImpostorMapper.*"
     PROPERTIES LABELS "osmesa" TIMEOUT ${vtkfx_unit_timeout} ENVIRONMENT "VTKFX_HEADLESS=osmesa")
 endif()
 # gtest_discover_tests runs the tests (and their listing) through the target's
