@@ -102,14 +102,8 @@ struct Scene : MeshScene
         double depth = back ? camera.WindowDepth(back->Position) : 1.0;
         if (front)
         {
-          glm::dvec2 uv(0.0);
-          for (int k = 0; k < 3; ++k)
-          {
-            uv += front->Barycentric[k] *
-              glm::dvec2(
-                tcoords->GetComponent(front->Ids[k], 0), tcoords->GetComponent(front->Ids[k], 1));
-          }
-          const glm::dvec4 texel = map.Bilinear4(uv);
+          const glm::dvec4 texel =
+            map.Bilinear4(HitCoordinates(tcoords, front->Ids, front->Barycentric));
           if (texel.a >= threshold)
           {
             const glm::dvec3 colour = Colour * glm::dvec3(texel);

@@ -82,13 +82,7 @@ struct Scene : MeshScene
           mismatches += !hit ? (rgba[0] + rgba[1] + rgba[2] > 1e-7f ? 1 : 0) : 1;
           return;
         }
-        glm::dvec2 uv(0.0);
-        for (int k = 0; k < 3; ++k)
-        {
-          uv += hit->Barycentric[k] *
-            glm::dvec2(
-              tcoords->GetComponent(hit->Ids[k], 0), tcoords->GetComponent(hit->Ids[k], 1));
-        }
+        const glm::dvec2 uv = HitCoordinates(tcoords, hit->Ids, hit->Barycentric);
         const glm::dvec4 texel = map.Bilinear4(uv);
         const double gloss = oneMinusAlpha ? 1 - texel.a : texel.a;
         // unlit, VTK draws ambient + diffuse colour: (Ka + Kd) C

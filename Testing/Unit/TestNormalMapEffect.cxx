@@ -201,14 +201,7 @@ struct Scene : MeshScene
   /// The texture coordinates at a hit, interpolated.
   glm::dvec2 UV(const Hit& hit)
   {
-    vtkDataArray* tcoords = this->Drawn()->GetPointData()->GetTCoords();
-    glm::dvec2 uv(0.0);
-    for (int k = 0; k < 3; ++k)
-    {
-      uv += hit.Barycentric[k] *
-        glm::dvec2(tcoords->GetComponent(hit.Ids[k], 0), tcoords->GetComponent(hit.Ids[k], 1));
-    }
-    return uv;
+    return HitCoordinates(this->Drawn()->GetPointData()->GetTCoords(), hit.Ids, hit.Barycentric);
   }
 };
 

@@ -118,13 +118,7 @@ struct Scene : MeshScene
           mismatches += !hit ? (rgba[0] + rgba[1] + rgba[2] > 1e-7f ? 1 : 0) : 1;
           return;
         }
-        glm::dvec2 uv(0.0);
-        for (int k = 0; k < 3; ++k)
-        {
-          uv += hit->Barycentric[k] *
-            glm::dvec2(
-              tcoords->GetComponent(hit->Ids[k], 0), tcoords->GetComponent(hit->Ids[k], 1));
-        }
+        const glm::dvec2 uv = HitCoordinates(tcoords, hit->Ids, hit->Barycentric);
         const glm::dvec3 D = day.Bilinear(uv), M = night.Bilinear(uv);
         glm::dvec3 want = (Ka + Kd) * Colour * D; // unlit: VTK's ambient + diffuse colour
         if (lit)
@@ -239,13 +233,10 @@ TEST(TextureLayersEffect, VertexLevelIsTheVertexValuesInterpolated)
         {
           return;
         }
-        glm::dvec2 uv(0.0);
+        const glm::dvec2 uv = HitCoordinates(tcoords, hit->Ids, hit->Barycentric);
         double vertexLevel = 0;
         for (int k = 0; k < 3; ++k)
         {
-          uv += hit->Barycentric[k] *
-            glm::dvec2(
-              tcoords->GetComponent(hit->Ids[k], 0), tcoords->GetComponent(hit->Ids[k], 1));
           double n[3], p[3];
           normals->GetTuple(hit->Ids[k], n);
           scene.Mesh->GetPoint(hit->Ids[k], p);

@@ -22,6 +22,18 @@ namespace vtkfx
 {
 namespace test
 {
+/// The point texture coordinates `tcoords` of a triangle's points `ids`, interpolated with the
+/// barycentric weights `w` (a ray hit's: GL's perspective-correct interpolation).
+inline glm::dvec2 HitCoordinates(vtkDataArray* tcoords, const vtkIdType ids[3], const glm::dvec3& w)
+{
+  glm::dvec2 uv(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    uv += w[k] * glm::dvec2(tcoords->GetComponent(ids[k], 0), tcoords->GetComponent(ids[k], 1));
+  }
+  return uv;
+}
+
 /// A texel's colour from its centre (s, t) in [0, 1].
 using Texels = std::function<glm::dvec3(double s, double t)>;
 using TexelsRGBA = std::function<glm::dvec4(double s, double t)>;
