@@ -208,101 +208,75 @@ void Bilinear(vtkImageData* map, double u, double v, double rgb[3])
 }
 }
 
+namespace
+{
+// One size of a family: its baseline (drawn as `plain`), the rows (texture, method, measured
+// against the reference or not), and the harness check (the baseline drawn again).
+struct Row
+{
+  const char* Texture;
+  const char* Method;
+  bool Approximate;
+};
+
+void AddFamily(std::vector<Case>& cases, const std::string& scene, const char* baseline,
+  const char* plain, int resolution, int triangles, const std::vector<Row>& rows)
+{
+  Case base;
+  base.Scene = scene;
+  base.Method = base.Baseline = baseline;
+  base.Resolution = resolution;
+  base.Triangles = triangles;
+  base.Texture = plain;
+  cases.push_back(base);
+  for (const Row& row : rows)
+  {
+    Case c = base;
+    c.Texture = row.Texture;
+    c.Method = row.Method;
+    c.Approximate = row.Approximate;
+    cases.push_back(c);
+  }
+  Case twin = HarnessCheck(base);
+  twin.Texture = plain;
+  cases.push_back(twin);
+}
+}
+
 std::vector<Case> TextureCases()
 {
   std::vector<Case> cases;
-  for (int resolution : { 16, 64, 256, 1000 })
+  for (int n : { 16, 64, 256, 1000 })
   {
-    Case plain;
-    plain.Scene = "textured sphere";
-    plain.Method = plain.Baseline = "plain VTK unlit (no map)";
-    plain.Resolution = resolution;
-    plain.Triangles = 2 * resolution * resolution;
-    plain.Texture = "none";
-    cases.push_back(plain);
-    for (const char* way : { "vtk", "linear", "mipmap" })
-    {
-      Case c = plain;
-      c.Texture = way;
-      c.Method = c.Texture == "vtk" ? "VTK texture (per-vertex coordinates)"
-                                    : "spherical-texture " + c.Texture;
-      c.Approximate = true;
-      cases.push_back(c);
-    }
-    Case twin = HarnessCheck(plain);
-    twin.Texture = "none";
-    cases.push_back(twin);
+    AddFamily(cases, "textured sphere", "plain VTK unlit (no map)", "none", n, 2 * n * n,
+      { { "vtk", "VTK texture (per-vertex coordinates)", true },
+        { "linear", "spherical-texture linear", true },
+        { "mipmap", "spherical-texture mipmap", true } });
   }
-  for (int resolution : { 16, 64, 256 })
+  for (int n : { 16, 64, 256 })
   {
-    Case plain;
-    plain.Scene = "day and night sphere";
-    plain.Method = plain.Baseline = "plain VTK lit (no map)";
-    plain.Resolution = resolution;
-    plain.Triangles = 2 * resolution * resolution;
-    plain.Texture = "plain-lit";
-    cases.push_back(plain);
-    for (const char* way : { "day", "layers-pixel", "layers-vertex" })
-    {
-      Case c = plain;
-      c.Texture = way;
-      c.Method = c.Texture == "day"   ? "VTK texture (the day map alone)"
-        : c.Texture == "layers-pixel" ? "texture-layers pixel"
-                                      : "texture-layers vertex";
-      c.Approximate = c.Texture == "layers-vertex";
-      cases.push_back(c);
-    }
-    Case twin = HarnessCheck(plain);
-    twin.Texture = "plain-lit";
-    cases.push_back(twin);
+    AddFamily(cases, "day and night sphere", "plain VTK lit (no map)", "plain-lit", n, 2 * n * n,
+      { { "day", "VTK texture (the day map alone)", false },
+        { "layers-pixel", "texture-layers pixel", false },
+        { "layers-vertex", "texture-layers vertex", true } });
   }
-  for (int resolution : { 16, 64, 256 })
+  for (int n : { 16, 64, 256 })
   {
-    Case plain;
-    plain.Scene = "bumpy sphere";
-    plain.Method = plain.Baseline = "plain VTK lit (no map)";
-    plain.Resolution = resolution;
-    plain.Triangles = 2 * resolution * resolution;
-    plain.Texture = "bumps-none";
-    cases.push_back(plain);
-    for (const char* way : { "bumps-tangents", "bumps-derivatives" })
-    {
-      Case c = plain;
-      c.Texture = way;
-      c.Method = c.Texture == "bumps-tangents" ? "normal-map tangents" : "normal-map derivatives";
-      c.Approximate = true;
-      cases.push_back(c);
-    }
-    Case twin = HarnessCheck(plain);
-    twin.Texture = "bumps-none";
-    cases.push_back(twin);
+    AddFamily(cases, "bumpy sphere", "plain VTK lit (no map)", "bumps-none", n, 2 * n * n,
+      { { "bumps-tangents", "normal-map tangents", true },
+        { "bumps-derivatives", "normal-map derivatives", true } });
   }
   for (int degrees : { 45, 75 })
   {
-    Case plain;
-    plain.Scene = "parallax plane " + std::to_string(degrees) + " degrees";
-    plain.Method = plain.Baseline = "plain VTK (no map)";
-    plain.Resolution = degrees; // the view's angle off the normal, for the scene
-    plain.Triangles = 2;
-    plain.Texture = "parallax-plain";
-    cases.push_back(plain);
-    const std::pair<const char*, const char*> ways[] = { { "parallax-none", "no parallax" },
-      { "parallax-book", "parallax book (1 lookup)" },
-      { "parallax-steep-8", "parallax steep 8 (9)" },
-      { "parallax-steep-32", "parallax steep 32 (33)" },
-      { "parallax-relief-8-5", "parallax relief 8+5 (14)" },
-      { "parallax-relief-16-8", "parallax relief 16+8 (25)" } };
-    for (const auto& way : ways)
-    {
-      Case c = plain;
-      c.Texture = way.first;
-      c.Method = way.second;
-      c.Approximate = true;
-      cases.push_back(c);
-    }
-    Case twin = HarnessCheck(plain);
-    twin.Texture = "parallax-plain";
-    cases.push_back(twin);
+    // Resolution: the view's angle off the normal, for the scene
+    AddFamily(cases, "parallax plane " + std::to_string(degrees) + " degrees", "plain VTK (no map)",
+      "parallax-plain", degrees, 2,
+      { { "parallax-none", "no parallax", true },
+        { "parallax-book", "parallax book (1 lookup)", true },
+        { "parallax-steep-8", "parallax steep 8 (9)", true },
+        { "parallax-steep-32", "parallax steep 32 (33)", true },
+        { "parallax-relief-8-5", "parallax relief 8+5 (14)", true },
+        { "parallax-relief-16-8", "parallax relief 16+8 (25)", true } });
   }
   return cases;
 }
