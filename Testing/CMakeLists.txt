@@ -79,9 +79,14 @@ if(VTKFX_USE_OSMESA)
     PROPERTIES LABELS "osmesa" TIMEOUT ${vtkfx_unit_timeout} ENVIRONMENT "VTKFX_HEADLESS=osmesa")
 endif()
 # gtest_discover_tests runs the tests (and their listing) through the target's
-# CROSSCOMPILING_EMULATOR: here the Xvfb launcher.
+# CROSSCOMPILING_EMULATOR: here the Xvfb launcher. The X-window repeats leave out each
+# effect's own suites too, for the same reason: the window is VTK's X window, the same
+# llvmpipe behind it as EGL's, and what an X window changes is what the framework, the
+# passes, the window tests and the configuration matrix (every effect in every window)
+# exercise; the image tests draw a scene of each effect file in the X window too.
 set_target_properties(vtkfx-unit-tests-x PROPERTIES CROSSCOMPILING_EMULATOR "${vtkfx_xvfb_run}")
 gtest_discover_tests(vtkfx-unit-tests-x TEST_PREFIX "unit-x." DISCOVERY_MODE PRE_TEST
+  TEST_FILTER "-*Effect.*:SphereImpostorMapper.*"
   PROPERTIES LABELS x TIMEOUT ${vtkfx_unit_timeout} FIXTURES_REQUIRED xvfb) # one label: the list would split
 # Windows finalized and made again, one process, on an X server that resets when its last
 # client leaves (xvfb-run's): without the held connection (Unit/vtkfxHoldXServer.cxx) VTK aborts
@@ -110,12 +115,18 @@ set(vtkfx_baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
 if(NOT VTK_VERSION VERSION_LESS 9.2)
   set(VTKFX_BASELINE_VARIANT "vtk-${VTK_VERSION_MAJOR}.${VTK_VERSION_MINOR}")
 endif()
-# vtkfx_headless_image_test(<name> <vtkfx_add_image_test args>... [EGL <looser thresholds, REASON>]):
+option(VTKFX_TEST_ALL_TWINS "Every image test of each effect's file also through EGL and in an X window" OFF)
+# vtkfx_headless_image_test(<name> [NO_EGL_TWIN] <vtkfx_add_image_test args>... [EGL <looser thresholds, REASON>]):
 # a headless picture through both backends against one baseline: image.<name> through OSMesa
 # (the baselines' backend) and image.egl.<name> through EGL, with the same thresholds unless
 # EGL names looser ones (Documentation/headless-rendering.md).
 function(vtkfx_headless_image_test name)
   set(args ${ARGN})
+  set(twin ON)
+  if(args MATCHES "^NO_EGL_TWIN;")
+    list(POP_FRONT args)
+    set(twin OFF)
+  endif()
   set(egl)
   list(FIND args EGL at)
   if(at GREATER_EQUAL 0)
@@ -128,6 +139,9 @@ function(vtkfx_headless_image_test name)
     return()
   endif()
   vtkfx_add_image_test(${name} ${args} ENVIRONMENT VTKFX_HEADLESS=osmesa)
+  if(NOT twin)
+    return()
+  endif()
   if(NOT args MATCHES "BASELINE;")
     list(APPEND args BASELINE "${vtkfx_baselines}/${name}.png") # the OSMesa test's
   endif()
@@ -146,8 +160,28 @@ function(vtkfx_render_test name)
       list(APPEND thresholds ${key} "${arg_${key}}")
     endif()
   endforeach()
-  vtkfx_headless_image_test(${name} BASELINE_DIR "${vtkfx_baselines}" ${thresholds}
+  # The twins through EGL and in VTK's X window: for every scene of ImageTests.cmake and the
+  # first of each effect's file (Effects/*.cmake), unless VTKFX_TEST_ALL_TWINS. Measured: both
+  # backends and GLX draw the baselines' pixels exactly (Documentation/testing.md); the unit
+  # tests draw every effect through EGL, and the configuration matrix in the X window.
+  set(twins ON)
+  if(NOT VTKFX_TEST_ALL_TWINS AND CMAKE_CURRENT_LIST_FILE MATCHES "/Effects/[^/]*$")
+    get_property(twinned GLOBAL PROPERTY vtkfx_twinned_files)
+    if(CMAKE_CURRENT_LIST_FILE IN_LIST twinned)
+      set(twins OFF)
+    else()
+      set_property(GLOBAL APPEND PROPERTY vtkfx_twinned_files "${CMAKE_CURRENT_LIST_FILE}")
+    endif()
+  endif()
+  set(no_twin)
+  if(NOT twins)
+    set(no_twin NO_EGL_TWIN)
+  endif()
+  vtkfx_headless_image_test(${name} ${no_twin} BASELINE_DIR "${vtkfx_baselines}" ${thresholds}
     COMMAND "$<TARGET_FILE:vtkfx-render>" ${arg_UNPARSED_ARGUMENTS})
+  if(NOT twins)
+    return()
+  endif()
   # The same scene in VTK's X window, against the same baseline and thresholds.
   vtkfx_add_image_test(x.${name} BASELINE "${vtkfx_baselines}/${name}.png" ${thresholds}
     COMMAND ${vtkfx_xvfb_run} "$<TARGET_FILE:vtkfx-render-x>" --window x ${arg_UNPARSED_ARGUMENTS})
