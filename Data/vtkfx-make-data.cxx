@@ -588,16 +588,71 @@ vtkSmartPointer<vtkImageData> CobbleMap(bool normals)
   return image;
 }
 
+// A cookie (book chapter 23): a window of 4 x 4 panes, white, its alpha 1 in the panes and 0
+// on the bars between them, with edges one texel soft; the tile's edges are half bars, so
+// that the map repeats without a seam (a directional light's cookie). 8-bit RGBA.
+vtkSmartPointer<vtkImageData> CookieWindow()
+{
+  const int w = 256;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, w, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  const double bar = 1.0 / 24; // the bars' width, a fraction of the tile
+  // how far inside a pane a coordinate is, in texels, from the nearest bar's edge
+  auto inside = [&](double s) {
+    const double pane = 0.25, x = std::fmod(s, pane);
+    return (std::min(x, pane - x) - bar / 2) * w;
+  };
+  for (int j = 0; j < w; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double s = (i + 0.5) / w, t = (j + 0.5) / w;
+      const double e = std::min(inside(s), inside(t));
+      const double alpha = std::min(1.0, std::max(0.0, 0.5 + e));
+      const vtkIdType id = static_cast<vtkIdType>(j) * w + i;
+      for (int k = 0; k < 3; ++k)
+      {
+        a->SetComponent(id, k, 255);
+      }
+      a->SetComponent(id, 3, std::lround(255 * alpha));
+    }
+  }
+  return image;
+}
+
+// An attenuation map (book chapter 24): 256 x 1, 16-bit grey, x = d / range in the texels'
+// centres: (1 - x^2)^2 / (1 + 25 x^2), an inverse square that is 1 at the light and reaches 0
+// at the range with a zero slope (no edge where the light ends).
+vtkSmartPointer<vtkImageData> AttenuationSmooth()
+{
+  const int w = 256;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, 1, 1);
+  image->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  for (int i = 0; i < w; ++i)
+  {
+    const double x = (i + 0.5) / w, window = 1 - x * x;
+    a->SetComponent(i, 0, std::lround(65535 * window * window / (1 + 25 * x * x)));
+  }
+  return image;
+}
+
 // The images' check and output: each file decodes to the generator's pixels exactly.
 int Images(const std::string& mode, const std::string& dir)
 {
   int failures = 0;
-  for (int kind = 0; kind < 6; ++kind)
+  for (int kind = 0; kind < 8; ++kind)
   {
     const char* const names[] = { "/planet_map.png", "/planet_land_alpha.png", "/planet_night.png",
-      "/planet_normal.png", "/cobbles_height.png", "/cobbles_normal.png" };
+      "/planet_normal.png", "/cobbles_height.png", "/cobbles_normal.png", "/cookie_window.png",
+      "/attenuation_smooth.png" };
     const std::string path = dir + names[kind];
-    vtkSmartPointer<vtkImageData> image = kind == 5 ? CobbleMap(true)
+    vtkSmartPointer<vtkImageData> image = kind == 7 ? AttenuationSmooth()
+      : kind == 6                                   ? CookieWindow()
+      : kind == 5                                   ? CobbleMap(true)
       : kind == 4                                   ? CobbleMap(false)
       : kind == 3                                   ? PlanetNormalMap()
                                                     : PlanetMap(static_cast<Planet>(kind));
@@ -607,6 +662,12 @@ int Images(const std::string& mode, const std::string& dir)
       writer->SetFileName(path.c_str());
       writer->SetInputData(image);
       writer->Write();
+      if (writer->GetErrorCode() != 0)
+      {
+        std::cerr << "vtkfx-make-data: cannot write " << path << "\n";
+        ++failures;
+        continue;
+      }
       const int* d = image->GetDimensions();
       std::cout << path << ": " << d[0] << " x " << d[1] << " pixels\n";
       continue;
@@ -693,7 +754,7 @@ int main(int argc, char* argv[])
       writer->SetInputData(data);
       writer->SetDataModeToBinary();
       writer->SetCompressorTypeToZLib();
-      if (!writer->Write())
+      if (!writer->Write() || writer->GetErrorCode() != 0)
       {
         std::cerr << "vtkfx-make-data: cannot write " << path << "\n";
         return 1;

@@ -1,8 +1,10 @@
 set(classes
   vtkFXAlphaCutoutEffect
+  vtkFXAttenuationMapEffect
   vtkFXBlendingPass
   vtkFXBodyThicknessPass
   vtkFXBrushedMetalEffect
+  vtkFXCookieEffect
   vtkFXCutawayEffect
   vtkFXEffect
   vtkFXEffectStack
@@ -12,6 +14,7 @@ set(classes
   vtkFXGlossyTextureEffect
   vtkFXImageReader
   vtkFXLightModel
+  vtkFXLightTextureEffect
   vtkFXNormalMapEffect
   vtkFXOrderIndependentPass
   vtkFXParallaxEffect

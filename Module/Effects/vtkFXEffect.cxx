@@ -38,6 +38,13 @@ void vtkFXEffect::SetRendererUniforms(
 }
 
 //------------------------------------------------------------------------------
+std::string vtkFXEffect::GetLightFactorFunction(const std::string&) const
+{
+  const char* visibility = this->GetLightVisibilityFunction();
+  return visibility ? visibility : std::string();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkFXEffect::PrepareActor(vtkActor*)
 {
   return std::string();

@@ -140,10 +140,17 @@ public:
   virtual std::string GetCutFractionCode(const std::string& prefix) const;
 
   /// The name of the GLSL function this effect adds that gives the part of
-  /// each light a point sees (vtkFXShaderCode::Context::LightVisibility), or
-  /// null: it shadows nothing. The first active effect of an actor that has
-  /// one shadows the lights of every effect on it. Default: null.
+  /// each light a point sees (a shadow), the same for every prefix, or null:
+  /// it shadows nothing. Default: null.
   virtual const char* GetLightVisibilityFunction() const { return nullptr; }
+
+  /// The name of the GLSL function `float f(int i, vec3 positionVC)` (or
+  /// `vec3 f`) this effect adds, with uniform names starting with `prefix`,
+  /// that multiplies light i's colour at a point (vtkFXShaderCode::Context::
+  /// LightFactors), or empty: it shapes no light. Every active effect of an
+  /// actor that has one shapes the lights of every effect on it (a shadow
+  /// times a cookie). Default: GetLightVisibilityFunction.
+  virtual std::string GetLightFactorFunction(const std::string& prefix) const;
 
   /// The GLSL (functions and the uniforms they read) that defines
   /// GetLightVisibilityFunction, for a fragment shader the stack does not

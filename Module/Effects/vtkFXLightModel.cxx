@@ -16,15 +16,20 @@ void AddFunctions(vtkFXShaderCode& code)
 }
 
 // Light i's colour at the point of view-space position P: VTK's, times the
-// part of the light an effect says the point sees (Context::LightVisibility).
+// part of the light each effect says reaches the point (Context::LightFactors).
 std::string Color(const vtkFXShaderCode::Context& context, int i, const std::string& P)
 {
   std::string color = "lightColor" + std::to_string(i);
-  if (context.LightVisibility.empty())
+  if (context.LightFactors.empty())
   {
     return color;
   }
-  return "(" + context.LightVisibility + "(" + std::to_string(i) + ", " + P + ") * " + color + ")";
+  std::string product = "(";
+  for (const std::string& f : context.LightFactors)
+  {
+    product += f + "(" + std::to_string(i) + ", " + P + ") * ";
+  }
+  return product + color + ")";
 }
 }
 
@@ -183,4 +188,66 @@ int vtkFXLightModel::KeyLight(vtkRenderer* renderer)
     ++index;
   }
   return key;
+}
+
+//------------------------------------------------------------------------------
+int vtkFXLightModel::UniformIndex(vtkRenderer* renderer, vtkLight* light)
+{
+  vtkLightCollection* lights = renderer && light ? renderer->GetLights() : nullptr;
+  if (!lights)
+  {
+    return -1;
+  }
+  int index = 0;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* l = lights->GetNextLight(it))
+  {
+    if (l->GetSwitch() <= 0)
+    {
+      continue;
+    }
+    if (l == light)
+    {
+      return index;
+    }
+    ++index;
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+vtkLight* vtkFXLightModel::LightOfUniform(vtkRenderer* renderer, int index)
+{
+  vtkLightCollection* lights = renderer && index >= 0 ? renderer->GetLights() : nullptr;
+  if (!lights)
+  {
+    return nullptr;
+  }
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* l = lights->GetNextLight(it))
+  {
+    if (l->GetSwitch() > 0 && index-- == 0)
+    {
+      return l;
+    }
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkFXLightModel::RedrawPhong(
+  const vtkFXShaderCode::Context& context, vtkFXShaderCode& code)
+{
+  code.RequireNormal = true;
+  code.RequireView = true;
+  code.RequireSeenNormal = true;
+  return "#ifndef vtkfxPhongRedrawn\n#define vtkfxPhongRedrawn\n"
+         "  { // VTK's lighting again, each light times what reaches the point of it\n"
+         "    vec3 d = vec3(0.0), s = vec3(0.0);\n" +
+    AddLightTerms(
+      context, code, "vtkfxNSeen", "vtkfxV", context.PositionVC, "specularPower", "d", "s") +
+    "    gl_FragData[0] = vec4(ambientColor + d * diffuseColor + s * specularColor, opacity);\n"
+    "  }\n#endif\n";
 }

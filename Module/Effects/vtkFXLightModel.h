@@ -29,6 +29,7 @@
 
 #include <string> // generated code
 
+class vtkLight;
 class vtkRenderer;
 
 class VTKFXEFFECTS_EXPORT vtkFXLightModel
@@ -90,6 +91,23 @@ public:
    * default) VTK lists a dim headlight first and the key light after it.
    */
   static int KeyLight(vtkRenderer* renderer);
+
+  /// The index of `light` in VTK's numbering of `renderer`'s light uniforms
+  /// (as KeyLight's), or -1 where it is not a switched-on light of it.
+  static int UniformIndex(vtkRenderer* renderer, vtkLight* light);
+
+  /// The switched-on light of `renderer` whose uniforms have index `index`
+  /// (KeyLight's numbering), or null.
+  static vtkLight* LightOfUniform(vtkRenderer* renderer, int index);
+
+  /**
+   * GLSL for an effect's FragmentPostLight that draws VTK's Phong lighting
+   * again, every light's colour times Context::LightFactors (a shadow, a
+   * cookie), over VTK's: once per shader however many such effects the
+   * actor has (a preprocessor guard), since the factors of all of them are
+   * in every light's colour. Sets RequireSeenNormal and RequireView.
+   */
+  static std::string RedrawPhong(const vtkFXShaderCode::Context& context, vtkFXShaderCode& code);
 };
 
 #endif

@@ -99,11 +99,13 @@ public:
     /// where the ray enters the kept part (a cutaway's cap) sets
     /// vtkfxPathEntry, before the measuring effect's code.
     bool PathMeasurement = false;
-    /// The GLSL function `float f(int i, vec3 positionVC)` giving the part of
-    /// light i a point sees (1 lit, 0 in the umbra), when an effect on the
-    /// actor shadows the lights (vtkFXEffect::GetLightVisibilityFunction);
-    /// vtkFXLightModel multiplies each light's colour by it. Empty: none.
-    std::string LightVisibility;
+    /// The GLSL functions `float f(int i, vec3 positionVC)` (or `vec3 f`)
+    /// giving the part of light i that reaches a point (1 lit, 0 in an umbra;
+    /// a colour through a cookie), one for each effect on the actor that
+    /// shapes the lights (vtkFXEffect::GetLightFactorFunction), in the
+    /// stack's order; vtkFXLightModel multiplies each light's colour by all of
+    /// them. Empty: none.
+    std::vector<std::string> LightFactors;
     /// The variant of its code the effect chose before this draw (vtkFXEffect::
     /// ChooseVariant; 0, the exact code, for effects that never choose), and
     /// whether it is not 0 (a value computed per vertex and interpolated).

@@ -696,13 +696,13 @@ ShaderComposer::Composed ShaderComposer::Compose(const std::vector<vtkFXEffect*>
       return out;
     }
   }
-  for (vtkFXEffect* effect : effects)
+  for (size_t i = 0; i < effects.size(); ++i)
   {
-    vtk.Context.PathMeasurement = vtk.Context.PathMeasurement || effect->MeasuresPaths();
-    const char* visibility = effect->GetLightVisibilityFunction();
-    if (visibility && vtk.Context.LightVisibility.empty() && vtk.Context.LightComplexity > 0)
+    vtk.Context.PathMeasurement = vtk.Context.PathMeasurement || effects[i]->MeasuresPaths();
+    const std::string factor = effects[i]->GetLightFactorFunction(Prefix(i));
+    if (!factor.empty() && vtk.Context.LightComplexity > 0)
     {
-      vtk.Context.LightVisibility = visibility;
+      vtk.Context.LightFactors.push_back(factor);
     }
   }
   vtk.ViewFromPixel = viewFromPixel;

@@ -338,17 +338,9 @@ void vtkFXSphereShadowEffect::GetShaderCode(
     return;
   }
   code.AddFunction("vtkfxSphereShadow", vtkFXSphereShadowFunctions);
-  code.RequireNormal = true;
-  code.RequireView = true;
-  code.RequireSeenNormal = true;
   // VTK's Phong lighting drawn again, each light's share times what the
-  // point sees of it (vtkFXLightModel applies Context::LightVisibility)
-  code.FragmentPostLight += "  { // sphere shadows: the lights, each times its visible part\n"
-                            "    vec3 d = vec3(0.0), s = vec3(0.0);\n" +
-    vtkFXLightModel::AddLightTerms(
-      context, code, "vtkfxNSeen", "vtkfxV", context.PositionVC, "specularPower", "d", "s") +
-    "    gl_FragData[0] = vec4(ambientColor + d * diffuseColor + s * specularColor, opacity);\n"
-    "  }\n";
+  // point sees of it (vtkFXLightModel applies Context::LightFactors)
+  code.FragmentPostLight += vtkFXLightModel::RedrawPhong(context, code);
 }
 
 //------------------------------------------------------------------------------

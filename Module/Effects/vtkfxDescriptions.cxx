@@ -19,6 +19,8 @@ Description AlphaCutoutDescription();
 Description TextureLayersDescription();
 Description NormalMapDescription();
 Description ParallaxDescription();
+Description CookieDescription();
+Description AttenuationMapDescription();
 Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
@@ -46,7 +48,8 @@ const std::vector<Description>& EffectDescriptions()
     TranslucentSurfaceDescription(), BrushedMetalDescription(), TranslucentBodyDescription(),
     SphereShadowsDescription(), SphericalTextureDescription(), GlossyTextureDescription(),
     AlphaCutoutDescription(), TextureLayersDescription(), NormalMapDescription(),
-    ParallaxDescription(), ShaderDebugDescription() };
+    ParallaxDescription(), CookieDescription(), AttenuationMapDescription(),
+    ShaderDebugDescription() };
   return effects;
 }
 

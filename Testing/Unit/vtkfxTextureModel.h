@@ -95,6 +95,7 @@ struct MapModel
 {
   int W = 0, H = 0;
   bool RepeatT = false;
+  bool ClampS = false; ///< clamped in s too (ClampToEdge both ways)
   std::vector<glm::dvec4> T;
 
   explicit MapModel(vtkImageData* image, bool repeatT = false)
@@ -125,7 +126,7 @@ struct MapModel
 
   glm::dvec4 Texel(int i, int j) const
   {
-    i = ((i % W) + W) % W;
+    i = this->ClampS ? std::min(std::max(i, 0), W - 1) : ((i % W) + W) % W;
     j = this->RepeatT ? ((j % H) + H) % H : std::min(std::max(j, 0), H - 1);
     return T[static_cast<size_t>(j) * W + i];
   }
