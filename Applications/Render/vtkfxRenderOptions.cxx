@@ -104,11 +104,13 @@ LightOptions ParseLight(const std::string& text)
   light.Kind = spec.Name;
   if (spec.Name == "headlight")
   {
-    spec.CheckKeys({ "color", "intensity", "radius" }, "--light headlight");
+    spec.CheckKeys({ "color", "intensity", "radius", "cookie", "cookie-size", "cookie-up" },
+      "--light headlight");
   }
   else if (spec.Name == "directional")
   {
-    spec.CheckKeys({ "dir", "color", "intensity", "radius" }, "--light directional");
+    spec.CheckKeys({ "dir", "color", "intensity", "radius", "cookie", "cookie-size", "cookie-up" },
+      "--light directional");
     if (!spec.Has("dir"))
     {
       throw UsageError("--light directional needs dir=X,Y,Z");
@@ -121,8 +123,9 @@ LightOptions ParseLight(const std::string& text)
   }
   else if (spec.Name == "positional")
   {
-    spec.CheckKeys({ "pos", "focal-point", "color", "intensity", "cone-angle", "exponent",
-                     "attenuation", "radius" },
+    spec.CheckKeys(
+      { "pos", "focal-point", "color", "intensity", "cone-angle", "exponent", "attenuation",
+        "radius", "cookie", "cookie-up", "attenuation-map", "attenuation-range" },
       "--light positional");
     if (!spec.Has("pos"))
     {
@@ -144,6 +147,30 @@ LightOptions ParseLight(const std::string& text)
     if (const std::string* v = spec.Find("attenuation"))
     {
       light.Attenuation = ParseVector3(*v, "--light positional:attenuation", 0.0, 1e30);
+    }
+    if (const std::string* v = spec.Find("attenuation-map"))
+    {
+      // the map replaces VTK's formula here (the effect multiplies the light as VTK draws it)
+      if (spec.Has("attenuation"))
+      {
+        throw UsageError("--light positional: attenuation-map and attenuation are two "
+                         "attenuations of one light: give one");
+      }
+      light.AttenuationMap = *v;
+    }
+    if (const std::string* v = spec.Find("attenuation-range"))
+    {
+      if (!spec.Has("attenuation-map"))
+      {
+        throw UsageError("--light positional:attenuation-range is the attenuation-map's range: "
+                         "give attenuation-map=FILE");
+      }
+      light.AttenuationRange = ParseNumber(*v, "--light positional:attenuation-range", 1e-30, 1e30);
+    }
+    if (spec.Has("cookie") && light.ConeAngle >= 90.0)
+    {
+      throw UsageError("--light positional:cookie needs a spot light (cone-angle below 90): a "
+                       "point light's cookie would be a cube map");
     }
     // a spot light (VTK 9.1 tests the cone up to 90 degrees) aims from pos at
     // its focal point: the same point gives no direction, and VTK's shader a NaN
@@ -171,6 +198,31 @@ LightOptions ParseLight(const std::string& text)
   if (const std::string* v = spec.Find("radius"))
   {
     light.Radius = ParseNumber(*v, "--light " + spec.Name + ":radius", 0.0, 1e30);
+  }
+  if (const std::string* v = spec.Find("cookie"))
+  {
+    light.Cookie = *v;
+  }
+  if (const std::string* v = spec.Find("cookie-size"))
+  {
+    if (!spec.Has("cookie"))
+    {
+      throw UsageError(
+        "--light " + spec.Name + ":cookie-size is the cookie's size: give cookie=FILE");
+    }
+    light.CookieSize = ParseNumber(*v, "--light " + spec.Name + ":cookie-size", 1e-30, 1e30);
+  }
+  if (const std::string* v = spec.Find("cookie-up"))
+  {
+    if (!spec.Has("cookie"))
+    {
+      throw UsageError("--light " + spec.Name + ":cookie-up is the cookie's up: give cookie=FILE");
+    }
+    light.CookieUp = ParseVector3(*v, "--light " + spec.Name + ":cookie-up");
+    if (light.CookieUp[0] == 0 && light.CookieUp[1] == 0 && light.CookieUp[2] == 0)
+    {
+      throw UsageError("--light " + spec.Name + ":cookie-up must not be 0,0,0");
+    }
   }
   return light;
 }
@@ -445,12 +497,20 @@ Actors (repeatable, one actor each):
     R"(  --size W,H (512,512)   --background R,G,B (0,0,0)
   --camera-position X,Y,Z   --focal-point X,Y,Z   --view-up X,Y,Z   --view-angle DEG (30)
   --parallel-scale S          parallel projection
-  --light headlight[:color=R,G,B,intensity=I,radius=R]
-  --light directional:dir=X,Y,Z[,color=R,G,B,intensity=I,radius=R]
+  --light headlight[:color=R,G,B,intensity=I,radius=R,cookie=FILE,cookie-size=S,
+                     cookie-up=X,Y,Z]
+  --light directional:dir=X,Y,Z[,color=R,G,B,intensity=I,radius=R,cookie=FILE,
+                     cookie-size=S,cookie-up=X,Y,Z]
   --light positional:pos=X,Y,Z[,focal-point=X,Y,Z,cone-angle=DEG,exponent=E,
-                     attenuation=C,L,Q,color=R,G,B,intensity=I,radius=R]
+                     attenuation=C,L,Q,color=R,G,B,intensity=I,radius=R,
+                     cookie=FILE,cookie-up=X,Y,Z,attenuation-map=FILE,
+                     attenuation-range=D]
                               repeatable; default: VTK's headlight; radius: for
-                              sphere-shadows, radians (directional) or units
+                              sphere-shadows, radians (directional) or units;
+                              cookie: an image projected along the light (the
+                              cookie effect on every actor; a spot's spans its
+                              cone); attenuation-map: the light times the image
+                              over its distance (instead of attenuation)
 Accuracy:
   --tolerance X               the accuracy budget, in colour units (default 1/255):
                               each effect's mode=auto takes its cheapest method

@@ -42,6 +42,15 @@ struct LightOptions
   /// The light's radius for soft shadows (--effect sphere-shadows): radians
   /// for directional lights, world units for others; < 0: not given.
   double Radius = -1.0;
+  /// A cookie on the light (directional or spot; vtkFXCookieEffect on every actor): the image's
+  /// file, its width for a directional light and its up direction; empty: none.
+  std::string Cookie;
+  double CookieSize = 1.0;
+  std::array<double, 3> CookieUp{ 0, 1, 0 };
+  /// An attenuation map on a positional light (vtkFXAttenuationMapEffect on every actor) and
+  /// the distance its right edge stands for; empty: none.
+  std::string AttenuationMap;
+  double AttenuationRange = 1.0;
 };
 
 struct RenderOptions

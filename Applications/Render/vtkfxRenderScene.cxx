@@ -3,7 +3,9 @@
 #include "vtkfxDescriptions.h"   // the effects' factories
 #include "vtkfxMeshValidation.h" // hostile files stop here
 
+#include "vtkFXAttenuationMapEffect.h" // --light positional:attenuation-map
 #include "vtkFXBodyThicknessPass.h"
+#include "vtkFXCookieEffect.h"           // --light ...:cookie
 #include "vtkFXCutawayEffect.h"          // --effect cutaway
 #include "vtkFXEffectStack.h"            // --effect
 #include "vtkFXFloatCapturePass.h"       // --output-float
@@ -925,6 +927,41 @@ Scene BuildScene(const RenderOptions& options, std::ostream& log)
       light->SetAttenuationValues(l.Attenuation[0], l.Attenuation[1], l.Attenuation[2]);
     }
     renderer->AddLight(light);
+    // the light's textures: an effect on every actor, first on each (the lighting effects
+    // composed after it light with the shaped light)
+    std::vector<vtkSmartPointer<vtkFXEffect>> shaping;
+    if (!l.Cookie.empty())
+    {
+      auto cookie = vtkSmartPointer<vtkFXCookieEffect>::New();
+      cookie->SetLight(light);
+      cookie->SetImage(ReadImageParameter(l.Cookie, "--light " + l.Kind + ":cookie"));
+      cookie->SetSize(l.CookieSize);
+      cookie->SetUp(l.CookieUp.data());
+      shaping.emplace_back(cookie);
+    }
+    if (!l.AttenuationMap.empty())
+    {
+      auto map = vtkSmartPointer<vtkFXAttenuationMapEffect>::New();
+      map->SetLight(light);
+      map->SetImage(ReadImageParameter(l.AttenuationMap, "--light positional:attenuation-map"));
+      map->SetRange(l.AttenuationRange);
+      shaping.emplace_back(map);
+    }
+    for (const vtkSmartPointer<vtkFXEffect>& effect : shaping)
+    {
+      for (size_t i = 0; i < built.Actors.size(); ++i)
+      {
+        vtkActor* actor = built.Actors[i];
+        if (vtkFXSphereImpostorMapper::SafeDownCast(actor->GetMapper()))
+        {
+          throw UsageError(std::string("--light ") + l.Kind + ":" + effect->GetEffectName() +
+            ": the spheres drawn as impostors take no light textures yet");
+        }
+        vtkFXEffectStack::For(actor)->InsertEffect(0, effect);
+        built.Effects[i].insert(built.Effects[i].begin(), effect);
+        built.EffectNames[i].insert(built.EffectNames[i].begin(), effect->GetEffectName());
+      }
+    }
   }
   // one radius for all lights (--effect sphere-shadows)
   for (const LightOptions& l : options.Lights)

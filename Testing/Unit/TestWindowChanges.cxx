@@ -12,6 +12,8 @@
 #include "vtkfxTestUtilities.h"
 
 #include <vtkActor.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -342,6 +344,17 @@ TEST(WindowChanges, EveryEffectInTwoWindowsAndTwoRenderers)
       other->AddActor(actor);
     }
     other->SetActiveCamera(drawn.Scene.Renderer->GetActiveCamera());
+    // an effect on one of the scene's lights needs that light where it draws (an attenuation
+    // map refuses the second renderer's headlight, which has no distance)
+    const std::string name = c.Name;
+    if (name.rfind("attenuation-map", 0) == 0 || name.rfind("cookie", 0) == 0)
+    {
+      vtkLightCollection* lights = drawn.Scene.Renderer->GetLights();
+      for (int i = 0; i < lights->GetNumberOfItems(); ++i)
+      {
+        other->AddLight(vtkLight::SafeDownCast(lights->GetItemAsObject(i)));
+      }
+    }
     // a translucent body is measured in every renderer that draws it
     vtkNew<vtkRenderStepsPass> steps;
     vtkNew<vtkFXBodyThicknessPass> thickness;
