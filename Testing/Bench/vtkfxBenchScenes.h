@@ -169,7 +169,10 @@ std::vector<Case> SphereShadowCases();
 /// coordinates, and spherical-texture (linear, mipmap); errors against the per-pixel mapping
 /// of the true sphere. And the day and night sphere (16x16 to 256x256, a sun from the side):
 /// plain VTK lit, VTK's texture of the day map, texture-layers per pixel and per vertex (its
-/// error against the per-pixel picture).
+/// error against the per-pixel picture). And the light textures (16x16 to 256x256 planes): a
+/// lamp with VTK's 1 / (1 + d + d^2) against attenuation maps of 16, 64 and 256 texels
+/// sampled from it (their error against VTK's picture), a spot light without and with a
+/// cookie (bilinear; mipmapped, its error against the bilinear picture).
 std::vector<Case> TextureCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
@@ -239,6 +242,7 @@ private:
   void MeasureShadowError(Case& c);
   void AddSphereShadowScene(const Case& c, vtkRenderer* renderer);
   void AddTextureScene(const Case& c, vtkRenderer* renderer);
+  void AddLightTextureScene(const Case& c, vtkRenderer* renderer);
   void MeasureTextureError(Case& c);
   void MeasureLayersError(Case& c);
   void AddParallaxScene(const Case& c, vtkRenderer* renderer);

@@ -34,6 +34,8 @@
 // from the eye marched through the height field in 4000 steps and bisected, the colour there.
 #include "vtkfxBenchScenes.h"
 
+#include "vtkFXAttenuationMapEffect.h"
+#include "vtkFXCookieEffect.h"
 #include "vtkFXEffectStack.h"
 #include "vtkFXFloatCapturePass.h"
 #include "vtkFXGlossyTextureEffect.h"
@@ -121,6 +123,38 @@ const double CobbleScale = 0.06; // the parallax plane's height range
 bool Parallax(const Case& c)
 {
   return c.Texture.rfind("parallax-", 0) == 0;
+}
+
+vtkImageData* CookieWindow()
+{
+  static vtkSmartPointer<vtkImageData> map;
+  return ReadMap("cookie_window.png", map);
+}
+
+// The light textures' scenes (book chapters 23 and 24): a plane lit by a lamp or a spot.
+bool LightTextured(const Case& c)
+{
+  return c.Texture.rfind("lamp-", 0) == 0 || c.Texture.rfind("cookie-", 0) == 0;
+}
+
+// The lamp's VTK attenuation 1 / (1 + d + d^2), and the maps sampled from it over 4 units
+const double LampRange = 4.0;
+double LampAttenuation(double d)
+{
+  return 1 / (1 + d + d * d);
+}
+
+vtkSmartPointer<vtkImageData> LampMap(int texels)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(texels, 1, 1);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int i = 0; i < texels; ++i)
+  {
+    image->GetPointData()->GetScalars()->SetComponent(
+      i, 0, LampAttenuation((i + 0.5) / texels * LampRange));
+  }
+  return image;
 }
 
 // GL's bilinear lookup of the first channel of a 16-bit grey map, repeating both ways
@@ -278,7 +312,78 @@ std::vector<Case> TextureCases()
         { "parallax-relief-8-5", "parallax relief 8+5 (14)", true },
         { "parallax-relief-16-8", "parallax relief 16+8 (25)", true } });
   }
+  for (int n : { 16, 64, 256 })
+  {
+    // chapter 24: VTK's formula as a table, its resolution against its error
+    AddFamily(cases, "lamp over a plane", "plain VTK lamp 1/(1+d+d^2)", "lamp-vtk", n, 2 * n * n,
+      { { "lamp-map-16", "attenuation map 16 texels", true },
+        { "lamp-map-64", "attenuation map 64 texels", true },
+        { "lamp-map-256", "attenuation map 256 texels", true } });
+    // chapter 23: a spot light's cookie, bilinear (exact against its model) and mipmapped
+    AddFamily(cases, "spot through a window", "plain VTK spot (no cookie)", "cookie-none", n,
+      2 * n * n,
+      { { "cookie-linear", "cookie linear", false }, { "cookie-mipmap", "cookie mipmap", true } });
+  }
   return cases;
+}
+
+void Bench::AddLightTextureScene(const Case& c, vtkRenderer* renderer)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-2, -2, 0);
+  plane->SetPoint1(2, -2, 0);
+  plane->SetPoint2(-2, 2, 0);
+  plane->SetResolution(c.Resolution, c.Resolution);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.85, 0.8);
+  actor->GetProperty()->SetSpecular(0.3);
+  actor->GetProperty()->SetSpecularPower(20);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(true);
+  light->SetFocalPoint(0, 0, 0);
+  if (c.Texture.rfind("lamp-", 0) == 0)
+  {
+    light->SetPosition(0.3, -0.2, 0.8);
+    if (c.Texture == "lamp-vtk")
+    {
+      light->SetAttenuationValues(1, 1, 1);
+    }
+    else
+    {
+      vtkNew<vtkFXAttenuationMapEffect> map;
+      map->SetLight(light);
+      map->SetImage(LampMap(std::stoi(c.Texture.substr(std::string("lamp-map-").size()))));
+      map->SetRange(LampRange);
+      vtkFXEffectStack::For(actor)->AddEffect(map);
+    }
+  }
+  else
+  {
+    light->SetPosition(0.2, -0.1, 3);
+    light->SetConeAngle(35);
+    light->SetExponent(0.5);
+    if (c.Texture != "cookie-none")
+    {
+      vtkNew<vtkFXCookieEffect> cookie;
+      cookie->SetLight(light);
+      cookie->SetImage(CookieWindow());
+      cookie->SetFilter(
+        c.Texture == "cookie-linear" ? vtkFXCookieEffect::Linear : vtkFXCookieEffect::Mipmap);
+      vtkFXEffectStack::For(actor)->AddEffect(cookie);
+    }
+  }
+  renderer->AddLight(light);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, -3, 3.5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  renderer->AddActor(actor);
+  renderer->SetBackground(0, 0, 0);
+  renderer->ResetCamera();
 }
 
 void Bench::AddParallaxScene(const Case& c, vtkRenderer* renderer)
@@ -377,6 +482,11 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
     this->AddParallaxScene(c, renderer);
     return;
   }
+  if (LightTextured(c))
+  {
+    this->AddLightTextureScene(c, renderer);
+    return;
+  }
   vtkNew<vtkTexturedSphereSource> sphere;
   sphere->SetRadius(0.5);
   sphere->SetThetaResolution(c.Resolution);
@@ -460,9 +570,9 @@ void Bench::AddTextureScene(const Case& c, vtkRenderer* renderer)
 
 void Bench::MeasureTextureError(Case& c)
 {
-  if (DayAndNight(c))
+  if (DayAndNight(c) || LightTextured(c))
   {
-    this->MeasureLayersError(c);
+    this->MeasureLayersError(c); // the picture against its exact twin's
     return;
   }
   if (Parallax(c))
@@ -514,12 +624,16 @@ void Bench::MeasureTextureError(Case& c)
 }
 void Bench::MeasureLayersError(Case& c)
 {
-  // the per-vertex level's picture against the per-pixel one's, both in float
+  // the per-vertex level's picture against the per-pixel one's, both in float; a table of
+  // VTK's attenuation against VTK's formula; a mipmapped cookie against the bilinear one
+  const std::string exact = c.Texture.rfind("lamp-", 0) == 0 ? "lamp-vtk"
+    : c.Texture.rfind("cookie-", 0) == 0                     ? "cookie-linear"
+                                                             : "layers-pixel";
   std::vector<float> pictures[2];
   for (int i = 0; i < 2; ++i)
   {
     Case drawn = c;
-    drawn.Texture = i == 0 ? "layers-pixel" : c.Texture;
+    drawn.Texture = i == 0 ? exact : c.Texture;
     vtkNew<vtkRenderer> renderer;
     this->AddTextureScene(drawn, renderer);
     vtkNew<vtkRenderStepsPass> steps;
