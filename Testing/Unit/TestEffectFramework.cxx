@@ -3,7 +3,9 @@
 // the actor drawn without its effects, the vtkfx mapper, edges (geometry
 // shader), lighting, and VTK's translucent passes.
 #include "vtkFXAlphaCutoutEffect.h"
+#include "vtkFXAttenuationMapEffect.h"
 #include "vtkFXBrushedMetalEffect.h"
+#include "vtkFXCookieEffect.h"
 #include "vtkFXCutawayEffect.h"
 #include "vtkFXEffect.h"
 #include "vtkFXEffectStack.h"
@@ -229,6 +231,9 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     { "normal map", { "vtkfxNormalMapDecode", "vtkfxNormalMapTurn", "normal map" } },
     { "cotangent frame", { "dFdx(vtkfxTCoord)" } },
     { "parallax", { "vtkfxParallax", "parallax (book chapter 22)" } },
+    { "cookie", { "q.xy / q.w + 0.5" } },
+    { "attenuation map", { "range, 0.0, 1.0)" } },
+    { "light factor", { "lightFactor(", "vtkfxPhongRedrawn" } },
     { "tangent", { "vtkfxTangentVC" } },
     { "light model", { "vtkfxLightVector", "vtkfxAddLight", "vtkfxAddHeadlight" } },
     { "side", { "vtkfxFront", "vtkfxMirrored" } },
@@ -307,6 +312,14 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetImage(map);
     return effect;
   };
+  auto lightTexture = [](vtkSmartPointer<vtkFXLightTextureEffect> effect) {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(4, 2, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    map->GetPointData()->GetScalars()->Fill(200);
+    effect->SetImage(map);
+    return vtkSmartPointer<vtkFXEffect>(effect.Get());
+  };
   auto spherical = [](int filter) {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(4, 2, 1);
@@ -354,6 +367,12 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     // parallax moves the coordinates a texture effect after it reads (alone it is idle)
     { "parallax, then a glossy texture", parallax(),
       { "parallax", "glossy texture", "texture coordinates", "cotangent frame" }, glossy() },
+    // on the test's spot light (the key light); VTK's lighting drawn again once for both
+    { "cookie", lightTexture(vtkSmartPointer<vtkFXCookieEffect>::New()),
+      { "cookie", "light factor", "light model", "side", "seen normal" } },
+    { "cookie, then an attenuation map", lightTexture(vtkSmartPointer<vtkFXCookieEffect>::New()),
+      { "cookie", "attenuation map", "light factor", "light model", "side", "seen normal" },
+      lightTexture(vtkSmartPointer<vtkFXAttenuationMapEffect>::New()) },
   };
   for (const Case& c : cases)
   {
@@ -379,6 +398,19 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     ASSERT_NE(all.find("vtkfx: " + std::string(c.Effect->GetEffectName())), std::string::npos)
       << c.Name;
     EXPECT_EQ(all.find('@'), std::string::npos) << c.Name << ": a GLSL template's tag unfilled";
+    // VTK's lighting drawn again once at most: every copy (one per light factor's effect)
+    // under the guard, so that the preprocessor keeps the first
+    auto count = [&](const std::string& what) {
+      int n = 0;
+      for (size_t at = all.find(what); at != std::string::npos; at = all.find(what, at + 1))
+      {
+        ++n;
+      }
+      return n;
+    };
+    EXPECT_EQ(
+      count("#ifndef vtkfxPhongRedrawn\n#define vtkfxPhongRedrawn"), count("vtkfxPhongRedrawn") / 2)
+      << c.Name << ": a copy of the redrawn lighting outside its guard";
     for (const auto& [owner, names] : owners)
     {
       for (const std::string& name : names)
