@@ -312,7 +312,7 @@ TEST(EffectFramework, ASingleEffectsShadersCarryOnlyWhatItUses)
     effect->SetImage(map);
     return effect;
   };
-  auto lightTexture = [](vtkSmartPointer<vtkFXLightTextureEffect> effect) {
+  auto lightTexture = [](const vtkSmartPointer<vtkFXLightTextureEffect>& effect) {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(4, 2, 1);
     map->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
