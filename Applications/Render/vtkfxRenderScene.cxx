@@ -14,6 +14,7 @@
 #include "vtkFXOrderIndependentPass.h"   // --pass oit
 #include "vtkFXOutlinePass.h"            // --pass outline, toon:outline-method=screen
 #include "vtkFXPlanarShadowPass.h"       // --pass planar-shadow
+#include "vtkFXProjectorPass.h"          // --pass projector
 #include "vtkFXSilhouetteEffect.h"       // --effect silhouette
 #include "vtkFXSphereShadowEffect.h"     // --effect sphere-shadows
 #include "vtkFXToonEffect.h"             // --effect toon
@@ -605,8 +606,17 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
   {
     built.Outline->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
   }
-  // Planar shadows wrap the opaque step: unwrapped first (the viewer
-  // installs the passes again).
+  // Projectors and planar shadows wrap the opaque step (a projector outside, its light over
+  // the shadows): unwrapped first (the viewer installs the passes again).
+  if (auto* projector = vtkFXProjectorPass::SafeDownCast(steps->GetOpaquePass()))
+  {
+    vtkSmartPointer<vtkRenderPass> opaque = projector->GetOpaquePass();
+    if (built.Renderer && built.Renderer->GetRenderWindow())
+    {
+      projector->ReleaseGraphicsResources(built.Renderer->GetRenderWindow());
+    }
+    steps->SetOpaquePass(opaque);
+  }
   if (auto* shadow = vtkFXPlanarShadowPass::SafeDownCast(steps->GetOpaquePass()))
   {
     vtkSmartPointer<vtkRenderPass> opaque = shadow->GetOpaquePass();
@@ -637,6 +647,51 @@ void InstallPasses(Scene& built, const std::vector<NamedParameters>& passes,
       shadow->SetOpaquePass(steps->GetOpaquePass());
       steps->SetOpaquePass(shadow);
       break; // one plane
+    }
+  }
+  for (const NamedParameters& pass : passes)
+  {
+    if (pass.Name == "projector")
+    {
+      auto projector = vtkSmartPointer<vtkFXProjectorPass>::New();
+      const std::string* image = pass.Find("image");
+      if (!image)
+      {
+        throw UsageError("--pass projector needs image=FILE");
+      }
+      projector->SetImage(ReadImageParameter(*image, "--pass projector:image"));
+      projector->SetPosition(VectorOf(pass, "position", projector->GetPosition()).data());
+      projector->SetFocalPoint(VectorOf(pass, "focal-point", projector->GetFocalPoint()).data());
+      projector->SetViewUp(VectorOf(pass, "view-up", projector->GetViewUp()).data());
+      projector->SetViewAngle(NumberOf(pass, "view-angle", projector->GetViewAngle()));
+      projector->SetBlend(
+        ChoiceOf(pass, "blend", vtkFXProjectorPass::GetBlendAsString(projector->GetBlend())) ==
+            "modulate"
+          ? vtkFXProjectorPass::Modulate
+          : vtkFXProjectorPass::Add);
+      projector->SetIntensity(NumberOf(pass, "intensity", projector->GetIntensity()));
+      double p[3], f[3], u[3], d[3], side[3];
+      projector->GetPosition(p);
+      projector->GetFocalPoint(f);
+      projector->GetViewUp(u);
+      for (int k = 0; k < 3; ++k)
+      {
+        d[k] = f[k] - p[k];
+      }
+      vtkMath::Cross(d, u, side);
+      if (vtkMath::Norm(d) == 0.0)
+      {
+        throw UsageError("--pass projector: position and focal-point are the same point, so "
+                         "the projector has no direction");
+      }
+      if (!(vtkMath::Norm(side) > 1e-9 * vtkMath::Norm(d) * vtkMath::Norm(u)))
+      {
+        throw UsageError("--pass projector:view-up is along the projector's direction (or "
+                         "0,0,0): the image has no up");
+      }
+      projector->SetOpaquePass(steps->GetOpaquePass());
+      steps->SetOpaquePass(projector);
+      break; // one projector
     }
   }
   vtkSmartPointer<vtkRenderPass> translucent;

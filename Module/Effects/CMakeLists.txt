@@ -23,6 +23,7 @@ set(classes
   vtkFXPerPixelListStatistics
   vtkFXPlanarShadowPass
   vtkFXPolyDataMapper
+  vtkFXProjectorPass
   vtkFXShaderCode
   vtkFXShaderDebugEffect
   vtkFXSideMaterials

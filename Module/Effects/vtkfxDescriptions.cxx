@@ -25,6 +25,7 @@ Description ShaderDebugDescription();
 Description OrderIndependentDescription();
 Description OutlineDescription();
 Description PlanarShadowDescription();
+Description ProjectorDescription();
 
 namespace
 {
@@ -56,7 +57,8 @@ const std::vector<Description>& EffectDescriptions()
 const std::vector<Description>& PassDescriptions()
 {
   static const std::vector<Description> passes = { DepthPeelingDescription(),
-    OrderIndependentDescription(), OutlineDescription(), PlanarShadowDescription() };
+    OrderIndependentDescription(), OutlineDescription(), PlanarShadowDescription(),
+    ProjectorDescription() };
   return passes;
 }
 
