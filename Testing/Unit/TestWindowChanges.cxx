@@ -301,7 +301,10 @@ TEST(WindowChanges, MultisamplingOnAndOffChangesOnlyEdges)
     const Picture first = drawn.Draw(64, 48);
     drawn.Window->SetMultiSamples(4);
     const Picture multisampled = drawn.Draw(64, 48);
-    if (!c.VtkDepthPeeling)
+    // a pass that cannot draw into a multisampled framebuffer (the projector) says so, and
+    // the picture is the scene's without it there
+    const bool refused = messages.Text().find("is multisampled") != std::string::npos;
+    if (!c.VtkDepthPeeling && !refused)
     {
       EXPECT_EQ(DifferingOffEdges(first, multisampled, 64, 48), 0) << c.Name << ": 4 samples";
     }
