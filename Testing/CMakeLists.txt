@@ -291,13 +291,19 @@ set_tests_properties(build.format PROPERTIES LABELS "build")
 # ---- the checks of .clang-tidy, on every C++ file built here --------------
 # (not Plugin/: it builds against ParaView's headers in the ParaView environment; not
 # Testing/Downstream and Testing/Host: separate projects, built at test time)
-find_program(VTKFX_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
-if(VTKFX_RUN_CLANG_TIDY)
-  add_test(NAME build.tidy COMMAND "${VTKFX_RUN_CLANG_TIDY}" -quiet -p "${CMAKE_BINARY_DIR}" -j 2
+# Support/vtkfx-tidy.py checks only the translation units whose key (what clang-tidy reads,
+# preprocessed) is not in Tidy/passed.txt: a changed file or header is always checked, an
+# unchanged one not again (the whole tree took 5 minutes of both cores). `./vtkfx tidy`
+# records the keys that pass.
+find_program(VTKFX_CLANG_TIDY NAMES clang-tidy-14 clang-tidy)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(VTKFX_CLANG_TIDY AND Python3_Interpreter_FOUND)
+  add_test(NAME build.tidy COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Support/vtkfx-tidy.py"
+    "${VTKFX_CLANG_TIDY}" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
     "^${PROJECT_SOURCE_DIR}/(Module|Applications|Examples|Testing/(Bench|Fuzz|Soak|Support|Unit|Viewer)|Wrapping|Data)/.*[.]cxx$")
-  # COST (seconds measured on 2 cores): ctest starts the longest tests first, so that none of
-  # them runs alone at the end of a first run (one with no timings of its own yet)
-  set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900 COST 280)
+  # COST (seconds measured on 2 cores, with the keys of the tree recorded): ctest starts the
+  # longest tests first, so that none of them runs alone at the end of a first run
+  set_tests_properties(build.tidy PROPERTIES LABELS "build" PROCESSORS 2 TIMEOUT 900 COST 60)
 endif()
 
 # ---- the benchmark harness still runs and writes its report --------------
