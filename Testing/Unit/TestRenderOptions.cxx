@@ -183,7 +183,7 @@ TEST(RenderOptions, BadInputNamesTheProblem)
     "--pass outline: unknown parameter 'thickness' (valid: width, color, opacity, "
     "depth-threshold, crease-angle)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--pass", "glow" }),
-    "--pass: unknown pass 'glow' (valid: depth-peeling, oit, outline, planar-shadow)");
+    "--pass: unknown pass 'glow' (valid: depth-peeling, oit, outline, planar-shadow, projector)");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0" }),
     "--effect two-sided:back-diffuse: expected three numbers X,Y,Z, got '1,0'");
   EXPECT_EQ(ErrorOf({ "--source", "sphere", "--effect", "two-sided:back-diffuse=1,0,2" }),
