@@ -461,6 +461,7 @@ vtkRenderer* Bench::RendererFor(const Case& c)
     oit->SetTranslucentPass(steps->GetTranslucentPass());
     steps->SetTranslucentPass(oit);
   }
+  this->AddProjector(c, steps); // the projector rows' pass around the opaque step
   if (!c.Shadow.empty())
   {
     renderer->SetPass(this->ShadowPass(c, steps));

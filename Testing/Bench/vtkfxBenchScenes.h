@@ -172,7 +172,8 @@ std::vector<Case> SphereShadowCases();
 /// error against the per-pixel picture). And the light textures (16x16 to 256x256 planes): a
 /// lamp with VTK's 1 / (1 + d + d^2) against attenuation maps of 16, 64 and 256 texels
 /// sampled from it (their error against VTK's picture), a spot light without and with a
-/// cookie (bilinear; mipmapped, its error against the bilinear picture).
+/// cookie (bilinear; mipmapped, its error against the bilinear picture); and the same plane
+/// under a projector (vtkFXProjectorPass, added and modulating) against plain VTK.
 std::vector<Case> TextureCases();
 /// The ground-shadow scene's caster: the sphere resolution for about this
 /// many triangles.
@@ -243,6 +244,8 @@ private:
   void AddSphereShadowScene(const Case& c, vtkRenderer* renderer);
   void AddTextureScene(const Case& c, vtkRenderer* renderer);
   void AddLightTextureScene(const Case& c, vtkRenderer* renderer);
+  /// For the projector rows: vtkFXProjectorPass around `steps`' opaque pass; else nothing.
+  void AddProjector(const Case& c, vtkRenderStepsPass* steps);
   void MeasureTextureError(Case& c);
   void MeasureLayersError(Case& c);
   void AddParallaxScene(const Case& c, vtkRenderer* renderer);

@@ -42,6 +42,7 @@
 #include "vtkFXImageReader.h"
 #include "vtkFXNormalMapEffect.h"
 #include "vtkFXParallaxEffect.h"
+#include "vtkFXProjectorPass.h"
 #include "vtkFXSphericalTextureEffect.h"
 #include "vtkFXTextureLayersEffect.h"
 
@@ -134,7 +135,8 @@ vtkImageData* CookieWindow()
 // The light textures' scenes (book chapters 23 and 24): a plane lit by a lamp or a spot.
 bool LightTextured(const Case& c)
 {
-  return c.Texture.rfind("lamp-", 0) == 0 || c.Texture.rfind("cookie-", 0) == 0;
+  return c.Texture.rfind("lamp-", 0) == 0 || c.Texture.rfind("cookie-", 0) == 0 ||
+    c.Texture.rfind("projector-", 0) == 0;
 }
 
 // The lamp's VTK attenuation 1 / (1 + d + d^2), and the maps sampled from it over 4 units
@@ -323,6 +325,11 @@ std::vector<Case> TextureCases()
     AddFamily(cases, "spot through a window", "plain VTK spot (no cookie)", "cookie-none", n,
       2 * n * n,
       { { "cookie-linear", "cookie linear", false }, { "cookie-mipmap", "cookie mipmap", true } });
+    // chapter 25: a pass over the picture, its cost against the mesh's
+    AddFamily(cases, "projector over a plane", "plain VTK (no projector)", "projector-none", n,
+      2 * n * n,
+      { { "projector-add", "projector add", false },
+        { "projector-modulate", "projector modulate", false } });
   }
   return cases;
 }
@@ -345,7 +352,12 @@ void Bench::AddLightTextureScene(const Case& c, vtkRenderer* renderer)
   light->SetLightTypeToSceneLight();
   light->SetPositional(true);
   light->SetFocalPoint(0, 0, 0);
-  if (c.Texture.rfind("lamp-", 0) == 0)
+  if (c.Texture.rfind("projector-", 0) == 0)
+  {
+    light->SetPosition(0.5, -1, 3); // a spot, as the cookie rows', without one
+    light->SetConeAngle(50);
+  }
+  else if (c.Texture.rfind("lamp-", 0) == 0)
   {
     light->SetPosition(0.3, -0.2, 0.8);
     if (c.Texture == "lamp-vtk")
@@ -384,6 +396,24 @@ void Bench::AddLightTextureScene(const Case& c, vtkRenderer* renderer)
   renderer->AddActor(actor);
   renderer->SetBackground(0, 0, 0);
   renderer->ResetCamera();
+}
+
+void Bench::AddProjector(const Case& c, vtkRenderStepsPass* steps)
+{
+  if (c.Texture != "projector-add" && c.Texture != "projector-modulate")
+  {
+    return;
+  }
+  vtkNew<vtkFXProjectorPass> projector;
+  projector->SetOpaquePass(steps->GetOpaquePass());
+  projector->SetImage(PlanetMap());
+  projector->SetPosition(-1.5, -2, 3);
+  projector->SetFocalPoint(0, 0, 0);
+  projector->SetViewUp(0, 0, 1);
+  projector->SetViewAngle(40);
+  projector->SetBlend(
+    c.Texture == "projector-add" ? vtkFXProjectorPass::Add : vtkFXProjectorPass::Modulate);
+  steps->SetOpaquePass(projector);
 }
 
 void Bench::AddParallaxScene(const Case& c, vtkRenderer* renderer)
